@@ -1,0 +1,399 @@
+/* tow_advisor.c - from timed inputs to the payout advisory. */
+#include "tow_advisor.h"
+
+/* V_min is bracketed within [V0 / span, V0 span] around the closed-form
+ * estimate; the estimate is off only by how much the limit in sigma moves
+ * with phi between the present and the V_min airspeed (measured: < 4 %). */
+#define VMIN_SPAN 1.25f
+#define VMIN_STEPS 9     /* fallback bisection: span^2 / 2^9, 0.3 % */
+#define VMIN_GUARD 1.0e-3f /* the secant answer is claimed 0.1 % above its root */
+
+static const char *const cmd_names[TOW_CMD_COUNT] = {"INVALID", "PAY_OUT", "HOLD", "REEL_IN",
+                                                     "NO_SAFE_RANGE"};
+
+const char *tow_cmd_name(tow_cmd_t c)
+{
+    const char *n = cmd_names[0];
+    if ((int)c >= 0 && c < TOW_CMD_COUNT) n = cmd_names[c];
+    return n;
+}
+
+static bool in_range(const tow_config_t *c, tow_input_t which, float v)
+{
+    bool ok = false;
+    switch (which) {
+    case TOW_IN_TAS: ok = v > 0.0f && v <= c->tas_max_mps; break;
+    case TOW_IN_P_STATIC: ok = v >= 50.0f && v <= 1200.0f; break;
+    case TOW_IN_SAT: ok = v >= 150.0f && v <= 350.0f; break;
+    case TOW_IN_RADIO_HEIGHT: ok = v >= -20.0f && v <= 20000.0f; break;
+    case TOW_IN_CABLE: ok = v >= 0.0f && v <= 1.1f * c->drum_length_m; break;
+    case TOW_IN_TENSION:
+        ok = v >= -0.1f * c->wire_working_load_n && v <= 10.0f * c->wire_working_load_n;
+        break;
+    case TOW_IN_PAYOUT_RATE: ok = v >= -20.0f && v <= 20.0f; break;
+    default: ok = false; break;
+    }
+    return ok;
+}
+
+/* wrap-safe age; a time stamp from the future counts as stale */
+static bool fresh(const tow_adv_t *a, tow_input_t which, uint32_t now_ms)
+{
+    const tow_in_slot_t *s = &a->in[which];
+    return s->seen && (uint32_t)(now_ms - s->t_ms) <= (uint32_t)a->cfg.stale_ms;
+}
+
+static bool recent(uint32_t t_ms, bool seen, uint32_t now_ms, uint32_t window_ms)
+{
+    return seen && (uint32_t)(now_ms - t_ms) <= window_ms;
+}
+
+tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *err)
+{
+    tow_status_t st = TOW_OK;
+    tow_cfg_err_t e = TOW_CFG_NOT_FINITE;
+    int32_t i;
+    if (a == NULL || cfg == NULL) {
+        st = TOW_ERR_ARG;
+    } else {
+        e = tow_config_validate(cfg);
+        a->cfg = *cfg;
+        a->cfg_ok = (e == TOW_CFG_OK);
+        if (!a->cfg_ok) {
+            a->cfg.stale_ms = 0.0f; /* nothing is ever fresh either */
+            st = TOW_ERR_CONFIG;
+        }
+        for (i = 0; i < TOW_IN_COUNT; ++i) {
+            a->in[i].value = NAN;
+            a->in[i].t_ms = a->in[i].bad_t_ms = 0u;
+            a->in[i].seen = a->in[i].bad_seen = false;
+            a->rejected[i] = 0u;
+        }
+        a->last_cmd = TOW_CMD_INVALID;
+        a->len_ref_m = NAN;
+        a->len_ref_t_ms = a->len_jump_t_ms = 0u;
+        a->len_jump_seen = false;
+        a->rate_on_t_ms = 0u;
+    }
+    if (err != NULL) *err = e;
+    return st;
+}
+
+/* length counter: a change faster than any winch is a jump; the reference
+ * point moves whenever the length really moves (by more than 5 cm) */
+static void watch_length(tow_adv_t *a, float len_m, uint32_t t_ms)
+{
+    const tow_in_slot_t *s = &a->in[TOW_IN_CABLE];
+    if (s->seen) {
+        const float dt_s = (float)(uint32_t)(t_ms - s->t_ms) * 0.001f;
+        if (fabsf(len_m - s->value) > TOW_LEN_RATE_MAX_MPS * dt_s + 1.0f) {
+            a->len_jump_t_ms = t_ms;
+            a->len_jump_seen = true;
+        }
+    }
+    if (!(fabsf(len_m - a->len_ref_m) <= 0.05f)) { /* also when len_ref_m is NaN */
+        a->len_ref_m = len_m;
+        a->len_ref_t_ms = t_ms;
+    }
+}
+
+tow_status_t tow_adv_set_input(tow_adv_t *a, tow_input_t which, float value, uint32_t t_ms)
+{
+    tow_status_t st = TOW_OK;
+    if (a == NULL || (int)which < 0 || which >= TOW_IN_COUNT) {
+        st = TOW_ERR_ARG;
+    } else if (!tow_finite(value) || !in_range(&a->cfg, which, value)) {
+        st = tow_finite(value) ? TOW_ERR_RANGE : TOW_ERR_ARG;
+        a->rejected[which]++;
+        a->in[which].bad_t_ms = t_ms;
+        a->in[which].bad_seen = true;
+    } else {
+        if (which == TOW_IN_CABLE) watch_length(a, value, t_ms);
+        if (which == TOW_IN_PAYOUT_RATE && fabsf(value) >= TOW_LEN_FROZEN_RATE_MPS &&
+            !(fresh(a, which, t_ms) && fabsf(a->in[which].value) >= TOW_LEN_FROZEN_RATE_MPS)) {
+            a->rate_on_t_ms = t_ms; /* the winch starts moving now */
+        }
+        a->in[which].value = value;
+        a->in[which].t_ms = t_ms;
+        a->in[which].seen = true;
+    }
+    return st;
+}
+
+static void clear_out(tow_advisory_t *o, uint32_t now_ms)
+{
+    o->t_ms = now_ms;
+    o->command = TOW_CMD_INVALID;
+    o->flags = 0u;
+    o->cable_m = o->tas_mps = o->rho_kgm3 = o->phi_deg = o->c_m = o->sigma = NAN;
+    o->tension_n = NAN;
+    o->s_min_m = o->s_max_m = o->margin = o->v_min_mps = NAN;
+    o->p_b_s = o->p_a_s = o->p_l_s = NAN;
+    o->exact_stable = false;
+    o->s_min51_m = o->s_min_exact_m = o->s_min_lateral_m = o->s_max_lateral_m = NAN;
+    o->s_max_drum_m = o->s_max_ground_m = o->s_max_light_m = NAN;
+    o->s_max_envelope_m = o->s_min_envelope_m = NAN;
+}
+
+/* larger / smaller of a limit and a candidate that may be NaN ("none") */
+static float max_lim(float lim, float cand)
+{
+    return (cand > lim) ? cand : lim;
+}
+static float min_lim(float lim, float cand)
+{
+    return (cand < lim) ? cand : lim;
+}
+
+/* phi and sigma at airspeed v for the present length and density. The
+ * body coefficients do not depend on V (SPEC 2: they scale with sqrt(rho)
+ * only), so only the wire shape is recomputed. */
+static void shape_at_tas(const tow_adv_t *a, const tow_chain_t *ch, float v, float *phi_rad,
+                         float *sigma)
+{
+    const tow_config_t *cfg = &a->cfg;
+    const float qbar = 0.5f * ch->rho_kgm3 * v * v;
+    const float r = cfg->wire_cd_normal * cfg->wire_diameter_m * qbar;
+    const float d = cfg->cd * qbar * cfg->ref_area_m2;
+    *phi_rad = atanf(d / ch->weight_n);
+    *sigma = ch->cable_m * r / sqrtf(ch->weight_n * ch->weight_n + d * d);
+}
+
+/* (51) margin function at airspeed v: mu m_w - need RHS(51); -INF off the table */
+static float g51_at_tas(const tow_adv_t *a, const tow_chain_t *ch, float v)
+{
+    float phi, sigma, B, t, g = -INFINITY;
+    shape_at_tas(a, ch, v, &phi, &sigma);
+    if (v > 0.0f && tow_table_lookup_bt(phi, sigma, &B, &t) == TOW_OK) {
+        g = ch->body.mu_mw - (1.0f + a->cfg.margin) * tow_rhs51_bt(B, t, &ch->body);
+    }
+    return g;
+}
+
+/* the present length stable at airspeed v: (51) with margin and the sextic */
+static bool stable_at_tas(const tow_adv_t *a, const tow_chain_t *ch, float v)
+{
+    tow_wire_t w;
+    float phi, sigma;
+    bool ok = false;
+    shape_at_tas(a, ch, v, &phi, &sigma);
+    if (v > 0.0f && tow_table_lookup(phi, sigma, &w) == TOW_OK) {
+        ok = (ch->body.mu_mw >= (1.0f + a->cfg.margin) * tow_rhs51(&w, &ch->body)) &&
+             tow_long_stable(&w, &ch->body);
+    }
+    return ok;
+}
+
+/* bisect "stable at airspeed" on [lo, hi] (unstable at lo, stable at hi) */
+static float bisect_tas(const tow_adv_t *a, const tow_chain_t *ch, float lo, float hi)
+{
+    int32_t k;
+    for (k = 0; k < VMIN_STEPS; ++k) {
+        const float mid = 0.5f * (lo + hi);
+        if (stable_at_tas(a, ch, mid)) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    return hi;
+}
+
+/* V_min, the lowest airspeed at which the present length is stable ((51)
+ * with margin and the exact sextic), density held.
+ * 1. v0: the airspeed at which s/c reaches the present phi's longitudinal
+ *    requirement (closed form). The true answer differs only because the
+ *    requirement in sigma moves with phi (about 1 % from 5 to 11 deg).
+ * 2. The (51) margin is smooth in V: two secant steps from v0 and v0 (1 + 1 %).
+ * 3. Claim V = estimate (1 + VMIN_GUARD) only if both tests hold there;
+ *    otherwise (the exact limit binds, or the estimate left the table)
+ *    bisect both tests on [v0 / span, v0 span].
+ * NaN when no airspeed in that bracket makes the length stable. */
+static float v_min(const tow_adv_t *a, const tow_chain_t *ch, float sigma_req)
+{
+    float v = NAN;
+    const float v0 = tow_chain_tas_for_sigma(&a->cfg, ch->cable_m, ch->rho_kgm3, sigma_req);
+    if (tow_finite(v0) && v0 > 0.0f) {
+        float x0 = v0, x1 = v0 * 1.01f;
+        float f0 = g51_at_tas(a, ch, x0), f1 = g51_at_tas(a, ch, x1);
+        int32_t k;
+        for (k = 0; k < 2 && tow_finite(f0) && tow_finite(f1) && f1 != f0; ++k) {
+            const float x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
+            x0 = x1;
+            f0 = f1;
+            x1 = x2;
+            if (k == 0) f1 = g51_at_tas(a, ch, x1);
+        }
+        x1 *= 1.0f + VMIN_GUARD;
+        if (tow_finite(x1) && x1 <= a->cfg.tas_max_mps && x1 >= a->cfg.tas_min_mps &&
+            stable_at_tas(a, ch, x1) && !stable_at_tas(a, ch, x1 * (1.0f - 2.0f * VMIN_GUARD))) {
+            v = x1;
+        } else {
+            float lo = v0 / VMIN_SPAN, hi = v0 * VMIN_SPAN;
+            if (hi > a->cfg.tas_max_mps) hi = a->cfg.tas_max_mps;
+            if (lo < a->cfg.tas_min_mps) lo = a->cfg.tas_min_mps;
+            if (lo > 0.0f && lo < hi && stable_at_tas(a, ch, hi)) {
+                v = stable_at_tas(a, ch, lo) ? lo : bisect_tas(a, ch, lo, hi);
+            }
+        }
+    }
+    return v;
+}
+
+/* command from the zone and the previous command; HOLD only inside the band */
+static tow_cmd_t command(tow_cmd_t prev, float s, float s_min, float s_max, float hyst)
+{
+    tow_cmd_t c = TOW_CMD_HOLD;
+    if (!(s_min <= s_max)) {
+        c = TOW_CMD_NO_SAFE_RANGE;
+    } else if (s < s_min) {
+        c = TOW_CMD_PAY_OUT;
+    } else if (s > s_max) {
+        c = TOW_CMD_REEL_IN;
+    } else if (prev == TOW_CMD_PAY_OUT && s < s_min + hyst) {
+        c = TOW_CMD_PAY_OUT; /* keep paying out until hysteresis_m past s_min */
+    } else if (prev == TOW_CMD_REEL_IN && s > s_max - hyst) {
+        c = TOW_CMD_REEL_IN;
+    } else {
+        c = TOW_CMD_HOLD;
+    }
+    return c;
+}
+
+static uint32_t input_flags(const tow_adv_t *a, uint32_t now_ms)
+{
+    uint32_t f = 0u;
+    const uint32_t stale = (uint32_t)a->cfg.stale_ms;
+    int32_t i;
+    if (!fresh(a, TOW_IN_TAS, now_ms)) f |= TOW_F_STALE_TAS;
+    if (!fresh(a, TOW_IN_CABLE, now_ms)) f |= TOW_F_STALE_CABLE;
+    if (!fresh(a, TOW_IN_P_STATIC, now_ms) || !fresh(a, TOW_IN_SAT, now_ms)) f |= TOW_F_STALE_AIR;
+    if (!fresh(a, TOW_IN_RADIO_HEIGHT, now_ms)) f |= TOW_F_NO_RADIO;
+    if (!fresh(a, TOW_IN_TENSION, now_ms)) f |= TOW_F_STALE_TENSION;
+    for (i = 0; i < TOW_IN_COUNT; ++i) {
+        if (recent(a->in[i].bad_t_ms, a->in[i].bad_seen, now_ms, stale)) f |= TOW_F_IMPLAUSIBLE;
+    }
+    if (recent(a->len_jump_t_ms, a->len_jump_seen, now_ms, stale)) f |= TOW_F_LENGTH_JUMP;
+    if (fresh(a, TOW_IN_PAYOUT_RATE, now_ms) && fresh(a, TOW_IN_CABLE, now_ms) &&
+        fabsf(a->in[TOW_IN_PAYOUT_RATE].value) >= TOW_LEN_FROZEN_RATE_MPS &&
+        (uint32_t)(now_ms - a->len_ref_t_ms) >= TOW_LEN_FROZEN_MS &&
+        (uint32_t)(now_ms - a->rate_on_t_ms) >= TOW_LEN_FROZEN_MS) {
+        f |= TOW_F_LENGTH_FROZEN;
+    }
+    return f;
+}
+
+/* limits and present-length checks once the chain is known */
+static void evaluate(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
+{
+    const tow_config_t *cfg = &a->cfg;
+    const float c = ch->c_m;
+    tow_long_limits_t L;
+    tow_wire_t w;
+    tow_periods_t per;
+    float beta_lo, beta_hi, s_min, s_max, sigma_req;
+    tow_status_t lk;
+
+    (void)tow_long_limits(ch->phi_rad, &ch->body, cfg->margin, &L);
+    (void)tow_lateral_band(&ch->body, &beta_lo, &beta_hi);
+    o->s_min51_m = L.sigma51 * c;
+    o->s_min_exact_m = L.sigma_exact * c;
+    if (tow_finite(beta_hi)) {
+        o->s_min_lateral_m = tow_sigma_of_beta(ch->sin_phi, ch->cos_phi, beta_hi) * c;
+    } else if (tow_finite(beta_lo)) {
+        o->s_max_lateral_m = tow_sigma_of_beta(ch->sin_phi, ch->cos_phi, beta_lo) * c;
+    }
+    o->s_min_envelope_m = TOW_TBL_SIGMA_LO * c;
+    o->s_max_envelope_m = TOW_TBL_SIGMA_HI * c;
+    o->s_max_drum_m = cfg->drum_length_m;
+    if (cfg->wire_mass_per_m_kg > 0.0f) {
+        /* wire weight s mu g <= fraction W = fraction m g */
+        o->s_max_light_m = cfg->light_wire_fraction * cfg->mass_kg / cfg->wire_mass_per_m_kg;
+    }
+    if ((o->flags & TOW_F_NO_RADIO) == 0u) {
+        const float beta_max = (a->in[TOW_IN_RADIO_HEIGHT].value - cfg->ground_clearance_m) / c;
+        o->s_max_ground_m =
+            (beta_max > 0.0f) ? tow_sigma_of_beta(ch->sin_phi, ch->cos_phi, beta_max) * c : 0.0f;
+    }
+
+    s_min = max_lim(max_lim(o->s_min_envelope_m, cfg->min_length_m), o->s_min51_m);
+    if (o->s_min_exact_m > s_min) o->flags |= TOW_F_MIN_BY_EXACT;
+    s_min = max_lim(s_min, o->s_min_exact_m);
+    if (o->s_min_lateral_m > s_min) o->flags |= TOW_F_MIN_BY_LATERAL;
+    s_min = max_lim(s_min, o->s_min_lateral_m);
+    s_max = min_lim(min_lim(o->s_max_envelope_m, o->s_max_drum_m), o->s_max_light_m);
+    s_max = min_lim(min_lim(s_max, o->s_max_ground_m), o->s_max_lateral_m);
+    o->s_min_m = s_min;
+    o->s_max_m = s_max;
+    if (o->s_max_light_m < ch->cable_m) o->flags |= TOW_F_LIGHT_WIRE;
+
+    lk = tow_table_lookup(ch->phi_rad, ch->sigma, &w);
+    if (lk == TOW_OK) {
+        const float rhs = tow_rhs51(&w, &ch->body);
+        const bool ok51 = ch->body.mu_mw >= (1.0f + cfg->margin) * rhs;
+        o->margin = ch->body.mu_mw / rhs - 1.0f;
+        w.beta = tow_beta_of_sigma(ch->tan_phi, ch->sigma);
+        o->exact_stable = tow_long_stable(&w, &ch->body) && tow_lat_stable(w.beta, &ch->body);
+        if (!o->exact_stable) o->flags |= TOW_F_EXACT_UNSTABLE;
+        if (ok51 != o->exact_stable) o->flags |= TOW_F_DISAGREE;
+        tow_periods(&w, ch->cos_phi, c, &per);
+        o->p_a_s = per.p_a_s;
+        o->p_b_s = per.p_b_s;
+        o->p_l_s = per.p_l_s;
+    } else {
+        o->flags |= TOW_F_OUT_OF_ENVELOPE | TOW_F_EXACT_UNSTABLE;
+    }
+
+    /* V_min concerns stability only: (51) and the exact limit (or the table's floor) */
+    sigma_req = max_lim(max_lim(TOW_TBL_SIGMA_LO, L.sigma51), L.sigma_exact);
+    o->v_min_mps = v_min(a, ch, sigma_req);
+    if (!tow_finite(o->v_min_mps)) o->flags |= TOW_F_VMIN_NONE;
+}
+
+tow_status_t tow_adv_update(tow_adv_t *a, uint32_t now_ms, tow_advisory_t *out)
+{
+    tow_status_t st = TOW_OK;
+    if (a == NULL || out == NULL) {
+        st = TOW_ERR_ARG;
+    } else {
+        const tow_config_t *cfg = &a->cfg;
+        const uint32_t blocking = TOW_F_STALE_TAS | TOW_F_STALE_CABLE | TOW_F_LENGTH_JUMP |
+                                  TOW_F_LENGTH_FROZEN;
+        float rho = NAN;
+        tow_chain_t ch;
+        tow_cmd_t cmd = TOW_CMD_INVALID;
+        clear_out(out, now_ms);
+        out->flags = input_flags(a, now_ms);
+        if (fresh(a, TOW_IN_TAS, now_ms)) out->tas_mps = a->in[TOW_IN_TAS].value;
+        if (fresh(a, TOW_IN_CABLE, now_ms)) out->cable_m = a->in[TOW_IN_CABLE].value;
+        if ((out->flags & TOW_F_STALE_AIR) == 0u) {
+            rho = a->in[TOW_IN_P_STATIC].value * 100.0f / (TOW_R_AIR * a->in[TOW_IN_SAT].value);
+        } else if (cfg->allow_isa) {
+            rho = TOW_RHO_ISA;
+            out->flags |= TOW_F_ISA_RHO;
+        }
+        out->rho_kgm3 = rho;
+        if (a->cfg_ok && (out->flags & blocking) == 0u && tow_finite(rho) &&
+            tow_chain_eval(cfg, out->cable_m, out->tas_mps, rho, &ch) == TOW_OK) {
+            out->phi_deg = ch.phi_rad * (180.0f / TOW_PI_F);
+            out->c_m = ch.c_m;
+            out->sigma = ch.sigma;
+            out->tension_n = ch.tension_n;
+            if (ch.tension_n > cfg->wire_working_load_n ||
+                ((out->flags & TOW_F_STALE_TENSION) == 0u &&
+                 a->in[TOW_IN_TENSION].value > cfg->wire_working_load_n)) {
+                out->flags |= TOW_F_TENSION_OVER;
+            }
+            if (out->phi_deg > TOW_TBL_PHI_MAX_DEG) {
+                out->flags |= TOW_F_OUT_OF_ENVELOPE; /* phi beyond the table: INVALID */
+            } else {
+                evaluate(a, &ch, out);
+                cmd = command(a->last_cmd, out->cable_m, out->s_min_m, out->s_max_m,
+                              cfg->hysteresis_m);
+            }
+        }
+        out->command = cmd;
+        a->last_cmd = cmd;
+    }
+    return st;
+}

@@ -1,0 +1,124 @@
+/* tow_advisor.h - inputs, freshness, plausibility, payout limits, command
+ * with hysteresis, status flags (SPEC 2 "Advisory").
+ *
+ * Time is an input (milliseconds of any monotonic clock, wrapping at 2^32):
+ * the advisor never reads a clock, so the daemon, the replay and the target
+ * self-test give the same advisory for the same timed inputs.
+ * Memory: one tow_adv_t, owned by the caller; no heap, no globals.
+ */
+#ifndef TOW_ADVISOR_H
+#define TOW_ADVISOR_H
+
+#include "tow_chain.h"
+#include "tow_config.h"
+#include "tow_port.h"
+#include "tow_stability.h"
+
+/* Command; 0 is INVALID so a zeroed record can never read as advice. */
+typedef enum {
+    TOW_CMD_INVALID = 0,       /* inputs missing, stale or implausible, or phi off the table */
+    TOW_CMD_PAY_OUT = 1,       /* s < s_min */
+    TOW_CMD_HOLD = 2,          /* s_min <= s <= s_max */
+    TOW_CMD_REEL_IN = 3,       /* s > s_max */
+    TOW_CMD_NO_SAFE_RANGE = 4, /* s_min > s_max at this airspeed: see v_min */
+    TOW_CMD_COUNT
+} tow_cmd_t;
+
+/* Status flags (24 bits: frame 203 carries command | flags << 8). */
+#define TOW_F_STALE_TAS (1u << 0)        /* airspeed missing or older than stale_ms */
+#define TOW_F_STALE_CABLE (1u << 1)      /* cable length missing or stale */
+#define TOW_F_STALE_AIR (1u << 2)        /* static pressure or temperature missing/stale */
+#define TOW_F_ISA_RHO (1u << 3)          /* density is the ISA default 1.225 */
+#define TOW_F_IMPLAUSIBLE (1u << 4)      /* an input was rejected within stale_ms */
+#define TOW_F_OUT_OF_ENVELOPE (1u << 5)  /* sigma or phi outside the tables */
+#define TOW_F_TENSION_OVER (1u << 6)     /* tension (computed or measured) > working load */
+#define TOW_F_DISAGREE (1u << 7)         /* (51) and the exact tests disagree at s */
+#define TOW_F_EXACT_UNSTABLE (1u << 8)   /* present length unstable by (39) or (61) */
+#define TOW_F_NO_RADIO (1u << 9)         /* radio height missing/stale: no ground limit */
+#define TOW_F_LIGHT_WIRE (1u << 10)      /* s beyond the light-wire validity limit */
+#define TOW_F_MIN_BY_EXACT (1u << 11)    /* s_min set by the exact limit, not (51) */
+#define TOW_F_MIN_BY_LATERAL (1u << 12)  /* s_min set by the lateral limit */
+#define TOW_F_VMIN_NONE (1u << 13)       /* no airspeed in range makes s stable */
+#define TOW_F_STALE_TENSION (1u << 14)   /* measured tension missing or stale */
+#define TOW_F_LENGTH_FROZEN (1u << 15)   /* length not moving while the winch pays out */
+#define TOW_F_LENGTH_JUMP (1u << 16)     /* length changed faster than the winch can */
+#define TOW_F_ALL 0x1FFFFu
+
+/* Inputs (the SPEC 4 CAN quantities). */
+typedef enum {
+    TOW_IN_TAS = 0,        /* true airspeed, m/s, (0, tas_max_mps] */
+    TOW_IN_P_STATIC = 1,   /* static pressure, hPa, [50, 1200] */
+    TOW_IN_SAT = 2,        /* static air temperature, K, [150, 350] */
+    TOW_IN_RADIO_HEIGHT = 3, /* m, [-20, 20000] */
+    TOW_IN_CABLE = 4,      /* cable paid out, m, [0, 1.1 drum_length_m] */
+    TOW_IN_TENSION = 5,    /* N, [-0.1, 10] x working load */
+    TOW_IN_PAYOUT_RATE = 6, /* m/s, positive paying out, [-20, 20] */
+    TOW_IN_COUNT
+} tow_input_t;
+
+/* Limits for the length-counter checks (SPEC leaves them to us; see README). */
+#define TOW_LEN_RATE_MAX_MPS 20.0f   /* faster than any winch: a jump */
+#define TOW_LEN_FROZEN_RATE_MPS 0.5f /* winch reports at least this ... */
+#define TOW_LEN_FROZEN_MS 2000u      /* ... for this long with no change in length */
+
+typedef struct {
+    float value;
+    uint32_t t_ms;      /* time of the last accepted value */
+    uint32_t bad_t_ms;  /* time of the last rejected value */
+    bool seen, bad_seen;
+} tow_in_slot_t;
+
+typedef struct {
+    tow_config_t cfg;
+    bool cfg_ok;            /* false: every update is INVALID */
+    tow_in_slot_t in[TOW_IN_COUNT];
+    uint32_t rejected[TOW_IN_COUNT]; /* implausible values per input */
+    tow_cmd_t last_cmd;
+    /* length-counter watch */
+    float len_ref_m;        /* length at len_ref_t_ms */
+    uint32_t len_ref_t_ms;  /* start of the present no-change interval */
+    uint32_t len_jump_t_ms;
+    bool len_jump_seen;
+    uint32_t rate_on_t_ms;  /* since when the payout rate has been >= the frozen threshold */
+} tow_adv_t;
+
+/* One evaluation. Lengths m, speeds m/s, periods s; NaN where a value does
+ * not exist (see the SPEC 5 CSV: empty), +INFINITY for "no stable length". */
+typedef struct {
+    uint32_t t_ms;
+    tow_cmd_t command;
+    uint32_t flags;
+    float cable_m, tas_mps, rho_kgm3, phi_deg, c_m, sigma, tension_n;
+    float s_min_m, s_max_m;
+    float margin;      /* mu m_w / RHS(51) - 1 at the present length, before the configured margin */
+    float v_min_mps;   /* lowest airspeed at which the present length is stable */
+    float p_b_s, p_a_s, p_l_s;
+    bool exact_stable; /* (39) and (61) both stable at the present length */
+    float s_min51_m, s_min_exact_m, s_min_lateral_m, s_max_lateral_m;
+    float s_max_drum_m, s_max_ground_m, s_max_light_m, s_max_envelope_m, s_min_envelope_m;
+} tow_advisory_t;
+
+/* tow_adv_init
+ * Copies *cfg after validating it. Returns TOW_OK, TOW_ERR_ARG for NULL,
+ * TOW_ERR_CONFIG when tow_config_validate fails (*err, if not NULL, gets the
+ * reason; the advisor is then unusable and every update gives INVALID). */
+tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *err);
+
+/* tow_adv_set_input
+ * Records a measurement taken at t_ms. A NaN, Inf or out-of-range value is
+ * rejected: the previous value is kept (and will go stale), rejected[] is
+ * counted, TOW_F_IMPLAUSIBLE shows for stale_ms, and TOW_ERR_RANGE (finite
+ * but out of range) or TOW_ERR_ARG (NaN/Inf, bad input id, NULL) returns. */
+tow_status_t tow_adv_set_input(tow_adv_t *a, tow_input_t which, float value, uint32_t t_ms);
+
+/* tow_adv_update
+ * Evaluates the advisory at now_ms from the inputs fresh at that time.
+ * Always fills *out (command INVALID with its flags when inputs are
+ * missing); returns TOW_OK, or TOW_ERR_ARG for NULL. Bounded time: one
+ * table scan (tow_long_limits) plus a fixed number of lookups. */
+tow_status_t tow_adv_update(tow_adv_t *a, uint32_t now_ms, tow_advisory_t *out);
+
+/* Name of a command ("PAY_OUT", ...); "INVALID" for unknown values. */
+const char *tow_cmd_name(tow_cmd_t c);
+
+#endif

@@ -1,0 +1,84 @@
+/* tow_config.h - body, wire, limits and advisor settings, and their checks.
+ *
+ * SI units throughout; the names carry the unit. The INI loader (hal/linux)
+ * fills this struct key by key; tow_config_validate is the single place that
+ * decides whether a configuration is usable.
+ */
+#ifndef TOW_CONFIG_H
+#define TOW_CONFIG_H
+
+#include "tow_port.h"
+
+typedef struct {
+    /* [body] */
+    float mass_kg;            /* m, > 0 */
+    float pitch_inertia_kgm2; /* B, > 0 */
+    float ref_area_m2;        /* S_ref, > 0 */
+    float ref_length_m;       /* L_ref, > 0 */
+    float cd;                 /* drag coefficient on 1/2 rho V^2 S_ref, > 0 */
+    float czw;                /* normal-force slope plus drag, per rad, > 0 */
+    float cma;                /* pitch stiffness per rad, < 0 (statically stable) */
+    float cmq;                /* pitch damping per q L_ref / V, < 0 */
+    /* [wire] */
+    float wire_diameter_m;     /* d, > 0 */
+    float wire_cd_normal;      /* normal drag coefficient, > 0; k_R = cd_normal / 2 */
+    float wire_mass_per_m_kg;  /* >= 0 */
+    float wire_working_load_n; /* > 0 */
+    /* [limits] */
+    float drum_length_m;       /* usable drum length, > 0 */
+    float min_length_m;        /* >= 0, < drum_length_m */
+    float ground_clearance_m;  /* >= 0 */
+    float light_wire_fraction; /* wire weight / body weight allowed, (0, 1] */
+    /* [advisor] */
+    float margin;        /* stable means mu m_w >= (1 + margin) RHS(51); [0, 10] */
+    float rate_hz;       /* advisory output rate, (0, 1000] */
+    float stale_ms;      /* input timeout, [1, 60000] */
+    float hysteresis_m;  /* command hysteresis, [0, drum_length_m) */
+    /* optional [advisor] keys (defaults in tow_config_defaults) */
+    bool allow_isa;      /* use rho = 1.225 when static p / T are absent (default true) */
+    float tas_min_mps;   /* plausible airspeed range (defaults 0 .. 200); */
+    float tas_max_mps;   /*  V_min is searched in [tas_min, tas_max] */
+} tow_config_t;
+
+/* Validation results: each names the first field found wrong. */
+typedef enum {
+    TOW_CFG_OK = 0,
+    TOW_CFG_NOT_FINITE,   /* a field is NaN or infinite */
+    TOW_CFG_MASS,         /* mass_kg <= 0 */
+    TOW_CFG_INERTIA,      /* pitch_inertia_kgm2 <= 0 */
+    TOW_CFG_REF_AREA,     /* ref_area_m2 <= 0 */
+    TOW_CFG_REF_LENGTH,   /* ref_length_m <= 0 */
+    TOW_CFG_CD,           /* cd <= 0 */
+    TOW_CFG_CZW,          /* czw <= 0 */
+    TOW_CFG_CMA_UNSTABLE, /* cma >= 0: statically unstable body */
+    TOW_CFG_CMQ,          /* cmq >= 0: no pitch damping */
+    TOW_CFG_DIAMETER,     /* wire_diameter_m <= 0 */
+    TOW_CFG_CD_NORMAL,    /* wire_cd_normal <= 0 */
+    TOW_CFG_WIRE_MASS,    /* wire_mass_per_m_kg < 0 */
+    TOW_CFG_WORKING_LOAD, /* wire_working_load_n <= 0 */
+    TOW_CFG_DRUM,         /* drum_length_m <= 0 */
+    TOW_CFG_MIN_LENGTH,   /* min_length_m < 0 or >= drum_length_m */
+    TOW_CFG_CLEARANCE,    /* ground_clearance_m < 0 */
+    TOW_CFG_LIGHT_WIRE,   /* light_wire_fraction outside (0, 1] */
+    TOW_CFG_MARGIN,       /* margin outside [0, 10] */
+    TOW_CFG_RATE,         /* rate_hz outside (0, 1000] */
+    TOW_CFG_STALE,        /* stale_ms outside [1, 60000] */
+    TOW_CFG_HYSTERESIS,   /* hysteresis_m < 0 or >= drum_length_m */
+    TOW_CFG_TAS_RANGE,    /* tas_min_mps < 0 or tas_max_mps <= tas_min_mps */
+    TOW_CFG_COUNT
+} tow_cfg_err_t;
+
+/* tow_config_defaults: fills every field with the documented defaults of the
+ * optional keys and NaN for the required ones, so a loader can tell a key
+ * that was never set (NaN fails validation with TOW_CFG_NOT_FINITE). */
+void tow_config_defaults(tow_config_t *cfg);
+
+/* tow_config_validate: TOW_CFG_OK or the first error, in the order of the
+ * enum. NULL gives TOW_CFG_NOT_FINITE. O(1). */
+tow_cfg_err_t tow_config_validate(const tow_config_t *cfg);
+
+/* tow_config_error_text: a constant English sentence for an error code
+ * ("cma >= 0: body is statically unstable"); never NULL. */
+const char *tow_config_error_text(tow_cfg_err_t err);
+
+#endif

@@ -1,0 +1,85 @@
+/* tow_stability.h - criterion (51), the rough form (52), the exact
+ * Routh-Hurwitz tests of the longitudinal sextic (39) and the lateral
+ * quartic (61), the lower limits in sigma, and the periods (13), (29).
+ *
+ * Conventions: polynomials are c[0] + c[1] x + ... + c[n] x^n. A limit in
+ * sigma is NaN when the criterion holds over the whole envelope (no limit
+ * inside the table) and +INFINITY when it fails at the envelope's top (no
+ * stable length in the table).
+ */
+#ifndef TOW_STABILITY_H
+#define TOW_STABILITY_H
+
+#include "tow_chain.h"
+#include "tow_port.h"
+#include "tow_table.h"
+
+/* Refinement inside the crossing cell, fixed step counts (no data-dependent
+ * loop counts). (51): Illinois steps on the smooth margin function (4 reach
+ * float precision on every cell of the table; tests check 1e-3 against the
+ * exact path). Exact: bisection, a cell is DU wide in ln(sigma), so the
+ * bracket ends within DU / 2^N of the crossing. */
+#define TOW_ILLINOIS_51 5
+#define TOW_BISECT_EXACT 10 /* 1.9e-4 relative in sigma */
+/* The exact lower limit is the stable end of its bracket times (1 + guard):
+ * the guard covers the table's interpolation error (coefficients within
+ * 5e-5, measured) so the limit never falls below the true one. */
+#define TOW_EXACT_GUARD 1.0e-3f
+
+/* RHS of (51) from B and t = p / (p + q): B (1 + w t / (2 - t)),
+ * w = (z_w - k_D) / k_D, since p / (p + 2q) = t / (2 - t). NaN on bad input. */
+float tow_rhs51_bt(float B, float t, const tow_body_nd_t *b);
+/* RHS of (51) from a wire: B {1 + p (z_w - k_D) / ((p + 2q) k_D)}. */
+float tow_rhs51(const tow_wire_t *w, const tow_body_nd_t *b);
+/* (52): b2 z_w / k_D. */
+float tow_rhs52(const tow_wire_t *w, const tow_body_nd_t *b);
+
+/* Coefficients of the full sextic (39) (no term dropped, unlike (44)):
+ * needs only a1, b2 and P of the wire. */
+void tow_sextic39(float a1, float b2, float P, const tow_body_nd_t *b, float c[7]);
+/* Coefficients of the lateral quartic (61), gamma = c / b = 1 / beta. */
+void tow_quartic61(float gamma, const tow_body_nd_t *b, float c[5]);
+
+/* tow_routh_stable: true iff every root has a negative real part, by the
+ * Routh array (not Hurwitz determinants: those overflow float for short
+ * wires). n must be 4 or 6 (false otherwise); any non-positive or
+ * non-finite entry -> false. Unrolled, O(1). */
+bool tow_routh_stable(const float *c, int32_t n);
+
+/* Exact tests at one wire shape. */
+bool tow_long_stable(const tow_wire_t *w, const tow_body_nd_t *b);
+bool tow_lat_stable(float beta, const tow_body_nd_t *b);
+
+/* Longitudinal lower limits at one phi (sigma; see the NaN / INF rule). */
+typedef struct {
+    float sigma51;    /* least sigma above which (51) with margin holds */
+    float sigma_exact; /* last crossing into stability of the sextic (39), guarded */
+} tow_long_limits_t;
+
+/* tow_long_limits
+ * Scans the table's sigma columns from the top down (the last crossing, so
+ * the short-wire island of the sextic is never taken for a payout), then
+ * refines inside the crossing cell. margin >= 0 applies to (51) only.
+ * Returns TOW_OK; TOW_ERR_ARG (NULL / non-finite); TOW_ERR_PHI outside the
+ * envelope (out all NaN). Bounded: at most TOW_TBL_NU columns, then
+ * TOW_ILLINOIS_51 + 2 + TOW_BISECT_EXACT interpolated evaluations. */
+tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin,
+                             tow_long_limits_t *out);
+
+/* tow_lateral_band
+ * The band of beta = b/c in which the lateral quartic (61) is unstable for
+ * this body: the lateral discriminant (62) is a quadratic in gamma = 1/beta
+ * (leading coefficient m_q z_w > 0) with roots g1 < g2; unstable between.
+ * *beta_lo = 1/g2, *beta_hi = 1/g1 (INFINITY when g1 <= 0); both NaN when
+ * there is no band (discriminant <= 0 or g2 <= 0). Returns TOW_ERR_ARG on
+ * NULL / non-finite input. O(1). */
+tow_status_t tow_lateral_band(const tow_body_nd_t *b, float *beta_lo, float *beta_hi);
+
+/* Periods in seconds (13), (29) times sqrt(c/g): P_L = 2 pi sqrt(beta),
+ * P_A = 2 pi sqrt(cos phi / A), P_B = 2 pi sqrt(cos phi / B). NaN on bad input. */
+typedef struct {
+    float p_l_s, p_a_s, p_b_s;
+} tow_periods_t;
+void tow_periods(const tow_wire_t *w, float cos_phi, float c_m, tow_periods_t *out);
+
+#endif

@@ -1,0 +1,136 @@
+/* tow_table.h - wire coefficient tables over (phi, sigma) and their lookup.
+ *
+ * The generated tables (tow_wire_table.c, made by host_sim/towgen) hold five
+ * functions of the wire coefficients of R&M 1312 on a grid that is uniform
+ * in phi and in ln(sigma):
+ *   TOW_Q_A1 ln a1, TOW_Q_B2 ln b2, TOW_Q_P ln P, TOW_Q_B ln B, and
+ *   TOW_Q_T  t = p / (p + q) = p / (B - A), as it is.
+ * Logarithms because a1, b2, P, B follow power laws in sigma (b2 ~ 12 /
+ * sigma^3 for short wires): ln f is smooth, so a 4x4-point Lagrange cubic
+ * reaches 1e-5 relative where the raw values would not. p changes sign
+ * (b1 < 0 for long wires above phi ~ 12 deg), so it is carried as the
+ * bounded fraction t. The rest is derived without cancellation:
+ * A = P / B, p = t (B - A), q = (1 - t)(B - A), a2 b1 = p q, and beta in
+ * closed form (asinh(sigma + tan phi) - asinh(tan phi), eq (5)).
+ * Where p (or q) passes through zero its error is judged against B - A,
+ * since a relative error has no meaning at a zero.
+ *
+ * Envelope: phi in [0, 60] deg, sigma in [0.3, 300]. Outside it the lookup
+ * returns a status and leaves the output as NaN; it never clamps.
+ */
+#ifndef TOW_TABLE_H
+#define TOW_TABLE_H
+
+#include "tow_port.h"
+
+/* Grid: the generator reads these, so changing them and running
+ * `make tables` is the whole of a grid change. The table reaches one or two
+ * steps beyond the envelope (phi to 65 deg, sigma one step either side) so
+ * the interpolation stencil stays centred up to the envelope's edges. */
+#define TOW_TBL_NP 27                     /* phi rows: 0 .. 65 deg */
+#define TOW_TBL_PHI_STEP_DEG 2.5f
+#define TOW_TBL_PHI_MAX_DEG 60.0f         /* envelope */
+#define TOW_TBL_NU 39                     /* ln(sigma) columns */
+#define TOW_TBL_SIGMA_LO 0.3f             /* envelope */
+#define TOW_TBL_SIGMA_HI 300.0f
+#define TOW_TBL_PER_DECADE 12             /* columns per decade of sigma */
+#define TOW_TBL_PAD_U 1                   /* columns below SIGMA_LO */
+#define TOW_TBL_NQ 5
+
+enum { TOW_Q_A1 = 0, TOW_Q_B2 = 1, TOW_Q_P = 2, TOW_Q_B = 3, TOW_Q_T = 4 };
+
+/* ln(sigma) of column 0 and the column step (natural log units). */
+#define TOW_TBL_DU (0.19188209108283716f)  /* ln(10) / 12 */
+#define TOW_TBL_U0 (-1.3958548954087733f)  /* ln 0.3 - DU */
+
+/* The generated tables (in flash on the target), laid out [phi][sigma][q] so
+ * a column's stencil is four runs of TOW_TBL_NQ consecutive floats:
+ * tow_wire_tbl holds the five functions above; tow_wire_raw holds a1, b2, P,
+ * B as they are (and t again). The raw copy serves the scans over sigma
+ * columns, which interpolate along phi only (smooth there: no power law)
+ * and so need no expf per column. */
+extern const float tow_wire_tbl[TOW_TBL_NP][TOW_TBL_NU][TOW_TBL_NQ];
+extern const float tow_wire_raw[TOW_TBL_NP][TOW_TBL_NU][TOW_TBL_NQ];
+
+/* Column range of the envelope, sigma = SIGMA_LO at COL_LO and SIGMA_HI at COL_HI. */
+#define TOW_TBL_COL_LO TOW_TBL_PAD_U
+#define TOW_TBL_COL_HI (TOW_TBL_PAD_U + 3 * TOW_TBL_PER_DECADE)
+
+/* Wire coefficients at one (phi, sigma); all non-dimensional. */
+typedef struct {
+    float a1, b2, ab;   /* a1, b2 and the product a2 b1 (either sign) */
+    float P, A, B;      /* (23), (27) */
+    float p, q;         /* (47) */
+    float beta;         /* b/c */
+} tow_wire_t;
+
+/* Interpolation weights along phi, computed once and reused for many
+ * sigma columns (the scans in tow_stability.c). */
+typedef struct {
+    int32_t row0;  /* first of the four rows of the stencil */
+    float w[4];
+} tow_phi_w_t;
+
+/* tow_table_phi_weights
+ * phi_rad: wire angle at the body, radians, valid [0, 60 deg].
+ * Returns TOW_OK; TOW_ERR_ARG for NULL or NaN/Inf; TOW_ERR_PHI outside the
+ * envelope (out is then untouched). O(1). */
+tow_status_t tow_table_phi_weights(float phi_rad, tow_phi_w_t *out);
+
+/* tow_table_column
+ * The five tabulated functions (ln a1, ln b2, ln P, ln B, t) at sigma column
+ * col (0 <= col < TOW_TBL_NU), interpolated along phi with pw. col out of
+ * range returns TOW_ERR_RANGE and fills g with NaN. O(20). */
+tow_status_t tow_table_column(const tow_phi_w_t *pw, int32_t col, float g[TOW_TBL_NQ]);
+
+/* tow_table_column_raw
+ * As tow_table_column but from tow_wire_raw: v[TOW_Q_A1] = a1, ...,
+ * v[TOW_Q_B] = B, v[TOW_Q_T] = t. O(20), no expf. */
+tow_status_t tow_table_column_raw(const tow_phi_w_t *pw, int32_t col, float v[TOW_TBL_NQ]);
+
+/* tow_table_cell
+ * Cubic interpolation along ln(sigma) inside a 4-column stencil whose
+ * columns g4[0..3] came from tow_table_column; x in [0, 3] is the position
+ * from the first of them (x in [1, 2] for the centre cell). The result is
+ * derived into *w as tow_wire_derive does (beta untouched); g4 is only read
+ * (not const: C99 cannot pass a float[4][N] as const float[4][N]). */
+tow_status_t tow_table_cell(float g4[4][TOW_TBL_NQ], float x, tow_wire_t *w);
+
+/* tow_table_sigma_of_col: sigma at a column (exp(U0 + col DU)); NaN outside. */
+float tow_table_sigma_of_col(int32_t col);
+
+/* tow_lagrange4: the four cubic Lagrange weights at position x (0 <= x <= 3)
+ * from the first node of a 4-node stencil. O(1). */
+void tow_lagrange4(float x, float w[4]);
+
+/* tow_table_lookup
+ * phi_rad in [0, 60 deg], sigma in [TOW_TBL_SIGMA_LO, TOW_TBL_SIGMA_HI].
+ * Fills every field of *out except beta, which is left NaN: callers that
+ * need it have tan phi and call tow_beta_of_sigma (two asinhf) themselves.
+ * Returns TOW_OK; TOW_ERR_ARG (NULL, NaN or Inf), TOW_ERR_PHI,
+ * TOW_ERR_SIGMA_LOW or TOW_ERR_SIGMA_HIGH, in that order of checking; on any
+ * error every field of *out is NaN. O(80) multiply-adds, 4 expf, 1 logf. */
+tow_status_t tow_table_lookup(float phi_rad, float sigma, tow_wire_t *out);
+
+/* tow_table_lookup_bt
+ * B and t = p / (p + q) only (what RHS(51) needs), same checks and
+ * interpolation as tow_table_lookup: TOW_OK, or its error codes with both
+ * outputs NaN (TOW_ERR_ARG for NULL outputs). O(32) multiply-adds, 1 expf. */
+tow_status_t tow_table_lookup_bt(float phi_rad, float sigma, float *b_out, float *t_out);
+
+/* tow_wire_derive
+ * From the five tabulated functions g[] (as tow_table_column returns them)
+ * fills a1, b2, P, B, A, p, q, ab of *w (beta is left as it is).
+ * Returns TOW_ERR_RANGE (those fields NaN) if the values are not a
+ * possible wire (B <= A, t outside [-1, 1], non-finite). O(1), 4 expf. */
+tow_status_t tow_wire_derive(const float g[TOW_TBL_NQ], tow_wire_t *w);
+
+/* tow_beta_of_sigma: beta = asinh(sigma + tan phi) - asinh(tan phi), eq (5).
+ * NaN for sigma <= 0 or non-finite arguments. */
+float tow_beta_of_sigma(float tan_phi, float sigma);
+
+/* tow_sigma_of_beta: eq (8), sigma = (sinh beta + (cosh beta - 1) sin phi) / cos phi.
+ * NaN for beta < 0 or non-finite arguments. */
+float tow_sigma_of_beta(float sin_phi, float cos_phi, float beta);
+
+#endif

@@ -1,0 +1,85 @@
+/* towgen - writes firmware/tow_wire_table.c from the closed forms of R&M 1312.
+ *
+ * Usage: towgen > firmware/tow_wire_table.c   (what `make tables` runs)
+ *
+ * The grid is the one in firmware/tow_table.h. Each entry (see tow_table.h
+ * for the four quantities) is computed by the exact path (tx_exact.c: long double, series
+ * for beta < 1 so Delta (21) has no cancellation), rounded once to the
+ * nearest float and printed with 9 significant digits (round-trips exactly).
+ * The output depends on nothing but the grid and libm, so it regenerates
+ * byte for byte; tests/test_tables.sh checks that.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "tow_table.h"
+#include "tx_exact.h"
+
+static const char *const qname[TOW_TBL_NQ] = {"ln a1", "ln b2", "ln P", "ln B", "p / (p + q)"};
+
+/* quantity q of the ln table, or (raw) of the raw table */
+static double qval(const tx_wire_t *w, int q, int raw)
+{
+    double v = 0.0;
+    switch (q) {
+    case TOW_Q_A1: v = w->a1; break;
+    case TOW_Q_B2: v = w->b2; break;
+    case TOW_Q_P: v = w->P; break;
+    case TOW_Q_B: v = w->B; break;
+    default: return w->p / (w->p + w->q); /* t: the same in both tables */
+    }
+    return raw ? v : log(v);
+}
+
+int main(int argc, char **argv)
+{
+    (void)argv;
+    if (argc != 1) {
+        fprintf(stderr, "usage: towgen > tow_wire_table.c\n");
+        return 2;
+    }
+    printf("/* tow_wire_table.c - GENERATED, do not edit. Regenerate with `make tables`.\n"
+           " *\n"
+           " * command:   host_sim/towgen > firmware/tow_wire_table.c\n"
+           " * source:    R&M 1312 eqs (5), (8), (21)-(23) via host_sim/tx_exact.c\n"
+           " * precision: long double (64-bit mantissa), series in beta below 1 for\n"
+           " *            Delta and the small differences of (22); each entry rounded\n"
+           " *            once to float, printed with %%.9g (exact round trip)\n"
+           " * grid:      phi = 0 .. %g deg step %g deg (%d rows);\n"
+           " *            ln(sigma) = ln(%g) + k ln(10)/%d, k = %d .. %d (envelope %g .. %g)\n"
+           " * layout:    [phi row][sigma column][quantity]; quantities:",
+           (TOW_TBL_NP - 1) * (double)TOW_TBL_PHI_STEP_DEG, (double)TOW_TBL_PHI_STEP_DEG,
+           TOW_TBL_NP, (double)TOW_TBL_SIGMA_LO, TOW_TBL_PER_DECADE, -TOW_TBL_PAD_U,
+           TOW_TBL_NU - 1 - TOW_TBL_PAD_U,
+           (double)TOW_TBL_SIGMA_LO, (double)TOW_TBL_SIGMA_HI);
+    for (int q = 0; q < TOW_TBL_NQ; ++q) printf("%s%s", q ? ", " : " ", qname[q]);
+    printf("\n * raw table: a1, b2, P, B as they are and t again, same layout\n"
+           " */\n#include \"tow_table.h\"\n\n");
+    const double u0 = log((double)TOW_TBL_SIGMA_LO) - TOW_TBL_PAD_U * log(10.0) / TOW_TBL_PER_DECADE,
+                 du = log(10.0) / TOW_TBL_PER_DECADE;
+    for (int raw = 0; raw <= 1; ++raw) {
+        printf("%sconst float %s[TOW_TBL_NP][TOW_TBL_NU][TOW_TBL_NQ] = {\n", raw ? "\n" : "",
+               raw ? "tow_wire_raw" : "tow_wire_tbl");
+        for (int i = 0; i < TOW_TBL_NP; ++i) {
+            double phi = i * (double)TOW_TBL_PHI_STEP_DEG * M_PI / 180.0;
+            printf("  /* phi %g deg */\n  {\n", i * (double)TOW_TBL_PHI_STEP_DEG);
+            for (int j = 0; j < TOW_TBL_NU; ++j) {
+                tx_wire_t w;
+                if (tx_wire_from_sigma(phi, exp(u0 + j * du), &w) != 0) {
+                    fprintf(stderr, "towgen: no wire shape at row %d column %d\n", i, j);
+                    return 1;
+                }
+                printf("    {");
+                for (int q = 0; q < TOW_TBL_NQ; ++q) {
+                    double v = qval(&w, q, raw);
+                    printf("%s%.9gf", q ? ", " : "", (double)(float)v);
+                }
+                printf("}, /* sigma %.6g */\n", exp(u0 + j * du));
+            }
+            printf("  },\n");
+        }
+        printf("};\n");
+    }
+    return 0;
+}
