@@ -14,7 +14,7 @@ CFLAGS_HOST := -std=gnu11 -Wall -Wextra -Wshadow -Werror -O2 -g
 SAN     := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 INC     := -Ifirmware -Ihost_sim -Ihal
 
-FW_SRC  := firmware/tow_config.c firmware/tow_table.c firmware/tow_wire_table.c \
+FW_SRC  := firmware/tow_math.c firmware/tow_config.c firmware/tow_table.c firmware/tow_wire_table.c \
            firmware/tow_chain.c firmware/tow_stability.c firmware/tow_advisor.c
 FW_OBJ  := $(FW_SRC:%.c=$(BUILD)/%.o)
 FW_LIB  := $(BUILD)/libtowfw.a
@@ -25,7 +25,7 @@ TEST_NAMES := test_paper test_table test_advisor test_config
 TEST_BINS  := $(TEST_NAMES:%=$(BUILD)/tests/%)
 
 .PHONY: all test tables check-tables bench clean purity deps
-all: $(FW_LIB) $(BUILD)/bin/towgen $(TEST_BINS)
+all: $(FW_LIB) $(BUILD)/bin/towgen
 
 $(BUILD)/firmware/%.o: firmware/%.c firmware/*.h
 	@mkdir -p $(dir $@)

@@ -240,8 +240,12 @@ static float v_min(const tow_adv_t *a, const tow_chain_t *ch, float sigma_req)
     return v;
 }
 
-/* command from the zone and the previous command; HOLD only inside the band */
-static tow_cmd_t command(tow_cmd_t prev, float s, float s_min, float s_max, float hyst)
+/* command from the zone and the previous command; HOLD only inside the band
+ * and only where the exact tests pass at the present length itself (a band
+ * of instability too thin for the scan: pay out past it, or no safe range
+ * when the band reaches s_max) */
+static tow_cmd_t command(tow_cmd_t prev, float s, float s_min, float s_max, float hyst,
+                         bool exact_ok)
 {
     tow_cmd_t c = TOW_CMD_HOLD;
     if (!(s_min <= s_max)) {
@@ -256,6 +260,9 @@ static tow_cmd_t command(tow_cmd_t prev, float s, float s_min, float s_max, floa
         c = TOW_CMD_REEL_IN;
     } else {
         c = TOW_CMD_HOLD;
+    }
+    if (c == TOW_CMD_HOLD && !exact_ok) {
+        c = (s + hyst < s_max) ? TOW_CMD_PAY_OUT : TOW_CMD_NO_SAFE_RANGE;
     }
     return c;
 }
@@ -389,7 +396,7 @@ tow_status_t tow_adv_update(tow_adv_t *a, uint32_t now_ms, tow_advisory_t *out)
             } else {
                 evaluate(a, &ch, out);
                 cmd = command(a->last_cmd, out->cable_m, out->s_min_m, out->s_max_m,
-                              cfg->hysteresis_m);
+                              cfg->hysteresis_m, out->exact_stable);
             }
         }
         out->command = cmd;

@@ -1,6 +1,8 @@
 /* tow_stability.c - (51), (52), Routh-Hurwitz, limits, periods. */
 #include "tow_stability.h"
 
+#include "tow_math.h"
+
 float tow_rhs51_bt(float B, float t, const tow_body_nd_t *b)
 {
     float r = NAN;
@@ -86,32 +88,53 @@ void tow_quartic61(float gamma, const tow_body_nd_t *b, float c[5])
     c[0] = gamma * b->mu_mw;
 }
 
-/* Routh array of a sextic, unrolled (rows 2..5; row 6 is c0):
- *   r20 = c4 - c6 c3 / c5      r21 = c2 - c6 c1 / c5    r22 = c0
- *   r30 = c3 - c5 r21 / r20    r31 = c1 - c5 r22 / r20
- *   r40 = r21 - r20 r31 / r30  r41 = r22
- *   r50 = r31 - r30 r41 / r40
- * Every comparison is written "!(x > 0)" so NaN counts as unstable. */
-static bool routh6(const float *c)
+/* Stability of a sextic (c6 = 1 > 0) with two continuous measures.
+ * Routh rows, unrolled:
+ *   r20 = c4 - c3 / c5        r21 = c2 - c1 / c5
+ *   r30 = c3 - c5 r21 / r20   r31 = c1 - c5 c0 / r20
+ *   r40 = r21 - r20 r31 / r30
+ * Hurwitz determinants in forms without a division by a vanishing entry:
+ *   D3 = c3 D2 - c5 (c5 c2 - c1),  D2 = c5 c4 - c3      (= c5 r20 r30)
+ *   D5 = D3 (r40 r31 - r30 c0)                           (= D3 r40 r50)
+ * Lienard-Chipart: with every c > 0, stable iff D3 > 0 and D5 > 0, the
+ * same verdict as the Routh array's first column. d3n = D3 / (c5 c4 c3)
+ * and d5n = D5 / (c5 c4 c3 c2 c1) are smooth in sigma (polynomials of the
+ * coefficients over positive scales), unlike r50 alone, which has a pole
+ * where r40 vanishes: the scan interpolates them to see a band of
+ * instability that lies wholly between two table columns. -1 when
+ * undefined (some coefficient or r20, r30 not positive: unstable). */
+typedef struct {
+    bool stable;
+    float d3n, d5n;
+} sextic_meas_t;
+
+static void routh6_meas(const float *c, sextic_meas_t *m)
 {
-    bool ok = false;
+    m->stable = false;
+    m->d3n = m->d5n = -1.0f;
     if (c[0] > 0.0f && c[1] > 0.0f && c[2] > 0.0f && c[3] > 0.0f && c[4] > 0.0f && c[5] > 0.0f &&
         c[6] > 0.0f) {
-        const float r20 = c[4] - c[6] * c[3] / c[5];
-        const float r21 = c[2] - c[6] * c[1] / c[5];
-        if (r20 > 0.0f) {
-            const float r30 = c[3] - c[5] * r21 / r20;
+        const float d2 = c[5] * c[4] - c[6] * c[3];
+        const float d3 = c[3] * d2 - c[5] * (c[5] * c[2] - c[6] * c[1]);
+        m->d3n = d3 / (c[5] * c[4] * c[3]);
+        if (d2 > 0.0f && d3 > 0.0f) {
+            const float r20 = d2 / c[5];
+            const float r21 = c[2] - c[6] * c[1] / c[5];
+            const float r30 = d3 / d2;
             const float r31 = c[1] - c[5] * c[0] / r20;
-            if (r30 > 0.0f) {
-                const float r40 = r21 - r20 * r31 / r30;
-                if (r40 > 0.0f) {
-                    const float r50 = r31 - r30 * c[0] / r40;
-                    ok = (r50 > 0.0f) && tow_finite(r50);
-                }
-            }
+            const float r40 = r21 - r20 * r31 / r30;
+            const float d5 = d3 * (r40 * r31 - r30 * c[0]);
+            m->d5n = d5 / (c[5] * c[4] * c[3] * c[2] * c[1]);
+            m->stable = (d5 > 0.0f) && tow_finite(m->d5n);
         }
     }
-    return ok;
+}
+
+static bool routh6(const float *c)
+{
+    sextic_meas_t m;
+    routh6_meas(c, &m);
+    return m.stable;
 }
 
 /* quartic: r20 = c2 - c4 c1 / c3, r30 = c1 - c3 c0 / r20 */
@@ -161,57 +184,102 @@ bool tow_lat_stable(float beta, const tow_body_nd_t *b)
     return st;
 }
 
-/* what a column or an interpolated point says */
-static bool holds51(float B, float t, const tow_body_nd_t *b, float need)
+/* (51) margin as a fraction: 1 - need RHS(51) / mu m_w, > 0 where (51) holds
+ * with the margin; smooth in sigma. */
+static float f51(float B, float t, const tow_body_nd_t *b, float need)
 {
-    return b->mu_mw >= need * tow_rhs51_bt(B, t, b);
+    return 1.0f - need * tow_rhs51_bt(B, t, b) / b->mu_mw;
 }
 
-static bool sextic_ok(const sextic_pre_t *s, float a1, float b2, float P)
+/* Everything the scan keeps of one sigma column or interpolated point. */
+typedef struct {
+    float f51;        /* (51) margin fraction */
+    sextic_meas_t ex; /* sextic verdict and measures */
+} point_t;
+
+static void eval_point(const float g[TOW_TBL_NQ], const sextic_pre_t *sp, const tow_body_nd_t *b,
+                       float need, point_t *pt)
 {
     float c[7];
-    sextic_coeffs(s, a1, b2, P, c);
-    return routh6(c);
+    pt->f51 = f51(tow_exp(g[TOW_Q_B]), g[TOW_Q_T], b, need);
+    sextic_coeffs(sp, tow_exp(g[TOW_Q_A1]), tow_exp(g[TOW_Q_B2]), tow_exp(g[TOW_Q_P]), c);
+    routh6_meas(c, &pt->ex);
 }
 
-/* The four ln-columns col - 1 .. col + 2 around cell [col, col + 1]. */
-static void stencil_columns(const tow_phi_w_t *pw, int32_t col, float g4[4][TOW_TBL_NQ])
-{
-    int32_t k;
-    for (k = 0; k < 4; ++k) (void)tow_table_column(pw, col - 1 + k, g4[k]);
-}
-
-/* one tabulated function at position x of the stencil (cubic in ln sigma) */
-static float cell_q(float g4[4][TOW_TBL_NQ], const float wu[4], int32_t q)
-{
-    return wu[0] * g4[0][q] + wu[1] * g4[1][q] + wu[2] * g4[2][q] + wu[3] * g4[3][q];
-}
-
-/* mu m_w - need RHS(51) at stencil position x: > 0 where (51) holds */
-static float g51_at(float g4[4][TOW_TBL_NQ], float x, const tow_body_nd_t *b, float need)
+/* interpolated ln-functions at position x of a 4-column stencil */
+static void cell_g(float g4[4][TOW_TBL_NQ], float x, float g[TOW_TBL_NQ])
 {
     float wu[4];
+    int32_t q;
     tow_lagrange4(x, wu);
-    return b->mu_mw - need * tow_rhs51_bt(expf(cell_q(g4, wu, TOW_Q_B)), cell_q(g4, wu, TOW_Q_T), b);
+    for (q = 0; q < TOW_TBL_NQ; ++q) {
+        g[q] = wu[0] * g4[0][q] + wu[1] * g4[1][q] + wu[2] * g4[2][q] + wu[3] * g4[3][q];
+    }
 }
 
-/* (51) crosses inside [col, col + 1] (fails at col, holds at col + 1): the
- * margin function is smooth there, so a fixed number of Illinois
- * (modified regula falsi) steps reach float precision; the result is the
- * last estimate, held inside the bracket. */
-static float refine51(const tow_phi_w_t *pw, int32_t col, const tow_body_nd_t *b, float need)
+/* Lagrange weights at x = 1 + k/8, k = 0..8 (tow_lagrange4 at those x) */
+static const float w_eighths[9][4] = {
+    {0.0f, 1.0f, 0.0f, 0.0f},
+    {-0.0341796875f, 0.922851562f, 0.131835938f, -0.0205078125f},
+    {-0.0546875f, 0.8203125f, 0.2734375f, -0.0390625f},
+    {-0.0634765625f, 0.698242188f, 0.418945312f, -0.0537109375f},
+    {-0.0625f, 0.5625f, 0.5625f, -0.0625f},
+    {-0.0537109375f, 0.418945312f, 0.698242188f, -0.0634765625f},
+    {-0.0390625f, 0.2734375f, 0.8203125f, -0.0546875f},
+    {-0.0205078125f, 0.131835938f, 0.922851562f, -0.0341796875f},
+    {0.0f, 0.0f, 1.0f, 0.0f},
+};
+
+/* A lower bound of the cubic through v[0..3] over the centre cell [1, 2]:
+ * with t = x - 1, p = (1 - t) v1 + t v2 - t (1 - t) / 6 [(2 - t) d0 + (1 + t) d1]
+ * (d0, d1 the second differences), and t (1 - t) / 6 * 3 max|d| <= max|d| / 8. */
+static float cubic_lower_bound(const float v[4])
 {
-    float g4[4][TOW_TBL_NQ];
-    float lo = 1.0f, hi = 2.0f, flo, fhi, x = 2.0f;
+    const float d0 = fabsf(v[0] - 2.0f * v[1] + v[2]), d1 = fabsf(v[1] - 2.0f * v[2] + v[3]);
+    const float lo = (v[1] < v[2]) ? v[1] : v[2]; /* comparisons, not fminf: no libm call */
+    return lo - 0.125f * ((d0 > d1) ? d0 : d1);
+}
+
+/* Position in [1, 2] of the least value of the cubic through v[0..3] over
+ * the centre cell: sampled at eighths, then a parabola through the least
+ * sample and its neighbours. *vmin gets the least sample. */
+static float cubic_argmin(const float v[4], float *vmin)
+{
+    float best = INFINITY, fx[9], x;
+    int32_t k, kb = 0;
+    for (k = 0; k <= 8; ++k) {
+        const float *w = w_eighths[k];
+        fx[k] = w[0] * v[0] + w[1] * v[1] + w[2] * v[2] + w[3] * v[3];
+        if (fx[k] < best) {
+            best = fx[k];
+            kb = k;
+        }
+    }
+    x = 1.0f + 0.125f * (float)kb;
+    if (kb > 0 && kb < 8) {
+        const float den = fx[kb - 1] - 2.0f * fx[kb] + fx[kb + 1];
+        if (den > 0.0f) x += 0.0625f * (fx[kb - 1] - fx[kb + 1]) / den;
+    }
+    *vmin = best;
+    return x;
+}
+
+/* (51) crosses in [lo, 2] of the stencil (fails at lo, holds at 2): the
+ * margin is smooth there, so a fixed number of Illinois (modified regula
+ * falsi) steps reach float precision; returns the holding end. */
+static float refine51(float g4[4][TOW_TBL_NQ], float lo, const tow_body_nd_t *b, float need)
+{
+    float hi = 2.0f, g[TOW_TBL_NQ], flo, fhi;
     int32_t k, side = 0;
-    stencil_columns(pw, col, g4);
-    flo = g51_at(g4, lo, b, need);
-    fhi = g51_at(g4, hi, b, need);
+    cell_g(g4, lo, g);
+    flo = f51(tow_exp(g[TOW_Q_B]), g[TOW_Q_T], b, need);
+    cell_g(g4, hi, g);
+    fhi = f51(tow_exp(g[TOW_Q_B]), g[TOW_Q_T], b, need);
     for (k = 0; k < TOW_ILLINOIS_51 && flo < 0.0f && fhi >= 0.0f; ++k) {
-        float fx;
-        x = (lo * fhi - hi * flo) / (fhi - flo);
+        float x = (lo * fhi - hi * flo) / (fhi - flo), fx;
         if (!(x > lo && x < hi)) x = 0.5f * (lo + hi);
-        fx = g51_at(g4, x, b, need);
+        cell_g(g4, x, g);
+        fx = f51(tow_exp(g[TOW_Q_B]), g[TOW_Q_T], b, need);
         if (fx >= 0.0f) {
             hi = x;
             fhi = fx;
@@ -224,30 +292,39 @@ static float refine51(const tow_phi_w_t *pw, int32_t col, const tow_body_nd_t *b
             side = -1;
         }
     }
-    return expf(TOW_TBL_U0 + ((float)(col - 1) + hi) * TOW_TBL_DU);
+    return hi;
 }
 
-/* The sextic's stability is a yes/no answer: bisect inside the cell with
- * a1, b2, P interpolated, and return the stable end. */
-static float refine_exact(const tow_phi_w_t *pw, int32_t col, const sextic_pre_t *s)
+/* The sextic's verdict is yes/no: bisect [lo, 2] (unstable at lo, stable at
+ * 2) and return the stable end. */
+static float refine_exact(float g4[4][TOW_TBL_NQ], float lo, const sextic_pre_t *sp,
+                          const tow_body_nd_t *b)
 {
-    float g4[4][TOW_TBL_NQ];
-    float lo = 1.0f, hi = 2.0f;
+    float hi = 2.0f;
     int32_t k;
-    stencil_columns(pw, col, g4);
     for (k = 0; k < TOW_BISECT_EXACT; ++k) {
         const float mid = 0.5f * (lo + hi);
-        float wu[4];
-        tow_lagrange4(mid, wu);
-        if (sextic_ok(s, expf(cell_q(g4, wu, TOW_Q_A1)), expf(cell_q(g4, wu, TOW_Q_B2)),
-                      expf(cell_q(g4, wu, TOW_Q_P)))) {
+        float g[TOW_TBL_NQ];
+        point_t pt;
+        cell_g(g4, mid, g);
+        eval_point(g, sp, b, 1.0f, &pt);
+        if (pt.ex.stable) {
             hi = mid;
         } else {
             lo = mid;
         }
     }
-    return expf(TOW_TBL_U0 + ((float)(col - 1) + hi) * TOW_TBL_DU);
+    return hi;
 }
+
+/* sigma at stencil position x of the cell whose lower column is col */
+static float sigma_at(int32_t col, float x)
+{
+    return tow_exp(TOW_TBL_U0 + ((float)(col - 1) + x) * TOW_TBL_DU);
+}
+
+/* ring of the last four columns, indexed by column number */
+#define RING(col) ((uint32_t)(col) & 3u)
 
 tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin,
                              tow_long_limits_t *out)
@@ -255,39 +332,97 @@ tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin
     tow_status_t st = TOW_OK;
     tow_phi_w_t pw;
     if (out == NULL || b == NULL || !tow_finite(margin) || !tow_finite(b->k_d) ||
-        !tow_finite(b->z_w) || !tow_finite(b->m_q) || !tow_finite(b->mu_mw)) {
+        !tow_finite(b->z_w) || !tow_finite(b->m_q) || !tow_finite(b->mu_mw) ||
+        !(b->mu_mw > 0.0f)) {
         st = TOW_ERR_ARG;
     } else {
         st = tow_table_phi_weights(phi_rad, &pw);
     }
+    if (out != NULL) out->sigma51 = out->sigma_exact = NAN;
     if (st == TOW_OK) {
         const float need = 1.0f + margin;
-        int32_t j51 = -1, jex = -1, col;
+        float gr[4][TOW_TBL_NQ]; /* ln-columns, ring */
+        point_t pr[4];           /* their verdicts, ring */
+        bool done51 = false, doneex = false;
+        int32_t col;
         sextic_pre_t sp;
         sextic_pre(b, &sp);
-        /* top down: the first failing column from the top is the last crossing */
-        for (col = TOW_TBL_COL_HI; col >= TOW_TBL_COL_LO && (j51 < 0 || jex < 0); --col) {
-            float v[TOW_TBL_NQ];
-            (void)tow_table_column_raw(&pw, col, v);
-            if (j51 < 0 && !holds51(v[TOW_Q_B], v[TOW_Q_T], b, need)) j51 = col;
-            if (jex < 0 && !sextic_ok(&sp, v[TOW_Q_A1], v[TOW_Q_B2], v[TOW_Q_P])) jex = col;
+        /* Top down, one column of padding above the envelope. At column col
+         * the stencil col .. col + 3 is complete, so in order from the top:
+         * first the inside of cell [col + 1, col + 2], then column col + 1
+         * itself. The first failure met is the last crossing. */
+        for (col = TOW_TBL_COL_HI + 1; col >= TOW_TBL_COL_LO - 1 && !(done51 && doneex); --col) {
+            const int32_t j = col + 1; /* column decided in this step */
+            (void)tow_table_column(&pw, col, gr[RING(col)]);
+            eval_point(gr[RING(col)], &sp, b, need, &pr[RING(col)]);
+            if (j + 1 <= TOW_TBL_COL_HI && j >= TOW_TBL_COL_LO) {
+                /* inside of cell [j, j + 1]: both ends pass; does a dip fall between? */
+                float g4[4][TOW_TBL_NQ], v[4], vmin, x, g[TOW_TBL_NQ];
+                int32_t k, q;
+                point_t pt;
+                for (k = 0; k < 4; ++k)
+                    for (q = 0; q < TOW_TBL_NQ; ++q) g4[k][q] = gr[RING(col + k)][q];
+                if (!done51) {
+                    for (k = 0; k < 4; ++k) v[k] = pr[RING(col + k)].f51;
+                    vmin = INFINITY;
+                    x = 1.5f;
+                    if (cubic_lower_bound(v) < TOW_DIP_51) x = cubic_argmin(v, &vmin);
+                    if (vmin < TOW_DIP_51) {
+                        cell_g(g4, x, g);
+                        eval_point(g, &sp, b, need, &pt);
+                        if (pt.f51 < 0.0f) {
+                            out->sigma51 = sigma_at(j, refine51(g4, x, b, need));
+                            done51 = true;
+                        }
+                    }
+                }
+                if (!doneex) {
+                    float v5[4], vmin5, x5;
+                    for (k = 0; k < 4; ++k) {
+                        v[k] = pr[RING(col + k)].ex.d3n;
+                        v5[k] = pr[RING(col + k)].ex.d5n;
+                    }
+                    vmin = vmin5 = INFINITY;
+                    x = x5 = 1.5f;
+                    if (cubic_lower_bound(v) < TOW_DIP_EXACT) x = cubic_argmin(v, &vmin);
+                    if (cubic_lower_bound(v5) < TOW_DIP_EXACT) x5 = cubic_argmin(v5, &vmin5);
+                    if (vmin5 < vmin) x = x5;
+                    if (vmin5 < TOW_DIP_EXACT || vmin < TOW_DIP_EXACT) {
+                        cell_g(g4, x, g);
+                        eval_point(g, &sp, b, 1.0f, &pt);
+                        if (!pt.ex.stable) {
+                            out->sigma_exact =
+                                sigma_at(j, refine_exact(g4, x, &sp, b)) * (1.0f + TOW_EXACT_GUARD);
+                            doneex = true;
+                        }
+                    }
+                }
+            }
+            if (j >= TOW_TBL_COL_LO && j <= TOW_TBL_COL_HI && (!done51 || !doneex)) {
+                const point_t *pj = &pr[RING(j)];
+                const bool fail51 = !done51 && pj->f51 < 0.0f;
+                const bool failex = !doneex && !pj->ex.stable;
+                if ((fail51 || failex) && j == TOW_TBL_COL_HI) {
+                    /* failing at the envelope's top: no stable length in the table */
+                    if (fail51) out->sigma51 = INFINITY;
+                    if (failex) out->sigma_exact = INFINITY;
+                } else if (fail51 || failex) {
+                    /* crossing inside [j, j + 1]: stencil j - 1 .. j + 2, fetch j - 1 */
+                    float g4[4][TOW_TBL_NQ];
+                    int32_t k, q;
+                    (void)tow_table_column(&pw, j - 1, g4[0]);
+                    for (k = 1; k < 4; ++k)
+                        for (q = 0; q < TOW_TBL_NQ; ++q) g4[k][q] = gr[RING(j - 1 + k)][q];
+                    if (fail51) out->sigma51 = sigma_at(j, refine51(g4, 1.0f, b, need));
+                    if (failex) {
+                        out->sigma_exact =
+                            sigma_at(j, refine_exact(g4, 1.0f, &sp, b)) * (1.0f + TOW_EXACT_GUARD);
+                    }
+                }
+                done51 = done51 || fail51;
+                doneex = doneex || failex;
+            }
         }
-        if (j51 < 0) {
-            out->sigma51 = NAN;
-        } else if (j51 == TOW_TBL_COL_HI) {
-            out->sigma51 = INFINITY;
-        } else {
-            out->sigma51 = refine51(&pw, j51, b, need);
-        }
-        if (jex < 0) {
-            out->sigma_exact = NAN;
-        } else if (jex == TOW_TBL_COL_HI) {
-            out->sigma_exact = INFINITY;
-        } else {
-            out->sigma_exact = refine_exact(&pw, jex, &sp) * (1.0f + TOW_EXACT_GUARD);
-        }
-    } else if (out != NULL) {
-        out->sigma51 = out->sigma_exact = NAN;
     }
     return st;
 }

@@ -21,6 +21,14 @@
  * bracket ends within DU / 2^N of the crossing. */
 #define TOW_ILLINOIS_51 5
 #define TOW_BISECT_EXACT 10 /* 1.9e-4 relative in sigma */
+/* A band of instability can lie wholly between two columns (measured: an
+ * 11 % wide band at mu m_w 40, phi 23.5 deg, between columns 21 % apart).
+ * The scan interpolates continuous measures through four columns and tests
+ * a cell's inside when their cubic dips below these values: (51) margin
+ * fraction, and the normalised Hurwitz determinants D3, D5 of the sextic
+ * (cubic interpolation error measured below 1.2e-4 for both). */
+#define TOW_DIP_51 1.0e-3f
+#define TOW_DIP_EXACT 1.0e-3f
 /* The exact lower limit is the stable end of its bracket times (1 + guard):
  * the guard covers the table's interpolation error (coefficients within
  * 5e-5, measured) so the limit never falls below the true one. */
@@ -58,11 +66,17 @@ typedef struct {
 
 /* tow_long_limits
  * Scans the table's sigma columns from the top down (the last crossing, so
- * the short-wire island of the sextic is never taken for a payout), then
- * refines inside the crossing cell. margin >= 0 applies to (51) only.
+ * the short-wire island of the sextic is never taken for a payout), looking
+ * also inside each cell for a band narrower than the column spacing (see
+ * TOW_DIP_*), then refines inside the crossing cell. margin >= 0 applies
+ * to (51) only. A band narrower than the dip test resolves (well under 1 %
+ * of sigma, where the measures barely cross zero) can still be missed: the
+ * advisor therefore also requires the present length itself to pass the
+ * exact test before it says HOLD.
  * Returns TOW_OK; TOW_ERR_ARG (NULL / non-finite); TOW_ERR_PHI outside the
- * envelope (out all NaN). Bounded: at most TOW_TBL_NU columns, then
- * TOW_ILLINOIS_51 + 2 + TOW_BISECT_EXACT interpolated evaluations. */
+ * envelope (out all NaN); mu m_w <= 0 is TOW_ERR_ARG. Bounded: at most
+ * TOW_TBL_NU columns and one dip test per cell, then TOW_ILLINOIS_51 + 2 +
+ * TOW_BISECT_EXACT interpolated evaluations. */
 tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin,
                              tow_long_limits_t *out);
 

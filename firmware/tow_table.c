@@ -1,6 +1,8 @@
 /* tow_table.c - lookup and interpolation of the wire tables. */
 #include "tow_table.h"
 
+#include "tow_math.h"
+
 /* Four-point Lagrange weights at position x (0 <= x <= 3) relative to the
  * first node of the stencil. */
 void tow_lagrange4(float x, float w[4])
@@ -72,9 +74,7 @@ static inline void acc5_store(const acc5_t *acc, float g[TOW_TBL_NQ])
     g[4] = acc->q4;
 }
 
-/* Shared by both column readers: 4 rows x NQ consecutive floats. */
-static tow_status_t column(const tow_phi_w_t *pw, int32_t col,
-                           const float (*tbl)[TOW_TBL_NU][TOW_TBL_NQ], float g[TOW_TBL_NQ])
+tow_status_t tow_table_column(const tow_phi_w_t *pw, int32_t col, float g[TOW_TBL_NQ])
 {
     tow_status_t st = TOW_OK;
     int32_t q, a;
@@ -85,21 +85,12 @@ static tow_status_t column(const tow_phi_w_t *pw, int32_t col,
         for (q = 0; q < TOW_TBL_NQ; ++q) g[q] = NAN;
     } else {
         acc5_t acc = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
-        for (a = 0; a < 4; ++a) acc5_add(&acc, pw->w[a], tbl[pw->row0 + a][col]);
+        for (a = 0; a < 4; ++a) acc5_add(&acc, pw->w[a], tow_wire_tbl[pw->row0 + a][col]);
         acc5_store(&acc, g);
     }
     return st;
 }
 
-tow_status_t tow_table_column(const tow_phi_w_t *pw, int32_t col, float g[TOW_TBL_NQ])
-{
-    return column(pw, col, tow_wire_tbl, g);
-}
-
-tow_status_t tow_table_column_raw(const tow_phi_w_t *pw, int32_t col, float v[TOW_TBL_NQ])
-{
-    return column(pw, col, tow_wire_raw, v);
-}
 
 tow_status_t tow_table_cell(float g4[4][TOW_TBL_NQ], float x, tow_wire_t *w)
 {
@@ -119,7 +110,7 @@ tow_status_t tow_table_cell(float g4[4][TOW_TBL_NQ], float x, tow_wire_t *w)
 float tow_table_sigma_of_col(int32_t col)
 {
     float s = NAN;
-    if (col >= 0 && col < TOW_TBL_NU) s = expf(TOW_TBL_U0 + (float)col * TOW_TBL_DU);
+    if (col >= 0 && col < TOW_TBL_NU) s = tow_exp(TOW_TBL_U0 + (float)col * TOW_TBL_DU);
     return s;
 }
 
@@ -151,10 +142,10 @@ tow_status_t tow_wire_derive(const float g[TOW_TBL_NQ], tow_wire_t *w)
     } else {
         const float t = g[TOW_Q_T];
         float d;
-        w->a1 = expf(g[TOW_Q_A1]);
-        w->b2 = expf(g[TOW_Q_B2]);
-        w->P = expf(g[TOW_Q_P]);
-        w->B = expf(g[TOW_Q_B]);
+        w->a1 = tow_exp(g[TOW_Q_A1]);
+        w->b2 = tow_exp(g[TOW_Q_B2]);
+        w->P = tow_exp(g[TOW_Q_P]);
+        w->B = tow_exp(g[TOW_Q_B]);
         w->A = w->P / w->B;
         d = w->B - w->A; /* p + q, > 0 for every wire */
         w->p = t * d;
@@ -205,7 +196,7 @@ tow_status_t tow_table_lookup_bt(float phi_rad, float sigma, float *b_out, float
                 t += w * v[TOW_Q_T];
             }
         }
-        *b_out = expf(lnb);
+        *b_out = tow_exp(lnb);
         *t_out = t;
     }
     return st;

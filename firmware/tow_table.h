@@ -25,10 +25,10 @@
 
 /* Grid: the generator reads these, so changing them and running
  * `make tables` is the whole of a grid change. The table reaches one or two
- * steps beyond the envelope (phi to 65 deg, sigma one step either side) so
+ * steps beyond the envelope (phi to 64 deg, sigma one step either side) so
  * the interpolation stencil stays centred up to the envelope's edges. */
-#define TOW_TBL_NP 27                     /* phi rows: 0 .. 65 deg */
-#define TOW_TBL_PHI_STEP_DEG 2.5f
+#define TOW_TBL_NP 33                     /* phi rows: 0 .. 64 deg */
+#define TOW_TBL_PHI_STEP_DEG 2.0f
 #define TOW_TBL_PHI_MAX_DEG 60.0f         /* envelope */
 #define TOW_TBL_NU 39                     /* ln(sigma) columns */
 #define TOW_TBL_SIGMA_LO 0.3f             /* envelope */
@@ -43,14 +43,12 @@ enum { TOW_Q_A1 = 0, TOW_Q_B2 = 1, TOW_Q_P = 2, TOW_Q_B = 3, TOW_Q_T = 4 };
 #define TOW_TBL_DU (0.19188209108283716f)  /* ln(10) / 12 */
 #define TOW_TBL_U0 (-1.3958548954087733f)  /* ln 0.3 - DU */
 
-/* The generated tables (in flash on the target), laid out [phi][sigma][q] so
- * a column's stencil is four runs of TOW_TBL_NQ consecutive floats:
- * tow_wire_tbl holds the five functions above; tow_wire_raw holds a1, b2, P,
- * B as they are (and t again). The raw copy serves the scans over sigma
- * columns, which interpolate along phi only (smooth there: no power law)
- * and so need no expf per column. */
+/* The generated table (in flash on the target), laid out [phi][sigma][q] so
+ * a column's stencil is four runs of TOW_TBL_NQ consecutive floats. (A copy
+ * of raw values for the column scans was tried and dropped: cubic
+ * interpolation of raw values along phi is off by 8e-4 near phi 60 deg,
+ * short wires, where ln values stay within 3e-5.) */
 extern const float tow_wire_tbl[TOW_TBL_NP][TOW_TBL_NU][TOW_TBL_NQ];
-extern const float tow_wire_raw[TOW_TBL_NP][TOW_TBL_NU][TOW_TBL_NQ];
 
 /* Column range of the envelope, sigma = SIGMA_LO at COL_LO and SIGMA_HI at COL_HI. */
 #define TOW_TBL_COL_LO TOW_TBL_PAD_U
@@ -82,11 +80,6 @@ tow_status_t tow_table_phi_weights(float phi_rad, tow_phi_w_t *out);
  * col (0 <= col < TOW_TBL_NU), interpolated along phi with pw. col out of
  * range returns TOW_ERR_RANGE and fills g with NaN. O(20). */
 tow_status_t tow_table_column(const tow_phi_w_t *pw, int32_t col, float g[TOW_TBL_NQ]);
-
-/* tow_table_column_raw
- * As tow_table_column but from tow_wire_raw: v[TOW_Q_A1] = a1, ...,
- * v[TOW_Q_B] = B, v[TOW_Q_T] = t. O(20), no expf. */
-tow_status_t tow_table_column_raw(const tow_phi_w_t *pw, int32_t col, float v[TOW_TBL_NQ]);
 
 /* tow_table_cell
  * Cubic interpolation along ln(sigma) inside a 4-column stencil whose

@@ -18,8 +18,8 @@
 
 static const char *const qname[TOW_TBL_NQ] = {"ln a1", "ln b2", "ln P", "ln B", "p / (p + q)"};
 
-/* quantity q of the ln table, or (raw) of the raw table */
-static double qval(const tx_wire_t *w, int q, int raw)
+/* quantity q of the table (see tow_table.h) */
+static double qval(const tx_wire_t *w, int q)
 {
     double v = 0.0;
     switch (q) {
@@ -29,7 +29,7 @@ static double qval(const tx_wire_t *w, int q, int raw)
     case TOW_Q_B: v = w->B; break;
     default: return w->p / (w->p + w->q); /* t: the same in both tables */
     }
-    return raw ? v : log(v);
+    return log(v);
 }
 
 int main(int argc, char **argv)
@@ -54,13 +54,11 @@ int main(int argc, char **argv)
            TOW_TBL_NU - 1 - TOW_TBL_PAD_U,
            (double)TOW_TBL_SIGMA_LO, (double)TOW_TBL_SIGMA_HI);
     for (int q = 0; q < TOW_TBL_NQ; ++q) printf("%s%s", q ? ", " : " ", qname[q]);
-    printf("\n * raw table: a1, b2, P, B as they are and t again, same layout\n"
-           " */\n#include \"tow_table.h\"\n\n");
+    printf("\n */\n#include \"tow_table.h\"\n\n");
     const double u0 = log((double)TOW_TBL_SIGMA_LO) - TOW_TBL_PAD_U * log(10.0) / TOW_TBL_PER_DECADE,
                  du = log(10.0) / TOW_TBL_PER_DECADE;
-    for (int raw = 0; raw <= 1; ++raw) {
-        printf("%sconst float %s[TOW_TBL_NP][TOW_TBL_NU][TOW_TBL_NQ] = {\n", raw ? "\n" : "",
-               raw ? "tow_wire_raw" : "tow_wire_tbl");
+    {
+        printf("const float tow_wire_tbl[TOW_TBL_NP][TOW_TBL_NU][TOW_TBL_NQ] = {\n");
         for (int i = 0; i < TOW_TBL_NP; ++i) {
             double phi = i * (double)TOW_TBL_PHI_STEP_DEG * M_PI / 180.0;
             printf("  /* phi %g deg */\n  {\n", i * (double)TOW_TBL_PHI_STEP_DEG);
@@ -72,7 +70,7 @@ int main(int argc, char **argv)
                 }
                 printf("    {");
                 for (int q = 0; q < TOW_TBL_NQ; ++q) {
-                    double v = qval(&w, q, raw);
+                    double v = qval(&w, q);
                     printf("%s%.9gf", q ? ", " : "", (double)(float)v);
                 }
                 printf("}, /* sigma %.6g */\n", exp(u0 + j * du));

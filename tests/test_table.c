@@ -1,0 +1,243 @@
+/* test_table.c - the float tables against the exact path, off the nodes,
+ * and the lookup's envelope and bad-input behaviour. */
+#include "tcheck.h"
+
+#include "tow_stability.h"
+#include "tx_advise.h"
+#include "tx_exact.h"
+
+#define DEG (M_PI / 180.0)
+
+/* Dense grid placed between the nodes: 241 phi values (not multiples of
+ * 2.5 deg) x 733 ln-sigma values (not multiples of DU) over the envelope. */
+#define NPHI 241
+#define NSIG 733
+
+static double grid_phi(int i) { return (double)(float)(60.0 * i / NPHI * DEG); }
+static double grid_sigma(int j)
+{
+    double s = exp(log(0.3) + log(1000.0) * j / NSIG);
+    return (double)(float)fmin(fmax(s, 0.3), 300.0);
+}
+
+/* B, p, q, beta, RHS(51) within 1e-4 relative. p and q pass through zero
+ * (b1 changes sign for long wires above ~12 deg), so their error is judged
+ * against B - A = p + q, the scale of the pair; RHS(51) = B (1 + w t/(2-t))
+ * passes through zero too when w = (z_w - k_D)/k_D is large (the low-drag
+ * body, w = 30, where t < 0), so it is judged against max(|RHS|, B). */
+static void test_interp_accuracy(void **state)
+{
+    (void)state;
+    /* bodies: the paper's (w = 9), a low-drag one (w = 30) and w = 1 */
+    const tx_body_t bodies[3] = {{0.05, 0.5, 1.5, 100}, {0.016, 0.5, 1.5, 100}, {0.25, 0.5, 1.5, 100}};
+    double worst[5] = {0}, at_phi[5] = {0}, at_sig[5] = {0};
+    const char *name[5] = {"B", "p", "q", "beta", "RHS(51)"};
+    for (int i = 0; i <= NPHI; ++i) {
+        for (int j = 0; j <= NSIG; ++j) {
+            double phi = grid_phi(i), sg = grid_sigma(j);
+            tow_wire_t w;
+            tx_wire_t x;
+            assert_int_equal(tow_table_lookup((float)phi, (float)sg, &w), TOW_OK);
+            assert_int_equal(tx_wire_from_sigma(phi, sg, &x), 0);
+            float beta = tow_beta_of_sigma(tanf((float)phi), (float)sg);
+            double scale = x.B - x.A;
+            double e[5] = {fabs(w.B - x.B) / x.B, fabs(w.p - x.p) / fmax(fabs(x.p), scale),
+                           fabs(w.q - x.q) / fmax(fabs(x.q), scale), fabs(beta - x.beta) / x.beta, 0};
+            for (int b = 0; b < 3; ++b) {
+                tow_body_nd_t fb = {(float)bodies[b].k_d, (float)bodies[b].z_w, (float)bodies[b].m_q, 100.0f};
+                double r = tx_rhs51(&x, &bodies[b]);
+                e[4] = fmax(e[4], fabs(tow_rhs51(&w, &fb) - r) / fmax(fabs(r), x.B));
+            }
+            for (int k = 0; k < 5; ++k) {
+                if (e[k] > worst[k]) {
+                    worst[k] = e[k];
+                    at_phi[k] = phi / DEG;
+                    at_sig[k] = sg;
+                }
+            }
+        }
+    }
+    for (int k = 0; k < 5; ++k) {
+        printf("interpolation: %-8s max rel error %.3g at phi %.2f deg, sigma %.4g\n", name[k],
+               worst[k], at_phi[k], at_sig[k]);
+        CHECK_NEAR(worst[k], 0.0, 1e-4, "%s over the envelope", name[k]);
+    }
+}
+
+/* The scans' columns (phi interpolation only, at the column's sigma)
+ * against the exact path. */
+static void test_columns(void **state)
+{
+    (void)state;
+    double worst = 0;
+    for (int i = 0; i <= NPHI; ++i) {
+        tow_phi_w_t pw;
+        double phi = grid_phi(i);
+        assert_int_equal(tow_table_phi_weights((float)phi, &pw), TOW_OK);
+        for (int col = TOW_TBL_COL_LO; col <= TOW_TBL_COL_HI; ++col) {
+            float v[TOW_TBL_NQ];
+            tx_wire_t x;
+            assert_int_equal(tow_table_column(&pw, col, v), TOW_OK);
+            for (int q = 0; q < TOW_Q_T; ++q) v[q] = expf(v[q]);
+            tx_wire_from_sigma(phi, (double)tow_table_sigma_of_col(col), &x);
+            worst = fmax(worst, fabs(v[TOW_Q_A1] - x.a1) / x.a1);
+            worst = fmax(worst, fabs(v[TOW_Q_B2] - x.b2) / x.b2);
+            worst = fmax(worst, fabs(v[TOW_Q_P] - x.P) / x.P);
+            worst = fmax(worst, fabs(v[TOW_Q_B] - x.B) / x.B);
+        }
+    }
+    printf("columns: max rel error %.3g\n", worst);
+    CHECK_NEAR(worst, 0.0, 1e-4, "columns a1, b2, P, B");
+}
+
+/* s_min by (51) within 1e-3 of the exact path, and the exact lower limit
+ * never below the exact path's (and within 0.3 % above it). */
+static void test_limits_vs_exact(void **state)
+{
+    (void)state;
+    const tx_body_t bodies[4] = {
+        {0.0496, 0.496, 1.49, 100.0}, {0.03, 0.6, 1.2, 250.0}, {0.08, 0.4, 2.0, 40.0}, {0.05, 0.5, 1.5, 20.0}};
+    double worst51 = 0, worst_ex = 0;
+    int n51 = 0, nex = 0;
+    for (int b = 0; b < 4; ++b) {
+        tow_body_nd_t fb = {(float)bodies[b].k_d, (float)bodies[b].z_w, (float)bodies[b].m_q,
+                            (float)bodies[b].mu_mw};
+        for (int i = 0; i <= 60; ++i) {
+            double phi = (double)(float)(i * 0.98 * DEG);
+            for (int m = 0; m < 3; ++m) {
+                double margin = 0.25 * m;
+                tow_long_limits_t L;
+                double s51, sex;
+                assert_int_equal(tow_long_limits((float)phi, &fb, (float)margin, &L), TOW_OK);
+                tx_long_limits(phi, &bodies[b], margin, 4000, &s51, &sex);
+                if (isfinite(s51)) {
+                    assert_true(isfinite(L.sigma51));
+                    worst51 = fmax(worst51, fabs(L.sigma51 - s51) / s51);
+                    ++n51;
+                } else {
+                    /* same verdict: none inside (NaN) or none stable (INF) */
+                    assert_int_equal(isnan(s51), isnan(L.sigma51));
+                    assert_int_equal(isinf(s51), isinf(L.sigma51));
+                }
+                if (isfinite(sex)) {
+                    assert_true(isfinite(L.sigma_exact));
+                    assert_true(L.sigma_exact >= sex); /* never below the exact limit */
+                    worst_ex = fmax(worst_ex, (L.sigma_exact - sex) / sex);
+                    ++nex;
+                } else {
+                    assert_int_equal(isnan(sex), isnan(L.sigma_exact));
+                    assert_int_equal(isinf(sex), isinf(L.sigma_exact));
+                }
+            }
+        }
+    }
+    printf("limits: (51) %d cases, worst %.3g rel; exact %d cases, at most %.3g above\n", n51,
+           worst51, nex, worst_ex);
+    assert_true(n51 > 400 && nex > 400);
+    CHECK_NEAR(worst51, 0.0, 1e-3, "s_min by (51)");
+    CHECK_NEAR(worst_ex, 0.0, 3e-3, "exact lower limit above the exact path");
+}
+
+/* Out of the envelope and bad input: a status, NaN out, never a clamp. */
+static void test_lookup_bad_input(void **state)
+{
+    (void)state;
+    tow_wire_t w;
+    const float phi_ok = 0.1f, sig_ok = 2.0f;
+    assert_int_equal(tow_table_lookup(phi_ok, sig_ok, &w), TOW_OK);
+    assert_true(w.B > 0.0f);
+    struct {
+        float phi, sigma;
+        tow_status_t st;
+    } rows[] = {
+        {NAN, sig_ok, TOW_ERR_ARG},           {phi_ok, NAN, TOW_ERR_ARG},
+        {INFINITY, sig_ok, TOW_ERR_ARG},      {phi_ok, -INFINITY, TOW_ERR_ARG},
+        {-0.01f, sig_ok, TOW_ERR_PHI},        {(float)(60.01 * DEG), sig_ok, TOW_ERR_PHI},
+        {phi_ok, 0.2999f, TOW_ERR_SIGMA_LOW}, {phi_ok, 0.0f, TOW_ERR_SIGMA_LOW},
+        {phi_ok, -1.0f, TOW_ERR_SIGMA_LOW},   {phi_ok, 300.1f, TOW_ERR_SIGMA_HIGH},
+    };
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; ++i) {
+        w.B = 1.0f;
+        assert_int_equal(tow_table_lookup(rows[i].phi, rows[i].sigma, &w), rows[i].st);
+        assert_true(isnan(w.B) && isnan(w.p) && isnan(w.q) && isnan(w.A) && isnan(w.a1));
+        float B = 1.0f, t = 1.0f;
+        assert_int_equal(tow_table_lookup_bt(rows[i].phi, rows[i].sigma, &B, &t), rows[i].st);
+        assert_true(isnan(B) && isnan(t));
+    }
+    assert_int_equal(tow_table_lookup(phi_ok, sig_ok, NULL), TOW_ERR_ARG);
+    /* the envelope edges themselves are inside */
+    assert_int_equal(tow_table_lookup(0.0f, TOW_TBL_SIGMA_LO, &w), TOW_OK);
+    assert_int_equal(tow_table_lookup((float)(60.0 * DEG), TOW_TBL_SIGMA_HI, &w), TOW_OK);
+    /* phi weights and columns */
+    tow_phi_w_t pw;
+    float g[TOW_TBL_NQ];
+    assert_int_equal(tow_table_phi_weights(NAN, &pw), TOW_ERR_ARG);
+    assert_int_equal(tow_table_phi_weights(0.1f, NULL), TOW_ERR_ARG);
+    assert_int_equal(tow_table_phi_weights(2.0f, &pw), TOW_ERR_PHI);
+    assert_int_equal(tow_table_phi_weights(0.1f, &pw), TOW_OK);
+    assert_int_equal(tow_table_column(&pw, -1, g), TOW_ERR_RANGE);
+    assert_true(isnan(g[0]));
+    assert_int_equal(tow_table_column(&pw, TOW_TBL_NU, g), TOW_ERR_RANGE);
+    assert_true(isnan(tow_table_sigma_of_col(TOW_TBL_NU)));
+    /* limits */
+    tow_long_limits_t L;
+    tow_body_nd_t b = {0.05f, 0.5f, 1.5f, 100.0f};
+    assert_int_equal(tow_long_limits(NAN, &b, 0.0f, &L), TOW_ERR_ARG);
+    assert_true(isnan(L.sigma51) && isnan(L.sigma_exact));
+    assert_int_equal(tow_long_limits(1.2f, &b, 0.0f, &L), TOW_ERR_PHI);
+    b.mu_mw = NAN;
+    assert_int_equal(tow_long_limits(0.1f, &b, 0.0f, &L), TOW_ERR_ARG);
+}
+
+/* Routh array against the double Hurwitz test on random polynomials with
+ * known roots (products of stable and unstable factors). */
+static void test_routh(void **state)
+{
+    (void)state;
+    unsigned seed = 12345;
+    int agree = 0;
+    for (int n = 0; n < 20000; ++n) {
+        double c[7] = {1, 0, 0, 0, 0, 0, 0}, re[3], im[3];
+        bool stable = true;
+        for (int k = 0; k < 3; ++k) {
+            seed = seed * 1103515245u + 12345u;
+            re[k] = ((seed >> 8) % 2000) / 1000.0 - 0.15; /* mostly negative real parts */
+            seed = seed * 1103515245u + 12345u;
+            im[k] = ((seed >> 8) % 3000) / 300.0;
+            double sr = -re[k];
+            if (sr <= 0) stable = false;
+            /* factor x^2 + 2 sr x + (sr^2 + im^2) */
+            double f[3] = {sr * sr + im[k] * im[k], 2 * sr, 1};
+            double r[7] = {0};
+            for (int i = 0; i <= 2 * k; ++i)
+                for (int j = 0; j < 3; ++j) r[i + j] += c[i] * f[j];
+            for (int i = 0; i < 7; ++i) c[i] = r[i];
+        }
+        if (fabs(re[0]) < 0.02 || fabs(re[1]) < 0.02 || fabs(re[2]) < 0.02) continue; /* marginal */
+        float cf[7];
+        for (int i = 0; i < 7; ++i) cf[i] = (float)c[i];
+        assert_int_equal(tow_routh_stable(cf, 6), stable);
+        assert_int_equal(tx_hurwitz_stable(c, 6), stable);
+        ++agree;
+    }
+    assert_true(agree > 10000);
+    float q[5] = {1, 2, 3, 2, 1}; /* (x^2 + x + 1)^2: stable */
+    assert_true(tow_routh_stable(q, 4));
+    q[1] = -2; /* (x^2 - x + 1)^2 */
+    q[3] = -2;
+    assert_false(tow_routh_stable(q, 4));
+    assert_false(tow_routh_stable(q, 5)); /* only 4 and 6 are supported */
+    assert_false(tow_routh_stable(NULL, 6));
+    float nanc[7] = {1, 1, 1, NAN, 1, 1, 1};
+    assert_false(tow_routh_stable(nanc, 6));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_interp_accuracy), cmocka_unit_test(test_columns),
+        cmocka_unit_test(test_limits_vs_exact), cmocka_unit_test(test_lookup_bad_input),
+        cmocka_unit_test(test_routh),
+    };
+    return cmocka_run_group_tests_name("table", tests, NULL, NULL);
+}
