@@ -25,7 +25,7 @@ TEST_NAMES := test_paper test_table test_advisor test_config
 TEST_BINS  := $(TEST_NAMES:%=$(BUILD)/tests/%)
 
 .PHONY: all test tables check-tables bench clean purity deps
-all: $(FW_LIB) $(BUILD)/bin/towgen
+all: $(FW_LIB) $(BUILD)/bin/towgen $(TEST_BINS)
 
 $(BUILD)/firmware/%.o: firmware/%.c firmware/*.h
 	@mkdir -p $(dir $@)

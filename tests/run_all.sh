@@ -1,0 +1,49 @@
+#!/bin/sh
+# run_all.sh BUILD - every test; prints each suite's result and, last,
+# "N passed, N failed" (cmocka tests counted one by one, each shell check
+# as one). Exit status non-zero when anything failed.
+B=${1:-build}
+passed=0
+failed=0
+failures=""
+
+# a cmocka binary: count its [ PASSED ] / [ FAILED ] lines
+cmocka() {
+    name=$1; shift
+    out=$("$@" 2>&1); rc=$?
+    printf '%s\n' "$out"
+    p=$(printf '%s\n' "$out" | sed -n 's/^\[  PASSED  \] \([0-9]*\) test.*/\1/p' | tail -1)
+    f=$(printf '%s\n' "$out" | sed -n 's/^\[  FAILED  \] \([0-9]*\) test.*/\1/p' | tail -1)
+    p=${p:-0}; f=${f:-0}
+    if [ "$rc" -ne 0 ] && [ "$f" -eq 0 ]; then f=1; fi  # crashed before its summary
+    passed=$((passed + p)); failed=$((failed + f))
+    [ "$f" -eq 0 ] || failures="$failures $name"
+}
+
+# a shell check: one test
+check() {
+    name=$1; shift
+    if out=$("$@" 2>&1); then
+        printf '[ CHECK OK ] %s\n' "$name"
+        [ -z "$out" ] || printf '%s\n' "$out" | sed 's/^/    /'
+        passed=$((passed + 1))
+    else
+        printf '[ CHECK FAILED ] %s\n' "$name"
+        printf '%s\n' "$out" | sed 's/^/    /'
+        failed=$((failed + 1)); failures="$failures $name"
+    fi
+}
+
+for t in test_paper test_table test_advisor test_config; do
+    cmocka "$t" "$B/tests/$t"
+done
+check tables-regenerate sh tests/check_tables.sh "$B"
+check firmware-purity sh tests/check_purity.sh "$B"
+for extra in tests/suite_*.sh; do
+    [ -f "$extra" ] || continue
+    . "$extra"
+done
+
+[ -z "$failures" ] || echo "failed:$failures"
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
