@@ -15,7 +15,8 @@ SAN     := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-re
 INC     := -Ifirmware -Ihost_sim -Ihal
 
 FW_SRC  := firmware/tow_math.c firmware/tow_config.c firmware/tow_table.c firmware/tow_wire_table.c \
-           firmware/tow_chain.c firmware/tow_stability.c firmware/tow_advisor.c
+           firmware/tow_chain.c firmware/tow_stability.c firmware/tow_advisor.c \
+           firmware/tow_frames.c firmware/tow_app.c
 FW_OBJ  := $(FW_SRC:%.c=$(BUILD)/%.o)
 FW_LIB  := $(BUILD)/libtowfw.a
 EXACT_SRC := host_sim/tx_exact.c host_sim/tx_advise.c
@@ -24,8 +25,12 @@ EXACT_OBJ := $(EXACT_SRC:%.c=$(BUILD)/%.o)
 TEST_NAMES := test_paper test_table test_advisor test_config
 TEST_BINS  := $(TEST_NAMES:%=$(BUILD)/tests/%)
 
-.PHONY: all test tables check-tables bench clean purity deps
-all: $(FW_LIB) $(BUILD)/bin/towgen $(TEST_BINS)
+HOST_LIB_SRC := host_sim/tow_log.c hal/linux/tow_ini.c
+HOST_LIB_OBJ := $(HOST_LIB_SRC:%.c=$(BUILD)/%.o)
+BINS := $(BUILD)/bin/towgen $(BUILD)/bin/towreplay $(BUILD)/bin/towsim
+
+.PHONY: all test tables check-tables bench clean purity deps run example-log
+all: $(FW_LIB) $(BINS) $(TEST_BINS)
 
 $(BUILD)/firmware/%.o: firmware/%.c firmware/*.h
 	@mkdir -p $(dir $@)
@@ -36,7 +41,30 @@ $(FW_LIB): $(FW_OBJ)
 
 $(BUILD)/host_sim/%.o: host_sim/%.c host_sim/*.h firmware/*.h
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(INC) -c $< -o $@
+	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux -c $< -o $@
+
+$(BUILD)/hal/%.o: hal/%.c hal/linux/*.h firmware/*.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux -c $< -o $@
+
+$(BUILD)/bin/towreplay: host_sim/towreplay.c $(HOST_LIB_OBJ) $(FW_LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux $^ -lm -o $@
+
+$(BUILD)/bin/towsim: host_sim/towsim.c $(HOST_LIB_OBJ) $(EXACT_OBJ) $(FW_LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux $^ -lm -o $@
+
+# The main job on the shipped example: replay the bundled sortie, print the
+# summary, write the plot.
+run: $(BUILD)/bin/towreplay
+	$(BUILD)/bin/towreplay --config examples/sortie.ini -o $(BUILD)/sortie_advisory.csv \
+	    --plot $(BUILD)/sortie.png examples/sortie.log
+	@echo "advisory CSV: $(BUILD)/sortie_advisory.csv   plot: $(BUILD)/sortie.png"
+
+# The bundled flight log is generated; this remakes it (a test checks it is current).
+example-log: $(BUILD)/bin/towsim
+	$(BUILD)/bin/towsim examples/sortie.scn --config examples/sortie.ini --candump examples/sortie.log
 
 $(BUILD)/bin/towgen: host_sim/towgen.c $(BUILD)/host_sim/tx_exact.o
 	@mkdir -p $(dir $@)

@@ -1,0 +1,81 @@
+/* tow_app.c - the shared frame-in / set-out loop body (see tow_app.h). */
+#include "tow_app.h"
+
+tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_id,
+                          tow_cfg_err_t *err)
+{
+    tow_status_t st = TOW_ERR_ARG;
+    if (app != NULL && cfg != NULL) {
+        st = tow_adv_init(&app->adv, cfg, err);
+        tow_rx_init(&app->rx);
+        app->node_id = node_id;
+        app->code = 0u;
+        app->period_ms = 100u;
+        if (st == TOW_OK) app->period_ms = (uint32_t)(1000.0f / cfg->rate_hz + 0.5f);
+        if (app->period_ms == 0u) app->period_ms = 1u;
+        app->next_due_ms = app->last_eval_ms = 0u;
+        app->started = app->input_pending = false;
+        app->last_sent_cmd = TOW_CMD_INVALID;
+        app->sets_sent = app->sets_on_change = 0u;
+        (void)tow_adv_update(&app->adv, 0u, &app->last); /* an INVALID record, all NaN */
+    }
+    return st;
+}
+
+tow_rx_t tow_app_rx(tow_app_t *app, const tow_can_frame_t *f, uint32_t now_ms)
+{
+    tow_rx_t r = TOW_RX_UNKNOWN_ID;
+    if (app != NULL) {
+        r = tow_rx_frame(&app->rx, &app->adv, f, now_ms);
+        if (r != TOW_RX_UNKNOWN_ID) app->input_pending = true; /* bad frames can change the command too */
+    }
+    return r;
+}
+
+static int32_t send(tow_app_t *app, tow_can_frame_t out[TOW_OUT_FRAMES])
+{
+    tow_encode_advisory(&app->last, app->node_id, app->code, out);
+    app->code = (uint8_t)(app->code + 1u);
+    app->last_sent_cmd = app->last.command;
+    app->sets_sent++;
+    return TOW_OUT_FRAMES;
+}
+
+int32_t tow_app_tick(tow_app_t *app, uint32_t now_ms, tow_can_frame_t out[TOW_OUT_FRAMES])
+{
+    int32_t n = 0;
+    if (app != NULL && out != NULL) {
+        if (!app->started) {
+            app->started = true;
+            app->next_due_ms = now_ms;
+        }
+        if ((int32_t)(now_ms - app->next_due_ms) >= 0) {
+            (void)tow_adv_update(&app->adv, now_ms, &app->last);
+            app->last_eval_ms = now_ms;
+            app->input_pending = false;
+            app->next_due_ms += app->period_ms;
+            if ((int32_t)(now_ms - app->next_due_ms) >= 0) app->next_due_ms = now_ms + app->period_ms;
+            n = send(app, out);
+        } else if (app->input_pending && (uint32_t)(now_ms - app->last_eval_ms) >= TOW_APP_MIN_GAP_MS) {
+            (void)tow_adv_update(&app->adv, now_ms, &app->last);
+            app->last_eval_ms = now_ms;
+            app->input_pending = false;
+            if (app->last.command != app->last_sent_cmd) {
+                n = send(app, out);
+                app->sets_on_change++;
+            }
+        } else {
+            n = 0;
+        }
+    }
+    return n;
+}
+
+uint32_t tow_app_ms_to_next(const tow_app_t *app, uint32_t now_ms)
+{
+    uint32_t ms = 0u;
+    if (app != NULL && app->started && (int32_t)(app->next_due_ms - now_ms) > 0) {
+        ms = app->next_due_ms - now_ms;
+    }
+    return ms;
+}

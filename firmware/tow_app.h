@@ -1,0 +1,53 @@
+/* tow_app.h - frames in, advisory sets out: what the daemon, the replay and
+ * the target self-test share, so that the same timed frames give the same
+ * advisories everywhere.
+ *
+ * Schedule: the first tow_app_tick evaluates and sends; then one set every
+ * period_ms = round(1000 / rate_hz) ms of the caller's clock (a caller that
+ * falls a whole period behind resumes from now, it does not burst). Between
+ * those, an input frame makes the next tick evaluate (at most every
+ * TOW_APP_MIN_GAP_MS) and send only if the command changed: SPEC 4's "and
+ * whenever inputs change the command".
+ */
+#ifndef TOW_APP_H
+#define TOW_APP_H
+
+#include "tow_advisor.h"
+#include "tow_frames.h"
+#include "tow_port.h"
+
+#define TOW_APP_MIN_GAP_MS 20u
+
+typedef struct {
+    tow_adv_t adv;
+    tow_rx_state_t rx;
+    uint8_t node_id;
+    uint8_t code;          /* message code of the next set */
+    uint32_t period_ms;
+    uint32_t next_due_ms;
+    uint32_t last_eval_ms;
+    bool started, input_pending;
+    tow_cmd_t last_sent_cmd;
+    uint32_t sets_sent;    /* sets on schedule + on command change */
+    uint32_t sets_on_change;
+    tow_advisory_t last;   /* the latest evaluation */
+} tow_app_t;
+
+/* tow_app_init: as tow_adv_init (TOW_ERR_CONFIG with *err on a bad config;
+ * the app then sends INVALID sets). node_id goes into byte 0 of each frame. */
+tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_id,
+                          tow_cfg_err_t *err);
+
+/* tow_app_rx: one received frame at now_ms; see tow_rx_frame for results. */
+tow_rx_t tow_app_rx(tow_app_t *app, const tow_can_frame_t *f, uint32_t now_ms);
+
+/* tow_app_tick
+ * Call after every received frame and whenever the time to the next set
+ * (tow_app_ms_to_next) has passed. Returns the number of frames written to
+ * out: 0, or TOW_OUT_FRAMES for a set (app->last holds its evaluation). */
+int32_t tow_app_tick(tow_app_t *app, uint32_t now_ms, tow_can_frame_t out[TOW_OUT_FRAMES]);
+
+/* ms until the next scheduled set (0 if due, or before the first tick) */
+uint32_t tow_app_ms_to_next(const tow_app_t *app, uint32_t now_ms);
+
+#endif

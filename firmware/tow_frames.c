@@ -1,0 +1,128 @@
+/* tow_frames.c - CANaerospace frames (see tow_frames.h). */
+#include "tow_frames.h"
+
+void tow_rx_init(tow_rx_state_t *rx)
+{
+    int32_t i;
+    if (rx != NULL) {
+        for (i = 0; i < TOW_IN_COUNT; ++i) {
+            rx->last_code[i] = 0u;
+            rx->seen[i] = false;
+        }
+        for (i = 0; i < TOW_RX_COUNT; ++i) rx->count[i] = 0u;
+        rx->gaps = 0u;
+    }
+}
+
+bool tow_frame_input(uint32_t id, tow_input_t *which)
+{
+    bool ok = true;
+    switch (id) {
+    case TOW_ID_TAS: *which = TOW_IN_TAS; break;
+    case TOW_ID_SAT: *which = TOW_IN_SAT; break;
+    case TOW_ID_P_STATIC: *which = TOW_IN_P_STATIC; break;
+    case TOW_ID_RADIO_HEIGHT: *which = TOW_IN_RADIO_HEIGHT; break;
+    case TOW_ID_CABLE: *which = TOW_IN_CABLE; break;
+    case TOW_ID_TENSION: *which = TOW_IN_TENSION; break;
+    case TOW_ID_PAYOUT_RATE: *which = TOW_IN_PAYOUT_RATE; break;
+    default: ok = false; break;
+    }
+    return ok;
+}
+
+static uint32_t be32(const uint8_t *p)
+{
+    return ((uint32_t)p[0] << 24) | ((uint32_t)p[1] << 16) | ((uint32_t)p[2] << 8) | (uint32_t)p[3];
+}
+
+static void put_be32(uint8_t *p, uint32_t v)
+{
+    p[0] = (uint8_t)(v >> 24);
+    p[1] = (uint8_t)(v >> 16);
+    p[2] = (uint8_t)(v >> 8);
+    p[3] = (uint8_t)v;
+}
+
+/* float <-> bits through a union: defined in C99 (6.5.2.3 note 82) */
+typedef union {
+    float f;
+    uint32_t u;
+} f32_bits_t;
+
+float tow_decode_float(const tow_can_frame_t *f)
+{
+    f32_bits_t b;
+    b.u = be32(&f->data[4]);
+    return b.f;
+}
+
+uint32_t tow_decode_ulong(const tow_can_frame_t *f)
+{
+    return be32(&f->data[4]);
+}
+
+tow_rx_t tow_rx_frame(tow_rx_state_t *rx, tow_adv_t *a, const tow_can_frame_t *f, uint32_t t_ms)
+{
+    tow_rx_t r = TOW_RX_OK;
+    tow_input_t which = TOW_IN_TAS;
+    if (rx == NULL || a == NULL || f == NULL) {
+        r = TOW_RX_UNKNOWN_ID;
+    } else if (!tow_frame_input(f->id, &which)) {
+        r = TOW_RX_UNKNOWN_ID;
+    } else if (f->dlc != 8u) {
+        r = TOW_RX_BAD_DLC;
+    } else if (f->data[1] != TOW_CA_FLOAT) {
+        r = TOW_RX_BAD_TYPE;
+    } else if (f->data[2] != 0u) {
+        r = TOW_RX_BAD_SERVICE;
+    } else if (rx->seen[which] && f->data[3] == rx->last_code[which]) {
+        r = TOW_RX_REPEAT;
+    } else {
+        const float v = tow_decode_float(f);
+        if (rx->seen[which] && f->data[3] != (uint8_t)(rx->last_code[which] + 1u)) {
+            rx->gaps += (uint32_t)(uint8_t)(f->data[3] - rx->last_code[which] - 1u);
+        }
+        rx->seen[which] = true;
+        rx->last_code[which] = f->data[3];
+        if (!tow_finite(v)) {
+            r = TOW_RX_NOT_FINITE;
+            (void)tow_adv_set_input(a, which, v, t_ms); /* the advisor counts and flags it */
+        } else if (tow_adv_set_input(a, which, v, t_ms) != TOW_OK) {
+            r = TOW_RX_RANGE;
+        }
+    }
+    if (rx != NULL) rx->count[r]++;
+    return r;
+}
+
+void tow_encode_float(tow_can_frame_t *f, uint32_t id, uint8_t node, uint8_t code, float v)
+{
+    f32_bits_t b;
+    b.f = v;
+    tow_encode_ulong(f, id, node, code, b.u);
+    f->data[1] = TOW_CA_FLOAT;
+}
+
+void tow_encode_ulong(tow_can_frame_t *f, uint32_t id, uint8_t node, uint8_t code, uint32_t v)
+{
+    f->id = id;
+    f->dlc = 8u;
+    f->data[0] = node;
+    f->data[1] = TOW_CA_ULONG;
+    f->data[2] = 0u;
+    f->data[3] = code;
+    put_be32(&f->data[4], v);
+}
+
+void tow_encode_advisory(const tow_advisory_t *adv, uint8_t node, uint8_t code,
+                         tow_can_frame_t out[TOW_OUT_FRAMES])
+{
+    tow_encode_float(&out[0], TOW_ID_S_MIN, node, code, adv->s_min_m);
+    tow_encode_float(&out[1], TOW_ID_S_MAX, node, code, adv->s_max_m);
+    tow_encode_float(&out[2], TOW_ID_MARGIN, node, code, adv->margin);
+    tow_encode_ulong(&out[3], TOW_ID_STATUS, node, code,
+                     (uint32_t)adv->command | ((adv->flags & 0xFFFFFFu) << 8));
+    tow_encode_float(&out[4], TOW_ID_V_MIN, node, code, adv->v_min_mps);
+    tow_encode_float(&out[5], TOW_ID_P_B, node, code, adv->p_b_s);
+    tow_encode_float(&out[6], TOW_ID_P_A, node, code, adv->p_a_s);
+}

@@ -1,0 +1,89 @@
+/* tow_frames.h - CANaerospace v1.7 encode/decode of the SPEC 4 frames.
+ *
+ * Every frame: 11-bit id, DLC 8: [0] node-ID, [1] data type, [2] service
+ * code (normal operation data: 0 = value OK), [3] message code (+1 per
+ * message of that id, wraps 255 -> 0), [4..7] value, big-endian.
+ * Pure: no OS, no clock; the caller passes frames in and out.
+ */
+#ifndef TOW_FRAMES_H
+#define TOW_FRAMES_H
+
+#include "tow_advisor.h"
+#include "tow_port.h"
+
+/* A classic CAN frame as the core sees it (the HAL converts). */
+typedef struct {
+    uint32_t id;     /* 11-bit identifier */
+    uint8_t dlc;     /* 0..8 */
+    uint8_t data[8];
+} tow_can_frame_t;
+
+/* CANaerospace data types used here */
+#define TOW_CA_FLOAT 2u
+#define TOW_CA_ULONG 4u
+
+/* Input identifiers (SPEC 4) */
+#define TOW_ID_TAS 316u
+#define TOW_ID_SAT 324u
+#define TOW_ID_P_STATIC 326u
+#define TOW_ID_RADIO_HEIGHT 1070u
+#define TOW_ID_CABLE 1800u
+#define TOW_ID_TENSION 1801u
+#define TOW_ID_PAYOUT_RATE 1802u
+/* Output identifiers: one advisory set, one message code */
+#define TOW_ID_S_MIN 200u
+#define TOW_ID_S_MAX 201u
+#define TOW_ID_MARGIN 202u
+#define TOW_ID_STATUS 203u /* ULONG: command | flags << 8 */
+#define TOW_ID_V_MIN 204u
+#define TOW_ID_P_B 205u
+#define TOW_ID_P_A 206u
+#define TOW_OUT_FRAMES 7
+
+/* Decoder results, one per reason a frame is not used. */
+typedef enum {
+    TOW_RX_OK = 0,        /* value handed to the advisor */
+    TOW_RX_UNKNOWN_ID,    /* not an input id: ignored, counted */
+    TOW_RX_BAD_DLC,       /* DLC != 8 */
+    TOW_RX_BAD_TYPE,      /* data type != FLOAT */
+    TOW_RX_BAD_SERVICE,   /* service code != 0: the sender says the value is not OK */
+    TOW_RX_REPEAT,        /* message code equal to the last one: duplicate, dropped */
+    TOW_RX_NOT_FINITE,    /* NaN or Inf */
+    TOW_RX_RANGE,         /* the advisor refused the value (out of range) */
+    TOW_RX_COUNT
+} tow_rx_t;
+
+/* Per-input sequence state and counters. */
+typedef struct {
+    uint8_t last_code[TOW_IN_COUNT];
+    bool seen[TOW_IN_COUNT];
+    uint32_t count[TOW_RX_COUNT]; /* frames by result */
+    uint32_t gaps;                /* message codes skipped (frames lost upstream) */
+} tow_rx_state_t;
+
+void tow_rx_init(tow_rx_state_t *rx);
+
+/* tow_frame_input: input id -> advisor input; returns false for other ids. */
+bool tow_frame_input(uint32_t id, tow_input_t *which);
+
+/* tow_rx_frame
+ * Decodes f and, if it is a good input frame, hands the value to a at t_ms.
+ * A gap in the message code (lost frames) is counted in rx->gaps and the
+ * frame is used. Every result is counted in rx->count. O(1). */
+tow_rx_t tow_rx_frame(tow_rx_state_t *rx, tow_adv_t *a, const tow_can_frame_t *f, uint32_t t_ms);
+
+/* tow_encode_float / tow_encode_ulong: one frame of the layout above. */
+void tow_encode_float(tow_can_frame_t *f, uint32_t id, uint8_t node, uint8_t code, float v);
+void tow_encode_ulong(tow_can_frame_t *f, uint32_t id, uint8_t node, uint8_t code, uint32_t v);
+
+/* tow_decode_value: the value bytes as float / uint32 (no checks). */
+float tow_decode_float(const tow_can_frame_t *f);
+uint32_t tow_decode_ulong(const tow_can_frame_t *f);
+
+/* tow_encode_advisory: the seven output frames of one evaluation, all with
+ * message code `code`, in id order 200..206. NaN values (a limit that does
+ * not exist) are sent as NaN. */
+void tow_encode_advisory(const tow_advisory_t *adv, uint8_t node, uint8_t code,
+                         tow_can_frame_t out[TOW_OUT_FRAMES]);
+
+#endif

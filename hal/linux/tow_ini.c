@@ -1,0 +1,255 @@
+/* tow_ini.c - INI loader (see tow_ini.h). */
+#include "tow_ini.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef enum { K_FLOAT, K_BOOL } ktype_t;
+
+typedef struct {
+    const char *section, *key;
+    size_t off;
+    ktype_t type;
+    int required;
+} key_t_;
+
+#define OFF(f) offsetof(tow_config_t, f)
+static const key_t_ keys[] = {
+    {"body", "mass_kg", OFF(mass_kg), K_FLOAT, 1},
+    {"body", "pitch_inertia_kgm2", OFF(pitch_inertia_kgm2), K_FLOAT, 1},
+    {"body", "ref_area_m2", OFF(ref_area_m2), K_FLOAT, 1},
+    {"body", "ref_length_m", OFF(ref_length_m), K_FLOAT, 1},
+    {"body", "cd", OFF(cd), K_FLOAT, 1},
+    {"body", "czw", OFF(czw), K_FLOAT, 1},
+    {"body", "cma", OFF(cma), K_FLOAT, 1},
+    {"body", "cmq", OFF(cmq), K_FLOAT, 1},
+    {"wire", "diameter_m", OFF(wire_diameter_m), K_FLOAT, 1},
+    {"wire", "cd_normal", OFF(wire_cd_normal), K_FLOAT, 1},
+    {"wire", "mass_per_m_kg", OFF(wire_mass_per_m_kg), K_FLOAT, 1},
+    {"wire", "working_load_n", OFF(wire_working_load_n), K_FLOAT, 1},
+    {"limits", "drum_length_m", OFF(drum_length_m), K_FLOAT, 1},
+    {"limits", "min_length_m", OFF(min_length_m), K_FLOAT, 1},
+    {"limits", "ground_clearance_m", OFF(ground_clearance_m), K_FLOAT, 1},
+    {"limits", "light_wire_fraction", OFF(light_wire_fraction), K_FLOAT, 1},
+    {"advisor", "margin", OFF(margin), K_FLOAT, 1},
+    {"advisor", "rate_hz", OFF(rate_hz), K_FLOAT, 1},
+    {"advisor", "stale_ms", OFF(stale_ms), K_FLOAT, 1},
+    {"advisor", "hysteresis_m", OFF(hysteresis_m), K_FLOAT, 1},
+    {"advisor", "allow_isa", OFF(allow_isa), K_BOOL, 0},
+    {"advisor", "tas_min_mps", OFF(tas_min_mps), K_FLOAT, 0},
+    {"advisor", "tas_max_mps", OFF(tas_max_mps), K_FLOAT, 0},
+};
+#define NKEYS (sizeof keys / sizeof keys[0])
+
+/* the key each validation error is about (by offset) */
+static const struct {
+    tow_cfg_err_t err;
+    size_t off;
+} err_key[] = {
+    {TOW_CFG_MASS, OFF(mass_kg)},
+    {TOW_CFG_INERTIA, OFF(pitch_inertia_kgm2)},
+    {TOW_CFG_REF_AREA, OFF(ref_area_m2)},
+    {TOW_CFG_REF_LENGTH, OFF(ref_length_m)},
+    {TOW_CFG_CD, OFF(cd)},
+    {TOW_CFG_CZW, OFF(czw)},
+    {TOW_CFG_CMA_UNSTABLE, OFF(cma)},
+    {TOW_CFG_CMQ, OFF(cmq)},
+    {TOW_CFG_DIAMETER, OFF(wire_diameter_m)},
+    {TOW_CFG_CD_NORMAL, OFF(wire_cd_normal)},
+    {TOW_CFG_WIRE_MASS, OFF(wire_mass_per_m_kg)},
+    {TOW_CFG_WORKING_LOAD, OFF(wire_working_load_n)},
+    {TOW_CFG_DRUM, OFF(drum_length_m)},
+    {TOW_CFG_MIN_LENGTH, OFF(min_length_m)},
+    {TOW_CFG_CLEARANCE, OFF(ground_clearance_m)},
+    {TOW_CFG_LIGHT_WIRE, OFF(light_wire_fraction)},
+    {TOW_CFG_MARGIN, OFF(margin)},
+    {TOW_CFG_RATE, OFF(rate_hz)},
+    {TOW_CFG_STALE, OFF(stale_ms)},
+    {TOW_CFG_HYSTERESIS, OFF(hysteresis_m)},
+    {TOW_CFG_TAS_RANGE, OFF(tas_max_mps)},
+};
+
+static char *trim(char *s)
+{
+    char *e;
+    while (*s && isspace((unsigned char)*s)) ++s;
+    e = s + strlen(s);
+    while (e > s && isspace((unsigned char)e[-1])) *--e = '\0';
+    return s;
+}
+
+/* cut a comment that starts after whitespace (or at the start) */
+static void cut_comment(char *s)
+{
+    for (char *p = s; *p; ++p) {
+        if ((*p == ';' || *p == '#') && (p == s || isspace((unsigned char)p[-1]))) {
+            *p = '\0';
+            return;
+        }
+    }
+}
+
+static int parse_float(const char *v, float *out)
+{
+    char *end;
+    errno = 0;
+    double d = strtod(v, &end);
+    if (end == v || *trim(end) != '\0') return -1;
+    if (errno == ERANGE || !isfinite(d) || fabs(d) > 3.0e38) return -2;
+    *out = (float)d;
+    return 0;
+}
+
+static int parse_bool(const char *v, bool *out)
+{
+    if (!strcmp(v, "true") || !strcmp(v, "yes") || !strcmp(v, "1")) {
+        *out = true;
+    } else if (!strcmp(v, "false") || !strcmp(v, "no") || !strcmp(v, "0")) {
+        *out = false;
+    } else {
+        return -1;
+    }
+    return 0;
+}
+
+int tow_ini_parse(FILE *f, const char *name, tow_config_t *cfg, char *err, size_t errlen)
+{
+    char line[TOW_INI_LINE_MAX + 2];
+    char section[32] = "";
+    int lineno = 0, set_line[NKEYS];
+    int rc = 0;
+    tow_config_defaults(cfg);
+    for (size_t i = 0; i < NKEYS; ++i) set_line[i] = 0;
+    err[0] = '\0';
+    while (rc == 0 && fgets(line, sizeof line, f) != NULL) {
+        ++lineno;
+        size_t len = strlen(line);
+        if (len > TOW_INI_LINE_MAX || (len == sizeof line - 1 && line[len - 1] != '\n')) {
+            snprintf(err, errlen, "%s:%d: line longer than %d characters", name, lineno, TOW_INI_LINE_MAX);
+            rc = -1;
+            break;
+        }
+        if (memchr(line, '\0', len) != NULL && strlen(line) != len) {
+            snprintf(err, errlen, "%s:%d: NUL byte in line", name, lineno);
+            rc = -1;
+            break;
+        }
+        cut_comment(line);
+        char *s = trim(line);
+        if (*s == '\0') continue;
+        if (*s == '[') {
+            char *close = strchr(s, ']');
+            if (close == NULL || *trim(close + 1) != '\0') {
+                snprintf(err, errlen, "%s:%d: malformed section header '%s'", name, lineno, s);
+                rc = -1;
+                break;
+            }
+            *close = '\0';
+            char *sec = trim(s + 1);
+            int known = 0;
+            for (size_t i = 0; i < NKEYS; ++i) known |= !strcmp(keys[i].section, sec);
+            if (!known || strlen(sec) >= sizeof section) {
+                snprintf(err, errlen, "%s:%d: [%.31s]: unknown section (body, wire, limits, advisor)", name,
+                         lineno, sec);
+                rc = -1;
+                break;
+            }
+            strcpy(section, sec);
+            continue;
+        }
+        char *eq = strchr(s, '=');
+        if (eq == NULL) {
+            snprintf(err, errlen, "%s:%d: expected 'key = value', got '%.60s'", name, lineno, s);
+            rc = -1;
+            break;
+        }
+        *eq = '\0';
+        char *key = trim(s), *val = trim(eq + 1);
+        if (section[0] == '\0') {
+            snprintf(err, errlen, "%s:%d: %.60s: key outside any [section]", name, lineno, key);
+            rc = -1;
+            break;
+        }
+        size_t k = NKEYS;
+        for (size_t i = 0; i < NKEYS; ++i)
+            if (!strcmp(keys[i].section, section) && !strcmp(keys[i].key, key)) k = i;
+        if (k == NKEYS) {
+            snprintf(err, errlen, "%s:%d: [%s] %.60s: unknown key", name, lineno, section, key);
+            rc = -1;
+            break;
+        }
+        if (set_line[k]) {
+            snprintf(err, errlen, "%s:%d: [%s] %s: given twice (first on line %d)", name, lineno, section,
+                     key, set_line[k]);
+            rc = -1;
+            break;
+        }
+        if (*val == '\0') {
+            snprintf(err, errlen, "%s:%d: [%s] %s: no value", name, lineno, section, key);
+            rc = -1;
+            break;
+        }
+        if (keys[k].type == K_BOOL) {
+            bool b;
+            if (parse_bool(val, &b) != 0) {
+                snprintf(err, errlen, "%s:%d: [%s] %s: '%.40s' is not true or false", name, lineno, section,
+                         key, val);
+                rc = -1;
+                break;
+            }
+            memcpy((char *)cfg + keys[k].off, &b, sizeof b);
+        } else {
+            float v;
+            int pr = parse_float(val, &v);
+            if (pr != 0) {
+                snprintf(err, errlen, "%s:%d: [%s] %s: '%.40s' is not a %s", name, lineno, section, key, val,
+                         pr == -1 ? "number" : "finite number in float range");
+                rc = -1;
+                break;
+            }
+            memcpy((char *)cfg + keys[k].off, &v, sizeof v);
+        }
+        set_line[k] = lineno;
+    }
+    if (rc == 0 && ferror(f)) {
+        snprintf(err, errlen, "%s:%d: read error", name, lineno);
+        rc = -1;
+    }
+    for (size_t i = 0; rc == 0 && i < NKEYS; ++i) {
+        if (keys[i].required && !set_line[i]) {
+            snprintf(err, errlen, "%s:0: [%s] %s: missing", name, keys[i].section, keys[i].key);
+            rc = -1;
+        }
+    }
+    if (rc == 0) {
+        tow_cfg_err_t e = tow_config_validate(cfg);
+        if (e != TOW_CFG_OK) {
+            size_t k = 0;
+            for (size_t j = 0; j < sizeof err_key / sizeof err_key[0]; ++j) {
+                if (err_key[j].err != e) continue;
+                for (size_t i = 0; i < NKEYS; ++i)
+                    if (keys[i].off == err_key[j].off) k = i;
+            }
+            snprintf(err, errlen, "%s:%d: [%s] %s: %s", name, set_line[k], keys[k].section, keys[k].key,
+                     tow_config_error_text(e));
+            rc = -1;
+        }
+    }
+    return rc;
+}
+
+int tow_ini_load(const char *path, tow_config_t *cfg, char *err, size_t errlen)
+{
+    FILE *f = fopen(path, "r");
+    if (f == NULL) {
+        snprintf(err, errlen, "%s:0: cannot open: %s", path, strerror(errno));
+        return -1;
+    }
+    int rc = tow_ini_parse(f, path, cfg, err, errlen);
+    fclose(f);
+    return rc;
+}

@@ -1,0 +1,29 @@
+/* tow_ini.h - the INI configuration file (SPEC 5) into a tow_config_t.
+ *
+ * Format: [section] headers; "key = value" lines; ';' or '#' start a
+ * comment (a whole line, or after the value); blank lines ignored; SI
+ * units. Every key of SPEC 5 is required; optional keys have the defaults
+ * of tow_config_defaults. Errors are refused, never guessed: unknown
+ * section or key, a key given twice, a value that is not a finite number
+ * (or not true/false for a flag), a line over TOW_INI_LINE_MAX, a key
+ * outside any section, a missing key, and every tow_config_validate error,
+ * reported against the key and line that set the value.
+ * Fixed buffers only (one line buffer on the stack), no allocation.
+ */
+#ifndef TOW_INI_H
+#define TOW_INI_H
+
+#include <stdio.h>
+
+#include "tow_config.h"
+
+#define TOW_INI_LINE_MAX 256
+
+/* tow_ini_load / tow_ini_parse
+ * Fill *cfg from the file at path (or the open stream f, named name in
+ * messages). Return 0, or -1 with "NAME:LINE: [section] key: what" in
+ * err (NUL-terminated, at most errlen bytes; LINE is 0 for a missing key). */
+int tow_ini_load(const char *path, tow_config_t *cfg, char *err, size_t errlen);
+int tow_ini_parse(FILE *f, const char *name, tow_config_t *cfg, char *err, size_t errlen);
+
+#endif

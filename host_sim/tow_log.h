@@ -1,0 +1,60 @@
+/* tow_log.h - flight-log readers (candump -l / canplayer format and the
+ * header-named CSV of SPEC 5) and the advisory CSV writer.
+ *
+ * candump line: "(SECONDS.USEC) IFACE ID#DATA", ID 3 hex digits (11-bit)
+ * or 8 (29-bit), DATA 0-8 hex byte pairs, '.' separators allowed; "ID#R"
+ * (remote) and "ID##F..." (CAN FD) are valid lines but not frames of ours.
+ * CSV: a header naming columns; t_s, cable_m and tas_mps are required;
+ * p_static_hpa, sat_k, radio_height_m, tension_n, payout_rate_mps
+ * optional; an empty cell means "no new value"; unknown columns are an error.
+ */
+#ifndef TOW_LOG_H
+#define TOW_LOG_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "tow_advisor.h"
+#include "tow_frames.h"
+
+typedef enum {
+    TOW_CD_FRAME = 0, /* a classic 11-bit data frame in *f */
+    TOW_CD_OTHER = 1, /* well-formed but not ours: 29-bit, RTR, FD, error frame */
+    TOW_CD_BAD = -1   /* malformed: why[] says what */
+} tow_cd_t;
+
+/* tow_log_parse_candump: one line (with or without '\n'). */
+tow_cd_t tow_log_parse_candump(const char *line, uint64_t *t_us, tow_can_frame_t *f, char *why,
+                               size_t whylen);
+
+/* CSV columns */
+typedef enum { C_T, C_CABLE, C_TAS, C_P, C_SAT, C_RADIO, C_TENSION, C_RATE, C_COUNT } tow_csv_col_t;
+
+typedef struct {
+    int index[C_COUNT]; /* column position of each quantity, -1 if absent */
+    int ncols;
+} tow_csv_header_t;
+
+typedef struct {
+    double t_s;
+    float v[C_COUNT]; /* NaN where the cell is empty */
+} tow_csv_row_t;
+
+/* tow_log_csv_header: parse the header line; -1 with why on unknown,
+ * duplicate or missing required columns. */
+int tow_log_csv_header(const char *line, tow_csv_header_t *h, char *why, size_t whylen);
+/* tow_log_csv_row: parse a data line; -1 with why on a wrong column count,
+ * a cell that is not a number, a missing t_s, non-finite values. */
+int tow_log_csv_row(const char *line, const tow_csv_header_t *h, tow_csv_row_t *r, char *why,
+                    size_t whylen);
+
+/* the advisor input of a CSV column (C_T has none) */
+tow_input_t tow_log_csv_input(tow_csv_col_t c);
+
+/* The advisory CSV (SPEC 5): header and one row. */
+void tow_log_write_header(FILE *out);
+void tow_log_write_row(FILE *out, double t_s, const tow_advisory_t *a);
+
+#endif

@@ -1,0 +1,32 @@
+#!/bin/sh
+# Configuration errors name the file, the line and the key.
+B=${1:-build}
+t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
+n=0
+try() { # description, sed expression applied to the example, expected text
+    n=$((n + 1))
+    sed "$2" examples/sortie.ini > "$t/c$n.ini"
+    out=$("$B/bin/towreplay" --config "$t/c$n.ini" /dev/null 2>&1); rc=$?
+    [ $rc -eq 3 ] || { echo "$1: exit $rc, want 3"; exit 1; }
+    printf '%s\n' "$out" | grep -qF "$3" || { echo "$1: want '$3', got: $out"; exit 1; }
+}
+try "negative mass" 's/^mass_kg = 20/mass_kg = -20/' "c1.ini:6: [body] mass_kg: mass_kg must be > 0"
+try "unstable body" 's/^cma = -0.54.*/cma = 0.2/' "c2.ini:12: [body] cma: cma must be < 0 (cma >= 0: body is statically unstable)"
+try "zero diameter" 's/^diameter_m = 0.003/diameter_m = 0/' "c3.ini:16: [wire] diameter_m: diameter_m must be > 0"
+try "negative margin" 's/^margin = 0.1 .*/margin = -0.1/' "[advisor] margin: margin must be in [0, 10]"
+try "unknown key" 's/^cd = 0.34.*/cdd = 0.34/' "c5.ini:10: [body] cdd: unknown key"
+try "unknown section" 's/^\[wire\]/[wires]/' "c6.ini:15: [wires]: unknown section"
+try "not a number" 's/^czw = 3.4.*/czw = 3,4/' "c7.ini:11: [body] czw: '3,4' is not a number"
+try "nan" 's/^czw = 3.4.*/czw = nan/' "[body] czw: 'nan' is not a finite number"
+try "huge" 's/^czw = 3.4.*/czw = 1e99/' "[body] czw: '1e99' is not a finite number in float range"
+try "missing key" '/^cmq/d' "c10.ini:0: [body] cmq: missing"
+try "duplicate key" 's/^cd = 0.34.*/cd = 0.34\ncd = 0.35/' "c11.ini:11: [body] cd: given twice (first on line 10)"
+try "no value" 's/^cd = 0.34.*/cd =/' "[body] cd: no value"
+try "no equals" 's/^cd = 0.34.*/cd 0.34/' "c13.ini:10: expected 'key = value'"
+try "bad bool" 's/^\[advisor\]/[advisor]\nallow_isa = maybe/' "[advisor] allow_isa: 'maybe' is not true or false"
+try "min over drum" 's/^min_length_m = 10/min_length_m = 500/' "[limits] min_length_m: min_length_m must be >= 0 and below drum_length_m"
+try "zero rate" 's/^rate_hz = 10/rate_hz = 0/' "[advisor] rate_hz: rate_hz must be in (0, 1000]"
+printf 'mass_kg = 20\n' > "$t/o.ini"
+out=$("$B/bin/towreplay" --config "$t/o.ini" /dev/null 2>&1)
+printf '%s' "$out" | grep -qF "o.ini:1: mass_kg: key outside any [section]" || { echo "outside section: $out"; exit 1; }
+echo "$n bad configurations refused with file:line [section] key"
