@@ -37,10 +37,10 @@ printf 't_s,cable_m,speed\n' > "$t/h.csv"
 "$R" --config examples/sortie.ini "$t/h.csv" >/dev/null 2> "$t/e3"; [ $? -eq 1 ] && grep -qF "h.csv:1: unknown column 'speed'" "$t/e3" || { cat "$t/e3"; exit 1; }
 printf 't_s,cable_m\n' > "$t/h2.csv"
 "$R" --config examples/sortie.ini "$t/h2.csv" >/dev/null 2> "$t/e4"; grep -qF "required column 'tas_mps' missing" "$t/e4" || { cat "$t/e4"; exit 1; }
-printf 't_s,cable_m,tas_mps\n0,10,40\n0.1,abc,40\n0.2,10\n0.3,10,nan\n0.05,10,40\n0.4,10,40\n' > "$t/c.csv"
+printf 't_s,cable_m,tas_mps\n0,10,40\n0.1,abc,40\n0.2,10\n0.3,10,nan\n0.4,10,40\n0.05,10,40\n' > "$t/c.csv"
 "$R" --config examples/sortie.ini -o "$t/o2.csv" "$t/c.csv" 2> "$t/e5" || { cat "$t/e5"; exit 1; }
 for want in "c.csv:3: cable_m: 'abc' is not a number" "c.csv:4: 2 cells, the header has 3" \
-            "c.csv:5: tas_mps: 'nan' is not finite" "c.csv:6: t_s goes backwards" "malformed and skipped 4"; do
+            "c.csv:5: tas_mps: 'nan' is not finite" "c.csv:7: t_s goes backwards" "malformed and skipped 4"; do
     grep -qF "$want" "$t/e5" || { echo "missing: $want"; cat "$t/e5"; exit 1; }
 done
 [ "$(wc -l < "$t/o2.csv")" -eq 3 ] || { echo "want 2 advisory rows"; cat "$t/o2.csv"; exit 1; }
