@@ -9,7 +9,7 @@
 CC      ?= gcc
 BUILD   := build
 FW_STRICT := -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror
-CFLAGS_FW := $(FW_STRICT) -O2 -g
+CFLAGS_FW := $(FW_STRICT) -O2 -g -fno-math-errno
 CFLAGS_HOST := -std=gnu11 -Wall -Wextra -Wshadow -Werror -O2 -g
 SAN     := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 INC     := -Ifirmware -Ihost_sim -Ihal
@@ -29,7 +29,7 @@ HOST_LIB_SRC := host_sim/tow_log.c hal/linux/tow_ini.c
 HOST_LIB_OBJ := $(HOST_LIB_SRC:%.c=$(BUILD)/%.o)
 BINS := $(BUILD)/bin/towgen $(BUILD)/bin/towreplay $(BUILD)/bin/towsim
 
-.PHONY: all test tables check-tables bench clean purity deps run example-log
+.PHONY: all test tables check-tables bench clean purity deps run example-log firmware size stack
 all: $(FW_LIB) $(BINS) $(TEST_BINS)
 
 $(BUILD)/firmware/%.o: firmware/%.c firmware/*.h
@@ -82,7 +82,7 @@ $(BUILD)/tests/%: tests/%.c $(EXACT_OBJ) $(FW_LIB)
 deps:
 	sh tests/install_deps.sh
 
-test: all
+test: all firmware
 	sh tests/run_all.sh $(BUILD)
 
 bench: $(BUILD)/bench/bench_update
@@ -91,6 +91,45 @@ bench: $(BUILD)/bench/bench_update
 $(BUILD)/bench/bench_update: tests/bench_update.c $(EXACT_OBJ) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(INC) $< $(EXACT_OBJ) $(FW_LIB) -lm -o $@
+
+# ---- Cortex-M4F target (issue 5) ----
+ARM_CC  := arm-none-eabi-gcc
+ARM_ARCH := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
+ARM_CFLAGS := $(FW_STRICT) $(ARM_ARCH) -O2 -g -ffunction-sections -fdata-sections \
+              -fno-math-errno -fstack-usage -fcallgraph-info=su
+ARM_LDFLAGS := $(ARM_ARCH) -nostdlib -T linker/cortex_m4f.ld -Wl,--gc-sections -Wl,-Map=$(BUILD)/target/selftest.map
+TGT := $(BUILD)/target
+ARM_FW_OBJ := $(FW_SRC:firmware/%.c=$(TGT)/fw/%.o)
+ARM_HAL_OBJ := $(TGT)/hal/startup.o $(TGT)/hal/semihost.o $(TGT)/hal/selftest.o $(TGT)/hal/libc_min.o \
+               $(TGT)/st_vectors.o
+
+$(TGT)/fw/%.o: firmware/%.c firmware/*.h
+	@mkdir -p $(dir $@)
+	$(ARM_CC) $(ARM_CFLAGS) -Ifirmware -c $< -o $@
+
+$(TGT)/hal/%.o: hal/cortex_m/%.c hal/cortex_m/*.h firmware/*.h
+	@mkdir -p $(dir $@)
+	$(ARM_CC) $(ARM_CFLAGS) -fno-tree-loop-distribute-patterns -Ifirmware -Ihal/cortex_m -c $< -o $@
+
+$(BUILD)/bin/gen_vectors: tests/gen_vectors.c $(FW_LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_HOST) $(INC) $^ -lm -o $@
+
+$(TGT)/st_vectors.c: $(BUILD)/bin/gen_vectors
+	@mkdir -p $(dir $@)
+	$(BUILD)/bin/gen_vectors > $@
+
+$(TGT)/st_vectors.o: $(TGT)/st_vectors.c hal/cortex_m/selftest_vectors.h
+	$(ARM_CC) $(ARM_CFLAGS) -Ifirmware -Ihal/cortex_m -c $< -o $@
+
+$(TGT)/selftest.elf: $(ARM_FW_OBJ) $(ARM_HAL_OBJ) linker/cortex_m4f.ld
+	$(ARM_CC) $(ARM_LDFLAGS) $(ARM_FW_OBJ) $(ARM_HAL_OBJ) -lgcc -o $@
+
+firmware: $(TGT)/selftest.elf
+	arm-none-eabi-size $<
+
+size stack: $(TGT)/selftest.elf
+	python3 tests/size_report.py $(TGT)
 
 clean:
 	rm -rf $(BUILD)

@@ -1,6 +1,8 @@
 /* tow_advisor.c - from timed inputs to the payout advisory. */
 #include "tow_advisor.h"
 
+#include "tow_math.h"
+
 /* V_min is bracketed within [V0 / span, V0 span] around the closed-form
  * estimate; the estimate is off only by how much the limit in sigma moves
  * with phi between the present and the V_min airspeed (measured: < 4 %). */
@@ -14,7 +16,7 @@ static const char *const cmd_names[TOW_CMD_COUNT] = {"INVALID", "PAY_OUT", "HOLD
 const char *tow_cmd_name(tow_cmd_t c)
 {
     const char *n = cmd_names[0];
-    if ((int)c >= 0 && c < TOW_CMD_COUNT) n = cmd_names[c];
+    if ((unsigned)c < (unsigned)TOW_CMD_COUNT) n = cmd_names[c];
     return n;
 }
 
@@ -100,7 +102,7 @@ static void watch_length(tow_adv_t *a, float len_m, uint32_t t_ms)
 tow_status_t tow_adv_set_input(tow_adv_t *a, tow_input_t which, float value, uint32_t t_ms)
 {
     tow_status_t st = TOW_OK;
-    if (a == NULL || (int)which < 0 || which >= TOW_IN_COUNT) {
+    if (a == NULL || (unsigned)which >= (unsigned)TOW_IN_COUNT) {
         st = TOW_ERR_ARG;
     } else if (!tow_finite(value) || !in_range(&a->cfg, which, value)) {
         st = tow_finite(value) ? TOW_ERR_RANGE : TOW_ERR_ARG;
@@ -155,7 +157,7 @@ static void shape_at_tas(const tow_adv_t *a, const tow_chain_t *ch, float v, flo
     const float qbar = 0.5f * ch->rho_kgm3 * v * v;
     const float r = cfg->wire_cd_normal * cfg->wire_diameter_m * qbar;
     const float d = cfg->cd * qbar * cfg->ref_area_m2;
-    *phi_rad = atanf(d / ch->weight_n);
+    *phi_rad = tow_atan(d / ch->weight_n);
     *sigma = ch->cable_m * r / sqrtf(ch->weight_n * ch->weight_n + d * d);
 }
 

@@ -1,6 +1,8 @@
 /* tow_chain.c - measurements to non-dimensional quantities. */
 #include "tow_chain.h"
 
+#include "tow_math.h"
+
 tow_status_t tow_chain_eval(const tow_config_t *cfg, float cable_m, float tas_mps,
                             float rho_kgm3, tow_chain_t *out)
 {
@@ -26,7 +28,7 @@ tow_status_t tow_chain_eval(const tow_config_t *cfg, float cable_m, float tas_mp
         out->tan_phi = out->drag_n / out->weight_n;
         out->sin_phi = out->drag_n / out->tension_n;
         out->cos_phi = out->weight_n / out->tension_n;
-        out->phi_rad = atanf(out->tan_phi);
+        out->phi_rad = tow_atan(out->tan_phi);
         out->c_m = out->tension_n / out->r_npm;
         out->sigma = cable_m / out->c_m;
         tau2 = m / out->r_npm;

@@ -113,6 +113,6 @@ tow_cfg_err_t tow_config_validate(const tow_config_t *c)
 const char *tow_config_error_text(tow_cfg_err_t err)
 {
     const char *t = "unknown configuration error";
-    if ((int)err >= 0 && err < TOW_CFG_COUNT) t = err_text[err];
+    if ((unsigned)err < (unsigned)TOW_CFG_COUNT) t = err_text[err];
     return t;
 }

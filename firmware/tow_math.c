@@ -1,24 +1,32 @@
-/* tow_math.c - tow_exp (see tow_math.h). */
+/* tow_math.c - elementary functions from exact IEEE operations (see tow_math.h). */
 #include "tow_math.h"
+
+typedef union {
+    float f;
+    uint32_t u;
+} fbits_t;
+
+#define LN2_HI 0.693145752f    /* ln 2 split: hi has 16 significant bits, so n * hi is exact */
+#define LN2_LO 1.42860677e-6f
 
 float tow_exp(float x)
 {
     float r;
-    if (!(x >= -80.0f && x <= 80.0f)) {
-        r = expf(x); /* NaN, +-Inf and extreme arguments: libm's answer */
+    if (x != x) {
+        r = x;
+    } else if (x > 88.7f) {
+        r = INFINITY;
+    } else if (x < -87.3f) {
+        r = 0.0f;
     } else {
-        /* x = n ln2 + f ln2 with |f| <= 1/2; ln2 split hi + lo so the
-         * reduction is exact to float precision (Cody-Waite) */
+        /* x = n ln2 + y, |y| <= ln2 / 2 (Cody-Waite); e^y by Taylor to y^7
+         * (truncation 0.347^8 / 8! = 5e-9) */
         const float t = x * 1.44269504f;
         const int32_t n = (int32_t)(t + ((t >= 0.0f) ? 0.5f : -0.5f));
         const float nf = (float)n;
-        const float y = (x - nf * 0.693145752f) - nf * 1.42860677e-6f; /* |y| <= 0.347 */
-        /* e^y, Taylor to y^7: truncation 0.347^8 / 8! = 5e-9 */
+        const float y = (x - nf * LN2_HI) - nf * LN2_LO;
         float p = 1.0f / 5040.0f;
-        union {
-            float f;
-            uint32_t u;
-        } scale;
+        fbits_t s;
         p = p * y + 1.0f / 720.0f;
         p = p * y + 1.0f / 120.0f;
         p = p * y + 1.0f / 24.0f;
@@ -26,8 +34,145 @@ float tow_exp(float x)
         p = p * y + 0.5f;
         p = p * y + 1.0f;
         p = p * y + 1.0f;
-        scale.u = (uint32_t)(n + 127) << 23; /* 2^n, n in [-116, 116]: a normal float */
-        r = p * scale.f;
+        /* 2^n in two halves: n in [-126, 128] would overflow one exponent field */
+        s.u = (uint32_t)((n / 2) + 127) << 23;
+        r = p * s.f;
+        s.u = (uint32_t)((n - n / 2) + 127) << 23;
+        r = r * s.f;
+    }
+    return r;
+}
+
+/* ln(1 + f) for f in [sqrt(1/2) - 1, sqrt(2) - 1]: with s = f / (2 + f),
+ * ln(1 + f) = 2 atanh(s) = 2 (s + s^3/3 + ... + s^11/11), |s| <= 0.1716:
+ * next term 2 s^13 / 13 = 1.7e-11 */
+static float log1p_core(float f)
+{
+    const float s = f / (2.0f + f);
+    const float z = s * s;
+    float p = 1.0f / 11.0f;
+    p = p * z + 1.0f / 9.0f;
+    p = p * z + 1.0f / 7.0f;
+    p = p * z + 1.0f / 5.0f;
+    p = p * z + 1.0f / 3.0f;
+    p = p * z + 1.0f;
+    return 2.0f * s * p;
+}
+
+float tow_log(float x)
+{
+    float r;
+    if (x != x || x < 0.0f) {
+        r = NAN;
+    } else if (x == 0.0f) {
+        r = -INFINITY;
+    } else if (x == INFINITY) {
+        r = INFINITY;
+    } else {
+        fbits_t b;
+        int32_t e;
+        float scale = 0.0f;
+        b.f = x;
+        if (b.u < 0x00800000u) { /* subnormal: make it normal first */
+            b.f = x * 16777216.0f;
+            scale = -24.0f;
+        }
+        e = (int32_t)(b.u >> 23) - 127;
+        b.u = (b.u & 0x007FFFFFu) | 0x3F800000u; /* mantissa in [1, 2) */
+        if (b.f > 1.41421356f) {
+            b.f *= 0.5f;
+            ++e;
+        }
+        {
+            const float ef = (float)e + scale;
+            r = (ef * LN2_LO + log1p_core(b.f - 1.0f)) + ef * LN2_HI;
+        }
+    }
+    return r;
+}
+
+float tow_log1p(float u)
+{
+    float r;
+    if (u > -0.29289322f && u < 0.41421356f) {
+        r = log1p_core(u); /* 1 + u in [sqrt(1/2), sqrt(2)]: u itself is exact */
+    } else {
+        r = tow_log(1.0f + u);
+    }
+    return r;
+}
+
+float tow_atan(float x)
+{
+    float r;
+    if (x != x) {
+        r = x;
+    } else {
+        const float ax = fabsf(x);
+        float y, base, z, p;
+        /* reduce to |y| <= tan(pi/8) (Cephes): above tan(3 pi/8) use
+         * pi/2 - atan(1/x), above tan(pi/8) use pi/4 + atan((x-1)/(x+1)) */
+        if (ax > 2.41421356f) {
+            y = -1.0f / ax;
+            base = 1.57079633f;
+        } else if (ax > 0.41421356f) {
+            y = (ax - 1.0f) / (ax + 1.0f);
+            base = 0.78539816f;
+        } else {
+            y = ax;
+            base = 0.0f;
+        }
+        z = y * y;
+        /* minimax polynomial of Cephes atanf for |y| <= tan(pi/8) */
+        p = 8.05374449538e-2f;
+        p = p * z - 1.38776856032e-1f;
+        p = p * z + 1.99777106478e-1f;
+        p = p * z - 3.33329491539e-1f;
+        r = base + (p * z * y + y);
+        if (x < 0.0f) r = -r;
+    }
+    return r;
+}
+
+float tow_asinh(float x)
+{
+    float r;
+    if (x != x) {
+        r = x;
+    } else {
+        const float ax = fabsf(x);
+        if (ax > 1.0e18f) {
+            r = tow_log(ax) + 0.693147181f; /* x^2 would overflow: asinh = ln 2x */
+        } else {
+            /* asinh x = ln(1 + x + x^2 / (1 + sqrt(1 + x^2))): no cancellation for small x */
+            const float x2 = ax * ax;
+            r = tow_log1p(ax + x2 / (1.0f + sqrtf(1.0f + x2)));
+        }
+        if (x < 0.0f) r = -r;
+    }
+    return r;
+}
+
+float tow_sinh(float x)
+{
+    float r;
+    if (x != x) {
+        r = x;
+    } else {
+        const float ax = fabsf(x);
+        if (ax < 0.5f) {
+            /* series: the exponentials' difference would cancel; x^11/11! = 1.2e-11 at 0.5 */
+            const float z = ax * ax;
+            float p = 1.0f / 362880.0f;
+            p = p * z + 1.0f / 5040.0f;
+            p = p * z + 1.0f / 120.0f;
+            p = p * z + 1.0f / 6.0f;
+            r = ax + ax * z * p;
+        } else {
+            const float e = tow_exp(ax);
+            r = 0.5f * (e - 1.0f / e);
+        }
+        if (x < 0.0f) r = -r;
     }
     return r;
 }

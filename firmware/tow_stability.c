@@ -443,9 +443,10 @@ tow_status_t tow_lateral_band(const tow_body_nd_t *b, float *beta_lo, float *bet
         *beta_lo = *beta_hi = NAN;
         if (qa > 0.0f && disc > 0.0f) {
             /* stable root formula: no cancellation between -qb and sqrt(disc) */
-            const float qq = -0.5f * (qb + copysignf(sqrtf(disc), qb));
+            const float sq = sqrtf(disc);
+            const float qq = -0.5f * (qb + ((qb < 0.0f) ? -sq : sq));
             const float r1 = qq / qa, r2 = qc / qq;
-            const float g1 = fminf(r1, r2), g2 = fmaxf(r1, r2);
+            const float g1 = (r1 < r2) ? r1 : r2, g2 = (r1 < r2) ? r2 : r1;
             if (g2 > 0.0f) {
                 *beta_lo = 1.0f / g2;
                 *beta_hi = (g1 > 0.0f) ? 1.0f / g1 : INFINITY;

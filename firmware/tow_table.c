@@ -118,7 +118,7 @@ float tow_beta_of_sigma(float tan_phi, float sigma)
 {
     float b = NAN;
     if (tow_finite(tan_phi) && tow_finite(sigma) && sigma > 0.0f) {
-        b = asinhf(sigma + tan_phi) - asinhf(tan_phi);
+        b = tow_asinh(sigma + tan_phi) - tow_asinh(tan_phi);
     }
     return b;
 }
@@ -128,8 +128,8 @@ float tow_sigma_of_beta(float sin_phi, float cos_phi, float beta)
     float s = NAN;
     if (tow_finite(sin_phi) && tow_finite(cos_phi) && tow_finite(beta) && beta >= 0.0f &&
         cos_phi > 0.0f) {
-        const float sh = sinhf(0.5f * beta);
-        s = (sinhf(beta) + 2.0f * sh * sh * sin_phi) / cos_phi;
+        const float sh = tow_sinh(0.5f * beta);
+        s = (tow_sinh(beta) + 2.0f * sh * sh * sin_phi) / cos_phi;
     }
     return s;
 }
@@ -171,7 +171,7 @@ static tow_status_t locate(float phi_rad, float sigma, tow_phi_w_t *pw, int32_t 
         if (st == TOW_OK && sigma > TOW_TBL_SIGMA_HI) st = TOW_ERR_SIGMA_HIGH;
     }
     if (st == TOW_OK) {
-        *col0 = stencil((logf(sigma) - TOW_TBL_U0) * (1.0f / TOW_TBL_DU), TOW_TBL_NU, wu);
+        *col0 = stencil((tow_log(sigma) - TOW_TBL_U0) * (1.0f / TOW_TBL_DU), TOW_TBL_NU, wu);
     }
     return st;
 }

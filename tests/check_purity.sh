@@ -14,6 +14,8 @@ for o in "$B"/firmware/*.o; do
     u=$(nm -u "$o" | awk '{print $NF}' | grep -E '^(malloc|calloc|realloc|free|printf|puts|fprintf|sprintf|putchar|fopen|fwrite|write|abort|exit)$')
     [ -z "$u" ] || { echo "$o references: $u"; bad=1; }
 done
-libm=$(for o in "$B"/firmware/*.o; do nm -u "$o" | awk '{print $NF}'; done | sort -u | tr '\n' ' ')
-echo "undefined symbols of the core objects: $libm"
+ext=$(for o in "$B"/firmware/*.o; do nm -u "$o" | awk '{print $NF}'; done | sort -u | grep -v '^tow_' | tr '\n' ' ')
+# nothing outside the core: no libm either (tow_math.c), so host and target agree bit for bit
+[ -z "$ext" ] || { echo "core objects reference symbols outside firmware/: $ext"; bad=1; }
+[ -n "$ext" ] || echo "core objects reference no symbol outside firmware/ (no libc, no libm)"
 exit $bad

@@ -1,0 +1,47 @@
+/* semihost.c - see semihost.h */
+#include "semihost.h"
+
+static uint32_t sh_call(uint32_t op, const void *arg)
+{
+    register uint32_t r0 __asm__("r0") = op;
+    register const void *r1 __asm__("r1") = arg;
+    __asm__ volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
+    return r0;
+}
+
+void sh_puts(const char *s)
+{
+    (void)sh_call(0x04u, s);
+}
+
+void sh_put_u32(uint32_t v)
+{
+    char buf[12];
+    int i = 11;
+    buf[i] = '\0';
+    do {
+        buf[--i] = (char)('0' + v % 10u);
+        v /= 10u;
+    } while (v != 0u && i > 0);
+    sh_puts(&buf[i]);
+}
+
+void sh_put_hex(uint32_t v)
+{
+    static const char d[] = "0123456789abcdef";
+    char buf[11];
+    buf[0] = '0';
+    buf[1] = 'x';
+    for (int i = 0; i < 8; ++i) buf[2 + i] = d[(v >> (28 - 4 * i)) & 0xFu];
+    buf[10] = '\0';
+    sh_puts(buf);
+}
+
+void sh_exit(int code)
+{
+    /* ADP_Stopped_ApplicationExit with the status as subcode */
+    const uint32_t block[2] = {0x20026u, (uint32_t)code};
+    (void)sh_call(0x20u, block);
+    for (;;) {
+    }
+}

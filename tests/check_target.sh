@@ -1,0 +1,21 @@
+#!/bin/sh
+# Cortex-M4F: the self-test under QEMU (exit status is the verdict), the
+# memory budgets, and the proof that a stray malloc does not link.
+B=${1:-build}
+T=$B/target
+out=$(timeout 300 qemu-system-arm -M mps2-an386 -nographic -semihosting -kernel "$T/selftest.elf" 2>&1); rc=$?
+printf '%s\n' "$out" | sed 's/^/  qemu: /'
+[ $rc -eq 0 ] || { echo "self-test exit status $rc"; exit 1; }
+printf '%s\n' "$out" | grep -q "^[0-9]* passed, 0 failed" || { echo "no clean verdict line"; exit 1; }
+printf '%s\n' "$out" | grep -q "largest difference 0 ulp" || { echo "not bit-exact"; exit 1; }
+python3 tests/size_report.py "$T" --check > "$T/size.txt" || { cat "$T/size.txt"; exit 1; }
+grep -E "code \+ tables|data \+ .bss|deepest" "$T/size.txt" | sed 's/^/  /'
+# a stray malloc must fail the link
+arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -O2 -c tests/stray_malloc.c -o "$T/stray.o" || exit 1
+if arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -nostdlib -T linker/cortex_m4f.ld \
+        "$T/stray.o" "$T"/fw/*.o "$T/hal/startup.o" "$T/hal/semihost.o" "$T/hal/libc_min.o" -lgcc \
+        -o "$T/stray.elf" 2> "$T/stray.err"; then
+    echo "a translation unit calling malloc linked against the target script"; exit 1
+fi
+grep -q "undefined reference to .malloc'" "$T/stray.err" || { cat "$T/stray.err"; exit 1; }
+echo "  stray malloc: link fails with: $(grep -o "undefined reference to .malloc'" "$T/stray.err" | head -1)"
