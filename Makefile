@@ -22,12 +22,12 @@ FW_LIB  := $(BUILD)/libtowfw.a
 EXACT_SRC := host_sim/tx_exact.c host_sim/tx_advise.c
 EXACT_OBJ := $(EXACT_SRC:%.c=$(BUILD)/%.o)
 
-TEST_NAMES := test_paper test_table test_advisor test_config
+TEST_NAMES := test_paper test_table test_advisor test_config test_frames
 TEST_BINS  := $(TEST_NAMES:%=$(BUILD)/tests/%)
 
 HOST_LIB_SRC := host_sim/tow_log.c hal/linux/tow_ini.c
 HOST_LIB_OBJ := $(HOST_LIB_SRC:%.c=$(BUILD)/%.o)
-BINS := $(BUILD)/bin/towgen $(BUILD)/bin/towreplay $(BUILD)/bin/towsim
+BINS := $(BUILD)/bin/towgen $(BUILD)/bin/towreplay $(BUILD)/bin/towsim $(BUILD)/bin/towadvd
 
 .PHONY: all test tables check-tables bench clean purity deps run example-log firmware size stack
 all: $(FW_LIB) $(BINS) $(TEST_BINS)
@@ -43,13 +43,17 @@ $(BUILD)/host_sim/%.o: host_sim/%.c host_sim/*.h firmware/*.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux -c $< -o $@
 
-$(BUILD)/hal/%.o: hal/%.c hal/linux/*.h firmware/*.h
+$(BUILD)/hal/%.o: hal/%.c hal/*.h hal/linux/*.h firmware/*.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux -c $< -o $@
 
 $(BUILD)/bin/towreplay: host_sim/towreplay.c $(HOST_LIB_OBJ) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux $^ -lm -o $@
+
+$(BUILD)/bin/towadvd: hal/linux/towadvd.c hal/linux/hal_socketcan.c hal/tow_loop.c $(BUILD)/hal/linux/tow_ini.o $(FW_LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux $^ -o $@
 
 $(BUILD)/bin/towsim: host_sim/towsim.c $(HOST_LIB_OBJ) $(EXACT_OBJ) $(FW_LIB)
 	@mkdir -p $(dir $@)
@@ -77,6 +81,10 @@ tables: $(BUILD)/bin/towgen
 $(BUILD)/tests/%: tests/%.c $(EXACT_OBJ) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(INC) $< $(EXACT_OBJ) $(FW_LIB) -lcmocka -lm -o $@
+
+$(BUILD)/tests/test_frames: tests/test_frames.c hal/fake/hal_fake.c hal/tow_loop.c $(FW_LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/fake $^ -lcmocka -lm -o $@
 
 # Debian packages the tests need (CI and a fresh machine: .ci/run calls this).
 deps:

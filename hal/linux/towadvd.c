@@ -1,0 +1,159 @@
+/* towadvd - the flight-computer daemon (SPEC 5).
+ *
+ *   towadvd --iface IFACE --config FILE [--node-id N] [--quiet]
+ *
+ * Reads the SPEC 4 input frames from a SocketCAN interface (raw socket,
+ * receive filter on the input ids, error frames on, kernel time stamps),
+ * runs the firmware core (tow_app) and sends the advisory set at the
+ * configured rate and on a change of command. Logs to stderr. Survives the
+ * interface going down (reports it, keeps evaluating, resumes when it is
+ * up), bus errors and bursts; bad frames are counted and never stop it.
+ * SIGUSR1 prints the counters; SIGINT / SIGTERM print them and exit 0.
+ * Exit 1: cannot open the interface; 2: usage; 3: configuration error.
+ * Memory is fixed after start-up: one static tow_app_t, no allocation.
+ */
+#define _GNU_SOURCE
+#include <errno.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "hal_socketcan.h"
+#include "tow_ini.h"
+#include "tow_loop.h"
+
+static volatile sig_atomic_t stop_sig, dump_req;
+static struct timespec t_start;
+
+static void on_signal(int s)
+{
+    if (s == SIGUSR1)
+        dump_req = 1;
+    else
+        stop_sig = s;
+}
+
+static uint32_t mono_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (uint32_t)((t.tv_sec - t_start.tv_sec) * 1000 + (t.tv_nsec - t_start.tv_nsec) / 1000000);
+}
+
+static void logf_(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static void logf_(const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "towadvd %9.3f: ", mono_ms() / 1000.0);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+}
+
+static void dump(const tow_app_t *app, const hal_can_t *can, const tow_loop_stats_t *st, const char *why)
+{
+    const tow_rx_state_t *x = &app->rx;
+    logf_("%s: rx used %u unknown_id %u bad_dlc %u bad_type %u bad_service %u repeat %u nan %u range %u gaps %u;"
+          " sets %u (on change %u) failed %u; driver rx %u tx %u tx_dropped %u overflows %u error_frames %u down %u",
+          why, x->count[TOW_RX_OK], x->count[TOW_RX_UNKNOWN_ID], x->count[TOW_RX_BAD_DLC], x->count[TOW_RX_BAD_TYPE],
+          x->count[TOW_RX_BAD_SERVICE], x->count[TOW_RX_REPEAT], x->count[TOW_RX_NOT_FINITE], x->count[TOW_RX_RANGE],
+          x->gaps, st->sets_sent, app->sets_on_change, st->sets_failed, can->stats.rx_frames, can->stats.tx_frames,
+          can->stats.tx_dropped, can->stats.rx_overflows, can->stats.rx_error_frames, can->stats.down_events);
+}
+
+int main(int argc, char **argv)
+{
+    const char *iface = NULL, *cfgp = NULL;
+    int node = 0x50, quiet = 0;
+    for (int i = 1; i < argc; ++i) {
+        if (!strcmp(argv[i], "--iface") && i + 1 < argc) {
+            iface = argv[++i];
+        } else if (!strcmp(argv[i], "--config") && i + 1 < argc) {
+            cfgp = argv[++i];
+        } else if (!strcmp(argv[i], "--node-id") && i + 1 < argc) {
+            char *e;
+            long v = strtol(argv[++i], &e, 0);
+            if (*e || v < 0 || v > 255) {
+                fprintf(stderr, "towadvd: --node-id must be 0..255\n");
+                return 2;
+            }
+            node = (int)v;
+        } else if (!strcmp(argv[i], "--quiet")) {
+            quiet = 1;
+        } else {
+            fprintf(stderr, "usage: towadvd --iface IFACE --config FILE [--node-id N] [--quiet]\n");
+            return 2;
+        }
+    }
+    if (!iface || !cfgp) {
+        fprintf(stderr, "usage: towadvd --iface IFACE --config FILE [--node-id N] [--quiet]\n");
+        return 2;
+    }
+    clock_gettime(CLOCK_MONOTONIC, &t_start);
+    static tow_config_t cfg;
+    char err[512];
+    if (tow_ini_load(cfgp, &cfg, err, sizeof err) != 0) {
+        fprintf(stderr, "towadvd: %s\n", err);
+        return 3;
+    }
+    static tow_app_t app;
+    tow_cfg_err_t ce;
+    if (tow_app_init(&app, &cfg, (uint8_t)node, &ce) != TOW_OK) {
+        fprintf(stderr, "towadvd: %s: %s\n", cfgp, tow_config_error_text(ce));
+        return 3;
+    }
+    static const uint32_t ids[] = {TOW_ID_TAS, TOW_ID_SAT, TOW_ID_P_STATIC, TOW_ID_RADIO_HEIGHT,
+                                   TOW_ID_CABLE, TOW_ID_TENSION, TOW_ID_PAYOUT_RATE};
+    static hal_socketcan_t sc;
+    if (hal_socketcan_open(&sc, iface, ids, sizeof ids / sizeof ids[0], err, sizeof err) != 0) {
+        fprintf(stderr, "towadvd: %s\n", err);
+        return 1;
+    }
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal; /* no SA_RESTART: poll returns EINTR and the loop looks */
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    sigaction(SIGUSR1, &sa, NULL);
+    logf_("started on %s, config %s, %.1f Hz, node-ID %d", iface, cfgp, (double)cfg.rate_hz, node);
+    tow_loop_stats_t st = {0};
+    int was_down = 0;
+    tow_cmd_t last_cmd = TOW_CMD_COUNT;
+    uint32_t next_link_check = 0;
+    while (!stop_sig) {
+        int r = tow_loop_once(&app, &sc.base, mono_ms, 200, &st);
+        if (r < 0 && r != -EINTR && r != -ENETDOWN && r != -EAGAIN) {
+            logf_("receive error: %s (continuing)", strerror(-r));
+        }
+        if (st.link_down && !was_down) {
+            was_down = 1;
+            logf_("interface %s is down: evaluating on, sets not sent", iface);
+        }
+        uint32_t now = mono_ms();
+        if (was_down && (int32_t)(now - next_link_check) >= 0) {
+            next_link_check = now + 100;
+            if (sc.base.is_up(&sc.base) == 1) {
+                was_down = 0;
+                st.link_down = 0;
+                logf_("interface %s is up again: sending", iface);
+            }
+        }
+        if (!quiet && app.last.command != last_cmd && app.sets_sent > 0) {
+            last_cmd = app.last.command;
+            logf_("command %s (flags 0x%06x, s %.1f m, s_min %.1f m, s_max %.1f m)", tow_cmd_name(last_cmd),
+                  (unsigned)app.last.flags, (double)app.last.cable_m, (double)app.last.s_min_m,
+                  (double)app.last.s_max_m);
+        }
+        if (dump_req) {
+            dump_req = 0;
+            dump(&app, &sc.base, &st, "counters");
+        }
+    }
+    dump(&app, &sc.base, &st, stop_sig == SIGINT ? "SIGINT, exiting" : "SIGTERM, exiting");
+    hal_socketcan_close(&sc);
+    return 0;
+}

@@ -1,0 +1,220 @@
+/* test_frames.c - CANaerospace codec, decoder checks, tow_app's schedule and
+ * the daemon loop over the RAM fake driver (hal/fake) with a simulated clock. */
+#include "tcheck.h"
+
+#include <errno.h>
+#include <string.h>
+
+#include "example_config.h"
+#include "hal_fake.h"
+#include "tow_app.h"
+#include "tow_loop.h"
+
+static uint32_t sim_ms;
+static uint32_t sim_now(void) { return sim_ms; }
+
+static tow_can_frame_t in_frame(uint32_t id, uint8_t code, float v)
+{
+    tow_can_frame_t f;
+    tow_encode_float(&f, id, 10u, code, v);
+    return f;
+}
+
+static void test_codec(void **state)
+{
+    (void)state;
+    tow_can_frame_t f = in_frame(TOW_ID_TAS, 7u, 42.5f);
+    /* layout: node, type FLOAT, service 0, code, big-endian IEEE value */
+    const uint8_t want[8] = {10, 2, 0, 7, 0x42, 0x2A, 0x00, 0x00};
+    assert_int_equal(f.id, 316);
+    assert_int_equal(f.dlc, 8);
+    assert_memory_equal(f.data, want, 8);
+    assert_true(tow_decode_float(&f) == 42.5f);
+    tow_encode_ulong(&f, TOW_ID_STATUS, 0x50u, 255u, 0x00123402u);
+    const uint8_t w2[8] = {0x50, 4, 0, 255, 0x00, 0x12, 0x34, 0x02};
+    assert_memory_equal(f.data, w2, 8);
+    assert_int_equal(tow_decode_ulong(&f), 0x00123402u);
+    /* the advisory set: 7 frames, ids 200..206, one message code */
+    tow_advisory_t a;
+    memset(&a, 0, sizeof a);
+    a.s_min_m = 69.7f;
+    a.s_max_m = 400.0f;
+    a.margin = NAN;
+    a.command = TOW_CMD_HOLD;
+    a.flags = TOW_F_ISA_RHO | TOW_F_NO_RADIO;
+    a.v_min_mps = 31.0f;
+    a.p_b_s = 4.9f;
+    a.p_a_s = 16.0f;
+    tow_can_frame_t set[TOW_OUT_FRAMES];
+    tow_encode_advisory(&a, 0x50u, 9u, set);
+    for (int i = 0; i < TOW_OUT_FRAMES; ++i) {
+        assert_int_equal(set[i].id, 200u + (uint32_t)i);
+        assert_int_equal(set[i].data[3], 9);
+        assert_int_equal(set[i].data[1], i == 3 ? TOW_CA_ULONG : TOW_CA_FLOAT);
+    }
+    assert_true(tow_decode_float(&set[0]) == 69.7f);
+    assert_true(isnan(tow_decode_float(&set[2])));
+    assert_int_equal(tow_decode_ulong(&set[3]), (uint32_t)TOW_CMD_HOLD | ((TOW_F_ISA_RHO | TOW_F_NO_RADIO) << 8));
+}
+
+/* every reason a frame is refused, counted */
+static void test_decoder(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    tow_adv_t a;
+    tow_rx_state_t rx;
+    tow_adv_init(&a, &c, NULL);
+    tow_rx_init(&rx);
+    tow_can_frame_t f = in_frame(TOW_ID_TAS, 0u, 40.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 100u), TOW_RX_OK);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 110u), TOW_RX_REPEAT); /* same code again */
+    f = in_frame(TOW_ID_TAS, 1u, 40.0f);
+    f.dlc = 4;
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 120u), TOW_RX_BAD_DLC);
+    f = in_frame(TOW_ID_TAS, 1u, 40.0f);
+    f.data[1] = TOW_CA_ULONG;
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 130u), TOW_RX_BAD_TYPE);
+    f = in_frame(TOW_ID_TAS, 1u, 40.0f);
+    f.data[2] = 3;
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 140u), TOW_RX_BAD_SERVICE);
+    f = in_frame(TOW_ID_TAS, 1u, NAN);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 150u), TOW_RX_NOT_FINITE);
+    f = in_frame(TOW_ID_TAS, 2u, INFINITY);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 155u), TOW_RX_NOT_FINITE);
+    f = in_frame(TOW_ID_TAS, 3u, -5.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 160u), TOW_RX_RANGE);
+    f = in_frame(TOW_ID_TAS, 9u, 41.0f); /* codes 4..8 lost */
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 170u), TOW_RX_OK);
+    assert_int_equal(rx.gaps, 5u);
+    f = in_frame(TOW_ID_TAS, 10u, 41.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 180u), TOW_RX_OK);
+    assert_int_equal(rx.gaps, 5u);
+    f = in_frame(0x555u, 0u, 1.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 190u), TOW_RX_UNKNOWN_ID);
+    /* wrap 255 -> 0 is not a gap */
+    tow_can_frame_t g = in_frame(TOW_ID_CABLE, 255u, 50.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &g, 200u), TOW_RX_OK);
+    g = in_frame(TOW_ID_CABLE, 0u, 50.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &g, 210u), TOW_RX_OK);
+    assert_int_equal(rx.gaps, 5u);
+    const uint32_t want[TOW_RX_COUNT] = {5, 1, 1, 1, 1, 1, 2, 1};
+    for (int i = 0; i < TOW_RX_COUNT; ++i) assert_int_equal(rx.count[i], want[i]);
+    assert_int_equal(a.rejected[TOW_IN_TAS], 3u); /* NaN, Inf, -5 reached the advisor and were refused */
+}
+
+/* the schedule: first set at once, then every 100 ms, message code +1 per set */
+static void test_app_schedule(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    static tow_app_t app;
+    assert_int_equal(tow_app_init(&app, &c, 0x50u, NULL), TOW_OK);
+    tow_can_frame_t out[TOW_OUT_FRAMES];
+    int sets = 0;
+    uint8_t code = 0;
+    for (uint32_t t = 0; t <= 10000u; t += 5u) {
+        if (t % 50u == 0u) {
+            tow_can_frame_t f = in_frame(TOW_ID_TAS, (uint8_t)(t / 50u), 40.0f);
+            tow_app_rx(&app, &f, t);
+            f = in_frame(TOW_ID_CABLE, (uint8_t)(t / 50u), 150.0f);
+            tow_app_rx(&app, &f, t);
+        }
+        int32_t n = tow_app_tick(&app, t, out);
+        if (n > 0) {
+            assert_int_equal(n, TOW_OUT_FRAMES);
+            assert_int_equal(out[0].data[3], code);
+            code = (uint8_t)(code + 1u);
+            ++sets;
+        }
+    }
+    /* 10 s at 10 Hz, plus the first at t = 0, plus one set on the change INVALID -> HOLD */
+    assert_int_equal(app.sets_on_change, 0u);
+    assert_int_equal(sets, 101);
+    assert_int_equal(app.last.command, TOW_CMD_HOLD);
+}
+
+/* a change of command is sent at once, not at the next period */
+static void test_app_command_change(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    static tow_app_t app;
+    tow_app_init(&app, &c, 0x50u, NULL);
+    tow_can_frame_t out[TOW_OUT_FRAMES], f;
+    f = in_frame(TOW_ID_TAS, 0u, 40.0f);
+    tow_app_rx(&app, &f, 0u);
+    f = in_frame(TOW_ID_CABLE, 0u, 70.5f); /* s_min is 69.7 m at 40 m/s */
+    tow_app_rx(&app, &f, 0u);
+    assert_int_equal(tow_app_tick(&app, 0u, out), TOW_OUT_FRAMES); /* HOLD */
+    assert_int_equal(app.last.command, TOW_CMD_HOLD);
+    f = in_frame(TOW_ID_CABLE, 1u, 69.0f); /* 1.5 m shorter (a winch can do that in 40 ms): too short */
+    tow_app_rx(&app, &f, 40u);
+    assert_int_equal(tow_app_tick(&app, 40u, out), TOW_OUT_FRAMES); /* 60 ms before the period */
+    assert_int_equal(app.sets_on_change, 1u);
+    assert_int_equal(tow_decode_ulong(&out[3]) & 0xFFu, TOW_CMD_PAY_OUT);
+    assert_int_equal(out[3].data[3], 1); /* next message code */
+    assert_int_equal(tow_app_tick(&app, 60u, out), 0);
+    assert_int_equal(tow_app_tick(&app, 100u, out), TOW_OUT_FRAMES); /* schedule unchanged */
+}
+
+/* the loop over the fake driver: frames in, sets out; the link goes down
+ * (sends fail, counted; evaluation goes on) and comes back (sends resume) */
+static void test_loop_fake(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    static tow_app_t app;
+    static hal_fake_t fk;
+    tow_loop_stats_t st = {0};
+    tow_app_init(&app, &c, 0x50u, NULL);
+    hal_fake_init(&fk, 0);
+    uint8_t code = 0;
+    for (sim_ms = 0; sim_ms < 3000u; sim_ms += 10u) {
+        if (sim_ms % 50u == 0u) {
+            tow_can_frame_t f = in_frame(TOW_ID_TAS, code, 40.0f);
+            hal_fake_inject(&fk, &f);
+            f = in_frame(TOW_ID_CABLE, code, 150.0f);
+            hal_fake_inject(&fk, &f);
+            ++code;
+        }
+        fk.up = !(sim_ms >= 1000u && sim_ms < 1800u);
+        while (tow_loop_once(&app, &fk.base, sim_now, 0, &st) == 1) {
+        }
+        if (sim_ms == 1700u) assert_true(st.link_down);
+        /* nothing is received while down either: the inputs go stale */
+        if (sim_ms == 1790u) assert_true(app.last.command == TOW_CMD_INVALID && (app.last.flags & TOW_F_STALE_TAS));
+    }
+    assert_false(st.link_down);
+    /* 3 s at 10 Hz: 30 sets on schedule, plus one on the change INVALID ->
+     * HOLD 20 ms after the start; the 8 due while down (1.0 .. 1.7 s) failed:
+     * the inputs went stale (INVALID at 1.5 s), and HOLD came back with the
+     * first frames after the link */
+    assert_int_equal(st.sets_sent + st.sets_failed, 30u + app.sets_on_change);
+    assert_int_equal(app.sets_on_change, 1u);
+    assert_int_equal(st.sets_failed, 8u);
+    assert_int_equal(fk.base.stats.tx_dropped, 8u * TOW_OUT_FRAMES);
+    assert_int_equal(st.last_err, -ENETDOWN);
+    assert_int_equal(app.last.command, TOW_CMD_HOLD);
+    /* the fake's queue overflows visibly, never silently */
+    hal_fake_t q;
+    hal_fake_init(&q, 0);
+    tow_can_frame_t f = in_frame(TOW_ID_TAS, 0u, 40.0f);
+    for (int i = 0; i < HAL_FAKE_DEPTH; ++i) assert_int_equal(hal_fake_inject(&q, &f), 0);
+    assert_int_equal(hal_fake_inject(&q, &f), -ENOBUFS);
+    assert_int_equal(q.base.stats.rx_overflows, 1u);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_codec),        cmocka_unit_test(test_decoder),
+        cmocka_unit_test(test_app_schedule), cmocka_unit_test(test_app_command_change),
+        cmocka_unit_test(test_loop_fake),
+    };
+    return cmocka_run_group_tests_name("frames", tests, NULL, NULL);
+}
