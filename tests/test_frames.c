@@ -190,12 +190,13 @@ static void test_loop_fake(void **state)
         if (sim_ms == 1790u) assert_true(app.last.command == TOW_CMD_INVALID && (app.last.flags & TOW_F_STALE_TAS));
     }
     assert_false(st.link_down);
-    /* 3 s at 10 Hz: 30 sets on schedule, plus one on the change INVALID ->
-     * HOLD 20 ms after the start; the 8 due while down (1.0 .. 1.7 s) failed:
-     * the inputs went stale (INVALID at 1.5 s), and HOLD came back with the
-     * first frames after the link */
+    /* 3 s at 10 Hz: 30 sets on schedule, plus one per change of command
+     * between them: INVALID -> HOLD 20 ms after the start, and again 20 ms
+     * after the link is back (the set due at 1.8 s saw only the first queued
+     * frame: cable still stale). The 8 due while down (1.0 .. 1.7 s) failed;
+     * the inputs went stale meanwhile (INVALID from 1.5 s). */
     assert_int_equal(st.sets_sent + st.sets_failed, 30u + app.sets_on_change);
-    assert_int_equal(app.sets_on_change, 1u);
+    assert_int_equal(app.sets_on_change, 2u);
     assert_int_equal(st.sets_failed, 8u);
     assert_int_equal(fk.base.stats.tx_dropped, 8u * TOW_OUT_FRAMES);
     assert_int_equal(st.last_err, -ENETDOWN);
