@@ -71,6 +71,11 @@ int32_t tow_app_tick(tow_app_t *app, uint32_t now_ms, tow_can_frame_t out[TOW_OU
     return n;
 }
 
+void tow_app_set_failed(tow_app_t *app)
+{
+    if (app != NULL) app->code = (uint8_t)(app->code - 1u);
+}
+
 uint32_t tow_app_ms_to_next(const tow_app_t *app, uint32_t now_ms)
 {
     uint32_t ms = 0u;

@@ -47,6 +47,11 @@ tow_rx_t tow_app_rx(tow_app_t *app, const tow_can_frame_t *f, uint32_t now_ms);
  * out: 0, or TOW_OUT_FRAMES for a set (app->last holds its evaluation). */
 int32_t tow_app_tick(tow_app_t *app, uint32_t now_ms, tow_can_frame_t out[TOW_OUT_FRAMES]);
 
+/* tow_app_set_failed: the set just returned by tow_app_tick could not be
+ * sent; its message code is given back, so the codes on the bus run
+ * without gaps (the next set carries it). */
+void tow_app_set_failed(tow_app_t *app);
+
 /* ms until the next scheduled set (0 if due, or before the first tick) */
 uint32_t tow_app_ms_to_next(const tow_app_t *app, uint32_t now_ms);
 

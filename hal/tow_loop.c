@@ -19,6 +19,7 @@ static void send_set(tow_app_t *app, hal_can_t *can, uint32_t now, tow_loop_stat
         }
         if (bad) {
             st->sets_failed++;
+            tow_app_set_failed(app); /* the next set carries this message code */
         } else {
             st->sets_sent++;
             st->link_down = 0;

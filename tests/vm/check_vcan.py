@@ -1,0 +1,173 @@
+#!/usr/bin/env python3
+"""check_vcan.py - judge the vcan integration run (tests/vm/scenario.sh).
+
+Reads OUT/all.log (candump -L of everything on the bus), OUT/towadvd.log
+and OUT/results.txt; replays the recorded input frames with towreplay (the
+offline path: same core) and checks, printing what it measured:
+ 1. every advisory set recorded in the main replay equals, value for value,
+    towreplay's for the inputs in effect at that time (sets near an input
+    step are skipped: there the two clocks may see different inputs);
+ 2. sets on schedule match the configured rate over the replay within one;
+ 3. message codes run without gaps over the whole run;
+ 4. airspeed stopping gives INVALID within stale_ms (plus one period);
+ 5. link down/up: sets resume within 1 s of the link coming back;
+ 6. a flood of unrelated frames: the rate holds;
+ 7. malformed frames: counted by reason, flagged in the advisory;
+ 8. interop, the daemon alive at the end, exit status 0 on SIGTERM.
+"""
+import argparse
+import math
+import os
+import re
+import struct
+import subprocess
+import sys
+import tempfile
+
+INPUTS = {0x13C: "tas", 0x146: "p", 0x144: "sat", 0x42E: "radio", 0x708: "cable", 0x709: "tension", 0x70A: "rate"}
+OUTS = list(range(200, 207))
+RATE, STALE = 10.0, 0.5
+fails = []
+
+
+def check(ok, what):
+    print(("  ok    " if ok else "  FAIL  ") + what)
+    if not ok:
+        fails.append(what)
+
+
+def parse(path):
+    ev = []
+    pat = re.compile(r"^\((\d+\.\d{6})\) (\S+) ([0-9A-Fa-f]{3})#([0-9A-Fa-f]*)$")
+    for line in open(path):
+        m = pat.match(line.strip())
+        if m:
+            ev.append((float(m.group(1)), int(m.group(3), 16), bytes.fromhex(m.group(4)), line.strip()))
+    return ev
+
+
+def f32(b):
+    return struct.unpack(">f", b[4:8])[0]
+
+
+def fmt(v):
+    return "" if math.isnan(v) else "%.7g" % v
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out"), ap.add_argument("--replay"), ap.add_argument("--config"), ap.add_argument("--iface")
+    a = ap.parse_args()
+    ev = parse(os.path.join(a.out, "all.log"))
+    log = open(os.path.join(a.out, "towadvd.log")).read()
+    res = open(os.path.join(a.out, "results.txt")).read()
+    marks = {}
+    for t, i, d, _ in ev:
+        if 0x7E0 <= i <= 0x7E7:
+            marks.setdefault(i, t)
+    print("recorded %d frames; markers %s" % (len(ev), " ".join("%X" % k for k in sorted(marks))))
+    need = [0x7E5, 0x7E6, 0x7E0, 0x7E1, 0x7E2, 0x7E3, 0x7E4, 0x7E7]
+    check(all(k in marks for k in need), "every phase marker recorded")
+    if fails:
+        return 1
+    # advisory sets: 7 frames 200..206 with one message code
+    sets, cur = [], []
+    for t, i, d, _ in ev:
+        if i in OUTS:
+            if cur and (d[3] != cur[0][2][3] or i != OUTS[len(cur)]):
+                cur = []
+            cur.append((t, i, d))
+            if len(cur) == 7:
+                sets.append(cur)
+                cur = []
+    print("advisory sets recorded: %d" % len(sets))
+
+    # 1. value for value against towreplay, main phase
+    t5, t6 = marks[0x7E5], marks[0x7E6]
+    inp = [(t, i, d, l) for t, i, d, l in ev if i in INPUTS and t5 < t < t6]
+    changes, last = [], {}
+    for t, i, d, _ in inp:
+        v = f32(d)
+        if i in last and v != last[i]:
+            changes.append(t)
+        last[i] = v
+    tas_times = [t for t, i, d, _ in inp if i == 0x13C]
+    with tempfile.TemporaryDirectory() as td:
+        lp, cp = os.path.join(td, "in.log"), os.path.join(td, "rep.csv")
+        open(lp, "w").write("".join(l + "\n" for _, _, _, l in inp))
+        subprocess.run([a.replay, "--config", a.config, "-o", cp, lp], check=True, stderr=subprocess.DEVNULL)
+        rows = [r.rstrip("\n").split(",") for r in open(cp)][1:]
+    t0 = inp[0][0]
+    rt = [float(r[0]) for r in rows]
+    main_sets = [s for s in sets if t5 < s[0][0] < t6 + 0.05]
+    compared = skipped = mism = 0
+    shown = 0
+    for s in main_sets:
+        ts = s[0][0]
+        near = any(ts - 1.0 <= c <= ts + 0.15 for c in changes)
+        near = near or (tas_times and tas_times[-1] + 0.3 <= ts <= tas_times[-1] + 0.8)
+        if near or ts < inp[0][0] + 0.7:
+            skipped += 1
+            continue
+        k = max(j for j in range(len(rt)) if rt[j] <= ts - t0 + 1e-6)
+        r = rows[k]
+        status = struct.unpack(">I", s[3][2][4:8])[0]
+        got = [fmt(f32(s[0][2])), fmt(f32(s[1][2])), fmt(f32(s[2][2])), ["INVALID", "PAY_OUT", "HOLD", "REEL_IN", "NO_SAFE_RANGE"][status & 0xFF],
+               "0x%06x" % (status >> 8), fmt(f32(s[4][2])), fmt(f32(s[5][2])), fmt(f32(s[6][2]))]
+        want = [r[7], r[8], r[9], r[10], r[11], r[12], r[13], r[14]]
+        compared += 1
+        if got != want:
+            mism += 1
+            if shown < 5:
+                print("    set at %.3f: daemon %s, towreplay (row %.3f) %s" % (ts - t0, got, rt[k], want))
+                shown += 1
+    check(compared >= 200 and mism == 0,
+          "advisories equal towreplay's value for value: %d compared, %d mismatched, %d near input steps skipped"
+          % (compared, mism, skipped))
+    # 2. rate over the replay
+    sched = [s for s in main_sets]
+    span = sched[-1][0][0] - sched[0][0][0]
+    nchange = int(re.findall(r"on change (\d+)", log)[-1]) if re.findall(r"on change (\d+)", log) else 0
+    expect = span * RATE + 1
+    n = len(sched)
+    check(abs(n - expect) <= 1 + nchange,
+          "sets in the replay: %d over %.2f s at %.0f Hz (expected %.1f, +%d on a change of command)" % (n, span, RATE, expect, nchange))
+    # 3. message codes
+    gl = [(p[0][0], p[0][2][3], q[0][2][3]) for p, q in zip(sets, sets[1:]) if q[0][2][3] != (p[0][2][3] + 1) & 0xFF]
+    for t, c1, c2 in gl[:5]:
+        print("    gap at %.3f s: code %d then %d" % (t - marks[0x7E5], c1, c2))
+    check(not gl, "message codes run without gaps over %d sets" % len(sets))
+    # 4. airspeed stops
+    tl = tas_times[-1]
+    inv = [s[0][0] for s in main_sets if s[0][0] > tl and (struct.unpack(">I", s[3][2][4:8])[0] & 0xFF) == 0]
+    d = inv[0] - tl if inv else float("inf")
+    check(d <= STALE + 1.0 / RATE + 0.02, "airspeed stops: INVALID %.3f s after the last airspeed frame (stale_ms 500)" % d)
+    # 5. link down / up
+    t0d, t1 = marks[0x7E0], marks[0x7E1]
+    after = [s[0][0] for s in sets if s[0][0] > t1]
+    dd = after[0] - t1 if after else float("inf")
+    check("is down" in log and "is up again" in log and dd <= 1.0,
+          "link down then up: daemon reported both, sets resumed %.3f s after the link came back" % dd)
+    # 6. flood
+    t2, t3 = marks[0x7E2], marks[0x7E3]
+    nf = len([s for s in sets if t2 <= s[0][0] <= t3])
+    m = re.search(r"FLOOD (\d+)", res)
+    ovf = re.findall(r"overflows (\d+)", log)
+    check(m is not None and abs(nf - (t3 - t2) * RATE) <= 1.0,
+          "flood of %s frames of id 555 over %.2f s: %d sets (%.2f Hz); daemon socket overflows %s"
+          % (m.group(1) if m else "?", t3 - t2, nf, nf / max(t3 - t2, 1e-9), ovf[-1] if ovf else "?"))
+    # 7. malformed frames
+    cnt = dict(re.findall(r"(bad_dlc|bad_type|bad_service|repeat|nan) (\d+)", log.strip().splitlines()[-1]))
+    check(all(int(cnt.get(k, 0)) >= 1 for k in ("bad_dlc", "bad_type", "bad_service", "repeat", "nan")),
+          "malformed frames counted: " + ", ".join("%s %s" % kv for kv in sorted(cnt.items())))
+    t4, t7 = marks[0x7E4], marks[0x7E7]
+    flagged = [s for s in sets if t4 < s[0][0] < t7 and (struct.unpack(">I", s[3][2][4:8])[0] >> 8) & 0x10]
+    check(len(flagged) > 0, "the NaN airspeed flagged IMPLAUSIBLE in %d sets" % len(flagged))
+    # 8. interop and the end
+    check("INTEROP OK" in res, "cansend -> candump with id 13C: " + ("same frame" if "INTEROP OK" in res else res))
+    check("DAEMON ALIVE" in res and "DAEMON EXIT 0" in res, "daemon running at the end, exit status 0 on SIGTERM")
+    print("%d passed, %d failed" % (11 - len(fails), len(fails)))
+    return 1 if fails else 0
+
+
+sys.exit(main())

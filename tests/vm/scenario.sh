@@ -1,0 +1,74 @@
+#!/bin/sh
+# scenario.sh IFACE OUTDIR BINDIR DATADIR - the vcan integration scenario,
+# the same inside the test VM and on a host with vcan. Writes into OUTDIR:
+# all.log (candump -l of everything on IFACE: inputs, advisories, markers),
+# towadvd.log (its stderr), results.txt (what only the shell can see).
+# Markers are frames of id 7E0.. sent with cansend, so the checker sees in
+# the one log when each phase began.
+IF=$1; OUT=$2; BIN=$3; DATA=$4
+mark() { cansend "$IF" "$1#00"; }
+res() { echo "$*" >> "$OUT/results.txt"; }
+: > "$OUT/results.txt"
+
+# cansend / candump interoperate with a documented id
+candump -L -n 1 "$IF,13C:7FF" > "$OUT/interop.txt" &
+cp=$!; sleep 0.3
+cansend "$IF" 13C#0A02000042200000
+wait $cp
+if grep -q "^([0-9]*\.[0-9]*) $IF 13C#0A02000042200000$" "$OUT/interop.txt"; then res "INTEROP OK"; else res "INTEROP FAIL $(cat "$OUT/interop.txt")"; fi
+
+# the recorder hears our ids only (kernel filters), so a flood of other ids
+# cannot overflow its queue: outputs C8-CF, markers 7E0-7EF, the inputs
+REC="$IF,0C8:7F8,7E0:7F0,13C:7FF,144:7FF,146:7FF,42E:7FF,708:7FC"
+( cd "$OUT" && candump -L -s 0 "$REC" > all.log 2> candump.err ) &
+cdpid=$!
+sleep 0.3
+"$BIN/towadvd" --iface "$IF" --config "$DATA/test.ini" 2> "$OUT/towadvd.log" &
+dpid=$!
+sleep 0.5
+mark 7E5                               # main replay starts
+canplayer -I "$DATA/main.log" "$IF=can0"
+mark 7E6                               # main replay done
+sleep 0.5
+
+# the interface goes down and comes back
+mark 7E0
+ip link set "$IF" down
+sleep 1
+ip link set "$IF" up
+# candump of this can-utils exits on ENETDOWN: start it again before the marker
+if ! kill -0 $cdpid 2>/dev/null; then
+    res "candump exited on link down (restarted)"
+    ( cd "$OUT" && candump -L -s 0 "$REC" >> all.log 2>> candump.err ) &
+    cdpid=$!
+    sleep 0.3
+fi
+mark 7E1
+sleep 1.5
+
+# a flood of unrelated frames: the advisory rate must hold
+mark 7E2
+cangen "$IF" -I 555 -L 8 -D i -g 0 -i -n 200000 2>/dev/null
+mark 7E3
+res "FLOOD 200000 frames of id 555"
+sleep 0.5
+
+# malformed frames: wrong DLC, wrong data type, NaN, repeated message code, service code
+mark 7E4
+cansend "$IF" 13C#0A020000
+cansend "$IF" 13C#0A04000100000028
+cansend "$IF" 13C#0A0200107FC00000
+cansend "$IF" 708#0A02002042F00000
+cansend "$IF" 708#0A02002042F00000
+cansend "$IF" 13C#0A02052142200000
+sleep 0.6
+mark 7E7
+
+if kill -0 $dpid 2>/dev/null; then res "DAEMON ALIVE"; else res "DAEMON DEAD"; fi
+kill -USR1 $dpid; sleep 0.2
+kill -TERM $dpid
+wait $dpid
+res "DAEMON EXIT $?"
+sleep 0.3
+kill $cdpid 2>/dev/null; wait $cdpid 2>/dev/null
+res "DONE"
