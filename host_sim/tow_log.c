@@ -249,6 +249,14 @@ int tow_log_csv_row(const char *line, const tow_csv_header_t *h, tow_csv_row_t *
     return 0;
 }
 
+void tow_log_write_candump(FILE *out, uint64_t t_us, const char *iface, const tow_can_frame_t *f)
+{
+    fprintf(out, "(%010llu.%06llu) %s %03X#", (unsigned long long)(t_us / 1000000u),
+            (unsigned long long)(t_us % 1000000u), iface, (unsigned)f->id);
+    for (int i = 0; i < f->dlc && i < 8; ++i) fprintf(out, "%02X", f->data[i]);
+    fputc('\n', out);
+}
+
 void tow_log_write_header(FILE *out)
 {
     fputs("t_s,cable_m,tas_mps,rho_kgm3,phi_deg,c_m,sigma,s_min_m,s_max_m,margin,command,flags,"

@@ -53,6 +53,9 @@ int tow_log_csv_row(const char *line, const tow_csv_header_t *h, tow_csv_row_t *
 /* the advisor input of a CSV column (C_T has none) */
 tow_input_t tow_log_csv_input(tow_csv_col_t c);
 
+/* one candump -l line: "(SECONDS.USEC) IFACE ID#DATA" */
+void tow_log_write_candump(FILE *out, uint64_t t_us, const char *iface, const tow_can_frame_t *f);
+
 /* The advisory CSV (SPEC 5): header and one row. */
 void tow_log_write_header(FILE *out);
 void tow_log_write_row(FILE *out, double t_s, const tow_advisory_t *a);

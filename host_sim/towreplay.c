@@ -1,6 +1,6 @@
 /* towreplay - replay a flight log through the firmware core (SPEC 5).
  *
- *   towreplay --config FILE [-o OUT.csv] [--plot FILE.png] [--strict] LOG
+ *   towreplay --config FILE [-o OUT.csv] [--plot FILE.png] [--candump-out F] [--strict] LOG
  *
  * LOG is a candump log (as `candump -l` writes and canplayer reads) or a
  * CSV with a header (t_s,cable_m,tas_mps[,p_static_hpa,sat_k,
@@ -10,7 +10,8 @@
  * command); frames with one time stamp are taken together, then the tick.
  * CSV: one evaluation per row, after the row's values are set.
  * Output: the SPEC 5 CSV on stdout (or -o), a summary on stderr. t_s is
- * seconds since the log's first record.
+ * seconds since the log's first record. --candump-out writes the advisory
+ * sets as the daemon would have sent them (frames 200-206, candump -l format).
  * Exit: 0; 1 a malformed line under --strict, or I/O error; 2 usage;
  * 3 configuration error.
  */
@@ -31,6 +32,9 @@
 
 typedef struct {
     FILE *out, *plot;        /* CSV out; plot data (t, cable, s_min, s_max, command) */
+    FILE *frames;            /* --candump-out: the advisory sets as frames */
+    uint64_t t0_us;          /* log time of t = 0, for those frames */
+    uint8_t code;            /* their message code (CSV logs; candump logs use tow_app's) */
     double t_prev;           /* time of the previous row */
     tow_cmd_t cmd_prev;
     bool have_prev;
@@ -43,9 +47,18 @@ typedef struct {
     double dt; /* evaluation period, the width of the command ribbon's boxes */
 } sink_t;
 
-static void emit(sink_t *s, double t, const tow_advisory_t *a)
+static void emit(sink_t *s, double t, const tow_advisory_t *a, const tow_can_frame_t *set)
 {
     tow_log_write_row(s->out, t, a);
+    if (s->frames) {
+        tow_can_frame_t own[TOW_OUT_FRAMES];
+        if (set == NULL) { /* CSV log: encode here, one message code per evaluation */
+            tow_encode_advisory(a, 0x50u, s->code++, own);
+            set = own;
+        }
+        uint64_t us = s->t0_us + (uint64_t)llround(t * 1e6);
+        for (int i = 0; i < TOW_OUT_FRAMES; ++i) tow_log_write_candump(s->frames, us, "can0", &set[i]);
+    }
     if (s->plot) {
         fprintf(s->plot, "%.3f %.7g %.7g %.7g %d\n", t, (double)a->cable_m,
                 isfinite(a->s_min_m) ? (double)a->s_min_m : NAN,
@@ -73,7 +86,8 @@ static void emit(sink_t *s, double t, const tow_advisory_t *a)
 
 static void usage(void)
 {
-    fprintf(stderr, "usage: towreplay --config FILE [-o OUT.csv] [--plot FILE.png] [--strict] LOG\n");
+    fprintf(stderr, "usage: towreplay --config FILE [-o OUT.csv] [--plot FILE.png] [--candump-out FILE]\n"
+                    "                 [--strict] LOG\n");
 }
 
 static void progress(long done, long total, int *shown)
@@ -131,7 +145,7 @@ static int make_plot(const char *png, const char *data, const sink_t *s, const c
 
 int main(int argc, char **argv)
 {
-    const char *cfgpath = NULL, *outpath = NULL, *plotpath = NULL, *logpath = NULL;
+    const char *cfgpath = NULL, *outpath = NULL, *plotpath = NULL, *logpath = NULL, *framepath = NULL;
     bool strict = false;
     for (int i = 1; i < argc; ++i) {
         if (!strcmp(argv[i], "--config") && i + 1 < argc) {
@@ -140,6 +154,8 @@ int main(int argc, char **argv)
             outpath = argv[++i];
         } else if (!strcmp(argv[i], "--plot") && i + 1 < argc) {
             plotpath = argv[++i];
+        } else if (!strcmp(argv[i], "--candump-out") && i + 1 < argc) {
+            framepath = argv[++i];
         } else if (!strcmp(argv[i], "--strict")) {
             strict = true;
         } else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
@@ -191,6 +207,10 @@ int main(int argc, char **argv)
             fprintf(stderr, "towreplay: cannot create plot data: %s\n", strerror(errno));
             return 1;
         }
+    }
+    if (framepath && (sk.frames = fopen(framepath, "w")) == NULL) {
+        fprintf(stderr, "towreplay: %s: %s\n", framepath, strerror(errno));
+        return 1;
     }
     static char outbuf[1 << 16];
     setvbuf(sk.out, outbuf, _IOFBF, sizeof outbuf);
@@ -245,7 +265,7 @@ int main(int argc, char **argv)
             tow_can_frame_t f;
             tow_cd_t k = tow_log_parse_candump(line, &t_us, &f, err, sizeof err);
             if (k == TOW_CD_BAD) goto malformed;
-            if (records == 0) t0_us = t_us;
+            if (records == 0) t0_us = sk.t0_us = t_us;
             if (t_us < t0_us || (have_group && t_us < group_us)) {
                 snprintf(err, sizeof err, "time stamp goes backwards");
                 goto malformed;
@@ -260,11 +280,11 @@ int main(int argc, char **argv)
                 uint32_t now = (uint32_t)((t_us - t0_us) / 1000u);
                 if (have_group) {
                     uint32_t g = (uint32_t)((group_us - t0_us) / 1000u);
-                    if (tow_app_tick(&app, g, outf) > 0) emit(&sk, g / 1000.0, &app.last);
+                    if (tow_app_tick(&app, g, outf) > 0) emit(&sk, g / 1000.0, &app.last, outf);
                     while (tow_app_ms_to_next(&app, g) > 0 &&
                            (int32_t)(now - (g + tow_app_ms_to_next(&app, g))) > 0) {
                         g += tow_app_ms_to_next(&app, g);
-                        if (tow_app_tick(&app, g, outf) > 0) emit(&sk, g / 1000.0, &app.last);
+                        if (tow_app_tick(&app, g, outf) > 0) emit(&sk, g / 1000.0, &app.last, outf);
                     }
                 }
                 group_us = t_us;
@@ -274,7 +294,10 @@ int main(int argc, char **argv)
         } else {
             tow_csv_row_t r;
             if (tow_log_csv_row(line, &hdr, &r, err, sizeof err) != 0) goto malformed;
-            if (records == 0) t0_s = r.t_s;
+            if (records == 0) {
+                t0_s = r.t_s;
+                sk.t0_us = (uint64_t)llround(fmax(r.t_s, 0.0) * 1e6);
+            }
             if (r.t_s < t0_s || (sk.have_prev && r.t_s - t0_s < sk.t_prev)) {
                 snprintf(err, sizeof err, "t_s goes backwards");
                 goto malformed;
@@ -287,7 +310,7 @@ int main(int argc, char **argv)
             }
             tow_advisory_t a;
             (void)tow_adv_update(adv, t, &a);
-            emit(&sk, ts, &a);
+            emit(&sk, ts, &a, NULL);
         }
         continue;
     malformed:
@@ -301,7 +324,7 @@ int main(int argc, char **argv)
     }
     if (mode == 1 && have_group && rc == 0) {
         uint32_t g = (uint32_t)((group_us - t0_us) / 1000u);
-        if (tow_app_tick(&app, g, outf) > 0) emit(&sk, g / 1000.0, &app.last);
+        if (tow_app_tick(&app, g, outf) > 0) emit(&sk, g / 1000.0, &app.last, outf);
     }
     if (bar) progress(total, total, &shown);
     if (ferror(in)) {
@@ -309,6 +332,10 @@ int main(int argc, char **argv)
         rc = 1;
     }
     if (in != stdin) fclose(in);
+    if (sk.frames && fclose(sk.frames) != 0) {
+        fprintf(stderr, "towreplay: writing %s: %s\n", framepath, strerror(errno));
+        rc = 1;
+    }
     if (fflush(sk.out) != 0 || (outpath && fclose(sk.out) != 0)) {
         fprintf(stderr, "towreplay: writing output: %s\n", strerror(errno));
         rc = 1;

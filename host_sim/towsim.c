@@ -39,6 +39,7 @@
 
 #include "tow_frames.h"
 #include "tow_ini.h"
+#include "tow_log.h"
 #include "tx_advise.h"
 #include "tx_exact.h"
 
@@ -171,14 +172,6 @@ static void isa(double h, double *p_hpa, double *t_k)
     *p_hpa = 1013.25 * pow(*t_k / 288.15, 5.25588);
 }
 
-static void put_frame(FILE *f, double t, const char *iface, const tow_can_frame_t *fr)
-{
-    unsigned long long us = (unsigned long long)llround(t * 1e6);
-    fprintf(f, "(%010llu.%06llu) %s %03X#", us / 1000000ULL, us % 1000000ULL, iface, (unsigned)fr->id);
-    for (int i = 0; i < fr->dlc; ++i) fprintf(f, "%02X", fr->data[i]);
-    fputc('\n', f);
-}
-
 static int make_logs(const scenario_t *s, const char *cd, const char *csv, const tow_config_t *cfg)
 {
     FILE *fc = cd ? fopen(cd, "w") : NULL, *fv = csv ? fopen(csv, "w") : NULL;
@@ -230,7 +223,7 @@ static int make_logs(const scenario_t *s, const char *cd, const char *csv, const
                 if (!in[i].on) continue;
                 tow_can_frame_t fr;
                 tow_encode_float(&fr, in[i].id, (uint8_t)s->node, code[i]++, (float)in[i].v);
-                put_frame(fc, s->epoch + t, s->iface, &fr);
+                tow_log_write_candump(fc, (uint64_t)llround((s->epoch + t) * 1e6), s->iface, &fr);
             }
         }
         if (fv) {
