@@ -29,7 +29,7 @@ HOST_LIB_SRC := host_sim/tow_log.c hal/linux/tow_ini.c
 HOST_LIB_OBJ := $(HOST_LIB_SRC:%.c=$(BUILD)/%.o)
 BINS := $(BUILD)/bin/towgen $(BUILD)/bin/towreplay $(BUILD)/bin/towsim $(BUILD)/bin/towadvd
 
-.PHONY: all test tables check-tables bench clean purity deps run example-log firmware size stack
+.PHONY: all test tables check-tables bench bench-replay clean purity deps run example-log firmware size stack
 all: $(FW_LIB) $(BINS) $(TEST_BINS)
 
 $(BUILD)/firmware/%.o: firmware/%.c firmware/*.h
@@ -95,6 +95,9 @@ test: all firmware
 
 bench: $(BUILD)/bench/bench_update
 	sh tests/bench.sh $(BUILD)
+
+bench-replay: $(BUILD)/bin/towreplay $(BUILD)/bin/towsim
+	sh tests/bench_replay.sh $(BUILD)
 
 $(BUILD)/bench/bench_update: tests/bench_update.c $(EXACT_OBJ) $(FW_LIB)
 	@mkdir -p $(dir $@)

@@ -26,8 +26,20 @@ tow_rx_t tow_app_rx(tow_app_t *app, const tow_can_frame_t *f, uint32_t now_ms)
 {
     tow_rx_t r = TOW_RX_UNKNOWN_ID;
     if (app != NULL) {
+        tow_input_t which = TOW_IN_TAS;
+        const bool ours = (f != NULL) && tow_frame_input(f->id, &which);
+        const tow_in_slot_t *slot = &app->adv.in[ours ? which : TOW_IN_TAS];
+        const float before = slot->value;
+        /* stale (or never seen) before this frame: fresh again is a change too */
+        const bool was_stale =
+            !slot->seen || (uint32_t)(now_ms - slot->t_ms) > (uint32_t)app->adv.cfg.stale_ms;
         r = tow_rx_frame(&app->rx, &app->adv, f, now_ms);
-        if (r != TOW_RX_UNKNOWN_ID) app->input_pending = true; /* bad frames can change the command too */
+        /* only a new value, an input fresh again, or a refused frame (which
+         * sets a flag) can change the command between scheduled sets; the
+         * same value again cannot */
+        if (ours && r != TOW_RX_REPEAT && (r != TOW_RX_OK || was_stale || !(slot->value == before))) {
+            app->input_pending = true;
+        }
     }
     return r;
 }

@@ -5,9 +5,12 @@
  * Schedule: the first tow_app_tick evaluates and sends; then one set every
  * period_ms = round(1000 / rate_hz) ms of the caller's clock (a caller that
  * falls a whole period behind resumes from now, it does not burst). Between
- * those, an input frame makes the next tick evaluate (at most every
- * TOW_APP_MIN_GAP_MS) and send only if the command changed: SPEC 4's "and
- * whenever inputs change the command".
+ * those, an input frame that changes a value, makes a stale input fresh
+ * again, or is refused makes the next
+ * tick evaluate (at most every TOW_APP_MIN_GAP_MS, half a period at 10 Hz)
+ * and send only if the command changed: SPEC 4's "and whenever inputs change
+ * the command". The same value again changes nothing, so steady inputs at
+ * 50 Hz cost no evaluation beyond the schedule.
  */
 #ifndef TOW_APP_H
 #define TOW_APP_H
@@ -16,7 +19,7 @@
 #include "tow_frames.h"
 #include "tow_port.h"
 
-#define TOW_APP_MIN_GAP_MS 20u
+#define TOW_APP_MIN_GAP_MS 50u
 
 typedef struct {
     tow_adv_t adv;

@@ -153,11 +153,13 @@ static void test_app_command_change(void **state)
     assert_int_equal(app.last.command, TOW_CMD_HOLD);
     f = in_frame(TOW_ID_CABLE, 1u, 69.0f); /* 1.5 m shorter (a winch can do that in 40 ms): too short */
     tow_app_rx(&app, &f, 40u);
-    assert_int_equal(tow_app_tick(&app, 40u, out), TOW_OUT_FRAMES); /* 60 ms before the period */
+    assert_int_equal(tow_app_tick(&app, 40u, out), 0); /* within TOW_APP_MIN_GAP_MS of the last */
+    assert_int_equal(tow_app_tick(&app, 50u, out), TOW_OUT_FRAMES); /* 50 ms before the period */
     assert_int_equal(app.sets_on_change, 1u);
     assert_int_equal(tow_decode_ulong(&out[3]) & 0xFFu, TOW_CMD_PAY_OUT);
     assert_int_equal(out[3].data[3], 1); /* next message code */
     assert_int_equal(tow_app_tick(&app, 60u, out), 0);
+    assert_int_equal(tow_app_tick(&app, 99u, out), 0);
     assert_int_equal(tow_app_tick(&app, 100u, out), TOW_OUT_FRAMES); /* schedule unchanged */
 }
 
@@ -191,7 +193,7 @@ static void test_loop_fake(void **state)
     }
     assert_false(st.link_down);
     /* 3 s at 10 Hz: 30 sets on schedule, plus one per change of command
-     * between them: INVALID -> HOLD 20 ms after the start, and again 20 ms
+     * between them: INVALID -> HOLD 50 ms after the start, and again 50 ms
      * after the link is back (the set due at 1.8 s saw only the first queued
      * frame: cable still stale). The 8 due while down (1.0 .. 1.7 s) failed;
      * the inputs went stale meanwhile (INVALID from 1.5 s). */

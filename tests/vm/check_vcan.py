@@ -133,10 +133,15 @@ def main():
     check(abs(n - expect) <= 1 + nchange,
           "sets in the replay: %d over %.2f s at %.0f Hz (expected %.1f, +%d on a change of command)" % (n, span, RATE, expect, nchange))
     # 3. message codes
-    gl = [(p[0][0], p[0][2][3], q[0][2][3]) for p, q in zip(sets, sets[1:]) if q[0][2][3] != (p[0][2][3] + 1) & 0xFF]
+    # candump of this can-utils exits on ENETDOWN and is restarted after the
+    # link is up: pairs of sets around that outage are not both on record
+    td, tu = marks[0x7E0], marks[0x7E1]
+    pairs = [(p, q) for p, q in zip(sets, sets[1:]) if not (p[0][0] < tu and q[0][0] > td)]
+    gl = [(p[0][0], p[0][2][3], q[0][2][3]) for p, q in pairs if q[0][2][3] != (p[0][2][3] + 1) & 0xFF]
     for t, c1, c2 in gl[:5]:
         print("    gap at %.3f s: code %d then %d" % (t - marks[0x7E5], c1, c2))
-    check(not gl, "message codes run without gaps over %d sets" % len(sets))
+    check(not gl, "message codes run without gaps: %d consecutive pairs of sets (the recorder's own outage at "
+          "link down excluded)" % len(pairs))
     # 4. airspeed stops
     tl = tas_times[-1]
     inv = [s[0][0] for s in main_sets if s[0][0] > tl and (struct.unpack(">I", s[3][2][4:8])[0] & 0xFF) == 0]
