@@ -9,8 +9,9 @@
 CC      ?= gcc
 BUILD   := build
 FW_STRICT := -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror
-CFLAGS_FW := $(FW_STRICT) -O2 -g -fno-math-errno
-CFLAGS_HOST := -std=gnu11 -Wall -Wextra -Wshadow -Werror -O2 -g
+EXTRA_CFLAGS ?=
+CFLAGS_FW := $(FW_STRICT) -O2 -g -fno-math-errno $(EXTRA_CFLAGS)
+CFLAGS_HOST := -std=gnu11 -Wall -Wextra -Wshadow -Werror -O2 -g $(EXTRA_CFLAGS)
 SAN     := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 INC     := -Ifirmware -Ihost_sim -Ihal
 
@@ -22,14 +23,14 @@ FW_LIB  := $(BUILD)/libtowfw.a
 EXACT_SRC := host_sim/tx_exact.c host_sim/tx_advise.c
 EXACT_OBJ := $(EXACT_SRC:%.c=$(BUILD)/%.o)
 
-TEST_NAMES := test_paper test_table test_advisor test_config test_frames
+TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts
 TEST_BINS  := $(TEST_NAMES:%=$(BUILD)/tests/%)
 
 HOST_LIB_SRC := host_sim/tow_log.c hal/linux/tow_ini.c
 HOST_LIB_OBJ := $(HOST_LIB_SRC:%.c=$(BUILD)/%.o)
 BINS := $(BUILD)/bin/towgen $(BUILD)/bin/towreplay $(BUILD)/bin/towsim $(BUILD)/bin/towadvd
 
-.PHONY: all test tables check-tables bench bench-replay clean purity deps run example-log firmware size stack
+.PHONY: all test tables check-tables bench bench-replay fuzz lint asan coverage clean purity deps run example-log firmware size stack
 all: $(FW_LIB) $(BINS) $(TEST_BINS)
 
 $(BUILD)/firmware/%.o: firmware/%.c firmware/*.h
@@ -53,7 +54,7 @@ $(BUILD)/bin/towreplay: host_sim/towreplay.c $(HOST_LIB_OBJ) $(FW_LIB)
 
 $(BUILD)/bin/towadvd: hal/linux/towadvd.c hal/linux/hal_socketcan.c hal/tow_loop.c $(BUILD)/hal/linux/tow_ini.o $(FW_LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux $^ -o $@
+	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux $^ -lm -o $@
 
 $(BUILD)/bin/towsim: host_sim/towsim.c $(HOST_LIB_OBJ) $(EXACT_OBJ) $(FW_LIB)
 	@mkdir -p $(dir $@)
@@ -61,7 +62,9 @@ $(BUILD)/bin/towsim: host_sim/towsim.c $(HOST_LIB_OBJ) $(EXACT_OBJ) $(FW_LIB)
 
 # The main job on the shipped example: replay the bundled sortie, print the
 # summary, write the plot.
-run: $(BUILD)/bin/towreplay
+run:
+	sh tests/install_deps.sh run
+	$(MAKE) $(BUILD)/bin/towreplay
 	$(BUILD)/bin/towreplay --config examples/sortie.ini -o $(BUILD)/sortie_advisory.csv \
 	    --plot $(BUILD)/sortie.png examples/sortie.log
 	@echo "advisory CSV: $(BUILD)/sortie_advisory.csv   plot: $(BUILD)/sortie.png"
@@ -90,7 +93,10 @@ $(BUILD)/tests/test_frames: tests/test_frames.c hal/fake/hal_fake.c hal/tow_loop
 deps:
 	sh tests/install_deps.sh
 
-test: all firmware
+# The README's test command: installs what it needs (Debian packages), builds, runs everything.
+test:
+	sh tests/install_deps.sh
+	$(MAKE) all firmware
 	sh tests/run_all.sh $(BUILD)
 
 bench: $(BUILD)/bench/bench_update
@@ -141,6 +147,35 @@ firmware: $(TGT)/selftest.elf
 
 size stack: $(TGT)/selftest.elf
 	python3 tests/size_report.py $(TGT)
+
+# ---- reliability (issue 6) ----
+FUZZ_SECONDS ?= 600
+FUZZ_NAMES := frames candump csv ini
+FUZZ_BINS := $(FUZZ_NAMES:%=$(BUILD)/fuzz/fuzz_%)
+FUZZ_CFLAGS := -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(INC) -Ihal/linux -Itests
+FUZZ_SRC := $(FW_SRC) host_sim/tow_log.c hal/linux/tow_ini.c
+
+$(BUILD)/fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_SRC) firmware/*.h
+	@mkdir -p $(dir $@)
+	clang $(FUZZ_CFLAGS) $< $(FUZZ_SRC) -lm -o $@
+
+fuzz: $(FUZZ_BINS)
+	sh tests/fuzz/run.sh $(BUILD) $(FUZZ_SECONDS)
+
+lint:
+	sh tests/lint.sh
+
+# the whole host suite under AddressSanitizer + UndefinedBehaviorSanitizer
+# (the target and the VM run other compilers and kernels: not here)
+asan:
+	$(MAKE) BUILD=build-asan EXTRA_CFLAGS="$(SAN)" all
+	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 sh tests/run_all.sh build-asan
+
+# gcov line and branch coverage of firmware/ from the unit tests
+coverage:
+	rm -rf build-cov
+	$(MAKE) BUILD=build-cov EXTRA_CFLAGS="--coverage -O0" all
+	sh tests/coverage.sh build-cov
 
 clean:
 	rm -rf $(BUILD)

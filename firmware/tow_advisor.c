@@ -54,7 +54,6 @@ tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *
 {
     tow_status_t st = TOW_OK;
     tow_cfg_err_t e = TOW_CFG_NOT_FINITE;
-    int32_t i;
     if (a == NULL || cfg == NULL) {
         st = TOW_ERR_ARG;
     } else {
@@ -65,7 +64,7 @@ tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *
             a->cfg.stale_ms = 0.0f; /* nothing is ever fresh either */
             st = TOW_ERR_CONFIG;
         }
-        for (i = 0; i < TOW_IN_COUNT; ++i) {
+        for (int32_t i = 0; i < TOW_IN_COUNT; ++i) {
             a->in[i].value = NAN;
             a->in[i].t_ms = a->in[i].bad_t_ms = 0u;
             a->in[i].seen = a->in[i].bad_seen = false;
@@ -252,13 +251,9 @@ static tow_cmd_t command(tow_cmd_t prev, float s, float s_min, float s_max, floa
     tow_cmd_t c = TOW_CMD_HOLD;
     if (!(s_min <= s_max)) {
         c = TOW_CMD_NO_SAFE_RANGE;
-    } else if (s < s_min) {
-        c = TOW_CMD_PAY_OUT;
-    } else if (s > s_max) {
-        c = TOW_CMD_REEL_IN;
-    } else if (prev == TOW_CMD_PAY_OUT && s < s_min + hyst) {
-        c = TOW_CMD_PAY_OUT; /* keep paying out until hysteresis_m past s_min */
-    } else if (prev == TOW_CMD_REEL_IN && s > s_max - hyst) {
+    } else if (s < s_min || (prev == TOW_CMD_PAY_OUT && s < s_min + hyst && s <= s_max)) {
+        c = TOW_CMD_PAY_OUT; /* below s_min, or still within hysteresis_m past it */
+    } else if (s > s_max || (prev == TOW_CMD_REEL_IN && s > s_max - hyst)) {
         c = TOW_CMD_REEL_IN;
     } else {
         c = TOW_CMD_HOLD;

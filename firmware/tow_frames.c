@@ -3,13 +3,12 @@
 
 void tow_rx_init(tow_rx_state_t *rx)
 {
-    int32_t i;
     if (rx != NULL) {
-        for (i = 0; i < TOW_IN_COUNT; ++i) {
+        for (int32_t i = 0; i < TOW_IN_COUNT; ++i) {
             rx->last_code[i] = 0u;
             rx->seen[i] = false;
         }
-        for (i = 0; i < TOW_RX_COUNT; ++i) rx->count[i] = 0u;
+        for (int32_t i = 0; i < TOW_RX_COUNT; ++i) rx->count[i] = 0u;
         rx->gaps = 0u;
     }
 }
@@ -65,9 +64,7 @@ tow_rx_t tow_rx_frame(tow_rx_state_t *rx, tow_adv_t *a, const tow_can_frame_t *f
 {
     tow_rx_t r = TOW_RX_OK;
     tow_input_t which = TOW_IN_TAS;
-    if (rx == NULL || a == NULL || f == NULL) {
-        r = TOW_RX_UNKNOWN_ID;
-    } else if (!tow_frame_input(f->id, &which)) {
+    if (rx == NULL || a == NULL || f == NULL || !tow_frame_input(f->id, &which)) {
         r = TOW_RX_UNKNOWN_ID;
     } else if (f->dlc != 8u) {
         r = TOW_RX_BAD_DLC;

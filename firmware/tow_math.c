@@ -26,7 +26,7 @@ float tow_exp(float x)
         const float nf = (float)n;
         const float y = (x - nf * LN2_HI) - nf * LN2_LO;
         float p = 1.0f / 5040.0f;
-        fbits_t s;
+        fbits_t s1, s2;
         p = p * y + 1.0f / 720.0f;
         p = p * y + 1.0f / 120.0f;
         p = p * y + 1.0f / 24.0f;
@@ -35,10 +35,9 @@ float tow_exp(float x)
         p = p * y + 1.0f;
         p = p * y + 1.0f;
         /* 2^n in two halves: n in [-126, 128] would overflow one exponent field */
-        s.u = (uint32_t)((n / 2) + 127) << 23;
-        r = p * s.f;
-        s.u = (uint32_t)((n - n / 2) + 127) << 23;
-        r = r * s.f;
+        s1.u = (uint32_t)((n / 2) + 127) << 23;
+        s2.u = (uint32_t)((n - n / 2) + 127) << 23;
+        r = (p * s1.f) * s2.f;
     }
     return r;
 }

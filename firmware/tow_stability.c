@@ -164,9 +164,9 @@ bool tow_routh_stable(const float *c, int32_t n)
 
 bool tow_long_stable(const tow_wire_t *w, const tow_body_nd_t *b)
 {
-    float c[7];
     bool st = false;
     if (w != NULL && b != NULL) {
+        float c[7];
         tow_sextic39(w->a1, w->b2, w->P, b, c);
         st = tow_routh_stable(c, 6);
     }
@@ -175,9 +175,9 @@ bool tow_long_stable(const tow_wire_t *w, const tow_body_nd_t *b)
 
 bool tow_lat_stable(float beta, const tow_body_nd_t *b)
 {
-    float c[5];
     bool st = false;
     if (b != NULL && beta > 0.0f && tow_finite(beta)) {
+        float c[5];
         tow_quartic61(1.0f / beta, b, c);
         st = tow_routh_stable(c, 4);
     }

@@ -77,7 +77,7 @@ static inline void acc5_store(const acc5_t *acc, float g[TOW_TBL_NQ])
 tow_status_t tow_table_column(const tow_phi_w_t *pw, int32_t col, float g[TOW_TBL_NQ])
 {
     tow_status_t st = TOW_OK;
-    int32_t q, a;
+    int32_t q;
     if (pw == NULL || g == NULL) {
         st = TOW_ERR_ARG;
     } else if (col < 0 || col >= TOW_TBL_NU || pw->row0 < 0 || pw->row0 > TOW_TBL_NP - 4) {
@@ -85,7 +85,7 @@ tow_status_t tow_table_column(const tow_phi_w_t *pw, int32_t col, float g[TOW_TB
         for (q = 0; q < TOW_TBL_NQ; ++q) g[q] = NAN;
     } else {
         acc5_t acc = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
-        for (a = 0; a < 4; ++a) acc5_add(&acc, pw->w[a], tow_wire_tbl[pw->row0 + a][col]);
+        for (int32_t a = 0; a < 4; ++a) acc5_add(&acc, pw->w[a], tow_wire_tbl[pw->row0 + a][col]);
         acc5_store(&acc, g);
     }
     return st;
@@ -181,15 +181,15 @@ tow_status_t tow_table_lookup_bt(float phi_rad, float sigma, float *b_out, float
     tow_status_t st = TOW_ERR_ARG;
     tow_phi_w_t pw;
     float wu[4];
-    int32_t col0 = 0, a, b;
+    int32_t col0 = 0;
     if (b_out != NULL && t_out != NULL) {
         st = locate(phi_rad, sigma, &pw, &col0, wu);
         *b_out = *t_out = NAN;
     }
     if (st == TOW_OK) {
         float lnb = 0.0f, t = 0.0f;
-        for (a = 0; a < 4; ++a) {
-            for (b = 0; b < 4; ++b) {
+        for (int32_t a = 0; a < 4; ++a) {
+            for (int32_t b = 0; b < 4; ++b) {
                 const float *v = tow_wire_tbl[pw.row0 + a][col0 + b];
                 const float w = pw.w[a] * wu[b];
                 lnb += w * v[TOW_Q_B];
@@ -207,15 +207,15 @@ tow_status_t tow_table_lookup(float phi_rad, float sigma, tow_wire_t *out)
     tow_status_t st = TOW_ERR_ARG;
     tow_phi_w_t pw;
     float wu[4];
-    int32_t col0 = 0, a, b;
+    int32_t col0 = 0;
     if (out != NULL) st = locate(phi_rad, sigma, &pw, &col0, wu);
     if (st != TOW_OK) {
         if (out != NULL) set_nan(out);
     } else {
         float g[TOW_TBL_NQ];
         acc5_t acc = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
-        for (a = 0; a < 4; ++a) {
-            for (b = 0; b < 4; ++b) {
+        for (int32_t a = 0; a < 4; ++a) {
+            for (int32_t b = 0; b < 4; ++b) {
                 acc5_add(&acc, pw.w[a] * wu[b], tow_wire_tbl[pw.row0 + a][col0 + b]);
             }
         }

@@ -240,6 +240,10 @@ int tow_log_csv_row(const char *line, const tow_csv_header_t *h, tow_csv_row_t *
             snprintf(why, whylen, "%s: '%.30s' is not finite", colname[c], s);
             return -1;
         }
+        if (c != C_T && fabs(d) > 3.0e38) { /* finite as a double, Inf as a float */
+            snprintf(why, whylen, "%s: '%.30s' is outside the float range", colname[c], s);
+            return -1;
+        }
         if (c == C_T) {
             r->t_s = d;
         } else {

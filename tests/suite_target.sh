@@ -1,2 +1,2 @@
 # suite_target.sh - sourced by run_all.sh: the Cortex-M4F checks.
-check target-selftest-qemu sh tests/check_target.sh "$B"
+[ -n "${SKIP_TARGET:-}" ] || check target-selftest-qemu sh tests/check_target.sh "$B"

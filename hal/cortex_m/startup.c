@@ -5,7 +5,8 @@
 
 #include "semihost.h"
 
-extern uint32_t _sidata, _sdata, _edata, _sbss, _ebss, _sstack, _estack;
+/* linker script symbols, as arrays: their addresses are what counts */
+extern uint32_t _sidata[], _sdata[], _edata[], _sbss[], _ebss[], _sstack[], _estack[];
 extern int main(void);
 
 #define PAINT 0xC0FFEE11u
@@ -17,7 +18,7 @@ void Fault_Handler(void);
 /* as integers: ISO C has no conversion between object and function pointers */
 #define H(f) ((uintptr_t)(f))
 __attribute__((section(".isr_vector"), used)) static const uintptr_t vectors[16] = {
-    (uintptr_t)&_estack, H(Reset_Handler), H(Fault_Handler), H(Fault_Handler), H(Fault_Handler),
+    (uintptr_t)_estack, H(Reset_Handler), H(Fault_Handler), H(Fault_Handler), H(Fault_Handler),
     H(Fault_Handler), H(Fault_Handler), 0u, 0u, 0u, 0u, H(Fault_Handler), H(Fault_Handler), 0u,
     H(Fault_Handler), H(Fault_Handler),
 };
@@ -28,33 +29,42 @@ void Fault_Handler(void)
     sh_exit(3);
 }
 
-/* words of the stack never written: the high-water mark is the rest */
+/* words between two linker symbols: as integers (the symbols are
+ * different objects to C, so their pointers must not be compared) */
+static uint32_t words(const uint32_t *lo, const uint32_t *hi)
+{
+    return (uint32_t)(((uintptr_t)hi - (uintptr_t)lo) / 4u);
+}
+
+/* bytes of the stack never written: the high-water mark is the rest */
 uint32_t stack_unused_bytes(void)
 {
-    const uint32_t *p = &_sstack;
-    while (p < &_estack && *p == PAINT) ++p;
-    return (uint32_t)((const uint8_t *)p - (const uint8_t *)&_sstack);
+    const uint32_t n = words(_sstack, _estack);
+    uint32_t i = 0;
+    while (i < n && _sstack[i] == PAINT) ++i;
+    return 4u * i;
 }
 
 int stack_guard_intact(void)
 {
     for (uint32_t i = 0; i < GUARD_WORDS; ++i)
-        if ((&_sstack)[i] != PAINT) return 0;
+        if (_sstack[i] != PAINT) return 0;
     return 1;
 }
 
 __attribute__((noreturn)) void Reset_Handler(void)
 {
-    uint32_t *src = &_sidata, *dst = &_sdata;
-    while (dst < &_edata) *dst++ = *src++;
-    for (dst = &_sbss; dst < &_ebss; ++dst) *dst = 0u;
+    const uint32_t ndata = words(_sdata, _edata), nbss = words(_sbss, _ebss);
+    for (uint32_t i = 0; i < ndata; ++i) _sdata[i] = _sidata[i];
+    for (uint32_t i = 0; i < nbss; ++i) _sbss[i] = 0u;
     /* CPACR: full access to CP10 and CP11 (the FPU) */
     *(volatile uint32_t *)0xE000ED88u |= 0xFu << 20;
     __asm__ volatile("dsb\n\tisb" ::: "memory");
     /* paint from the bottom of the stack to a little below the live frame */
     uint32_t *sp;
     __asm__ volatile("mov %0, sp" : "=r"(sp));
-    for (uint32_t *p = &_sstack; p < sp - 16; ++p) *p = PAINT;
+    const uint32_t live = words(_sstack, sp) - 16u; /* keep clear of the live frame */
+    for (uint32_t i = 0; i < live; ++i) _sstack[i] = PAINT;
     sh_exit(main());
 }
 

@@ -110,7 +110,7 @@ int hal_socketcan_open(hal_socketcan_t *h, const char *iface, const uint32_t *id
         snprintf(msg, msglen, "interface name too long or too many ids");
         return -EINVAL;
     }
-    strcpy(h->iface, iface);
+    memcpy(h->iface, iface, strlen(iface) + 1); /* length checked above */
     int fd = socket(PF_CAN, SOCK_RAW, CAN_RAW);
     if (fd < 0) {
         int e = errno;

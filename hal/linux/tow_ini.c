@@ -116,6 +116,27 @@ static int parse_bool(const char *v, bool *out)
     return 0;
 }
 
+/* One line into buf (at most cap - 1 bytes, NUL-terminated, no '\n').
+ * Returns 0 at end of file, 1 for a line, -1 for a line too long (the rest
+ * is skipped), -2 for a NUL byte in the line. getc, not fgets: fgets cannot
+ * tell a NUL byte from the end of the line. */
+static int read_line(FILE *f, char *buf, size_t cap)
+{
+    size_t n = 0;
+    int c, rc = 1, any = 0;
+    while ((c = getc(f)) != EOF && c != '\n') {
+        any = 1;
+        if (c == '\0') rc = -2;
+        if (n + 1 < cap) {
+            buf[n++] = (char)c;
+        } else if (rc == 1) {
+            rc = -1;
+        }
+    }
+    buf[n] = '\0';
+    return (c == EOF && !any) ? 0 : rc;
+}
+
 int tow_ini_parse(FILE *f, const char *name, tow_config_t *cfg, char *err, size_t errlen)
 {
     char line[TOW_INI_LINE_MAX + 2];
@@ -125,15 +146,15 @@ int tow_ini_parse(FILE *f, const char *name, tow_config_t *cfg, char *err, size_
     tow_config_defaults(cfg);
     for (size_t i = 0; i < NKEYS; ++i) set_line[i] = 0;
     err[0] = '\0';
-    while (rc == 0 && fgets(line, sizeof line, f) != NULL) {
+    int got;
+    while (rc == 0 && (got = read_line(f, line, TOW_INI_LINE_MAX + 1)) != 0) {
         ++lineno;
-        size_t len = strlen(line);
-        if (len > TOW_INI_LINE_MAX || (len == sizeof line - 1 && line[len - 1] != '\n')) {
+        if (got == -1) {
             snprintf(err, errlen, "%s:%d: line longer than %d characters", name, lineno, TOW_INI_LINE_MAX);
             rc = -1;
             break;
         }
-        if (memchr(line, '\0', len) != NULL && strlen(line) != len) {
+        if (got == -2) {
             snprintf(err, errlen, "%s:%d: NUL byte in line", name, lineno);
             rc = -1;
             break;
@@ -158,7 +179,7 @@ int tow_ini_parse(FILE *f, const char *name, tow_config_t *cfg, char *err, size_
                 rc = -1;
                 break;
             }
-            strcpy(section, sec);
+            memcpy(section, sec, strlen(sec) + 1); /* length checked above */
             continue;
         }
         char *eq = strchr(s, '=');

@@ -1,0 +1,195 @@
+/* test_contracts.c - what each header promises for bad arguments: NULL,
+ * NaN, Inf, out of range; the special values of tow_math; each one checked
+ * against the documented result, not just "does not crash". */
+#include "tcheck.h"
+
+#include <float.h>
+#include <string.h>
+
+#include "example_config.h"
+#include "tow_app.h"
+#include "tow_math.h"
+
+static void test_math_specials(void **state)
+{
+    (void)state;
+    assert_true(isnan(tow_exp(NAN)));
+    assert_true(tow_exp(100.0f) == INFINITY);
+    assert_true(tow_exp(-100.0f) == 0.0f);
+    assert_true(tow_exp(0.0f) == 1.0f);
+    CHECK_REL(tow_exp(88.0f), exp(88.0), 3e-7, "exp near overflow");
+    CHECK_REL(tow_exp(-87.0f), exp(-87.0), 3e-7, "exp near underflow");
+    assert_true(isnan(tow_log(NAN)));
+    assert_true(isnan(tow_log(-1.0f)));
+    assert_true(tow_log(0.0f) == -INFINITY);
+    assert_true(tow_log(INFINITY) == INFINITY);
+    CHECK_REL(tow_log(1e-40f), log(1e-40), 3e-7, "log of a subnormal");
+    CHECK_REL(tow_log(FLT_MAX), log((double)FLT_MAX), 3e-7, "log of FLT_MAX");
+    assert_true(tow_log(1.0f) == 0.0f);
+    CHECK_REL(tow_log1p(1e-6f), log1p(1e-6), 3e-7, "log1p small");
+    CHECK_REL(tow_log1p(3.0f), log(4.0), 3e-7, "log1p large");
+    CHECK_REL(tow_log1p(-0.5f), log(0.5), 3e-7, "log1p negative");
+    assert_true(isnan(tow_atan(NAN)));
+    CHECK_REL(tow_atan(1e30f), M_PI / 2, 3e-7, "atan large");
+    CHECK_REL(tow_atan(-3.0f), atan(-3.0), 3e-7, "atan negative, outer range");
+    CHECK_REL(tow_atan(0.7f), atan(0.7), 3e-7, "atan middle range");
+    assert_true(tow_atan(0.0f) == 0.0f);
+    assert_true(isnan(tow_asinh(NAN)));
+    CHECK_REL(tow_asinh(-2.0f), asinh(-2.0), 3e-7, "asinh negative");
+    CHECK_REL(tow_asinh(1e20f), asinh(1e20), 3e-7, "asinh huge");
+    assert_true(isnan(tow_sinh(NAN)));
+    CHECK_REL(tow_sinh(-0.3f), sinh(-0.3), 3e-7, "sinh small negative");
+    CHECK_REL(tow_sinh(-3.0f), sinh(-3.0), 3e-7, "sinh negative");
+    assert_true(tow_sinh(100.0f) == INFINITY);
+}
+
+static void test_chain_contracts(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    tow_chain_t ch;
+    assert_int_equal(tow_chain_eval(NULL, 1, 40, 1.2f, &ch), TOW_ERR_ARG);
+    assert_int_equal(tow_chain_eval(&c, 1, 40, 1.2f, NULL), TOW_ERR_ARG);
+    assert_int_equal(tow_chain_eval(&c, NAN, 40, 1.2f, &ch), TOW_ERR_ARG);
+    assert_true(isnan(ch.sigma) && isnan(ch.body.mu_mw));
+    assert_int_equal(tow_chain_eval(&c, 1, INFINITY, 1.2f, &ch), TOW_ERR_ARG);
+    assert_int_equal(tow_chain_eval(&c, 1, 40, NAN, &ch), TOW_ERR_ARG);
+    assert_int_equal(tow_chain_eval(&c, -1, 40, 1.2f, &ch), TOW_ERR_RANGE);
+    assert_int_equal(tow_chain_eval(&c, 1, 0, 1.2f, &ch), TOW_ERR_RANGE);
+    assert_int_equal(tow_chain_eval(&c, 1, 40, 0, &ch), TOW_ERR_RANGE);
+    assert_true(isnan(ch.c_m));
+    /* the closed-form airspeed for a sigma, and its refusals */
+    assert_int_equal(tow_chain_eval(&c, 100, 50, 1.225f, &ch), TOW_OK);
+    CHECK_REL(tow_chain_tas_for_sigma(&c, 100, 1.225f, ch.sigma), 50.0, 1e-5, "V for sigma inverts the chain");
+    assert_true(isnan(tow_chain_tas_for_sigma(NULL, 100, 1.225f, 1)));
+    assert_true(isnan(tow_chain_tas_for_sigma(&c, 0, 1.225f, 1)));
+    assert_true(isnan(tow_chain_tas_for_sigma(&c, 100, -1, 1)));
+    assert_true(isnan(tow_chain_tas_for_sigma(&c, 100, 1.225f, NAN)));
+    assert_true(isnan(tow_chain_tas_for_sigma(&c, 100, 1.225f, 1e6f))); /* beyond the high-speed limit */
+}
+
+static void test_table_contracts(void **state)
+{
+    (void)state;
+    tow_wire_t w;
+    float g[TOW_TBL_NQ] = {1, 1, 1, 1, 0.5f};
+    assert_int_equal(tow_wire_derive(NULL, &w), TOW_ERR_ARG);
+    assert_int_equal(tow_wire_derive(g, NULL), TOW_ERR_ARG);
+    g[TOW_Q_T] = 1.5f; /* t outside [-1, 1]: not a wire */
+    assert_int_equal(tow_wire_derive(g, &w), TOW_ERR_RANGE);
+    assert_true(isnan(w.B) && isnan(w.p));
+    g[TOW_Q_T] = 0.5f;
+    g[TOW_Q_P] = 5.0f; /* A = P / B above B: B - A < 0 */
+    g[TOW_Q_B] = 0.0f;
+    assert_int_equal(tow_wire_derive(g, &w), TOW_ERR_RANGE);
+    g[TOW_Q_P] = NAN;
+    assert_int_equal(tow_wire_derive(g, &w), TOW_ERR_RANGE);
+    float g4[4][TOW_TBL_NQ];
+    memset(g4, 0, sizeof g4);
+    assert_int_equal(tow_table_cell(NULL, 1.5f, &w), TOW_ERR_ARG);
+    assert_int_equal(tow_table_cell(g4, 3.5f, &w), TOW_ERR_ARG);
+    assert_int_equal(tow_table_cell(g4, -0.1f, &w), TOW_ERR_ARG);
+    tow_phi_w_t pw = {0, {1, 0, 0, 0}};
+    float col[TOW_TBL_NQ];
+    assert_int_equal(tow_table_column(NULL, 3, col), TOW_ERR_ARG);
+    assert_int_equal(tow_table_column(&pw, 3, NULL), TOW_ERR_ARG);
+    pw.row0 = TOW_TBL_NP; /* not a stencil of the table */
+    assert_int_equal(tow_table_column(&pw, 3, col), TOW_ERR_RANGE);
+    float B, t;
+    assert_int_equal(tow_table_lookup_bt(0.1f, 2.0f, NULL, &t), TOW_ERR_ARG);
+    assert_int_equal(tow_table_lookup_bt(0.1f, 2.0f, &B, NULL), TOW_ERR_ARG);
+    assert_true(isnan(tow_beta_of_sigma(NAN, 1.0f)));
+    assert_true(isnan(tow_beta_of_sigma(0.1f, 0.0f)));
+    assert_true(isnan(tow_sigma_of_beta(0.1f, 0.99f, -1.0f)));
+    assert_true(isnan(tow_sigma_of_beta(0.1f, 0.0f, 1.0f)));
+    assert_true(isnan(tow_sigma_of_beta(NAN, 0.99f, 1.0f)));
+    /* beta and sigma of (5) and (8) invert each other */
+    const float tp = 0.3f, sp = tp / sqrtf(1 + tp * tp), cp = 1 / sqrtf(1 + tp * tp);
+    CHECK_REL(tow_sigma_of_beta(sp, cp, tow_beta_of_sigma(tp, 2.5f)), 2.5, 2e-6, "(5) and (8)");
+}
+
+static void test_stability_contracts(void **state)
+{
+    (void)state;
+    tow_body_nd_t b = {0.05f, 0.5f, 1.5f, 100.0f};
+    tow_wire_t w;
+    assert_true(isnan(tow_rhs51(NULL, &b)));
+    assert_true(isnan(tow_rhs51_bt(10, 0.5f, NULL)));
+    assert_true(isnan(tow_rhs51_bt(10, 2.5f, &b))); /* t >= 2 is no wire */
+    assert_true(isnan(tow_rhs52(NULL, &b)));
+    assert_false(tow_long_stable(NULL, &b));
+    assert_false(tow_lat_stable(0.0f, &b));
+    assert_false(tow_lat_stable(NAN, &b));
+    assert_int_equal(tow_table_lookup(0.0f, 2.0f, &w), TOW_OK);
+    CHECK_REL(tow_rhs52(&w, &b), w.b2 * 0.5 / 0.05, 1e-6, "(52)");
+    b.k_d = 0.0f; /* no drag: (51) and (52) undefined */
+    assert_true(isnan(tow_rhs51(&w, &b)) && isnan(tow_rhs52(&w, &b)));
+    float lo, hi;
+    assert_int_equal(tow_lateral_band(NULL, &lo, &hi), TOW_ERR_ARG);
+    b.k_d = NAN;
+    assert_int_equal(tow_lateral_band(&b, &lo, &hi), TOW_ERR_ARG);
+    /* z_w below k_D: the band reaches to infinite beta (an upper lateral limit) */
+    tow_body_nd_t low = {0.3f, 0.1f, 1.5f, 20.0f};
+    assert_int_equal(tow_lateral_band(&low, &lo, &hi), TOW_OK);
+    tow_periods_t per;
+    tow_periods(NULL, 1.0f, 10.0f, &per);
+    assert_true(isnan(per.p_a_s) && isnan(per.p_b_s) && isnan(per.p_l_s));
+    tow_periods(&w, 0.0f, 10.0f, &per);
+    assert_true(isnan(per.p_b_s));
+    tow_periods(&w, 1.0f, 10.0f, NULL); /* no crash, nothing to fill */
+    tow_long_limits_t L;
+    tow_body_nd_t ok = {0.05f, 0.5f, 1.5f, 100.0f};
+    assert_int_equal(tow_long_limits(0.1f, NULL, 0.0f, &L), TOW_ERR_ARG);
+    assert_int_equal(tow_long_limits(0.1f, &ok, NAN, &L), TOW_ERR_ARG);
+    ok.mu_mw = -1.0f;
+    assert_int_equal(tow_long_limits(0.1f, &ok, 0.0f, &L), TOW_ERR_ARG);
+    /* a body that is stable nowhere in the table: INF; one stable everywhere: NaN */
+    tow_body_nd_t weak = {0.05f, 0.5f, 1.5f, 0.5f}, stiff = {0.05f, 0.5f, 1.5f, 1e6f};
+    assert_int_equal(tow_long_limits(0.1f, &weak, 0.0f, &L), TOW_OK);
+    assert_true(isinf(L.sigma51));
+    assert_int_equal(tow_long_limits(0.1f, &stiff, 0.0f, &L), TOW_OK);
+    assert_true(isnan(L.sigma51));
+}
+
+static void test_app_contracts(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    static tow_app_t app;
+    tow_can_frame_t out[TOW_OUT_FRAMES];
+    assert_int_equal(tow_app_init(NULL, &c, 1, NULL), TOW_ERR_ARG);
+    assert_int_equal(tow_app_init(&app, NULL, 1, NULL), TOW_ERR_ARG);
+    assert_int_equal(tow_app_rx(NULL, NULL, 0), TOW_RX_UNKNOWN_ID);
+    assert_int_equal(tow_app_tick(NULL, 0, out), 0);
+    assert_int_equal(tow_app_ms_to_next(NULL, 0), 0u);
+    tow_app_set_failed(NULL);
+    c.rate_hz = 0.0f; /* invalid: the app still runs, every set INVALID */
+    tow_cfg_err_t e;
+    assert_int_equal(tow_app_init(&app, &c, 1, &e), TOW_ERR_CONFIG);
+    assert_int_equal(e, TOW_CFG_RATE);
+    assert_int_equal(tow_app_tick(&app, 0, out), TOW_OUT_FRAMES);
+    assert_int_equal(app.last.command, TOW_CMD_INVALID);
+    assert_int_equal(tow_app_ms_to_next(&app, 0), 100u);
+    /* a caller a whole period late resumes from now instead of bursting */
+    assert_int_equal(tow_app_tick(&app, 1000, out), TOW_OUT_FRAMES);
+    assert_int_equal(tow_app_tick(&app, 1001, out), 0);
+    assert_int_equal(tow_app_ms_to_next(&app, 1001), 99u);
+    tow_rx_init(NULL); /* documented as a no-op */
+    tow_adv_t adv;
+    assert_int_equal(tow_adv_init(NULL, &c, NULL), TOW_ERR_ARG);
+    tow_config_defaults(NULL);
+    example_config(&c);
+    assert_int_equal(tow_adv_init(&adv, &c, NULL), TOW_OK);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_math_specials),      cmocka_unit_test(test_chain_contracts),
+        cmocka_unit_test(test_table_contracts),    cmocka_unit_test(test_stability_contracts),
+        cmocka_unit_test(test_app_contracts),
+    };
+    return cmocka_run_group_tests_name("contracts", tests, NULL, NULL);
+}
