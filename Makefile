@@ -169,7 +169,7 @@ lint:
 # (the target and the VM run other compilers and kernels: not here)
 asan:
 	$(MAKE) BUILD=build-asan EXTRA_CFLAGS="$(SAN)" all
-	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 sh tests/run_all.sh build-asan
+	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 SKIP_PURITY=1 sh tests/run_all.sh build-asan
 
 # gcov line and branch coverage of firmware/ from the unit tests
 coverage:

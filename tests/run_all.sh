@@ -38,7 +38,7 @@ for t in test_paper test_table test_advisor test_config test_frames test_contrac
     cmocka "$t" "$B/tests/$t"
 done
 check tables-regenerate sh tests/check_tables.sh "$B"
-check firmware-purity sh tests/check_purity.sh "$B"
+[ -n "${SKIP_PURITY:-}" ] || check firmware-purity sh tests/check_purity.sh "$B"
 for extra in tests/suite_*.sh; do
     [ -f "$extra" ] || continue
     . "$extra"
