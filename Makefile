@@ -142,8 +142,11 @@ $(TGT)/st_vectors.o: $(TGT)/st_vectors.c hal/cortex_m/selftest_vectors.h
 $(TGT)/selftest.elf: $(ARM_FW_OBJ) $(ARM_HAL_OBJ) linker/cortex_m4f.ld
 	$(ARM_CC) $(ARM_LDFLAGS) $(ARM_FW_OBJ) $(ARM_HAL_OBJ) -lgcc -o $@
 
+# the build fails when a budget is exceeded: flash by the linker script's
+# ASSERT, core RAM and worst-case stack by the report's --check
 firmware: $(TGT)/selftest.elf
 	arm-none-eabi-size $<
+	python3 tests/size_report.py $(TGT) --check > $(TGT)/size.txt || { cat $(TGT)/size.txt; exit 1; }
 
 size stack: $(TGT)/selftest.elf
 	python3 tests/size_report.py $(TGT)
