@@ -21,3 +21,20 @@ for src in ../../firmware/*.c; do
     tb=$(awk -v a="$tb" -v b="${4:-0}" 'BEGIN{print a+b}'); tt=$(awk -v a="$tt" -v p="${3:-0}" -v n="${4:-0}" 'BEGIN{print a+p*n/100}')
 done
 awk -v tl="$tl" -v tc="$tc" -v tb="$tb" -v tt="$tt" 'BEGIN{printf "%-22s %8d %7.1f%% %10d %9.1f%%\n", "total", tl, 100*tc/tl, tb, 100*tt/tb}'
+# what is not covered: every line with an untaken branch (lcov's branch data)
+if command -v lcov >/dev/null 2>&1; then
+    lcov --capture --rc lcov_branch_coverage=1 -d . -o cov.info -q 2>/dev/null
+    python3 - cov.info <<'PY'
+import collections, sys
+cur = None; miss = collections.defaultdict(set)
+for l in open(sys.argv[1]):
+    if l.startswith("SF:"): cur = l[3:].strip()
+    elif l.startswith("BRDA:"):
+        ln, _, _, taken = l[5:].strip().split(",")
+        if taken in ("-", "0") and "/firmware/" in cur and not cur.endswith(".h"): miss[cur].add(int(ln))
+print("lines with an untaken branch (reasons: README, Measurements):")
+for f in sorted(miss):
+    src = open(f).read().split("\n")
+    for ln in sorted(miss[f]): print("  %s:%d  %s" % (f.split("/")[-1], ln, src[ln - 1].strip()[:90]))
+PY
+fi

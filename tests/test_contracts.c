@@ -104,6 +104,23 @@ static void test_table_contracts(void **state)
     assert_true(isnan(tow_sigma_of_beta(0.1f, 0.99f, -1.0f)));
     assert_true(isnan(tow_sigma_of_beta(0.1f, 0.0f, 1.0f)));
     assert_true(isnan(tow_sigma_of_beta(NAN, 0.99f, 1.0f)));
+    g[TOW_Q_P] = 1.0f;
+    g[TOW_Q_B] = 1.0f;
+    g[TOW_Q_T] = -1.5f; /* t below -1: not a wire either */
+    assert_int_equal(tow_wire_derive(g, &w), TOW_ERR_RANGE);
+    g[TOW_Q_T] = 0.5f;
+    g[TOW_Q_A1] = 200.0f; /* e^200 overflows float: refused, not passed on as Inf */
+    assert_int_equal(tow_wire_derive(g, &w), TOW_ERR_RANGE);
+    assert_true(isnan(tow_table_sigma_of_col(-1)));
+    CHECK_REL(tow_table_sigma_of_col(TOW_TBL_COL_HI), 300.0, 2e-6, "top column is sigma 300");
+    CHECK_REL(tow_table_sigma_of_col(TOW_TBL_COL_LO), 0.3, 2e-6, "bottom column is sigma 0.3");
+    /* the stencil at the table's edges: the envelope's corners interpolate */
+    assert_int_equal(tow_table_lookup((float)(60.0 * M_PI / 180.0), 300.0f, &w), TOW_OK);
+    assert_int_equal(tow_table_lookup(0.0f, 0.3f, &w), TOW_OK);
+    assert_true(w.B > 0.0f && w.A > 0.0f);
+    assert_true(isnan(tow_beta_of_sigma(INFINITY, 1.0f)));
+    assert_true(isnan(tow_sigma_of_beta(0.1f, 0.99f, NAN)));
+    assert_int_equal(tow_table_phi_weights(INFINITY, &pw), TOW_ERR_ARG);
     /* beta and sigma of (5) and (8) invert each other */
     const float tp = 0.3f, sp = tp / sqrtf(1 + tp * tp), cp = 1 / sqrtf(1 + tp * tp);
     CHECK_REL(tow_sigma_of_beta(sp, cp, tow_beta_of_sigma(tp, 2.5f)), 2.5, 2e-6, "(5) and (8)");
@@ -152,6 +169,39 @@ static void test_stability_contracts(void **state)
     assert_true(isnan(L.sigma51));
 }
 
+/* Routh: a stable polynomial turned unstable by any one coefficient made
+ * non-positive or NaN (every coefficient of a stable polynomial is > 0) */
+static void test_routh_each_coefficient(void **state)
+{
+    (void)state;
+    /* (x + 1)^6 and (x + 1)^4: stable */
+    const float s6[7] = {1, 6, 15, 20, 15, 6, 1}, s4[5] = {1, 4, 6, 4, 1};
+    assert_true(tow_routh_stable(s6, 6));
+    assert_true(tow_routh_stable(s4, 4));
+    const float bad[3] = {0.0f, -1.0f, NAN};
+    for (int k = 0; k <= 6; ++k) {
+        for (int j = 0; j < 3; ++j) {
+            float c[7];
+            memcpy(c, s6, sizeof c);
+            c[k] = bad[j];
+            assert_false(tow_routh_stable(c, 6));
+            if (k <= 4) {
+                float q[5];
+                memcpy(q, s4, sizeof q);
+                q[k] = bad[j];
+                assert_false(tow_routh_stable(q, 4));
+            }
+        }
+    }
+    /* all coefficients positive but unstable: x^6 + x^5 + ... + 1 fails at the Routh rows */
+    const float u6[7] = {1, 1, 1, 1, 1, 1, 1}, u4[5] = {1, 1, 1, 1, 1};
+    assert_false(tow_routh_stable(u6, 6));
+    assert_false(tow_routh_stable(u4, 4));
+    /* (x^2 + 0.01 x + 1)(x + 1)^4: stable but barely (Routh entries small, positive) */
+    const float m6[7] = {1.0f, 4.01f, 7.04f, 8.06f, 7.04f, 4.01f, 1.0f};
+    assert_true(tow_routh_stable(m6, 6));
+}
+
 static void test_app_contracts(void **state)
 {
     (void)state;
@@ -189,7 +239,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_math_specials),      cmocka_unit_test(test_chain_contracts),
         cmocka_unit_test(test_table_contracts),    cmocka_unit_test(test_stability_contracts),
-        cmocka_unit_test(test_app_contracts),
+        cmocka_unit_test(test_app_contracts),      cmocka_unit_test(test_routh_each_coefficient),
     };
     return cmocka_run_group_tests_name("contracts", tests, NULL, NULL);
 }
