@@ -345,7 +345,9 @@ static void evaluate(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
         o->p_b_s = per.p_b_s;
         o->p_l_s = per.p_l_s;
     } else {
-        o->flags |= TOW_F_OUT_OF_ENVELOPE | TOW_F_EXACT_UNSTABLE;
+        /* outside the tables the exact state is unknown, not unstable:
+         * exact_stable stays false (never HOLD), the envelope flag says why */
+        o->flags |= TOW_F_OUT_OF_ENVELOPE;
     }
 
     /* V_min concerns stability only: (51) and the exact limit (or the table's floor) */

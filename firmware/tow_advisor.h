@@ -33,7 +33,7 @@ typedef enum {
 #define TOW_F_OUT_OF_ENVELOPE (1u << 5)  /* sigma or phi outside the tables */
 #define TOW_F_TENSION_OVER (1u << 6)     /* tension (computed or measured) > working load */
 #define TOW_F_DISAGREE (1u << 7)         /* (51) and the exact tests disagree at s */
-#define TOW_F_EXACT_UNSTABLE (1u << 8)   /* present length unstable by (39) or (61) */
+#define TOW_F_EXACT_UNSTABLE (1u << 8)   /* present length unstable by (39) or (61) (inside the tables) */
 #define TOW_F_NO_RADIO (1u << 9)         /* radio height missing/stale: no ground limit */
 #define TOW_F_LIGHT_WIRE (1u << 10)      /* s beyond the light-wire validity limit */
 #define TOW_F_MIN_BY_EXACT (1u << 11)    /* s_min set by the exact limit, not (51) */
@@ -93,7 +93,7 @@ typedef struct {
     float margin;      /* mu m_w / RHS(51) - 1 at the present length, before the configured margin */
     float v_min_mps;   /* lowest airspeed at which the present length is stable */
     float p_b_s, p_a_s, p_l_s;
-    bool exact_stable; /* (39) and (61) both stable at the present length */
+    bool exact_stable; /* (39) and (61) both stable at the present length; false outside the tables */
     float s_min51_m, s_min_exact_m, s_min_lateral_m, s_max_lateral_m;
     float s_max_drum_m, s_max_ground_m, s_max_light_m, s_max_envelope_m, s_min_envelope_m;
 } tow_advisory_t;

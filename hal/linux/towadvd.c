@@ -129,6 +129,12 @@ int main(int argc, char **argv)
         if (r < 0 && r != -EINTR && r != -ENETDOWN && r != -EAGAIN) {
             logf_("receive error: %s (continuing)", strerror(-r));
         }
+        if (r < 0 && r != -EINTR) {
+            /* a socket that keeps reporting an error must not spin the CPU:
+             * wait a little (well under a period) before trying again */
+            const struct timespec pause = {0, 20 * 1000000L};
+            nanosleep(&pause, NULL);
+        }
         if (st.link_down && !was_down) {
             was_down = 1;
             logf_("interface %s is down: evaluating on, sets not sent", iface);
