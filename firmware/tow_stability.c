@@ -326,6 +326,14 @@ static float sigma_at(int32_t col, float x)
 /* ring of the last four columns, indexed by column number */
 #define RING(col) ((uint32_t)(col) & 3u)
 
+/* the stencil col .. col + 3 out of the ring, in order */
+static void stencil_from_ring(float gr[4][TOW_TBL_NQ], int32_t col, float g4[4][TOW_TBL_NQ])
+{
+    int32_t k, q;
+    for (k = 0; k < 4; ++k)
+        for (q = 0; q < TOW_TBL_NQ; ++q) g4[k][q] = gr[RING(col + k)][q];
+}
+
 tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin,
                              tow_long_limits_t *out)
 {
@@ -358,16 +366,15 @@ tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin
             if (j + 1 <= TOW_TBL_COL_HI && j >= TOW_TBL_COL_LO) {
                 /* inside of cell [j, j + 1]: both ends pass; does a dip fall between? */
                 float g4[4][TOW_TBL_NQ], v[4], vmin, x, g[TOW_TBL_NQ];
-                int32_t k, q;
+                int32_t k;
                 point_t pt;
-                for (k = 0; k < 4; ++k)
-                    for (q = 0; q < TOW_TBL_NQ; ++q) g4[k][q] = gr[RING(col + k)][q];
                 if (!done51) {
                     for (k = 0; k < 4; ++k) v[k] = pr[RING(col + k)].f51;
                     vmin = INFINITY;
                     x = 1.5f;
                     if (cubic_lower_bound(v) < TOW_DIP_51) x = cubic_argmin(v, &vmin);
                     if (vmin < TOW_DIP_51) {
+                        stencil_from_ring(gr, col, g4); /* only a cell that dips needs it */
                         cell_g(g4, x, g);
                         eval_point(g, &sp, b, need, &pt);
                         if (pt.f51 < 0.0f) {
@@ -388,6 +395,7 @@ tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin
                     if (cubic_lower_bound(v5) < TOW_DIP_EXACT) x5 = cubic_argmin(v5, &vmin5);
                     if (vmin5 < vmin) x = x5;
                     if (vmin5 < TOW_DIP_EXACT || vmin < TOW_DIP_EXACT) {
+                        stencil_from_ring(gr, col, g4);
                         cell_g(g4, x, g);
                         eval_point(g, &sp, b, 1.0f, &pt);
                         if (!pt.ex.stable) {
