@@ -10,7 +10,7 @@ CC      ?= gcc
 BUILD   := build
 FW_STRICT := -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror
 EXTRA_CFLAGS ?=
-CFLAGS_FW := $(FW_STRICT) -O2 -g -fno-math-errno $(EXTRA_CFLAGS)
+CFLAGS_FW := $(FW_STRICT) -O2 -g -fno-math-errno -fno-trapping-math $(EXTRA_CFLAGS)
 CFLAGS_HOST := -std=gnu11 -Wall -Wextra -Wshadow -Werror -O2 -g $(EXTRA_CFLAGS)
 SAN     := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 INC     := -Ifirmware -Ihost_sim -Ihal
@@ -23,7 +23,7 @@ FW_LIB  := $(BUILD)/libtowfw.a
 EXACT_SRC := host_sim/tx_exact.c host_sim/tx_advise.c
 EXACT_OBJ := $(EXACT_SRC:%.c=$(BUILD)/%.o)
 
-TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts
+TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt
 TEST_BINS  := $(TEST_NAMES:%=$(BUILD)/tests/%)
 
 HOST_LIB_SRC := host_sim/tow_log.c hal/linux/tow_ini.c
@@ -85,6 +85,10 @@ $(BUILD)/tests/%: tests/%.c $(EXACT_OBJ) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(INC) $< $(EXACT_OBJ) $(FW_LIB) -lcmocka -lm -o $@
 
+$(BUILD)/tests/test_logfmt: tests/test_logfmt.c $(BUILD)/host_sim/tow_log.o $(FW_LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_HOST) $(INC) $^ -lcmocka -lm -o $@
+
 $(BUILD)/tests/test_frames: tests/test_frames.c hal/fake/hal_fake.c hal/tow_loop.c $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/fake $^ -lcmocka -lm -o $@
@@ -113,7 +117,7 @@ $(BUILD)/bench/bench_update: tests/bench_update.c $(EXACT_OBJ) $(FW_LIB)
 ARM_CC  := arm-none-eabi-gcc
 ARM_ARCH := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 ARM_CFLAGS := $(FW_STRICT) $(ARM_ARCH) -O2 -g -ffunction-sections -fdata-sections \
-              -fno-math-errno -fstack-usage -fcallgraph-info=su
+              -fno-math-errno -fno-trapping-math -fstack-usage -fcallgraph-info=su
 ARM_LDFLAGS := $(ARM_ARCH) -nostdlib -T linker/cortex_m4f.ld -Wl,--gc-sections -Wl,-Map=$(BUILD)/target/selftest.map
 TGT := $(BUILD)/target
 ARM_FW_OBJ := $(FW_SRC:firmware/%.c=$(TGT)/fw/%.o)

@@ -185,6 +185,13 @@ static bool stable_at_tas(const tow_adv_t *a, const tow_chain_t *ch, float v)
     return ok;
 }
 
+/* stable_at_tas, with the cheap (51) test first: used where failing is
+ * the expected answer */
+static bool stable_below(const tow_adv_t *a, const tow_chain_t *ch, float v)
+{
+    return (g51_at_tas(a, ch, v) >= 0.0f) && stable_at_tas(a, ch, v);
+}
+
 /* bisect "stable at airspeed" on [lo, hi] (unstable at lo, stable at hi) */
 static float bisect_tas(const tow_adv_t *a, const tow_chain_t *ch, float lo, float hi)
 {
@@ -227,7 +234,7 @@ static float v_min(const tow_adv_t *a, const tow_chain_t *ch, float sigma_req)
         }
         x1 *= 1.0f + VMIN_GUARD;
         if (tow_finite(x1) && x1 <= a->cfg.tas_max_mps && x1 >= a->cfg.tas_min_mps &&
-            stable_at_tas(a, ch, x1) && !stable_at_tas(a, ch, x1 * (1.0f - 2.0f * VMIN_GUARD))) {
+            stable_at_tas(a, ch, x1) && !stable_below(a, ch, x1 * (1.0f - 2.0f * VMIN_GUARD))) {
             v = x1;
         } else {
             float lo = v0 / VMIN_SPAN, hi = v0 * VMIN_SPAN;
@@ -366,7 +373,7 @@ tow_status_t tow_adv_update(tow_adv_t *a, uint32_t now_ms, tow_advisory_t *out)
         const uint32_t blocking = TOW_F_STALE_TAS | TOW_F_STALE_CABLE | TOW_F_LENGTH_JUMP |
                                   TOW_F_LENGTH_FROZEN;
         float rho = NAN;
-        tow_chain_t ch;
+        tow_chain_t *ch = &a->ch;
         tow_cmd_t cmd = TOW_CMD_INVALID;
         clear_out(out, now_ms);
         out->flags = input_flags(a, now_ms);
@@ -380,12 +387,12 @@ tow_status_t tow_adv_update(tow_adv_t *a, uint32_t now_ms, tow_advisory_t *out)
         }
         out->rho_kgm3 = rho;
         if (a->cfg_ok && (out->flags & blocking) == 0u && tow_finite(rho) &&
-            tow_chain_eval(cfg, out->cable_m, out->tas_mps, rho, &ch) == TOW_OK) {
-            out->phi_deg = ch.phi_rad * (180.0f / TOW_PI_F);
-            out->c_m = ch.c_m;
-            out->sigma = ch.sigma;
-            out->tension_n = ch.tension_n;
-            if (ch.tension_n > cfg->wire_working_load_n ||
+            tow_chain_eval(cfg, out->cable_m, out->tas_mps, rho, ch) == TOW_OK) {
+            out->phi_deg = ch->phi_rad * (180.0f / TOW_PI_F);
+            out->c_m = ch->c_m;
+            out->sigma = ch->sigma;
+            out->tension_n = ch->tension_n;
+            if (ch->tension_n > cfg->wire_working_load_n ||
                 ((out->flags & TOW_F_STALE_TENSION) == 0u &&
                  a->in[TOW_IN_TENSION].value > cfg->wire_working_load_n)) {
                 out->flags |= TOW_F_TENSION_OVER;
@@ -393,7 +400,7 @@ tow_status_t tow_adv_update(tow_adv_t *a, uint32_t now_ms, tow_advisory_t *out)
             if (out->phi_deg > TOW_TBL_PHI_MAX_DEG) {
                 out->flags |= TOW_F_OUT_OF_ENVELOPE; /* phi beyond the table: INVALID */
             } else {
-                evaluate(a, &ch, out);
+                evaluate(a, ch, out);
                 cmd = command(a->last_cmd, out->cable_m, out->s_min_m, out->s_max_m,
                               cfg->hysteresis_m, out->exact_stable);
             }

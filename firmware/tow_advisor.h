@@ -80,6 +80,8 @@ typedef struct {
     uint32_t len_jump_t_ms;
     bool len_jump_seen;
     uint32_t rate_on_t_ms;  /* since when the payout rate has been >= the frozen threshold */
+    /* scratch of one update (here, not on the stack: the stack budget is 1 KiB) */
+    tow_chain_t ch;
 } tow_adv_t;
 
 /* One evaluation. Lengths m, speeds m/s, periods s; NaN where a value does

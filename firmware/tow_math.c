@@ -6,8 +6,8 @@ typedef union {
     uint32_t u;
 } fbits_t;
 
-#define LN2_HI 0.693145752f    /* ln 2 split: hi has 16 significant bits, so n * hi is exact */
-#define LN2_LO 1.42860677e-6f
+#define LN2_HI TOW_LN2_HI
+#define LN2_LO TOW_LN2_LO
 
 float tow_exp(float x)
 {
@@ -18,34 +18,34 @@ float tow_exp(float x)
         r = INFINITY;
     } else if (x < -87.3f) {
         r = 0.0f;
+    } else if (x > 88.3f) {
+        r = tow_exp_core(0.5f * x); /* 2^n would not fit one exponent field */
+        r = r * r;
     } else {
-        /* x = n ln2 + y, |y| <= ln2 / 2 (Cody-Waite); e^y by Taylor to y^7
-         * (truncation 0.347^8 / 8! = 5e-9) */
-        const float t = x * 1.44269504f;
-        const int32_t n = (int32_t)(t + ((t >= 0.0f) ? 0.5f : -0.5f));
-        const float nf = (float)n;
-        const float y = (x - nf * LN2_HI) - nf * LN2_LO;
-        float p = 1.0f / 5040.0f;
-        fbits_t s1, s2;
-        p = p * y + 1.0f / 720.0f;
-        p = p * y + 1.0f / 120.0f;
-        p = p * y + 1.0f / 24.0f;
-        p = p * y + 1.0f / 6.0f;
-        p = p * y + 0.5f;
-        p = p * y + 1.0f;
-        p = p * y + 1.0f;
-        /* 2^n in two halves: n in [-126, 128] would overflow one exponent field */
-        s1.u = (uint32_t)((n / 2) + 127) << 23;
-        s2.u = (uint32_t)((n - n / 2) + 127) << 23;
-        r = (p * s1.f) * s2.f;
+        r = tow_exp_core(x);
     }
     return r;
+}
+
+void tow_exp_lanes(float *v, int32_t groups)
+{
+    int32_t i, k;
+    float *vi = v;
+    for (i = 0; i < groups; ++i, vi += 4) {
+        for (k = 0; k < 4; ++k) {
+            const float x = vi[k];
+            /* NaN too reaches the core as a safe value */
+            float xc = (x > -87.3f) ? x : -87.3f;
+            xc = (xc < 88.3f) ? xc : 88.3f;
+            vi[k] = tow_exp_core(xc) + (x - x); /* x - x: 0, or NaN for NaN and Inf */
+        }
+    }
 }
 
 /* ln(1 + f) for f in [sqrt(1/2) - 1, sqrt(2) - 1]: with s = f / (2 + f),
  * ln(1 + f) = 2 atanh(s) = 2 (s + s^3/3 + ... + s^11/11), |s| <= 0.1716:
  * next term 2 s^13 / 13 = 1.7e-11 */
-static float log1p_core(float f)
+static inline float log1p_core(float f)
 {
     const float s = f / (2.0f + f);
     const float z = s * s;
@@ -56,6 +56,30 @@ static float log1p_core(float f)
     p = p * z + 1.0f / 3.0f;
     p = p * z + 1.0f;
     return 2.0f * s * p;
+}
+
+void tow_log_lanes(float *v, int32_t groups)
+{
+    int32_t i, k;
+    float *vi = v;
+    for (i = 0; i < groups; ++i, vi += 4) {
+        for (k = 0; k < 4; ++k) {
+            /* tow_log without its branches, for normal positive x */
+            const float x = vi[k];
+            const bool ok = (x >= 1.17549435e-38f) & (x <= 3.40282347e38f); /* NaN fails */
+            fbits_t b;
+            int32_t e;
+            float m, ef;
+            b.f = ok ? x : 1.0f;
+            e = (int32_t)(b.u >> 23) - 127;
+            b.u = (b.u & 0x007FFFFFu) | 0x3F800000u; /* mantissa in [1, 2) */
+            m = (b.f > 1.41421356f) ? 0.5f * b.f : b.f;
+            e = (b.f > 1.41421356f) ? e + 1 : e;
+            ef = (float)e;
+            m = (ef * LN2_LO + log1p_core(m - 1.0f)) + ef * LN2_HI;
+            vi[k] = ok ? m : NAN;
+        }
+    }
 }
 
 float tow_log(float x)

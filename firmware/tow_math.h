@@ -18,6 +18,49 @@
 
 /* e^x. NaN -> NaN; x > 88.7 -> +Inf; x < -87.3 -> 0. */
 float tow_exp(float x);
+/* e^x in place on 4 * groups lanes v[], without branches: the host
+ * compiler packs each group of four into SIMD. For x in [-87.3, 88.3]
+ * the result is tow_exp(x) bit for bit; a finite x outside gets the
+ * value at the nearer end (the callers pass interpolated table
+ * logarithms, which tests/test_table.c checks lie within +-40); NaN or
+ * Inf gives NaN. groups <= 0 does nothing. */
+void tow_exp_lanes(float *v, int32_t groups);
+
+/* natural log in place on 4 * groups lanes v[], without branches (packed
+ * on the host): tow_log(x) bit for bit for a normal positive x; NaN for
+ * anything else (zero, negative, subnormal, Inf, NaN). */
+void tow_log_lanes(float *v, int32_t groups);
+
+/* ln 2 split: hi has 16 significant bits, so n * hi is exact */
+#define TOW_LN2_HI 0.693145752f
+#define TOW_LN2_LO 1.42860677e-6f
+
+/* The core of tow_exp for x in [-87.3, 88.3] (no checks): x = n ln2 + y,
+ * |y| <= ln2 / 2 (Cody-Waite, n rounded by the 1.5 * 2^23 addition), e^y
+ * by Taylor to y^7 (truncation 0.347^8 / 8! = 5e-9), 2^n for n in
+ * [-126, 127] straight into the exponent field. Inline so that lane loops
+ * vectorise. */
+static inline float tow_exp_core(float x)
+{
+    union {
+        float f;
+        uint32_t u;
+    } s;
+    const float nf = (x * 1.44269504f + 12582912.0f) - 12582912.0f;
+    const int32_t n = (int32_t)nf;
+    const float y = (x - nf * TOW_LN2_HI) - nf * TOW_LN2_LO;
+    float p = 1.0f / 5040.0f;
+    p = p * y + 1.0f / 720.0f;
+    p = p * y + 1.0f / 120.0f;
+    p = p * y + 1.0f / 24.0f;
+    p = p * y + 1.0f / 6.0f;
+    p = p * y + 0.5f;
+    p = p * y + 1.0f;
+    p = p * y + 1.0f;
+    s.u = (uint32_t)(n + 127) << 23;
+    return p * s.f;
+}
+
 /* natural log, x > 0. x == 0 -> -Inf; x < 0 or NaN -> NaN; +Inf -> +Inf. */
 float tow_log(float x);
 /* ln(1 + u) accurate for small u; u <= -1 as tow_log(1 + u). */

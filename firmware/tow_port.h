@@ -3,8 +3,9 @@
  * so a port to another toolchain touches one file.
  *
  * The core is C99, freestanding-friendly: no heap, no stdio, no OS, no
- * recursion, float arithmetic (Cortex-M4F single-precision FPU). libm is
- * the only library it calls (sqrtf, expf, logf, ...).
+ * recursion, float arithmetic (Cortex-M4F single-precision FPU). It calls
+ * no library at all: sqrtf and fabsf compile to instructions, and the rest
+ * of the elementary functions are its own (tow_math.c).
  */
 #ifndef TOW_PORT_H
 #define TOW_PORT_H
@@ -13,6 +14,15 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
+
+/* Keeps a rarely taken helper out of its caller's frame, so the stack
+ * depth is the caller plus the deepest helper, not the sum of all of them
+ * (the stack budget is 1 KiB). Only a hint: other compilers ignore it. */
+#if defined(__GNUC__)
+#define TOW_NOINLINE __attribute__((noinline))
+#else
+#define TOW_NOINLINE
+#endif
 
 #define TOW_PI_F 3.14159265358979f
 #define TOW_G_MPS2 9.80665f     /* standard gravity */

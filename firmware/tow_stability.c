@@ -101,40 +101,44 @@ void tow_quartic61(float gamma, const tow_body_nd_t *b, float c[5])
  * and d5n = D5 / (c5 c4 c3 c2 c1) are smooth in sigma (polynomials of the
  * coefficients over positive scales), unlike r50 alone, which has a pole
  * where r40 vanishes: the scan interpolates them to see a band of
- * instability that lies wholly between two table columns. -1 when
- * undefined (some coefficient or r20, r30 not positive: unstable). */
-typedef struct {
-    bool stable;
-    float d3n, d5n;
-} sextic_meas_t;
-
-static void routh6_meas(const float *c, sextic_meas_t *m)
+ * instability that lies wholly between two table columns. d3n is -1 when
+ * some coefficient is not positive; d5n is -1 also when D2 or D3 is not
+ * positive or D5 is not finite, so stable iff d5n > 0.
+ * Without branches (every division is done, a bad one only feeds a lane that
+ * the masks then discard), so lane loops vectorise. */
+static void routh6_lanes(float (*restrict c)[TOW_BLK], float c5, float *restrict d3n_out,
+                         float *restrict d5n_out)
 {
-    m->stable = false;
-    m->d3n = m->d5n = -1.0f;
-    if (c[0] > 0.0f && c[1] > 0.0f && c[2] > 0.0f && c[3] > 0.0f && c[4] > 0.0f && c[5] > 0.0f &&
-        c[6] > 0.0f) {
-        const float d2 = c[5] * c[4] - c[6] * c[3];
-        const float d3 = c[3] * d2 - c[5] * (c[5] * c[2] - c[6] * c[1]);
-        m->d3n = d3 / (c[5] * c[4] * c[3]);
-        if (d2 > 0.0f && d3 > 0.0f) {
-            const float r20 = d2 / c[5];
-            const float r21 = c[2] - c[6] * c[1] / c[5];
-            const float r30 = d3 / d2;
-            const float r31 = c[1] - c[5] * c[0] / r20;
-            const float r40 = r21 - r20 * r31 / r30;
-            const float d5 = d3 * (r40 * r31 - r30 * c[0]);
-            m->d5n = d5 / (c[5] * c[4] * c[3] * c[2] * c[1]);
-            m->stable = (d5 > 0.0f) && tow_finite(m->d5n);
-        }
+    int32_t k;
+    for (k = 0; k < TOW_BLK; ++k) {
+        const float c0 = c[0][k], c1 = c[1][k], c2 = c[2][k], c3 = c[3][k], c4 = c[4][k];
+        const bool cpos = (c0 > 0.0f) & (c1 > 0.0f) & (c2 > 0.0f) & (c3 > 0.0f) & (c4 > 0.0f) &
+                          (c5 > 0.0f);
+        const float d2 = c5 * c4 - c3;
+        const float d3 = c3 * d2 - c5 * (c5 * c2 - c1);
+        const float r20 = d2 / c5;
+        const float r21 = c2 - c1 / c5;
+        const float r30 = d3 / d2;
+        const float r31 = c1 - c5 * c0 / r20;
+        const float r40 = r21 - r20 * r31 / r30;
+        const float d5 = d3 * (r40 * r31 - r30 * c0);
+        const float s3 = c5 * c4 * c3;
+        const float d5n = d5 / (s3 * c2 * c1);
+        const bool ok5 = cpos & (d2 > 0.0f) & (d3 > 0.0f) & (fabsf(d5n) <= 3.40282347e38f);
+        d3n_out[k] = cpos ? d3 / s3 : -1.0f;
+        d5n_out[k] = ok5 ? d5n : -1.0f;
     }
 }
 
+/* one sextic with c6 > 0, through lane 0 of the lane version */
 static bool routh6(const float *c)
 {
-    sextic_meas_t m;
-    routh6_meas(c, &m);
-    return m.stable;
+    float cl[5][TOW_BLK], d3n[TOW_BLK], d5n[TOW_BLK];
+    int32_t i, k;
+    for (i = 0; i < 5; ++i)
+        for (k = 0; k < TOW_BLK; ++k) cl[i][k] = c[i] / c[6];
+    routh6_lanes(cl, c[5] / c[6], d3n, d5n);
+    return (c[6] > 0.0f) && (d5n[0] > 0.0f);
 }
 
 /* quartic: r20 = c2 - c4 c1 / c3, r30 = c1 - c3 c0 / r20 */
@@ -184,137 +188,120 @@ bool tow_lat_stable(float beta, const tow_body_nd_t *b)
     return st;
 }
 
-/* (51) margin as a fraction: 1 - need RHS(51) / mu m_w, > 0 where (51) holds
- * with the margin; smooth in sigma. */
-static float f51(float B, float t, const tow_body_nd_t *b, float need)
-{
-    return 1.0f - need * tow_rhs51_bt(B, t, b) / b->mu_mw;
-}
+/* ---- the scan: four sigma positions (lanes) at a time ---- */
 
-/* Everything the scan keeps of one sigma column or interpolated point. */
+/* what the scan keeps of four columns or interpolated points */
 typedef struct {
-    float f51;        /* (51) margin fraction */
-    sextic_meas_t ex; /* sextic verdict and measures */
-} point_t;
+    float f51[TOW_BLK]; /* (51) margin fraction 1 - need RHS(51) / mu m_w, >= 0 holds */
+    float d3n[TOW_BLK]; /* sextic measures (routh6_lanes), stable iff d5n > 0 */
+    float d5n[TOW_BLK];
+} meas4_t;
 
-static void eval_point(const float g[TOW_TBL_NQ], const sextic_pre_t *sp, const tow_body_nd_t *b,
-                       float need, point_t *pt)
+/* The scan's state and its one workspace. Every buffer of every
+ * evaluation lives here, in tow_long_limits' frame, so the helpers below
+ * have small frames (the stack budget is 1 KiB). */
+typedef struct {
+    sextic_pre_t sp;
+    float k51; /* (1 + margin) / mu m_w */
+    float w51; /* (z_w - k_D) / k_D, RHS(51) = B (1 + w51 t / (2 - t)) */
+    const tow_phi_w_t *pw;
+    bool done51, doneex; /* criteria whose crossing is found */
+    /* measures of the columns 4 blk .. 4 blk + 7: the block being decided
+     * and the one above it */
+    float wf51[2 * TOW_BLK], wd3n[2 * TOW_BLK], wd5n[2 * TOW_BLK];
+    float g4[TOW_TBL_NQ][TOW_BLK]; /* stencil (four columns) of the cell being refined */
+    float g[TOW_TBL_NQ][TOW_BLK];  /* the five tabulated functions at four points (eval4
+                                      turns A1, B2, P, B into their exponentials) */
+    float c[5][TOW_BLK];           /* sextic coefficients c0 .. c4 (c5 is the body's) */
+    meas4_t m;                     /* the measures there */
+} scan_t;
+
+static bool fails(float v, bool ex)
 {
-    float c[7];
-    pt->f51 = f51(tow_exp(g[TOW_Q_B]), g[TOW_Q_T], b, need);
-    sextic_coeffs(sp, tow_exp(g[TOW_Q_A1]), tow_exp(g[TOW_Q_B2]), tow_exp(g[TOW_Q_P]), c);
-    routh6_meas(c, &pt->ex);
+    /* (51) holds for a margin fraction >= 0, the sextic for d5n > 0; NaN fails */
+    return ex ? !(v > 0.0f) : !(v >= 0.0f);
 }
 
-/* interpolated ln-functions at position x of a 4-column stencil */
-static void cell_g(float g4[4][TOW_TBL_NQ], float x, float g[TOW_TBL_NQ])
+/* sc->m from sc->g for the criteria asked for (a measure not asked for is
+ * set to 1). (51) is measured as the margin fraction 1 - need B F / mu m_w,
+ * F = 1 + w51 t / (2 - t); crossing_direct turns it into the log margin
+ * where it needs a root. */
+static void eval4(scan_t *restrict sc, bool want51, bool wantex)
 {
-    float wu[4];
-    int32_t q;
-    tow_lagrange4(x, wu);
-    for (q = 0; q < TOW_TBL_NQ; ++q) {
-        g[q] = wu[0] * g4[0][q] + wu[1] * g4[1][q] + wu[2] * g4[2][q] + wu[3] * g4[3][q];
-    }
-}
-
-/* Lagrange weights at x = 1 + k/8, k = 0..8 (tow_lagrange4 at those x) */
-static const float w_eighths[9][4] = {
-    {0.0f, 1.0f, 0.0f, 0.0f},
-    {-0.0341796875f, 0.922851562f, 0.131835938f, -0.0205078125f},
-    {-0.0546875f, 0.8203125f, 0.2734375f, -0.0390625f},
-    {-0.0634765625f, 0.698242188f, 0.418945312f, -0.0537109375f},
-    {-0.0625f, 0.5625f, 0.5625f, -0.0625f},
-    {-0.0537109375f, 0.418945312f, 0.698242188f, -0.0634765625f},
-    {-0.0390625f, 0.2734375f, 0.8203125f, -0.0546875f},
-    {-0.0205078125f, 0.131835938f, 0.922851562f, -0.0341796875f},
-    {0.0f, 0.0f, 1.0f, 0.0f},
-};
-
-/* A lower bound of the cubic through v[0..3] over the centre cell [1, 2]:
- * with t = x - 1, p = (1 - t) v1 + t v2 - t (1 - t) / 6 [(2 - t) d0 + (1 + t) d1]
- * (d0, d1 the second differences), and t (1 - t) / 6 * 3 max|d| <= max|d| / 8. */
-static float cubic_lower_bound(const float v[4])
-{
-    const float d0 = fabsf(v[0] - 2.0f * v[1] + v[2]), d1 = fabsf(v[1] - 2.0f * v[2] + v[3]);
-    const float lo = (v[1] < v[2]) ? v[1] : v[2]; /* comparisons, not fminf: no libm call */
-    return lo - 0.125f * ((d0 > d1) ? d0 : d1);
-}
-
-/* Position in [1, 2] of the least value of the cubic through v[0..3] over
- * the centre cell: sampled at eighths, then a parabola through the least
- * sample and its neighbours. *vmin gets the least sample. */
-static float cubic_argmin(const float v[4], float *vmin)
-{
-    float best = INFINITY, fx[9], x;
-    int32_t k, kb = 0;
-    for (k = 0; k <= 8; ++k) {
-        const float *w = w_eighths[k];
-        fx[k] = w[0] * v[0] + w[1] * v[1] + w[2] * v[2] + w[3] * v[3];
-        if (fx[k] < best) {
-            best = fx[k];
-            kb = k;
-        }
-    }
-    x = 1.0f + 0.125f * (float)kb;
-    if (kb > 0 && kb < 8) {
-        const float den = fx[kb - 1] - 2.0f * fx[kb] + fx[kb + 1];
-        if (den > 0.0f) x += 0.0625f * (fx[kb - 1] - fx[kb + 1]) / den;
-    }
-    *vmin = best;
-    return x;
-}
-
-/* (51) crosses in [lo, 2] of the stencil (fails at lo, holds at 2): the
- * margin is smooth there, so a fixed number of Illinois (modified regula
- * falsi) steps reach float precision; returns the holding end. */
-static float refine51(float g4[4][TOW_TBL_NQ], float lo, const tow_body_nd_t *b, float need)
-{
-    float hi = 2.0f, g[TOW_TBL_NQ], flo, fhi;
-    int32_t k, side = 0;
-    cell_g(g4, lo, g);
-    flo = f51(tow_exp(g[TOW_Q_B]), g[TOW_Q_T], b, need);
-    cell_g(g4, hi, g);
-    fhi = f51(tow_exp(g[TOW_Q_B]), g[TOW_Q_T], b, need);
-    for (k = 0; k < TOW_ILLINOIS_51 && flo < 0.0f && fhi >= 0.0f; ++k) {
-        float x = (lo * fhi - hi * flo) / (fhi - flo), fx;
-        if (!(x > lo && x < hi)) x = 0.5f * (lo + hi);
-        cell_g(g4, x, g);
-        fx = f51(tow_exp(g[TOW_Q_B]), g[TOW_Q_T], b, need);
-        if (fx >= 0.0f) {
-            hi = x;
-            fhi = fx;
-            if (side > 0) flo *= 0.5f; /* same end twice: halve the other (Illinois) */
-            side = 1;
-        } else {
-            lo = x;
-            flo = fx;
-            if (side < 0) fhi *= 0.5f;
-            side = -1;
-        }
-    }
-    return hi;
-}
-
-/* The sextic's verdict is yes/no: bisect [lo, 2] (unstable at lo, stable at
- * 2) and return the stable end. */
-static float refine_exact(float g4[4][TOW_TBL_NQ], float lo, const sextic_pre_t *sp,
-                          const tow_body_nd_t *b)
-{
-    float hi = 2.0f;
+    const sextic_pre_t *s = &sc->sp;
+    /* A1, B2, P for the sextic, B for (51): one run of exponentials */
+    const int32_t q0 = wantex ? TOW_Q_A1 : TOW_Q_B, q1 = want51 ? TOW_Q_B : TOW_Q_P;
     int32_t k;
-    for (k = 0; k < TOW_BISECT_EXACT; ++k) {
-        const float mid = 0.5f * (lo + hi);
-        float g[TOW_TBL_NQ];
-        point_t pt;
-        cell_g(g4, mid, g);
-        eval_point(g, sp, b, 1.0f, &pt);
-        if (pt.ex.stable) {
-            hi = mid;
-        } else {
-            lo = mid;
+    tow_exp_lanes(&sc->g[q0][0], q1 - q0 + 1);
+    for (k = 0; k < TOW_BLK; ++k) sc->m.f51[k] = sc->m.d3n[k] = sc->m.d5n[k] = 1.0f;
+    if (want51) {
+        for (k = 0; k < TOW_BLK; ++k) {
+            const float t = sc->g[TOW_Q_T][k];
+            sc->m.f51[k] = 1.0f - sc->k51 * (sc->g[TOW_Q_B][k] * (1.0f + sc->w51 * t / (2.0f - t)));
         }
     }
-    return hi;
+    if (wantex) {
+        for (k = 0; k < TOW_BLK; ++k) {
+            /* sextic_coeffs, written for lanes */
+            const float a1 = sc->g[TOW_Q_A1][k], b2 = sc->g[TOW_Q_B2][k], P = sc->g[TOW_Q_P][k];
+            sc->c[4][k] = a1 + b2 + s->k4;
+            sc->c[3][k] = a1 * s->a3 + b2 * s->b3 + s->k3;
+            sc->c[2][k] = P + a1 * s->a2 + b2 * s->b2 + s->k2;
+            sc->c[1][k] = P * s->mq + a1 * s->a1c + b2 * s->b1c;
+            sc->c[0][k] = P * s->mu;
+        }
+        routh6_lanes(sc->c, s->c5, sc->m.d3n, sc->m.d5n);
+    }
+}
+
+/* one criterion's measures at four positions x (0..3) of the stencil sc->g4 */
+static void eval_at(scan_t *restrict sc, const float *restrict x, bool ex)
+{
+    int32_t q, k;
+    for (k = 0; k < TOW_BLK; ++k) { /* tow_lagrange4, written for lanes */
+        const float x0 = x[k], x1 = x[k] - 1.0f, x2 = x[k] - 2.0f, x3 = x[k] - 3.0f;
+        const float w0 = -x1 * x2 * x3 * (1.0f / 6.0f), w1 = x0 * x2 * x3 * 0.5f;
+        const float w2 = -x0 * x1 * x3 * 0.5f, w3 = x0 * x1 * x2 * (1.0f / 6.0f);
+        for (q = 0; q < TOW_TBL_NQ; ++q) {
+            sc->g[q][k] = w0 * sc->g4[q][0] + w1 * sc->g4[q][1] + w2 * sc->g4[q][2] +
+                          w3 * sc->g4[q][3];
+        }
+    }
+    eval4(sc, !ex, ex);
+}
+
+static const float *meas_of(const meas4_t *m, bool ex)
+{
+    return ex ? m->d5n : m->f51;
+}
+
+/* One criterion crosses in [*lo, *hi] of the stencil: it fails at *lo
+ * (value *flo) and holds at *hi (*fhi). Each step samples four interior
+ * points at once and keeps the interval from the highest failing sample
+ * to the next point above it: a fifth of the interval, and always the
+ * highest crossing the samples show. */
+static void refine(scan_t *sc, bool ex, int32_t steps, float *lo, float *hi, float *flo,
+                   float *fhi)
+{
+    int32_t n, k;
+    for (n = 0; n < steps; ++n) {
+        const float h = (*hi - *lo) * 0.2f, l = *lo, u = *hi, fu = *fhi;
+        float x[TOW_BLK];
+        const float *v;
+        for (k = 0; k < TOW_BLK; ++k) x[k] = l + h * (float)(k + 1);
+        eval_at(sc, x, ex);
+        v = meas_of(&sc->m, ex);
+        *hi = x[0];
+        *fhi = v[0];
+        for (k = 0; k < TOW_BLK; ++k) {
+            if (fails(v[k], ex)) { /* ascending: the highest failing sample wins */
+                *lo = x[k];
+                *flo = v[k];
+                *hi = (k + 1 < TOW_BLK) ? x[k + 1] : u;
+                *fhi = (k + 1 < TOW_BLK) ? v[k + 1] : fu;
+            }
+        }
+    }
 }
 
 /* sigma at stencil position x of the cell whose lower column is col */
@@ -323,15 +310,304 @@ static float sigma_at(int32_t col, float x)
     return tow_exp(TOW_TBL_U0 + ((float)(col - 1) + x) * TOW_TBL_DU);
 }
 
-/* ring of the last four columns, indexed by column number */
-#define RING(col) ((uint32_t)(col) & 3u)
-
-/* the stencil col .. col + 3 out of the ring, in order */
-static void stencil_from_ring(float gr[4][TOW_TBL_NQ], int32_t col, float g4[4][TOW_TBL_NQ])
+/* Lower bounds of the cubics through v[k .. k + 3] over their centre cells,
+ * k = 0..3: with t = x - 1 the cubic is (1 - t) v1 + t v2 - t (1 - t) / 6
+ * [(2 - t) d0 + (1 + t) d1] (d0, d1 the second differences), and
+ * t (1 - t) / 6 * 3 max|d| <= max|d| / 8. */
+static void cubic_lower_bounds(const float *restrict v, float *restrict lb)
 {
-    int32_t k, q;
-    for (k = 0; k < 4; ++k)
-        for (q = 0; q < TOW_TBL_NQ; ++q) g4[k][q] = gr[RING(col + k)][q];
+    int32_t k;
+    for (k = 0; k < TOW_BLK; ++k) {
+        const float d0 = fabsf(v[k] - 2.0f * v[k + 1] + v[k + 2]);
+        const float d1 = fabsf(v[k + 1] - 2.0f * v[k + 2] + v[k + 3]);
+        const float lo = (v[k + 1] < v[k + 2]) ? v[k + 1] : v[k + 2];
+        lb[k] = lo - 0.125f * ((d0 > d1) ? d0 : d1);
+    }
+}
+
+/* The cubic through v[0..3] (stencil positions 0..3) in powers of
+ * t = x - 1 over the centre cell, the same cubic as above:
+ * p = v1 + (D - a / 6) t - (b - a) / 6 t^2 + b / 6 t^3, D = v2 - v1,
+ * a = 2 d0 + d1, b = d1 - d0. */
+typedef struct {
+    float p0, p1, p2, p3;
+    float tc[2]; /* roots of p' inside (0, 1), ascending */
+    int32_t nc;
+} cubic_t;
+
+static float cubic_at(const cubic_t *p, float t)
+{
+    return p->p0 + t * (p->p1 + t * (p->p2 + t * p->p3));
+}
+
+static void cubic_of(const float v[4], cubic_t *p)
+{
+    const float d0 = v[0] - 2.0f * v[1] + v[2], d1 = v[1] - 2.0f * v[2] + v[3];
+    const float a = 2.0f * d0 + d1, b = d1 - d0;
+    float r[2];
+    int32_t n = 0, i;
+    p->p0 = v[1];
+    p->p1 = (v[2] - v[1]) - a * (1.0f / 6.0f);
+    p->p2 = -(b - a) * (1.0f / 6.0f);
+    p->p3 = b * (1.0f / 6.0f);
+    /* p' = p1 + 2 p2 t + 3 p3 t^2 */
+    if (fabsf(p->p3) > 1.0e-30f) {
+        const float disc = p->p2 * p->p2 - 3.0f * p->p3 * p->p1;
+        if (disc >= 0.0f) {
+            const float sq = sqrtf(disc), d = 3.0f * p->p3;
+            r[0] = (-p->p2 - sq) / d;
+            r[1] = (-p->p2 + sq) / d;
+            if (r[1] < r[0]) {
+                const float tmp = r[0];
+                r[0] = r[1];
+                r[1] = tmp;
+            }
+            n = 2;
+        }
+    } else if (fabsf(p->p2) > 1.0e-30f) {
+        r[0] = -p->p1 / (2.0f * p->p2);
+        n = 1;
+    }
+    p->nc = 0;
+    for (i = 0; i < n; ++i) {
+        if (r[i] > 0.0f && r[i] < 1.0f) p->tc[p->nc++] = r[i];
+    }
+}
+
+/* The least value over [t0, 1] of the cubic (ends and critical points);
+ * returns its position t, *vmin the value. */
+static float cubic_min(const cubic_t *p, float t0, float *vmin)
+{
+    float best = cubic_at(p, t0), tb = t0;
+    int32_t i;
+    const float v1 = cubic_at(p, 1.0f);
+    if (v1 < best) {
+        best = v1;
+        tb = 1.0f;
+    }
+    for (i = 0; i < p->nc; ++i) {
+        if (p->tc[i] > t0) {
+            const float pv = cubic_at(p, p->tc[i]);
+            if (pv < best) {
+                best = pv;
+                tb = p->tc[i];
+            }
+        }
+    }
+    *vmin = best;
+    return tb;
+}
+
+/* Position in [1, 2] of the least value of the cubic through v[0..3]
+ * over the centre cell; *vmin gets the value. */
+TOW_NOINLINE static float cubic_argmin(const float v[4], float *vmin)
+{
+    cubic_t p;
+    cubic_of(v, &p);
+    return 1.0f + cubic_min(&p, 0.0f, vmin);
+}
+
+/* The highest root in (0, 1) of the cubic when p(1) >= 0: the pieces
+ * between critical points are monotone, so from the top the first piece
+ * that starts below zero holds it; 12 bisection steps on that piece,
+ * then its chord. Returns t, or -1 when the cubic does not fail
+ * in the cell. *dip_above: the least value at a critical point above the
+ * root (INFINITY when there is none), to see a dip the cubic hides. */
+static float cubic_top_root(const cubic_t *p, float *dip_above)
+{
+    float b[4], r = -1.0f;
+    int32_t n = 0, i, k;
+    b[n++] = 0.0f;
+    for (i = 0; i < p->nc; ++i) b[n++] = p->tc[i];
+    b[n++] = 1.0f;
+    *dip_above = INFINITY;
+    for (i = n - 1; i >= 1 && r < 0.0f; --i) {
+        if (cubic_at(p, b[i - 1]) < 0.0f) {
+            float lo = b[i - 1], hi = b[i], flo, fhi;
+            for (k = 0; k < 12; ++k) {
+                const float mid = 0.5f * (lo + hi);
+                if (cubic_at(p, mid) < 0.0f) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            /* then the chord: the piece is smooth on 1/4096 of a cell */
+            flo = cubic_at(p, lo);
+            fhi = cubic_at(p, hi);
+            r = (fhi > flo) ? lo + (hi - lo) * (flo / (flo - fhi)) : hi;
+        } else if (i > 1) {
+            const float pv = cubic_at(p, b[i - 1]); /* a critical point above the root */
+            if (pv < *dip_above) *dip_above = pv;
+        }
+    }
+    return r;
+}
+
+/* One criterion in the cell [j, j + 1]: column j + 1 holds (value v_hi);
+ * column j fails (col_fails, value v_lo) or the cubic through the
+ * stencil's measures dips below the threshold at xmin (else xmin < 0).
+ * The first step samples four points (xmin among them); the highest
+ * failing one and the point above bracket the crossing, or [1, first
+ * sample] if only column j fails; then refine. Returns sigma of the
+ * crossing (the sextic's guarded stable end, (51)'s chord root), or NaN
+ * when nothing fails (a dip that is not a crossing). */
+TOW_NOINLINE static float crossing(scan_t *sc, int32_t j, bool ex, float xmin, bool col_fails, float v_lo,
+                      float v_hi)
+{
+    static const float even[TOW_BLK] = {1.2f, 1.4f, 1.6f, 1.8f};
+    static const float fixed[3] = {1.25f, 1.5f, 1.75f};
+    float x[TOW_BLK], lo = 1.0f, hi = 2.0f, flo = v_lo, fhi = v_hi, r = NAN;
+    const float *v;
+    int32_t k, top = -1;
+    if (xmin > 1.0f && xmin < 2.0f) {
+        int32_t n = 0;
+        for (k = 0; k < 3; ++k) { /* the four positions in ascending order */
+            if (n == k && xmin < fixed[k]) x[n++] = xmin;
+            x[n++] = fixed[k];
+        }
+        if (n == 3) x[n] = xmin;
+    } else {
+        for (k = 0; k < TOW_BLK; ++k) x[k] = even[k];
+    }
+    (void)tow_table_block(sc->pw, j - 1, sc->g4);
+    eval_at(sc, x, ex);
+    v = meas_of(&sc->m, ex);
+    for (k = 0; k < TOW_BLK; ++k) {
+        if (fails(v[k], ex)) top = k;
+    }
+    if (top >= 0) {
+        lo = x[top];
+        flo = v[top];
+        if (top + 1 < TOW_BLK) {
+            hi = x[top + 1];
+            fhi = v[top + 1];
+        }
+    } else if (col_fails) {
+        hi = x[0];
+        fhi = v[0];
+    }
+    if (top >= 0 || col_fails) {
+        refine(sc, ex, ex ? TOW_SECT_EXACT : TOW_SECT_51, &lo, &hi, &flo, &fhi);
+        if (ex) {
+            r = sigma_at(j, hi) * (1.0f + TOW_EXACT_GUARD);
+        } else {
+            float xr = hi;
+            if (flo < 0.0f && fhi >= 0.0f && tow_finite(flo) && tow_finite(fhi)) {
+                xr = lo + (hi - lo) * (flo / (flo - fhi));
+            }
+            r = sigma_at(j, xr);
+        }
+    }
+    return r;
+}
+
+/* The crossing in cell [j, j + 1] where column j fails, j + 1 holds and
+ * the measures do not dip (i: column j's index in the window), straight
+ * from the cubic through the four columns' measures. (51): its log margin
+ * ln(mu m_w / (need RHS)) interpolates as well as the table, so that
+ * cubic's highest root is the answer. The sextic: the root of d5n's cubic is only an estimate
+ * (measured error 1.2e-4 over a slope near 0.03 per cell: 0.004 cell), so
+ * four accurate samples around it must bracket the crossing, and the
+ * answer is the bracket's stable end with the guard. NaN when the cubic
+ * shows a dip above its root or the samples miss: crossing() then works
+ * the cell out from scratch. */
+TOW_NOINLINE static float crossing_direct(scan_t *sc, int32_t j, bool ex, int32_t i)
+{
+    static const float off[TOW_BLK] = {-0.006f, -0.002f, 0.002f, 0.006f};
+    cubic_t p;
+    float dip, r = NAN, t;
+    if (ex) {
+        cubic_of(&sc->wd5n[i - 1], &p);
+    } else {
+        /* the log margin -ln(1 - f) = ln(mu m_w / (need RHS)) interpolates as
+         * well as the table (ln B is tabulated); RHS <= 0 reads 8 */
+        float m[TOW_BLK];
+        int32_t k;
+        for (k = 0; k < TOW_BLK; ++k) m[k] = 1.0f - sc->wf51[i - 1 + k];
+        tow_log_lanes(m, 1);
+        for (k = 0; k < TOW_BLK; ++k) {
+            const float f = sc->wf51[i - 1 + k];
+            m[k] = (f < 1.0f) ? -m[k] : 8.0f; /* NaN f: -NaN */
+            m[k] = (m[k] < 8.0f) ? m[k] : 8.0f;
+        }
+        cubic_of(m, &p);
+    }
+    t = cubic_top_root(&p, &dip);
+    if (ex && t > 0.0f) {
+        cubic_t p3;
+        float v3;
+        cubic_of(&sc->wd3n[i - 1], &p3);
+        (void)cubic_min(&p3, t, &v3); /* D3 must not come near zero above it either */
+        if (v3 < dip) dip = v3;
+    }
+    if (t > 0.0f && !(dip < TOW_DIP)) {
+        if (!ex) {
+            r = sigma_at(j, 1.0f + t);
+        } else {
+            float x[TOW_BLK];
+            int32_t k, top = -1;
+            for (k = 0; k < TOW_BLK; ++k) {
+                const float xk = 1.0f + t + off[k];
+                x[k] = (xk > 1.0f) ? ((xk < 2.0f) ? xk : 2.0f) : 1.0f;
+            }
+            (void)tow_table_block(sc->pw, j - 1, sc->g4);
+            eval_at(sc, x, true);
+            for (k = 0; k < TOW_BLK; ++k) {
+                if (fails(sc->m.d5n[k], true)) top = k;
+            }
+            if (top >= 0 && top + 1 < TOW_BLK) {
+                r = sigma_at(j, x[top + 1]) * (1.0f + TOW_EXACT_GUARD);
+            }
+        }
+    }
+    return r;
+}
+
+/* Decide cell [j, j + 1] and column j for one open criterion; i is column
+ * j's index in the window, dip (dip3, dip5 for the sextic) whether the
+ * cell's cubics may dip. Returns true when its limit is found (written to
+ * *lim). */
+static bool decide(scan_t *sc, int32_t j, int32_t i, bool ex, bool dip, bool dip5, float *lim)
+{
+    const float *v = ex ? sc->wd5n : sc->wf51;
+    const bool col_fails = fails(v[i], ex);
+    bool found = false;
+    if (j == TOW_TBL_COL_HI) {
+        if (col_fails) {
+            *lim = INFINITY; /* failing at the envelope's top: no stable length in the table */
+            found = true;
+        }
+    } else {
+        float xmin = -1.0f;
+        if (dip || dip5) {
+            /* the cubic may dip inside the cell: where is its least value? */
+            float vmin = INFINITY, v5 = INFINITY, x5 = 1.5f;
+            xmin = cubic_argmin(ex ? &sc->wd3n[i - 1] : &sc->wf51[i - 1], &vmin);
+            if (ex) x5 = cubic_argmin(&sc->wd5n[i - 1], &v5);
+            if (v5 < vmin) {
+                vmin = v5;
+                xmin = x5;
+            }
+            if (!(vmin < TOW_DIP)) xmin = -1.0f;
+        }
+        if (col_fails) {
+            /* the usual crossing: column j fails (crossing_direct refuses a dip above it) */
+            const float r = crossing_direct(sc, j, ex, i);
+            if (r == r) {
+                *lim = r;
+                found = true;
+            }
+        }
+        if (!found && (col_fails || xmin > 0.0f)) {
+            const float r = crossing(sc, j, ex, xmin, col_fails, v[i], v[i + 1]);
+            if (r == r) {
+                *lim = r;
+                found = true;
+            }
+        }
+    }
+    return found;
 }
 
 tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin,
@@ -341,94 +617,61 @@ tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin
     tow_phi_w_t pw;
     if (out == NULL || b == NULL || !tow_finite(margin) || !tow_finite(b->k_d) ||
         !tow_finite(b->z_w) || !tow_finite(b->m_q) || !tow_finite(b->mu_mw) ||
-        !(b->mu_mw > 0.0f)) {
+        !(b->mu_mw > 0.0f) || !(b->k_d > 0.0f)) {
         st = TOW_ERR_ARG;
     } else {
         st = tow_table_phi_weights(phi_rad, &pw);
     }
     if (out != NULL) out->sigma51 = out->sigma_exact = NAN;
     if (st == TOW_OK) {
-        const float need = 1.0f + margin;
-        float gr[4][TOW_TBL_NQ]; /* ln-columns, ring */
-        point_t pr[4];           /* their verdicts, ring */
-        bool done51 = false, doneex = false;
-        int32_t col;
-        sextic_pre_t sp;
-        sextic_pre(b, &sp);
-        /* Top down, one column of padding above the envelope. At column col
-         * the stencil col .. col + 3 is complete, so in order from the top:
-         * first the inside of cell [col + 1, col + 2], then column col + 1
-         * itself. The first failure met is the last crossing. */
-        for (col = TOW_TBL_COL_HI + 1; col >= TOW_TBL_COL_LO - 1 && !(done51 && doneex); --col) {
-            const int32_t j = col + 1; /* column decided in this step */
-            (void)tow_table_column(&pw, col, gr[RING(col)]);
-            eval_point(gr[RING(col)], &sp, b, need, &pr[RING(col)]);
-            if (j + 1 <= TOW_TBL_COL_HI && j >= TOW_TBL_COL_LO) {
-                /* inside of cell [j, j + 1]: both ends pass; does a dip fall between? */
-                float g4[4][TOW_TBL_NQ], v[4], vmin, x, g[TOW_TBL_NQ];
-                int32_t k;
-                point_t pt;
-                if (!done51) {
-                    for (k = 0; k < 4; ++k) v[k] = pr[RING(col + k)].f51;
-                    vmin = INFINITY;
-                    x = 1.5f;
-                    if (cubic_lower_bound(v) < TOW_DIP_51) x = cubic_argmin(v, &vmin);
-                    if (vmin < TOW_DIP_51) {
-                        stencil_from_ring(gr, col, g4); /* only a cell that dips needs it */
-                        cell_g(g4, x, g);
-                        eval_point(g, &sp, b, need, &pt);
-                        if (pt.f51 < 0.0f) {
-                            out->sigma51 = sigma_at(j, refine51(g4, x, b, need));
-                            done51 = true;
-                        }
-                    }
-                }
-                if (!doneex) {
-                    float v5[4], vmin5, x5;
-                    for (k = 0; k < 4; ++k) {
-                        v[k] = pr[RING(col + k)].ex.d3n;
-                        v5[k] = pr[RING(col + k)].ex.d5n;
-                    }
-                    vmin = vmin5 = INFINITY;
-                    x = x5 = 1.5f;
-                    if (cubic_lower_bound(v) < TOW_DIP_EXACT) x = cubic_argmin(v, &vmin);
-                    if (cubic_lower_bound(v5) < TOW_DIP_EXACT) x5 = cubic_argmin(v5, &vmin5);
-                    if (vmin5 < vmin) x = x5;
-                    if (vmin5 < TOW_DIP_EXACT || vmin < TOW_DIP_EXACT) {
-                        stencil_from_ring(gr, col, g4);
-                        cell_g(g4, x, g);
-                        eval_point(g, &sp, b, 1.0f, &pt);
-                        if (!pt.ex.stable) {
-                            out->sigma_exact =
-                                sigma_at(j, refine_exact(g4, x, &sp, b)) * (1.0f + TOW_EXACT_GUARD);
-                            doneex = true;
-                        }
-                    }
-                }
+        scan_t sc;
+        int32_t blk, k;
+        sextic_pre(b, &sc.sp);
+        sc.k51 = (1.0f + margin) / b->mu_mw;
+        sc.w51 = (b->z_w - b->k_d) / b->k_d;
+        sc.pw = &pw;
+        sc.done51 = sc.doneex = false;
+        for (k = 0; k < 2 * TOW_BLK; ++k) sc.wf51[k] = sc.wd3n[k] = sc.wd5n[k] = 1.0f;
+        /* Top down, a block of four columns at a time. With block blk in
+         * the window's lower half, the stencils of the cells [j, j + 1],
+         * j = 4 blk + 1 .. 4 blk + 4, are complete: decide them from the
+         * top, each cell's inside with its lower column. The first
+         * failure met is the last crossing. */
+        for (blk = TOW_TBL_NU / TOW_BLK - 1; blk >= 0 && !(sc.done51 && sc.doneex); --blk) {
+            float lb51[TOW_BLK], lb3[TOW_BLK], lb5[TOW_BLK];
+            int32_t look51[TOW_BLK], lookex[TOW_BLK], any = 0;
+            (void)tow_table_block(&pw, blk * TOW_BLK, sc.g);
+            eval4(&sc, !sc.done51, !sc.doneex);
+            for (k = 0; k < TOW_BLK; ++k) {
+                sc.wf51[k + TOW_BLK] = sc.wf51[k];
+                sc.wd3n[k + TOW_BLK] = sc.wd3n[k];
+                sc.wd5n[k + TOW_BLK] = sc.wd5n[k];
+                sc.wf51[k] = sc.m.f51[k];
+                sc.wd3n[k] = sc.m.d3n[k];
+                sc.wd5n[k] = sc.m.d5n[k];
             }
-            if (j >= TOW_TBL_COL_LO && j <= TOW_TBL_COL_HI && (!done51 || !doneex)) {
-                const point_t *pj = &pr[RING(j)];
-                const bool fail51 = !done51 && pj->f51 < 0.0f;
-                const bool failex = !doneex && !pj->ex.stable;
-                if ((fail51 || failex) && j == TOW_TBL_COL_HI) {
-                    /* failing at the envelope's top: no stable length in the table */
-                    if (fail51) out->sigma51 = INFINITY;
-                    if (failex) out->sigma_exact = INFINITY;
-                } else if (fail51 || failex) {
-                    /* crossing inside [j, j + 1]: stencil j - 1 .. j + 2, fetch j - 1 */
-                    float g4[4][TOW_TBL_NQ];
-                    int32_t k, q;
-                    (void)tow_table_column(&pw, j - 1, g4[0]);
-                    for (k = 1; k < 4; ++k)
-                        for (q = 0; q < TOW_TBL_NQ; ++q) g4[k][q] = gr[RING(j - 1 + k)][q];
-                    if (fail51) out->sigma51 = sigma_at(j, refine51(g4, 1.0f, b, need));
-                    if (failex) {
-                        out->sigma_exact =
-                            sigma_at(j, refine_exact(g4, 1.0f, &sp, b)) * (1.0f + TOW_EXACT_GUARD);
+            cubic_lower_bounds(sc.wf51, lb51);
+            cubic_lower_bounds(sc.wd3n, lb3);
+            cubic_lower_bounds(sc.wd5n, lb5);
+            /* most cells need nothing: both ends hold and no dip (one
+             * packed test for the block's four cells; NaN fails) */
+            for (k = 0; k < TOW_BLK; ++k) {
+                look51[k] = ((sc.wf51[k + 1] >= 0.0f) ? 0 : 1) | ((lb51[k] < TOW_DIP) ? 1 : 0);
+                lookex[k] = ((sc.wd5n[k + 1] > 0.0f) ? 0 : 1) | ((lb3[k] < TOW_DIP) ? 1 : 0) |
+                            ((lb5[k] < TOW_DIP) ? 1 : 0);
+            }
+            for (k = 0; k < TOW_BLK; ++k) any |= look51[k] | lookex[k];
+            for (k = TOW_BLK - 1; k >= 0 && any != 0 && !(sc.done51 && sc.doneex); --k) {
+                const int32_t j = blk * TOW_BLK + 1 + k;
+                if (j >= TOW_TBL_COL_LO && j <= TOW_TBL_COL_HI) {
+                    if (!sc.done51 && look51[k] != 0) {
+                        sc.done51 = decide(&sc, j, k + 1, false, lb51[k] < TOW_DIP, false, &out->sigma51);
+                    }
+                    if (!sc.doneex && lookex[k] != 0) {
+                        sc.doneex = decide(&sc, j, k + 1, true, lb3[k] < TOW_DIP, lb5[k] < TOW_DIP,
+                                           &out->sigma_exact);
                     }
                 }
-                done51 = done51 || fail51;
-                doneex = doneex || failex;
             }
         }
     }

@@ -15,20 +15,23 @@
 #include "tow_table.h"
 
 /* Refinement inside the crossing cell, fixed step counts (no data-dependent
- * loop counts). (51): Illinois steps on the smooth margin function (4 reach
- * float precision on every cell of the table; tests check 1e-3 against the
- * exact path). Exact: bisection, a cell is DU wide in ln(sigma), so the
- * bracket ends within DU / 2^N of the crossing. */
-#define TOW_ILLINOIS_51 5
-#define TOW_BISECT_EXACT 10 /* 1.9e-4 relative in sigma */
+ * loop counts). A cell is DU wide in ln(sigma). The first step samples
+ * four points of the cell (the cubic's least point among them when the
+ * measures dip), which leaves a bracket of at most a quarter cell; each
+ * further step samples four points at once (one packed evaluation on the
+ * host) and keeps a fifth. (51): 2 more steps, then the chord's root in
+ * the last bracket (DU / 100: the margin is linear there to float
+ * precision; tests check 1e-3 against the exact path). Exact: 3 more
+ * steps, DU / 500 = 3.8e-4 relative in sigma, then the guard. */
+#define TOW_SECT_51 2
+#define TOW_SECT_EXACT 3
 /* A band of instability can lie wholly between two columns (measured: an
  * 11 % wide band at mu m_w 40, phi 23.5 deg, between columns 21 % apart).
  * The scan interpolates continuous measures through four columns and tests
- * a cell's inside when their cubic dips below these values: (51) margin
+ * a cell's inside when their cubic dips below this value: the (51) margin
  * fraction, and the normalised Hurwitz determinants D3, D5 of the sextic
  * (cubic interpolation error measured below 1.2e-4 for both). */
-#define TOW_DIP_51 1.0e-3f
-#define TOW_DIP_EXACT 1.0e-3f
+#define TOW_DIP 1.0e-3f
 /* The exact lower limit is the stable end of its bracket times (1 + guard):
  * the guard covers the table's interpolation error (coefficients within
  * 5e-5, measured) so the limit never falls below the true one. */
@@ -68,15 +71,17 @@ typedef struct {
  * Scans the table's sigma columns from the top down (the last crossing, so
  * the short-wire island of the sextic is never taken for a payout), looking
  * also inside each cell for a band narrower than the column spacing (see
- * TOW_DIP_*), then refines inside the crossing cell. margin >= 0 applies
+ * TOW_DIP), then refines inside the crossing cell. margin >= 0 applies
  * to (51) only. A band narrower than the dip test resolves (well under 1 %
  * of sigma, where the measures barely cross zero) can still be missed: the
  * advisor therefore also requires the present length itself to pass the
  * exact test before it says HOLD.
- * Returns TOW_OK; TOW_ERR_ARG (NULL / non-finite); TOW_ERR_PHI outside the
- * envelope (out all NaN); mu m_w <= 0 is TOW_ERR_ARG. Bounded: at most
- * TOW_TBL_NU columns and one dip test per cell, then TOW_ILLINOIS_51 + 2 +
- * TOW_BISECT_EXACT interpolated evaluations. */
+ * Returns TOW_OK; TOW_ERR_ARG (NULL / non-finite; mu m_w <= 0 or k_D <= 0,
+ * which no valid configuration gives); TOW_ERR_PHI outside the envelope
+ * (out all NaN). Bounded: TOW_TBL_NU / TOW_BLK block evaluations of four
+ * columns, at most one four-point dip sample per cell and criterion, and
+ * one refinement (TOW_SECT_51 or TOW_SECT_EXACT four-point steps) per
+ * criterion. */
 tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin,
                              tow_long_limits_t *out);
 

@@ -48,30 +48,46 @@ tow_status_t tow_table_phi_weights(float phi_rad, tow_phi_w_t *out)
     return st;
 }
 
-/* The five-quantity multiply-add, written out: GCC -O2 keeps a loop over
- * a small array on the stack (8 instructions a term, measured). */
-typedef struct {
-    float q0, q1, q2, q3, q4;
-} acc5_t;
-
-typedef char tow_nq_is_5[(TOW_TBL_NQ == 5) ? 1 : -1]; /* acc5 covers every quantity */
-
-static inline void acc5_add(acc5_t *acc, float w, const float *v)
+/* Four neighbouring columns along phi: loops over the four columns of one
+ * quantity, contiguous in the table, that GCC turns into packed SSE
+ * operations (one instruction for four columns). */
+/* one quantity q at the four columns col0 .. col0 + 3 */
+static inline void block_at_q(const tow_phi_w_t *pw, int32_t col0, int32_t q, float *restrict g)
 {
-    acc->q0 += w * v[0];
-    acc->q1 += w * v[1];
-    acc->q2 += w * v[2];
-    acc->q3 += w * v[3];
-    acc->q4 += w * v[4];
+    const float w0 = pw->w[0], w1 = pw->w[1], w2 = pw->w[2], w3 = pw->w[3];
+    const float *r0 = &tow_wire_tbl[pw->row0][q][col0];
+    const float *r1 = &tow_wire_tbl[pw->row0 + 1][q][col0];
+    const float *r2 = &tow_wire_tbl[pw->row0 + 2][q][col0];
+    const float *r3 = &tow_wire_tbl[pw->row0 + 3][q][col0];
+    int32_t k;
+    for (k = 0; k < TOW_BLK; ++k) g[k] = w0 * r0[k] + w1 * r1[k] + w2 * r2[k] + w3 * r3[k];
 }
 
-static inline void acc5_store(const acc5_t *acc, float g[TOW_TBL_NQ])
+static void block_at(const tow_phi_w_t *pw, int32_t col0, float g[TOW_TBL_NQ][TOW_BLK])
 {
-    g[0] = acc->q0;
-    g[1] = acc->q1;
-    g[2] = acc->q2;
-    g[3] = acc->q3;
-    g[4] = acc->q4;
+    int32_t q;
+    for (q = 0; q < TOW_TBL_NQ; ++q) block_at_q(pw, col0, q, g[q]);
+}
+
+static bool pw_ok(const tow_phi_w_t *pw)
+{
+    return pw->row0 >= 0 && pw->row0 <= TOW_TBL_NP - 4;
+}
+
+tow_status_t tow_table_block(const tow_phi_w_t *pw, int32_t col0, float g[TOW_TBL_NQ][TOW_BLK])
+{
+    tow_status_t st = TOW_OK;
+    if (pw == NULL || g == NULL) {
+        st = TOW_ERR_ARG;
+    } else if (col0 < 0 || col0 > TOW_TBL_NU - TOW_BLK || !pw_ok(pw)) {
+        int32_t q, k;
+        st = TOW_ERR_RANGE;
+        for (q = 0; q < TOW_TBL_NQ; ++q)
+            for (k = 0; k < TOW_BLK; ++k) g[q][k] = NAN;
+    } else {
+        block_at(pw, col0, g);
+    }
+    return st;
 }
 
 tow_status_t tow_table_column(const tow_phi_w_t *pw, int32_t col, float g[TOW_TBL_NQ])
@@ -80,28 +96,39 @@ tow_status_t tow_table_column(const tow_phi_w_t *pw, int32_t col, float g[TOW_TB
     int32_t q;
     if (pw == NULL || g == NULL) {
         st = TOW_ERR_ARG;
-    } else if (col < 0 || col >= TOW_TBL_NU || pw->row0 < 0 || pw->row0 > TOW_TBL_NP - 4) {
+    } else if (col < 0 || col >= TOW_TBL_NU || !pw_ok(pw)) {
         st = TOW_ERR_RANGE;
         for (q = 0; q < TOW_TBL_NQ; ++q) g[q] = NAN;
     } else {
-        acc5_t acc = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
-        for (int32_t a = 0; a < 4; ++a) acc5_add(&acc, pw->w[a], tow_wire_tbl[pw->row0 + a][col]);
-        acc5_store(&acc, g);
+        for (q = 0; q < TOW_TBL_NQ; ++q) {
+            g[q] = pw->w[0] * tow_wire_tbl[pw->row0][q][col] +
+                   pw->w[1] * tow_wire_tbl[pw->row0 + 1][q][col] +
+                   pw->w[2] * tow_wire_tbl[pw->row0 + 2][q][col] +
+                   pw->w[3] * tow_wire_tbl[pw->row0 + 3][q][col];
+        }
     }
     return st;
 }
 
+static float dot4(const float *v, const float wu[4])
+{
+    return wu[0] * v[0] + wu[1] * v[1] + wu[2] * v[2] + wu[3] * v[3];
+}
 
-tow_status_t tow_table_cell(float g4[4][TOW_TBL_NQ], float x, tow_wire_t *w)
+/* the four-column stencil g4 (as block_at gives it) at Lagrange weights wu */
+static void stencil_dot(float g4[TOW_TBL_NQ][TOW_BLK], const float wu[4], float g[TOW_TBL_NQ])
+{
+    int32_t q;
+    for (q = 0; q < TOW_TBL_NQ; ++q) g[q] = dot4(g4[q], wu);
+}
+
+tow_status_t tow_table_cell(float g4[TOW_TBL_NQ][TOW_BLK], float x, tow_wire_t *w)
 {
     tow_status_t st = TOW_ERR_ARG;
     if (g4 != NULL && w != NULL && x >= 0.0f && x <= 3.0f) {
         float wu[4], g[TOW_TBL_NQ];
-        acc5_t acc = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
-        int32_t k;
         tow_lagrange4(x, wu);
-        for (k = 0; k < 4; ++k) acc5_add(&acc, wu[k], g4[k]);
-        acc5_store(&acc, g);
+        stencil_dot(g4, wu, g);
         st = tow_wire_derive(g, w);
     }
     return st;
@@ -141,17 +168,22 @@ tow_status_t tow_wire_derive(const float g[TOW_TBL_NQ], tow_wire_t *w)
         st = TOW_ERR_ARG;
     } else {
         const float t = g[TOW_Q_T];
-        float d;
-        w->a1 = tow_exp(g[TOW_Q_A1]);
-        w->b2 = tow_exp(g[TOW_Q_B2]);
-        w->P = tow_exp(g[TOW_Q_P]);
-        w->B = tow_exp(g[TOW_Q_B]);
+        float e[TOW_BLK], d;
+        int32_t q;
+        bool in = true;
+        for (q = TOW_Q_A1; q <= TOW_Q_B; ++q) in = in && (fabsf(g[q]) <= 80.0f); /* NaN fails */
+        for (q = 0; q < TOW_BLK; ++q) e[q] = g[q]; /* A1, B2, P, B are the first four */
+        tow_exp_lanes(e, 1);
+        w->a1 = e[TOW_Q_A1];
+        w->b2 = e[TOW_Q_B2];
+        w->P = e[TOW_Q_P];
+        w->B = e[TOW_Q_B];
         w->A = w->P / w->B;
         d = w->B - w->A; /* p + q, > 0 for every wire */
         w->p = t * d;
         w->q = (1.0f - t) * d;
         w->ab = w->p * w->q;
-        if (!(d > 0.0f && t >= -1.0f && t <= 1.0f) || !tow_finite(w->a1 + w->b2 + w->P + w->B)) {
+        if (!in || !(d > 0.0f && t >= -1.0f && t <= 1.0f)) {
             st = TOW_ERR_RANGE;
             w->a1 = w->b2 = w->ab = w->P = w->A = w->B = w->p = w->q = NAN;
         }
@@ -187,17 +219,11 @@ tow_status_t tow_table_lookup_bt(float phi_rad, float sigma, float *b_out, float
         *b_out = *t_out = NAN;
     }
     if (st == TOW_OK) {
-        float lnb = 0.0f, t = 0.0f;
-        for (int32_t a = 0; a < 4; ++a) {
-            for (int32_t b = 0; b < 4; ++b) {
-                const float *v = tow_wire_tbl[pw.row0 + a][col0 + b];
-                const float w = pw.w[a] * wu[b];
-                lnb += w * v[TOW_Q_B];
-                t += w * v[TOW_Q_T];
-            }
-        }
-        *b_out = tow_exp(lnb);
-        *t_out = t;
+        float v[TOW_BLK];
+        block_at_q(&pw, col0, TOW_Q_B, v);
+        *b_out = tow_exp(dot4(v, wu));
+        block_at_q(&pw, col0, TOW_Q_T, v);
+        *t_out = dot4(v, wu);
     }
     return st;
 }
@@ -212,14 +238,9 @@ tow_status_t tow_table_lookup(float phi_rad, float sigma, tow_wire_t *out)
     if (st != TOW_OK) {
         if (out != NULL) set_nan(out);
     } else {
-        float g[TOW_TBL_NQ];
-        acc5_t acc = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
-        for (int32_t a = 0; a < 4; ++a) {
-            for (int32_t b = 0; b < 4; ++b) {
-                acc5_add(&acc, pw.w[a] * wu[b], tow_wire_tbl[pw.row0 + a][col0 + b]);
-            }
-        }
-        acc5_store(&acc, g);
+        float g4[TOW_TBL_NQ][TOW_BLK], g[TOW_TBL_NQ];
+        block_at(&pw, col0, g4);
+        stencil_dot(g4, wu, g);
         st = tow_wire_derive(g, out);
         out->beta = NAN;
     }

@@ -25,30 +25,37 @@
 
 /* Grid: the generator reads these, so changing them and running
  * `make tables` is the whole of a grid change. The table reaches one or two
- * steps beyond the envelope (phi to 64 deg, sigma one step either side) so
- * the interpolation stencil stays centred up to the envelope's edges. */
+ * steps beyond the envelope (phi to 64 deg, sigma one step below and two
+ * above) so the interpolation stencil stays centred up to the envelope's
+ * edges and the columns split into whole blocks of TOW_BLK. */
 #define TOW_TBL_NP 33                     /* phi rows: 0 .. 64 deg */
 #define TOW_TBL_PHI_STEP_DEG 2.0f
 #define TOW_TBL_PHI_MAX_DEG 60.0f         /* envelope */
-#define TOW_TBL_NU 39                     /* ln(sigma) columns */
+#define TOW_TBL_NU 40                     /* ln(sigma) columns: a multiple of TOW_BLK */
 #define TOW_TBL_SIGMA_LO 0.3f             /* envelope */
 #define TOW_TBL_SIGMA_HI 300.0f
 #define TOW_TBL_PER_DECADE 12             /* columns per decade of sigma */
-#define TOW_TBL_PAD_U 1                   /* columns below SIGMA_LO */
+#define TOW_TBL_PAD_U 1                   /* columns below SIGMA_LO (two lie above SIGMA_HI) */
 #define TOW_TBL_NQ 5
 
 enum { TOW_Q_A1 = 0, TOW_Q_B2 = 1, TOW_Q_P = 2, TOW_Q_B = 3, TOW_Q_T = 4 };
+/* the four logarithms come first: one run of four exponentials */
+typedef char tow_q_logs_first[(TOW_Q_A1 == 0 && TOW_Q_B2 == 1 && TOW_Q_P == 2 && TOW_Q_B == 3) ? 1 : -1];
 
 /* ln(sigma) of column 0 and the column step (natural log units). */
 #define TOW_TBL_DU (0.19188209108283716f)  /* ln(10) / 12 */
 #define TOW_TBL_U0 (-1.3958548954087733f)  /* ln 0.3 - DU */
 
-/* The generated table (in flash on the target), laid out [phi][sigma][q] so
- * a column's stencil is four runs of TOW_TBL_NQ consecutive floats. (A copy
- * of raw values for the column scans was tried and dropped: cubic
+/* The generated table (in flash on the target), laid out [phi][q][sigma] so
+ * TOW_BLK neighbouring columns of one quantity are one contiguous run: the
+ * scans and lookups work on blocks of four columns, which the host
+ * compiler turns into packed SIMD and the Cortex-M4F runs as plain loads.
+ * (A copy of raw values for the column scans was tried and dropped: cubic
  * interpolation of raw values along phi is off by 8e-4 near phi 60 deg,
  * short wires, where ln values stay within 3e-5.) */
-extern const float tow_wire_tbl[TOW_TBL_NP][TOW_TBL_NU][TOW_TBL_NQ];
+#define TOW_BLK 4
+extern const float tow_wire_tbl[TOW_TBL_NP][TOW_TBL_NQ][TOW_TBL_NU];
+typedef char tow_nu_blocks[(TOW_TBL_NU % TOW_BLK == 0) ? 1 : -1];
 
 /* Column range of the envelope, sigma = SIGMA_LO at COL_LO and SIGMA_HI at COL_HI. */
 #define TOW_TBL_COL_LO TOW_TBL_PAD_U
@@ -81,13 +88,21 @@ tow_status_t tow_table_phi_weights(float phi_rad, tow_phi_w_t *out);
  * range returns TOW_ERR_RANGE and fills g with NaN. O(20). */
 tow_status_t tow_table_column(const tow_phi_w_t *pw, int32_t col, float g[TOW_TBL_NQ]);
 
+/* tow_table_block
+ * The five tabulated functions at the TOW_BLK columns col0 .. col0 + 3,
+ * interpolated along phi with pw: g[q][k] is quantity q at column col0 + k.
+ * 0 <= col0 <= TOW_TBL_NU - TOW_BLK, else TOW_ERR_RANGE with g all NaN;
+ * TOW_ERR_ARG for NULL. O(80) multiply-adds (20 packed on the host). */
+tow_status_t tow_table_block(const tow_phi_w_t *pw, int32_t col0, float g[TOW_TBL_NQ][TOW_BLK]);
+
 /* tow_table_cell
- * Cubic interpolation along ln(sigma) inside a 4-column stencil whose
- * columns g4[0..3] came from tow_table_column; x in [0, 3] is the position
- * from the first of them (x in [1, 2] for the centre cell). The result is
- * derived into *w as tow_wire_derive does (beta untouched); g4 is only read
- * (not const: C99 cannot pass a float[4][N] as const float[4][N]). */
-tow_status_t tow_table_cell(float g4[4][TOW_TBL_NQ], float x, tow_wire_t *w);
+ * Cubic interpolation along ln(sigma) inside a 4-column stencil g4 as
+ * tow_table_block gives it; x in [0, 3] is the position from the first
+ * column (x in [1, 2] for the centre cell). The result is derived into *w
+ * as tow_wire_derive does (beta untouched); TOW_ERR_ARG for NULL or x
+ * outside [0, 3]. g4 is only read (not const: C99 cannot pass a
+ * float[N][4] as const float[N][4]). */
+tow_status_t tow_table_cell(float g4[TOW_TBL_NQ][TOW_BLK], float x, tow_wire_t *w);
 
 /* tow_table_sigma_of_col: sigma at a column (exp(U0 + col DU)); NaN outside. */
 float tow_table_sigma_of_col(int32_t col);
@@ -115,7 +130,8 @@ tow_status_t tow_table_lookup_bt(float phi_rad, float sigma, float *b_out, float
  * From the five tabulated functions g[] (as tow_table_column returns them)
  * fills a1, b2, P, B, A, p, q, ab of *w (beta is left as it is).
  * Returns TOW_ERR_RANGE (those fields NaN) if the values are not a
- * possible wire (B <= A, t outside [-1, 1], non-finite). O(1), 4 expf. */
+ * possible wire (B <= A, t outside [-1, 1], a logarithm NaN or beyond
+ * +-80: the table's lie within +-40). O(1), one run of 4 expf. */
 tow_status_t tow_wire_derive(const float g[TOW_TBL_NQ], tow_wire_t *w);
 
 /* tow_beta_of_sigma: beta = asinh(sigma + tan phi) - asinh(tan phi), eq (5).

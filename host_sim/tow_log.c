@@ -7,12 +7,92 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* C-locale classes without the locale lookup of <ctype.h> */
+static bool is_digit(int c)
+{
+    return c >= '0' && c <= '9';
+}
+static bool is_space(int c)
+{
+    return c == ' ' || (c >= '\t' && c <= '\r');
+}
+
 static int hexval(int c)
 {
     if (c >= '0' && c <= '9') return c - '0';
     if (c >= 'a' && c <= 'f') return c - 'a' + 10;
     if (c >= 'A' && c <= 'F') return c - 'A' + 10;
     return -1;
+}
+
+void tow_lines_init(tow_lines_t *r, FILE *f)
+{
+    r->f = f;
+    r->beg = r->end = 0;
+    r->offset = 0;
+    r->eof = false;
+}
+
+char *tow_lines_next(tow_lines_t *r, size_t *len, bool *too_long)
+{
+    char *line = NULL;
+    bool skipping = false;
+    *too_long = false;
+    while (line == NULL) {
+        char *nl = (r->end > r->beg) ? memchr(r->buf + r->beg, '\n', r->end - r->beg) : NULL;
+        if (nl != NULL) {
+            size_t n = (size_t)(nl - (r->buf + r->beg));
+            char *start = r->buf + r->beg;
+            r->offset += (long long)n + 1;
+            r->beg += n + 1;
+            if (skipping) {
+                start[0] = '\0'; /* the end of an over-long line */
+                n = 0;
+            } else if (n > TOW_LINE_MAX) {
+                *too_long = true;
+                start[0] = '\0';
+                n = 0;
+            }
+            while (n > 0 && start[n - 1] == '\r') --n;
+            start[n] = '\0';
+            *len = n;
+            line = start;
+        } else if (r->eof) {
+            if (r->end > r->beg && !skipping) { /* a last line without '\n' */
+                size_t n = r->end - r->beg;
+                char *start = r->buf + r->beg;
+                if (n > TOW_LINE_MAX) {
+                    *too_long = true;
+                    n = 0;
+                }
+                r->offset += (long long)(r->end - r->beg);
+                while (n > 0 && start[n - 1] == '\r') --n;
+                start[n] = '\0'; /* buf has room: a full buffer always holds a '\n' or is skipped */
+                *len = n;
+                r->beg = r->end;
+                line = start;
+            } else {
+                r->offset += (long long)(r->end - r->beg);
+                r->beg = r->end;
+                break;
+            }
+        } else {
+            size_t got;
+            if (r->end - r->beg > TOW_LINE_MAX) { /* no '\n' in sight: over long */
+                if (!skipping) *too_long = true;
+                skipping = true;
+                r->offset += (long long)(r->end - r->beg);
+                r->beg = r->end;
+            }
+            memmove(r->buf, r->buf + r->beg, r->end - r->beg);
+            r->end -= r->beg;
+            r->beg = 0;
+            got = fread(r->buf + r->end, 1, sizeof r->buf - 1 - r->end, r->f);
+            r->end += got;
+            if (got == 0) r->eof = true;
+        }
+    }
+    return line;
 }
 
 tow_cd_t tow_log_parse_candump(const char *line, uint64_t *t_us, tow_can_frame_t *f, char *why,
@@ -25,20 +105,25 @@ tow_cd_t tow_log_parse_candump(const char *line, uint64_t *t_us, tow_can_frame_t
         return TOW_CD_BAD;
     }
     ++p;
-    if (!isdigit((unsigned char)*p)) {
+    if (!is_digit(*p)) {
         snprintf(why, whylen, "time stamp is not 'seconds.microseconds'");
         return TOW_CD_BAD;
     }
-    errno = 0;
-    unsigned long long sec = strtoull(p, &end, 10);
-    if (errno || *end != '.' || !isdigit((unsigned char)end[1])) {
+    unsigned long long sec = 0;
+    bool over = false;
+    for (end = (char *)p; is_digit(*end); ++end) { /* strtoull's range: over on overflow */
+        const unsigned d = (unsigned)(*end - '0');
+        if (sec > (~0ULL - d) / 10u) over = true;
+        sec = sec * 10u + d;
+    }
+    if (over || *end != '.' || !is_digit(end[1])) {
         snprintf(why, whylen, "time stamp is not 'seconds.microseconds'");
         return TOW_CD_BAD;
     }
     p = end + 1;
     unsigned long long usec = 0;
     int nd = 0;
-    while (isdigit((unsigned char)*p) && nd < 6) usec = usec * 10 + (unsigned)(*p++ - '0'), ++nd;
+    while (is_digit(*p) && nd < 6) usec = usec * 10 + (unsigned)(*p++ - '0'), ++nd;
     if (nd != 6 || *p != ')' || sec > 4000000000ULL) {
         snprintf(why, whylen, "time stamp needs 6 digits of microseconds and ')'");
         return TOW_CD_BAD;
@@ -51,14 +136,16 @@ tow_cd_t tow_log_parse_candump(const char *line, uint64_t *t_us, tow_can_frame_t
     }
     while (*p == ' ') ++p;
     const char *ifs = p;
-    while (*p && !isspace((unsigned char)*p)) ++p;
+    while (*p && !is_space(*p)) ++p;
     if (p == ifs || p - ifs > 15) {
         snprintf(why, whylen, "missing or over-long interface name");
         return TOW_CD_BAD;
     }
     while (*p == ' ') ++p;
     const char *fr = p;
-    const char *hash = strchr(fr, '#');
+    const char *hash = fr;
+    while (*hash != '\0' && *hash != '#') ++hash;
+    if (*hash == '\0') hash = NULL;
     if (hash == NULL) {
         snprintf(why, whylen, "frame has no '#'");
         return TOW_CD_BAD;
@@ -95,13 +182,13 @@ tow_cd_t tow_log_parse_candump(const char *line, uint64_t *t_us, tow_can_frame_t
     } else if (*p == 'R' || *p == 'r') {
         kind = TOW_CD_OTHER;
         ++p;
-        if (isdigit((unsigned char)*p)) ++p;
+        if (is_digit(*p)) ++p;
         goto tail;
     }
     {
         int n = 0, maxn = (kind == TOW_CD_FRAME) ? 8 : 64;
         uint8_t data[64];
-        while (*p && !isspace((unsigned char)*p)) {
+        while (*p && !is_space(*p)) {
             if (*p == '.') {
                 ++p;
                 continue;
@@ -128,8 +215,8 @@ tow_cd_t tow_log_parse_candump(const char *line, uint64_t *t_us, tow_can_frame_t
 tail:
     while (*p == ' ' || *p == '\t') ++p;
     /* newer candump may mark direction with a trailing R or T */
-    if ((*p == 'R' || *p == 'T') && (p[1] == '\0' || isspace((unsigned char)p[1]))) ++p;
-    while (*p && isspace((unsigned char)*p)) ++p;
+    if ((*p == 'R' || *p == 'T') && (p[1] == '\0' || is_space(p[1]))) ++p;
+    while (*p && is_space(*p)) ++p;
     if (*p != '\0') {
         snprintf(why, whylen, "unexpected text after the frame");
         return TOW_CD_BAD;
@@ -157,7 +244,7 @@ static int split(char *s, char **cells, int max)
         if (n == max) return -1;
         char *c = strchr(p, ',');
         if (c) *c = '\0';
-        while (isspace((unsigned char)*p)) ++p;
+        while (is_space(*p)) ++p;
         char *e = p + strlen(p);
         while (e > p && isspace((unsigned char)e[-1])) *--e = '\0';
         cells[n++] = p;
@@ -269,36 +356,150 @@ void tow_log_write_header(FILE *out)
           out);
 }
 
-/* a value, or an empty cell where it does not exist */
-static void cell(FILE *out, float v)
+/* ---- number formatting: printf's "%.7g" and "%.3f", byte for byte, at a
+ * fraction of its cost (glibc converts through multi-precision arithmetic;
+ * the replay writes 20 numbers per evaluation). The value is scaled by an
+ * exact power of ten in double, where a float times 10^k is off by at most
+ * 2^-53 relative, so the integer it rounds to is certain unless the
+ * fraction lies within 1e-6 of one half: those cases, and magnitudes the
+ * exact powers do not reach, go to snprintf. tests/test_logfmt.c compares
+ * both on millions of values. */
+
+static const double p10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                               1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                               1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+/* round x >= 0 to the nearest integer; false when x is within 1e-6 of a
+ * tie, where the exact decimal value decides and only printf knows it */
+static bool round_sure(double x, uint64_t *r)
 {
-    if (isnan(v)) {
-        fputc(',', out);
-    } else {
-        fprintf(out, ",%.7g", (double)v);
+    const double f = floor(x), frac = x - f;
+    *r = (uint64_t)f + (frac > 0.5 ? 1u : 0u);
+    return !(fabs(frac - 0.5) < 1e-6);
+}
+
+static int put_uint(char *p, uint64_t v, int mindigits)
+{
+    char tmp[24];
+    int n = 0, i;
+    do {
+        tmp[n++] = (char)('0' + (int)(v % 10u));
+        v /= 10u;
+    } while (v != 0u);
+    while (n < mindigits) tmp[n++] = '0';
+    for (i = 0; i < n; ++i) p[i] = tmp[n - 1 - i];
+    return n;
+}
+
+int tow_fmt_g7(char *buf, double v)
+{
+    int n = -1;
+    const double a = fabs(v);
+    if (v == 0.0 && !signbit(v)) {
+        buf[0] = '0';
+        n = 1;
+    } else if (a >= 1e-15 && a < 1e15) {
+        /* decimal exponent X of a, 10^X <= a < 10^(X+1) */
+        int X = 0, k;
+        uint64_t R = 0;
+        double sc;
+        while (X < 15 && a >= p10[X + 1]) ++X;
+        while (X > -15 && a < ((X >= 0) ? p10[X] : 1.0 / p10[-X])) --X;
+        k = 6 - X; /* R = a 10^k in [1e6, 1e7) */
+        sc = (k >= 0) ? a * p10[k] : a / p10[-k];
+        if (sc < 999999.5) { /* the estimate of X was one too high */
+            --X;
+            ++k;
+            sc = (k >= 0) ? a * p10[k] : a / p10[-k];
+        }
+        if (k >= -15 && k <= 22 && sc >= 999999.5 && round_sure(sc, &R)) {
+            char d[8];
+            int nd = 7, i, m = 0;
+            if (R >= 10000000u) { /* rounding carried into a new digit */
+                R /= 10u;
+                ++X;
+            }
+            for (i = 6; i >= 0; --i) {
+                d[i] = (char)('0' + (int)(R % 10u));
+                R /= 10u;
+            }
+            while (nd > 1 && d[nd - 1] == '0') --nd; /* %g drops trailing zeros */
+            if (v < 0.0) buf[m++] = '-';
+            if (X < -4 || X >= 7) {
+                buf[m++] = d[0];
+                if (nd > 1) {
+                    buf[m++] = '.';
+                    for (i = 1; i < nd; ++i) buf[m++] = d[i];
+                }
+                buf[m++] = 'e';
+                buf[m++] = (X < 0) ? '-' : '+';
+                m += put_uint(buf + m, (uint64_t)((X < 0) ? -X : X), 2);
+            } else if (X >= 0) {
+                for (i = 0; i <= X; ++i) buf[m++] = (i < nd) ? d[i] : '0';
+                if (nd > X + 1) {
+                    buf[m++] = '.';
+                    for (i = X + 1; i < nd; ++i) buf[m++] = d[i];
+                }
+            } else {
+                buf[m++] = '0';
+                buf[m++] = '.';
+                for (i = 0; i < -X - 1; ++i) buf[m++] = '0';
+                for (i = 0; i < nd; ++i) buf[m++] = d[i];
+            }
+            n = m;
+        }
     }
+    if (n < 0) n = snprintf(buf, 32, "%.7g", v);
+    return n;
+}
+
+int tow_fmt_f3(char *buf, double v)
+{
+    uint64_t R = 0;
+    int n = -1;
+    /* below 1e6, v * 1000 is within 1.1e-7 of its exact value */
+    if (v >= 0.0 && v < 1e6 && round_sure(v * 1000.0, &R)) {
+        int m = put_uint(buf, R / 1000u, 1);
+        buf[m++] = '.';
+        m += put_uint(buf + m, R % 1000u, 3);
+        n = m;
+    }
+    if (n < 0) n = snprintf(buf, 40, "%.3f", v);
+    return n;
+}
+
+/* a value, or an empty cell where it does not exist */
+static int cell(char *p, float v)
+{
+    int n = 1;
+    p[0] = ',';
+    if (!isnan(v)) n += tow_fmt_g7(p + 1, (double)v);
+    return n;
 }
 
 void tow_log_write_row(FILE *out, double t_s, const tow_advisory_t *a)
 {
-    fprintf(out, "%.3f", t_s);
-    cell(out, a->cable_m);
-    cell(out, a->tas_mps);
-    cell(out, a->rho_kgm3);
-    cell(out, a->phi_deg);
-    cell(out, a->c_m);
-    cell(out, a->sigma);
-    cell(out, a->s_min_m);
-    cell(out, a->s_max_m);
-    cell(out, a->margin);
-    fprintf(out, ",%s,0x%06x", tow_cmd_name(a->command), (unsigned)a->flags);
-    cell(out, a->v_min_mps);
-    cell(out, a->p_b_s);
-    cell(out, a->p_a_s);
-    fprintf(out, ",%d", a->exact_stable ? 1 : 0);
-    cell(out, a->s_min51_m);
-    cell(out, a->s_min_exact_m);
-    cell(out, a->s_min_lateral_m);
-    cell(out, a->s_max_lateral_m);
-    fputc('\n', out);
+    char row[640];
+    int n = tow_fmt_f3(row, t_s);
+    n += cell(row + n, a->cable_m);
+    n += cell(row + n, a->tas_mps);
+    n += cell(row + n, a->rho_kgm3);
+    n += cell(row + n, a->phi_deg);
+    n += cell(row + n, a->c_m);
+    n += cell(row + n, a->sigma);
+    n += cell(row + n, a->s_min_m);
+    n += cell(row + n, a->s_max_m);
+    n += cell(row + n, a->margin);
+    n += snprintf(row + n, 48, ",%s,0x%06x", tow_cmd_name(a->command), (unsigned)a->flags);
+    n += cell(row + n, a->v_min_mps);
+    n += cell(row + n, a->p_b_s);
+    n += cell(row + n, a->p_a_s);
+    row[n++] = ',';
+    row[n++] = a->exact_stable ? '1' : '0';
+    n += cell(row + n, a->s_min51_m);
+    n += cell(row + n, a->s_min_exact_m);
+    n += cell(row + n, a->s_min_lateral_m);
+    n += cell(row + n, a->s_max_lateral_m);
+    row[n++] = '\n';
+    fwrite(row, 1, (size_t)n, out);
 }

@@ -25,6 +25,23 @@ typedef enum {
     TOW_CD_BAD = -1   /* malformed: why[] says what */
 } tow_cd_t;
 
+/* Lines of a file through one fixed buffer (no per-line copy, no stdio
+ * line calls): tow_lines_next returns the next line without its '\n' or
+ * "\r\n", NUL-terminated in place, and its length; NULL at the end of the
+ * file or on a read error (ferror(f) tells). A line longer than
+ * TOW_LINE_MAX characters comes back empty with *too_long set (the rest
+ * of it is skipped). *offset: bytes consumed so far. */
+#define TOW_LINE_MAX 4094
+typedef struct {
+    FILE *f;
+    size_t beg, end;
+    long long offset;
+    bool eof;
+    char buf[1 << 18];
+} tow_lines_t;
+void tow_lines_init(tow_lines_t *r, FILE *f);
+char *tow_lines_next(tow_lines_t *r, size_t *len, bool *too_long);
+
 /* tow_log_parse_candump: one line (with or without '\n'). */
 tow_cd_t tow_log_parse_candump(const char *line, uint64_t *t_us, tow_can_frame_t *f, char *why,
                                size_t whylen);
@@ -55,6 +72,11 @@ tow_input_t tow_log_csv_input(tow_csv_col_t c);
 
 /* one candump -l line: "(SECONDS.USEC) IFACE ID#DATA" */
 void tow_log_write_candump(FILE *out, uint64_t t_us, const char *iface, const tow_can_frame_t *f);
+
+/* printf's "%.7g" and "%.3f" of v into buf (at least 32 and 40 bytes),
+ * byte for byte, without its multi-precision path; return the length. */
+int tow_fmt_g7(char *buf, double v);
+int tow_fmt_f3(char *buf, double v);
 
 /* The advisory CSV (SPEC 5): header and one row. */
 void tow_log_write_header(FILE *out);

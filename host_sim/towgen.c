@@ -48,7 +48,7 @@ int main(int argc, char **argv)
            " *            once to float, printed with %%.9g (exact round trip)\n"
            " * grid:      phi = 0 .. %g deg step %g deg (%d rows);\n"
            " *            ln(sigma) = ln(%g) + k ln(10)/%d, k = %d .. %d (envelope %g .. %g)\n"
-           " * layout:    [phi row][sigma column][quantity]; quantities:",
+           " * layout:    [phi row][quantity][sigma column]; quantities:",
            (TOW_TBL_NP - 1) * (double)TOW_TBL_PHI_STEP_DEG, (double)TOW_TBL_PHI_STEP_DEG,
            TOW_TBL_NP, (double)TOW_TBL_SIGMA_LO, TOW_TBL_PER_DECADE, -TOW_TBL_PAD_U,
            TOW_TBL_NU - 1 - TOW_TBL_PAD_U,
@@ -58,22 +58,26 @@ int main(int argc, char **argv)
     const double u0 = log((double)TOW_TBL_SIGMA_LO) - TOW_TBL_PAD_U * log(10.0) / TOW_TBL_PER_DECADE,
                  du = log(10.0) / TOW_TBL_PER_DECADE;
     {
-        printf("const float tow_wire_tbl[TOW_TBL_NP][TOW_TBL_NU][TOW_TBL_NQ] = {\n");
+        /* [phi][quantity][sigma]: the scans read four neighbouring columns of
+         * one quantity as one contiguous run */
+        printf("const float tow_wire_tbl[TOW_TBL_NP][TOW_TBL_NQ][TOW_TBL_NU] = {\n");
         for (int i = 0; i < TOW_TBL_NP; ++i) {
             double phi = i * (double)TOW_TBL_PHI_STEP_DEG * M_PI / 180.0;
-            printf("  /* phi %g deg */\n  {\n", i * (double)TOW_TBL_PHI_STEP_DEG);
+            tx_wire_t w[TOW_TBL_NU];
             for (int j = 0; j < TOW_TBL_NU; ++j) {
-                tx_wire_t w;
-                if (tx_wire_from_sigma(phi, exp(u0 + j * du), &w) != 0) {
+                if (tx_wire_from_sigma(phi, exp(u0 + j * du), &w[j]) != 0) {
                     fprintf(stderr, "towgen: no wire shape at row %d column %d\n", i, j);
                     return 1;
                 }
-                printf("    {");
-                for (int q = 0; q < TOW_TBL_NQ; ++q) {
-                    double v = qval(&w, q);
-                    printf("%s%.9gf", q ? ", " : "", (double)(float)v);
+            }
+            printf("  /* phi %g deg */\n  {\n", i * (double)TOW_TBL_PHI_STEP_DEG);
+            for (int q = 0; q < TOW_TBL_NQ; ++q) {
+                printf("    /* %s, sigma %.6g .. %.6g */\n    {", qname[q], exp(u0), exp(u0 + (TOW_TBL_NU - 1) * du));
+                for (int j = 0; j < TOW_TBL_NU; ++j) {
+                    printf("%s%.9gf", (j == 0) ? "" : (j % 6 == 0) ? ",\n     " : ", ",
+                           (double)(float)qval(&w[j], q));
                 }
-                printf("}, /* sigma %.6g */\n", exp(u0 + j * du));
+                printf("},\n");
             }
             printf("  },\n");
         }

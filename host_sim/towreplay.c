@@ -225,7 +225,10 @@ int main(int argc, char **argv)
     tow_adv_t *adv = &app.adv;
     sk.dt = 1.0 / cfg.rate_hz;
 
-    char line[4096];
+    static tow_lines_t rd; /* the log's read buffer, fixed size */
+    char *line;
+    size_t len;
+    bool too_long;
     long lineno = 0, bad = 0, other = 0, records = 0;
     int mode = 0; /* 0 undecided, 1 candump, 2 csv */
     tow_csv_header_t hdr;
@@ -235,18 +238,14 @@ int main(int argc, char **argv)
     tow_can_frame_t outf[TOW_OUT_FRAMES];
     int rc = 0;
 
-    while (fgets(line, sizeof line, in) != NULL) {
+    tow_lines_init(&rd, in);
+    while ((line = tow_lines_next(&rd, &len, &too_long)) != NULL) {
         ++lineno;
-        size_t len = strlen(line);
-        if (len == sizeof line - 1 && line[len - 1] != '\n') {
-            int ch;
-            while ((ch = fgetc(in)) != EOF && ch != '\n') {
-            }
-            snprintf(err, sizeof err, "line longer than %zu characters", sizeof line - 2);
+        if (too_long) {
+            snprintf(err, sizeof err, "line longer than %d characters", TOW_LINE_MAX);
             goto malformed;
         }
-        while (len && (line[len - 1] == '\n' || line[len - 1] == '\r')) line[--len] = '\0';
-        if (bar && (lineno & 0x3FFF) == 0) progress(ftell(in), total, &shown);
+        if (bar && (lineno & 0x3FFF) == 0) progress((long)rd.offset, total, &shown);
         if (len == 0) continue;
         if (mode == 0) {
             if (line[0] == '(') {

@@ -34,7 +34,7 @@ check() {
     fi
 }
 
-for t in test_paper test_table test_advisor test_config test_frames test_contracts; do
+for t in test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt; do
     cmocka "$t" "$B/tests/$t"
 done
 check tables-regenerate sh tests/check_tables.sh "$B"

@@ -85,7 +85,7 @@ static void test_table_contracts(void **state)
     assert_int_equal(tow_wire_derive(g, &w), TOW_ERR_RANGE);
     g[TOW_Q_P] = NAN;
     assert_int_equal(tow_wire_derive(g, &w), TOW_ERR_RANGE);
-    float g4[4][TOW_TBL_NQ];
+    float g4[TOW_TBL_NQ][TOW_BLK];
     memset(g4, 0, sizeof g4);
     assert_int_equal(tow_table_cell(NULL, 1.5f, &w), TOW_ERR_ARG);
     assert_int_equal(tow_table_cell(g4, 3.5f, &w), TOW_ERR_ARG);
@@ -94,8 +94,21 @@ static void test_table_contracts(void **state)
     float col[TOW_TBL_NQ];
     assert_int_equal(tow_table_column(NULL, 3, col), TOW_ERR_ARG);
     assert_int_equal(tow_table_column(&pw, 3, NULL), TOW_ERR_ARG);
+    float blk[TOW_TBL_NQ][TOW_BLK];
+    assert_int_equal(tow_table_block(NULL, 0, blk), TOW_ERR_ARG);
+    assert_int_equal(tow_table_block(&pw, 0, NULL), TOW_ERR_ARG);
+    assert_int_equal(tow_table_block(&pw, -1, blk), TOW_ERR_RANGE);
+    assert_true(isnan(blk[0][0]) && isnan(blk[TOW_TBL_NQ - 1][TOW_BLK - 1]));
+    assert_int_equal(tow_table_block(&pw, TOW_TBL_NU - TOW_BLK + 1, blk), TOW_ERR_RANGE);
+    /* the block is the four columns */
+    assert_int_equal(tow_table_block(&pw, TOW_TBL_NU - TOW_BLK, blk), TOW_OK);
+    for (int k = 0; k < TOW_BLK; ++k) {
+        assert_int_equal(tow_table_column(&pw, TOW_TBL_NU - TOW_BLK + k, col), TOW_OK);
+        for (int q = 0; q < TOW_TBL_NQ; ++q) assert_true(col[q] == blk[q][k]);
+    }
     pw.row0 = TOW_TBL_NP; /* not a stencil of the table */
     assert_int_equal(tow_table_column(&pw, 3, col), TOW_ERR_RANGE);
+    assert_int_equal(tow_table_block(&pw, 0, blk), TOW_ERR_RANGE);
     float B, t;
     assert_int_equal(tow_table_lookup_bt(0.1f, 2.0f, NULL, &t), TOW_ERR_ARG);
     assert_int_equal(tow_table_lookup_bt(0.1f, 2.0f, &B, NULL), TOW_ERR_ARG);

@@ -139,6 +139,61 @@ static void test_limits_vs_exact(void **state)
 }
 
 /* Out of the envelope and bad input: a status, NaN out, never a clamp. */
+/* The scan against a dense exact scan on random bodies: low drag and small
+ * mu m_w included, where the sextic has several crossings and bands of
+ * instability narrower than a table cell. The advised exact limit is never
+ * below the exact path's last crossing; both agree on "none" and "none
+ * stable". Also: the table's logarithms stay inside the range that
+ * tow_exp_lanes computes exactly (+-40, see tow_math.h). */
+static double urand01(unsigned *s)
+{
+    *s = *s * 1103515245u + 12345u;
+    return (double)((*s >> 8) & 0xFFFFFFu) / 16777216.0;
+}
+
+static void test_limits_random_bodies(void **state)
+{
+    (void)state;
+    unsigned seed = 20261213u;
+    int n = 0, finite = 0, multi = 0;
+    double worst = 0.0;
+    for (int i = 0; i < TOW_TBL_NP; ++i)
+        for (int q = TOW_Q_A1; q <= TOW_Q_B; ++q)
+            for (int j = 0; j < TOW_TBL_NU; ++j) assert_true(fabsf(tow_wire_tbl[i][q][j]) < 40.0f);
+    for (int c = 0; c < 1200; ++c) {
+        tx_body_t xb = {exp(log(0.005) + urand01(&seed) * log(40.0)), 0.1 + 1.9 * urand01(&seed),
+                        0.2 + 3.8 * urand01(&seed), exp(log(3.0) + urand01(&seed) * log(400.0 / 3.0))};
+        double phi = (double)(float)(60.0 * urand01(&seed) * DEG), s51, sex;
+        tow_body_nd_t fb = {(float)xb.k_d, (float)xb.z_w, (float)xb.m_q, (float)xb.mu_mw};
+        tow_long_limits_t L;
+        xb.k_d = fb.k_d; /* the same body in both paths */
+        xb.z_w = fb.z_w;
+        xb.m_q = fb.m_q;
+        xb.mu_mw = fb.mu_mw;
+        assert_int_equal(tow_long_limits((float)phi, &fb, 0.0f, &L), TOW_OK);
+        tx_long_limits(phi, &xb, 0.0, 3000, &s51, &sex);
+        ++n;
+        if (isfinite(sex)) {
+            if (!(L.sigma_exact >= sex)) {
+                print_error("case %d: exact limit %.6g below the exact path's %.6g (k_D %.4g z_w %.4g m_q %.4g mu %.4g phi %.4g deg)\n",
+                            c, (double)L.sigma_exact, sex, xb.k_d, xb.z_w, xb.m_q, xb.mu_mw, phi / DEG);
+                fail();
+            }
+            worst = fmax(worst, (L.sigma_exact - sex) / sex);
+            ++finite;
+            if (sex > 1.5 * s51 || xb.mu_mw < 50.0) ++multi;
+        } else {
+            assert_int_equal(isnan(sex), isnan(L.sigma_exact));
+            assert_int_equal(isinf(sex), isinf(L.sigma_exact));
+        }
+    }
+    printf("random bodies: %d cases, %d with an exact limit in the table (%d with mu m_w < 50 or the exact limit "
+           "far above (51)), advised at most %.3g above\n",
+           n, finite, multi, worst);
+    assert_true(finite > 600 && multi > 200);
+    CHECK_NEAR(worst, 0.0, 3e-3, "exact lower limit above the exact path");
+}
+
 static void test_lookup_bad_input(void **state)
 {
     (void)state;
@@ -236,7 +291,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_interp_accuracy), cmocka_unit_test(test_columns),
-        cmocka_unit_test(test_limits_vs_exact), cmocka_unit_test(test_lookup_bad_input),
+        cmocka_unit_test(test_limits_vs_exact), cmocka_unit_test(test_limits_random_bodies),
+        cmocka_unit_test(test_lookup_bad_input),
         cmocka_unit_test(test_routh),
     };
     return cmocka_run_group_tests_name("table", tests, NULL, NULL);
