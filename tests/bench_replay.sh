@@ -25,19 +25,28 @@ mk 2000000 "$D/big.log"
 mk 1000000 "$D/half.log"
 L=$(wc -l < "$D/big.log")
 rss() { /usr/bin/time -f "%M" "$@" 2>&1 >/dev/null | tail -1; }
-t0=$(date +%s.%N)
-"$B/bin/towreplay" --config examples/sortie.ini -o /dev/null "$D/big.log" 2> "$D/sum.txt"
-t1=$(date +%s.%N)
+# best of three runs each (the machine is shared: the least time is the
+# least disturbed one, for both programs alike)
+best=
+for i in 1 2 3; do
+    t0=$(date +%s.%N)
+    "$B/bin/towreplay" --config examples/sortie.ini -o /dev/null "$D/big.log" 2> "$D/sum.txt"
+    t1=$(date +%s.%N)
+    best=$(awk -v a="$best" -v t0="$t0" -v t1="$t1" 'BEGIN { b = t1 - t0; print (a == "" || b < a) ? b : a }')
+done
 PY=/usr/bin/python3
 n=$($PY -c "
 import can, sys, time
-t = time.time(); n = sum(1 for _ in can.CanutilsLogReader(sys.argv[1])); print(n, time.time() - t)" "$D/big.log")
-t2=$(date +%s.%N)
+best = None
+for _ in range(3):
+    t = time.time(); n = sum(1 for _ in can.CanutilsLogReader(sys.argv[1])); d = time.time() - t
+    best = d if best is None or d < best else best
+print(n, best)" "$D/big.log")
 r1=$(rss "$B/bin/towreplay" --config examples/sortie.ini -o /dev/null "$D/half.log")
 r2=$(rss "$B/bin/towreplay" --config examples/sortie.ini -o /dev/null "$D/big.log")
-awk -v L="$L" -v t0="$t0" -v t1="$t1" -v py="$n" -v r1="$r1" -v r2="$r2" 'BEGIN {
-    split(py, p, " "); tr = t1 - t0; tp = p[2];
-    printf "log: %d lines (towsim, inputs at 50 Hz)\n", L;
+awk -v L="$L" -v tr="$best" -v py="$n" -v r1="$r1" -v r2="$r2" 'BEGIN {
+    split(py, p, " "); tp = p[2];
+    printf "log: %d lines (towsim, inputs at 50 Hz); best of 3 runs each\n", L;
     printf "  towreplay (parse, decode, advise at 10 Hz, write CSV): %.2f s, %.2f M lines/s\n", tr, L / tr / 1e6;
     printf "  python-can CanutilsLogReader (parse only):             %.2f s, %.2f M lines/s (%d messages)\n", tp, L / tp / 1e6, p[1];
     printf "  ratio: %.1fx\n", tp / tr;

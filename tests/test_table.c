@@ -194,6 +194,40 @@ static void test_limits_random_bodies(void **state)
     CHECK_NEAR(worst, 0.0, 3e-3, "exact lower limit above the exact path");
 }
 
+/* Bodies (found by searching random ones) that take the scan's rarer
+ * paths, each against the dense exact scan: A, the sextic's measures dip
+ * in a cell whose ends both hold; B, the four samples around the cubic's
+ * root miss the sextic's crossing, so the cell is worked out from scratch;
+ * C, the (51) margin dips in a cell whose ends hold (the sextic is stable
+ * over the whole table there). */
+static void test_limits_rare_paths(void **state)
+{
+    (void)state;
+    const struct {
+        float k_d, z_w, m_q, mu, phi;
+    } cs[3] = {{0.0186308622f, 0.280184656f, 1.02528477f, 24.0494099f, 0.282011837f},
+               {0.0104637295f, 0.704366267f, 0.893790185f, 377.083649f, 1.00722861f},
+               {0.13740699f, 0.659006953f, 3.75373483f, 4.63465834f, 0.0599102639f}};
+    for (int c = 0; c < 3; ++c) {
+        tow_body_nd_t fb = {cs[c].k_d, cs[c].z_w, cs[c].m_q, cs[c].mu};
+        tx_body_t xb = {cs[c].k_d, cs[c].z_w, cs[c].m_q, cs[c].mu};
+        tow_long_limits_t L;
+        double s51, sex;
+        assert_int_equal(tow_long_limits(cs[c].phi, &fb, 0.0f, &L), TOW_OK);
+        tx_long_limits(cs[c].phi, &xb, 0.0, 4000, &s51, &sex);
+        printf("rare path %c: (51) %.6g vs %.6g, exact %.6g vs %.6g\n", 'A' + c, (double)L.sigma51, s51,
+               (double)L.sigma_exact, sex);
+        assert_true(isfinite(s51));
+        CHECK_NEAR((L.sigma51 - s51) / s51, 0.0, 1e-3, "(51) limit");
+        if (c < 2) {
+            assert_true(isfinite(sex) && L.sigma_exact >= sex);
+            CHECK_NEAR((L.sigma_exact - sex) / sex, 0.0, 3e-3, "exact limit above the exact path");
+        } else {
+            assert_true(isnan(sex) && isnan(L.sigma_exact)); /* C: the sextic holds over the table */
+        }
+    }
+}
+
 static void test_lookup_bad_input(void **state)
 {
     (void)state;
@@ -292,6 +326,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_interp_accuracy), cmocka_unit_test(test_columns),
         cmocka_unit_test(test_limits_vs_exact), cmocka_unit_test(test_limits_random_bodies),
+        cmocka_unit_test(test_limits_rare_paths),
         cmocka_unit_test(test_lookup_bad_input),
         cmocka_unit_test(test_routh),
     };
