@@ -447,7 +447,8 @@ static float cubic_top_root(const cubic_t *p, float *dip_above)
 /* One criterion in the cell [j, j + 1]: column j + 1 holds (value v_hi);
  * column j fails (col_fails, value v_lo) or the cubic through the
  * stencil's measures dips below the threshold at xmin (else xmin < 0).
- * The first step samples four points (xmin among them); the highest
+ * The first step samples four points (around xmin, or evenly when there
+ * is no dip); the highest
  * failing one and the point above bracket the crossing, or [1, first
  * sample] if only column j fails; then refine. Returns sigma of the
  * crossing (the sextic's guarded stable end, (51)'s chord root), or NaN
@@ -456,17 +457,20 @@ TOW_NOINLINE static float crossing(scan_t *sc, int32_t j, bool ex, float xmin, b
                       float v_hi)
 {
     static const float even[TOW_BLK] = {1.2f, 1.4f, 1.6f, 1.8f};
-    static const float fixed[3] = {1.25f, 1.5f, 1.75f};
+    static const float near[TOW_BLK] = {-0.05f, -0.02f, 0.0f, 0.03f};
     float x[TOW_BLK], lo = 1.0f, hi = 2.0f, flo = v_lo, fhi = v_hi, r = NAN;
     const float *v;
     int32_t k, top = -1;
-    if (xmin > 1.0f && xmin < 2.0f) {
-        int32_t n = 0;
-        for (k = 0; k < 3; ++k) { /* the four positions in ascending order */
-            if (n == k && xmin < fixed[k]) x[n++] = xmin;
-            x[n++] = fixed[k];
+    if (xmin >= 1.0f && xmin <= 2.0f) {
+        /* at and around the cubic's least point, inside the cell: a band
+         * can be thinner than a tenth of a cell, touch zero at the least
+         * point only, or sit at a column, where the cubic puts its least
+         * value on the cell's end */
+        for (k = 0; k < TOW_BLK; ++k) {
+            const float xk = xmin + near[k];
+            x[k] = (xk > 1.01f) ? ((xk < 1.99f) ? xk : 1.99f) : 1.01f;
+            if (k > 0 && !(x[k] > x[k - 1])) x[k] = x[k - 1] + 0.003f; /* stays below 2 */
         }
-        if (n == 3) x[n] = xmin;
     } else {
         for (k = 0; k < TOW_BLK; ++k) x[k] = even[k];
     }
@@ -488,7 +492,12 @@ TOW_NOINLINE static float crossing(scan_t *sc, int32_t j, bool ex, float xmin, b
         fhi = v[0];
     }
     if (top >= 0 || col_fails) {
-        refine(sc, ex, ex ? TOW_SECT_EXACT : TOW_SECT_51, &lo, &hi, &flo, &fhi);
+        /* steps for the bracket's width: each takes a fifth; the sextic's
+         * answer ends within DU / 500 of the crossing, (51)'s bracket within
+         * DU / 100 before its chord */
+        const float w = hi - lo;
+        const int32_t n = (w > 0.25f) ? 1 : ((w > 0.05f) ? 0 : -1);
+        refine(sc, ex, (ex ? TOW_SECT_EXACT : TOW_SECT_51) + n, &lo, &hi, &flo, &fhi);
         if (ex) {
             r = sigma_at(j, hi) * (1.0f + TOW_EXACT_GUARD);
         } else {
@@ -564,6 +573,49 @@ TOW_NOINLINE static float crossing_direct(scan_t *sc, int32_t j, bool ex, int32_
     return r;
 }
 
+/* A certificate for the top of the table: no crossing and no band at all
+ * for sigma between column col and the envelope's top, for one or both
+ * criteria, without evaluating those columns.
+ * a1, b2, P and B fall strictly with sigma at every phi (tests/test_table.c
+ * checks the interpolated table on a dense grid), and every coefficient
+ * of the sextic is a constant plus positive multiples of a1, b2, P (for a
+ * body with positive k_D, z_w, m_q, mu m_w; checked here), so over the
+ * range each c_i lies between its values at the two ends (widened by
+ * 2e-4 for rounding and the interpolation's 3e-5). By Kharitonov's
+ * theorem every sextic in that box is Hurwitz stable iff four vertex
+ * sextics are: one four-lane Routh test. For (51): RHS = B F(t) with B at
+ * most its value at col and F = 1 + w t / (2 - t) at most 1 + max(w, -w / 3)
+ * for any t in [-1, 1]. Returns, per criterion, whether it holds there. */
+TOW_NOINLINE static void certify_top(scan_t *sc, int32_t col, bool *ok51, bool *okex)
+{
+    /* the patterns (lower / upper end of c0 .. c4) of the four vertices */
+    static const uint8_t up[4][5] = {{0, 0, 1, 1, 0}, {1, 1, 0, 0, 1}, {1, 0, 0, 1, 1}, {0, 1, 1, 0, 0}};
+    const sextic_pre_t *s = &sc->sp;
+    float g[TOW_TBL_NQ], e[2 * TOW_BLK], lo[7], hi[7], d3n[TOW_BLK], d5n[TOW_BLK], fmax;
+    int32_t q, k, i;
+    bool pos = (s->a3 > 0.0f) && (s->b3 > 0.0f) && (s->a2 > 0.0f) && (s->b2 > 0.0f) &&
+               (s->mq > 0.0f) && (s->a1c > 0.0f) && (s->b1c > 0.0f) && (s->mu > 0.0f);
+    /* A1, B2, P, B at the range's lower end (the largest) and at the top */
+    (void)tow_table_column(sc->pw, col, g);
+    for (q = 0; q < TOW_BLK; ++q) e[q] = g[q];
+    (void)tow_table_column(sc->pw, TOW_TBL_COL_HI, g);
+    for (q = 0; q < TOW_BLK; ++q) e[TOW_BLK + q] = g[q];
+    tow_exp_lanes(e, 2);
+    sextic_coeffs(s, e[TOW_Q_A1], e[TOW_Q_B2], e[TOW_Q_P], hi);
+    sextic_coeffs(s, e[TOW_BLK + TOW_Q_A1], e[TOW_BLK + TOW_Q_B2], e[TOW_BLK + TOW_Q_P], lo);
+    for (i = 0; i < 5; ++i) {
+        hi[i] *= 1.0f + 2.0e-4f;
+        lo[i] *= 1.0f - 2.0e-4f;
+        pos = pos && (lo[i] > 0.0f) && (hi[i] >= lo[i]);
+    }
+    for (i = 0; i < 5; ++i)
+        for (k = 0; k < TOW_BLK; ++k) sc->c[i][k] = (up[k][i] != 0u) ? hi[i] : lo[i];
+    routh6_lanes(sc->c, s->c5, d3n, d5n);
+    *okex = pos && (d5n[0] > 0.0f) && (d5n[1] > 0.0f) && (d5n[2] > 0.0f) && (d5n[3] > 0.0f);
+    fmax = 1.0f + ((sc->w51 > -sc->w51 / 3.0f) ? sc->w51 : -sc->w51 / 3.0f);
+    *ok51 = 1.0f - sc->k51 * (e[TOW_Q_B] * (1.0f + 1.0e-4f)) * fmax >= 0.0f;
+}
+
 /* Decide cell [j, j + 1] and column j for one open criterion; i is column
  * j's index in the window, dip (dip3, dip5 for the sextic) whether the
  * cell's cubics may dip. Returns true when its limit is found (written to
@@ -625,23 +677,36 @@ tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin
     if (out != NULL) out->sigma51 = out->sigma_exact = NAN;
     if (st == TOW_OK) {
         scan_t sc;
-        int32_t blk, k;
+        int32_t blk, k, top51, topex;
         sextic_pre(b, &sc.sp);
         sc.k51 = (1.0f + margin) / b->mu_mw;
         sc.w51 = (b->z_w - b->k_d) / b->k_d;
         sc.pw = &pw;
         sc.done51 = sc.doneex = false;
         for (k = 0; k < 2 * TOW_BLK; ++k) sc.wf51[k] = sc.wd3n[k] = sc.wd5n[k] = 1.0f;
+        /* The top of the table, cells from 4 top + 1 up, certified at once
+         * where it can be (top51, topex: the highest block whose cells
+         * that criterion still decides; the block above is certified) */
+        {
+            bool c51 = false, cex = false;
+            certify_top(&sc, TOW_CERT_BLK * TOW_BLK + 1, &c51, &cex);
+            top51 = c51 ? TOW_CERT_BLK - 1 : TOW_TBL_NU / TOW_BLK - 1;
+            topex = cex ? TOW_CERT_BLK - 1 : TOW_TBL_NU / TOW_BLK - 1;
+        }
         /* Top down, a block of four columns at a time. With block blk in
          * the window's lower half, the stencils of the cells [j, j + 1],
          * j = 4 blk + 1 .. 4 blk + 4, are complete: decide them from the
          * top, each cell's inside with its lower column. The first
-         * failure met is the last crossing. */
-        for (blk = TOW_TBL_NU / TOW_BLK - 1; blk >= 0 && !(sc.done51 && sc.doneex); --blk) {
+         * failure met is the last crossing. A criterion's blocks start one
+         * above its first undecided one (its window's upper half). */
+        blk = ((top51 > topex) ? top51 : topex) + 1;
+        if (blk > TOW_TBL_NU / TOW_BLK - 1) blk = TOW_TBL_NU / TOW_BLK - 1;
+        for (;
+             blk >= 0 && !(sc.done51 && sc.doneex); --blk) {
             float lb51[TOW_BLK], lb3[TOW_BLK], lb5[TOW_BLK];
             int32_t look51[TOW_BLK], lookex[TOW_BLK], any = 0;
             (void)tow_table_block(&pw, blk * TOW_BLK, sc.g);
-            eval4(&sc, !sc.done51, !sc.doneex);
+            eval4(&sc, !sc.done51 && blk <= top51 + 1, !sc.doneex && blk <= topex + 1);
             for (k = 0; k < TOW_BLK; ++k) {
                 sc.wf51[k + TOW_BLK] = sc.wf51[k];
                 sc.wd3n[k + TOW_BLK] = sc.wd3n[k];
@@ -664,10 +729,10 @@ tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin
             for (k = TOW_BLK - 1; k >= 0 && any != 0 && !(sc.done51 && sc.doneex); --k) {
                 const int32_t j = blk * TOW_BLK + 1 + k;
                 if (j >= TOW_TBL_COL_LO && j <= TOW_TBL_COL_HI) {
-                    if (!sc.done51 && look51[k] != 0) {
+                    if (!sc.done51 && look51[k] != 0 && blk <= top51) {
                         sc.done51 = decide(&sc, j, k + 1, false, lb51[k] < TOW_DIP, false, &out->sigma51);
                     }
-                    if (!sc.doneex && lookex[k] != 0) {
+                    if (!sc.doneex && lookex[k] != 0 && blk <= topex) {
                         sc.doneex = decide(&sc, j, k + 1, true, lb3[k] < TOW_DIP, lb5[k] < TOW_DIP,
                                            &out->sigma_exact);
                     }

@@ -14,15 +14,17 @@
 #include "tow_port.h"
 #include "tow_table.h"
 
-/* Refinement inside the crossing cell, fixed step counts (no data-dependent
- * loop counts). A cell is DU wide in ln(sigma). The first step samples
- * four points of the cell (the cubic's least point among them when the
- * measures dip), which leaves a bracket of at most a quarter cell; each
- * further step samples four points at once (one packed evaluation on the
- * host) and keeps a fifth. (51): 2 more steps, then the chord's root in
- * the last bracket (DU / 100: the margin is linear there to float
- * precision; tests check 1e-3 against the exact path). Exact: 3 more
- * steps, DU / 500 = 3.8e-4 relative in sigma, then the guard. */
+/* Refinement inside the crossing cell, bounded step counts (at most
+ * TOW_SECT_EXACT + 1 and TOW_SECT_51 + 1). A cell is DU wide in ln(sigma).
+ * The first step samples four points of the cell (around the cubic's
+ * least point when the measures dip), which leaves a bracket; each further
+ * step samples four points at once (one packed evaluation on the host)
+ * and keeps a fifth: one step fewer when the first bracket is at most a
+ * quarter cell, two fewer at most a twentieth, one more when wider.
+ * (51): then the chord's root in the last bracket (within DU / 100: the
+ * margin is linear there to float precision; tests check 1e-3 against
+ * the exact path). Exact: the bracket's stable end, within DU / 500 =
+ * 3.8e-4 relative in sigma, then the guard. */
 #define TOW_SECT_51 2
 #define TOW_SECT_EXACT 3
 /* A band of instability can lie wholly between two columns (measured: an
@@ -32,6 +34,13 @@
  * fraction, and the normalised Hurwitz determinants D3, D5 of the sextic
  * (cubic interpolation error measured below 1.2e-4 for both). */
 #define TOW_DIP 1.0e-3f
+/* The scan first tries to certify sigma from column 4 TOW_CERT_BLK + 1 (30)
+ * to the envelope's top (300) at once (Kharitonov's theorem on the box of
+ * the sextic's coefficients, see tow_stability.c); where that holds it
+ * skips the three blocks of columns above. Measured: the example body is
+ * certified there at 98-100 % of its airspeeds; a range starting one
+ * block lower, never. */
+#define TOW_CERT_BLK 6
 /* The exact lower limit is the stable end of its bracket times (1 + guard):
  * the guard covers the table's interpolation error (coefficients within
  * 5e-5, measured) so the limit never falls below the true one. */

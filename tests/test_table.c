@@ -199,16 +199,21 @@ static void test_limits_random_bodies(void **state)
  * in a cell whose ends both hold; B, the four samples around the cubic's
  * root miss the sextic's crossing, so the cell is worked out from scratch;
  * C, the (51) margin dips in a cell whose ends hold (the sextic is stable
- * over the whole table there). */
+ * over the whole table there); D, a band of the sextic 1.7 % wide that ends
+ * just below a column (found by the 30,000-body run: the cubic puts its
+ * least value on the column itself); E, D5 only touching zero inside a
+ * cell (least value -2e-7: marginal, but unstable by the exact path). */
 static void test_limits_rare_paths(void **state)
 {
     (void)state;
     const struct {
         float k_d, z_w, m_q, mu, phi;
-    } cs[3] = {{0.0186308622f, 0.280184656f, 1.02528477f, 24.0494099f, 0.282011837f},
+    } cs[5] = {{0.0186308622f, 0.280184656f, 1.02528477f, 24.0494099f, 0.282011837f},
                {0.0104637295f, 0.704366267f, 0.893790185f, 377.083649f, 1.00722861f},
-               {0.13740699f, 0.659006953f, 3.75373483f, 4.63465834f, 0.0599102639f}};
-    for (int c = 0; c < 3; ++c) {
+               {0.13740699f, 0.659006953f, 3.75373483f, 4.63465834f, 0.0599102639f},
+               {0.173239604f, 0.188261375f, 0.613535583f, 298.429535f, 0.0159593672f},
+               {0.0471504331f, 0.20828785f, 2.25558233f, 307.423126f, 1.01426399f}};
+    for (int c = 0; c < 5; ++c) {
         tow_body_nd_t fb = {cs[c].k_d, cs[c].z_w, cs[c].m_q, cs[c].mu};
         tx_body_t xb = {cs[c].k_d, cs[c].z_w, cs[c].m_q, cs[c].mu};
         tow_long_limits_t L;
@@ -219,13 +224,48 @@ static void test_limits_rare_paths(void **state)
                (double)L.sigma_exact, sex);
         assert_true(isfinite(s51));
         CHECK_NEAR((L.sigma51 - s51) / s51, 0.0, 1e-3, "(51) limit");
-        if (c < 2) {
+        if (c != 2) {
             assert_true(isfinite(sex) && L.sigma_exact >= sex);
             CHECK_NEAR((L.sigma_exact - sex) / sex, 0.0, 3e-3, "exact limit above the exact path");
         } else {
             assert_true(isnan(sex) && isnan(L.sigma_exact)); /* C: the sextic holds over the table */
         }
     }
+}
+
+/* What the scan's top-of-table certificate (tow_stability.c) rests on:
+ * a1, b2, P and B, as the interpolated table gives them, fall strictly
+ * with sigma at every phi: checked on 1201 phi values (0.05 deg apart) at
+ * nine points per cell of every column stencil. */
+static void test_table_monotone(void **state)
+{
+    (void)state;
+    long n = 0;
+    double least = 1e30;
+    for (int i = 0; i <= 1200; ++i) {
+        tow_phi_w_t pw;
+        float g4[TOW_TBL_NQ][TOW_BLK];
+        assert_int_equal(tow_table_phi_weights((float)(i * 0.05 * DEG), &pw), TOW_OK);
+        for (int q = TOW_Q_A1; q <= TOW_Q_B; ++q) {
+            double prev = INFINITY;
+            for (int j = TOW_TBL_COL_LO; j < TOW_TBL_NU - 2; ++j) { /* cell [j, j + 1], stencil j - 1 .. j + 2 */
+                assert_int_equal(tow_table_block(&pw, j - 1, g4), TOW_OK);
+                for (int k = (j == TOW_TBL_COL_LO) ? 0 : 1; k <= 8; ++k) {
+                    float w[4];
+                    tow_lagrange4(1.0f + 0.125f * (float)k, w);
+                    const double v = w[0] * g4[q][0] + w[1] * g4[q][1] + w[2] * g4[q][2] + w[3] * g4[q][3];
+                    if (!(v < prev)) {
+                        print_error("quantity %d not falling at phi %.2f deg, cell %d, eighth %d\n", q, i * 0.05, j, k);
+                        fail();
+                    }
+                    if (prev < INFINITY) least = fmin(least, prev - v);
+                    prev = v;
+                    ++n;
+                }
+            }
+        }
+    }
+    printf("table monotone: %ld points, least fall per eighth of a cell %.3g (in ln)\n", n, least);
 }
 
 static void test_lookup_bad_input(void **state)
@@ -326,7 +366,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_interp_accuracy), cmocka_unit_test(test_columns),
         cmocka_unit_test(test_limits_vs_exact), cmocka_unit_test(test_limits_random_bodies),
-        cmocka_unit_test(test_limits_rare_paths),
+        cmocka_unit_test(test_limits_rare_paths), cmocka_unit_test(test_table_monotone),
         cmocka_unit_test(test_lookup_bad_input),
         cmocka_unit_test(test_routh),
     };
