@@ -48,9 +48,9 @@ $(BUILD)/hal/%.o: hal/%.c hal/*.h hal/linux/*.h firmware/*.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux -c $< -o $@
 
-$(BUILD)/bin/towreplay: host_sim/towreplay.c $(HOST_LIB_OBJ) $(FW_LIB)
+$(BUILD)/bin/towreplay: host_sim/towreplay.c host_sim/tow_feed.c $(HOST_LIB_OBJ) $(FW_LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux $^ -lm -o $@
+	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux $^ -lm -lpthread -o $@
 
 $(BUILD)/bin/towadvd: hal/linux/towadvd.c hal/linux/hal_socketcan.c hal/tow_loop.c $(BUILD)/hal/linux/tow_ini.o $(FW_LIB)
 	@mkdir -p $(dir $@)

@@ -208,8 +208,7 @@ tow_cd_t tow_log_parse_candump(const char *line, uint64_t *t_us, tow_can_frame_t
         if (kind == TOW_CD_FRAME) {
             f->id = id;
             f->dlc = (uint8_t)n;
-            memset(f->data, 0, sizeof f->data);
-            memcpy(f->data, data, (size_t)n);
+            for (int i = 0; i < 8; ++i) f->data[i] = (i < n) ? data[i] : 0u; /* no libc call per line */
         }
     }
 tail:

@@ -8,7 +8,9 @@
  * candump: frames go through tow_app, the code the daemon runs, which
  * evaluates at the configured rate in the log's own time (and on a change of
  * command); frames with one time stamp are taken together, then the tick.
- * CSV: one evaluation per row, after the row's values are set.
+ * CSV: one evaluation per row, after the row's values are set. The log is
+ * read and its candump lines parsed on a second thread (tow_feed.h), in
+ * order.
  * Output: the SPEC 5 CSV on stdout (or -o), a summary on stderr. t_s is
  * seconds since the log's first record. --candump-out writes the advisory
  * sets as the daemon would have sent them (frames 200-206, candump -l format).
@@ -25,6 +27,7 @@
 #include <unistd.h>
 
 #include "tow_app.h"
+#include "tow_feed.h"
 #include "tow_ini.h"
 #include "tow_log.h"
 
@@ -225,10 +228,10 @@ int main(int argc, char **argv)
     tow_adv_t *adv = &app.adv;
     sk.dt = 1.0 / cfg.rate_hz;
 
-    static tow_lines_t rd; /* the log's read buffer, fixed size */
-    char *line;
+    static tow_feed_t feed; /* the log, read and parsed on a second thread; fixed size */
+    const tow_feed_rec_t *rec;
+    const char *line;
     size_t len;
-    bool too_long;
     long lineno = 0, bad = 0, other = 0, records = 0;
     int mode = 0; /* 0 undecided, 1 candump, 2 csv */
     tow_csv_header_t hdr;
@@ -238,14 +241,18 @@ int main(int argc, char **argv)
     tow_can_frame_t outf[TOW_OUT_FRAMES];
     int rc = 0;
 
-    tow_lines_init(&rd, in);
-    while ((line = tow_lines_next(&rd, &len, &too_long)) != NULL) {
-        ++lineno;
-        if (too_long) {
+    if (tow_feed_start(&feed, in) != 0) {
+        fprintf(stderr, "towreplay: cannot start the reader thread\n");
+        return 1;
+    }
+    while ((rec = tow_feed_next(&feed, &line)) != NULL) {
+        lineno = rec->lineno;
+        len = rec->len;
+        if (rec->too_long) {
             snprintf(err, sizeof err, "line longer than %d characters", TOW_LINE_MAX);
             goto malformed;
         }
-        if (bar && (lineno & 0x3FFF) == 0) progress((long)rd.offset, total, &shown);
+        if (bar && (lineno & 0x3FFF) == 0) progress((long)rec->offset, total, &shown);
         if (len == 0) continue;
         if (mode == 0) {
             if (line[0] == '(') {
@@ -254,15 +261,21 @@ int main(int argc, char **argv)
                 mode = 2;
                 if (tow_log_csv_header(line, &hdr, err, sizeof err) != 0) {
                     fprintf(stderr, "%s:%ld: %s\n", logpath, lineno, err);
+                    tow_feed_stop(&feed);
                     return 1; /* without a header nothing can be read */
                 }
                 continue;
             }
         }
         if (mode == 1) {
-            uint64_t t_us;
-            tow_can_frame_t f;
-            tow_cd_t k = tow_log_parse_candump(line, &t_us, &f, err, sizeof err);
+            uint64_t t_us = rec->t_us;
+            tow_can_frame_t f = rec->f;
+            tow_cd_t k = rec->kind;
+            if (!rec->parsed) {
+                k = tow_log_parse_candump(line, &t_us, &f, err, sizeof err); /* not '(': refused */
+            } else if (k == TOW_CD_BAD) {
+                snprintf(err, sizeof err, "%s", tow_feed_reason(&feed, rec));
+            }
             if (k == TOW_CD_BAD) goto malformed;
             if (records == 0) t0_us = sk.t0_us = t_us;
             if (t_us < t0_us || (have_group && t_us < group_us)) {
@@ -321,6 +334,7 @@ int main(int argc, char **argv)
         }
         if (bad <= MAX_SHOWN) fprintf(stderr, "%s:%ld: %s (skipped)\n", logpath, lineno, err);
     }
+    tow_feed_stop(&feed);
     if (mode == 1 && have_group && rc == 0) {
         uint32_t g = (uint32_t)((group_us - t0_us) / 1000u);
         if (tow_app_tick(&app, g, outf) > 0) emit(&sk, g / 1000.0, &app.last, outf);

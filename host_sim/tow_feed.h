@@ -1,0 +1,69 @@
+/* tow_feed.h - a log's lines, read and (for candump lines) parsed on a
+ * second thread, handed over in order in fixed batches.
+ *
+ * The replay's time goes half to the advisor and a third to reading and
+ * parsing; on a machine with two cores the reader thread takes the second
+ * part off the advisor's. Order is kept exactly: the consumer sees every
+ * line, empty and malformed ones included, with its line number, as the
+ * single-threaded reader would give them. Memory is fixed at start-up
+ * (TOW_FEED_NB batches); nothing is allocated per line.
+ */
+#ifndef TOW_FEED_H
+#define TOW_FEED_H
+
+#include <pthread.h>
+
+#include "tow_log.h"
+
+#define TOW_FEED_RECS 2048         /* lines per batch */
+#define TOW_FEED_TEXT (1 << 18)    /* bytes of line text per batch */
+#define TOW_FEED_NB 3              /* batches in flight */
+
+typedef struct {
+    long lineno;
+    long long offset;  /* bytes of the log consumed after this line */
+    uint32_t text;     /* the line (NUL-terminated) at batch text + text; a
+                          parsed line reads "(" (its text is not kept) */
+    uint32_t len;
+    bool too_long;     /* longer than TOW_LINE_MAX (text empty) */
+    bool parsed;       /* a candump line (it starts with '('): kind, t_us, f, why */
+    tow_cd_t kind;
+    uint64_t t_us;
+    tow_can_frame_t f;
+    uint32_t why;      /* TOW_CD_BAD: the reason at batch text + why */
+} tow_feed_rec_t;
+
+typedef struct {
+    tow_feed_rec_t rec[TOW_FEED_RECS];
+    char text[TOW_FEED_TEXT];
+    int n;
+    bool last; /* end of the log (or of reading) after these */
+} tow_feed_batch_t;
+
+typedef struct {
+    tow_lines_t rd;
+    tow_feed_batch_t b[TOW_FEED_NB];
+    int full;  /* batches filled and not yet consumed */
+    int head;  /* next batch the reader fills */
+    int tail;  /* the batch the consumer reads */
+    int pos;   /* next record in it */
+    bool have; /* the consumer holds the tail batch */
+    bool stop; /* the consumer wants no more */
+    bool done; /* the reader has finished */
+    long lineno;
+    pthread_t th;
+    pthread_mutex_t mu;
+    pthread_cond_t cv;
+} tow_feed_t;
+
+/* tow_feed_start: start reading f on a new thread. -1 when the thread
+ * cannot be started (then nothing is running). */
+int tow_feed_start(tow_feed_t *fd, FILE *f);
+/* tow_feed_next: the next line's record and its text, or NULL at the end. */
+const tow_feed_rec_t *tow_feed_next(tow_feed_t *fd, const char **text);
+/* tow_feed_reason: the text of a record's parse error (TOW_CD_BAD). */
+const char *tow_feed_reason(const tow_feed_t *fd, const tow_feed_rec_t *r);
+/* tow_feed_stop: stop reading (early or at the end) and join the thread. */
+void tow_feed_stop(tow_feed_t *fd);
+
+#endif
