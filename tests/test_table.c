@@ -2,6 +2,8 @@
  * and the lookup's envelope and bad-input behaviour. */
 #include "tcheck.h"
 
+#include <stdlib.h>
+
 #include "tow_stability.h"
 #include "tx_advise.h"
 #include "tx_exact.h"
@@ -154,13 +156,17 @@ static double urand01(unsigned *s)
 static void test_limits_random_bodies(void **state)
 {
     (void)state;
-    unsigned seed = 20261213u;
+    /* TOW_RANDOM_BODIES / TOW_RANDOM_SEED run a longer search (the README's
+     * 4 x 30,000: seeds 777, 991, 424242, 5150) */
+    const char *en = getenv("TOW_RANDOM_BODIES"), *es = getenv("TOW_RANDOM_SEED");
+    const int cases = en ? atoi(en) : 1200;
+    unsigned seed = es ? (unsigned)strtoul(es, NULL, 10) : 20261213u;
     int n = 0, finite = 0, multi = 0;
     double worst = 0.0;
     for (int i = 0; i < TOW_TBL_NP; ++i)
         for (int q = TOW_Q_A1; q <= TOW_Q_B; ++q)
             for (int j = 0; j < TOW_TBL_NU; ++j) assert_true(fabsf(tow_wire_tbl[i][q][j]) < 40.0f);
-    for (int c = 0; c < 1200; ++c) {
+    for (int c = 0; c < cases; ++c) {
         tx_body_t xb = {exp(log(0.005) + urand01(&seed) * log(40.0)), 0.1 + 1.9 * urand01(&seed),
                         0.2 + 3.8 * urand01(&seed), exp(log(3.0) + urand01(&seed) * log(400.0 / 3.0))};
         double phi = (double)(float)(60.0 * urand01(&seed) * DEG), s51, sex;
@@ -190,7 +196,7 @@ static void test_limits_random_bodies(void **state)
     printf("random bodies: %d cases, %d with an exact limit in the table (%d with mu m_w < 50 or the exact limit "
            "far above (51)), advised at most %.3g above\n",
            n, finite, multi, worst);
-    assert_true(finite > 600 && multi > 200);
+    assert_true(finite > cases / 2 && multi > cases / 6);
     CHECK_NEAR(worst, 0.0, 3e-3, "exact lower limit above the exact path");
 }
 
