@@ -172,8 +172,20 @@ static void test_stability_contracts(void **state)
     tow_body_nd_t ok = {0.05f, 0.5f, 1.5f, 100.0f};
     assert_int_equal(tow_long_limits(0.1f, NULL, 0.0f, &L), TOW_ERR_ARG);
     assert_int_equal(tow_long_limits(0.1f, &ok, NAN, &L), TOW_ERR_ARG);
-    ok.mu_mw = -1.0f;
-    assert_int_equal(tow_long_limits(0.1f, &ok, 0.0f, &L), TOW_ERR_ARG);
+    assert_int_equal(tow_long_limits(0.1f, &ok, 0.0f, NULL), TOW_ERR_ARG);
+    /* each body coefficient: non-finite, and k_D, mu m_w not positive */
+    for (int f = 0; f < 6; ++f) {
+        tow_body_nd_t bad = ok;
+        if (f == 0) bad.k_d = NAN;
+        if (f == 1) bad.z_w = INFINITY;
+        if (f == 2) bad.m_q = NAN;
+        if (f == 3) bad.mu_mw = NAN;
+        if (f == 4) bad.k_d = 0.0f;
+        if (f == 5) bad.mu_mw = -1.0f;
+        L.sigma51 = L.sigma_exact = 1.0f;
+        assert_int_equal(tow_long_limits(0.1f, &bad, 0.0f, &L), TOW_ERR_ARG);
+        assert_true(isnan(L.sigma51) && isnan(L.sigma_exact));
+    }
     /* a body that is stable nowhere in the table: INF; one stable everywhere: NaN */
     tow_body_nd_t weak = {0.05f, 0.5f, 1.5f, 0.5f}, stiff = {0.05f, 0.5f, 1.5f, 1e6f};
     assert_int_equal(tow_long_limits(0.1f, &weak, 0.0f, &L), TOW_OK);

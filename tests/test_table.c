@@ -239,6 +239,45 @@ static void test_limits_rare_paths(void **state)
     }
 }
 
+/* Bodies outside what the certificate of the table's top assumes (z_w or
+ * m_q negative: a coefficient of the sextic no longer grows with a1, b2)
+ * are scanned column by column, and still agree with the dense exact
+ * scan; and the envelope's edges: phi 0 and 60 deg. */
+static void test_limits_unusual_bodies(void **state)
+{
+    (void)state;
+    const struct {
+        float k_d, z_w, m_q, mu, phi;
+    } cs[5] = {{0.05f, 0.5f, -0.3f, 100.0f, 0.2f},
+               {0.05f, -0.1f, 1.5f, 100.0f, 0.2f},
+               {0.02f, 0.3f, 1.0f, 30.0f, 0.0f},
+               {0.05f, 0.5f, 1.5f, 100.0f, (float)(60.0 * DEG)},
+               {0.01f, 0.2f, 0.5f, 8.0f, 0.5f}};
+    for (int c = 0; c < 5; ++c) {
+        tow_body_nd_t fb = {cs[c].k_d, cs[c].z_w, cs[c].m_q, cs[c].mu};
+        tx_body_t xb = {cs[c].k_d, cs[c].z_w, cs[c].m_q, cs[c].mu};
+        tow_long_limits_t L;
+        double s51, sex;
+        assert_int_equal(tow_long_limits(cs[c].phi, &fb, 0.0f, &L), TOW_OK);
+        tx_long_limits(cs[c].phi, &xb, 0.0, 4000, &s51, &sex);
+        printf("unusual body %d: (51) %.6g vs %.6g, exact %.6g vs %.6g\n", c, (double)L.sigma51, s51,
+               (double)L.sigma_exact, sex);
+        if (isfinite(sex)) {
+            assert_true(L.sigma_exact >= sex);
+            CHECK_NEAR((L.sigma_exact - sex) / sex, 0.0, 3e-3, "exact limit above the exact path");
+        } else {
+            assert_int_equal(isnan(sex), isnan(L.sigma_exact));
+            assert_int_equal(isinf(sex), isinf(L.sigma_exact));
+        }
+        if (isfinite(s51)) {
+            CHECK_NEAR((L.sigma51 - s51) / s51, 0.0, 1e-3, "(51) limit");
+        } else {
+            assert_int_equal(isnan(s51), isnan(L.sigma51));
+            assert_int_equal(isinf(s51), isinf(L.sigma51));
+        }
+    }
+}
+
 /* What the scan's top-of-table certificate (tow_stability.c) rests on:
  * a1, b2, P and B, as the interpolated table gives them, fall strictly
  * with sigma at every phi: checked on 1201 phi values (0.05 deg apart) at
@@ -372,7 +411,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_interp_accuracy), cmocka_unit_test(test_columns),
         cmocka_unit_test(test_limits_vs_exact), cmocka_unit_test(test_limits_random_bodies),
-        cmocka_unit_test(test_limits_rare_paths), cmocka_unit_test(test_table_monotone),
+        cmocka_unit_test(test_limits_rare_paths), cmocka_unit_test(test_limits_unusual_bodies),
+        cmocka_unit_test(test_table_monotone),
         cmocka_unit_test(test_lookup_bad_input),
         cmocka_unit_test(test_routh),
     };
