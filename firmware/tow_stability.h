@@ -78,19 +78,21 @@ typedef struct {
 
 /* tow_long_limits
  * Scans the table's sigma columns from the top down (the last crossing, so
- * the short-wire island of the sextic is never taken for a payout), looking
- * also inside each cell for a band narrower than the column spacing (see
- * TOW_DIP), then refines inside the crossing cell. margin >= 0 applies
- * to (51) only. A band narrower than the dip test resolves (well under 1 %
+ * the short-wire island of the sextic is never taken for a payout), after
+ * certifying the top of the table at once where it can (TOW_CERT_BLK),
+ * looking also inside each cell for a band narrower than the column
+ * spacing (see TOW_DIP), then refines inside the crossing cell. margin >= 0
+ * applies to (51) only. A band narrower than the dip test resolves (well under 1 %
  * of sigma, where the measures barely cross zero) can still be missed: the
  * advisor therefore also requires the present length itself to pass the
  * exact test before it says HOLD.
  * Returns TOW_OK; TOW_ERR_ARG (NULL / non-finite; mu m_w <= 0 or k_D <= 0,
  * which no valid configuration gives); TOW_ERR_PHI outside the envelope
- * (out all NaN). Bounded: TOW_TBL_NU / TOW_BLK block evaluations of four
- * columns, at most one four-point dip sample per cell and criterion, and
- * one refinement (TOW_SECT_51 or TOW_SECT_EXACT four-point steps) per
- * criterion. */
+ * (out all NaN). Bounded: one certificate (two columns, one four-lane
+ * Routh test), at most TOW_TBL_NU / TOW_BLK block evaluations of four
+ * columns, and per criterion one crossing: a four-point sample and at most
+ * TOW_SECT_EXACT + 1 (TOW_SECT_51 + 1) four-point steps; every loop has a
+ * fixed bound. */
 tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin,
                              tow_long_limits_t *out);
 

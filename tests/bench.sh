@@ -20,7 +20,7 @@ tf=$(per table 200 1200 full) || exit 1
 e=$(per exact 2 6) || exit 1
 echo "instructions per full advisory update (x86-64, gcc -O2, callgrind):"
 echo "  table path, sortie mix:        $t"
-echo "  table path, every column scanned (worst case): $tf"
+echo "  table path, a body stable over the whole table (the scan runs to the bottom): $tf"
 echo "  exact double path:             $e"
 echo "  ratio exact / table:           $((e / t)) (worst case $((e / tf)))"
 "$X" time

@@ -6,8 +6,8 @@
  *
  * Input set: the example body, airspeed 30..80 m/s, cable 20..200 m moving
  * slowly, as a sortie would. case "full" instead takes a body so stable
- * that no column of the table is unstable (the scan visits every column:
- * the worst case of the table path).
+ * that no column of the table is unstable (the scan runs to the bottom of
+ * the table: the most work the table path does).
  */
 #define _GNU_SOURCE
 #include <stdio.h>
