@@ -185,4 +185,4 @@ coverage:
 	sh tests/coverage.sh build-cov
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) build-asan build-cov
