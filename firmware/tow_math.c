@@ -6,9 +6,6 @@ typedef union {
     uint32_t u;
 } fbits_t;
 
-#define LN2_HI TOW_LN2_HI
-#define LN2_LO TOW_LN2_LO
-
 float tow_exp(float x)
 {
     float r;
@@ -58,26 +55,33 @@ static inline float log1p_core(float f)
     return 2.0f * s * p;
 }
 
+/* ln x for a normal positive x, times 2^-k as ef's offset scale = -k:
+ * mantissa in [sqrt(1/2), sqrt(2)), ln = e ln2 + ln(1 + f). Without
+ * branches, shared by tow_log and its lanes. */
+static inline float log_normal(float x, float scale)
+{
+    fbits_t b;
+    int32_t e;
+    float m, ef;
+    b.f = x;
+    e = (int32_t)(b.u >> 23) - 127;
+    b.u = (b.u & 0x007FFFFFu) | 0x3F800000u; /* mantissa in [1, 2) */
+    m = (b.f > 1.41421356f) ? 0.5f * b.f : b.f;
+    e = (b.f > 1.41421356f) ? e + 1 : e;
+    ef = (float)e + scale;
+    return (ef * TOW_LN2_LO + log1p_core(m - 1.0f)) + ef * TOW_LN2_HI;
+}
+
 void tow_log_lanes(float *v, int32_t groups)
 {
     int32_t i, k;
     float *vi = v;
     for (i = 0; i < groups; ++i, vi += 4) {
         for (k = 0; k < 4; ++k) {
-            /* tow_log without its branches, for normal positive x */
             const float x = vi[k];
             const bool ok = (x >= 1.17549435e-38f) & (x <= 3.40282347e38f); /* NaN fails */
-            fbits_t b;
-            int32_t e;
-            float m, ef;
-            b.f = ok ? x : 1.0f;
-            e = (int32_t)(b.u >> 23) - 127;
-            b.u = (b.u & 0x007FFFFFu) | 0x3F800000u; /* mantissa in [1, 2) */
-            m = (b.f > 1.41421356f) ? 0.5f * b.f : b.f;
-            e = (b.f > 1.41421356f) ? e + 1 : e;
-            ef = (float)e;
-            m = (ef * LN2_LO + log1p_core(m - 1.0f)) + ef * LN2_HI;
-            vi[k] = ok ? m : NAN;
+            const float r = log_normal(ok ? x : 1.0f, 0.0f);
+            vi[k] = ok ? r : NAN;
         }
     }
 }
@@ -91,25 +95,10 @@ float tow_log(float x)
         r = -INFINITY;
     } else if (x == INFINITY) {
         r = INFINITY;
+    } else if (x < 1.17549435e-38f) {
+        r = log_normal(x * 16777216.0f, -24.0f); /* subnormal: make it normal first */
     } else {
-        fbits_t b;
-        int32_t e;
-        float scale = 0.0f;
-        b.f = x;
-        if (b.u < 0x00800000u) { /* subnormal: make it normal first */
-            b.f = x * 16777216.0f;
-            scale = -24.0f;
-        }
-        e = (int32_t)(b.u >> 23) - 127;
-        b.u = (b.u & 0x007FFFFFu) | 0x3F800000u; /* mantissa in [1, 2) */
-        if (b.f > 1.41421356f) {
-            b.f *= 0.5f;
-            ++e;
-        }
-        {
-            const float ef = (float)e + scale;
-            r = (ef * LN2_LO + log1p_core(b.f - 1.0f)) + ef * LN2_HI;
-        }
+        r = log_normal(x, 0.0f);
     }
     return r;
 }
