@@ -61,15 +61,24 @@ static void sextic_pre(const tow_body_nd_t *b, sextic_pre_t *s)
     s->mu = mu;
 }
 
+/* c0 .. c4 at one wire, into every stride-th float of c: strided so that
+ * the scan's lanes (stride TOW_BLK) and one polynomial (stride 1) share
+ * the formulas */
+static inline void sextic_c04(const sextic_pre_t *s, float a1, float b2, float P, float *c,
+                              int32_t stride)
+{
+    c[4 * stride] = a1 + b2 + s->k4;
+    c[3 * stride] = a1 * s->a3 + b2 * s->b3 + s->k3;
+    c[2 * stride] = P + a1 * s->a2 + b2 * s->b2 + s->k2;
+    c[stride] = P * s->mq + a1 * s->a1c + b2 * s->b1c;
+    c[0] = P * s->mu;
+}
+
 static void sextic_coeffs(const sextic_pre_t *s, float a1, float b2, float P, float c[7])
 {
     c[6] = 1.0f;
     c[5] = s->c5;
-    c[4] = a1 + b2 + s->k4;
-    c[3] = a1 * s->a3 + b2 * s->b3 + s->k3;
-    c[2] = P + a1 * s->a2 + b2 * s->b2 + s->k2;
-    c[1] = P * s->mq + a1 * s->a1c + b2 * s->b1c;
-    c[0] = P * s->mu;
+    sextic_c04(s, a1, b2, P, c, 1);
 }
 
 void tow_sextic39(float a1, float b2, float P, const tow_body_nd_t *b, float c[7])
@@ -242,13 +251,8 @@ static void eval4(scan_t *restrict sc, bool want51, bool wantex)
     }
     if (wantex) {
         for (k = 0; k < TOW_BLK; ++k) {
-            /* sextic_coeffs, written for lanes */
-            const float a1 = sc->g[TOW_Q_A1][k], b2 = sc->g[TOW_Q_B2][k], P = sc->g[TOW_Q_P][k];
-            sc->c[4][k] = a1 + b2 + s->k4;
-            sc->c[3][k] = a1 * s->a3 + b2 * s->b3 + s->k3;
-            sc->c[2][k] = P + a1 * s->a2 + b2 * s->b2 + s->k2;
-            sc->c[1][k] = P * s->mq + a1 * s->a1c + b2 * s->b1c;
-            sc->c[0][k] = P * s->mu;
+            sextic_c04(s, sc->g[TOW_Q_A1][k], sc->g[TOW_Q_B2][k], sc->g[TOW_Q_P][k], &sc->c[0][k],
+                       TOW_BLK);
         }
         routh6_lanes(sc->c, s->c5, sc->m.d3n, sc->m.d5n);
     }
@@ -258,13 +262,12 @@ static void eval4(scan_t *restrict sc, bool want51, bool wantex)
 static void eval_at(scan_t *restrict sc, const float *restrict x, bool ex)
 {
     int32_t q, k;
-    for (k = 0; k < TOW_BLK; ++k) { /* tow_lagrange4, written for lanes */
-        const float x0 = x[k], x1 = x[k] - 1.0f, x2 = x[k] - 2.0f, x3 = x[k] - 3.0f;
-        const float w0 = -x1 * x2 * x3 * (1.0f / 6.0f), w1 = x0 * x2 * x3 * 0.5f;
-        const float w2 = -x0 * x1 * x3 * 0.5f, w3 = x0 * x1 * x2 * (1.0f / 6.0f);
+    for (k = 0; k < TOW_BLK; ++k) {
+        float w[4];
+        tow_lagrange4_inline(x[k], w);
         for (q = 0; q < TOW_TBL_NQ; ++q) {
-            sc->g[q][k] = w0 * sc->g4[q][0] + w1 * sc->g4[q][1] + w2 * sc->g4[q][2] +
-                          w3 * sc->g4[q][3];
+            sc->g[q][k] = w[0] * sc->g4[q][0] + w[1] * sc->g4[q][1] + w[2] * sc->g4[q][2] +
+                          w[3] * sc->g4[q][3];
         }
     }
     eval4(sc, !ex, ex);

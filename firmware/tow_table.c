@@ -7,11 +7,7 @@
  * first node of the stencil. */
 void tow_lagrange4(float x, float w[4])
 {
-    float x1 = x - 1.0f, x2 = x - 2.0f, x3 = x - 3.0f;
-    w[0] = -x1 * x2 * x3 * (1.0f / 6.0f);
-    w[1] = x * x2 * x3 * 0.5f;
-    w[2] = -x * x1 * x3 * 0.5f;
-    w[3] = x * x1 * x2 * (1.0f / 6.0f);
+    tow_lagrange4_inline(x, w);
 }
 
 /* Stencil of four nodes around pos (0 <= pos <= n - 1): centred where it
