@@ -65,7 +65,7 @@ static void sextic_pre(const tow_body_nd_t *b, sextic_pre_t *s)
  * the scan's lanes (stride TOW_BLK) and one polynomial (stride 1) share
  * the formulas */
 static inline void sextic_c04(const sextic_pre_t *s, float a1, float b2, float P, float *c,
-                              int32_t stride)
+                              ptrdiff_t stride)
 {
     c[4 * stride] = a1 + b2 + s->k4;
     c[3 * stride] = a1 * s->a3 + b2 * s->b3 + s->k3;
