@@ -144,8 +144,10 @@ static bool routh6(const float *c)
 {
     float cl[5][TOW_BLK], d3n[TOW_BLK], d5n[TOW_BLK];
     int32_t i, k;
-    for (i = 0; i < 5; ++i)
-        for (k = 0; k < TOW_BLK; ++k) cl[i][k] = c[i] / c[6];
+    for (i = 0; i < 5; ++i) {
+        const float ci = c[i] / c[6];
+        for (k = 0; k < TOW_BLK; ++k) cl[i][k] = ci;
+    }
     routh6_lanes(cl, c[5] / c[6], d3n, d5n);
     return (c[6] > 0.0f) && (d5n[0] > 0.0f);
 }
@@ -276,6 +278,16 @@ static void eval_at(scan_t *restrict sc, const float *restrict x, bool ex)
 static const float *meas_of(const meas4_t *m, bool ex)
 {
     return ex ? m->d5n : m->f51;
+}
+
+/* index of the highest of four ascending samples that fails, -1 if none */
+static int32_t top_failing(const float *v, bool ex)
+{
+    int32_t k, top = -1;
+    for (k = 0; k < TOW_BLK; ++k) {
+        if (fails(v[k], ex)) top = k;
+    }
+    return top;
 }
 
 /* One criterion crosses in [*lo, *hi] of the stencil: it fails at *lo
@@ -451,19 +463,18 @@ static float cubic_top_root(const cubic_t *p, float *dip_above)
  * column j fails (col_fails, value v_lo) or the cubic through the
  * stencil's measures dips below the threshold at xmin (else xmin < 0).
  * The first step samples four points (around xmin, or evenly when there
- * is no dip); the highest
- * failing one and the point above bracket the crossing, or [1, first
- * sample] if only column j fails; then refine. Returns sigma of the
+ * is no dip); the highest failing one and the point above bracket the
+ * crossing, or [1, first sample] if only column j fails; then refine. Returns sigma of the
  * crossing (the sextic's guarded stable end, (51)'s chord root), or NaN
  * when nothing fails (a dip that is not a crossing). */
-TOW_NOINLINE static float crossing(scan_t *sc, int32_t j, bool ex, float xmin, bool col_fails, float v_lo,
-                      float v_hi)
+TOW_NOINLINE static float crossing(scan_t *sc, int32_t j, bool ex, float xmin, bool col_fails,
+                                   float v_lo, float v_hi)
 {
     static const float even[TOW_BLK] = {1.2f, 1.4f, 1.6f, 1.8f};
     static const float near[TOW_BLK] = {-0.05f, -0.02f, 0.0f, 0.03f};
     float x[TOW_BLK], lo = 1.0f, hi = 2.0f, flo = v_lo, fhi = v_hi, r = NAN;
     const float *v;
-    int32_t k, top = -1;
+    int32_t k, top;
     if (xmin >= 1.0f && xmin <= 2.0f) {
         /* at and around the cubic's least point, inside the cell: a band
          * can be thinner than a tenth of a cell, touch zero at the least
@@ -480,9 +491,7 @@ TOW_NOINLINE static float crossing(scan_t *sc, int32_t j, bool ex, float xmin, b
     (void)tow_table_block(sc->pw, j - 1, sc->g4);
     eval_at(sc, x, ex);
     v = meas_of(&sc->m, ex);
-    for (k = 0; k < TOW_BLK; ++k) {
-        if (fails(v[k], ex)) top = k;
-    }
+    top = top_failing(v, ex);
     if (top >= 0) {
         lo = x[top];
         flo = v[top];
@@ -518,10 +527,10 @@ TOW_NOINLINE static float crossing(scan_t *sc, int32_t j, bool ex, float xmin, b
  * the measures do not dip (i: column j's index in the window), straight
  * from the cubic through the four columns' measures. (51): its log margin
  * ln(mu m_w / (need RHS)) interpolates as well as the table, so that
- * cubic's highest root is the answer. The sextic: the root of d5n's cubic is only an estimate
- * (measured error 1.2e-4 over a slope near 0.03 per cell: 0.004 cell), so
- * four accurate samples around it must bracket the crossing, and the
- * answer is the bracket's stable end with the guard. NaN when the cubic
+ * cubic's highest root is the answer. The sextic: the root of d5n's cubic
+ * is only an estimate (measured error 1.2e-4 over a slope near 0.03 per
+ * cell: 0.004 cell), so four accurate samples around it must bracket the
+ * crossing, and the answer is the bracket's stable end with the guard. NaN when the cubic
  * shows a dip above its root or the samples miss: crossing() then works
  * the cell out from scratch. */
 TOW_NOINLINE static float crossing_direct(scan_t *sc, int32_t j, bool ex, int32_t i)
@@ -558,16 +567,14 @@ TOW_NOINLINE static float crossing_direct(scan_t *sc, int32_t j, bool ex, int32_
             r = sigma_at(j, 1.0f + t);
         } else {
             float x[TOW_BLK];
-            int32_t k, top = -1;
+            int32_t k, top;
             for (k = 0; k < TOW_BLK; ++k) {
                 const float xk = 1.0f + t + off[k];
                 x[k] = (xk > 1.0f) ? ((xk < 2.0f) ? xk : 2.0f) : 1.0f;
             }
             (void)tow_table_block(sc->pw, j - 1, sc->g4);
             eval_at(sc, x, true);
-            for (k = 0; k < TOW_BLK; ++k) {
-                if (fails(sc->m.d5n[k], true)) top = k;
-            }
+            top = top_failing(sc->m.d5n, true);
             if (top >= 0 && top + 1 < TOW_BLK) {
                 r = sigma_at(j, x[top + 1]) * (1.0f + TOW_EXACT_GUARD);
             }
@@ -687,9 +694,10 @@ tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin
         sc.pw = &pw;
         sc.done51 = sc.doneex = false;
         for (k = 0; k < 2 * TOW_BLK; ++k) sc.wf51[k] = sc.wd3n[k] = sc.wd5n[k] = 1.0f;
-        /* The top of the table, cells from 4 top + 1 up, certified at once
-         * where it can be (top51, topex: the highest block whose cells
-         * that criterion still decides; the block above is certified) */
+        /* The top of the table, cells from 4 TOW_CERT_BLK + 1 up, certified
+         * at once where it can be (top51, topex: the highest block whose
+         * cells that criterion still decides; the blocks above are
+         * certified) */
         {
             bool c51 = false, cex = false;
             certify_top(&sc, TOW_CERT_BLK * TOW_BLK + 1, &c51, &cex);
@@ -704,8 +712,7 @@ tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin
          * above its first undecided one (its window's upper half). */
         blk = ((top51 > topex) ? top51 : topex) + 1;
         if (blk > TOW_TBL_NU / TOW_BLK - 1) blk = TOW_TBL_NU / TOW_BLK - 1;
-        for (;
-             blk >= 0 && !(sc.done51 && sc.doneex); --blk) {
+        for (; blk >= 0 && !(sc.done51 && sc.doneex); --blk) {
             float lb51[TOW_BLK], lb3[TOW_BLK], lb5[TOW_BLK];
             int32_t look51[TOW_BLK], lookex[TOW_BLK], any = 0;
             (void)tow_table_block(&pw, blk * TOW_BLK, sc.g);

@@ -44,10 +44,9 @@ tow_status_t tow_table_phi_weights(float phi_rad, tow_phi_w_t *out)
     return st;
 }
 
-/* Four neighbouring columns along phi: loops over the four columns of one
- * quantity, contiguous in the table, that GCC turns into packed SSE
- * operations (one instruction for four columns). */
-/* one quantity q at the four columns col0 .. col0 + 3 */
+/* One quantity q at the four columns col0 .. col0 + 3, along phi: a loop
+ * over four floats contiguous in the table, which GCC turns into packed
+ * SSE operations (one instruction for four columns). */
 static inline void block_at_q(const tow_phi_w_t *pw, int32_t col0, int32_t q, float *restrict g)
 {
     const float w0 = pw->w[0], w1 = pw->w[1], w2 = pw->w[2], w3 = pw->w[3];
