@@ -200,6 +200,39 @@ static void test_limits_random_bodies(void **state)
     CHECK_NEAR(worst, 0.0, 3e-3, "exact lower limit above the exact path");
 }
 
+/* A body for the tests below: the scan's limits against the dense exact
+ * scan (4000 points). Where the exact path finds a limit: the exact limit
+ * never below it and at most 3e-3 above, (51) within 1e-3; where it finds
+ * none (NaN) or none stable (INF), the scan says the same. The exact
+ * path's values go to *s51, *sex. */
+typedef struct {
+    float k_d, z_w, m_q, mu, phi;
+} limit_case_t;
+
+static void check_limits(const char *what, int c, const limit_case_t *lc, double *s51, double *sex)
+{
+    tow_body_nd_t fb = {lc->k_d, lc->z_w, lc->m_q, lc->mu};
+    tx_body_t xb = {lc->k_d, lc->z_w, lc->m_q, lc->mu};
+    tow_long_limits_t L;
+    assert_int_equal(tow_long_limits(lc->phi, &fb, 0.0f, &L), TOW_OK);
+    tx_long_limits(lc->phi, &xb, 0.0, 4000, s51, sex);
+    printf("%s %d: (51) %.6g vs %.6g, exact %.6g vs %.6g\n", what, c, (double)L.sigma51, *s51,
+           (double)L.sigma_exact, *sex);
+    if (isfinite(*sex)) {
+        assert_true(L.sigma_exact >= *sex);
+        CHECK_NEAR((L.sigma_exact - *sex) / *sex, 0.0, 3e-3, "exact limit above the exact path");
+    } else {
+        assert_int_equal(isnan(*sex), isnan(L.sigma_exact));
+        assert_int_equal(isinf(*sex), isinf(L.sigma_exact));
+    }
+    if (isfinite(*s51)) {
+        CHECK_NEAR((L.sigma51 - *s51) / *s51, 0.0, 1e-3, "(51) limit");
+    } else {
+        assert_int_equal(isnan(*s51), isnan(L.sigma51));
+        assert_int_equal(isinf(*s51), isinf(L.sigma51));
+    }
+}
+
 /* Bodies (found by searching random ones) that take the scan's rarer
  * paths, each against the dense exact scan: A, the sextic's measures dip
  * in a cell whose ends both hold; B, the four samples around the cubic's
@@ -208,33 +241,24 @@ static void test_limits_random_bodies(void **state)
  * over the whole table there); D, a band of the sextic 1.7 % wide that ends
  * just below a column (found by the 30,000-body run: the cubic puts its
  * least value on the column itself); E, D5 only touching zero inside a
- * cell (least value -2e-7: marginal, but unstable by the exact path). */
+ * cell (least value -2e-7: marginal, but unstable by the exact path).
+ * They print as cases 0 to 4. */
 static void test_limits_rare_paths(void **state)
 {
     (void)state;
-    const struct {
-        float k_d, z_w, m_q, mu, phi;
-    } cs[5] = {{0.0186308622f, 0.280184656f, 1.02528477f, 24.0494099f, 0.282011837f},
-               {0.0104637295f, 0.704366267f, 0.893790185f, 377.083649f, 1.00722861f},
-               {0.13740699f, 0.659006953f, 3.75373483f, 4.63465834f, 0.0599102639f},
-               {0.173239604f, 0.188261375f, 0.613535583f, 298.429535f, 0.0159593672f},
-               {0.0471504331f, 0.20828785f, 2.25558233f, 307.423126f, 1.01426399f}};
+    const limit_case_t cs[5] = {{0.0186308622f, 0.280184656f, 1.02528477f, 24.0494099f, 0.282011837f},
+                                {0.0104637295f, 0.704366267f, 0.893790185f, 377.083649f, 1.00722861f},
+                                {0.13740699f, 0.659006953f, 3.75373483f, 4.63465834f, 0.0599102639f},
+                                {0.173239604f, 0.188261375f, 0.613535583f, 298.429535f, 0.0159593672f},
+                                {0.0471504331f, 0.20828785f, 2.25558233f, 307.423126f, 1.01426399f}};
     for (int c = 0; c < 5; ++c) {
-        tow_body_nd_t fb = {cs[c].k_d, cs[c].z_w, cs[c].m_q, cs[c].mu};
-        tx_body_t xb = {cs[c].k_d, cs[c].z_w, cs[c].m_q, cs[c].mu};
-        tow_long_limits_t L;
         double s51, sex;
-        assert_int_equal(tow_long_limits(cs[c].phi, &fb, 0.0f, &L), TOW_OK);
-        tx_long_limits(cs[c].phi, &xb, 0.0, 4000, &s51, &sex);
-        printf("rare path %c: (51) %.6g vs %.6g, exact %.6g vs %.6g\n", 'A' + c, (double)L.sigma51, s51,
-               (double)L.sigma_exact, sex);
+        check_limits("rare path", c, &cs[c], &s51, &sex);
         assert_true(isfinite(s51));
-        CHECK_NEAR((L.sigma51 - s51) / s51, 0.0, 1e-3, "(51) limit");
         if (c != 2) {
-            assert_true(isfinite(sex) && L.sigma_exact >= sex);
-            CHECK_NEAR((L.sigma_exact - sex) / sex, 0.0, 3e-3, "exact limit above the exact path");
+            assert_true(isfinite(sex));
         } else {
-            assert_true(isnan(sex) && isnan(L.sigma_exact)); /* C: the sextic holds over the table */
+            assert_true(isnan(sex)); /* C: the sextic holds over the table */
         }
     }
 }
@@ -246,35 +270,14 @@ static void test_limits_rare_paths(void **state)
 static void test_limits_unusual_bodies(void **state)
 {
     (void)state;
-    const struct {
-        float k_d, z_w, m_q, mu, phi;
-    } cs[5] = {{0.05f, 0.5f, -0.3f, 100.0f, 0.2f},
-               {0.05f, -0.1f, 1.5f, 100.0f, 0.2f},
-               {0.02f, 0.3f, 1.0f, 30.0f, 0.0f},
-               {0.05f, 0.5f, 1.5f, 100.0f, (float)(60.0 * DEG)},
-               {0.01f, 0.2f, 0.5f, 8.0f, 0.5f}};
+    const limit_case_t cs[5] = {{0.05f, 0.5f, -0.3f, 100.0f, 0.2f},
+                                {0.05f, -0.1f, 1.5f, 100.0f, 0.2f},
+                                {0.02f, 0.3f, 1.0f, 30.0f, 0.0f},
+                                {0.05f, 0.5f, 1.5f, 100.0f, (float)(60.0 * DEG)},
+                                {0.01f, 0.2f, 0.5f, 8.0f, 0.5f}};
     for (int c = 0; c < 5; ++c) {
-        tow_body_nd_t fb = {cs[c].k_d, cs[c].z_w, cs[c].m_q, cs[c].mu};
-        tx_body_t xb = {cs[c].k_d, cs[c].z_w, cs[c].m_q, cs[c].mu};
-        tow_long_limits_t L;
         double s51, sex;
-        assert_int_equal(tow_long_limits(cs[c].phi, &fb, 0.0f, &L), TOW_OK);
-        tx_long_limits(cs[c].phi, &xb, 0.0, 4000, &s51, &sex);
-        printf("unusual body %d: (51) %.6g vs %.6g, exact %.6g vs %.6g\n", c, (double)L.sigma51, s51,
-               (double)L.sigma_exact, sex);
-        if (isfinite(sex)) {
-            assert_true(L.sigma_exact >= sex);
-            CHECK_NEAR((L.sigma_exact - sex) / sex, 0.0, 3e-3, "exact limit above the exact path");
-        } else {
-            assert_int_equal(isnan(sex), isnan(L.sigma_exact));
-            assert_int_equal(isinf(sex), isinf(L.sigma_exact));
-        }
-        if (isfinite(s51)) {
-            CHECK_NEAR((L.sigma51 - s51) / s51, 0.0, 1e-3, "(51) limit");
-        } else {
-            assert_int_equal(isnan(s51), isnan(L.sigma51));
-            assert_int_equal(isinf(s51), isinf(L.sigma51));
-        }
+        check_limits("unusual body", c, &cs[c], &s51, &sex);
     }
 }
 
