@@ -30,8 +30,7 @@ static bool fill(tow_feed_t *fd, tow_feed_batch_t *b)
             r->text = used;
             memcpy(b->text + used, line, len + 1);
             used += (uint32_t)len + 1u;
-        }
-        if (r->parsed) {
+        } else {
             char why[200];
             r->kind = tow_log_parse_candump(line, &r->t_us, &r->f, why, sizeof why);
             if (r->kind == TOW_CD_BAD) {

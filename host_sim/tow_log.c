@@ -33,53 +33,42 @@ void tow_lines_init(tow_lines_t *r, FILE *f)
     r->eof = false;
 }
 
+/* the line of n characters at the read position, consuming n + nl bytes
+ * (nl: its '\n'); empty when it is, or ends, an over-long line */
+static char *take_line(tow_lines_t *r, size_t n, size_t nl, bool skipping, size_t *len,
+                       bool *too_long)
+{
+    char *start = r->buf + r->beg;
+    r->offset += (long long)(n + nl);
+    r->beg += n + nl;
+    if (skipping || n > TOW_LINE_MAX) {
+        *too_long = true;
+        n = 0;
+    }
+    while (n > 0 && start[n - 1] == '\r') --n;
+    start[n] = '\0'; /* room even for a last line: fread leaves one byte free */
+    *len = n;
+    return start;
+}
+
 char *tow_lines_next(tow_lines_t *r, size_t *len, bool *too_long)
 {
     char *line = NULL;
-    bool skipping = false;
+    bool skipping = false, at_end = false;
     *too_long = false;
-    while (line == NULL) {
+    while (line == NULL && !at_end) {
         char *nl = (r->end > r->beg) ? memchr(r->buf + r->beg, '\n', r->end - r->beg) : NULL;
         if (nl != NULL) {
-            size_t n = (size_t)(nl - (r->buf + r->beg));
-            char *start = r->buf + r->beg;
-            r->offset += (long long)n + 1;
-            r->beg += n + 1;
-            if (skipping) {
-                start[0] = '\0'; /* the end of an over-long line */
-                n = 0;
-            } else if (n > TOW_LINE_MAX) {
-                *too_long = true;
-                start[0] = '\0';
-                n = 0;
-            }
-            while (n > 0 && start[n - 1] == '\r') --n;
-            start[n] = '\0';
-            *len = n;
-            line = start;
+            line = take_line(r, (size_t)(nl - (r->buf + r->beg)), 1u, skipping, len, too_long);
         } else if (r->eof) {
-            if (r->end > r->beg && !skipping) { /* a last line without '\n' */
-                size_t n = r->end - r->beg;
-                char *start = r->buf + r->beg;
-                if (n > TOW_LINE_MAX) {
-                    *too_long = true;
-                    n = 0;
-                }
-                r->offset += (long long)(r->end - r->beg);
-                while (n > 0 && start[n - 1] == '\r') --n;
-                start[n] = '\0'; /* buf has room: a full buffer always holds a '\n' or is skipped */
-                *len = n;
-                r->beg = r->end;
-                line = start;
-            } else {
-                r->offset += (long long)(r->end - r->beg);
-                r->beg = r->end;
-                break;
+            /* a last line without '\n', or the end of an over-long one */
+            if (r->end > r->beg || skipping) {
+                line = take_line(r, r->end - r->beg, 0u, skipping, len, too_long);
             }
+            at_end = true;
         } else {
             size_t got;
             if (r->end - r->beg > TOW_LINE_MAX) { /* no '\n' in sight: over long */
-                if (!skipping) *too_long = true;
                 skipping = true;
                 r->offset += (long long)(r->end - r->beg);
                 r->beg = r->end;

@@ -32,6 +32,23 @@ done
 "$R" --strict --config examples/sortie.ini -o "$t/o.csv" "$t/bad.log" 2> "$t/err2"; rc=$?
 [ $rc -eq 1 ] || { echo "--strict exited $rc, want 1"; exit 1; }
 grep -qF "bad.log:2: expected '(' and a time stamp at the start (--strict: stopping)" "$t/err2" || { cat "$t/err2"; exit 1; }
+# line lengths and ends: over-long lines (in the middle, and last without a
+# '\n') are reported, a line of exactly 4094 characters is not "too long",
+# CRLF ends are read
+{
+    printf '%s\r\n' "$good"
+    printf '(%04094d\n' 0 | cut -c1-4094
+    python3 -c "print('x' * 5000)"
+    printf '(1700000000.100000) can0 13C#0A02000142200000\n'
+    python3 -c "import sys; sys.stdout.write('y' * 6000)"
+} > "$t/long.log"
+"$R" --config examples/sortie.ini -o "$t/o3.csv" "$t/long.log" 2> "$t/e7"; rc=$?
+[ $rc -eq 0 ] || { echo "long lines: exit $rc"; cat "$t/e7"; exit 1; }
+for want in "long.log:3: line longer than 4094 characters" "long.log:5: line longer than 4094 characters" \
+            "lines 5, records 2, malformed and skipped 3"; do
+    grep -qF "$want" "$t/e7" || { echo "missing: $want"; cat "$t/e7"; exit 1; }
+done
+if grep -qF "long.log:2: line longer" "$t/e7"; then echo "a 4094-character line counted as too long"; exit 1; fi
 # CSV: bad header, bad cells
 printf 't_s,cable_m,speed\n' > "$t/h.csv"
 "$R" --config examples/sortie.ini "$t/h.csv" >/dev/null 2> "$t/e3"; [ $? -eq 1 ] && grep -qF "h.csv:1: unknown column 'speed'" "$t/e3" || { cat "$t/e3"; exit 1; }
