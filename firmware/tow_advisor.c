@@ -8,7 +8,9 @@
  * with phi between the present and the V_min airspeed (measured: < 4 %). */
 #define VMIN_SPAN 1.25f
 #define VMIN_STEPS 9     /* fallback bisection: span^2 / 2^9, 0.3 % */
-#define VMIN_GUARD 1.0e-3f /* the secant answer is claimed 0.1 % above its root */
+#define VMIN_GUARD 1.0e-3f /* the Newton answer is claimed 0.1 % above its root */
+#define VMIN_NEWTON 3      /* Newton steps at most (one is usual) */
+#define VMIN_ABOVE 2.0e-3f /* a claim at most this far (of V) above the root stands */
 
 static const char *const cmd_names[TOW_CMD_COUNT] = {"INVALID", "PAY_OUT", "HOLD", "REEL_IN",
                                                      "NO_SAFE_RANGE"};
@@ -146,50 +148,68 @@ static float min_lim(float lim, float cand)
     return (cand < lim) ? cand : lim;
 }
 
-/* phi and sigma at airspeed v for the present length and density. The
- * body coefficients do not depend on V (SPEC 2: they scale with sqrt(rho)
- * only), so only the wire shape is recomputed. */
-static void shape_at_tas(const tow_adv_t *a, const tow_chain_t *ch, float v, float *phi_rad,
-                         float *sigma)
+/* The wire's shape at airspeed v for the present length and density, and
+ * its rates with v. The body coefficients do not depend on V (SPEC 2: they
+ * scale with sqrt(rho) only), so only the shape moves. With D and R both
+ * proportional to V^2 and W fixed: tan phi = D / W gives
+ * dphi/dV = 2 sin phi cos phi / V, and sigma = s R / sqrt(W^2 + D^2) gives
+ * d(ln sigma)/dV = 2 cos^2 phi / V. */
+typedef struct {
+    float phi_rad, sigma;
+    float dphi, dlns; /* per m/s */
+} shape_t;
+
+static void shape_at_tas(const tow_adv_t *a, const tow_chain_t *ch, float v, shape_t *sh)
 {
     const tow_config_t *cfg = &a->cfg;
     const float qbar = 0.5f * ch->rho_kgm3 * v * v;
     const float r = cfg->wire_cd_normal * cfg->wire_diameter_m * qbar;
-    const float d = cfg->cd * qbar * cfg->ref_area_m2;
-    *phi_rad = tow_atan(d / ch->weight_n);
-    *sigma = ch->cable_m * r / sqrtf(ch->weight_n * ch->weight_n + d * d);
+    const float d = cfg->cd * qbar * cfg->ref_area_m2, w = ch->weight_n;
+    const float t2 = w * w + d * d, k = 2.0f / (t2 * v);
+    sh->phi_rad = tow_atan(d / w);
+    sh->sigma = ch->cable_m * r / sqrtf(t2);
+    sh->dphi = k * d * w;
+    sh->dlns = k * w * w;
 }
 
-/* (51) margin function at airspeed v: mu m_w - need RHS(51); -INF off the table */
-static float g51_at_tas(const tow_adv_t *a, const tow_chain_t *ch, float v)
+/* (51) margin function at airspeed v, mu m_w - need RHS(51), and its slope
+ * dg/dV from the table's slopes along the shape's path: -INF and NaN
+ * off the table. */
+static float g51_at_tas(const tow_adv_t *a, const tow_chain_t *ch, float v, float *dg)
 {
-    float phi, sigma, B, t, g = -INFINITY;
-    shape_at_tas(a, ch, v, &phi, &sigma);
-    if (v > 0.0f && tow_table_lookup_bt(phi, sigma, &B, &t) == TOW_OK) {
-        g = ch->body.mu_mw - (1.0f + a->cfg.margin) * tow_rhs51_bt(B, t, &ch->body);
+    shape_t sh;
+    float B, t, gr[4], g = -INFINITY;
+    *dg = NAN;
+    shape_at_tas(a, ch, v, &sh);
+    if (v > 0.0f && tow_table_lookup_bt(sh.phi_rad, sh.sigma, &B, &t, gr) == TOW_OK) {
+        /* RHS = B F(t), F = 1 + w t / (2 - t), F' = 2 w / (2 - t)^2 */
+        const float need = 1.0f + a->cfg.margin;
+        const float w = (ch->body.z_w - ch->body.k_d) / ch->body.k_d, u = 2.0f - t;
+        const float rhs = tow_rhs51_bt(B, t, &ch->body);
+        const float dlnb = gr[0] * sh.dphi + gr[1] * sh.dlns;
+        const float dt = gr[2] * sh.dphi + gr[3] * sh.dlns;
+        g = ch->body.mu_mw - need * rhs;
+        *dg = -need * (rhs * dlnb + B * (2.0f * w / (u * u)) * dt);
     }
     return g;
 }
 
-/* the present length stable at airspeed v: (51) with margin and the sextic */
-static bool stable_at_tas(const tow_adv_t *a, const tow_chain_t *ch, float v)
+/* The present length stable at airspeed v: (51) with margin and the
+ * sextic. *g51 (may be NULL) gets the (51) margin function there, as
+ * g51_at_tas gives it (NaN off the table). */
+static bool stable_at_tas(const tow_adv_t *a, const tow_chain_t *ch, float v, float *g51)
 {
     tow_wire_t w;
-    float phi, sigma;
+    shape_t sh;
+    float g = NAN;
     bool ok = false;
-    shape_at_tas(a, ch, v, &phi, &sigma);
-    if (v > 0.0f && tow_table_lookup(phi, sigma, &w) == TOW_OK) {
-        ok = (ch->body.mu_mw >= (1.0f + a->cfg.margin) * tow_rhs51(&w, &ch->body)) &&
-             tow_long_stable(&w, &ch->body);
+    shape_at_tas(a, ch, v, &sh);
+    if (v > 0.0f && tow_table_lookup(sh.phi_rad, sh.sigma, &w) == TOW_OK) {
+        g = ch->body.mu_mw - (1.0f + a->cfg.margin) * tow_rhs51(&w, &ch->body);
+        ok = (g >= 0.0f) && tow_long_stable(&w, &ch->body);
     }
+    if (g51 != NULL) *g51 = g;
     return ok;
-}
-
-/* stable_at_tas, with the cheap (51) test first: used where failing is
- * the expected answer */
-static bool stable_below(const tow_adv_t *a, const tow_chain_t *ch, float v)
-{
-    return (g51_at_tas(a, ch, v) >= 0.0f) && stable_at_tas(a, ch, v);
 }
 
 /* bisect "stable at airspeed" on [lo, hi] (unstable at lo, stable at hi) */
@@ -198,7 +218,7 @@ static float bisect_tas(const tow_adv_t *a, const tow_chain_t *ch, float lo, flo
     int32_t k;
     for (k = 0; k < VMIN_STEPS; ++k) {
         const float mid = 0.5f * (lo + hi);
-        if (stable_at_tas(a, ch, mid)) {
+        if (stable_at_tas(a, ch, mid, NULL)) {
             hi = mid;
         } else {
             lo = mid;
@@ -212,36 +232,43 @@ static float bisect_tas(const tow_adv_t *a, const tow_chain_t *ch, float lo, flo
  * 1. v0: the airspeed at which s/c reaches the present phi's longitudinal
  *    requirement (closed form). The true answer differs only because the
  *    requirement in sigma moves with phi (about 1 % from 5 to 11 deg).
- * 2. The (51) margin is smooth in V: two secant steps from v0 and v0 (1 + 1 %).
- * 3. Claim V = estimate (1 + VMIN_GUARD) only if both tests hold there;
- *    otherwise (the exact limit binds, or the estimate left the table)
- *    bisect both tests on [v0 / span, v0 span].
+ * 2. The (51) margin g is smooth in V and its slope comes with the lookup:
+ *    a Newton step from v0, and the answer is claimed at x = the step's
+ *    root (1 + VMIN_GUARD).
+ * 3. The full check at x (both tests) also gives g(x): the claim stands
+ *    if both hold and x lies within VMIN_ABOVE of g's root by the slope
+ *    (the slope from the last Newton point is good to a few per cent over
+ *    the step, ample for a distance of 0.1 %). Otherwise one more Newton
+ *    step from x, up to VMIN_NEWTON in all.
+ * 4. Failing that (the exact limit binds: (51) holds at x and the sextic
+ *    not; no convergence; the estimate left the table), bisect both tests on [v0 / span, v0 span].
  * NaN when no airspeed in that bracket makes the length stable. */
 static float v_min(const tow_adv_t *a, const tow_chain_t *ch, float sigma_req)
 {
     float v = NAN;
     const float v0 = tow_chain_tas_for_sigma(&a->cfg, ch->cable_m, ch->rho_kgm3, sigma_req);
     if (tow_finite(v0) && v0 > 0.0f) {
-        float x0 = v0, x1 = v0 * 1.01f;
-        float f0 = g51_at_tas(a, ch, x0), f1 = g51_at_tas(a, ch, x1);
+        float x = v0;
         int32_t k;
-        for (k = 0; k < 2 && tow_finite(f0) && tow_finite(f1) && f1 != f0; ++k) {
-            const float x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
-            x0 = x1;
-            f0 = f1;
-            x1 = x2;
-            if (k == 0) f1 = g51_at_tas(a, ch, x1);
+        for (k = 0; k < VMIN_NEWTON && !(v > 0.0f); ++k) {
+            float dg = NAN, gx = NAN;
+            const float g = g51_at_tas(a, ch, x, &dg);
+            const float dx = g / dg; /* NaN or Inf when off the table or flat */
+            if (!(dg > 0.0f) || !tow_finite(dx)) break;
+            x = (x - dx) * (1.0f + VMIN_GUARD);
+            if (!(x <= a->cfg.tas_max_mps && x >= a->cfg.tas_min_mps)) break;
+            if (stable_at_tas(a, ch, x, &gx)) {
+                if (gx <= VMIN_ABOVE * x * dg) v = x;
+            } else if (gx >= 0.0f) {
+                break; /* (51) holds, the sextic does not: the exact limit binds */
+            }
         }
-        x1 *= 1.0f + VMIN_GUARD;
-        if (tow_finite(x1) && x1 <= a->cfg.tas_max_mps && x1 >= a->cfg.tas_min_mps &&
-            stable_at_tas(a, ch, x1) && !stable_below(a, ch, x1 * (1.0f - 2.0f * VMIN_GUARD))) {
-            v = x1;
-        } else {
+        if (!(v > 0.0f)) {
             float lo = v0 / VMIN_SPAN, hi = v0 * VMIN_SPAN;
             if (hi > a->cfg.tas_max_mps) hi = a->cfg.tas_max_mps;
             if (lo < a->cfg.tas_min_mps) lo = a->cfg.tas_min_mps;
-            if (lo > 0.0f && lo < hi && stable_at_tas(a, ch, hi)) {
-                v = stable_at_tas(a, ch, lo) ? lo : bisect_tas(a, ch, lo, hi);
+            if (lo > 0.0f && lo < hi && stable_at_tas(a, ch, hi, NULL)) {
+                v = stable_at_tas(a, ch, lo, NULL) ? lo : bisect_tas(a, ch, lo, hi);
             }
         }
     }

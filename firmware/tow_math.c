@@ -31,10 +31,9 @@ void tow_exp_lanes(float *v, int32_t groups)
     for (i = 0; i < groups; ++i, vi += 4) {
         for (k = 0; k < 4; ++k) {
             const float x = vi[k];
-            /* NaN too reaches the core as a safe value */
-            float xc = (x > -87.3f) ? x : -87.3f;
-            xc = (xc < 88.3f) ? xc : 88.3f;
-            vi[k] = tow_exp_core(xc) + (x - x); /* x - x: 0, or NaN for NaN and Inf */
+            const bool in = (x >= -87.3f) & (x <= 88.3f); /* NaN is not */
+            const float r = tow_exp_core(in ? x : 0.0f);    /* the core only sees its range */
+            vi[k] = in ? r : NAN;
         }
     }
 }

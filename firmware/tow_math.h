@@ -20,10 +20,10 @@
 float tow_exp(float x);
 /* e^x in place on 4 * groups lanes v[], without branches: the host
  * compiler packs each group of four into SIMD. For x in [-87.3, 88.3]
- * the result is tow_exp(x) bit for bit; a finite x outside gets the
- * value at the nearer end (the callers pass interpolated table
- * logarithms, which tests/test_table.c checks lie within +-40); NaN or
- * Inf gives NaN. groups <= 0 does nothing. */
+ * the result is tow_exp(x) bit for bit; anything else (NaN, Inf, a finite
+ * x outside) gives NaN, which every caller treats as a failed check (they
+ * pass interpolated table logarithms, which tests/test_table.c checks lie
+ * within +-40). groups <= 0 does nothing. */
 void tow_exp_lanes(float *v, int32_t groups);
 
 /* natural log in place on 4 * groups lanes v[], without branches (packed

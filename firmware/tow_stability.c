@@ -114,42 +114,44 @@ void tow_quartic61(float gamma, const tow_body_nd_t *b, float c[5])
  * some coefficient is not positive; d5n is -1 also when D2 or D3 is not
  * positive or D5 is not finite, so stable iff d5n > 0.
  * Without branches (every division is done, a bad one only feeds a lane that
- * the masks then discard), so lane loops vectorise. */
+ * the masks then discard), so the lane loop vectorises; one sextic runs
+ * the same code once. */
+static inline void routh6_core(float c0, float c1, float c2, float c3, float c4, float c5,
+                               float *d3n_out, float *d5n_out)
+{
+    const bool cpos =
+        (c0 > 0.0f) & (c1 > 0.0f) & (c2 > 0.0f) & (c3 > 0.0f) & (c4 > 0.0f) & (c5 > 0.0f);
+    const float d2 = c5 * c4 - c3;
+    const float d3 = c3 * d2 - c5 * (c5 * c2 - c1);
+    const float r20 = d2 / c5;
+    const float r21 = c2 - c1 / c5;
+    const float r30 = d3 / d2;
+    const float r31 = c1 - c5 * c0 / r20;
+    const float r40 = r21 - r20 * r31 / r30;
+    const float d5 = d3 * (r40 * r31 - r30 * c0);
+    const float s3 = c5 * c4 * c3;
+    const float d5n = d5 / (s3 * c2 * c1);
+    const bool ok5 = cpos & (d2 > 0.0f) & (d3 > 0.0f) & (fabsf(d5n) <= 3.40282347e38f);
+    *d3n_out = cpos ? d3 / s3 : -1.0f;
+    *d5n_out = ok5 ? d5n : -1.0f;
+}
+
 static void routh6_lanes(float (*restrict c)[TOW_BLK], float c5, float *restrict d3n_out,
                          float *restrict d5n_out)
 {
     int32_t k;
     for (k = 0; k < TOW_BLK; ++k) {
-        const float c0 = c[0][k], c1 = c[1][k], c2 = c[2][k], c3 = c[3][k], c4 = c[4][k];
-        const bool cpos = (c0 > 0.0f) & (c1 > 0.0f) & (c2 > 0.0f) & (c3 > 0.0f) & (c4 > 0.0f) &
-                          (c5 > 0.0f);
-        const float d2 = c5 * c4 - c3;
-        const float d3 = c3 * d2 - c5 * (c5 * c2 - c1);
-        const float r20 = d2 / c5;
-        const float r21 = c2 - c1 / c5;
-        const float r30 = d3 / d2;
-        const float r31 = c1 - c5 * c0 / r20;
-        const float r40 = r21 - r20 * r31 / r30;
-        const float d5 = d3 * (r40 * r31 - r30 * c0);
-        const float s3 = c5 * c4 * c3;
-        const float d5n = d5 / (s3 * c2 * c1);
-        const bool ok5 = cpos & (d2 > 0.0f) & (d3 > 0.0f) & (fabsf(d5n) <= 3.40282347e38f);
-        d3n_out[k] = cpos ? d3 / s3 : -1.0f;
-        d5n_out[k] = ok5 ? d5n : -1.0f;
+        routh6_core(c[0][k], c[1][k], c[2][k], c[3][k], c[4][k], c5, &d3n_out[k], &d5n_out[k]);
     }
 }
 
-/* one sextic with c6 > 0, through lane 0 of the lane version */
+/* one sextic with c6 > 0 */
 static bool routh6(const float *c)
 {
-    float cl[5][TOW_BLK], d3n[TOW_BLK], d5n[TOW_BLK];
-    int32_t i, k;
-    for (i = 0; i < 5; ++i) {
-        const float ci = c[i] / c[6];
-        for (k = 0; k < TOW_BLK; ++k) cl[i][k] = ci;
-    }
-    routh6_lanes(cl, c[5] / c[6], d3n, d5n);
-    return (c[6] > 0.0f) && (d5n[0] > 0.0f);
+    float d3n, d5n;
+    const float k = 1.0f / c[6];
+    routh6_core(c[0] * k, c[1] * k, c[2] * k, c[3] * k, c[4] * k, c[5] * k, &d3n, &d5n);
+    return (c[6] > 0.0f) && (d5n > 0.0f);
 }
 
 /* quartic: r20 = c2 - c4 c1 / c3, r30 = c1 - c3 c0 / r20 */
@@ -424,10 +426,15 @@ TOW_NOINLINE static float cubic_argmin(const float v[4], float *vmin)
 
 /* The highest root in (0, 1) of the cubic when p(1) >= 0: the pieces
  * between critical points are monotone, so from the top the first piece
- * that starts below zero holds it; 12 bisection steps on that piece,
- * then its chord. Returns t, or -1 when the cubic does not fail
- * in the cell. *dip_above: the least value at a critical point above the
- * root (INFINITY when there is none), to see a dip the cubic hides. */
+ * that starts below zero holds it. On that piece, Newton from the chord
+ * point, kept inside the bracket (a step that leaves it bisects), until a
+ * step is below TOW_ROOT_TOL of a cell: quadratic convergence, three or
+ * four steps. Returns t, or -1 when the cubic does not fail in the cell.
+ * *dip_above: the least value at a critical point above the root
+ * (INFINITY when there is none), to see a dip the cubic hides. */
+#define TOW_ROOT_STEPS 12    /* bound: a bisection each would leave 1 / 4096 of the piece */
+#define TOW_ROOT_TOL 1.0e-4f /* of a cell; Newton leaves about its square */
+
 static float cubic_top_root(const cubic_t *p, float *dip_above)
 {
     float b[4], r = -1.0f;
@@ -437,23 +444,27 @@ static float cubic_top_root(const cubic_t *p, float *dip_above)
     b[n++] = 1.0f;
     *dip_above = INFINITY;
     for (i = n - 1; i >= 1 && r < 0.0f; --i) {
-        if (cubic_at(p, b[i - 1]) < 0.0f) {
-            float lo = b[i - 1], hi = b[i], flo, fhi;
-            for (k = 0; k < 12; ++k) {
-                const float mid = 0.5f * (lo + hi);
-                if (cubic_at(p, mid) < 0.0f) {
-                    lo = mid;
+        const float pl = cubic_at(p, b[i - 1]);
+        if (pl < 0.0f) {
+            const float ph = cubic_at(p, b[i]);
+            float lo = b[i - 1], hi = b[i], x = lo + (hi - lo) * (pl / (pl - ph)), step = 1.0f;
+            for (k = 0; k < TOW_ROOT_STEPS && fabsf(step) > TOW_ROOT_TOL; ++k) {
+                const float f = cubic_at(p, x);
+                const float d = p->p1 + x * (2.0f * p->p2 + x * (3.0f * p->p3));
+                float xn;
+                if (f < 0.0f) {
+                    lo = x;
                 } else {
-                    hi = mid;
+                    hi = x;
                 }
+                xn = x - f / d;
+                if (!(xn > lo && xn < hi)) xn = 0.5f * (lo + hi); /* also d = 0, NaN */
+                step = xn - x;
+                x = xn;
             }
-            /* then the chord: the piece is smooth on 1/4096 of a cell */
-            flo = cubic_at(p, lo);
-            fhi = cubic_at(p, hi);
-            r = (fhi > flo) ? lo + (hi - lo) * (flo / (flo - fhi)) : hi;
+            r = x;
         } else if (i > 1) {
-            const float pv = cubic_at(p, b[i - 1]); /* a critical point above the root */
-            if (pv < *dip_above) *dip_above = pv;
+            if (pl < *dip_above) *dip_above = pl; /* a critical point above the root */
         }
     }
     return r;
@@ -598,11 +609,9 @@ TOW_NOINLINE static float crossing_direct(scan_t *sc, int32_t j, bool ex, int32_
  * for any t in [-1, 1]. Returns, per criterion, whether it holds there. */
 TOW_NOINLINE static void certify_top(scan_t *sc, int32_t col, bool *ok51, bool *okex)
 {
-    /* the patterns (lower / upper end of c0 .. c4) of the four vertices */
-    static const uint8_t up[4][5] = {{0, 0, 1, 1, 0}, {1, 1, 0, 0, 1}, {1, 0, 0, 1, 1}, {0, 1, 1, 0, 0}};
     const sextic_pre_t *s = &sc->sp;
     float g[TOW_TBL_NQ], e[2 * TOW_BLK], lo[7], hi[7], d3n[TOW_BLK], d5n[TOW_BLK], fmax;
-    int32_t q, k, i;
+    int32_t q, i;
     bool pos = (s->a3 > 0.0f) && (s->b3 > 0.0f) && (s->a2 > 0.0f) && (s->b2 > 0.0f) &&
                (s->mq > 0.0f) && (s->a1c > 0.0f) && (s->b1c > 0.0f) && (s->mu > 0.0f);
     /* A1, B2, P, B at the range's lower end (the largest) and at the top */
@@ -618,12 +627,29 @@ TOW_NOINLINE static void certify_top(scan_t *sc, int32_t col, bool *ok51, bool *
         lo[i] *= 1.0f - 2.0e-4f;
         pos = pos && (lo[i] > 0.0f) && (hi[i] >= lo[i]);
     }
-    for (i = 0; i < 5; ++i)
-        for (k = 0; k < TOW_BLK; ++k) sc->c[i][k] = (up[k][i] != 0u) ? hi[i] : lo[i];
+    /* the four Kharitonov vertices as lanes: c0 .. c4 at the ends
+     * lo lo hi hi lo, hi hi lo lo hi, hi lo lo hi hi, lo hi hi lo lo */
+    sc->c[0][0] = sc->c[0][3] = lo[0];
+    sc->c[0][1] = sc->c[0][2] = hi[0];
+    sc->c[1][0] = sc->c[1][2] = lo[1];
+    sc->c[1][1] = sc->c[1][3] = hi[1];
+    sc->c[2][0] = sc->c[2][3] = hi[2];
+    sc->c[2][1] = sc->c[2][2] = lo[2];
+    sc->c[3][0] = sc->c[3][2] = hi[3];
+    sc->c[3][1] = sc->c[3][3] = lo[3];
+    sc->c[4][0] = sc->c[4][3] = lo[4];
+    sc->c[4][1] = sc->c[4][2] = hi[4];
     routh6_lanes(sc->c, s->c5, d3n, d5n);
     *okex = pos && (d5n[0] > 0.0f) && (d5n[1] > 0.0f) && (d5n[2] > 0.0f) && (d5n[3] > 0.0f);
     fmax = 1.0f + ((sc->w51 > -sc->w51 / 3.0f) ? sc->w51 : -sc->w51 / 3.0f);
     *ok51 = 1.0f - sc->k51 * (e[TOW_Q_B] * (1.0f + 1.0e-4f)) * fmax >= 0.0f;
+}
+
+/* 1 when cell [j, j + 1] needs deciding for one criterion: its column j
+ * (value v) fails, or a lower bound of its cubics (lb, lb2) comes near zero */
+static int32_t look(float v, bool ex, float lb, float lb2)
+{
+    return (fails(v, ex) ? 1 : 0) | ((lb < TOW_DIP) ? 1 : 0) | ((lb2 < TOW_DIP) ? 1 : 0);
 }
 
 /* Decide cell [j, j + 1] and column j for one open criterion; i is column
@@ -641,8 +667,16 @@ static bool decide(scan_t *sc, int32_t j, int32_t i, bool ex, bool dip, bool dip
             found = true;
         }
     } else {
-        float xmin = -1.0f;
-        if (dip || dip5) {
+        float xmin = -1.0f; /* where the cell's cubics dip, when they do */
+        if (col_fails) {
+            /* the usual crossing: column j fails (crossing_direct refuses a dip above it) */
+            const float r = crossing_direct(sc, j, ex, i);
+            if (r == r) {
+                *lim = r;
+                found = true;
+            }
+        }
+        if (!found && (dip || dip5)) {
             /* the cubic may dip inside the cell: where is its least value? */
             float vmin = INFINITY, v5 = INFINITY, x5 = 1.5f;
             xmin = cubic_argmin(ex ? &sc->wd3n[i - 1] : &sc->wf51[i - 1], &vmin);
@@ -652,14 +686,6 @@ static bool decide(scan_t *sc, int32_t j, int32_t i, bool ex, bool dip, bool dip
                 xmin = x5;
             }
             if (!(vmin < TOW_DIP)) xmin = -1.0f;
-        }
-        if (col_fails) {
-            /* the usual crossing: column j fails (crossing_direct refuses a dip above it) */
-            const float r = crossing_direct(sc, j, ex, i);
-            if (r == r) {
-                *lim = r;
-                found = true;
-            }
         }
         if (!found && (col_fails || xmin > 0.0f)) {
             const float r = crossing(sc, j, ex, xmin, col_fails, v[i], v[i + 1]);
@@ -714,7 +740,7 @@ tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin
         if (blk > TOW_TBL_NU / TOW_BLK - 1) blk = TOW_TBL_NU / TOW_BLK - 1;
         for (; blk >= 0 && !(sc.done51 && sc.doneex); --blk) {
             float lb51[TOW_BLK], lb3[TOW_BLK], lb5[TOW_BLK];
-            int32_t look51[TOW_BLK], lookex[TOW_BLK], any = 0;
+            int32_t any = 0;
             (void)tow_table_block(&pw, blk * TOW_BLK, sc.g);
             eval4(&sc, !sc.done51 && blk <= top51 + 1, !sc.doneex && blk <= topex + 1);
             for (k = 0; k < TOW_BLK; ++k) {
@@ -731,18 +757,16 @@ tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin
             /* most cells need nothing: both ends hold and no dip (one
              * packed test for the block's four cells; NaN fails) */
             for (k = 0; k < TOW_BLK; ++k) {
-                look51[k] = ((sc.wf51[k + 1] >= 0.0f) ? 0 : 1) | ((lb51[k] < TOW_DIP) ? 1 : 0);
-                lookex[k] = ((sc.wd5n[k + 1] > 0.0f) ? 0 : 1) | ((lb3[k] < TOW_DIP) ? 1 : 0) |
-                            ((lb5[k] < TOW_DIP) ? 1 : 0);
+                any |= look(sc.wf51[k + 1], false, lb51[k], lb51[k]) |
+                       look(sc.wd5n[k + 1], true, lb3[k], lb5[k]);
             }
-            for (k = 0; k < TOW_BLK; ++k) any |= look51[k] | lookex[k];
             for (k = TOW_BLK - 1; k >= 0 && any != 0 && !(sc.done51 && sc.doneex); --k) {
                 const int32_t j = blk * TOW_BLK + 1 + k;
                 if (j >= TOW_TBL_COL_LO && j <= TOW_TBL_COL_HI) {
-                    if (!sc.done51 && look51[k] != 0 && blk <= top51) {
+                    if (!sc.done51 && blk <= top51 && look(sc.wf51[k + 1], false, lb51[k], lb51[k])) {
                         sc.done51 = decide(&sc, j, k + 1, false, lb51[k] < TOW_DIP, false, &out->sigma51);
                     }
-                    if (!sc.doneex && lookex[k] != 0 && blk <= topex) {
+                    if (!sc.doneex && blk <= topex && look(sc.wd5n[k + 1], true, lb3[k], lb5[k])) {
                         sc.doneex = decide(&sc, j, k + 1, true, lb3[k] < TOW_DIP, lb5[k] < TOW_DIP,
                                            &out->sigma_exact);
                     }

@@ -12,8 +12,8 @@ void tow_lagrange4(float x, float w[4])
 
 /* Stencil of four nodes around pos (0 <= pos <= n - 1): centred where it
  * can be, shifted inwards at the edges (still interpolation, never beyond
- * the table). */
-static int32_t stencil(float pos, int32_t n, float w[4])
+ * the table). Returns the first node; *x gets pos from it. */
+static int32_t stencil_at(float pos, int32_t n, float *x)
 {
     int32_t cell = (int32_t)pos;
     int32_t start;
@@ -21,8 +21,26 @@ static int32_t stencil(float pos, int32_t n, float w[4])
     start = cell - 1;
     if (start < 0) start = 0;
     if (start > n - 4) start = n - 4;
-    tow_lagrange4(pos - (float)start, w);
+    *x = pos - (float)start;
     return start;
+}
+
+static int32_t stencil(float pos, int32_t n, float w[4])
+{
+    float x;
+    const int32_t start = stencil_at(pos, n, &x);
+    tow_lagrange4(x, w);
+    return start;
+}
+
+/* d/dx of the Lagrange weights at x */
+static void lagrange4_slope(float x, float d[4])
+{
+    const float x1 = x - 1.0f, x2 = x - 2.0f, x3 = x - 3.0f;
+    d[0] = -(x2 * x3 + x1 * x3 + x1 * x2) * (1.0f / 6.0f);
+    d[1] = (x2 * x3 + x * x3 + x * x2) * 0.5f;
+    d[2] = -(x1 * x3 + x * x3 + x * x1) * 0.5f;
+    d[3] = (x1 * x2 + x * x2 + x * x1) * (1.0f / 6.0f);
 }
 
 static void set_nan(tow_wire_t *w)
@@ -186,8 +204,10 @@ tow_status_t tow_wire_derive(const float g[TOW_TBL_NQ], tow_wire_t *w)
     return st;
 }
 
-/* Envelope checks and stencils shared by both lookups. */
-static tow_status_t locate(float phi_rad, float sigma, tow_phi_w_t *pw, int32_t *col0, float wu[4])
+/* Envelope checks and stencils shared by both lookups; *xu: the position
+ * in the sigma stencil. */
+static tow_status_t locate(float phi_rad, float sigma, tow_phi_w_t *pw, int32_t *col0, float wu[4],
+                           float *xu)
 {
     tow_status_t st = TOW_OK;
     if (!tow_finite(phi_rad) || !tow_finite(sigma)) {
@@ -198,27 +218,49 @@ static tow_status_t locate(float phi_rad, float sigma, tow_phi_w_t *pw, int32_t 
         if (st == TOW_OK && sigma > TOW_TBL_SIGMA_HI) st = TOW_ERR_SIGMA_HIGH;
     }
     if (st == TOW_OK) {
-        *col0 = stencil((tow_log(sigma) - TOW_TBL_U0) * (1.0f / TOW_TBL_DU), TOW_TBL_NU, wu);
+        *col0 = stencil_at((tow_log(sigma) - TOW_TBL_U0) * (1.0f / TOW_TBL_DU), TOW_TBL_NU, xu);
+        tow_lagrange4(*xu, wu);
     }
     return st;
 }
 
-tow_status_t tow_table_lookup_bt(float phi_rad, float sigma, float *b_out, float *t_out)
+tow_status_t tow_table_lookup_bt(float phi_rad, float sigma, float *b_out, float *t_out,
+                                 float grad[4])
 {
     tow_status_t st = TOW_ERR_ARG;
     tow_phi_w_t pw;
-    float wu[4];
+    float wu[4], xu = 0.0f;
     int32_t col0 = 0;
     if (b_out != NULL && t_out != NULL) {
-        st = locate(phi_rad, sigma, &pw, &col0, wu);
+        int32_t i;
+        st = locate(phi_rad, sigma, &pw, &col0, wu, &xu);
         *b_out = *t_out = NAN;
+        for (i = 0; grad != NULL && i < 4; ++i) grad[i] = NAN;
     }
     if (st == TOW_OK) {
-        float v[TOW_BLK];
-        block_at_q(&pw, col0, TOW_Q_B, v);
-        *b_out = tow_exp(dot4(v, wu));
-        block_at_q(&pw, col0, TOW_Q_T, v);
-        *t_out = dot4(v, wu);
+        float vb[TOW_BLK], vt[TOW_BLK];
+        block_at_q(&pw, col0, TOW_Q_B, vb);
+        block_at_q(&pw, col0, TOW_Q_T, vt);
+        *b_out = tow_exp(dot4(vb, wu));
+        *t_out = dot4(vt, wu);
+        if (grad != NULL) {
+            /* the same cubics' slopes: along sigma from the columns already
+             * interpolated in phi, along phi from the slope weights */
+            tow_phi_w_t dpw;
+            float du[4], xp;
+            const float kp = (180.0f / TOW_PI_F) * (1.0f / TOW_TBL_PHI_STEP_DEG);
+            const float ku = 1.0f / TOW_TBL_DU;
+            lagrange4_slope(xu, du);
+            grad[1] = dot4(vb, du) * ku;
+            grad[3] = dot4(vt, du) * ku;
+            dpw.row0 = stencil_at(phi_rad * (180.0f / TOW_PI_F) * (1.0f / TOW_TBL_PHI_STEP_DEG),
+                                  TOW_TBL_NP, &xp); /* as tow_table_phi_weights */
+            lagrange4_slope(xp, dpw.w);
+            block_at_q(&dpw, col0, TOW_Q_B, vb);
+            block_at_q(&dpw, col0, TOW_Q_T, vt);
+            grad[0] = dot4(vb, wu) * kp;
+            grad[2] = dot4(vt, wu) * kp;
+        }
     }
     return st;
 }
@@ -227,9 +269,9 @@ tow_status_t tow_table_lookup(float phi_rad, float sigma, tow_wire_t *out)
 {
     tow_status_t st = TOW_ERR_ARG;
     tow_phi_w_t pw;
-    float wu[4];
+    float wu[4], xu;
     int32_t col0 = 0;
-    if (out != NULL) st = locate(phi_rad, sigma, &pw, &col0, wu);
+    if (out != NULL) st = locate(phi_rad, sigma, &pw, &col0, wu, &xu);
     if (st != TOW_OK) {
         if (out != NULL) set_nan(out);
     } else {

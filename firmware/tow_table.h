@@ -132,9 +132,14 @@ tow_status_t tow_table_lookup(float phi_rad, float sigma, tow_wire_t *out);
 
 /* tow_table_lookup_bt
  * B and t = p / (p + q) only (what RHS(51) needs), same checks and
- * interpolation as tow_table_lookup: TOW_OK, or its error codes with both
- * outputs NaN (TOW_ERR_ARG for NULL outputs). O(32) multiply-adds, 1 expf. */
-tow_status_t tow_table_lookup_bt(float phi_rad, float sigma, float *b_out, float *t_out);
+ * interpolation as tow_table_lookup. grad may be NULL; otherwise it gets
+ * the slopes of the same interpolating cubics: grad[0] d(ln B)/d(phi) and
+ * grad[2] dt/d(phi), per radian; grad[1] d(ln B)/d(ln sigma) and grad[3]
+ * dt/d(ln sigma). Returns TOW_OK, or tow_table_lookup's error codes with
+ * every output NaN (TOW_ERR_ARG for NULL b_out or t_out).
+ * O(32) multiply-adds and 1 expf, with grad O(80). */
+tow_status_t tow_table_lookup_bt(float phi_rad, float sigma, float *b_out, float *t_out,
+                                 float grad[4]);
 
 /* tow_wire_derive
  * From the five tabulated functions g[] (as tow_table_column returns them)

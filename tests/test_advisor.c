@@ -87,6 +87,52 @@ static double urand(unsigned *s, double lo, double hi)
     return lo + (hi - lo) * ((*s >> 8) & 0xFFFFFF) / 16777216.0;
 }
 
+/* V_min against the exact path's (a 0.1 m/s scan down from tas_max, then
+ * bisection) over lengths, present airspeeds (the start of the search),
+ * margins and two bodies: never below it (1e-4 for the tables), and at
+ * most 3e-3 above (the claim lies within VMIN_ABOVE 2e-3 of the root by
+ * the slope, plus the table's 1e-4). */
+static void test_vmin_vs_exact(void **state)
+{
+    (void)state;
+    const float lens[] = {25, 40, 70, 120, 200, 350};
+    const float speeds[] = {35, 60, 85};
+    double lo = 1.0, hi = -1.0;
+    int n = 0;
+    for (int body = 0; body < 2; ++body) {
+        for (int m = 0; m < 2; ++m) {
+            tow_config_t c;
+            example_config(&c);
+            c.margin = 0.15f * (float)m;
+            c.drum_length_m = 2000.0f;
+            /* the exact path scans down from tas_max and needs it inside the
+             * tables (phi <= 60 deg; at 200 m/s a 25 m wire is at 65 deg) */
+            c.tas_max_mps = 150.0f;
+            if (body == 1) c.cma *= 0.45f; /* mu m_w 45: the exact limit binds */
+            for (size_t i = 0; i < sizeof lens / sizeof lens[0]; ++i) {
+                tx_advice_t x;
+                assert_int_equal(tx_advise(&c, lens[i], 60.0, 1.225, &x), 0);
+                for (size_t k = 0; k < sizeof speeds / sizeof speeds[0]; ++k) {
+                    run_at(&c, speeds[k], lens[i], 1000u);
+                    if (isfinite(x.v_min_mps) && x.v_min_mps > c.tas_min_mps) {
+                        const double e = out.v_min_mps / x.v_min_mps - 1.0;
+                        lo = fmin(lo, e);
+                        hi = fmax(hi, e);
+                        ++n;
+                    } else {
+                        /* none in the airspeed range, or at its floor */
+                        assert_true(isnan(out.v_min_mps) || out.v_min_mps <= c.tas_min_mps * 1.25f);
+                    }
+                }
+            }
+        }
+    }
+    printf("V_min vs exact: %d cases, relative error %.2g .. %.2g\n", n, lo, hi);
+    assert_true(n >= 50);
+    assert_true(lo >= -1e-4);
+    assert_true(hi <= 3e-3);
+}
+
 /* The safety property over random bodies, speeds, densities, lengths:
  * the advised s_min is never below the exact longitudinal lower limit,
  * and HOLD is never advised where the exact tests say unstable. */
@@ -465,6 +511,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_spec_example),   cmocka_unit_test(test_against_exact),
+        cmocka_unit_test(test_vmin_vs_exact),
         cmocka_unit_test(test_property_random), cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_envelope),        cmocka_unit_test(test_stale_and_time),
         cmocka_unit_test(test_hysteresis),      cmocka_unit_test(test_limits),

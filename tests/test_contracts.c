@@ -19,6 +19,39 @@ static void test_math_specials(void **state)
     assert_true(tow_exp(0.0f) == 1.0f);
     CHECK_REL(tow_exp(88.0f), exp(88.0), 3e-7, "exp near overflow");
     CHECK_REL(tow_exp(-87.0f), exp(-87.0), 3e-7, "exp near underflow");
+    /* the lane versions: the scalar ones bit for bit over their ranges
+     * (a sweep of 2^21 points each), NaN outside */
+    {
+        float v[8], ref[8];
+        unsigned bad = 0;
+        for (int32_t i = 0; i < (1 << 21); i += 8) {
+            for (int k = 0; k < 8; ++k) {
+                v[k] = -87.3f + 175.6f * (float)(i + k) / (float)(1 << 21);
+                ref[k] = tow_exp(v[k]);
+            }
+            tow_exp_lanes(v, 2);
+            for (int k = 0; k < 8; ++k) bad += memcmp(&v[k], &ref[k], sizeof v[k]) != 0;
+            for (int k = 0; k < 8; ++k) {
+                v[k] = expf(-87.0f + 175.0f * (float)(i + k) / (float)(1 << 21)); /* 1.6e-38 .. 1e38 */
+                ref[k] = tow_log(v[k]);
+            }
+            tow_log_lanes(v, 2);
+            for (int k = 0; k < 8; ++k) bad += memcmp(&v[k], &ref[k], sizeof v[k]) != 0;
+        }
+        assert_int_equal(bad, 0);
+        const float outside[8] = {NAN, INFINITY, -INFINITY, 88.31f, -87.31f, 1e30f, -1e30f, 88.3f};
+        memcpy(v, outside, sizeof v);
+        tow_exp_lanes(v, 2);
+        for (int k = 0; k < 7; ++k) assert_true(isnan(v[k]));
+        assert_true(v[7] == tow_exp(88.3f));
+        const float nonpos[8] = {0.0f, -1.0f, NAN, INFINITY, 1e-40f, -INFINITY, -0.0f, 1.0f};
+        memcpy(v, nonpos, sizeof v);
+        tow_log_lanes(v, 2);
+        for (int k = 0; k < 7; ++k) assert_true(isnan(v[k]));
+        assert_true(v[7] == 0.0f);
+        tow_exp_lanes(v, 0); /* nothing */
+        assert_true(v[7] == 0.0f);
+    }
     assert_true(isnan(tow_log(NAN)));
     assert_true(isnan(tow_log(-1.0f)));
     assert_true(tow_log(0.0f) == -INFINITY);
@@ -110,8 +143,8 @@ static void test_table_contracts(void **state)
     assert_int_equal(tow_table_column(&pw, 3, col), TOW_ERR_RANGE);
     assert_int_equal(tow_table_block(&pw, 0, blk), TOW_ERR_RANGE);
     float B, t;
-    assert_int_equal(tow_table_lookup_bt(0.1f, 2.0f, NULL, &t), TOW_ERR_ARG);
-    assert_int_equal(tow_table_lookup_bt(0.1f, 2.0f, &B, NULL), TOW_ERR_ARG);
+    assert_int_equal(tow_table_lookup_bt(0.1f, 2.0f, NULL, &t, NULL), TOW_ERR_ARG);
+    assert_int_equal(tow_table_lookup_bt(0.1f, 2.0f, &B, NULL, NULL), TOW_ERR_ARG);
     assert_true(isnan(tow_beta_of_sigma(NAN, 1.0f)));
     assert_true(isnan(tow_beta_of_sigma(0.1f, 0.0f)));
     assert_true(isnan(tow_sigma_of_beta(0.1f, 0.99f, -1.0f)));

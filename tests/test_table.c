@@ -316,6 +316,45 @@ static void test_table_monotone(void **state)
     printf("table monotone: %ld points, least fall per eighth of a cell %.3g (in ln)\n", n, least);
 }
 
+/* The slopes tow_table_lookup_bt gives (V_min's Newton steps use them)
+ * against central differences of the exact path in double: d(ln B) and
+ * dt along phi and ln(sigma), on a grid off the nodes. Judged against
+ * max(|slope|, 1): t's slope passes through zero. */
+static double exact_lnb_t(double phi, double lns, double *t)
+{
+    tx_wire_t x;
+    assert_int_equal(tx_wire_from_sigma(phi, exp(lns), &x), 0);
+    *t = x.p / (x.p + x.q);
+    return log(x.B);
+}
+
+static void test_lookup_slopes(void **state)
+{
+    (void)state;
+    double worst[4] = {0};
+    const char *name[4] = {"d ln B/d phi", "d ln B/d ln s", "dt/d phi", "dt/d ln s"};
+    const double h = 1e-5;
+    for (int i = 1; i < NPHI; i += 4) {
+        for (int j = 1; j < NSIG; j += 6) {
+            const double phi = grid_phi(i), lns = log(grid_sigma(j));
+            float B, t, gr[4];
+            double tp, tm, up, um, ex[4];
+            assert_int_equal(tow_table_lookup_bt((float)phi, (float)exp(lns), &B, &t, gr), TOW_OK);
+            ex[0] = (exact_lnb_t(phi + h, lns, &tp) - exact_lnb_t(phi - h, lns, &tm)) / (2 * h);
+            ex[2] = (tp - tm) / (2 * h);
+            ex[1] = (exact_lnb_t(phi, lns + h, &up) - exact_lnb_t(phi, lns - h, &um)) / (2 * h);
+            ex[3] = (up - um) / (2 * h);
+            for (int k = 0; k < 4; ++k) {
+                worst[k] = fmax(worst[k], fabs(gr[k] - ex[k]) / fmax(fabs(ex[k]), 1.0));
+            }
+        }
+    }
+    for (int k = 0; k < 4; ++k) {
+        printf("slope: %-14s max error %.3g\n", name[k], worst[k]);
+        CHECK_NEAR(worst[k], 0.0, 1e-3, "%s", name[k]); /* measured 5.2e-4 */
+    }
+}
+
 static void test_lookup_bad_input(void **state)
 {
     (void)state;
@@ -337,9 +376,12 @@ static void test_lookup_bad_input(void **state)
         w.B = 1.0f;
         assert_int_equal(tow_table_lookup(rows[i].phi, rows[i].sigma, &w), rows[i].st);
         assert_true(isnan(w.B) && isnan(w.p) && isnan(w.q) && isnan(w.A) && isnan(w.a1));
-        float B = 1.0f, t = 1.0f;
-        assert_int_equal(tow_table_lookup_bt(rows[i].phi, rows[i].sigma, &B, &t), rows[i].st);
+        float B = 1.0f, t = 1.0f, gr[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+        assert_int_equal(tow_table_lookup_bt(rows[i].phi, rows[i].sigma, &B, &t, NULL), rows[i].st);
         assert_true(isnan(B) && isnan(t));
+        B = t = 1.0f;
+        assert_int_equal(tow_table_lookup_bt(rows[i].phi, rows[i].sigma, &B, &t, gr), rows[i].st);
+        assert_true(isnan(B) && isnan(t) && isnan(gr[0]) && isnan(gr[1]) && isnan(gr[2]) && isnan(gr[3]));
     }
     assert_int_equal(tow_table_lookup(phi_ok, sig_ok, NULL), TOW_ERR_ARG);
     /* the envelope edges themselves are inside */
@@ -416,7 +458,7 @@ int main(void)
         cmocka_unit_test(test_limits_vs_exact), cmocka_unit_test(test_limits_random_bodies),
         cmocka_unit_test(test_limits_rare_paths), cmocka_unit_test(test_limits_unusual_bodies),
         cmocka_unit_test(test_table_monotone),
-        cmocka_unit_test(test_lookup_bad_input),
+        cmocka_unit_test(test_lookup_slopes), cmocka_unit_test(test_lookup_bad_input),
         cmocka_unit_test(test_routh),
     };
     return cmocka_run_group_tests_name("table", tests, NULL, NULL);
