@@ -243,7 +243,7 @@ static float bisect_tas(const tow_adv_t *a, const tow_chain_t *ch, float lo, flo
  * 4. Failing that (the exact limit binds: (51) holds at x and the sextic
  *    not; no convergence; the estimate left the table), bisect both tests on [v0 / span, v0 span].
  * NaN when no airspeed in that bracket makes the length stable. */
-static float v_min(const tow_adv_t *a, const tow_chain_t *ch, float sigma_req)
+TOW_NOINLINE static float v_min(const tow_adv_t *a, const tow_chain_t *ch, float sigma_req)
 {
     float v = NAN;
     const float v0 = tow_chain_tas_for_sigma(&a->cfg, ch->cable_m, ch->rho_kgm3, sigma_req);
@@ -321,16 +321,41 @@ static uint32_t input_flags(const tow_adv_t *a, uint32_t now_ms)
     return f;
 }
 
+/* The present length's own checks: (51) margin, the exact tests, the
+ * periods. Kept out of evaluate's frame, which the scan sits on. */
+TOW_NOINLINE static void present_checks(const tow_adv_t *a, const tow_chain_t *ch,
+                                        tow_advisory_t *o)
+{
+    const tow_config_t *cfg = &a->cfg;
+    tow_wire_t w;
+    tow_periods_t per;
+    const tow_status_t lk = tow_table_lookup(ch->phi_rad, ch->sigma, &w);
+    if (lk == TOW_OK) {
+        const float rhs = tow_rhs51(&w, &ch->body);
+        const bool ok51 = ch->body.mu_mw >= (1.0f + cfg->margin) * rhs;
+        o->margin = ch->body.mu_mw / rhs - 1.0f;
+        w.beta = tow_beta_of_sigma(ch->tan_phi, ch->sigma);
+        o->exact_stable = tow_long_stable(&w, &ch->body) && tow_lat_stable(w.beta, &ch->body);
+        if (!o->exact_stable) o->flags |= TOW_F_EXACT_UNSTABLE;
+        if (ok51 != o->exact_stable) o->flags |= TOW_F_DISAGREE;
+        tow_periods(&w, ch->cos_phi, ch->c_m, &per);
+        o->p_a_s = per.p_a_s;
+        o->p_b_s = per.p_b_s;
+        o->p_l_s = per.p_l_s;
+    } else {
+        /* outside the tables the exact state is unknown, not unstable:
+         * exact_stable stays false (never HOLD), the envelope flag says why */
+        o->flags |= TOW_F_OUT_OF_ENVELOPE;
+    }
+}
+
 /* limits and present-length checks once the chain is known */
 static void evaluate(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
 {
     const tow_config_t *cfg = &a->cfg;
     const float c = ch->c_m;
     tow_long_limits_t L;
-    tow_wire_t w;
-    tow_periods_t per;
     float beta_lo, beta_hi, s_min, s_max, sigma_req;
-    tow_status_t lk;
 
     (void)tow_long_limits(ch->phi_rad, &ch->body, cfg->margin, &L);
     (void)tow_lateral_band(&ch->body, &beta_lo, &beta_hi);
@@ -365,24 +390,7 @@ static void evaluate(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
     o->s_max_m = s_max;
     if (o->s_max_light_m < ch->cable_m) o->flags |= TOW_F_LIGHT_WIRE;
 
-    lk = tow_table_lookup(ch->phi_rad, ch->sigma, &w);
-    if (lk == TOW_OK) {
-        const float rhs = tow_rhs51(&w, &ch->body);
-        const bool ok51 = ch->body.mu_mw >= (1.0f + cfg->margin) * rhs;
-        o->margin = ch->body.mu_mw / rhs - 1.0f;
-        w.beta = tow_beta_of_sigma(ch->tan_phi, ch->sigma);
-        o->exact_stable = tow_long_stable(&w, &ch->body) && tow_lat_stable(w.beta, &ch->body);
-        if (!o->exact_stable) o->flags |= TOW_F_EXACT_UNSTABLE;
-        if (ok51 != o->exact_stable) o->flags |= TOW_F_DISAGREE;
-        tow_periods(&w, ch->cos_phi, c, &per);
-        o->p_a_s = per.p_a_s;
-        o->p_b_s = per.p_b_s;
-        o->p_l_s = per.p_l_s;
-    } else {
-        /* outside the tables the exact state is unknown, not unstable:
-         * exact_stable stays false (never HOLD), the envelope flag says why */
-        o->flags |= TOW_F_OUT_OF_ENVELOPE;
-    }
+    present_checks(a, ch, o);
 
     /* V_min concerns stability only: (51) and the exact limit (or the table's floor) */
     sigma_req = max_lim(max_lim(TOW_TBL_SIGMA_LO, L.sigma51), L.sigma_exact);

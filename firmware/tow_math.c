@@ -24,20 +24,6 @@ float tow_exp(float x)
     return r;
 }
 
-void tow_exp_lanes(float *v, int32_t groups)
-{
-    int32_t i, k;
-    float *vi = v;
-    for (i = 0; i < groups; ++i, vi += 4) {
-        for (k = 0; k < 4; ++k) {
-            const float x = vi[k];
-            const bool in = (x >= -87.3f) & (x <= 88.3f); /* NaN is not */
-            const float r = tow_exp_core(in ? x : 0.0f);    /* the core only sees its range */
-            vi[k] = in ? r : NAN;
-        }
-    }
-}
-
 /* ln(1 + f) for f in [sqrt(1/2) - 1, sqrt(2) - 1]: with s = f / (2 + f),
  * ln(1 + f) = 2 atanh(s) = 2 (s + s^3/3 + ... + s^11/11), |s| <= 0.1716:
  * next term 2 s^13 / 13 = 1.7e-11 */

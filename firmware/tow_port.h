@@ -41,10 +41,11 @@ typedef enum {
 } tow_status_t;
 
 /* true when x is neither NaN nor infinite (no reliance on isfinite, which
- * -ffast-math style flags may fold away). */
+ * -ffast-math style flags may fold away): |x| <= FLT_MAX fails for both,
+ * one compare without a branch. */
 static inline bool tow_finite(float x)
 {
-    return (x == x) && (x - x == 0.0f);
+    return fabsf(x) <= 3.40282347e38f;
 }
 
 #endif

@@ -136,7 +136,7 @@ static inline void routh6_core(float c0, float c1, float c2, float c3, float c4,
     *d5n_out = ok5 ? d5n : -1.0f;
 }
 
-static void routh6_lanes(float (*restrict c)[TOW_BLK], float c5, float *restrict d3n_out,
+static inline void routh6_lanes(float (*restrict c)[TOW_BLK], float c5, float *restrict d3n_out,
                          float *restrict d5n_out)
 {
     int32_t k;
@@ -262,16 +262,19 @@ static void eval4(scan_t *restrict sc, bool want51, bool wantex)
     }
 }
 
-/* one criterion's measures at four positions x (0..3) of the stencil sc->g4 */
+/* one criterion's measures at four positions x (0..3) of the stencil
+ * sc->g4: the weights of all four first, then each quantity the
+ * criterion needs (the sextic A1 .. P, (51) B and T) packed across them */
 static void eval_at(scan_t *restrict sc, const float *restrict x, bool ex)
 {
+    float w[4][TOW_BLK];
+    const int32_t q0 = ex ? TOW_Q_A1 : TOW_Q_B, q1 = ex ? TOW_Q_P : TOW_Q_T;
     int32_t q, k;
-    for (k = 0; k < TOW_BLK; ++k) {
-        float w[4];
-        tow_lagrange4_inline(x[k], w);
-        for (q = 0; q < TOW_TBL_NQ; ++q) {
-            sc->g[q][k] = w[0] * sc->g4[q][0] + w[1] * sc->g4[q][1] + w[2] * sc->g4[q][2] +
-                          w[3] * sc->g4[q][3];
+    for (k = 0; k < TOW_BLK; ++k) tow_lagrange4_inline(x[k], &w[0][k], TOW_BLK);
+    for (q = q0; q <= q1; ++q) {
+        const float g0 = sc->g4[q][0], g1 = sc->g4[q][1], g2 = sc->g4[q][2], g3 = sc->g4[q][3];
+        for (k = 0; k < TOW_BLK; ++k) {
+            sc->g[q][k] = w[0][k] * g0 + w[1][k] * g1 + w[2][k] * g2 + w[3][k] * g3;
         }
     }
     eval4(sc, !ex, ex);
@@ -331,7 +334,7 @@ static float sigma_at(int32_t col, float x)
  * k = 0..3: with t = x - 1 the cubic is (1 - t) v1 + t v2 - t (1 - t) / 6
  * [(2 - t) d0 + (1 + t) d1] (d0, d1 the second differences), and
  * t (1 - t) / 6 * 3 max|d| <= max|d| / 8. */
-static void cubic_lower_bounds(const float *restrict v, float *restrict lb)
+static inline void cubic_lower_bounds(const float *restrict v, float *restrict lb)
 {
     int32_t k;
     for (k = 0; k < TOW_BLK; ++k) {
@@ -594,55 +597,105 @@ TOW_NOINLINE static float crossing_direct(scan_t *sc, int32_t j, bool ex, int32_
     return r;
 }
 
-/* A certificate for the top of the table: no crossing and no band at all
- * for sigma between column col and the envelope's top, for one or both
- * criteria, without evaluating those columns.
- * a1, b2, P and B fall strictly with sigma at every phi (tests/test_table.c
- * checks the interpolated table on a dense grid), and every coefficient
- * of the sextic is a constant plus positive multiples of a1, b2, P (for a
- * body with positive k_D, z_w, m_q, mu m_w; checked here), so over the
- * range each c_i lies between its values at the two ends (widened by
- * 2e-4 for rounding and the interpolation's 3e-5). By Kharitonov's
- * theorem every sextic in that box is Hurwitz stable iff four vertex
- * sextics are: one four-lane Routh test. For (51): RHS = B F(t) with B at
- * most its value at col and F = 1 + w t / (2 - t) at most 1 + max(w, -w / 3)
- * for any t in [-1, 1]. Returns, per criterion, whether it holds there. */
-TOW_NOINLINE static void certify_top(scan_t *sc, int32_t col, bool *ok51, bool *okex)
+/* Certificates for a range of sigma between two columns: no crossing and
+ * no band at all there, without evaluating the columns between. elo,
+ * ehi: a1, b2, P, B (TOW_Q_A1 .. TOW_Q_B, not their logarithms) at the
+ * range's lower and upper column; tlo, thi: t there. a1, b2, P and B fall
+ * strictly with sigma at every phi (tests/test_table.c checks the
+ * interpolated table on a dense grid).
+ * (51), certify51: RHS = B F(t) with B at most its value at the lower
+ * column and F bounded over the range as below.
+ * The sextic, certify_ex: every coefficient is a constant plus positive
+ * multiples of a1, b2, P (for a body with positive k_D, z_w, m_q, mu m_w;
+ * certify_chain checks that), so over the range each c_i lies between its
+ * values at the two ends (widened by 2e-4 for rounding and the
+ * interpolation's 3e-5). By Kharitonov's theorem every sextic in that box
+ * is Hurwitz stable iff four vertex sextics are: one four-lane Routh
+ * test. Each returns whether its criterion holds over the range. */
+static bool certify51(const scan_t *sc, const float *elo, float tlo, float thi)
+{
+    /* F = 1 + w t / (2 - t) rises with t for w >= 0, and t along sigma
+     * falls or falls and then rises (no inner maximum: tests/test_table.c),
+     * so its largest value is at an end (plus 1e-3 for the interpolation
+     * between the test's points); for w < 0 the bound at t = -1 */
+    const float w = sc->w51;
+    const float tm = ((tlo > thi) ? tlo : thi) + 1.0e-3f;
+    const float fmax =
+        (w >= 0.0f) ? 1.0f + w * ((tm < 1.0f) ? tm / (2.0f - tm) : 1.0f) : 1.0f - w / 3.0f;
+    return 1.0f - sc->k51 * (elo[TOW_Q_B] * (1.0f + 1.0e-4f)) * fmax >= 0.0f;
+}
+
+TOW_NOINLINE static bool certify_ex(scan_t *sc, const float *elo, const float *ehi)
 {
     const sextic_pre_t *s = &sc->sp;
-    float g[TOW_TBL_NQ], e[2 * TOW_BLK], lo[7], hi[7], d3n[TOW_BLK], d5n[TOW_BLK], fmax;
-    int32_t q, i;
-    bool pos = (s->a3 > 0.0f) && (s->b3 > 0.0f) && (s->a2 > 0.0f) && (s->b2 > 0.0f) &&
-               (s->mq > 0.0f) && (s->a1c > 0.0f) && (s->b1c > 0.0f) && (s->mu > 0.0f);
-    /* A1, B2, P, B at the range's lower end (the largest) and at the top */
-    (void)tow_table_column(sc->pw, col, g);
-    for (q = 0; q < TOW_BLK; ++q) e[q] = g[q];
-    (void)tow_table_column(sc->pw, TOW_TBL_COL_HI, g);
-    for (q = 0; q < TOW_BLK; ++q) e[TOW_BLK + q] = g[q];
-    tow_exp_lanes(e, 2);
-    sextic_coeffs(s, e[TOW_Q_A1], e[TOW_Q_B2], e[TOW_Q_P], hi);
-    sextic_coeffs(s, e[TOW_BLK + TOW_Q_A1], e[TOW_BLK + TOW_Q_B2], e[TOW_BLK + TOW_Q_P], lo);
+    /* the box's ends c0 .. c4 in sc->g, hi in column 0 and lo in column 1,
+     * the Routh measures in sc->m (the stack is tight; both are free here) */
+    float (*b)[TOW_BLK] = sc->g;
+    const float *d5n = sc->m.d5n;
+    int32_t i;
+    bool pos = true;
+    sextic_c04(s, elo[TOW_Q_A1], elo[TOW_Q_B2], elo[TOW_Q_P], &b[0][0], TOW_BLK); /* the largest */
+    sextic_c04(s, ehi[TOW_Q_A1], ehi[TOW_Q_B2], ehi[TOW_Q_P], &b[0][1], TOW_BLK);
     for (i = 0; i < 5; ++i) {
-        hi[i] *= 1.0f + 2.0e-4f;
-        lo[i] *= 1.0f - 2.0e-4f;
-        pos = pos && (lo[i] > 0.0f) && (hi[i] >= lo[i]);
+        b[i][0] *= 1.0f + 2.0e-4f;
+        b[i][1] *= 1.0f - 2.0e-4f;
+        pos = pos & (b[i][1] > 0.0f) & (b[i][0] >= b[i][1]);
     }
     /* the four Kharitonov vertices as lanes: c0 .. c4 at the ends
      * lo lo hi hi lo, hi hi lo lo hi, hi lo lo hi hi, lo hi hi lo lo */
-    sc->c[0][0] = sc->c[0][3] = lo[0];
-    sc->c[0][1] = sc->c[0][2] = hi[0];
-    sc->c[1][0] = sc->c[1][2] = lo[1];
-    sc->c[1][1] = sc->c[1][3] = hi[1];
-    sc->c[2][0] = sc->c[2][3] = hi[2];
-    sc->c[2][1] = sc->c[2][2] = lo[2];
-    sc->c[3][0] = sc->c[3][2] = hi[3];
-    sc->c[3][1] = sc->c[3][3] = lo[3];
-    sc->c[4][0] = sc->c[4][3] = lo[4];
-    sc->c[4][1] = sc->c[4][2] = hi[4];
-    routh6_lanes(sc->c, s->c5, d3n, d5n);
-    *okex = pos && (d5n[0] > 0.0f) && (d5n[1] > 0.0f) && (d5n[2] > 0.0f) && (d5n[3] > 0.0f);
-    fmax = 1.0f + ((sc->w51 > -sc->w51 / 3.0f) ? sc->w51 : -sc->w51 / 3.0f);
-    *ok51 = 1.0f - sc->k51 * (e[TOW_Q_B] * (1.0f + 1.0e-4f)) * fmax >= 0.0f;
+    sc->c[0][0] = sc->c[0][3] = b[0][1];
+    sc->c[0][1] = sc->c[0][2] = b[0][0];
+    sc->c[1][0] = sc->c[1][2] = b[1][1];
+    sc->c[1][1] = sc->c[1][3] = b[1][0];
+    sc->c[2][0] = sc->c[2][3] = b[2][0];
+    sc->c[2][1] = sc->c[2][2] = b[2][1];
+    sc->c[3][0] = sc->c[3][2] = b[3][0];
+    sc->c[3][1] = sc->c[3][3] = b[3][1];
+    sc->c[4][0] = sc->c[4][3] = b[4][1];
+    sc->c[4][1] = sc->c[4][2] = b[4][0];
+    routh6_lanes(sc->c, s->c5, sc->m.d3n, sc->m.d5n);
+    return pos & (d5n[0] > 0.0f) & (d5n[1] > 0.0f) & (d5n[2] > 0.0f) & (d5n[3] > 0.0f);
+}
+
+/* The chain of certified ranges, from the top of the table down: each
+ * range runs from one column of the list to the one before it. Long
+ * ranges fail (their box spans too much), so below 25 they are of two to
+ * four cells. The scan starts at the block that holds column lim + 1
+ * (the stencil of the highest cell it decides). */
+static const int32_t cert_cols[] = {TOW_TBL_COL_HI, 25, 21, 18};
+#define TOW_CERT_N ((int32_t)(sizeof cert_cols / sizeof cert_cols[0]))
+
+/* For each criterion, the lowest column lim from which up to the
+ * envelope's top the chain certifies it; TOW_TBL_COL_HI + 1 when none
+ * does. The scan then decides only the cells below lim. The chain goes
+ * on while the sextic's certificates hold (they are what saves the
+ * scan's work); (51)'s follows it while it holds too. */
+TOW_NOINLINE static void certify_chain(scan_t *sc, int32_t *lim51, int32_t *limex)
+{
+    const sextic_pre_t *s = &sc->sp;
+    /* a1, b2, P, B at the chain's columns, four each (one run of
+     * exponentials; each column's fifth value, t, is kept aside before
+     * the next column lands on it) */
+    float e[TOW_BLK * TOW_CERT_N + 1], t[TOW_CERT_N];
+    /* the body's part of the sextic's coefficients must be positive */
+    bool c51 = true, cex = (s->a3 > 0.0f) && (s->b3 > 0.0f) && (s->a2 > 0.0f) &&
+                          (s->b2 > 0.0f) && (s->mq > 0.0f) && (s->a1c > 0.0f) &&
+                          (s->b1c > 0.0f) && (s->mu > 0.0f);
+    int32_t n;
+    for (n = 0; n < TOW_CERT_N; ++n) {
+        float *en = &e[(ptrdiff_t)n * TOW_BLK];
+        (void)tow_table_column(sc->pw, cert_cols[n], en);
+        t[n] = en[TOW_Q_T];
+    }
+    tow_exp_lanes(e, TOW_CERT_N);
+    *lim51 = *limex = TOW_TBL_COL_HI + 1;
+    for (n = 1; n < TOW_CERT_N && (cex || (c51 && n == 1)); ++n) {
+        const float *elo = &e[(ptrdiff_t)n * TOW_BLK], *ehi = elo - TOW_BLK;
+        c51 = c51 && certify51(sc, elo, t[n], t[n - 1]);
+        cex = cex && certify_ex(sc, elo, ehi);
+        if (c51) *lim51 = cert_cols[n];
+        if (cex) *limex = cert_cols[n];
+    }
 }
 
 /* 1 when cell [j, j + 1] needs deciding for one criterion: its column j
@@ -713,36 +766,31 @@ tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin
     if (out != NULL) out->sigma51 = out->sigma_exact = NAN;
     if (st == TOW_OK) {
         scan_t sc;
-        int32_t blk, k, top51, topex;
+        int32_t blk, k, lim51, limex;
         sextic_pre(b, &sc.sp);
         sc.k51 = (1.0f + margin) / b->mu_mw;
         sc.w51 = (b->z_w - b->k_d) / b->k_d;
         sc.pw = &pw;
         sc.done51 = sc.doneex = false;
+        /* The top of the table certified at once where it can be: the
+         * scan decides the cells below lim51, limex */
+        certify_chain(&sc, &lim51, &limex);
         for (k = 0; k < 2 * TOW_BLK; ++k) sc.wf51[k] = sc.wd3n[k] = sc.wd5n[k] = 1.0f;
-        /* The top of the table, cells from 4 TOW_CERT_BLK + 1 up, certified
-         * at once where it can be (top51, topex: the highest block whose
-         * cells that criterion still decides; the blocks above are
-         * certified) */
-        {
-            bool c51 = false, cex = false;
-            certify_top(&sc, TOW_CERT_BLK * TOW_BLK + 1, &c51, &cex);
-            top51 = c51 ? TOW_CERT_BLK - 1 : TOW_TBL_NU / TOW_BLK - 1;
-            topex = cex ? TOW_CERT_BLK - 1 : TOW_TBL_NU / TOW_BLK - 1;
-        }
         /* Top down, a block of four columns at a time. With block blk in
          * the window's lower half, the stencils of the cells [j, j + 1],
          * j = 4 blk + 1 .. 4 blk + 4, are complete: decide them from the
          * top, each cell's inside with its lower column. The first
-         * failure met is the last crossing. A criterion's blocks start one
-         * above its first undecided one (its window's upper half). */
-        blk = ((top51 > topex) ? top51 : topex) + 1;
+         * failure met is the last crossing. The scan starts at the block
+         * that holds column lim + 1, the top of the highest stencil; a
+         * criterion is evaluated in the blocks from there down. */
+        blk = (((lim51 > limex) ? lim51 : limex) + 1) / TOW_BLK;
         if (blk > TOW_TBL_NU / TOW_BLK - 1) blk = TOW_TBL_NU / TOW_BLK - 1;
         for (; blk >= 0 && !(sc.done51 && sc.doneex); --blk) {
             float lb51[TOW_BLK], lb3[TOW_BLK], lb5[TOW_BLK];
             int32_t any = 0;
             (void)tow_table_block(&pw, blk * TOW_BLK, sc.g);
-            eval4(&sc, !sc.done51 && blk <= top51 + 1, !sc.doneex && blk <= topex + 1);
+            eval4(&sc, !sc.done51 && TOW_BLK * blk <= lim51 + 1,
+                  !sc.doneex && TOW_BLK * blk <= limex + 1);
             for (k = 0; k < TOW_BLK; ++k) {
                 sc.wf51[k + TOW_BLK] = sc.wf51[k];
                 sc.wd3n[k + TOW_BLK] = sc.wd3n[k];
@@ -763,10 +811,10 @@ tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin
             for (k = TOW_BLK - 1; k >= 0 && any != 0 && !(sc.done51 && sc.doneex); --k) {
                 const int32_t j = blk * TOW_BLK + 1 + k;
                 if (j >= TOW_TBL_COL_LO && j <= TOW_TBL_COL_HI) {
-                    if (!sc.done51 && blk <= top51 && look(sc.wf51[k + 1], false, lb51[k], lb51[k])) {
+                    if (!sc.done51 && j < lim51 && look(sc.wf51[k + 1], false, lb51[k], lb51[k])) {
                         sc.done51 = decide(&sc, j, k + 1, false, lb51[k] < TOW_DIP, false, &out->sigma51);
                     }
-                    if (!sc.doneex && blk <= topex && look(sc.wd5n[k + 1], true, lb3[k], lb5[k])) {
+                    if (!sc.doneex && j < limex && look(sc.wd5n[k + 1], true, lb3[k], lb5[k])) {
                         sc.doneex = decide(&sc, j, k + 1, true, lb3[k] < TOW_DIP, lb5[k] < TOW_DIP,
                                            &out->sigma_exact);
                     }

@@ -34,13 +34,17 @@
  * fraction, and the normalised Hurwitz determinants D3, D5 of the sextic
  * (cubic interpolation error measured below 1.2e-4 for both). */
 #define TOW_DIP 1.0e-3f
-/* The scan first tries to certify sigma from column 4 TOW_CERT_BLK + 1 (30)
- * to the envelope's top (300) at once (Kharitonov's theorem on the box of
- * the sextic's coefficients, see tow_stability.c); where that holds it
- * skips the three blocks of columns above. Measured: the example body is
- * certified there at 98-100 % of its airspeeds; a range starting one
- * block lower, never. */
-#define TOW_CERT_BLK 6
+/* The scan first certifies what it can from the envelope's top (300)
+ * down: sigma from column 25 (30) up at once, then columns 21-25 and
+ * 18-21 (cert_cols in tow_stability.c), each range by Kharitonov's theorem
+ * on the box of the sextic's coefficients and a bound for (51), until one
+ * fails; it then scans only the cells below the lowest certified column.
+ * Measured on the benchmark's sortie mix: the top range holds at 97.5 % of
+ * the updates, the two below it at all of those; a single box from column
+ * 21 or lower to the top never holds, four cells from 17 to 21 at 31 %;
+ * a chain on down to column 10 in steps of two cells holds mostly to 14
+ * but costs more than the blocks it saves (10,369 instead of 10,024
+ * instructions an update, measured). */
 /* The exact lower limit is the stable end of its bracket times (1 + guard):
  * the guard covers the table's interpolation error (coefficients within
  * 5e-5, measured) so the limit never falls below the true one. */
@@ -79,7 +83,7 @@ typedef struct {
 /* tow_long_limits
  * Scans the table's sigma columns from the top down (the last crossing, so
  * the short-wire island of the sextic is never taken for a payout), after
- * certifying the top of the table at once where it can (TOW_CERT_BLK),
+ * certifying the top of the table where it can (the chain of ranges above),
  * looking also inside each cell for a band narrower than the column
  * spacing (see TOW_DIP), then refines inside the crossing cell. margin >= 0
  * applies to (51) only. A band narrower than the dip test resolves (well under 1 %
@@ -88,8 +92,8 @@ typedef struct {
  * exact test before it says HOLD.
  * Returns TOW_OK; TOW_ERR_ARG (NULL / non-finite; mu m_w <= 0 or k_D <= 0,
  * which no valid configuration gives); TOW_ERR_PHI outside the envelope
- * (out all NaN). Bounded: one certificate (two columns, one four-lane
- * Routh test), at most TOW_TBL_NU / TOW_BLK block evaluations of four
+ * (out all NaN). Bounded: at most three certificates (four columns, one
+ * four-lane Routh test each), at most TOW_TBL_NU / TOW_BLK block evaluations of four
  * columns, and per criterion one crossing: a four-point sample and at most
  * TOW_SECT_EXACT + 1 (TOW_SECT_51 + 1) four-point steps; every loop has a
  * fixed bound. */

@@ -7,7 +7,7 @@
  * first node of the stencil. */
 void tow_lagrange4(float x, float w[4])
 {
-    tow_lagrange4_inline(x, w);
+    tow_lagrange4_inline(x, w, 1);
 }
 
 /* Stencil of four nodes around pos (0 <= pos <= n - 1): centred where it
@@ -113,11 +113,15 @@ tow_status_t tow_table_column(const tow_phi_w_t *pw, int32_t col, float g[TOW_TB
         st = TOW_ERR_RANGE;
         for (q = 0; q < TOW_TBL_NQ; ++q) g[q] = NAN;
     } else {
+        /* the rows' weights and addresses once: the compiler cannot know
+         * that g does not alias pw */
+        const float w0 = pw->w[0], w1 = pw->w[1], w2 = pw->w[2], w3 = pw->w[3];
+        const float (*r0)[TOW_TBL_NU] = tow_wire_tbl[pw->row0];
+        const float (*r1)[TOW_TBL_NU] = tow_wire_tbl[pw->row0 + 1];
+        const float (*r2)[TOW_TBL_NU] = tow_wire_tbl[pw->row0 + 2];
+        const float (*r3)[TOW_TBL_NU] = tow_wire_tbl[pw->row0 + 3];
         for (q = 0; q < TOW_TBL_NQ; ++q) {
-            g[q] = pw->w[0] * tow_wire_tbl[pw->row0][q][col] +
-                   pw->w[1] * tow_wire_tbl[pw->row0 + 1][q][col] +
-                   pw->w[2] * tow_wire_tbl[pw->row0 + 2][q][col] +
-                   pw->w[3] * tow_wire_tbl[pw->row0 + 3][q][col];
+            g[q] = w0 * r0[q][col] + w1 * r1[q][col] + w2 * r2[q][col] + w3 * r3[q][col];
         }
     }
     return st;
@@ -158,7 +162,17 @@ float tow_beta_of_sigma(float tan_phi, float sigma)
 {
     float b = NAN;
     if (tow_finite(tan_phi) && tow_finite(sigma) && sigma > 0.0f) {
-        b = tow_asinh(sigma + tan_phi) - tow_asinh(tan_phi);
+        if (tan_phi >= 0.0f) {
+            /* asinh a - asinh t = ln((a + Sa) / (t + St)), a = sigma + t,
+             * S = sqrt(1 + x^2); the ratio less one is
+             * sigma (1 + (a + t) / (Sa + St)) / (t + St), a sum of positive
+             * terms: one log1p and no cancellation */
+            const float a = sigma + tan_phi;
+            const float sa = sqrtf(1.0f + a * a), st = sqrtf(1.0f + tan_phi * tan_phi);
+            b = tow_log1p(sigma * (1.0f + (a + tan_phi) / (sa + st)) / (tan_phi + st));
+        } else {
+            b = tow_asinh(sigma + tan_phi) - tow_asinh(tan_phi);
+        }
     }
     return b;
 }
@@ -168,8 +182,10 @@ float tow_sigma_of_beta(float sin_phi, float cos_phi, float beta)
     float s = NAN;
     if (tow_finite(sin_phi) && tow_finite(cos_phi) && tow_finite(beta) && beta >= 0.0f &&
         cos_phi > 0.0f) {
+        /* sinh b = 2 sh ch, cosh b - 1 = 2 sh^2 with sh = sinh(b / 2),
+         * ch = sqrt(1 + sh^2): one sinh */
         const float sh = tow_sinh(0.5f * beta);
-        s = (tow_sinh(beta) + 2.0f * sh * sh * sin_phi) / cos_phi;
+        s = 2.0f * sh * (sqrtf(1.0f + sh * sh) + sh * sin_phi) / cos_phi;
     }
     return s;
 }
@@ -184,7 +200,7 @@ tow_status_t tow_wire_derive(const float g[TOW_TBL_NQ], tow_wire_t *w)
         float e[TOW_BLK], d;
         int32_t q;
         bool in = true;
-        for (q = TOW_Q_A1; q <= TOW_Q_B; ++q) in = in && (fabsf(g[q]) <= 80.0f); /* NaN fails */
+        for (q = TOW_Q_A1; q <= TOW_Q_B; ++q) in = in & (fabsf(g[q]) <= 80.0f); /* NaN fails */
         for (q = 0; q < TOW_BLK; ++q) e[q] = g[q]; /* A1, B2, P, B are the first four */
         tow_exp_lanes(e, 1);
         w->a1 = e[TOW_Q_A1];

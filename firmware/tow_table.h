@@ -110,15 +110,16 @@ float tow_table_sigma_of_col(int32_t col);
 /* tow_lagrange4: the four cubic Lagrange weights at position x (0 <= x <= 3)
  * from the first node of a 4-node stencil. O(1). */
 void tow_lagrange4(float x, float w[4]);
-/* The same weights, inline: the scan's lane loops use them (so they
- * vectorise) and tow_lagrange4 is this. */
-static inline void tow_lagrange4_inline(float x, float w[4])
+/* The same weights, inline, into w[0], w[stride], w[2 stride], w[3 stride]:
+ * the scan's lane loops use them with the lanes contiguous (so they
+ * vectorise) and tow_lagrange4 is this with stride 1. */
+static inline void tow_lagrange4_inline(float x, float *w, ptrdiff_t stride)
 {
     const float x1 = x - 1.0f, x2 = x - 2.0f, x3 = x - 3.0f;
     w[0] = -x1 * x2 * x3 * (1.0f / 6.0f);
-    w[1] = x * x2 * x3 * 0.5f;
-    w[2] = -x * x1 * x3 * 0.5f;
-    w[3] = x * x1 * x2 * (1.0f / 6.0f);
+    w[stride] = x * x2 * x3 * 0.5f;
+    w[2 * stride] = -x * x1 * x3 * 0.5f;
+    w[3 * stride] = x * x1 * x2 * (1.0f / 6.0f);
 }
 
 /* tow_table_lookup

@@ -161,8 +161,8 @@ static void test_limits_random_bodies(void **state)
     const char *en = getenv("TOW_RANDOM_BODIES"), *es = getenv("TOW_RANDOM_SEED");
     const int cases = en ? atoi(en) : 1200;
     unsigned seed = es ? (unsigned)strtoul(es, NULL, 10) : 20261213u;
-    int n = 0, finite = 0, multi = 0;
-    double worst = 0.0;
+    int n = 0, finite = 0, multi = 0, finite51 = 0, finite51w = 0, off51w = 0;
+    double worst = 0.0, worst51 = 0.0, worst51w = 0.0;
     for (int i = 0; i < TOW_TBL_NP; ++i)
         for (int q = TOW_Q_A1; q <= TOW_Q_B; ++q)
             for (int j = 0; j < TOW_TBL_NU; ++j) assert_true(fabsf(tow_wire_tbl[i][q][j]) < 40.0f);
@@ -179,6 +179,31 @@ static void test_limits_random_bodies(void **state)
         assert_int_equal(tow_long_limits((float)phi, &fb, 0.0f, &L), TOW_OK);
         tx_long_limits(phi, &xb, 0.0, 3000, &s51, &sex);
         ++n;
+        /* (51) too. Within 1e-3 of the exact path for w = (z_w - k_D) / k_D
+         * below 25 (the paper's body has 9). Above, where RHS(51) = B (1 + w
+         * t / (2 - t)) nearly cancels (phi > 30 deg, t < 0), the table's
+         * absolute error in t, times w, moves the limit by up to 11 %
+         * (measured, both ways; README, known gaps): counted and reported,
+         * not asserted. */
+        if (isfinite(s51)) {
+            const double e51 = fabs(L.sigma51 - s51) / s51, w = (xb.z_w - xb.k_d) / xb.k_d;
+            if (w < 25.0) {
+                if (!(e51 <= 1e-3)) {
+                    print_error("case %d: (51) limit %.6g vs the exact path's %.6g (k_D %.4g z_w %.4g m_q %.4g mu %.4g phi %.4g deg)\n",
+                                c, (double)L.sigma51, s51, xb.k_d, xb.z_w, xb.m_q, xb.mu_mw, phi / DEG);
+                    fail();
+                }
+                worst51 = fmax(worst51, e51);
+                ++finite51;
+            } else {
+                worst51w = fmax(worst51w, e51);
+                off51w += (e51 > 1e-3) ? 1 : 0;
+                ++finite51w;
+            }
+        } else {
+            assert_int_equal(isnan(s51), isnan(L.sigma51));
+            assert_int_equal(isinf(s51), isinf(L.sigma51));
+        }
         if (isfinite(sex)) {
             if (!(L.sigma_exact >= sex)) {
                 print_error("case %d: exact limit %.6g below the exact path's %.6g (k_D %.4g z_w %.4g m_q %.4g mu %.4g phi %.4g deg)\n",
@@ -196,6 +221,9 @@ static void test_limits_random_bodies(void **state)
     printf("random bodies: %d cases, %d with an exact limit in the table (%d with mu m_w < 50 or the exact limit "
            "far above (51)), advised at most %.3g above\n",
            n, finite, multi, worst);
+    printf("random bodies: (51) limit within %.3g in %d cases with w < 25; w >= 25: %d cases, %d off by more "
+           "than 1e-3, at most %.3g\n",
+           worst51, finite51, finite51w, off51w, worst51w);
     assert_true(finite > cases / 2 && multi > cases / 6);
     CHECK_NEAR(worst, 0.0, 3e-3, "exact lower limit above the exact path");
 }
@@ -314,6 +342,34 @@ static void test_table_monotone(void **state)
         }
     }
     printf("table monotone: %ld points, least fall per eighth of a cell %.3g (in ln)\n", n, least);
+    /* t = p / (p + q) along sigma, at every phi: it falls, or falls and
+     * then rises, never the other way round, so over any range its largest
+     * value is at an end (the (51) certificate in tow_stability.c) */
+    long nt = 0;
+    for (int i = 0; i <= 1200; ++i) {
+        tow_phi_w_t pw;
+        float g4[TOW_TBL_NQ][TOW_BLK];
+        assert_int_equal(tow_table_phi_weights((float)(i * 0.05 * DEG), &pw), TOW_OK);
+        double prev = NAN;
+        bool rising = false;
+        for (int j = TOW_TBL_COL_LO; j < TOW_TBL_NU - 2; ++j) {
+            assert_int_equal(tow_table_block(&pw, j - 1, g4), TOW_OK);
+            for (int k = (j == TOW_TBL_COL_LO) ? 0 : 1; k <= 8; ++k) {
+                float w[4];
+                tow_lagrange4(1.0f + 0.125f * (float)k, w);
+                const float v = w[0] * g4[TOW_Q_T][0] + w[1] * g4[TOW_Q_T][1] +
+                                w[2] * g4[TOW_Q_T][2] + w[3] * g4[TOW_Q_T][3];
+                if (v > prev) rising = true;
+                if (rising && v < prev) {
+                    print_error("t has a maximum at phi %.2f deg, cell %d, eighth %d\n", i * 0.05, j, k);
+                    fail();
+                }
+                prev = v;
+                ++nt;
+            }
+        }
+    }
+    printf("t falls, or falls then rises, along sigma: %ld points\n", nt);
 }
 
 /* The slopes tow_table_lookup_bt gives (V_min's Newton steps use them)
@@ -353,6 +409,32 @@ static void test_lookup_slopes(void **state)
         printf("slope: %-14s max error %.3g\n", name[k], worst[k]);
         CHECK_NEAR(worst[k], 0.0, 1e-3, "%s", name[k]); /* measured 5.2e-4 */
     }
+}
+
+/* eq (5) and (8) in float against the exact path over the envelope's
+ * angles and depths; tan phi < 0 takes the plain asinh difference. */
+static void test_shape_formulas(void **state)
+{
+    (void)state;
+    double e_beta = 0.0, e_sig = 0.0;
+    for (int i = 0; i <= 120; ++i) {
+        const double phi = i * 0.5 * DEG;
+        for (int j = 0; j <= 200; ++j) {
+            const double sg = 0.01 * pow(1e5, j / 200.0); /* 0.01 .. 1000 */
+            const double bx = tx_beta_of_sigma(phi, sg);
+            const float bf = tow_beta_of_sigma(tanf((float)phi), (float)sg);
+            e_beta = fmax(e_beta, fabs(bf - bx) / bx);
+            const double sx = tx_sigma_of_beta(phi, bx);
+            const float sf = tow_sigma_of_beta(sinf((float)phi), cosf((float)phi), (float)bx);
+            e_sig = fmax(e_sig, fabs(sf - sx) / sx);
+        }
+    }
+    printf("eq (5) beta of sigma: max rel error %.3g; eq (8) sigma of beta: %.3g\n", e_beta, e_sig);
+    CHECK_NEAR(e_beta, 0.0, 2e-6, "beta of sigma");
+    CHECK_NEAR(e_sig, 0.0, 2e-6, "sigma of beta");
+    const double bneg = asinh(2.0 - 0.5) - asinh(-0.5);
+    CHECK_REL(tow_beta_of_sigma(-0.5f, 2.0f), bneg, 1e-6, "tan phi < 0");
+    assert_true(tow_sigma_of_beta(0.3f, 0.95f, 0.0f) == 0.0f);
 }
 
 static void test_lookup_bad_input(void **state)
@@ -458,7 +540,8 @@ int main(void)
         cmocka_unit_test(test_limits_vs_exact), cmocka_unit_test(test_limits_random_bodies),
         cmocka_unit_test(test_limits_rare_paths), cmocka_unit_test(test_limits_unusual_bodies),
         cmocka_unit_test(test_table_monotone),
-        cmocka_unit_test(test_lookup_slopes), cmocka_unit_test(test_lookup_bad_input),
+        cmocka_unit_test(test_lookup_slopes), cmocka_unit_test(test_shape_formulas),
+        cmocka_unit_test(test_lookup_bad_input),
         cmocka_unit_test(test_routh),
     };
     return cmocka_run_group_tests_name("table", tests, NULL, NULL);
