@@ -465,6 +465,22 @@ static int cell(char *p, float v)
     return n;
 }
 
+/* ",COMMAND,0x%06x" without printf (one row per evaluation) */
+static int cmd_flags(char *p, tow_cmd_t c, uint32_t flags)
+{
+    static const char hex[] = "0123456789abcdef";
+    const char *name = tow_cmd_name(c);
+    int n = 0, nd = 6, i;
+    p[n++] = ',';
+    while (*name != '\0') p[n++] = *name++;
+    p[n++] = ',';
+    p[n++] = '0';
+    p[n++] = 'x';
+    while (nd < 8 && (flags >> (4 * nd)) != 0u) ++nd; /* %06x: six digits or more */
+    for (i = nd - 1; i >= 0; --i) p[n++] = hex[(flags >> (4 * i)) & 0xFu];
+    return n;
+}
+
 void tow_log_write_row(FILE *out, double t_s, const tow_advisory_t *a)
 {
     char row[640];
@@ -478,7 +494,7 @@ void tow_log_write_row(FILE *out, double t_s, const tow_advisory_t *a)
     n += cell(row + n, a->s_min_m);
     n += cell(row + n, a->s_max_m);
     n += cell(row + n, a->margin);
-    n += snprintf(row + n, 48, ",%s,0x%06x", tow_cmd_name(a->command), (unsigned)a->flags);
+    n += cmd_flags(row + n, a->command, a->flags);
     n += cell(row + n, a->v_min_mps);
     n += cell(row + n, a->p_b_s);
     n += cell(row + n, a->p_a_s);

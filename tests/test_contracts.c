@@ -145,6 +145,11 @@ static void test_table_contracts(void **state)
     float B, t;
     assert_int_equal(tow_table_lookup_bt(0.1f, 2.0f, NULL, &t, NULL), TOW_ERR_ARG);
     assert_int_equal(tow_table_lookup_bt(0.1f, 2.0f, &B, NULL, NULL), TOW_ERR_ARG);
+    /* the slopes are optional: the same B and t with or without them */
+    float B2, t2, gr[4];
+    assert_int_equal(tow_table_lookup_bt(0.1f, 2.0f, &B, &t, NULL), TOW_OK);
+    assert_int_equal(tow_table_lookup_bt(0.1f, 2.0f, &B2, &t2, gr), TOW_OK);
+    assert_true(B == B2 && t == t2 && B > 0.0f && isfinite(gr[0]) && isfinite(gr[3]));
     assert_true(isnan(tow_beta_of_sigma(NAN, 1.0f)));
     assert_true(isnan(tow_beta_of_sigma(0.1f, 0.0f)));
     assert_true(isnan(tow_sigma_of_beta(0.1f, 0.99f, -1.0f)));

@@ -4,6 +4,7 @@
  * rounding carries, and the special values. */
 #include "tcheck.h"
 
+#include <stdlib.h>
 #include <string.h>
 
 #include "tow_log.h"
@@ -39,6 +40,57 @@ static int check_g7(double v)
 static int check_f3(double v)
 {
     return check(tow_fmt_f3, "%.3f", v);
+}
+
+/* a whole row: every cell as the printf formats would write it (command
+ * and flags written without printf too) */
+static void test_row(void **state)
+{
+    (void)state;
+    const uint32_t flags[] = {0u, 1u, 0x2Au, 0xABCDEFu, 0x1000000u, 0xFFFFFFFFu};
+    for (int c = 0; c < TOW_CMD_COUNT; ++c) {
+        for (size_t i = 0; i < sizeof flags / sizeof flags[0]; ++i) {
+            tow_advisory_t a;
+            memset(&a, 0, sizeof a);
+            a.command = (tow_cmd_t)c;
+            a.flags = flags[i];
+            a.cable_m = 123.5f;
+            a.tas_mps = 41.25f;
+            a.rho_kgm3 = 1.225f;
+            a.phi_deg = 7.125f;
+            a.c_m = 88.0f;
+            a.sigma = 1.40625f;
+            a.s_min_m = 69.7f;
+            a.s_max_m = 400.0f;
+            a.margin = 0.3125f;
+            a.v_min_mps = 33.5f;
+            a.p_b_s = 5.5f;
+            a.p_a_s = 9.75f;
+            a.exact_stable = (c % 2) != 0;
+            a.s_min51_m = 69.7f;
+            a.s_min_exact_m = 66.0f;
+            a.s_min_lateral_m = NAN;
+            a.s_max_lateral_m = NAN;
+            char *buf = NULL, ref[640];
+            size_t len = 0;
+            FILE *m = open_memstream(&buf, &len);
+            assert_non_null(m);
+            tow_log_write_row(m, 12.3456, &a);
+            fclose(m);
+            const float v[] = {a.cable_m, a.tas_mps, a.rho_kgm3, a.phi_deg, a.c_m, a.sigma, a.s_min_m,
+                               a.s_max_m, a.margin};
+            int n = snprintf(ref, sizeof ref, "%.3f", 12.3456);
+            for (size_t k = 0; k < sizeof v / sizeof v[0]; ++k) n += snprintf(ref + n, sizeof ref - (size_t)n, ",%.7g", (double)v[k]);
+            n += snprintf(ref + n, sizeof ref - (size_t)n, ",%s,0x%06x,%.7g,%.7g,%.7g,%d,%.7g,%.7g,,\n",
+                          tow_cmd_name(a.command), (unsigned)a.flags, (double)a.v_min_mps, (double)a.p_b_s,
+                          (double)a.p_a_s, a.exact_stable ? 1 : 0, (double)a.s_min51_m, (double)a.s_min_exact_m);
+            if (strcmp(buf, ref) != 0) {
+                print_error("row '%s'\nprintf '%s'\n", buf, ref);
+                fail();
+            }
+            free(buf);
+        }
+    }
 }
 
 static void test_g7(void **state)
@@ -85,6 +137,7 @@ static void test_f3(void **state)
 
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(test_g7), cmocka_unit_test(test_f3)};
+    const struct CMUnitTest tests[] = {cmocka_unit_test(test_g7), cmocka_unit_test(test_f3),
+                                       cmocka_unit_test(test_row)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -298,12 +298,15 @@ static void test_limits_rare_paths(void **state)
 static void test_limits_unusual_bodies(void **state)
 {
     (void)state;
-    const limit_case_t cs[5] = {{0.05f, 0.5f, -0.3f, 100.0f, 0.2f},
+    /* the last: z_w below k_D (w < 0), where the (51) certificate bounds
+     * F at t = -1 */
+    const limit_case_t cs[6] = {{0.05f, 0.5f, -0.3f, 100.0f, 0.2f},
                                 {0.05f, -0.1f, 1.5f, 100.0f, 0.2f},
                                 {0.02f, 0.3f, 1.0f, 30.0f, 0.0f},
                                 {0.05f, 0.5f, 1.5f, 100.0f, (float)(60.0 * DEG)},
-                                {0.01f, 0.2f, 0.5f, 8.0f, 0.5f}};
-    for (int c = 0; c < 5; ++c) {
+                                {0.01f, 0.2f, 0.5f, 8.0f, 0.5f},
+                                {0.3f, 0.2f, 1.5f, 20.0f, 0.3f}};
+    for (int c = 0; c < 6; ++c) {
         double s51, sex;
         check_limits("unusual body", c, &cs[c], &s51, &sex);
     }
