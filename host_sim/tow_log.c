@@ -361,7 +361,8 @@ static const double p10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
  * tie, where the exact decimal value decides and only printf knows it */
 static bool round_sure(double x, uint64_t *r)
 {
-    const double f = floor(x), frac = x - f;
+    /* x >= 0 and below 1e10 here (both callers): truncation is floor */
+    const double f = (double)(uint64_t)x, frac = x - f;
     *r = (uint64_t)f + (frac > 0.5 ? 1u : 0u);
     return !(fabs(frac - 0.5) < 1e-6);
 }
@@ -401,16 +402,26 @@ int tow_fmt_g7(char *buf, double v)
             sc = (k >= 0) ? a * p10[k] : a / p10[-k];
         }
         if (k >= -15 && k <= 22 && sc >= 999999.5 && round_sure(sc, &R)) {
-            char d[8];
+            /* the seven digits, two at a time; d is padded with '0' so
+             * that fixed-size copies below never read past it */
+            static const char pairs[201] = "00010203040506070809101112131415161718192021222324"
+                                           "25262728293031323334353637383940414243444546474849"
+                                           "50515253545556575859606162636465666768697071727374"
+                                           "75767778798081828384858687888990919293949596979899";
+            char d[16] = "0000000000000000";
             int nd = 7, i, m = 0;
+            uint32_t r32, hi, lo;
             if (R >= 10000000u) { /* rounding carried into a new digit */
                 R /= 10u;
                 ++X;
             }
-            for (i = 6; i >= 0; --i) {
-                d[i] = (char)('0' + (int)(R % 10u));
-                R /= 10u;
-            }
+            r32 = (uint32_t)R; /* below 10^7 */
+            hi = r32 / 10000u;  /* d[0..2] */
+            lo = r32 % 10000u;  /* d[3..6] */
+            d[0] = (char)('0' + (int)(hi / 100u));
+            memcpy(d + 1, pairs + 2u * (hi % 100u), 2);
+            memcpy(d + 3, pairs + 2u * (lo / 100u), 2);
+            memcpy(d + 5, pairs + 2u * (lo % 100u), 2);
             while (nd > 1 && d[nd - 1] == '0') --nd; /* %g drops trailing zeros */
             if (v < 0.0) buf[m++] = '-';
             if (X < -4 || X >= 7) {
@@ -423,16 +434,21 @@ int tow_fmt_g7(char *buf, double v)
                 buf[m++] = (X < 0) ? '-' : '+';
                 m += put_uint(buf + m, (uint64_t)((X < 0) ? -X : X), 2);
             } else if (X >= 0) {
-                for (i = 0; i <= X; ++i) buf[m++] = (i < nd) ? d[i] : '0';
+                /* d[0 .. X] (the stripped zeros are still '0' in d), then
+                 * the fraction d[X + 1 .. nd - 1]: fixed copies of eight */
+                memcpy(buf + m, d, 8);
+                m += X + 1;
                 if (nd > X + 1) {
                     buf[m++] = '.';
-                    for (i = X + 1; i < nd; ++i) buf[m++] = d[i];
+                    memcpy(buf + m, d + X + 1, 8);
+                    m += nd - X - 1;
                 }
             } else {
                 buf[m++] = '0';
                 buf[m++] = '.';
                 for (i = 0; i < -X - 1; ++i) buf[m++] = '0';
-                for (i = 0; i < nd; ++i) buf[m++] = d[i];
+                memcpy(buf + m, d, 8);
+                m += nd;
             }
             n = m;
         }

@@ -24,11 +24,14 @@ SCN
 mk 2000000 "$D/big.log"
 mk 1000000 "$D/half.log"
 L=$(wc -l < "$D/big.log")
+sync # the logs just written: no page flushing during the timed runs
 rss() { /usr/bin/time -f "%M" "$@" 2>&1 >/dev/null | tail -1; }
-# best of three runs each (the machine is shared: the least time is the
-# least disturbed one, for both programs alike)
+# best of RUNS runs each (the machine is shared: the least time is the
+# least disturbed one, for both programs alike; a towreplay run is short,
+# so a single disturbance moves it by a third: five runs each)
+RUNS=${RUNS:-5}
 best=
-for i in 1 2 3; do
+for i in $(seq "$RUNS"); do
     t0=$(date +%s.%N)
     "$B/bin/towreplay" --config examples/sortie.ini -o /dev/null "$D/big.log" 2> "$D/sum.txt"
     t1=$(date +%s.%N)
@@ -38,15 +41,15 @@ PY=/usr/bin/python3
 n=$($PY -c "
 import can, sys, time
 best = None
-for _ in range(3):
+for _ in range(int(sys.argv[2])):
     t = time.time(); n = sum(1 for _ in can.CanutilsLogReader(sys.argv[1])); d = time.time() - t
     best = d if best is None or d < best else best
-print(n, best)" "$D/big.log")
+print(n, best)" "$D/big.log" "$RUNS")
 r1=$(rss "$B/bin/towreplay" --config examples/sortie.ini -o /dev/null "$D/half.log")
 r2=$(rss "$B/bin/towreplay" --config examples/sortie.ini -o /dev/null "$D/big.log")
-awk -v L="$L" -v tr="$best" -v py="$n" -v r1="$r1" -v r2="$r2" 'BEGIN {
+awk -v L="$L" -v tr="$best" -v py="$n" -v r1="$r1" -v r2="$r2" -v runs="$RUNS" 'BEGIN {
     split(py, p, " "); tp = p[2];
-    printf "log: %d lines (towsim, inputs at 50 Hz); best of 3 runs each\n", L;
+    printf "log: %d lines (towsim, inputs at 50 Hz); best of %d runs each\n", L, runs;
     printf "  towreplay (parse, decode, advise at 10 Hz, write CSV): %.2f s, %.2f M lines/s\n", tr, L / tr / 1e6;
     printf "  python-can CanutilsLogReader (parse only):             %.2f s, %.2f M lines/s (%d messages)\n", tp, L / tp / 1e6, p[1];
     printf "  ratio: %.1fx\n", tp / tr;
