@@ -435,6 +435,12 @@ TOW_NOINLINE static float cubic_argmin(const float v[4], float *vmin)
  * four steps. Returns t, or -1 when the cubic does not fail in the cell.
  * *dip_above: the least value at a critical point above the root
  * (INFINITY when there is none), to see a dip the cubic hides. */
+/* crossing_direct's log margin: RHS over the stencil within this factor.
+ * Measured on 6,000 random bodies against the exact path: with 4, the (51)
+ * limit within 3.5e-4 for all of them; with 8, 22 off by up to 0.18 %;
+ * with 16, 96 off by up to 0.5 %; without the test, 11 %. The sortie
+ * mix's stencils stay within it (9,720 instructions either way). */
+#define TOW_LOG_SPAN 4.0f
 #define TOW_ROOT_STEPS 12    /* bound: a bisection each would leave 1 / 4096 of the piece */
 #define TOW_ROOT_TOL 1.0e-4f /* of a cell; Newton leaves about its square */
 
@@ -551,24 +557,34 @@ TOW_NOINLINE static float crossing_direct(scan_t *sc, int32_t j, bool ex, int32_
 {
     static const float off[TOW_BLK] = {-0.006f, -0.002f, 0.002f, 0.006f};
     cubic_t p;
-    float dip, r = NAN, t;
+    float dip = INFINITY, r = NAN, t;
+    bool span_ok = true;
     if (ex) {
         cubic_of(&sc->wd5n[i - 1], &p);
     } else {
         /* the log margin -ln(1 - f) = ln(mu m_w / (need RHS)) interpolates as
-         * well as the table (ln B is tabulated); RHS <= 0 reads 8 */
-        float m[TOW_BLK];
+         * well as the table (ln B is tabulated), but only while RHS stays
+         * well away from zero over the stencil: RHS = B (1 + w t / (2 - t))
+         * passes zero for low-drag bodies (large w, t < 0), and within a cell
+         * of that the logarithm is steep and the cubic through it lands far
+         * from the crossing (measured: 11 % off). There, and for RHS <= 0
+         * or NaN (the span test fails), crossing() samples the margin
+         * itself (t = -1: no root taken here). */
+        float m[TOW_BLK], lo = INFINITY, hi = 0.0f;
         int32_t k;
-        for (k = 0; k < TOW_BLK; ++k) m[k] = 1.0f - sc->wf51[i - 1 + k];
-        tow_log_lanes(m, 1);
         for (k = 0; k < TOW_BLK; ++k) {
-            const float f = sc->wf51[i - 1 + k];
-            m[k] = (f < 1.0f) ? -m[k] : 8.0f; /* NaN f: -NaN */
-            m[k] = (m[k] < 8.0f) ? m[k] : 8.0f;
+            m[k] = 1.0f - sc->wf51[i - 1 + k]; /* need RHS / mu m_w */
+            lo = (m[k] < lo) ? m[k] : lo;
+            hi = (m[k] > hi) ? m[k] : hi;
         }
-        cubic_of(m, &p);
+        span_ok = (lo > 0.0f) && (hi <= TOW_LOG_SPAN * lo);
+        if (span_ok) {
+            tow_log_lanes(m, 1);
+            for (k = 0; k < TOW_BLK; ++k) m[k] = -m[k];
+            cubic_of(m, &p);
+        }
     }
-    t = cubic_top_root(&p, &dip);
+    t = span_ok ? cubic_top_root(&p, &dip) : -1.0f;
     if (ex && t > 0.0f) {
         cubic_t p3;
         float v3;

@@ -44,7 +44,7 @@
  * 21 or lower to the top never holds, four cells from 17 to 21 at 31 %;
  * a chain on down to column 10 in steps of two cells holds mostly to 14
  * but costs more than the blocks it saves (10,369 instead of 10,024
- * instructions an update, measured). */
+ * instructions an update, measured before the last changes). */
 /* The exact lower limit is the stable end of its bracket times (1 + guard):
  * the guard covers the table's interpolation error (coefficients within
  * 5e-5, measured) so the limit never falls below the true one. */

@@ -161,7 +161,7 @@ static void test_limits_random_bodies(void **state)
     const char *en = getenv("TOW_RANDOM_BODIES"), *es = getenv("TOW_RANDOM_SEED");
     const int cases = en ? atoi(en) : 1200;
     unsigned seed = es ? (unsigned)strtoul(es, NULL, 10) : 20261213u;
-    int n = 0, finite = 0, multi = 0, finite51 = 0, finite51w = 0, off51w = 0;
+    int n = 0, finite = 0, multi = 0, finite51 = 0, finite51w = 0;
     double worst = 0.0, worst51 = 0.0, worst51w = 0.0;
     for (int i = 0; i < TOW_TBL_NP; ++i)
         for (int q = TOW_Q_A1; q <= TOW_Q_B; ++q)
@@ -179,25 +179,22 @@ static void test_limits_random_bodies(void **state)
         assert_int_equal(tow_long_limits((float)phi, &fb, 0.0f, &L), TOW_OK);
         tx_long_limits(phi, &xb, 0.0, 3000, &s51, &sex);
         ++n;
-        /* (51) too. Within 1e-3 of the exact path for w = (z_w - k_D) / k_D
-         * below 25 (the paper's body has 9). Above, where RHS(51) = B (1 + w
-         * t / (2 - t)) nearly cancels (phi > 30 deg, t < 0), the table's
-         * absolute error in t, times w, moves the limit by up to 11 %
-         * (measured, both ways; README, known gaps): counted and reported,
-         * not asserted. */
+        /* (51) too: within 1e-3 of the exact path, reported apart for low-drag
+         * bodies (w = (z_w - k_D) / k_D of 25 and more), where RHS(51) = B (1
+         * + w t / (2 - t)) passes zero near the crossing and crossing_direct
+         * must leave the log margin to crossing() (TOW_LOG_SPAN) */
         if (isfinite(s51)) {
             const double e51 = fabs(L.sigma51 - s51) / s51, w = (xb.z_w - xb.k_d) / xb.k_d;
+            if (!(e51 <= 1e-3)) {
+                print_error("case %d: (51) limit %.6g vs the exact path's %.6g (k_D %.4g z_w %.4g m_q %.4g mu %.4g phi %.4g deg)\n",
+                            c, (double)L.sigma51, s51, xb.k_d, xb.z_w, xb.m_q, xb.mu_mw, phi / DEG);
+                fail();
+            }
             if (w < 25.0) {
-                if (!(e51 <= 1e-3)) {
-                    print_error("case %d: (51) limit %.6g vs the exact path's %.6g (k_D %.4g z_w %.4g m_q %.4g mu %.4g phi %.4g deg)\n",
-                                c, (double)L.sigma51, s51, xb.k_d, xb.z_w, xb.m_q, xb.mu_mw, phi / DEG);
-                    fail();
-                }
                 worst51 = fmax(worst51, e51);
                 ++finite51;
             } else {
                 worst51w = fmax(worst51w, e51);
-                off51w += (e51 > 1e-3) ? 1 : 0;
                 ++finite51w;
             }
         } else {
@@ -221,9 +218,8 @@ static void test_limits_random_bodies(void **state)
     printf("random bodies: %d cases, %d with an exact limit in the table (%d with mu m_w < 50 or the exact limit "
            "far above (51)), advised at most %.3g above\n",
            n, finite, multi, worst);
-    printf("random bodies: (51) limit within %.3g in %d cases with w < 25; w >= 25: %d cases, %d off by more "
-           "than 1e-3, at most %.3g\n",
-           worst51, finite51, finite51w, off51w, worst51w);
+    printf("random bodies: (51) limit within %.3g in %d cases with w < 25, within %.3g in %d with w >= 25\n",
+           worst51, finite51, worst51w, finite51w);
     assert_true(finite > cases / 2 && multi > cases / 6);
     CHECK_NEAR(worst, 0.0, 3e-3, "exact lower limit above the exact path");
 }
