@@ -546,8 +546,9 @@ TOW_NOINLINE static float crossing(scan_t *sc, int32_t j, bool ex, float xmin, b
 /* The crossing in cell [j, j + 1] where column j fails, j + 1 holds and
  * the measures do not dip (i: column j's index in the window), straight
  * from the cubic through the four columns' measures. (51): its log margin
- * ln(mu m_w / (need RHS)) interpolates as well as the table, so that
- * cubic's highest root is the answer. The sextic: the root of d5n's cubic
+ * ln(mu m_w / (need RHS)) interpolates as well as the table where RHS
+ * spans at most TOW_LOG_SPAN over the four columns, and that cubic's
+ * highest root is the answer. The sextic: the root of d5n's cubic
  * is only an estimate (measured error 1.2e-4 over a slope near 0.03 per
  * cell: 0.004 cell), so four accurate samples around it must bracket the
  * crossing, and the answer is the bracket's stable end with the guard. NaN when the cubic
