@@ -427,6 +427,9 @@ TOW_NOINLINE static float cubic_argmin(const float v[4], float *vmin)
     return 1.0f + cubic_min(&p, 0.0f, vmin);
 }
 
+#define TOW_ROOT_STEPS 12    /* bound: a bisection each would leave 1 / 4096 of the piece */
+#define TOW_ROOT_TOL 1.0e-4f /* of a cell; Newton leaves about its square */
+
 /* The highest root in (0, 1) of the cubic when p(1) >= 0: the pieces
  * between critical points are monotone, so from the top the first piece
  * that starts below zero holds it. On that piece, Newton from the chord
@@ -435,15 +438,6 @@ TOW_NOINLINE static float cubic_argmin(const float v[4], float *vmin)
  * four steps. Returns t, or -1 when the cubic does not fail in the cell.
  * *dip_above: the least value at a critical point above the root
  * (INFINITY when there is none), to see a dip the cubic hides. */
-/* crossing_direct's log margin: RHS over the stencil within this factor.
- * Measured on 6,000 random bodies against the exact path: with 4, the (51)
- * limit within 3.5e-4 for all of them; with 8, 22 off by up to 0.18 %;
- * with 16, 96 off by up to 0.5 %; without the test, 11 %. The sortie
- * mix's stencils stay within it (9,720 instructions either way). */
-#define TOW_LOG_SPAN 4.0f
-#define TOW_ROOT_STEPS 12    /* bound: a bisection each would leave 1 / 4096 of the piece */
-#define TOW_ROOT_TOL 1.0e-4f /* of a cell; Newton leaves about its square */
-
 static float cubic_top_root(const cubic_t *p, float *dip_above)
 {
     float b[4], r = -1.0f;
@@ -542,6 +536,13 @@ TOW_NOINLINE static float crossing(scan_t *sc, int32_t j, bool ex, float xmin, b
     }
     return r;
 }
+
+/* crossing_direct's log margin: RHS over the stencil within this factor.
+ * Measured on 6,000 random bodies against the exact path: with 4, the (51)
+ * limit within 3.5e-4 for all of them; with 8, 22 off by up to 0.18 %;
+ * with 16, 96 off by up to 0.5 %; without the test, 11 %. The sortie
+ * mix's stencils stay within it (9,720 instructions either way). */
+#define TOW_LOG_SPAN 4.0f
 
 /* The crossing in cell [j, j + 1] where column j fails, j + 1 holds and
  * the measures do not dip (i: column j's index in the window), straight
@@ -820,7 +821,7 @@ tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin
             cubic_lower_bounds(sc.wd3n, lb3);
             cubic_lower_bounds(sc.wd5n, lb5);
             /* most cells need nothing: both ends hold and no dip (one
-             * packed test for the block's four cells; NaN fails) */
+             * pass over the block's four cells first; NaN fails) */
             for (k = 0; k < TOW_BLK; ++k) {
                 any |= look(sc.wf51[k + 1], false, lb51[k], lb51[k]) |
                        look(sc.wd5n[k + 1], true, lb3[k], lb5[k]);

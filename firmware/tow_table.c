@@ -48,6 +48,12 @@ static void set_nan(tow_wire_t *w)
     w->a1 = w->b2 = w->ab = w->P = w->A = w->B = w->p = w->q = w->beta = NAN;
 }
 
+/* phi's position in the table's rows (row i at i TOW_TBL_PHI_STEP_DEG) */
+static float phi_pos(float phi_rad)
+{
+    return phi_rad * (180.0f / TOW_PI_F) * (1.0f / TOW_TBL_PHI_STEP_DEG);
+}
+
 tow_status_t tow_table_phi_weights(float phi_rad, tow_phi_w_t *out)
 {
     tow_status_t st = TOW_OK;
@@ -57,7 +63,7 @@ tow_status_t tow_table_phi_weights(float phi_rad, tow_phi_w_t *out)
     } else if (deg < 0.0f || deg > TOW_TBL_PHI_MAX_DEG) {
         st = TOW_ERR_PHI;
     } else {
-        out->row0 = stencil(deg * (1.0f / TOW_TBL_PHI_STEP_DEG), TOW_TBL_NP, out->w);
+        out->row0 = stencil(phi_pos(phi_rad), TOW_TBL_NP, out->w);
     }
     return st;
 }
@@ -244,7 +250,7 @@ tow_status_t tow_table_lookup_bt(float phi_rad, float sigma, float *b_out, float
                                  float grad[4])
 {
     tow_status_t st = TOW_ERR_ARG;
-    tow_phi_w_t pw;
+    tow_phi_w_t pw = {0, {0.0f, 0.0f, 0.0f, 0.0f}}; /* locate fills it (cppcheck cannot see that) */
     float wu[4], xu = 0.0f;
     int32_t col0 = 0;
     if (b_out != NULL && t_out != NULL) {
@@ -263,15 +269,14 @@ tow_status_t tow_table_lookup_bt(float phi_rad, float sigma, float *b_out, float
             /* the same cubics' slopes: along sigma from the columns already
              * interpolated in phi, along phi from the slope weights */
             tow_phi_w_t dpw;
-            float du[4], xp;
+            float du[4];
             const float kp = (180.0f / TOW_PI_F) * (1.0f / TOW_TBL_PHI_STEP_DEG);
             const float ku = 1.0f / TOW_TBL_DU;
             lagrange4_slope(xu, du);
             grad[1] = dot4(vb, du) * ku;
             grad[3] = dot4(vt, du) * ku;
-            dpw.row0 = stencil_at(phi_rad * (180.0f / TOW_PI_F) * (1.0f / TOW_TBL_PHI_STEP_DEG),
-                                  TOW_TBL_NP, &xp); /* as tow_table_phi_weights */
-            lagrange4_slope(xp, dpw.w);
+            dpw.row0 = pw.row0; /* the same phi stencil, its slope weights */
+            lagrange4_slope(phi_pos(phi_rad) - (float)pw.row0, dpw.w);
             block_at_q(&dpw, col0, TOW_Q_B, vb);
             block_at_q(&dpw, col0, TOW_Q_T, vt);
             grad[0] = dot4(vb, wu) * kp;
