@@ -23,7 +23,7 @@ FW_LIB  := $(BUILD)/libtowfw.a
 EXACT_SRC := host_sim/tx_exact.c host_sim/tx_advise.c
 EXACT_OBJ := $(EXACT_SRC:%.c=$(BUILD)/%.o)
 
-TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt
+TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt test_candump
 TEST_BINS  := $(TEST_NAMES:%=$(BUILD)/tests/%)
 
 HOST_LIB_SRC := host_sim/tow_log.c hal/linux/tow_ini.c
@@ -88,6 +88,10 @@ $(BUILD)/tests/%: tests/%.c $(EXACT_OBJ) $(FW_LIB)
 $(BUILD)/tests/test_logfmt: tests/test_logfmt.c $(BUILD)/host_sim/tow_log.o $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(INC) $^ -lcmocka -lm -o $@
+
+$(BUILD)/tests/test_candump: tests/test_candump.c tests/ref_candump.c $(BUILD)/host_sim/tow_log.o $(FW_LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_HOST) $(INC) -Itests $^ -lcmocka -lm -o $@
 
 $(BUILD)/tests/test_frames: tests/test_frames.c hal/fake/hal_fake.c hal/tow_loop.c $(FW_LIB)
 	@mkdir -p $(dir $@)
@@ -160,7 +164,7 @@ FUZZ_SECONDS ?= 600
 FUZZ_NAMES := frames candump csv ini
 FUZZ_BINS := $(FUZZ_NAMES:%=$(BUILD)/fuzz/fuzz_%)
 FUZZ_CFLAGS := -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(INC) -Ihal/linux -Itests
-FUZZ_SRC := $(FW_SRC) host_sim/tow_log.c hal/linux/tow_ini.c
+FUZZ_SRC := $(FW_SRC) host_sim/tow_log.c hal/linux/tow_ini.c tests/ref_candump.c
 
 $(BUILD)/fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_SRC) firmware/*.h
 	@mkdir -p $(dir $@)

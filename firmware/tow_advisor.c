@@ -77,6 +77,8 @@ tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *
         a->len_ref_t_ms = a->len_jump_t_ms = 0u;
         a->len_jump_seen = false;
         a->rate_on_t_ms = 0u;
+        a->vmin_due = false;
+        a->vmin_sigma_req = NAN;
     }
     if (err != NULL) *err = e;
     return st;
@@ -392,18 +394,42 @@ static void evaluate(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
 
     present_checks(a, ch, o);
 
-    /* V_min concerns stability only: (51) and the exact limit (or the table's floor) */
+    /* V_min concerns stability only: (51) and the exact limit (or the table's
+     * floor); tow_adv_complete computes it */
     sigma_req = max_lim(max_lim(TOW_TBL_SIGMA_LO, L.sigma51), L.sigma_exact);
-    o->v_min_mps = v_min(a, ch, sigma_req);
-    if (!tow_finite(o->v_min_mps)) o->flags |= TOW_F_VMIN_NONE;
+    a->vmin_sigma_req = sigma_req;
+    a->vmin_due = true;
+}
+
+tow_status_t tow_adv_complete(tow_adv_t *a, tow_advisory_t *out)
+{
+    tow_status_t st = TOW_OK;
+    if (a == NULL || out == NULL) {
+        st = TOW_ERR_ARG;
+    } else if (a->vmin_due) {
+        a->vmin_due = false;
+        out->v_min_mps = v_min(a, &a->ch, a->vmin_sigma_req);
+        if (!tow_finite(out->v_min_mps)) out->flags |= TOW_F_VMIN_NONE;
+    } else {
+        /* nothing owed */
+    }
+    return st;
 }
 
 tow_status_t tow_adv_update(tow_adv_t *a, uint32_t now_ms, tow_advisory_t *out)
+{
+    tow_status_t st = tow_adv_update_partial(a, now_ms, out);
+    if (st == TOW_OK) st = tow_adv_complete(a, out);
+    return st;
+}
+
+tow_status_t tow_adv_update_partial(tow_adv_t *a, uint32_t now_ms, tow_advisory_t *out)
 {
     tow_status_t st = TOW_OK;
     if (a == NULL || out == NULL) {
         st = TOW_ERR_ARG;
     } else {
+        a->vmin_due = false;
         const tow_config_t *cfg = &a->cfg;
         const uint32_t blocking = TOW_F_STALE_TAS | TOW_F_STALE_CABLE | TOW_F_LENGTH_JUMP |
                                   TOW_F_LENGTH_FROZEN;

@@ -82,6 +82,9 @@ typedef struct {
     uint32_t rate_on_t_ms;  /* since when the payout rate has been >= the frozen threshold */
     /* scratch of one update (here, not on the stack: the stack budget is 1 KiB) */
     tow_chain_t ch;
+    /* V_min owed by the latest tow_adv_update_partial (see there) */
+    bool vmin_due;
+    float vmin_sigma_req;
 } tow_adv_t;
 
 /* One evaluation. Lengths m, speeds m/s, periods s; NaN where a value does
@@ -119,6 +122,21 @@ tow_status_t tow_adv_set_input(tow_adv_t *a, tow_input_t which, float value, uin
  * missing); returns TOW_OK, or TOW_ERR_ARG for NULL. Bounded time: one
  * table scan (tow_long_limits) plus a fixed number of lookups. */
 tow_status_t tow_adv_update(tow_adv_t *a, uint32_t now_ms, tow_advisory_t *out);
+
+/* tow_adv_update_partial / tow_adv_complete
+ * tow_adv_update in two steps, for a caller that may need only the command:
+ * the partial update fills *out and updates the command state exactly as
+ * tow_adv_update does, except that out->v_min_mps stays NaN and
+ * TOW_F_VMIN_NONE unset; tow_adv_complete(a, out) then adds them to that
+ * record, and the pair gives tow_adv_update's record bit for bit. V_min is
+ * about a sixth of an update; the daemon's evaluations between scheduled
+ * sets are sent only when the command changed (tow_app.h). Call complete
+ * before the next update of a (inputs may change in between: V_min uses
+ * only the state the partial update computed). complete with nothing owed
+ * (after a full update, an update that stopped before the limits, or a
+ * second time) changes nothing. Both: TOW_ERR_ARG for NULL, else TOW_OK. */
+tow_status_t tow_adv_update_partial(tow_adv_t *a, uint32_t now_ms, tow_advisory_t *out);
+tow_status_t tow_adv_complete(tow_adv_t *a, tow_advisory_t *out);
 
 /* Name of a command ("PAY_OUT", ...); "INVALID" for unknown values. */
 const char *tow_cmd_name(tow_cmd_t c);

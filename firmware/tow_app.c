@@ -17,23 +17,24 @@ tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_
         app->started = app->input_pending = false;
         app->last_sent_cmd = TOW_CMD_INVALID;
         app->sets_sent = app->sets_on_change = 0u;
-        (void)tow_adv_update(&app->adv, 0u, &app->last); /* an INVALID record, all NaN */
+        /* an INVALID record, all NaN (the two steps: as in tow_app_tick) */
+        (void)tow_adv_update_partial(&app->adv, 0u, &app->last);
+        (void)tow_adv_complete(&app->adv, &app->last);
     }
     return st;
 }
 
-tow_rx_t tow_app_rx(tow_app_t *app, const tow_can_frame_t *f, uint32_t now_ms)
+tow_rx_t tow_app_rx_decoded(tow_app_t *app, const tow_rx_dec_t *d, uint32_t now_ms)
 {
     tow_rx_t r = TOW_RX_UNKNOWN_ID;
-    if (app != NULL) {
-        tow_input_t which = TOW_IN_TAS;
-        const bool ours = (f != NULL) && tow_frame_input(f->id, &which);
-        const tow_in_slot_t *slot = &app->adv.in[ours ? which : TOW_IN_TAS];
+    if (app != NULL && d != NULL) {
+        const bool ours = d->r != TOW_RX_UNKNOWN_ID && (unsigned)d->which < (unsigned)TOW_IN_COUNT;
+        const tow_in_slot_t *slot = &app->adv.in[ours ? d->which : TOW_IN_TAS];
         const float before = slot->value;
         /* stale (or never seen) before this frame: fresh again is a change too */
         const bool was_stale =
             !slot->seen || (uint32_t)(now_ms - slot->t_ms) > (uint32_t)app->adv.cfg.stale_ms;
-        r = tow_rx_frame(&app->rx, &app->adv, f, now_ms);
+        r = tow_rx_apply(&app->rx, &app->adv, d, now_ms);
         /* only a new value, an input fresh again, or a refused frame (which
          * sets a flag) can change the command between scheduled sets; the
          * same value again cannot */
@@ -42,6 +43,13 @@ tow_rx_t tow_app_rx(tow_app_t *app, const tow_can_frame_t *f, uint32_t now_ms)
         }
     }
     return r;
+}
+
+tow_rx_t tow_app_rx(tow_app_t *app, const tow_can_frame_t *f, uint32_t now_ms)
+{
+    tow_rx_dec_t d;
+    (void)tow_rx_decode(f, &d);
+    return tow_app_rx_decoded(app, &d, now_ms);
 }
 
 static int32_t send(tow_app_t *app, tow_can_frame_t out[TOW_OUT_FRAMES])
@@ -62,17 +70,21 @@ int32_t tow_app_tick(tow_app_t *app, uint32_t now_ms, tow_can_frame_t out[TOW_OU
             app->next_due_ms = now_ms;
         }
         if ((int32_t)(now_ms - app->next_due_ms) >= 0) {
-            (void)tow_adv_update(&app->adv, now_ms, &app->last);
+            /* tow_adv_update's two steps called from here: one frame less on the stack */
+            (void)tow_adv_update_partial(&app->adv, now_ms, &app->last);
+            (void)tow_adv_complete(&app->adv, &app->last);
             app->last_eval_ms = now_ms;
             app->input_pending = false;
             app->next_due_ms += app->period_ms;
             if ((int32_t)(now_ms - app->next_due_ms) >= 0) app->next_due_ms = now_ms + app->period_ms;
             n = send(app, out);
         } else if (app->input_pending && (uint32_t)(now_ms - app->last_eval_ms) >= TOW_APP_MIN_GAP_MS) {
-            (void)tow_adv_update(&app->adv, now_ms, &app->last);
+            /* for the command; V_min only if the set goes out */
+            (void)tow_adv_update_partial(&app->adv, now_ms, &app->last);
             app->last_eval_ms = now_ms;
             app->input_pending = false;
             if (app->last.command != app->last_sent_cmd) {
+                (void)tow_adv_complete(&app->adv, &app->last);
                 n = send(app, out);
                 app->sets_on_change++;
             }

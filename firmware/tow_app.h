@@ -33,7 +33,8 @@ typedef struct {
     tow_cmd_t last_sent_cmd;
     uint32_t sets_sent;    /* sets on schedule + on command change */
     uint32_t sets_on_change;
-    tow_advisory_t last;   /* the latest evaluation */
+    tow_advisory_t last;   /* the latest evaluation (one that sent no set has
+                              no V_min: v_min_mps NaN, see tow_adv_update_partial) */
 } tow_app_t;
 
 /* tow_app_init: as tow_adv_init (TOW_ERR_CONFIG with *err on a bad config;
@@ -41,8 +42,14 @@ typedef struct {
 tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_id,
                           tow_cfg_err_t *err);
 
-/* tow_app_rx: one received frame at now_ms; see tow_rx_frame for results. */
+/* tow_app_rx: one received frame at now_ms; see tow_rx_frame for results.
+ * The same as tow_rx_decode then tow_app_rx_decoded. */
 tow_rx_t tow_app_rx(tow_app_t *app, const tow_can_frame_t *f, uint32_t now_ms);
+
+/* tow_app_rx_decoded: one frame decoded by tow_rx_decode (on any thread:
+ * decoding needs no state), at now_ms; results as tow_rx_apply. NULL app or
+ * d: TOW_RX_UNKNOWN_ID, nothing changed. */
+tow_rx_t tow_app_rx_decoded(tow_app_t *app, const tow_rx_dec_t *d, uint32_t now_ms);
 
 /* tow_app_tick
  * Call after every received frame and whenever the time to the next set

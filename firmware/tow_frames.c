@@ -60,36 +60,65 @@ uint32_t tow_decode_ulong(const tow_can_frame_t *f)
     return be32(&f->data[4]);
 }
 
-tow_rx_t tow_rx_frame(tow_rx_state_t *rx, tow_adv_t *a, const tow_can_frame_t *f, uint32_t t_ms)
+tow_rx_t tow_rx_decode(const tow_can_frame_t *f, tow_rx_dec_t *d)
 {
-    tow_rx_t r = TOW_RX_OK;
-    tow_input_t which = TOW_IN_TAS;
-    if (rx == NULL || a == NULL || f == NULL || !tow_frame_input(f->id, &which)) {
-        r = TOW_RX_UNKNOWN_ID;
-    } else if (f->dlc != 8u) {
-        r = TOW_RX_BAD_DLC;
-    } else if (f->data[1] != TOW_CA_FLOAT) {
-        r = TOW_RX_BAD_TYPE;
-    } else if (f->data[2] != 0u) {
-        r = TOW_RX_BAD_SERVICE;
-    } else if (rx->seen[which] && f->data[3] == rx->last_code[which]) {
-        r = TOW_RX_REPEAT;
-    } else {
-        const float v = tow_decode_float(f);
-        if (rx->seen[which] && f->data[3] != (uint8_t)(rx->last_code[which] + 1u)) {
-            rx->gaps += (uint32_t)(uint8_t)(f->data[3] - rx->last_code[which] - 1u);
+    tow_rx_t r = TOW_RX_UNKNOWN_ID;
+    if (d != NULL) {
+        d->which = TOW_IN_TAS;
+        d->code = 0u;
+        d->value = 0.0f;
+        if (f == NULL || !tow_frame_input(f->id, &d->which)) {
+            r = TOW_RX_UNKNOWN_ID;
+        } else if (f->dlc != 8u) {
+            r = TOW_RX_BAD_DLC;
+        } else if (f->data[1] != TOW_CA_FLOAT) {
+            r = TOW_RX_BAD_TYPE;
+        } else if (f->data[2] != 0u) {
+            r = TOW_RX_BAD_SERVICE;
+        } else {
+            r = TOW_RX_OK;
+            d->code = f->data[3];
+            d->value = tow_decode_float(f);
         }
-        rx->seen[which] = true;
-        rx->last_code[which] = f->data[3];
-        if (!tow_finite(v)) {
-            r = TOW_RX_NOT_FINITE;
-            (void)tow_adv_set_input(a, which, v, t_ms); /* the advisor counts and flags it */
-        } else if (tow_adv_set_input(a, which, v, t_ms) != TOW_OK) {
-            r = TOW_RX_RANGE;
+        d->r = r;
+    }
+    return r;
+}
+
+tow_rx_t tow_rx_apply(tow_rx_state_t *rx, tow_adv_t *a, const tow_rx_dec_t *d, uint32_t t_ms)
+{
+    tow_rx_t r = TOW_RX_UNKNOWN_ID;
+    if (rx != NULL && a != NULL && d != NULL && (unsigned)d->r < (unsigned)TOW_RX_COUNT &&
+        (unsigned)d->which < (unsigned)TOW_IN_COUNT) {
+        const tow_input_t which = d->which;
+        r = d->r;
+        if (r != TOW_RX_OK) {
+            /* refused by its own bytes */
+        } else if (rx->seen[which] && d->code == rx->last_code[which]) {
+            r = TOW_RX_REPEAT;
+        } else {
+            if (rx->seen[which] && d->code != (uint8_t)(rx->last_code[which] + 1u)) {
+                rx->gaps += (uint32_t)(uint8_t)(d->code - rx->last_code[which] - 1u);
+            }
+            rx->seen[which] = true;
+            rx->last_code[which] = d->code;
+            if (!tow_finite(d->value)) {
+                r = TOW_RX_NOT_FINITE;
+                (void)tow_adv_set_input(a, which, d->value, t_ms); /* the advisor counts and flags it */
+            } else if (tow_adv_set_input(a, which, d->value, t_ms) != TOW_OK) {
+                r = TOW_RX_RANGE;
+            }
         }
     }
     if (rx != NULL) rx->count[r]++;
     return r;
+}
+
+tow_rx_t tow_rx_frame(tow_rx_state_t *rx, tow_adv_t *a, const tow_can_frame_t *f, uint32_t t_ms)
+{
+    tow_rx_dec_t d;
+    (void)tow_rx_decode(f, &d);
+    return tow_rx_apply(rx, a, &d, t_ms);
 }
 
 void tow_encode_float(tow_can_frame_t *f, uint32_t id, uint8_t node, uint8_t code, float v)

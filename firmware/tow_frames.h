@@ -66,10 +66,34 @@ void tow_rx_init(tow_rx_state_t *rx);
 /* tow_frame_input: input id -> advisor input; returns false for other ids. */
 bool tow_frame_input(uint32_t id, tow_input_t *which);
 
-/* tow_rx_frame
- * Decodes f and, if it is a good input frame, hands the value to a at t_ms.
- * A gap in the message code (lost frames) is counted in rx->gaps and the
- * frame is used. Every result is counted in rx->count. O(1). */
+/* A frame as far as it can be judged alone (no sequence state, no advisor):
+ * tow_rx_frame is tow_rx_decode then tow_rx_apply. The replay decodes on
+ * its reader thread and applies on the advisor's; the daemon does both in
+ * one call. */
+typedef struct {
+    tow_rx_t r;        /* TOW_RX_OK (which, code, value set), TOW_RX_UNKNOWN_ID,
+                          TOW_RX_BAD_DLC, TOW_RX_BAD_TYPE or TOW_RX_BAD_SERVICE
+                          (which set for the last three) */
+    tow_input_t which; /* the input the id carries */
+    uint8_t code;      /* message code, byte 3 */
+    float value;       /* bytes 4..7; may be NaN or Inf (tow_rx_apply judges) */
+} tow_rx_dec_t;
+
+/* tow_rx_decode: f into *d. f == NULL gives TOW_RX_UNKNOWN_ID; d must not
+ * be NULL (then nothing is written). Pure, O(1). Returns d->r. */
+tow_rx_t tow_rx_decode(const tow_can_frame_t *f, tow_rx_dec_t *d);
+
+/* tow_rx_apply
+ * A decoded frame's result against the sequence state: a good input frame's
+ * value goes to a at t_ms (TOW_RX_OK, or TOW_RX_NOT_FINITE / TOW_RX_RANGE
+ * when the advisor refuses it); a repeated message code is TOW_RX_REPEAT; a
+ * gap in the code (lost frames) is counted in rx->gaps and the frame is
+ * used. d->r other than TOW_RX_OK is passed through. Every result is
+ * counted in rx->count. NULL rx, a or d: TOW_RX_UNKNOWN_ID, nothing changed
+ * (rx counts it if it is not NULL). O(1). */
+tow_rx_t tow_rx_apply(tow_rx_state_t *rx, tow_adv_t *a, const tow_rx_dec_t *d, uint32_t t_ms);
+
+/* tow_rx_frame: tow_rx_decode then tow_rx_apply (f == NULL: TOW_RX_UNKNOWN_ID). */
 tow_rx_t tow_rx_frame(tow_rx_state_t *rx, tow_adv_t *a, const tow_can_frame_t *f, uint32_t t_ms);
 
 /* tow_encode_float / tow_encode_ulong: one frame of the layout above. */

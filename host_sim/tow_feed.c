@@ -21,7 +21,6 @@ static bool fill(tow_feed_t *fd, tow_feed_batch_t *b)
             break;
         }
         r->lineno = ++fd->lineno;
-        r->offset = fd->rd.offset;
         r->too_long = too_long;
         r->len = (uint32_t)len;
         r->parsed = !too_long && line[0] == '(';
@@ -32,7 +31,9 @@ static bool fill(tow_feed_t *fd, tow_feed_batch_t *b)
             used += (uint32_t)len + 1u;
         } else {
             char why[200];
-            r->kind = tow_log_parse_candump(line, &r->t_us, &r->f, why, sizeof why);
+            tow_can_frame_t f;
+            r->kind = (int8_t)tow_log_parse_candump(line, &r->t_us, &f, why, sizeof why);
+            if (r->kind == TOW_CD_FRAME) (void)tow_rx_decode(&f, &r->dec);
             if (r->kind == TOW_CD_BAD) {
                 const size_t wl = strlen(why);
                 r->why = used;
@@ -42,6 +43,7 @@ static bool fill(tow_feed_t *fd, tow_feed_batch_t *b)
         }
         ++b->n;
     }
+    b->offset = fd->rd.offset;
     return more;
 }
 
@@ -85,7 +87,7 @@ int tow_feed_start(tow_feed_t *fd, FILE *f)
     return (pthread_create(&fd->th, NULL, reader, fd) == 0) ? 0 : -1;
 }
 
-const tow_feed_rec_t *tow_feed_next(tow_feed_t *fd, const char **text)
+const tow_feed_rec_t *tow_feed_next_batch(tow_feed_t *fd, const char **text)
 {
     const tow_feed_rec_t *r = NULL;
     for (;;) {
@@ -117,6 +119,11 @@ const tow_feed_rec_t *tow_feed_next(tow_feed_t *fd, const char **text)
         }
     }
     return r;
+}
+
+long long tow_feed_offset(const tow_feed_t *fd)
+{
+    return fd->b[fd->tail].offset;
 }
 
 const char *tow_feed_reason(const tow_feed_t *fd, const tow_feed_rec_t *r)

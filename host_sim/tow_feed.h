@@ -21,15 +21,15 @@
 
 typedef struct {
     long lineno;
-    long long offset;  /* bytes of the log consumed after this line */
+    uint64_t t_us;
+    tow_rx_dec_t dec;  /* kind TOW_CD_FRAME: the frame, decoded (tow_rx_decode
+                          needs no state, so it runs here, on the reader) */
     uint32_t text;     /* the line (NUL-terminated) at batch text + text; a
                           parsed line reads "(" (its text is not kept) */
     uint32_t len;
     bool too_long;     /* longer than TOW_LINE_MAX (text empty) */
-    bool parsed;       /* a candump line (it starts with '('): kind, t_us, f, why */
-    tow_cd_t kind;
-    uint64_t t_us;
-    tow_can_frame_t f;
+    bool parsed;       /* a candump line (it starts with '('): kind, t_us, dec, why */
+    int8_t kind;       /* tow_cd_t */
     uint32_t why;      /* TOW_CD_BAD: the reason at batch text + why */
 } tow_feed_rec_t;
 
@@ -37,6 +37,7 @@ typedef struct {
     tow_feed_rec_t rec[TOW_FEED_RECS];
     char text[TOW_FEED_TEXT];
     int n;
+    long long offset; /* bytes of the log consumed after these */
     bool last; /* end of the log (or of reading) after these */
 } tow_feed_batch_t;
 
@@ -59,8 +60,24 @@ typedef struct {
 /* tow_feed_start: start reading f on a new thread. -1 when the thread
  * cannot be started (then nothing is running). */
 int tow_feed_start(tow_feed_t *fd, FILE *f);
-/* tow_feed_next: the next line's record and its text, or NULL at the end. */
-const tow_feed_rec_t *tow_feed_next(tow_feed_t *fd, const char **text);
+/* tow_feed_next: the next line's record and its text, or NULL at the end.
+ * Inline for the lines within a batch; the batch hand-over is the call. */
+const tow_feed_rec_t *tow_feed_next_batch(tow_feed_t *fd, const char **text);
+static inline const tow_feed_rec_t *tow_feed_next(tow_feed_t *fd, const char **text)
+{
+    const tow_feed_batch_t *b = &fd->b[fd->tail];
+    const tow_feed_rec_t *r;
+    if (fd->have && fd->pos < b->n) {
+        r = &b->rec[fd->pos++];
+        *text = b->text + r->text;
+    } else {
+        r = tow_feed_next_batch(fd, text);
+    }
+    return r;
+}
+/* tow_feed_offset: bytes of the log read up to the end of the batch being
+ * consumed (for a progress bar) */
+long long tow_feed_offset(const tow_feed_t *fd);
 /* tow_feed_reason: the text of a record's parse error (TOW_CD_BAD). */
 const char *tow_feed_reason(const tow_feed_t *fd, const tow_feed_rec_t *r);
 /* tow_feed_stop: stop reading (early or at the end) and join the thread. */

@@ -7,22 +7,38 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* C-locale classes without the locale lookup of <ctype.h> */
-static bool is_digit(int c)
+/* C-locale classes without the locale lookup of <ctype.h>, as one table:
+ * the candump parser looks at every character of millions of lines */
+enum { CC_HEX = 0x1F, CC_DIGIT = 0x20, CC_SPACE = 0x40, CC_NUL = 0x80 };
+#define HX(c, v) [c] = ((v) + 1)                /* hex digit: its value + 1 in the low bits */
+#define HD(c, v) [c] = (((v) + 1) | CC_DIGIT)   /* decimal digit, a hex digit too */
+static const uint8_t cclass[256] = {
+    [0] = CC_NUL, ['\t'] = CC_SPACE, ['\n'] = CC_SPACE, ['\v'] = CC_SPACE, ['\f'] = CC_SPACE,
+    ['\r'] = CC_SPACE, [' '] = CC_SPACE,
+    HD('0', 0), HD('1', 1), HD('2', 2), HD('3', 3),
+    HD('4', 4), HD('5', 5), HD('6', 6), HD('7', 7),
+    HD('8', 8), HD('9', 9),
+    HX('a', 10), HX('b', 11), HX('c', 12), HX('d', 13), HX('e', 14), HX('f', 15),
+    HX('A', 10), HX('B', 11), HX('C', 12), HX('D', 13), HX('E', 14), HX('F', 15),
+};
+#undef HX
+#undef HD
+static bool is_digit(char c)
 {
-    return c >= '0' && c <= '9';
+    return (cclass[(unsigned char)c] & CC_DIGIT) != 0u;
 }
-static bool is_space(int c)
+static bool is_space(char c)
 {
-    return c == ' ' || (c >= '\t' && c <= '\r');
+    return (cclass[(unsigned char)c] & CC_SPACE) != 0u;
 }
-
-static int hexval(int c)
+static bool is_space_or_nul(char c)
 {
-    if (c >= '0' && c <= '9') return c - '0';
-    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-    return -1;
+    return (cclass[(unsigned char)c] & (CC_SPACE | CC_NUL)) != 0u;
+}
+/* a hex digit's value + 1; 0 for any other character */
+static unsigned hex1(char c)
+{
+    return cclass[(unsigned char)c] & CC_HEX;
 }
 
 void tow_lines_init(tow_lines_t *r, FILE *f)
@@ -88,7 +104,7 @@ tow_cd_t tow_log_parse_candump(const char *line, uint64_t *t_us, tow_can_frame_t
                                size_t whylen)
 {
     const char *p = line;
-    char *end;
+    const char *end;
     if (*p != '(') {
         snprintf(why, whylen, "expected '(' and a time stamp at the start");
         return TOW_CD_BAD;
@@ -100,58 +116,65 @@ tow_cd_t tow_log_parse_candump(const char *line, uint64_t *t_us, tow_can_frame_t
     }
     unsigned long long sec = 0;
     bool over = false;
-    for (end = (char *)p; is_digit(*end); ++end) { /* strtoull's range: over on overflow */
-        const unsigned d = (unsigned)(*end - '0');
-        if (sec > (~0ULL - d) / 10u) over = true;
-        sec = sec * 10u + d;
+    for (end = p; is_digit(*end); ++end) sec = sec * 10u + (unsigned)(*end - '0');
+    if (end - p > 19) { /* 19 digits cannot overflow; more may: strtoull's range, again with the check */
+        sec = 0;
+        for (const char *q = p; q < end; ++q) {
+            const unsigned d = (unsigned)(*q - '0');
+            if (sec > (~0ULL - d) / 10u) over = true;
+            sec = sec * 10u + d;
+        }
     }
     if (over || *end != '.' || !is_digit(end[1])) {
         snprintf(why, whylen, "time stamp is not 'seconds.microseconds'");
         return TOW_CD_BAD;
     }
     p = end + 1;
-    unsigned long long usec = 0;
-    int nd = 0;
-    while (is_digit(*p) && nd < 6) usec = usec * 10 + (unsigned)(*p++ - '0'), ++nd;
-    if (nd != 6 || *p != ')' || sec > 4000000000ULL) {
+    /* exactly six digits (the && stops at the first non-digit, NUL included) */
+    if (!(is_digit(p[1]) && is_digit(p[2]) && is_digit(p[3]) && is_digit(p[4]) && is_digit(p[5])) ||
+        p[6] != ')' || sec > 4000000000ULL) {
         snprintf(why, whylen, "time stamp needs 6 digits of microseconds and ')'");
         return TOW_CD_BAD;
     }
-    *t_us = sec * 1000000ULL + usec;
-    ++p;
+    {
+        const unsigned long long usec =
+            (unsigned)(p[0] - '0') * 100000u + (unsigned)(p[1] - '0') * 10000u + (unsigned)(p[2] - '0') * 1000u +
+            (unsigned)(p[3] - '0') * 100u + (unsigned)(p[4] - '0') * 10u + (unsigned)(p[5] - '0');
+        *t_us = sec * 1000000ULL + usec;
+    }
+    p += 7;
     if (*p != ' ') {
         snprintf(why, whylen, "expected ' IFACE' after the time stamp");
         return TOW_CD_BAD;
     }
     while (*p == ' ') ++p;
     const char *ifs = p;
-    while (*p && !is_space(*p)) ++p;
+    while (!is_space_or_nul(*p)) ++p;
     if (p == ifs || p - ifs > 15) {
         snprintf(why, whylen, "missing or over-long interface name");
         return TOW_CD_BAD;
     }
     while (*p == ' ') ++p;
     const char *fr = p;
-    const char *hash = fr;
-    while (*hash != '\0' && *hash != '#') ++hash;
-    if (*hash == '\0') hash = NULL;
-    if (hash == NULL) {
-        snprintf(why, whylen, "frame has no '#'");
-        return TOW_CD_BAD;
-    }
-    int idlen = (int)(hash - fr);
-    if (idlen != 3 && idlen != 8) {
-        snprintf(why, whylen, "identifier must be 3 (11-bit) or 8 (29-bit) hex digits");
-        return TOW_CD_BAD;
-    }
+    /* the identifier's hex digits up to the first '#'; anything else there
+     * takes the slow path below, which finds the first '#' and says why */
     uint32_t id = 0;
-    for (int i = 0; i < idlen; ++i) {
-        int h = hexval(fr[i]);
-        if (h < 0) {
-            snprintf(why, whylen, "identifier is not hexadecimal");
+    const char *hash = fr;
+    while (hex1(*hash) != 0u) id = (id << 4) | (uint32_t)(hex1(*hash++) - 1u);
+    int idlen = (int)(hash - fr);
+    if (*hash != '#' || (idlen != 3 && idlen != 8)) {
+        while (*hash != '\0' && *hash != '#') ++hash;
+        if (*hash == '\0') {
+            snprintf(why, whylen, "frame has no '#'");
             return TOW_CD_BAD;
         }
-        id = (id << 4) | (uint32_t)h;
+        idlen = (int)(hash - fr);
+        if (idlen != 3 && idlen != 8) {
+            snprintf(why, whylen, "identifier must be 3 (11-bit) or 8 (29-bit) hex digits");
+        } else {
+            snprintf(why, whylen, "identifier is not hexadecimal");
+        }
+        return TOW_CD_BAD;
     }
     if (idlen == 3 && id > 0x7FFu) {
         snprintf(why, whylen, "11-bit identifier above 7FF");
@@ -163,7 +186,7 @@ tow_cd_t tow_log_parse_candump(const char *line, uint64_t *t_us, tow_can_frame_t
     if (*p == '#') {                     /* CAN FD: flags nibble then data */
         kind = TOW_CD_OTHER;
         ++p;
-        if (hexval(*p) < 0) {
+        if (hex1(*p) == 0u) {
             snprintf(why, whylen, "CAN FD frame without its flags digit");
             return TOW_CD_BAD;
         }
@@ -175,15 +198,25 @@ tow_cd_t tow_log_parse_candump(const char *line, uint64_t *t_us, tow_can_frame_t
         goto tail;
     }
     {
-        int n = 0, maxn = (kind == TOW_CD_FRAME) ? 8 : 64;
+        int n = 0;
+        const int maxn = (kind == TOW_CD_FRAME) ? 8 : 64;
         uint8_t data[64];
-        while (*p && !is_space(*p)) {
+        memset(data, 0, 8);
+        /* plain pairs first (what candump writes); the loop below takes any
+         * rest: dots, errors, FD lengths */
+        while (n < 8) {
+            const unsigned hi = hex1(p[0]), lo = (hi != 0u) ? hex1(p[1]) : 0u;
+            if (lo == 0u) break;
+            data[n++] = (uint8_t)((hi - 1u) << 4 | (lo - 1u));
+            p += 2;
+        }
+        while (!is_space_or_nul(*p)) {
             if (*p == '.') {
                 ++p;
                 continue;
             }
-            int hi = hexval(p[0]), lo = (hi >= 0) ? hexval(p[1]) : -1;
-            if (hi < 0 || lo < 0) {
+            const unsigned hi = hex1(p[0]), lo = (hi != 0u) ? hex1(p[1]) : 0u;
+            if (hi == 0u || lo == 0u) {
                 snprintf(why, whylen, "data is not pairs of hex digits");
                 return TOW_CD_BAD;
             }
@@ -191,20 +224,20 @@ tow_cd_t tow_log_parse_candump(const char *line, uint64_t *t_us, tow_can_frame_t
                 snprintf(why, whylen, "more than %d data bytes", maxn);
                 return TOW_CD_BAD;
             }
-            data[n++] = (uint8_t)(hi << 4 | lo);
+            data[n++] = (uint8_t)((hi - 1u) << 4 | (lo - 1u));
             p += 2;
         }
         if (kind == TOW_CD_FRAME) {
             f->id = id;
             f->dlc = (uint8_t)n;
-            for (int i = 0; i < 8; ++i) f->data[i] = (i < n) ? data[i] : 0u; /* no libc call per line */
+            memcpy(f->data, data, 8); /* the bytes after n are zero */
         }
     }
 tail:
     while (*p == ' ' || *p == '\t') ++p;
     /* newer candump may mark direction with a trailing R or T */
-    if ((*p == 'R' || *p == 'T') && (p[1] == '\0' || is_space(p[1]))) ++p;
-    while (*p && is_space(*p)) ++p;
+    if ((*p == 'R' || *p == 'T') && is_space_or_nul(p[1])) ++p;
+    while (is_space(*p)) ++p;
     if (*p != '\0') {
         snprintf(why, whylen, "unexpected text after the frame");
         return TOW_CD_BAD;

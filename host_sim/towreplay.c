@@ -252,7 +252,7 @@ int main(int argc, char **argv)
             snprintf(err, sizeof err, "line longer than %d characters", TOW_LINE_MAX);
             goto malformed;
         }
-        if (bar && (lineno & 0x3FFF) == 0) progress((long)rec->offset, total, &shown);
+        if (bar && (lineno & 0x3FFF) == 0) progress((long)tow_feed_offset(&feed), total, &shown);
         if (len == 0) continue;
         if (mode == 0) {
             if (line[0] == '(') {
@@ -269,10 +269,12 @@ int main(int argc, char **argv)
         }
         if (mode == 1) {
             uint64_t t_us = rec->t_us;
-            tow_can_frame_t f = rec->f;
-            tow_cd_t k = rec->kind;
+            const tow_rx_dec_t *dec = &rec->dec;
+            tow_cd_t k = (tow_cd_t)rec->kind;
             if (!rec->parsed) {
+                tow_can_frame_t f;
                 k = tow_log_parse_candump(line, &t_us, &f, err, sizeof err); /* not '(': refused */
+                dec = NULL;
             } else if (k == TOW_CD_BAD) {
                 snprintf(err, sizeof err, "%s", tow_feed_reason(&feed, rec));
             }
@@ -302,7 +304,7 @@ int main(int argc, char **argv)
                 group_us = t_us;
                 have_group = true;
             }
-            (void)tow_app_rx(&app, &f, (uint32_t)((t_us - t0_us) / 1000u));
+            (void)tow_app_rx_decoded(&app, dec, (uint32_t)((t_us - t0_us) / 1000u));
         } else {
             tow_csv_row_t r;
             if (tow_log_csv_row(line, &hdr, &r, err, sizeof err) != 0) goto malformed;

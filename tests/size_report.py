@@ -16,8 +16,9 @@ import subprocess
 import sys
 
 BUDGET_RAM, BUDGET_STACK, BUDGET_FLASH = 2048, 1024, 65536
-ENTRIES = ["tow_app_tick", "tow_app_rx", "tow_app_init", "tow_adv_update", "tow_adv_init",
-           "tow_adv_set_input", "tow_config_validate"]
+ENTRIES = ["tow_app_tick", "tow_app_rx", "tow_app_rx_decoded", "tow_app_init", "tow_adv_update",
+           "tow_adv_update_partial", "tow_adv_complete", "tow_adv_init", "tow_adv_set_input",
+           "tow_config_validate"]
 
 
 def sizes(objs):

@@ -26,4 +26,13 @@
 #define CHECK_REL(val, ref, rel, ...)                                                        \
     CHECK_NEAR(val, ref, (rel) * fabs((double)(ref)), __VA_ARGS__)
 
+/* xorshift64: a test's reproducible random stream (state must not be 0) */
+static inline uint32_t tc_xorshift(unsigned long long *state)
+{
+    *state ^= *state << 13;
+    *state ^= *state >> 7;
+    *state ^= *state << 17;
+    return (uint32_t)*state;
+}
+
 #endif

@@ -4,8 +4,10 @@
 #include "tcheck.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 #include "example_config.h"
+#include "same_record.h"
 #include "tow_advisor.h"
 #include "tx_advise.h"
 
@@ -136,6 +138,23 @@ static void test_vmin_vs_exact(void **state)
 /* The safety property over random bodies, speeds, densities, lengths:
  * the advised s_min is never below the exact longitudinal lower limit,
  * and HOLD is never advised where the exact tests say unstable. */
+/* tow_adv_update_partial on a copy of the advisor as it was before the
+ * full update: the same record but V_min, the same command state, and with
+ * tow_adv_complete the full record bit for bit; a second complete changes
+ * nothing */
+static void assert_partial_same(tow_adv_t *copy, uint32_t t, const tow_advisory_t *full)
+{
+    tow_advisory_t p;
+    assert_int_equal(tow_adv_update_partial(copy, t, &p), TOW_OK);
+    assert_true(isnan(p.v_min_mps) && (p.flags & TOW_F_VMIN_NONE) == 0u);
+    assert_int_equal(p.flags | (full->flags & TOW_F_VMIN_NONE), full->flags);
+    assert_int_equal(copy->last_cmd, adv.last_cmd);
+    assert_int_equal(tow_adv_complete(copy, &p), TOW_OK);
+    assert_true(same_record(&p, full));
+    assert_int_equal(tow_adv_complete(copy, &p), TOW_OK);
+    assert_true(same_record(&p, full));
+}
+
 static void test_property_random(void **state)
 {
     (void)state;
@@ -183,7 +202,10 @@ static void test_property_random(void **state)
         /* density from pressure and temperature: p = rho R T */
         tow_adv_set_input(&adv, TOW_IN_SAT, 260.0f, 5000u);
         tow_adv_set_input(&adv, TOW_IN_P_STATIC, rho * 287.053f * 260.0f / 100.0f, 5000u);
+        static tow_adv_t adv2;
+        adv2 = adv;
         assert_int_equal(tow_adv_update(&adv, 5000u, &out), TOW_OK);
+        assert_partial_same(&adv2, 5000u, &out);
         tx_chain_t ch;
         assert_int_equal(tx_chain(&c, s, v, out.rho_kgm3, &ch), 0);
         if (ch.phi_rad > 60.0 * M_PI / 180.0) {

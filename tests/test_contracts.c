@@ -295,6 +295,46 @@ static void test_app_contracts(void **state)
     tow_config_defaults(NULL);
     example_config(&c);
     assert_int_equal(tow_adv_init(&adv, &c, NULL), TOW_OK);
+    tow_advisory_t rec;
+    assert_int_equal(tow_adv_update_partial(NULL, 0, &rec), TOW_ERR_ARG);
+    assert_int_equal(tow_adv_update_partial(&adv, 0, NULL), TOW_ERR_ARG);
+    assert_int_equal(tow_adv_complete(NULL, &rec), TOW_ERR_ARG);
+    assert_int_equal(tow_adv_complete(&adv, NULL), TOW_ERR_ARG);
+    /* inputs missing: INVALID, no limits, so no V_min owed: complete changes nothing */
+    assert_int_equal(tow_adv_update_partial(&adv, 0, &rec), TOW_OK);
+    assert_int_equal(rec.command, TOW_CMD_INVALID);
+    const uint32_t fl = rec.flags;
+    assert_int_equal(tow_adv_complete(&adv, &rec), TOW_OK);
+    assert_true(isnan(rec.v_min_mps) && rec.flags == fl);
+
+    /* the split decoder */
+    tow_rx_dec_t d;
+    tow_rx_state_t rx;
+    tow_rx_init(&rx);
+    assert_int_equal(tow_rx_decode(NULL, &d), TOW_RX_UNKNOWN_ID);
+    assert_int_equal(d.r, TOW_RX_UNKNOWN_ID);
+    tow_can_frame_t f;
+    tow_encode_float(&f, TOW_ID_TAS, 1, 7, 40.0f);
+    assert_int_equal(tow_rx_decode(&f, NULL), TOW_RX_UNKNOWN_ID);
+    assert_int_equal(tow_rx_decode(&f, &d), TOW_RX_OK);
+    assert_int_equal(d.which, TOW_IN_TAS);
+    assert_int_equal(d.code, 7);
+    assert_true(d.value == 40.0f);
+    assert_int_equal(tow_rx_apply(NULL, &adv, &d, 0), TOW_RX_UNKNOWN_ID);
+    assert_int_equal(tow_rx_apply(&rx, NULL, &d, 0), TOW_RX_UNKNOWN_ID);
+    assert_int_equal(tow_rx_apply(&rx, &adv, NULL, 0), TOW_RX_UNKNOWN_ID);
+    assert_int_equal(rx.count[TOW_RX_UNKNOWN_ID], 2u); /* counted where there is a counter */
+    tow_rx_dec_t junk = d;
+    junk.which = TOW_IN_COUNT; /* not an input: refused, not an index */
+    assert_int_equal(tow_rx_apply(&rx, &adv, &junk, 0), TOW_RX_UNKNOWN_ID);
+    junk = d;
+    junk.r = TOW_RX_COUNT;
+    assert_int_equal(tow_rx_apply(&rx, &adv, &junk, 0), TOW_RX_UNKNOWN_ID);
+    assert_int_equal(tow_rx_apply(&rx, &adv, &d, 0), TOW_RX_OK);
+    assert_true(adv.in[TOW_IN_TAS].value == 40.0f);
+    assert_int_equal(tow_rx_apply(&rx, &adv, &d, 1), TOW_RX_REPEAT);
+    assert_int_equal(tow_app_rx_decoded(NULL, &d, 0), TOW_RX_UNKNOWN_ID);
+    assert_int_equal(tow_app_rx_decoded(&app, NULL, 0), TOW_RX_UNKNOWN_ID);
 }
 
 int main(void)

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "example_config.h"
+#include "same_record.h"
 #include "hal_fake.h"
 #include "tow_app.h"
 #include "tow_loop.h"
@@ -136,6 +137,60 @@ static void test_app_schedule(void **state)
     assert_int_equal(app.last.command, TOW_CMD_HOLD);
 }
 
+/* the app's evaluations against a shadow advisor fed the same values and
+ * updated in full at the same times: every set sent is the shadow's record
+ * bit for bit (an evaluation between scheduled sets is partial, completed
+ * only when its command changed and it goes out); one that sends nothing
+ * differs only in V_min (NaN) */
+static void test_app_partial_evaluations(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    static tow_app_t app;
+    static tow_adv_t shadow;
+    assert_int_equal(tow_app_init(&app, &c, 0x50u, NULL), TOW_OK);
+    assert_int_equal(tow_adv_init(&shadow, &c, NULL), TOW_OK);
+    tow_can_frame_t out[TOW_OUT_FRAMES];
+    int sent = 0, on_change = 0, quiet = 0;
+    for (uint32_t t = 0; t <= 60000u; t += 10u) {
+        if (t % 20u == 0u) {
+            /* airspeed and length sweep s_min across the present length both ways */
+            const float tas = 40.0f + 15.0f * sinf((float)t * 2e-4f);
+            const float cable = 60.0f + 0.5f * (float)(t % 7000u) * 0.01f;
+            const uint8_t code = (uint8_t)(t / 20u);
+            tow_can_frame_t f = in_frame(TOW_ID_TAS, code, tas);
+            assert_int_equal(tow_app_rx(&app, &f, t), TOW_RX_OK);
+            (void)tow_adv_set_input(&shadow, TOW_IN_TAS, tas, t);
+            f = in_frame(TOW_ID_CABLE, code, cable);
+            assert_int_equal(tow_app_rx(&app, &f, t), TOW_RX_OK);
+            (void)tow_adv_set_input(&shadow, TOW_IN_CABLE, cable, t);
+        }
+        const uint32_t changes = app.sets_on_change;
+        const int32_t n = tow_app_tick(&app, t, out);
+        if (app.last_eval_ms == t && app.started) {
+            tow_advisory_t ref;
+            assert_int_equal(tow_adv_update(&shadow, t, &ref), TOW_OK);
+            if (n > 0) {
+                assert_true(same_record(&app.last, &ref));
+                assert_true(tow_decode_float(&out[4]) == ref.v_min_mps || isnan(ref.v_min_mps));
+                ++sent;
+                on_change += app.sets_on_change != changes;
+            } else {
+                tow_advisory_t p = app.last;
+                assert_true(isnan(p.v_min_mps));
+                p.v_min_mps = ref.v_min_mps;
+                p.flags |= ref.flags & TOW_F_VMIN_NONE;
+                assert_true(same_record(&p, &ref));
+                ++quiet;
+            }
+        }
+    }
+    printf("app: %d sets (%d on a change of command), %d evaluations that sent nothing\n", sent, on_change,
+           quiet);
+    assert_true(sent > 600 && on_change >= 4 && quiet > 500);
+}
+
 /* a change of command is sent at once, not at the next period */
 static void test_app_command_change(void **state)
 {
@@ -216,7 +271,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_codec),        cmocka_unit_test(test_decoder),
-        cmocka_unit_test(test_app_schedule), cmocka_unit_test(test_app_command_change),
+        cmocka_unit_test(test_app_schedule),
+        cmocka_unit_test(test_app_partial_evaluations), cmocka_unit_test(test_app_command_change),
         cmocka_unit_test(test_loop_fake),
     };
     return cmocka_run_group_tests_name("frames", tests, NULL, NULL);

@@ -12,10 +12,7 @@
 static unsigned long long rng = 88172645463325252ULL;
 static uint32_t xr(void)
 {
-    rng ^= rng << 13;
-    rng ^= rng >> 7;
-    rng ^= rng << 17;
-    return (uint32_t)rng;
+    return tc_xorshift(&rng);
 }
 
 /* one value through a formatter and through printf's format */
