@@ -1,9 +1,9 @@
-/* tow_feed.h - a log's lines, read and (for candump lines) parsed on a
- * second thread, handed over in order in fixed batches.
+/* tow_feed.h - a log's lines, read and (for candump lines) parsed and their
+ * frames decoded on a second thread, handed over in order in fixed batches.
  *
- * The replay's time goes half to the advisor and a third to reading and
- * parsing; on a machine with two cores the reader thread takes the second
- * part off the advisor's. Order is kept exactly: the consumer sees every
+ * Reading, parsing and decoding a line (tow_rx_decode: no state) take about
+ * as long as applying it and advising; on a machine with two cores the
+ * reader thread takes them off the advisor's. Order is kept exactly: the consumer sees every
  * line, empty and malformed ones included, with its line number, as the
  * single-threaded reader would give them. Memory is fixed at start-up
  * (TOW_FEED_NB batches); nothing is allocated per line.

@@ -9,8 +9,8 @@
  * evaluates at the configured rate in the log's own time (and on a change of
  * command); frames with one time stamp are taken together, then the tick.
  * CSV: one evaluation per row, after the row's values are set. The log is
- * read and its candump lines parsed on a second thread (tow_feed.h), in
- * order.
+ * read, its candump lines parsed and their frames decoded on a second thread
+ * (tow_feed.h), in order; this thread applies them (tow_app_rx_decoded).
  * Output: the SPEC 5 CSV on stdout (or -o), a summary on stderr. t_s is
  * seconds since the log's first record. --candump-out writes the advisory
  * sets as the daemon would have sent them (frames 200-206, candump -l format).
