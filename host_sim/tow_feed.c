@@ -1,7 +1,13 @@
 /* tow_feed.c - the reader thread of tow_feed.h. */
 #include "tow_feed.h"
 
+#include <stddef.h>
 #include <string.h>
+
+/* what each thread writes per line on cache lines of its own (tow_feed.h) */
+_Static_assert(offsetof(tow_feed_t, lineno) / TOW_FEED_CACHE_LINE != offsetof(tow_feed_t, pos) / TOW_FEED_CACHE_LINE &&
+                   offsetof(tow_feed_t, pos) / TOW_FEED_CACHE_LINE != offsetof(tow_feed_t, b) / TOW_FEED_CACHE_LINE,
+               "the reader's and the consumer's per-line fields share a cache line");
 
 /* fill one batch from the reader; false when the log has ended */
 static bool fill(tow_feed_t *fd, tow_feed_batch_t *b)

@@ -18,6 +18,7 @@
 #define TOW_FEED_RECS 2048         /* lines per batch */
 #define TOW_FEED_TEXT (1 << 18)    /* bytes of line text per batch */
 #define TOW_FEED_NB 3              /* batches in flight */
+#define TOW_FEED_CACHE_LINE 64     /* bytes (x86-64, Cortex-A) */
 
 typedef struct {
     long lineno;
@@ -34,27 +35,33 @@ typedef struct {
 } tow_feed_rec_t;
 
 typedef struct {
-    tow_feed_rec_t rec[TOW_FEED_RECS];
+    _Alignas(TOW_FEED_CACHE_LINE) tow_feed_rec_t rec[TOW_FEED_RECS];
     char text[TOW_FEED_TEXT];
     int n;
     long long offset; /* bytes of the log consumed after these */
     bool last; /* end of the log (or of reading) after these */
 } tow_feed_batch_t;
 
+/* The fields each thread writes for every line lie on cache lines of their
+ * own: one line written by both threads moves between the cores on every
+ * line. */
 typedef struct {
+    /* the reader's */
     tow_lines_t rd;
-    tow_feed_batch_t b[TOW_FEED_NB];
-    int full;  /* batches filled and not yet consumed */
-    int head;  /* next batch the reader fills */
-    int tail;  /* the batch the consumer reads */
-    int pos;   /* next record in it */
-    bool have; /* the consumer holds the tail batch */
-    bool stop; /* the consumer wants no more */
-    bool done; /* the reader has finished */
     long lineno;
     pthread_t th;
-    pthread_mutex_t mu;
+    /* shared, under mu; written once a batch */
+    _Alignas(TOW_FEED_CACHE_LINE) pthread_mutex_t mu;
     pthread_cond_t cv;
+    int full;  /* batches filled and not yet consumed */
+    int head;  /* next batch the reader fills */
+    bool stop; /* the consumer wants no more */
+    bool done; /* the reader has finished */
+    /* the consumer's */
+    _Alignas(TOW_FEED_CACHE_LINE) int tail; /* the batch the consumer reads */
+    int pos;   /* next record in it */
+    bool have; /* the consumer holds the tail batch */
+    _Alignas(TOW_FEED_CACHE_LINE) tow_feed_batch_t b[TOW_FEED_NB];
 } tow_feed_t;
 
 /* tow_feed_start: start reading f on a new thread. -1 when the thread
