@@ -130,7 +130,8 @@ tow_cd_t tow_log_parse_candump(const char *line, uint64_t *t_us, tow_can_frame_t
         return TOW_CD_BAD;
     }
     p = end + 1;
-    /* exactly six digits (the && stops at the first non-digit, NUL included) */
+    /* exactly six digits: p[0] is one (above); the && stops at the first
+     * non-digit, NUL included, so nothing past the string is read */
     if (!(is_digit(p[1]) && is_digit(p[2]) && is_digit(p[3]) && is_digit(p[4]) && is_digit(p[5])) ||
         p[6] != ')' || sec > 4000000000ULL) {
         snprintf(why, whylen, "time stamp needs 6 digits of microseconds and ')'");
