@@ -89,8 +89,9 @@ tow_rx_t tow_rx_decode(const tow_can_frame_t *f, tow_rx_dec_t *d);
  * when the advisor refuses it); a repeated message code is TOW_RX_REPEAT; a
  * gap in the code (lost frames) is counted in rx->gaps and the frame is
  * used. d->r other than TOW_RX_OK is passed through. Every result is
- * counted in rx->count. NULL rx, a or d: TOW_RX_UNKNOWN_ID, nothing changed
- * (rx counts it if it is not NULL). O(1). */
+ * counted in rx->count. NULL rx, a or d, or d->r / d->which not one of
+ * their values: TOW_RX_UNKNOWN_ID, nothing changed (rx counts it if it is
+ * not NULL). O(1). */
 tow_rx_t tow_rx_apply(tow_rx_state_t *rx, tow_adv_t *a, const tow_rx_dec_t *d, uint32_t t_ms);
 
 /* tow_rx_frame: tow_rx_decode then tow_rx_apply (f == NULL: TOW_RX_UNKNOWN_ID). */

@@ -5,9 +5,10 @@
 #include <string.h>
 
 /* what each thread writes per line on cache lines of its own (tow_feed.h) */
-_Static_assert(offsetof(tow_feed_t, lineno) / TOW_FEED_CACHE_LINE != offsetof(tow_feed_t, pos) / TOW_FEED_CACHE_LINE &&
-                   offsetof(tow_feed_t, pos) / TOW_FEED_CACHE_LINE != offsetof(tow_feed_t, b) / TOW_FEED_CACHE_LINE,
+#define FEED_LINE_OF(field) (offsetof(tow_feed_t, field) / TOW_FEED_CACHE_LINE)
+_Static_assert(FEED_LINE_OF(lineno) != FEED_LINE_OF(pos) && FEED_LINE_OF(pos) != FEED_LINE_OF(b),
                "the reader's and the consumer's per-line fields share a cache line");
+#undef FEED_LINE_OF
 
 /* fill one batch from the reader; false when the log has ended */
 static bool fill(tow_feed_t *fd, tow_feed_batch_t *b)

@@ -3,9 +3,9 @@
  *
  * Reading, parsing and decoding a line (tow_rx_decode: no state) take about
  * as long as applying it and advising; on a machine with two cores the
- * reader thread takes them off the advisor's. Order is kept exactly: the consumer sees every
- * line, empty and malformed ones included, with its line number, as the
- * single-threaded reader would give them. Memory is fixed at start-up
+ * reader thread takes them off the advisor's. Order is kept exactly: the
+ * consumer sees every line, empty and malformed ones included, with its
+ * line number, as the single-threaded reader would give them. Memory is fixed at start-up
  * (TOW_FEED_NB batches); nothing is allocated per line.
  */
 #ifndef TOW_FEED_H
