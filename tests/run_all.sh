@@ -34,7 +34,9 @@ check() {
     fi
 }
 
-for t in test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt; do
+# the unit tests are the Makefile's TEST_NAMES: one list, so that a test
+# the Makefile builds is a test this runs
+for t in $(sed -n 's/^TEST_NAMES *:= *//p' Makefile); do
     cmocka "$t" "$B/tests/$t"
 done
 check tables-regenerate sh tests/check_tables.sh "$B"
