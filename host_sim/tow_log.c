@@ -1,7 +1,6 @@
 /* tow_log.c - log readers and the advisory CSV writer (see tow_log.h). */
 #include "tow_log.h"
 
-#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
@@ -268,7 +267,7 @@ static int split(char *s, char **cells, int max)
         if (c) *c = '\0';
         while (is_space(*p)) ++p;
         char *e = p + strlen(p);
-        while (e > p && isspace((unsigned char)e[-1])) *--e = '\0';
+        while (e > p && is_space(e[-1])) *--e = '\0';
         cells[n++] = p;
         if (!c) break;
         p = c + 1;
