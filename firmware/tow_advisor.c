@@ -186,7 +186,7 @@ static float g51_at_tas(const tow_adv_t *a, const tow_chain_t *ch, float v, floa
     if (v > 0.0f && tow_table_lookup_bt(sh.phi_rad, sh.sigma, &B, &t, gr) == TOW_OK) {
         /* RHS = B F(t), F = 1 + w t / (2 - t), F' = 2 w / (2 - t)^2 */
         const float need = 1.0f + a->cfg.margin;
-        const float w = (ch->body.z_w - ch->body.k_d) / ch->body.k_d, u = 2.0f - t;
+        const float w = tow_w51(&ch->body), u = 2.0f - t;
         const float rhs = tow_rhs51_bt(B, t, &ch->body);
         const float dlnb = gr[0] * sh.dphi + gr[1] * sh.dlns;
         const float dt = gr[2] * sh.dphi + gr[3] * sh.dlns;

@@ -42,15 +42,9 @@ static void put_be32(uint8_t *p, uint32_t v)
     p[3] = (uint8_t)v;
 }
 
-/* float <-> bits through a union: defined in C99 (6.5.2.3 note 82) */
-typedef union {
-    float f;
-    uint32_t u;
-} f32_bits_t;
-
 float tow_decode_float(const tow_can_frame_t *f)
 {
-    f32_bits_t b;
+    tow_f32_bits_t b;
     b.u = be32(&f->data[4]);
     return b.f;
 }
@@ -123,7 +117,7 @@ tow_rx_t tow_rx_frame(tow_rx_state_t *rx, tow_adv_t *a, const tow_can_frame_t *f
 
 void tow_encode_float(tow_can_frame_t *f, uint32_t id, uint8_t node, uint8_t code, float v)
 {
-    f32_bits_t b;
+    tow_f32_bits_t b;
     b.f = v;
     tow_encode_ulong(f, id, node, code, b.u);
     f->data[1] = TOW_CA_FLOAT;

@@ -1,11 +1,6 @@
 /* tow_math.c - elementary functions from exact IEEE operations (see tow_math.h). */
 #include "tow_math.h"
 
-typedef union {
-    float f;
-    uint32_t u;
-} fbits_t;
-
 float tow_exp(float x)
 {
     float r;
@@ -45,7 +40,7 @@ static inline float log1p_core(float f)
  * branches, shared by tow_log and its lanes. */
 static inline float log_normal(float x, float scale)
 {
-    fbits_t b;
+    tow_f32_bits_t b;
     int32_t e;
     float m, ef;
     b.f = x;
@@ -64,7 +59,7 @@ void tow_log_lanes(float *v, int32_t groups)
     for (i = 0; i < groups; ++i, vi += 4) {
         for (k = 0; k < 4; ++k) {
             const float x = vi[k];
-            const bool ok = (x >= 1.17549435e-38f) & (x <= 3.40282347e38f); /* NaN fails */
+            const bool ok = (x >= FLT_MIN) & tow_finite(x); /* NaN fails */
             const float r = log_normal(ok ? x : 1.0f, 0.0f);
             vi[k] = ok ? r : NAN;
         }
@@ -80,7 +75,7 @@ float tow_log(float x)
         r = -INFINITY;
     } else if (x == INFINITY) {
         r = INFINITY;
-    } else if (x < 1.17549435e-38f) {
+    } else if (x < FLT_MIN) {
         r = log_normal(x * 16777216.0f, -24.0f); /* subnormal: make it normal first */
     } else {
         r = log_normal(x, 0.0f);

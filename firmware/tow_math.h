@@ -34,10 +34,7 @@ void tow_log_lanes(float *v, int32_t groups);
  * vectorise. */
 static inline float tow_exp_core(float x)
 {
-    union {
-        float f;
-        uint32_t u;
-    } s;
+    tow_f32_bits_t s;
     const float nf = (x * 1.44269504f + 12582912.0f) - 12582912.0f;
     const int32_t n = (int32_t)nf;
     const float y = (x - nf * TOW_LN2_HI) - nf * TOW_LN2_LO;

@@ -10,6 +10,7 @@
 #ifndef TOW_PORT_H
 #define TOW_PORT_H
 
+#include <float.h>
 #include <math.h>
 #include <stdbool.h>
 #include <stddef.h>
@@ -23,6 +24,13 @@
 #else
 #define TOW_NOINLINE
 #endif
+
+/* a float and its bits through a union: defined in C99 (6.5.2.3, note 82),
+ * unlike a pointer cast; the codec and the elementary functions share it */
+typedef union {
+    float f;
+    uint32_t u;
+} tow_f32_bits_t;
 
 #define TOW_PI_F 3.14159265358979f
 #define TOW_G_MPS2 9.80665f     /* standard gravity */
@@ -45,7 +53,7 @@ typedef enum {
  * one compare without a branch. */
 static inline bool tow_finite(float x)
 {
-    return fabsf(x) <= 3.40282347e38f;
+    return fabsf(x) <= FLT_MAX;
 }
 
 #endif

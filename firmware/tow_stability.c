@@ -7,7 +7,7 @@ float tow_rhs51_bt(float B, float t, const tow_body_nd_t *b)
 {
     float r = NAN;
     if (b != NULL && b->k_d > 0.0f && t < 2.0f) {
-        r = B * (1.0f + (b->z_w - b->k_d) / b->k_d * t / (2.0f - t));
+        r = B * (1.0f + tow_w51(b) * t / (2.0f - t));
     }
     return r;
 }
@@ -131,7 +131,7 @@ static inline void routh6_core(float c0, float c1, float c2, float c3, float c4,
     const float d5 = d3 * (r40 * r31 - r30 * c0);
     const float s3 = c5 * c4 * c3;
     const float d5n = d5 / (s3 * c2 * c1);
-    const bool ok5 = cpos & (d2 > 0.0f) & (d3 > 0.0f) & (fabsf(d5n) <= 3.40282347e38f);
+    const bool ok5 = cpos & (d2 > 0.0f) & (d3 > 0.0f) & tow_finite(d5n);
     *d3n_out = cpos ? d3 / s3 : -1.0f;
     *d5n_out = ok5 ? d5n : -1.0f;
 }
@@ -787,7 +787,7 @@ tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin
         int32_t blk, k, lim51, limex;
         sextic_pre(b, &sc.sp);
         sc.k51 = (1.0f + margin) / b->mu_mw;
-        sc.w51 = (b->z_w - b->k_d) / b->k_d;
+        sc.w51 = tow_w51(b);
         sc.pw = &pw;
         sc.done51 = sc.doneex = false;
         /* The top of the table certified at once where it can be: the

@@ -50,8 +50,14 @@
  * 5e-5, measured) so the limit never falls below the true one. */
 #define TOW_EXACT_GUARD 1.0e-3f
 
+/* w = (z_w - k_D) / k_D of RHS(51) in t (below); no checks (k_D > 0 is
+ * the caller's): the scan, the RHS and V_min's slope share it */
+static inline float tow_w51(const tow_body_nd_t *b)
+{
+    return (b->z_w - b->k_d) / b->k_d;
+}
 /* RHS of (51) from B and t = p / (p + q): B (1 + w t / (2 - t)),
- * w = (z_w - k_D) / k_D, since p / (p + 2q) = t / (2 - t). NaN on bad input. */
+ * w = tow_w51, since p / (p + 2q) = t / (2 - t). NaN on bad input. */
 float tow_rhs51_bt(float B, float t, const tow_body_nd_t *b);
 /* RHS of (51) from a wire: B {1 + p (z_w - k_D) / ((p + 2q) k_D)}. */
 float tow_rhs51(const tow_wire_t *w, const tow_body_nd_t *b);
