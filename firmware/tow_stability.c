@@ -821,7 +821,10 @@ tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin
             cubic_lower_bounds(sc.wd3n, lb3);
             cubic_lower_bounds(sc.wd5n, lb5);
             /* most cells need nothing: both ends hold and no dip (one
-             * pass over the block's four cells first; NaN fails) */
+             * branch-free pass over the block's four cells first; NaN
+             * fails). The loop below asks look() again for the cells it
+             * decides: keeping this pass's answers as bits cost more
+             * (10,104 instead of 9,748 instructions an update, measured). */
             for (k = 0; k < TOW_BLK; ++k) {
                 any |= look(sc.wf51[k + 1], false, lb51[k], lb51[k]) |
                        look(sc.wd5n[k + 1], true, lb3[k], lb5[k]);
