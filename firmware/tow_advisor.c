@@ -12,8 +12,19 @@
 #define VMIN_NEWTON 3      /* Newton steps at most (one is usual) */
 #define VMIN_ABOVE 2.0e-3f /* a claim at most this far (of V) above the root stands */
 
-static const char *const cmd_names[TOW_CMD_COUNT] = {"INVALID", "PAY_OUT", "HOLD", "REEL_IN",
-                                                     "NO_SAFE_RANGE"};
+static const char *const cmd_names[TOW_CMD_COUNT] = {
+#define TOW_X_CMD(name, value) [value] = #name,
+    TOW_CMD_LIST(TOW_X_CMD)
+#undef TOW_X_CMD
+};
+
+const tow_input_desc_t tow_inputs[TOW_IN_COUNT] = {
+#define TOW_X_IN(name, id, csv, msg, sig, sender, unit, lo, hi, scale, lo_open, stale, req, dmin, \
+                 dmax, cyc)                                                                      \
+    {id, csv, unit, lo, hi, scale, (lo_open) != 0, stale, (req) != 0},
+    TOW_INPUT_LIST(TOW_X_IN)
+#undef TOW_X_IN
+};
 
 const char *tow_cmd_name(tow_cmd_t c)
 {
@@ -22,22 +33,25 @@ const char *tow_cmd_name(tow_cmd_t c)
     return n;
 }
 
+/* the configuration value an input's range scales with */
+static float range_scale(const tow_config_t *c, tow_scale_t s)
+{
+    float k = 1.0f;
+    switch (s) {
+    case TOW_SCALE_TAS_MAX: k = c->tas_max_mps; break;
+    case TOW_SCALE_DRUM: k = c->drum_length_m; break;
+    case TOW_SCALE_WORKING_LOAD: k = c->wire_working_load_n; break;
+    case TOW_SCALE_ONE:
+    default: k = 1.0f; break;
+    }
+    return k;
+}
+
 static bool in_range(const tow_config_t *c, tow_input_t which, float v)
 {
-    bool ok = false;
-    switch (which) {
-    case TOW_IN_TAS: ok = v > 0.0f && v <= c->tas_max_mps; break;
-    case TOW_IN_P_STATIC: ok = v >= 50.0f && v <= 1200.0f; break;
-    case TOW_IN_SAT: ok = v >= 150.0f && v <= 350.0f; break;
-    case TOW_IN_RADIO_HEIGHT: ok = v >= -20.0f && v <= 20000.0f; break;
-    case TOW_IN_CABLE: ok = v >= 0.0f && v <= 1.1f * c->drum_length_m; break;
-    case TOW_IN_TENSION:
-        ok = v >= -0.1f * c->wire_working_load_n && v <= 10.0f * c->wire_working_load_n;
-        break;
-    case TOW_IN_PAYOUT_RATE: ok = v >= -20.0f && v <= 20.0f; break;
-    default: ok = false; break;
-    }
-    return ok;
+    const tow_input_desc_t *d = &tow_inputs[which];
+    const float k = range_scale(c, d->scale), lo = d->lo * k, hi = d->hi * k;
+    return (d->lo_open ? v > lo : v >= lo) && v <= hi;
 }
 
 /* wrap-safe age; a time stamp from the future counts as stale */
@@ -305,12 +319,8 @@ static uint32_t input_flags(const tow_adv_t *a, uint32_t now_ms)
     uint32_t f = 0u;
     const uint32_t stale = (uint32_t)a->cfg.stale_ms;
     int32_t i;
-    if (!fresh(a, TOW_IN_TAS, now_ms)) f |= TOW_F_STALE_TAS;
-    if (!fresh(a, TOW_IN_CABLE, now_ms)) f |= TOW_F_STALE_CABLE;
-    if (!fresh(a, TOW_IN_P_STATIC, now_ms) || !fresh(a, TOW_IN_SAT, now_ms)) f |= TOW_F_STALE_AIR;
-    if (!fresh(a, TOW_IN_RADIO_HEIGHT, now_ms)) f |= TOW_F_NO_RADIO;
-    if (!fresh(a, TOW_IN_TENSION, now_ms)) f |= TOW_F_STALE_TENSION;
     for (i = 0; i < TOW_IN_COUNT; ++i) {
+        if (!fresh(a, (tow_input_t)i, now_ms)) f |= tow_inputs[i].stale_flag;
         if (recent(a->in[i].bad_t_ms, a->in[i].bad_seen, now_ms, stale)) f |= TOW_F_IMPLAUSIBLE;
     }
     if (recent(a->len_jump_t_ms, a->len_jump_seen, now_ms, stale)) f |= TOW_F_LENGTH_JUMP;

@@ -12,49 +12,63 @@
 #include "tow_chain.h"
 #include "tow_config.h"
 #include "tow_port.h"
+#include "tow_signals.h"
 #include "tow_stability.h"
 
-/* Command; 0 is INVALID so a zeroed record can never read as advice. */
+/* Command (TOW_CMD_LIST in tow_signals.h); 0 is INVALID so a zeroed record
+ * can never read as advice: INVALID inputs missing, stale or implausible,
+ * or phi off the table; PAY_OUT s < s_min; HOLD s_min <= s <= s_max;
+ * REEL_IN s > s_max; NO_SAFE_RANGE s_min > s_max at this airspeed (see
+ * v_min). */
 typedef enum {
-    TOW_CMD_INVALID = 0,       /* inputs missing, stale or implausible, or phi off the table */
-    TOW_CMD_PAY_OUT = 1,       /* s < s_min */
-    TOW_CMD_HOLD = 2,          /* s_min <= s <= s_max */
-    TOW_CMD_REEL_IN = 3,       /* s > s_max */
-    TOW_CMD_NO_SAFE_RANGE = 4, /* s_min > s_max at this airspeed: see v_min */
+#define TOW_X_CMD(name, value) TOW_CMD_##name = value,
+    TOW_CMD_LIST(TOW_X_CMD)
+#undef TOW_X_CMD
     TOW_CMD_COUNT
 } tow_cmd_t;
 
-/* Status flags (24 bits: frame 203 carries command | flags << 8). */
-#define TOW_F_STALE_TAS (1u << 0)        /* airspeed missing or older than stale_ms */
-#define TOW_F_STALE_CABLE (1u << 1)      /* cable length missing or stale */
-#define TOW_F_STALE_AIR (1u << 2)        /* static pressure or temperature missing/stale */
-#define TOW_F_ISA_RHO (1u << 3)          /* density is the ISA default 1.225 */
-#define TOW_F_IMPLAUSIBLE (1u << 4)      /* an input was rejected within stale_ms */
-#define TOW_F_OUT_OF_ENVELOPE (1u << 5)  /* sigma or phi outside the tables */
-#define TOW_F_TENSION_OVER (1u << 6)     /* tension (computed or measured) > working load */
-#define TOW_F_DISAGREE (1u << 7)         /* (51) and the exact tests disagree at s */
-#define TOW_F_EXACT_UNSTABLE (1u << 8)   /* present length unstable by (39) or (61) (inside the tables) */
-#define TOW_F_NO_RADIO (1u << 9)         /* radio height missing/stale: no ground limit */
-#define TOW_F_LIGHT_WIRE (1u << 10)      /* s beyond the light-wire validity limit */
-#define TOW_F_MIN_BY_EXACT (1u << 11)    /* s_min set by the exact limit, not (51) */
-#define TOW_F_MIN_BY_LATERAL (1u << 12)  /* s_min set by the lateral limit */
-#define TOW_F_VMIN_NONE (1u << 13)       /* no airspeed in range makes s stable */
-#define TOW_F_STALE_TENSION (1u << 14)   /* measured tension missing or stale */
-#define TOW_F_LENGTH_FROZEN (1u << 15)   /* length not moving while the winch pays out */
-#define TOW_F_LENGTH_JUMP (1u << 16)     /* length changed faster than the winch can */
-#define TOW_F_ALL 0x1FFFFu
+/* Status flags TOW_F_<NAME> = 1 << bit (TOW_FLAG_LIST in tow_signals.h,
+ * with each one's meaning); 24 bits, frame 203 carries command | flags << 8. */
+enum {
+#define TOW_X_FLAG(name, bit, dbc, meaning) TOW_F_##name = 1 << (bit),
+    TOW_FLAG_LIST(TOW_X_FLAG)
+#undef TOW_X_FLAG
+#define TOW_X_FLAG(name, bit, dbc, meaning) | (1 << (bit))
+    TOW_F_ALL = 0 TOW_FLAG_LIST(TOW_X_FLAG)
+#undef TOW_X_FLAG
+};
 
-/* Inputs (the SPEC 4 CAN quantities). */
+/* Inputs TOW_IN_<NAME> (TOW_INPUT_LIST in tow_signals.h: CAN id, unit,
+ * plausible range, stale flag of each). */
 typedef enum {
-    TOW_IN_TAS = 0,        /* true airspeed, m/s, (0, tas_max_mps] */
-    TOW_IN_P_STATIC = 1,   /* static pressure, hPa, [50, 1200] */
-    TOW_IN_SAT = 2,        /* static air temperature, K, [150, 350] */
-    TOW_IN_RADIO_HEIGHT = 3, /* m, [-20, 20000] */
-    TOW_IN_CABLE = 4,      /* cable paid out, m, [0, 1.1 drum_length_m] */
-    TOW_IN_TENSION = 5,    /* N, [-0.1, 10] x working load */
-    TOW_IN_PAYOUT_RATE = 6, /* m/s, positive paying out, [-20, 20] */
+#define TOW_X_IN(name, id, csv, msg, sig, sender, unit, lo, hi, scale, lo_open, stale, req, dmin, \
+                 dmax, cyc)                                                                      \
+    TOW_IN_##name,
+    TOW_INPUT_LIST(TOW_X_IN)
+#undef TOW_X_IN
     TOW_IN_COUNT
 } tow_input_t;
+
+/* What an input's plausible range scales with (TOW_INPUT_LIST's scale). */
+typedef enum {
+    TOW_SCALE_ONE = 0,      /* constant */
+    TOW_SCALE_TAS_MAX,      /* the configured tas_max_mps */
+    TOW_SCALE_DRUM,         /* drum_length_m */
+    TOW_SCALE_WORKING_LOAD  /* wire_working_load_n */
+} tow_scale_t;
+
+/* One input's facts, from TOW_INPUT_LIST: tow_inputs[TOW_IN_<NAME>]. */
+typedef struct {
+    uint32_t can_id;
+    const char *csv;  /* CSV column (SPEC 5) */
+    const char *unit;
+    float lo, hi;     /* plausible: lo S <= v <= hi S, S by scale */
+    tow_scale_t scale;
+    bool lo_open;     /* lo S < v */
+    uint32_t stale_flag; /* set while missing or stale; 0: none */
+    bool required;    /* the advisory is INVALID without it */
+} tow_input_desc_t;
+extern const tow_input_desc_t tow_inputs[TOW_IN_COUNT];
 
 /* Limits for the length-counter checks (SPEC leaves them to us; see README). */
 #define TOW_LEN_RATE_MAX_MPS 20.0f   /* faster than any winch: a jump */

@@ -17,13 +17,10 @@ bool tow_frame_input(uint32_t id, tow_input_t *which)
 {
     bool ok = true;
     switch (id) {
-    case TOW_ID_TAS: *which = TOW_IN_TAS; break;
-    case TOW_ID_SAT: *which = TOW_IN_SAT; break;
-    case TOW_ID_P_STATIC: *which = TOW_IN_P_STATIC; break;
-    case TOW_ID_RADIO_HEIGHT: *which = TOW_IN_RADIO_HEIGHT; break;
-    case TOW_ID_CABLE: *which = TOW_IN_CABLE; break;
-    case TOW_ID_TENSION: *which = TOW_IN_TENSION; break;
-    case TOW_ID_PAYOUT_RATE: *which = TOW_IN_PAYOUT_RATE; break;
+#define TOW_X_IN(name, id_, ...)                                                                  \
+    case id_: *which = TOW_IN_##name; break;
+        TOW_INPUT_LIST(TOW_X_IN)
+#undef TOW_X_IN
     default: ok = false; break;
     }
     return ok;
@@ -137,12 +134,12 @@ void tow_encode_ulong(tow_can_frame_t *f, uint32_t id, uint8_t node, uint8_t cod
 void tow_encode_advisory(const tow_advisory_t *adv, uint8_t node, uint8_t code,
                          tow_can_frame_t out[TOW_OUT_FRAMES])
 {
-    tow_encode_float(&out[0], TOW_ID_S_MIN, node, code, adv->s_min_m);
-    tow_encode_float(&out[1], TOW_ID_S_MAX, node, code, adv->s_max_m);
-    tow_encode_float(&out[2], TOW_ID_MARGIN, node, code, adv->margin);
-    tow_encode_ulong(&out[3], TOW_ID_STATUS, node, code,
-                     (uint32_t)adv->command | ((adv->flags & 0xFFFFFFu) << 8));
-    tow_encode_float(&out[4], TOW_ID_V_MIN, node, code, adv->v_min_mps);
-    tow_encode_float(&out[5], TOW_ID_P_B, node, code, adv->p_b_s);
-    tow_encode_float(&out[6], TOW_ID_P_A, node, code, adv->p_a_s);
+    const uint32_t status = (uint32_t)adv->command | ((adv->flags & 0xFFFFFFu) << 8);
+#define TOW_ENC_FLOAT(k, id, field) tow_encode_float(&out[k], id, node, code, adv->field);
+#define TOW_ENC_STATUS(k, id, field) tow_encode_ulong(&out[k], id, node, code, status);
+#define TOW_X_OUT(name, id, kind, field, ...) TOW_ENC_##kind(TOW_OUT_##name, id, field)
+    TOW_OUTPUT_LIST(TOW_X_OUT)
+#undef TOW_X_OUT
+#undef TOW_ENC_FLOAT
+#undef TOW_ENC_STATUS
 }

@@ -22,23 +22,19 @@ typedef struct {
 #define TOW_CA_FLOAT 2u
 #define TOW_CA_ULONG 4u
 
-/* Input identifiers (SPEC 4) */
-#define TOW_ID_TAS 316u
-#define TOW_ID_SAT 324u
-#define TOW_ID_P_STATIC 326u
-#define TOW_ID_RADIO_HEIGHT 1070u
-#define TOW_ID_CABLE 1800u
-#define TOW_ID_TENSION 1801u
-#define TOW_ID_PAYOUT_RATE 1802u
-/* Output identifiers: one advisory set, one message code */
-#define TOW_ID_S_MIN 200u
-#define TOW_ID_S_MAX 201u
-#define TOW_ID_MARGIN 202u
-#define TOW_ID_STATUS 203u /* ULONG: command | flags << 8 */
-#define TOW_ID_V_MIN 204u
-#define TOW_ID_P_B 205u
-#define TOW_ID_P_A 206u
-#define TOW_OUT_FRAMES 7
+/* CAN identifiers TOW_ID_<NAME> of the inputs and outputs (tow_signals.h),
+ * and TOW_OUT_<NAME>, each output frame's place in an advisory set. */
+enum {
+#define TOW_X_ID(name, id, ...) TOW_ID_##name = id,
+    TOW_INPUT_LIST(TOW_X_ID) TOW_OUTPUT_LIST(TOW_X_ID)
+#undef TOW_X_ID
+};
+enum {
+#define TOW_X_OUT(name, ...) TOW_OUT_##name,
+    TOW_OUTPUT_LIST(TOW_X_OUT)
+#undef TOW_X_OUT
+    TOW_OUT_FRAMES
+};
 
 /* Decoder results, one per reason a frame is not used. */
 typedef enum {
@@ -105,8 +101,8 @@ void tow_encode_ulong(tow_can_frame_t *f, uint32_t id, uint8_t node, uint8_t cod
 float tow_decode_float(const tow_can_frame_t *f);
 uint32_t tow_decode_ulong(const tow_can_frame_t *f);
 
-/* tow_encode_advisory: the seven output frames of one evaluation, all with
- * message code `code`, in id order 200..206. NaN values (a limit that does
+/* tow_encode_advisory: the output frames of one evaluation, all with
+ * message code `code`, in TOW_OUTPUT_LIST's order (ids 200..206). NaN values (a limit that does
  * not exist) are sent as NaN. */
 void tow_encode_advisory(const tow_advisory_t *adv, uint8_t node, uint8_t code,
                          tow_can_frame_t out[TOW_OUT_FRAMES]);

@@ -245,15 +245,10 @@ tail:
     return kind;
 }
 
-static const char *const colname[C_COUNT] = {"t_s", "cable_m", "tas_mps", "p_static_hpa",
-                                             "sat_k", "radio_height_m", "tension_n", "payout_rate_mps"};
-
-tow_input_t tow_log_csv_input(tow_csv_col_t c)
+/* column c's name: t_s, then the inputs' CSV columns (tow_signals.h) */
+static const char *colname(int c)
 {
-    static const tow_input_t map[C_COUNT] = {TOW_IN_COUNT, TOW_IN_CABLE, TOW_IN_TAS,
-                                             TOW_IN_P_STATIC, TOW_IN_SAT, TOW_IN_RADIO_HEIGHT,
-                                             TOW_IN_TENSION, TOW_IN_PAYOUT_RATE};
-    return map[c];
+    return c == C_T ? "t_s" : tow_inputs[c - C_IN0].csv;
 }
 
 /* split on commas into cells (trimmed); returns the count or -1 over max */
@@ -291,20 +286,25 @@ int tow_log_csv_header(const char *line, tow_csv_header_t *h, char *why, size_t 
     for (int c = 0; c < C_COUNT; ++c) h->index[c] = -1;
     for (int i = 0; i < n; ++i) {
         int c = 0;
-        while (c < C_COUNT && strcmp(cells[i], colname[c]) != 0) ++c;
+        while (c < C_COUNT && strcmp(cells[i], colname(c)) != 0) ++c;
         if (c == C_COUNT) {
             snprintf(why, whylen, "unknown column '%.40s'", cells[i]);
             return -1;
         }
         if (h->index[c] >= 0) {
-            snprintf(why, whylen, "column '%s' given twice", colname[c]);
+            snprintf(why, whylen, "column '%s' given twice", colname(c));
             return -1;
         }
         h->index[c] = i;
     }
-    for (int c = 0; c <= C_TAS; ++c) {
-        if (h->index[c] < 0) {
-            snprintf(why, whylen, "required column '%s' missing (need t_s,cable_m,tas_mps)", colname[c]);
+    for (int c = 0; c < C_COUNT; ++c) {
+        if (h->index[c] < 0 && (c == C_T || tow_inputs[c - C_IN0].required)) {
+            char need[128] = "t_s";
+            size_t k = strlen(need);
+            for (int i = 0; i < TOW_IN_COUNT; ++i) {
+                if (tow_inputs[i].required) k += (size_t)snprintf(need + k, sizeof need - k, ",%s", tow_inputs[i].csv);
+            }
+            snprintf(why, whylen, "required column '%s' missing (need %s)", colname(c), need);
             return -1;
         }
     }
@@ -341,15 +341,15 @@ int tow_log_csv_row(const char *line, const tow_csv_header_t *h, tow_csv_row_t *
         errno = 0;
         double d = strtod(s, &end);
         if (end == s || *end != '\0') {
-            snprintf(why, whylen, "%s: '%.30s' is not a number", colname[c], s);
+            snprintf(why, whylen, "%s: '%.30s' is not a number", colname(c), s);
             return -1;
         }
         if (!isfinite(d) || errno == ERANGE) {
-            snprintf(why, whylen, "%s: '%.30s' is not finite", colname[c], s);
+            snprintf(why, whylen, "%s: '%.30s' is not finite", colname(c), s);
             return -1;
         }
         if (c != C_T && fabs(d) > 3.0e38) { /* finite as a double, Inf as a float */
-            snprintf(why, whylen, "%s: '%.30s' is outside the float range", colname[c], s);
+            snprintf(why, whylen, "%s: '%.30s' is outside the float range", colname(c), s);
             return -1;
         }
         if (c == C_T) {

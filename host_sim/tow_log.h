@@ -4,9 +4,10 @@
  * candump line: "(SECONDS.USEC) IFACE ID#DATA", ID 3 hex digits (11-bit)
  * or 8 (29-bit), DATA 0-8 hex byte pairs, '.' separators allowed; "ID#R"
  * (remote) and "ID##F..." (CAN FD) are valid lines but not frames of ours.
- * CSV: a header naming columns; t_s, cable_m and tas_mps are required;
- * p_static_hpa, sat_k, radio_height_m, tension_n, payout_rate_mps
- * optional; an empty cell means "no new value"; unknown columns are an error.
+ * CSV: a header naming columns: t_s and the inputs' csv names
+ * (TOW_INPUT_LIST: tas_mps and cable_m required, p_static_hpa, sat_k,
+ * radio_height_m, tension_n, payout_rate_mps optional); an empty cell
+ * means "no new value"; unknown columns are an error.
  */
 #ifndef TOW_LOG_H
 #define TOW_LOG_H
@@ -46,8 +47,9 @@ char *tow_lines_next(tow_lines_t *r, size_t *len, bool *too_long);
 tow_cd_t tow_log_parse_candump(const char *line, uint64_t *t_us, tow_can_frame_t *f, char *why,
                                size_t whylen);
 
-/* CSV columns */
-typedef enum { C_T, C_CABLE, C_TAS, C_P, C_SAT, C_RADIO, C_TENSION, C_RATE, C_COUNT } tow_csv_col_t;
+/* CSV columns: t_s, then one per input (TOW_INPUT_LIST's csv names, in
+ * its order): column C_IN0 + i is input i. */
+enum { C_T = 0, C_IN0 = 1, C_COUNT = C_IN0 + TOW_IN_COUNT };
 
 typedef struct {
     int index[C_COUNT]; /* column position of each quantity, -1 if absent */
@@ -56,7 +58,7 @@ typedef struct {
 
 typedef struct {
     double t_s;
-    float v[C_COUNT]; /* NaN where the cell is empty */
+    float v[C_COUNT]; /* v[C_IN0 + i]: input i; NaN where the cell is empty */
 } tow_csv_row_t;
 
 /* tow_log_csv_header: parse the header line; -1 with why on unknown,
@@ -67,8 +69,6 @@ int tow_log_csv_header(const char *line, tow_csv_header_t *h, char *why, size_t 
 int tow_log_csv_row(const char *line, const tow_csv_header_t *h, tow_csv_row_t *r, char *why,
                     size_t whylen);
 
-/* the advisor input of a CSV column (C_T has none) */
-tow_input_t tow_log_csv_input(tow_csv_col_t c);
 
 /* one candump -l line: "(SECONDS.USEC) IFACE ID#DATA" */
 void tow_log_write_candump(FILE *out, uint64_t t_us, const char *iface, const tow_can_frame_t *f);

@@ -319,8 +319,8 @@ int main(int argc, char **argv)
             ++records;
             double ts = r.t_s - t0_s;
             uint32_t t = (uint32_t)llround(ts * 1000.0);
-            for (int c = C_CABLE; c < C_COUNT; ++c) {
-                if (!isnan(r.v[c])) (void)tow_adv_set_input(adv, tow_log_csv_input((tow_csv_col_t)c), r.v[c], t);
+            for (int i = 0; i < TOW_IN_COUNT; ++i) {
+                if (!isnan(r.v[C_IN0 + i])) (void)tow_adv_set_input(adv, (tow_input_t)i, r.v[C_IN0 + i], t);
             }
             tow_advisory_t a;
             (void)tow_adv_update(adv, t, &a);

@@ -182,8 +182,12 @@ static int make_logs(const scenario_t *s, const char *cd, const char *csv, const
     static char b1[1 << 16], b2[1 << 16];
     if (fc) setvbuf(fc, b1, _IOFBF, sizeof b1);
     if (fv) setvbuf(fv, b2, _IOFBF, sizeof b2);
-    if (fv) fprintf(fv, "t_s,cable_m,tas_mps,p_static_hpa,sat_k,radio_height_m,tension_n,payout_rate_mps\n");
-    uint8_t code[8] = {0};
+    if (fv) {
+        fputs("t_s", fv);
+        for (int i = 0; i < TOW_IN_COUNT; ++i) fprintf(fv, ",%s", tow_inputs[i].csv);
+        fputc('\n', fv);
+    }
+    uint8_t code[TOW_IN_COUNT] = {0};
     long n = (long)floor(s->duration * s->rate + 1e-9);
     double frozen_val = NAN;
     for (long k = 0; k <= n; ++k) {
@@ -205,34 +209,29 @@ static int make_logs(const scenario_t *s, const char *cd, const char *csv, const
             double W = cfg->mass_kg * 9.80665, D = cfg->cd * 0.5 * rho * tas * tas * cfg->ref_area_m2;
             tension = sqrt(W * W + D * D);
         }
-        struct {
-            uint32_t id;
-            double v;
-            bool on;
-        } in[7] = {
-            {TOW_ID_TAS, tas, send_tas},
-            {TOW_ID_P_STATIC, p, !s->no_air},
-            {TOW_ID_SAT, tk, !s->no_air},
-            {TOW_ID_RADIO_HEIGHT, h - terr, !s->no_radio},
-            {TOW_ID_CABLE, cab, true},
-            {TOW_ID_TENSION, tension, cfg != NULL},
-            {TOW_ID_PAYOUT_RATE, rate, true},
-        };
+        /* each input's value and whether the scenario sends it, by tow_input_t */
+        double v[TOW_IN_COUNT];
+        bool on[TOW_IN_COUNT];
+        v[TOW_IN_TAS] = tas, on[TOW_IN_TAS] = send_tas;
+        v[TOW_IN_P_STATIC] = p, on[TOW_IN_P_STATIC] = !s->no_air;
+        v[TOW_IN_SAT] = tk, on[TOW_IN_SAT] = !s->no_air;
+        v[TOW_IN_RADIO_HEIGHT] = h - terr, on[TOW_IN_RADIO_HEIGHT] = !s->no_radio;
+        v[TOW_IN_CABLE] = cab, on[TOW_IN_CABLE] = true;
+        v[TOW_IN_TENSION] = tension, on[TOW_IN_TENSION] = cfg != NULL;
+        v[TOW_IN_PAYOUT_RATE] = rate, on[TOW_IN_PAYOUT_RATE] = true;
         if (fc) {
-            for (int i = 0; i < 7; ++i) {
-                if (!in[i].on) continue;
+            for (int i = 0; i < TOW_IN_COUNT; ++i) {
+                if (!on[i]) continue;
                 tow_can_frame_t fr;
-                tow_encode_float(&fr, in[i].id, (uint8_t)s->node, code[i]++, (float)in[i].v);
+                tow_encode_float(&fr, tow_inputs[i].can_id, (uint8_t)s->node, code[i]++, (float)v[i]);
                 tow_log_write_candump(fc, (uint64_t)llround((s->epoch + t) * 1e6), s->iface, &fr);
             }
         }
         if (fv) {
             fprintf(fv, "%.3f", t);
-            const int order[7] = {4, 0, 1, 2, 3, 5, 6}; /* cable, tas, p, T, radio, tension, rate */
-            for (int j = 0; j < 7; ++j) {
-                int i = order[j];
-                if (in[i].on)
-                    fprintf(fv, ",%.9g", (double)(float)in[i].v);
+            for (int i = 0; i < TOW_IN_COUNT; ++i) {
+                if (on[i])
+                    fprintf(fv, ",%.9g", (double)(float)v[i]);
                 else
                     fputc(',', fv);
             }

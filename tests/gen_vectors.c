@@ -65,28 +65,30 @@ int main(void)
     for (int c = 0; c < 4; ++c) {
         for (size_t i = 0; i < sizeof speeds / sizeof speeds[0]; ++i) {
             for (size_t j = 0; j < sizeof lengths / sizeof lengths[0]; ++j) {
-                float in[6] = {speeds[i], lengths[j], NAN, NAN, NAN, NAN};
-                if ((i + j) % 3 == 0) { in[2] = 850.0f + 15.0f * (float)j; in[3] = 270.0f + (float)i; }
-                if ((i + j) % 4 == 1) in[4] = 60.0f + 40.0f * (float)i;
-                if ((i + j) % 5 == 2) in[5] = 150.0f + 400.0f * (float)j;
-                if (n % 37 == 5) in[0] = NAN; /* a bad airspeed */
-                if (n % 41 == 7) in[1] = -4.0f; /* a bad length */
+                st_vector_t v;
+                for (int k = 0; k < TOW_IN_COUNT; ++k) v.in[k] = NAN;
+                v.in[TOW_IN_TAS] = speeds[i];
+                v.in[TOW_IN_CABLE] = lengths[j];
+                if ((i + j) % 3 == 0) {
+                    v.in[TOW_IN_P_STATIC] = 850.0f + 15.0f * (float)j;
+                    v.in[TOW_IN_SAT] = 270.0f + (float)i;
+                }
+                if ((i + j) % 4 == 1) v.in[TOW_IN_RADIO_HEIGHT] = 60.0f + 40.0f * (float)i;
+                if ((i + j) % 5 == 2) v.in[TOW_IN_TENSION] = 150.0f + 400.0f * (float)j;
+                if (n % 37 == 5) v.in[TOW_IN_TAS] = NAN; /* a bad airspeed */
+                if (n % 41 == 7) v.in[TOW_IN_CABLE] = -4.0f; /* a bad length */
                 tow_adv_t a;
                 tow_advisory_t o;
                 tow_adv_init(&a, &cfg[c], NULL);
-                const tow_input_t ids[6] = {TOW_IN_TAS, TOW_IN_CABLE, TOW_IN_P_STATIC, TOW_IN_SAT,
-                                            TOW_IN_RADIO_HEIGHT, TOW_IN_TENSION};
-                for (int k = 0; k < 6; ++k)
-                    if (!isnan(in[k]) || k < 2) tow_adv_set_input(&a, ids[k], in[k], 1000u);
+                for (int k = 0; k < TOW_IN_COUNT; ++k)
+                    if (ST_SENDS(&v, k)) tow_adv_set_input(&a, (tow_input_t)k, v.in[k], 1000u);
                 tow_adv_update(&a, 1000u, &o);
-                printf("    {%d, ", c);
-                for (int k = 0; k < 6; ++k) {
-                    pf(in[k]);
-                    printf(", ");
+                printf("    {%d, {", c);
+                for (int k = 0; k < TOW_IN_COUNT; ++k) {
+                    pf(v.in[k]);
+                    printf("%s", k + 1 < TOW_IN_COUNT ? ", " : "}, ");
                 }
-                float out[ST_NOUT] = {o.s_min_m, o.s_max_m, o.margin, o.v_min_mps, o.p_b_s, o.p_a_s, o.p_l_s,
-                                      o.s_min51_m, o.s_min_exact_m, o.s_min_lateral_m, o.s_max_lateral_m,
-                                      o.rho_kgm3, o.phi_deg, o.c_m, o.sigma};
+                float out[ST_NOUT] = ST_OUTPUTS(o);
                 printf("%uu, 0x%xu, {", (unsigned)o.command, (unsigned)o.flags);
                 for (int k = 0; k < ST_NOUT; ++k) printf("0x%08xu%s", (unsigned)bits(out[k]), k + 1 < ST_NOUT ? ", " : "");
                 printf("}},\n");

@@ -34,20 +34,15 @@ static uint32_t ulps(uint32_t a, uint32_t b)
 int main(void)
 {
     uint32_t pass = 0, fail = 0, worst = 0, shown = 0;
-    static const tow_input_t ids[6] = {TOW_IN_TAS, TOW_IN_CABLE, TOW_IN_P_STATIC, TOW_IN_SAT,
-                                       TOW_IN_RADIO_HEIGHT, TOW_IN_TENSION};
     sh_puts("towadvisor target self-test (Cortex-M4F)\n");
     for (uint32_t n = 0; n < st_nvectors; ++n) {
         const st_vector_t *v = &st_vectors[n];
-        const float in[6] = {v->tas, v->cable, v->p_hpa, v->sat_k, v->radio, v->tension};
         tow_advisory_t o;
         tow_adv_init(&adv, &st_configs[v->cfg], 0);
-        for (int k = 0; k < 6; ++k)
-            if (!isnan(in[k]) || k < 2) (void)tow_adv_set_input(&adv, ids[k], in[k], 1000u);
+        for (int k = 0; k < TOW_IN_COUNT; ++k)
+            if (ST_SENDS(v, k)) (void)tow_adv_set_input(&adv, (tow_input_t)k, v->in[k], 1000u);
         (void)tow_adv_update(&adv, 1000u, &o);
-        const float out[ST_NOUT] = {o.s_min_m, o.s_max_m, o.margin, o.v_min_mps, o.p_b_s, o.p_a_s, o.p_l_s,
-                                    o.s_min51_m, o.s_min_exact_m, o.s_min_lateral_m, o.s_max_lateral_m,
-                                    o.rho_kgm3, o.phi_deg, o.c_m, o.sigma};
+        const float out[ST_NOUT] = ST_OUTPUTS(o);
         int ok = ((uint32_t)o.command == v->command) && (o.flags == v->flags);
         for (int k = 0; k < ST_NOUT; ++k) {
             uint32_t d = ulps(bits(out[k]), v->out[k]);

@@ -5,16 +5,25 @@
 #ifndef SELFTEST_VECTORS_H
 #define SELFTEST_VECTORS_H
 
-#include "tow_config.h"
+#include "tow_advisor.h"
 
 enum {
     ST_S_MIN, ST_S_MAX, ST_MARGIN, ST_V_MIN, ST_P_B, ST_P_A, ST_P_L, ST_S_MIN51, ST_S_MIN_EXACT,
     ST_S_MIN_LAT, ST_S_MAX_LAT, ST_RHO, ST_PHI, ST_C, ST_SIGMA, ST_NOUT
 };
 
+/* the outputs compared, in ST_ order, of a tow_advisory_t o */
+#define ST_OUTPUTS(o)                                                                              \
+    {(o).s_min_m, (o).s_max_m, (o).margin, (o).v_min_mps, (o).p_b_s, (o).p_a_s, (o).p_l_s,           \
+     (o).s_min51_m, (o).s_min_exact_m, (o).s_min_lateral_m, (o).s_max_lateral_m, (o).rho_kgm3,       \
+     (o).phi_deg, (o).c_m, (o).sigma}
+
+/* an input of a vector is set when it is a number, or required */
+#define ST_SENDS(v, k) (!isnan((v)->in[k]) || tow_inputs[k].required)
+
 typedef struct {
     uint8_t cfg;
-    float tas, cable, p_hpa, sat_k, radio, tension; /* NaN: not sent */
+    float in[TOW_IN_COUNT]; /* by tow_input_t; NaN: not sent (a required input is sent even NaN) */
     uint32_t command, flags;
     uint32_t out[ST_NOUT];
 } st_vector_t;

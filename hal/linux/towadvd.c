@@ -106,8 +106,8 @@ int main(int argc, char **argv)
         fprintf(stderr, "towadvd: %s: %s\n", cfgp, tow_config_error_text(ce));
         return 3;
     }
-    static const uint32_t ids[] = {TOW_ID_TAS, TOW_ID_SAT, TOW_ID_P_STATIC, TOW_ID_RADIO_HEIGHT,
-                                   TOW_ID_CABLE, TOW_ID_TENSION, TOW_ID_PAYOUT_RATE};
+    uint32_t ids[TOW_IN_COUNT]; /* the receive filter: every input's id */
+    for (int i = 0; i < TOW_IN_COUNT; ++i) ids[i] = tow_inputs[i].can_id;
     static hal_socketcan_t sc;
     if (hal_socketcan_open(&sc, iface, ids, sizeof ids / sizeof ids[0], err, sizeof err) != 0) {
         fprintf(stderr, "towadvd: %s\n", err);
