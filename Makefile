@@ -1,192 +1,208 @@
-# towadvisor - one plain Makefile.
-#   make run      replay the bundled flight log, print the summary, write the plot
-#   make test     every test (prints "N passed, N failed" last; non-zero on failure)
-#   make tables   regenerate firmware/tow_wire_table.c
-#   make bench    instructions per advisory update (callgrind) and ns, table vs exact path
-#   make firmware / size / stack   Cortex-M4F build and its memory report
-#   make lint     clang-tidy + cppcheck on firmware/ and hal/
+# towadvisor - one Makefile. `make help` lists the targets (the `## `
+# comments beside them). Every source is compiled once into $(BUILD) with
+# -MMD -MP, so a changed header rebuilds exactly what includes it.
 
 CC      ?= gcc
-BUILD   := build
+BUILD   ?= build
+MCU     ?= cortex_m4f
+include linker/$(MCU).mk
+
 FW_STRICT := -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror
 EXTRA_CFLAGS ?=
-CFLAGS_FW := $(FW_STRICT) -O2 -g -fno-math-errno -fno-trapping-math $(EXTRA_CFLAGS)
-CFLAGS_HOST := -std=gnu11 -Wall -Wextra -Wshadow -Werror -O2 -g $(EXTRA_CFLAGS)
+DEPFLAGS := -MMD -MP
+CFLAGS_FW := $(FW_STRICT) -O2 -g -fno-math-errno -fno-trapping-math $(DEPFLAGS) $(EXTRA_CFLAGS)
+CFLAGS_HOST := -std=gnu11 -Wall -Wextra -Wshadow -Werror -O2 -g $(DEPFLAGS) $(EXTRA_CFLAGS)
 SAN     := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
-INC     := -Ifirmware -Ihost_sim -Ihal
+INC     := -Ifirmware -Ihost_sim -Ihal -Ihal/linux -Ihal/fake -Itests
 
-FW_SRC  := firmware/tow_math.c firmware/tow_config.c firmware/tow_table.c firmware/tow_wire_table.c \
-           firmware/tow_chain.c firmware/tow_stability.c firmware/tow_advisor.c \
-           firmware/tow_frames.c firmware/tow_app.c
-FW_OBJ  := $(FW_SRC:%.c=$(BUILD)/%.o)
-FW_LIB  := $(BUILD)/libtowfw.a
-EXACT_SRC := host_sim/tx_exact.c host_sim/tx_advise.c
-EXACT_OBJ := $(EXACT_SRC:%.c=$(BUILD)/%.o)
+# ---- the lists ----
+FW_SRC   := $(sort $(wildcard firmware/*.c))
+# the Linux programs' shared code: log formats, the INI loader, the CLI
+HOST_SRC := host_sim/tow_lines.c host_sim/tow_candump.c host_sim/tow_csvlog.c host_sim/tow_logrd.c \
+            host_sim/tow_advcsv.c host_sim/tow_ini.c host_sim/tow_cli.c
+# the double-precision reference path (the independent oracle of the core)
+REF_SRC  := host_sim/ref_exact.c host_sim/ref_advise.c
+PROGRAMS := towgen towreplay towsim towadvd towdbc
+# the unit tests (cmocka), handed to tests/run_all.sh
+TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt \
+              test_candump
+export TEST_NAMES
 
-TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt test_candump
-TEST_BINS  := $(TEST_NAMES:%=$(BUILD)/tests/%)
+obj = $(patsubst %.c,$(BUILD)/%.o,$(1))
+FW_LIB   := $(BUILD)/libtowfw.a
+HOST_LIB := $(BUILD)/libtowhost.a
+REF_OBJ  := $(call obj,$(REF_SRC))
+BINS     := $(PROGRAMS:%=$(BUILD)/bin/%)
+TEST_BINS := $(TEST_NAMES:%=$(BUILD)/tests/%)
+LIBS     := $(HOST_LIB) $(FW_LIB) -lm
 
-HOST_LIB_SRC := host_sim/tow_log.c hal/linux/tow_ini.c
-HOST_LIB_OBJ := $(HOST_LIB_SRC:%.c=$(BUILD)/%.o)
-BINS := $(BUILD)/bin/towgen $(BUILD)/bin/towreplay $(BUILD)/bin/towsim $(BUILD)/bin/towadvd
+.PHONY: all help run test check tables dbc bench bench-replay fuzz lint asan coverage clean \
+        deps example-log firmware size stack
+.DEFAULT_GOAL := all
 
-.PHONY: all test tables check-tables bench bench-replay fuzz lint asan coverage clean purity deps run example-log firmware size stack
-all: $(FW_LIB) $(BINS) $(TEST_BINS)
+all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) ## build the core, every program and every unit test
 
-$(BUILD)/firmware/%.o: firmware/%.c firmware/*.h
+help: ## this list
+	@awk -F':.*## ' '/^[a-zA-Z_-]+:.*## /{printf "  make %-13s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
+
+# ---- compiling: the core strict C99, everything else gnu11 ----
+$(BUILD)/firmware/%.o: firmware/%.c
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_FW) -Ifirmware -c $< -o $@
 
-$(FW_LIB): $(FW_OBJ)
+$(BUILD)/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_HOST) $(INC) -c $< -o $@
+
+$(FW_LIB): $(call obj,$(FW_SRC))
 	ar rcs $@ $^
 
-$(BUILD)/host_sim/%.o: host_sim/%.c host_sim/*.h firmware/*.h
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux -c $< -o $@
+$(HOST_LIB): $(call obj,$(HOST_SRC))
+	ar rcs $@ $^
 
-$(BUILD)/hal/%.o: hal/%.c hal/*.h hal/linux/*.h firmware/*.h
+# ---- programs ----
+$(BUILD)/bin/towreplay: $(call obj,host_sim/towreplay.c host_sim/tow_feed.c) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux -c $< -o $@
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lpthread -o $@
 
-$(BUILD)/bin/towreplay: host_sim/towreplay.c host_sim/tow_feed.c $(HOST_LIB_OBJ) $(FW_LIB)
+$(BUILD)/bin/towadvd: $(call obj,hal/linux/towadvd.c hal/linux/hal_socketcan.c hal/tow_loop.c) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux $^ -lm -lpthread -o $@
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
 
-$(BUILD)/bin/towadvd: hal/linux/towadvd.c hal/linux/hal_socketcan.c hal/tow_loop.c $(BUILD)/hal/linux/tow_ini.o $(FW_LIB)
+$(BUILD)/bin/towsim: $(call obj,host_sim/towsim.c) $(REF_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux $^ -lm -o $@
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
 
-$(BUILD)/bin/towsim: host_sim/towsim.c $(HOST_LIB_OBJ) $(EXACT_OBJ) $(FW_LIB)
+$(BUILD)/bin/towgen: $(call obj,host_sim/towgen.c host_sim/ref_exact.c) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/linux $^ -lm -o $@
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
 
-# The main job on the shipped example: replay the bundled sortie, print the
-# summary, write the plot.
-run:
+$(BUILD)/bin/towdbc: $(call obj,host_sim/towdbc.c) $(HOST_LIB) $(FW_LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
+
+run: ## replay the bundled sortie: summary on the terminal, CSV and plot in build/
 	sh tests/install_deps.sh run
 	$(MAKE) $(BUILD)/bin/towreplay
 	$(BUILD)/bin/towreplay --config examples/sortie.ini -o $(BUILD)/sortie_advisory.csv \
 	    --plot $(BUILD)/sortie.png examples/sortie.log
 	@echo "advisory CSV: $(BUILD)/sortie_advisory.csv   plot: $(BUILD)/sortie.png"
 
-# The bundled flight log is generated; this remakes it (a test checks it is current).
-example-log: $(BUILD)/bin/towsim
+example-log: $(BUILD)/bin/towsim ## remake examples/sortie.log from its scenario (a test checks it is current)
 	$(BUILD)/bin/towsim examples/sortie.scn --config examples/sortie.ini --candump examples/sortie.log
 
-$(BUILD)/bin/towgen: host_sim/towgen.c $(BUILD)/host_sim/tx_exact.o
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(INC) $^ -lm -o $@
-
-# The committed table is what the firmware builds from; `make tables` rewrites it.
-tables: $(BUILD)/bin/towgen
+tables: $(BUILD)/bin/towgen ## regenerate firmware/tow_wire_table.c (a test checks it regenerates byte for byte)
 	$(BUILD)/bin/towgen > firmware/tow_wire_table.c
 
-$(BUILD)/tests/%: tests/%.c $(EXACT_OBJ) $(FW_LIB)
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(INC) $< $(EXACT_OBJ) $(FW_LIB) -lcmocka -lm -o $@
+dbc: $(BUILD)/bin/towdbc ## regenerate hal/towadvisor.dbc from firmware/tow_signals.h (checked like the tables)
+	$(BUILD)/bin/towdbc > hal/towadvisor.dbc
 
-$(BUILD)/tests/test_logfmt: tests/test_logfmt.c $(BUILD)/host_sim/tow_log.o $(FW_LIB)
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(INC) $^ -lcmocka -lm -o $@
+# ---- tests ----
+$(filter-out %/test_candump %/test_frames,$(TEST_BINS)): $(BUILD)/tests/%: $(BUILD)/tests/%.o $(REF_OBJ) $(HOST_LIB) $(FW_LIB)
+	$(CC) $(CFLAGS_HOST) $< $(REF_OBJ) $(LIBS) -lcmocka -o $@
 
-$(BUILD)/tests/test_candump: tests/test_candump.c tests/ref_candump.c $(BUILD)/host_sim/tow_log.o $(FW_LIB)
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(INC) -Itests $^ -lcmocka -lm -o $@
+$(BUILD)/tests/test_candump: $(call obj,tests/test_candump.c tests/ref_candump.c) $(HOST_LIB) $(FW_LIB)
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lcmocka -o $@
 
-$(BUILD)/tests/test_frames: tests/test_frames.c hal/fake/hal_fake.c hal/tow_loop.c $(FW_LIB)
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(INC) -Ihal/fake $^ -lcmocka -lm -o $@
+$(BUILD)/tests/test_frames: $(call obj,tests/test_frames.c hal/fake/hal_fake.c hal/tow_loop.c) $(HOST_LIB) $(FW_LIB)
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lcmocka -o $@
 
-# Debian packages the tests need (CI and a fresh machine: .ci/run calls this).
-deps:
+deps: ## install the Debian packages the tests need (CI and a fresh machine call it)
 	sh tests/install_deps.sh
 
-# The README's test command: installs what it needs (Debian packages), builds, runs everything.
-test:
+# the MCU's facts, for the scripts the test runner calls
+export MCU_CC MCU_ARCH MCU_LDSCRIPT MCU_QEMU MCU_NAME MCU_SIZE MCU_NM BUDGET_FLASH BUDGET_RAM BUDGET_STACK
+
+test: ## everything: packages, build, unit tests, host checks, target, vcan VM, lint, fuzz, ASan (README's test command)
 	sh tests/install_deps.sh
 	$(MAKE) all firmware
 	sh tests/run_all.sh $(BUILD)
 
-bench: $(BUILD)/bench/bench_update
+check: all ## the fast loop: build, unit tests and host checks (no installs, no VMs, no fuzzing)
+	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 sh tests/run_all.sh $(BUILD)
+
+bench: $(BUILD)/bench/bench_update ## instructions per advisory update (callgrind), table vs exact path
 	sh tests/bench.sh $(BUILD)
 
-bench-replay: $(BUILD)/bin/towreplay $(BUILD)/bin/towsim
+bench-replay: $(BUILD)/bin/towreplay $(BUILD)/bin/towsim ## replay speed against python-can, and peak memory
 	sh tests/bench_replay.sh $(BUILD)
 
-$(BUILD)/bench/bench_update: tests/bench_update.c $(EXACT_OBJ) $(FW_LIB)
+$(BUILD)/bench/bench_update: $(call obj,tests/bench_update.c) $(REF_OBJ) $(FW_LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(INC) $< $(EXACT_OBJ) $(FW_LIB) -lm -o $@
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) -lm -o $@
 
-# ---- Cortex-M4F target (issue 5) ----
-ARM_CC  := arm-none-eabi-gcc
-ARM_ARCH := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
-ARM_CFLAGS := $(FW_STRICT) $(ARM_ARCH) -O2 -g -ffunction-sections -fdata-sections \
-              -fno-math-errno -fno-trapping-math -fstack-usage -fcallgraph-info=su
-ARM_LDFLAGS := $(ARM_ARCH) -nostdlib -T linker/cortex_m4f.ld -Wl,--gc-sections -Wl,-Map=$(BUILD)/target/selftest.map
+# ---- the MCU target (linker/$(MCU).mk) ----
 TGT := $(BUILD)/target
-ARM_FW_OBJ := $(FW_SRC:firmware/%.c=$(TGT)/fw/%.o)
-ARM_HAL_OBJ := $(TGT)/hal/startup.o $(TGT)/hal/semihost.o $(TGT)/hal/selftest.o $(TGT)/hal/libc_min.o \
+MCU_CFLAGS := $(FW_STRICT) $(MCU_ARCH) -O2 -g -ffunction-sections -fdata-sections \
+              -fno-math-errno -fno-trapping-math -fstack-usage -fcallgraph-info=su $(DEPFLAGS)
+MCU_LDFLAGS := $(MCU_ARCH) -nostdlib -T $(MCU_LDSCRIPT) -Wl,--defsym=BUDGET_FLASH=$(BUDGET_FLASH) \
+               -Wl,--gc-sections -Wl,-Map=$(TGT)/selftest.map
+MCU_FW_OBJ := $(FW_SRC:firmware/%.c=$(TGT)/fw/%.o)
+MCU_HAL_OBJ := $(TGT)/hal/startup.o $(TGT)/hal/semihost.o $(TGT)/hal/selftest.o $(TGT)/hal/libc_min.o \
                $(TGT)/st_vectors.o
+export MCU_LDFLAGS_STRAY := $(MCU_ARCH) -nostdlib -T $(MCU_LDSCRIPT) -Wl,--defsym=BUDGET_FLASH=$(BUDGET_FLASH)
 
-$(TGT)/fw/%.o: firmware/%.c firmware/*.h
+$(TGT)/fw/%.o: firmware/%.c
 	@mkdir -p $(dir $@)
-	$(ARM_CC) $(ARM_CFLAGS) -Ifirmware -c $< -o $@
+	$(MCU_CC) $(MCU_CFLAGS) -Ifirmware -c $< -o $@
 
-$(TGT)/hal/%.o: hal/cortex_m/%.c hal/cortex_m/*.h firmware/*.h
+$(TGT)/hal/%.o: hal/cortex_m/%.c
 	@mkdir -p $(dir $@)
-	$(ARM_CC) $(ARM_CFLAGS) -fno-tree-loop-distribute-patterns -Ifirmware -Ihal/cortex_m -c $< -o $@
+	$(MCU_CC) $(MCU_CFLAGS) -fno-tree-loop-distribute-patterns -Ifirmware -Ihal/cortex_m -c $< -o $@
 
-$(BUILD)/bin/gen_vectors: tests/gen_vectors.c $(FW_LIB)
+$(BUILD)/bin/gen_vectors: $(call obj,tests/gen_vectors.c) $(FW_LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(INC) $^ -lm -o $@
+	$(CC) $(CFLAGS_HOST) $^ -lm -o $@
 
 $(TGT)/st_vectors.c: $(BUILD)/bin/gen_vectors
 	@mkdir -p $(dir $@)
 	$(BUILD)/bin/gen_vectors > $@
 
-$(TGT)/st_vectors.o: $(TGT)/st_vectors.c hal/cortex_m/selftest_vectors.h
-	$(ARM_CC) $(ARM_CFLAGS) -Ifirmware -Ihal/cortex_m -c $< -o $@
+$(TGT)/st_vectors.o: $(TGT)/st_vectors.c
+	$(MCU_CC) $(MCU_CFLAGS) -Ifirmware -Ihal/cortex_m -c $< -o $@
 
-$(TGT)/selftest.elf: $(ARM_FW_OBJ) $(ARM_HAL_OBJ) linker/cortex_m4f.ld
-	$(ARM_CC) $(ARM_LDFLAGS) $(ARM_FW_OBJ) $(ARM_HAL_OBJ) -lgcc -o $@
+$(TGT)/selftest.elf: $(MCU_FW_OBJ) $(MCU_HAL_OBJ) $(MCU_LDSCRIPT)
+	$(MCU_CC) $(MCU_LDFLAGS) $(MCU_FW_OBJ) $(MCU_HAL_OBJ) -lgcc -o $@
 
 # the build fails when a budget is exceeded: flash by the linker script's
 # ASSERT, core RAM and worst-case stack by the report's --check
-firmware: $(TGT)/selftest.elf
-	arm-none-eabi-size $<
+firmware: $(TGT)/selftest.elf ## the MCU self-test image, failing when a memory budget is exceeded
+	$(MCU_SIZE) $<
 	python3 tests/size_report.py $(TGT) --check > $(TGT)/size.txt || { cat $(TGT)/size.txt; exit 1; }
 
-size stack: $(TGT)/selftest.elf
+size stack: $(TGT)/selftest.elf ## the MCU memory report: flash, RAM, worst-case stack per entry point
 	python3 tests/size_report.py $(TGT)
 
-# ---- reliability (issue 6) ----
+# ---- reliability ----
 FUZZ_SECONDS ?= 600
 FUZZ_NAMES := frames candump csv ini
 FUZZ_BINS := $(FUZZ_NAMES:%=$(BUILD)/fuzz/fuzz_%)
-FUZZ_CFLAGS := -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(INC) -Ihal/linux -Itests
-FUZZ_SRC := $(FW_SRC) host_sim/tow_log.c hal/linux/tow_ini.c tests/ref_candump.c
+FUZZ_CFLAGS := -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(INC) $(DEPFLAGS)
+FUZZ_OBJ := $(patsubst %.c,$(BUILD)/fuzz/obj/%.o,$(FW_SRC) $(HOST_SRC) tests/ref_candump.c)
 
-$(BUILD)/fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_SRC) firmware/*.h
+$(BUILD)/fuzz/obj/%.o: %.c
 	@mkdir -p $(dir $@)
-	clang $(FUZZ_CFLAGS) $< $(FUZZ_SRC) -lm -o $@
+	clang $(FUZZ_CFLAGS) -c $< -o $@
 
-fuzz: $(FUZZ_BINS)
+$(BUILD)/fuzz/fuzz_%: $(BUILD)/fuzz/obj/tests/fuzz/fuzz_%.o $(FUZZ_OBJ)
+	clang $(FUZZ_CFLAGS) $^ -lm -o $@
+
+fuzz: $(FUZZ_BINS) ## each fuzzer for FUZZ_SECONDS (600)
 	sh tests/fuzz/run.sh $(BUILD) $(FUZZ_SECONDS)
 
-lint:
+lint: ## clang-tidy and cppcheck on firmware/, hal/ and the INI loader
 	sh tests/lint.sh
 
-# the whole host suite under AddressSanitizer + UndefinedBehaviorSanitizer
-# (the target and the VM run other compilers and kernels: not here)
-asan:
+asan: ## the host suite under AddressSanitizer + UndefinedBehaviorSanitizer
 	$(MAKE) BUILD=build-asan EXTRA_CFLAGS="$(SAN)" all
 	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 SKIP_PURITY=1 sh tests/run_all.sh build-asan
 
-# gcov line and branch coverage of firmware/ from the unit tests
-coverage:
+coverage: ## gcov line and branch coverage of firmware/ from the unit tests
 	rm -rf build-cov
 	$(MAKE) BUILD=build-cov EXTRA_CFLAGS="--coverage -O0" all
 	sh tests/coverage.sh build-cov
 
-clean:
+clean: ## remove every build directory
 	rm -rf $(BUILD) build-asan build-cov
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

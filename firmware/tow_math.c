@@ -37,7 +37,7 @@ static inline float log1p_core(float f)
 
 /* ln x for a normal positive x, times 2^-k as ef's offset scale = -k:
  * mantissa in [sqrt(1/2), sqrt(2)), ln = e ln2 + ln(1 + f). Without
- * branches, shared by tow_log and its lanes. */
+ * branches, shared by tow_ln and its lanes. */
 static inline float log_normal(float x, float scale)
 {
     tow_f32_bits_t b;
@@ -52,7 +52,7 @@ static inline float log_normal(float x, float scale)
     return (ef * TOW_LN2_LO + log1p_core(m - 1.0f)) + ef * TOW_LN2_HI;
 }
 
-void tow_log_lanes(float *v, int32_t groups)
+void tow_ln_lanes(float *v, int32_t groups)
 {
     int32_t i, k;
     float *vi = v;
@@ -66,7 +66,7 @@ void tow_log_lanes(float *v, int32_t groups)
     }
 }
 
-float tow_log(float x)
+float tow_ln(float x)
 {
     float r;
     if (x != x || x < 0.0f) {
@@ -89,7 +89,7 @@ float tow_log1p(float u)
     if (u > -0.29289322f && u < 0.41421356f) {
         r = log1p_core(u); /* 1 + u in [sqrt(1/2), sqrt(2)]: u itself is exact */
     } else {
-        r = tow_log(1.0f + u);
+        r = tow_ln(1.0f + u);
     }
     return r;
 }
@@ -134,7 +134,7 @@ float tow_asinh(float x)
     } else {
         const float ax = fabsf(x);
         if (ax > 1.0e18f) {
-            r = tow_log(ax) + 0.693147181f; /* x^2 would overflow: asinh = ln 2x */
+            r = tow_ln(ax) + 0.693147181f; /* x^2 would overflow: asinh = ln 2x */
         } else {
             /* asinh x = ln(1 + x + x^2 / (1 + sqrt(1 + x^2))): no cancellation for small x */
             const float x2 = ax * ax;

@@ -19,9 +19,9 @@
 /* e^x. NaN -> NaN; x > 88.7 -> +Inf; x < -87.3 -> 0. */
 float tow_exp(float x);
 /* natural log in place on 4 * groups lanes v[], without branches (packed
- * on the host): tow_log(x) bit for bit for a normal positive x; NaN for
+ * on the host): tow_ln(x) bit for bit for a normal positive x; NaN for
  * anything else (zero, negative, subnormal, Inf, NaN). */
-void tow_log_lanes(float *v, int32_t groups);
+void tow_ln_lanes(float *v, int32_t groups);
 
 /* ln 2 split: hi has 16 significant bits, so n * hi is exact */
 #define TOW_LN2_HI 0.693145752f
@@ -72,8 +72,8 @@ static inline void tow_exp_lanes(float *v, int32_t groups)
 }
 
 /* natural log, x > 0. x == 0 -> -Inf; x < 0 or NaN -> NaN; +Inf -> +Inf. */
-float tow_log(float x);
-/* ln(1 + u) accurate for small u; u <= -1 as tow_log(1 + u). */
+float tow_ln(float x);
+/* ln(1 + u) accurate for small u; u <= -1 as tow_ln(1 + u). */
 float tow_log1p(float u);
 /* arc tangent, radians in (-pi/2, pi/2). NaN -> NaN. */
 float tow_atan(float x);

@@ -581,7 +581,7 @@ TOW_NOINLINE static float crossing_direct(scan_t *sc, int32_t j, bool ex, int32_
         }
         span_ok = (lo > 0.0f) && (hi <= TOW_LOG_SPAN * lo);
         if (span_ok) {
-            tow_log_lanes(m, 1);
+            tow_ln_lanes(m, 1);
             for (k = 0; k < TOW_BLK; ++k) m[k] = -m[k];
             cubic_of(m, &p);
         }

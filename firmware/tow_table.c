@@ -240,7 +240,7 @@ static tow_status_t locate(float phi_rad, float sigma, tow_phi_w_t *pw, int32_t 
         if (st == TOW_OK && sigma > TOW_TBL_SIGMA_HI) st = TOW_ERR_SIGMA_HIGH;
     }
     if (st == TOW_OK) {
-        *col0 = stencil_at((tow_log(sigma) - TOW_TBL_U0) * (1.0f / TOW_TBL_DU), TOW_TBL_NU, xu);
+        *col0 = stencil_at((tow_ln(sigma) - TOW_TBL_U0) * (1.0f / TOW_TBL_DU), TOW_TBL_NU, xu);
         tow_lagrange4(*xu, wu);
     }
     return st;
@@ -303,4 +303,23 @@ tow_status_t tow_table_lookup(float phi_rad, float sigma, tow_wire_t *out)
         out->beta = NAN;
     }
     return st;
+}
+
+uint32_t tow_crc32(uint32_t crc, const void *p, size_t n)
+{
+    const uint8_t *b = (const uint8_t *)p;
+    uint32_t c = crc ^ 0xFFFFFFFFu;
+    size_t i;
+    int32_t k;
+    if (b == NULL) return crc;
+    for (i = 0; i < n; ++i) {
+        c ^= b[i];
+        for (k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+    }
+    return c ^ 0xFFFFFFFFu;
+}
+
+uint32_t tow_table_crc32(void)
+{
+    return tow_crc32(0u, tow_wire_tbl, sizeof tow_wire_tbl);
 }

@@ -57,6 +57,16 @@ typedef char tow_q_logs_first[(TOW_Q_A1 == 0 && TOW_Q_B2 == 1 && TOW_Q_P == 2 &&
 extern const float tow_wire_tbl[TOW_TBL_NP][TOW_TBL_NQ][TOW_TBL_NU];
 typedef char tow_nu_blocks[(TOW_TBL_NU % TOW_BLK == 0) ? 1 : -1];
 
+/* tow_crc32: CRC-32 (IEEE 802.3, the zlib / PNG one: reflected, polynomial
+ * 0xEDB88320, initial and final XOR 0xFFFFFFFF) of n bytes at p, continued
+ * from crc (0 to start). Bitwise: 8 steps a byte, no table. NULL p gives
+ * crc unchanged. */
+uint32_t tow_crc32(uint32_t crc, const void *p, size_t n);
+/* tow_table_crc32: tow_crc32 of the wire table's bytes (as stored: the
+ * target and the host are both little-endian IEEE single), the table's
+ * identity for --version and a built-in test. O(size of the table). */
+uint32_t tow_table_crc32(void);
+
 /* Column range of the envelope, sigma = SIGMA_LO at COL_LO and SIGMA_HI at COL_HI. */
 #define TOW_TBL_COL_LO TOW_TBL_PAD_U
 #define TOW_TBL_COL_HI (TOW_TBL_PAD_U + 3 * TOW_TBL_PER_DECADE)

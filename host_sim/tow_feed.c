@@ -6,51 +6,31 @@
 
 /* what each thread writes per line on cache lines of its own (tow_feed.h) */
 #define FEED_LINE_OF(field) (offsetof(tow_feed_t, field) / TOW_FEED_CACHE_LINE)
-_Static_assert(FEED_LINE_OF(lineno) != FEED_LINE_OF(pos) && FEED_LINE_OF(pos) != FEED_LINE_OF(b),
+_Static_assert(FEED_LINE_OF(rd) != FEED_LINE_OF(pos) && FEED_LINE_OF(pos) != FEED_LINE_OF(b),
                "the reader's and the consumer's per-line fields share a cache line");
 #undef FEED_LINE_OF
 
 /* fill one batch from the reader; false when the log has ended */
 static bool fill(tow_feed_t *fd, tow_feed_batch_t *b)
 {
-    uint32_t used = 2;
+    uint32_t used = 0;
     bool more = true;
     b->n = 0;
-    b->text[0] = '(';
-    b->text[1] = '\0';
-    while (b->n < TOW_FEED_RECS && used + TOW_LINE_MAX + 256u < TOW_FEED_TEXT) {
-        size_t len;
-        bool too_long;
-        char *line = tow_lines_next(&fd->rd, &len, &too_long);
+    while (b->n < TOW_FEED_RECS && used + TOW_WHY_MAX < TOW_FEED_TEXT) {
         tow_feed_rec_t *r = &b->rec[b->n];
-        if (line == NULL) {
+        if (!tow_logrd_next(fd->rd, &r->rec)) {
             more = false;
             break;
         }
-        r->lineno = ++fd->lineno;
-        r->too_long = too_long;
-        r->len = (uint32_t)len;
-        r->parsed = !too_long && line[0] == '(';
-        r->text = 0u; /* a parsed line's text is not needed: the batch holds "(" at 0 */
-        if (!r->parsed) {
-            r->text = used;
-            memcpy(b->text + used, line, len + 1);
-            used += (uint32_t)len + 1u;
-        } else {
-            char why[200];
-            tow_can_frame_t f;
-            r->kind = (int8_t)tow_log_parse_candump(line, &r->t_us, &f, why, sizeof why);
-            if (r->kind == TOW_CD_FRAME) (void)tow_rx_decode(&f, &r->dec);
-            if (r->kind == TOW_CD_BAD) {
-                const size_t wl = strlen(why);
-                r->why = used;
-                memcpy(b->text + used, why, wl + 1);
-                used += (uint32_t)wl + 1u;
-            }
+        if (r->rec.kind == TOW_REC_BAD) {
+            const size_t wl = strlen(fd->rd->why);
+            r->why = used;
+            memcpy(b->text + used, fd->rd->why, wl + 1);
+            used += (uint32_t)wl + 1u;
         }
         ++b->n;
     }
-    b->offset = fd->rd.offset;
+    b->offset = tow_logrd_offset(fd->rd);
     return more;
 }
 
@@ -83,18 +63,17 @@ static void *reader(void *arg)
     return NULL;
 }
 
-int tow_feed_start(tow_feed_t *fd, FILE *f)
+int tow_feed_start(tow_feed_t *fd, tow_logrd_t *rd)
 {
-    tow_lines_init(&fd->rd, f);
+    fd->rd = rd;
     fd->full = fd->head = fd->tail = fd->pos = 0;
     fd->stop = fd->done = fd->have = false;
-    fd->lineno = 0;
     pthread_mutex_init(&fd->mu, NULL);
     pthread_cond_init(&fd->cv, NULL);
     return (pthread_create(&fd->th, NULL, reader, fd) == 0) ? 0 : -1;
 }
 
-const tow_feed_rec_t *tow_feed_next_batch(tow_feed_t *fd, const char **text)
+const tow_feed_rec_t *tow_feed_next_batch(tow_feed_t *fd)
 {
     const tow_feed_rec_t *r = NULL;
     for (;;) {
@@ -109,7 +88,6 @@ const tow_feed_rec_t *tow_feed_next_batch(tow_feed_t *fd, const char **text)
         }
         if (fd->pos < b->n) {
             r = &b->rec[fd->pos++];
-            *text = b->text + r->text;
             break;
         }
         {

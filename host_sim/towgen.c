@@ -3,7 +3,7 @@
  * Usage: towgen > firmware/tow_wire_table.c   (what `make tables` runs)
  *
  * The grid is the one in firmware/tow_table.h. Each entry (see tow_table.h
- * for the four quantities) is computed by the exact path (tx_exact.c: long double, series
+ * for the four quantities) is computed by the exact path (ref_exact.c: long double, series
  * for beta < 1 so Delta (21) has no cancellation), rounded once to the
  * nearest float and printed with 9 significant digits (round-trips exactly).
  * The output depends on nothing but the grid and libm, so it regenerates
@@ -14,12 +14,12 @@
 #include <string.h>
 
 #include "tow_table.h"
-#include "tx_exact.h"
+#include "ref_exact.h"
 
 static const char *const qname[TOW_TBL_NQ] = {"ln a1", "ln b2", "ln P", "ln B", "p / (p + q)"};
 
 /* quantity q of the table (see tow_table.h) */
-static double qval(const tx_wire_t *w, int q)
+static double qval(const ref_wire_t *w, int q)
 {
     double v = 0.0;
     switch (q) {
@@ -42,7 +42,7 @@ int main(int argc, char **argv)
     printf("/* tow_wire_table.c - GENERATED, do not edit. Regenerate with `make tables`.\n"
            " *\n"
            " * command:   host_sim/towgen > firmware/tow_wire_table.c\n"
-           " * source:    R&M 1312 eqs (5), (8), (21)-(23) via host_sim/tx_exact.c\n"
+           " * source:    R&M 1312 eqs (5), (8), (21)-(23) via host_sim/ref_exact.c\n"
            " * precision: long double (64-bit mantissa), series in beta below 1 for\n"
            " *            Delta and the small differences of (22); each entry rounded\n"
            " *            once to float, printed with %%.9g (exact round trip)\n"
@@ -63,9 +63,9 @@ int main(int argc, char **argv)
         printf("const float tow_wire_tbl[TOW_TBL_NP][TOW_TBL_NQ][TOW_TBL_NU] = {\n");
         for (int i = 0; i < TOW_TBL_NP; ++i) {
             double phi = i * (double)TOW_TBL_PHI_STEP_DEG * M_PI / 180.0;
-            tx_wire_t w[TOW_TBL_NU];
+            ref_wire_t w[TOW_TBL_NU];
             for (int j = 0; j < TOW_TBL_NU; ++j) {
-                if (tx_wire_from_sigma(phi, exp(u0 + j * du), &w[j]) != 0) {
+                if (ref_wire_from_sigma(phi, exp(u0 + j * du), &w[j]) != 0) {
                     fprintf(stderr, "towgen: no wire shape at row %d column %d\n", i, j);
                     return 1;
                 }

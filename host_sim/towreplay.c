@@ -1,24 +1,26 @@
 /* towreplay - replay a flight log through the firmware core (SPEC 5).
  *
- *   towreplay --config FILE [-o OUT.csv] [--plot FILE.png] [--candump-out F] [--strict] LOG
+ *   towreplay --config FILE [-o OUT.csv] [--plot FILE.png] [--candump-out F]
+ *             [--format NAME] [--strict] LOG
  *
- * LOG is a candump log (as `candump -l` writes and canplayer reads) or a
- * CSV with a header (t_s,cable_m,tas_mps[,p_static_hpa,sat_k,
- * radio_height_m,tension_n,payout_rate_mps]); the first line tells which.
- * candump: frames go through tow_app, the code the daemon runs, which
- * evaluates at the configured rate in the log's own time (and on a change of
- * command); frames with one time stamp are taken together, then the tick.
- * CSV: one evaluation per row, after the row's values are set. The log is
- * read, its candump lines parsed and their frames decoded on a second thread
- * (tow_feed.h), in order; this thread applies them (tow_app_rx_decoded).
+ * LOG is read by the log format its first bytes show (tow_logrd.h; --format
+ * overrides): a candump log (as `candump -l` writes and canplayer reads) or
+ * a CSV with a header (t_s and the inputs' columns, SPEC 5). Frames go
+ * through tow_app, the code the daemon runs, which evaluates at the
+ * configured rate in the log's own time (and on a change of command);
+ * frames with one time stamp are taken together, then the tick. A CSV row
+ * is one evaluation, after the row's values are set. The log is read,
+ * parsed and its frames decoded on a second thread (tow_feed.h), in
+ * order; this thread applies them (tow_app_rx_decoded).
  * Output: the SPEC 5 CSV on stdout (or -o), a summary on stderr. t_s is
  * seconds since the log's first record. --candump-out writes the advisory
  * sets as the daemon would have sent them (frames 200-206, candump -l format).
- * Exit: 0; 1 a malformed line under --strict, or I/O error; 2 usage;
- * 3 configuration error.
+ * Exit (tow_cli.h): 0; 1 a malformed record under --strict, an unreadable
+ * log or an I/O error; 2 usage; 3 configuration error.
  */
 #define _GNU_SOURCE
 #include <errno.h>
+#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,10 +28,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "tow_advcsv.h"
 #include "tow_app.h"
+#include "tow_candump.h"
+#include "tow_cli.h"
 #include "tow_feed.h"
 #include "tow_ini.h"
-#include "tow_log.h"
+#include "tow_logrd.h"
 
 #define MAX_SHOWN 10 /* malformed lines printed; the rest only counted */
 
@@ -52,7 +57,7 @@ typedef struct {
 
 static void emit(sink_t *s, double t, const tow_advisory_t *a, const tow_can_frame_t *set)
 {
-    tow_log_write_row(s->out, t, a);
+    tow_advcsv_write_row(s->out, t, a);
     if (s->frames) {
         tow_can_frame_t own[TOW_OUT_FRAMES];
         if (set == NULL) { /* CSV log: encode here, one message code per evaluation */
@@ -60,7 +65,7 @@ static void emit(sink_t *s, double t, const tow_advisory_t *a, const tow_can_fra
             set = own;
         }
         uint64_t us = s->t0_us + (uint64_t)llround(t * 1e6);
-        for (int i = 0; i < TOW_OUT_FRAMES; ++i) tow_log_write_candump(s->frames, us, "can0", &set[i]);
+        for (int i = 0; i < TOW_OUT_FRAMES; ++i) tow_candump_write(s->frames, us, "can0", &set[i]);
     }
     if (s->plot) {
         fprintf(s->plot, "%.3f %.7g %.7g %.7g %d\n", t, (double)a->cable_m,
@@ -85,12 +90,6 @@ static void emit(sink_t *s, double t, const tow_advisory_t *a, const tow_can_fra
     s->cmd_prev = a->command;
     s->have_prev = true;
     s->rows++;
-}
-
-static void usage(void)
-{
-    fprintf(stderr, "usage: towreplay --config FILE [-o OUT.csv] [--plot FILE.png] [--candump-out FILE]\n"
-                    "                 [--strict] LOG\n");
 }
 
 static void progress(long done, long total, int *shown)
@@ -146,255 +145,301 @@ static int make_plot(const char *png, const char *data, const sink_t *s, const c
     return rc == 0 ? 0 : -1;
 }
 
-int main(int argc, char **argv)
+typedef struct {
+    const char *cfg, *out, *plot, *log, *frames, *format;
+    bool strict;
+} args_t;
+
+static void usage(FILE *f)
 {
-    const char *cfgpath = NULL, *outpath = NULL, *plotpath = NULL, *logpath = NULL, *framepath = NULL;
-    bool strict = false;
-    for (int i = 1; i < argc; ++i) {
-        if (!strcmp(argv[i], "--config") && i + 1 < argc) {
-            cfgpath = argv[++i];
-        } else if (!strcmp(argv[i], "-o") && i + 1 < argc) {
-            outpath = argv[++i];
-        } else if (!strcmp(argv[i], "--plot") && i + 1 < argc) {
-            plotpath = argv[++i];
-        } else if (!strcmp(argv[i], "--candump-out") && i + 1 < argc) {
-            framepath = argv[++i];
-        } else if (!strcmp(argv[i], "--strict")) {
-            strict = true;
-        } else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-            usage();
-            return 0;
-        } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-            fprintf(stderr, "towreplay: unknown option '%s'\n", argv[i]);
-            usage();
-            return 2;
-        } else if (logpath == NULL) {
-            logpath = argv[i];
-        } else {
-            fprintf(stderr, "towreplay: more than one LOG given\n");
-            return 2;
+    fprintf(f,
+            "usage: towreplay --config FILE [options] LOG\n"
+            "Replays a flight log (LOG, or - for stdin) through the advisor; the advisory CSV on stdout.\n"
+            "  -c, --config FILE       configuration (INI, README: Configuration); required\n"
+            "  -o, --output FILE       advisory CSV to FILE (default: stdout)\n"
+            "  -p, --plot FILE.png     plot of cable length against the advised band (default: none)\n"
+            "      --candump-out FILE  the advisory sets as candump frames (default: none)\n"
+            "  -f, --format NAME       log format, one of: %s (default: detected from the content)\n"
+            "      --strict            stop at the first malformed record, exit 1 (default: skip and count)\n"
+            "  -h, --help              this text\n"
+            "  -V, --version           the version and the wire table's CRC\n",
+            tow_logrd_names());
+}
+
+/* the command line into *a; TOW_EXIT_OK to go on, else the exit code */
+static int parse_args(int argc, char **argv, args_t *a, bool *done)
+{
+    enum { OPT_CANDUMP_OUT = 256, OPT_STRICT };
+    static const struct option opts[] = {
+        {"config", required_argument, 0, 'c'}, {"output", required_argument, 0, 'o'},
+        {"plot", required_argument, 0, 'p'},   {"candump-out", required_argument, 0, OPT_CANDUMP_OUT},
+        {"format", required_argument, 0, 'f'}, {"strict", no_argument, 0, OPT_STRICT},
+        {"help", no_argument, 0, 'h'},         {"version", no_argument, 0, 'V'},
+        {0, 0, 0, 0}};
+    int c;
+    memset(a, 0, sizeof *a);
+    *done = false;
+    opterr = 0;
+    while ((c = getopt_long(argc, argv, ":c:o:p:f:hV", opts, NULL)) != -1) {
+        switch (c) {
+        case 'c': a->cfg = optarg; break;
+        case 'o': a->out = optarg; break;
+        case 'p': a->plot = optarg; break;
+        case 'f': a->format = optarg; break;
+        case OPT_CANDUMP_OUT: a->frames = optarg; break;
+        case OPT_STRICT: a->strict = true; break;
+        case 'h': usage(stdout); *done = true; return TOW_EXIT_OK;
+        case 'V': tow_cli_version("towreplay"); *done = true; return TOW_EXIT_OK;
+        case ':':
+            fprintf(stderr, "towreplay: option '%s' needs a value\n", argv[optind - 1]);
+            usage(stderr);
+            return TOW_EXIT_USAGE;
+        default:
+            fprintf(stderr, "towreplay: unknown option '%s'\n", argv[optind - 1]);
+            usage(stderr);
+            return TOW_EXIT_USAGE;
         }
     }
-    if (cfgpath == NULL || logpath == NULL) {
-        usage();
-        return 2;
+    if (optind < argc) a->log = argv[optind++];
+    if (optind < argc) {
+        fprintf(stderr, "towreplay: more than one LOG given\n");
+        return TOW_EXIT_USAGE;
     }
-    tow_config_t cfg;
-    char err[512];
-    if (tow_ini_load(cfgpath, &cfg, err, sizeof err) != 0) {
-        fprintf(stderr, "towreplay: %s\n", err);
-        return 3;
+    if (a->cfg == NULL || a->log == NULL) {
+        usage(stderr);
+        return TOW_EXIT_USAGE;
     }
-    FILE *in = strcmp(logpath, "-") ? fopen(logpath, "r") : stdin;
-    if (in == NULL) {
-        fprintf(stderr, "towreplay: %s: %s\n", logpath, strerror(errno));
-        return 1;
-    }
-    struct stat stt;
-    long total = (in != stdin && fstat(fileno(in), &stt) == 0) ? (long)stt.st_size : 0;
-    bool bar = isatty(2) && total > (4L << 20);
-    int shown = -1;
+    return TOW_EXIT_OK;
+}
 
-    sink_t sk = {0};
-    sk.worst_margin = INFINITY;
-    sk.first_outside_t = NAN;
-    sk.out = stdout;
-    if (outpath && (sk.out = fopen(outpath, "w")) == NULL) {
-        fprintf(stderr, "towreplay: %s: %s\n", outpath, strerror(errno));
-        return 1;
-    }
-    char plotdata[] = "/tmp/towreplay-data-XXXXXX";
-    if (plotpath) {
-        int fd = mkstemp(plotdata);
-        if (fd < 0 || (sk.plot = fdopen(fd, "w")) == NULL) {
-            fprintf(stderr, "towreplay: cannot create plot data: %s\n", strerror(errno));
-            return 1;
-        }
-    }
-    if (framepath && (sk.frames = fopen(framepath, "w")) == NULL) {
-        fprintf(stderr, "towreplay: %s: %s\n", framepath, strerror(errno));
-        return 1;
-    }
-    static char outbuf[1 << 16];
-    setvbuf(sk.out, outbuf, _IOFBF, sizeof outbuf);
-    tow_log_write_header(sk.out);
-
-    static tow_app_t app; /* the daemon's state, fixed size */
-    tow_cfg_err_t cerr;
-    if (tow_app_init(&app, &cfg, 0x50u, &cerr) != TOW_OK) {
-        fprintf(stderr, "towreplay: configuration: %s\n", tow_config_error_text(cerr));
-        return 3;
-    }
-    tow_adv_t *adv = &app.adv;
-    sk.dt = 1.0 / cfg.rate_hz;
-
-    static tow_feed_t feed; /* the log, read and parsed on a second thread; fixed size */
-    const tow_feed_rec_t *rec;
-    const char *line;
-    size_t len;
-    long lineno = 0, bad = 0, other = 0, records = 0;
-    int mode = 0; /* 0 undecided, 1 candump, 2 csv */
-    tow_csv_header_t hdr;
-    uint64_t t0_us = 0, group_us = 0;
-    bool have_group = false;
-    double t0_s = 0;
+/* the replay's state beside the sink: the app, the schedule, the counts */
+typedef struct {
+    tow_app_t app; /* the daemon's state, fixed size */
+    sink_t sk;
+    long long pos;    /* where the last record stood */
+    long records, bad, other;
+    uint64_t t0_us, group_us;
+    bool have_group;
+    double t0_s;
     tow_can_frame_t outf[TOW_OUT_FRAMES];
-    int rc = 0;
+} replay_t;
 
-    if (tow_feed_start(&feed, in) != 0) {
-        fprintf(stderr, "towreplay: cannot start the reader thread\n");
-        return 1;
-    }
-    while ((rec = tow_feed_next(&feed, &line)) != NULL) {
-        lineno = rec->lineno;
-        len = rec->len;
-        if (rec->too_long) {
-            snprintf(err, sizeof err, "line longer than %d characters", TOW_LINE_MAX);
-            goto malformed;
-        }
-        if (bar && (lineno & 0x3FFF) == 0) progress((long)tow_feed_offset(&feed), total, &shown);
-        if (len == 0) continue;
-        if (mode == 0) {
-            if (line[0] == '(') {
-                mode = 1;
-            } else {
-                mode = 2;
-                if (tow_log_csv_header(line, &hdr, err, sizeof err) != 0) {
-                    fprintf(stderr, "%s:%ld: %s\n", logpath, lineno, err);
-                    tow_feed_stop(&feed);
-                    return 1; /* without a header nothing can be read */
-                }
-                continue;
-            }
-        }
-        if (mode == 1) {
-            uint64_t t_us = rec->t_us;
-            const tow_rx_dec_t *dec = &rec->dec;
-            tow_cd_t k = (tow_cd_t)rec->kind;
-            if (!rec->parsed) {
-                tow_can_frame_t f;
-                k = tow_log_parse_candump(line, &t_us, &f, err, sizeof err); /* not '(': refused */
-                dec = NULL;
-            } else if (k == TOW_CD_BAD) {
-                snprintf(err, sizeof err, "%s", tow_feed_reason(&feed, rec));
-            }
-            if (k == TOW_CD_BAD) goto malformed;
-            if (records == 0) t0_us = sk.t0_us = t_us;
-            if (t_us < t0_us || (have_group && t_us < group_us)) {
-                snprintf(err, sizeof err, "time stamp goes backwards");
-                goto malformed;
-            }
-            ++records;
-            if (k == TOW_CD_OTHER) {
-                ++other;
-                continue;
-            }
-            if (!have_group || t_us != group_us) {
-                /* the previous group is complete: its tick, then the schedule up to now */
-                uint32_t now = (uint32_t)((t_us - t0_us) / 1000u);
-                if (have_group) {
-                    uint32_t g = (uint32_t)((group_us - t0_us) / 1000u);
-                    if (tow_app_tick(&app, g, outf) > 0) emit(&sk, g / 1000.0, &app.last, outf);
-                    while (tow_app_ms_to_next(&app, g) > 0 &&
-                           (int32_t)(now - (g + tow_app_ms_to_next(&app, g))) > 0) {
-                        g += tow_app_ms_to_next(&app, g);
-                        if (tow_app_tick(&app, g, outf) > 0) emit(&sk, g / 1000.0, &app.last, outf);
-                    }
-                }
-                group_us = t_us;
-                have_group = true;
-            }
-            (void)tow_app_rx_decoded(&app, dec, (uint32_t)((t_us - t0_us) / 1000u));
-        } else {
-            tow_csv_row_t r;
-            if (tow_log_csv_row(line, &hdr, &r, err, sizeof err) != 0) goto malformed;
-            if (records == 0) {
-                t0_s = r.t_s;
-                sk.t0_us = (uint64_t)llround(fmax(r.t_s, 0.0) * 1e6);
-            }
-            if (r.t_s < t0_s || (sk.have_prev && r.t_s - t0_s < sk.t_prev)) {
-                snprintf(err, sizeof err, "t_s goes backwards");
-                goto malformed;
-            }
-            ++records;
-            double ts = r.t_s - t0_s;
-            uint32_t t = (uint32_t)llround(ts * 1000.0);
-            for (int i = 0; i < TOW_IN_COUNT; ++i) {
-                if (!isnan(r.v[C_IN0 + i])) (void)tow_adv_set_input(adv, (tow_input_t)i, r.v[C_IN0 + i], t);
-            }
-            tow_advisory_t a;
-            (void)tow_adv_update(adv, t, &a);
-            emit(&sk, ts, &a, NULL);
-        }
-        continue;
-    malformed:
-        ++bad;
-        if (strict) {
-            fprintf(stderr, "%s:%ld: %s (--strict: stopping)\n", logpath, lineno, err);
-            rc = 1;
-            break;
-        }
-        if (bad <= MAX_SHOWN) fprintf(stderr, "%s:%ld: %s (skipped)\n", logpath, lineno, err);
-    }
-    tow_feed_stop(&feed);
-    if (mode == 1 && have_group && rc == 0) {
-        uint32_t g = (uint32_t)((group_us - t0_us) / 1000u);
-        if (tow_app_tick(&app, g, outf) > 0) emit(&sk, g / 1000.0, &app.last, outf);
-    }
-    if (bar) progress(total, total, &shown);
-    if (ferror(in)) {
-        fprintf(stderr, "towreplay: %s: read error\n", logpath);
-        rc = 1;
-    }
-    if (in != stdin) fclose(in);
-    if (sk.frames && fclose(sk.frames) != 0) {
-        fprintf(stderr, "towreplay: writing %s: %s\n", framepath, strerror(errno));
-        rc = 1;
-    }
-    if (fflush(sk.out) != 0 || (outpath && fclose(sk.out) != 0)) {
-        fprintf(stderr, "towreplay: writing output: %s\n", strerror(errno));
-        rc = 1;
-    }
+static void tick_emit(replay_t *r, uint32_t g)
+{
+    if (tow_app_tick(&r->app, g, r->outf) > 0) emit(&r->sk, g / 1000.0, &r->app.last, r->outf);
+}
 
-    /* summary */
-    double dur = sk.have_prev ? sk.t_prev : 0.0;
-    fprintf(stderr, "towreplay summary: %s (%s)\n", logpath, mode == 1 ? "candump" : "CSV");
-    fprintf(stderr, "  lines %ld, records %ld, malformed and skipped %ld, not ours (29-bit/RTR/FD) %ld\n",
-            lineno, records, bad, other);
-    if (mode == 1) {
-        const tow_rx_state_t *x = &app.rx;
+/* a frame (or a record not ours) at t_us; NULL why when it was taken */
+static const char *on_frame(replay_t *r, const tow_rec_t *rec)
+{
+    const uint64_t t_us = rec->t_us;
+    if (r->records == 0) r->t0_us = r->sk.t0_us = t_us;
+    if (t_us < r->t0_us || (r->have_group && t_us < r->group_us)) return "time stamp goes backwards";
+    ++r->records;
+    if (rec->kind == TOW_REC_OTHER) {
+        ++r->other;
+        return NULL;
+    }
+    if (!r->have_group || t_us != r->group_us) {
+        /* the previous group is complete: its tick, then the schedule up to now */
+        const uint32_t now = (uint32_t)((t_us - r->t0_us) / 1000u);
+        if (r->have_group) {
+            uint32_t g = (uint32_t)((r->group_us - r->t0_us) / 1000u);
+            tick_emit(r, g);
+            while (tow_app_ms_to_next(&r->app, g) > 0 &&
+                   (int32_t)(now - (g + tow_app_ms_to_next(&r->app, g))) > 0) {
+                g += tow_app_ms_to_next(&r->app, g);
+                tick_emit(r, g);
+            }
+        }
+        r->group_us = t_us;
+        r->have_group = true;
+    }
+    (void)tow_app_rx_decoded(&r->app, &rec->u.dec, (uint32_t)((t_us - r->t0_us) / 1000u));
+    return NULL;
+}
+
+/* a row of inputs: one evaluation */
+static const char *on_row(replay_t *r, const tow_rec_t *rec)
+{
+    tow_advisory_t a;
+    double ts;
+    uint32_t t;
+    if (r->records == 0) {
+        r->t0_s = rec->t_s;
+        r->sk.t0_us = rec->t_us;
+    }
+    if (rec->t_s < r->t0_s || (r->sk.have_prev && rec->t_s - r->t0_s < r->sk.t_prev)) return "t_s goes backwards";
+    ++r->records;
+    ts = rec->t_s - r->t0_s;
+    t = (uint32_t)llround(ts * 1000.0);
+    for (int i = 0; i < TOW_IN_COUNT; ++i) {
+        if (!isnan(rec->u.in[i])) (void)tow_adv_set_input(&r->app.adv, (tow_input_t)i, rec->u.in[i], t);
+    }
+    (void)tow_adv_update(&r->app.adv, t, &a);
+    emit(&r->sk, ts, &a, NULL);
+    return NULL;
+}
+
+static void summary(const replay_t *r, const args_t *a, const tow_logrd_t *rd)
+{
+    const sink_t *sk = &r->sk;
+    const double dur = sk->have_prev ? sk->t_prev : 0.0;
+    const bool frames = rd->fmt != &tow_fmt_csv;
+    fprintf(stderr, "towreplay summary: %s (%s)\n", a->log, rd->fmt->label);
+    fprintf(stderr, "  lines %lld, records %ld, malformed and skipped %ld, not ours (29-bit/RTR/FD) %ld\n",
+            r->pos, r->records, r->bad, r->other);
+    if (frames) {
+        const tow_rx_state_t *x = &r->app.rx;
         fprintf(stderr,
                 "  frames: used %u, unknown id %u, wrong DLC %u, wrong type %u, service code %u, "
                 "repeated code %u, NaN/Inf %u, out of range %u; message codes lost %u\n",
                 x->count[TOW_RX_OK], x->count[TOW_RX_UNKNOWN_ID], x->count[TOW_RX_BAD_DLC],
                 x->count[TOW_RX_BAD_TYPE], x->count[TOW_RX_BAD_SERVICE], x->count[TOW_RX_REPEAT],
                 x->count[TOW_RX_NOT_FINITE], x->count[TOW_RX_RANGE], x->gaps);
-        fprintf(stderr, "  advisory sets: %u (%u on a change of command)\n", app.sets_sent, app.sets_on_change);
+        fprintf(stderr, "  advisory sets: %u (%u on a change of command)\n", r->app.sets_sent,
+                r->app.sets_on_change);
     }
-    fprintf(stderr, "  duration %.1f s, %llu evaluations\n", dur, (unsigned long long)sk.rows);
+    fprintf(stderr, "  duration %.1f s, %llu evaluations\n", dur, (unsigned long long)sk->rows);
     fprintf(stderr, "  time in command:");
     for (int c = 0; c < TOW_CMD_COUNT; ++c) {
-        fprintf(stderr, " %s %.1f s (%.0f%%)%s", tow_cmd_name((tow_cmd_t)c), sk.time_in[c],
-                dur > 0 ? 100.0 * sk.time_in[c] / dur : 0.0, c + 1 < TOW_CMD_COUNT ? "," : "\n");
+        fprintf(stderr, " %s %.1f s (%.0f%%)%s", tow_cmd_name((tow_cmd_t)c), sk->time_in[c],
+                dur > 0 ? 100.0 * sk->time_in[c] / dur : 0.0, c + 1 < TOW_CMD_COUNT ? "," : "\n");
     }
-    if (isfinite(sk.worst_margin)) {
-        fprintf(stderr, "  worst margin %.3f at t = %.1f s\n", (double)sk.worst_margin, sk.worst_t);
+    if (isfinite(sk->worst_margin)) {
+        fprintf(stderr, "  worst margin %.3f at t = %.1f s\n", (double)sk->worst_margin, sk->worst_t);
     } else {
         fprintf(stderr, "  worst margin: none (no valid evaluation inside the tables)\n");
     }
-    if (isnan(sk.first_outside_t)) {
+    if (isnan(sk->first_outside_t)) {
         fprintf(stderr, "  cable always inside the band\n");
     } else {
-        fprintf(stderr, "  first outside the band at t = %.1f s; %.1f s outside in all\n", sk.first_outside_t,
-                sk.time_outside);
+        fprintf(stderr, "  first outside the band at t = %.1f s; %.1f s outside in all\n", sk->first_outside_t,
+                sk->time_outside);
     }
-    if (plotpath) {
-        fclose(sk.plot);
-        if (make_plot(plotpath, plotdata, &sk, logpath) != 0) {
+}
+
+static FILE *open_w(const char *path)
+{
+    FILE *f = fopen(path, "w");
+    if (f == NULL) fprintf(stderr, "towreplay: %s: %s\n", path, strerror(errno));
+    return f;
+}
+
+/* every record of the log through the app; the exit code */
+static int replay(replay_t *r, const args_t *a, tow_logrd_t *rd, long total)
+{
+    static tow_feed_t feed; /* the log, read and parsed on a second thread; fixed size */
+    const tow_feed_rec_t *fr;
+    const bool bar = isatty(2) && total > (4L << 20);
+    int shown = -1, rc = TOW_EXIT_OK;
+    if (tow_feed_start(&feed, rd) != 0) {
+        fprintf(stderr, "towreplay: cannot start the reader thread\n");
+        return TOW_EXIT_RUNTIME;
+    }
+    while ((fr = tow_feed_next(&feed)) != NULL) {
+        const tow_rec_t *rec = &fr->rec;
+        const char *why = NULL;
+        r->pos = rec->pos;
+        if (bar && (rec->pos & 0x3FFF) == 0) progress((long)tow_feed_offset(&feed), total, &shown);
+        switch (rec->kind) {
+        case TOW_REC_FRAME:
+        case TOW_REC_OTHER: why = on_frame(r, rec); break;
+        case TOW_REC_ROW: why = on_row(r, rec); break;
+        case TOW_REC_BAD: why = tow_feed_reason(&feed, fr); break;
+        case TOW_REC_NONE:
+        default: break;
+        }
+        if (why == NULL) continue;
+        if (rec->fatal) {
+            fprintf(stderr, "%s:%lld: %s\n", a->log, rec->pos, why);
+            tow_feed_stop(&feed);
+            return TOW_EXIT_RUNTIME;
+        }
+        ++r->bad;
+        if (a->strict) {
+            fprintf(stderr, "%s:%lld: %s (--strict: stopping)\n", a->log, rec->pos, why);
+            rc = TOW_EXIT_RUNTIME;
+            break;
+        }
+        if (r->bad <= MAX_SHOWN) fprintf(stderr, "%s:%lld: %s (skipped)\n", a->log, rec->pos, why);
+    }
+    tow_feed_stop(&feed);
+    if (r->have_group && rc == TOW_EXIT_OK) tick_emit(r, (uint32_t)((r->group_us - r->t0_us) / 1000u));
+    if (bar) progress(total, total, &shown);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    static replay_t r;
+    static tow_logrd_t rd;
+    static char outbuf[1 << 16];
+    args_t a;
+    bool done;
+    tow_config_t cfg;
+    tow_cfg_err_t cerr;
+    char err[512], plotdata[] = "/tmp/towreplay-data-XXXXXX";
+    struct stat stt;
+    int rc = parse_args(argc, argv, &a, &done);
+    if (rc != TOW_EXIT_OK || done) return rc;
+    if (tow_ini_load(a.cfg, &cfg, err, sizeof err) != 0) {
+        fprintf(stderr, "towreplay: %s\n", err);
+        return TOW_EXIT_CONFIG;
+    }
+    if (tow_app_init(&r.app, &cfg, 0x50u, &cerr) != TOW_OK) {
+        fprintf(stderr, "towreplay: configuration: %s\n", tow_config_error_text(cerr));
+        return TOW_EXIT_CONFIG;
+    }
+    FILE *in = strcmp(a.log, "-") ? fopen(a.log, "r") : stdin;
+    if (in == NULL) {
+        fprintf(stderr, "towreplay: %s: %s\n", a.log, strerror(errno));
+        return TOW_EXIT_RUNTIME;
+    }
+    if (tow_logrd_open(&rd, in, a.format, err, sizeof err) != 0) {
+        fprintf(stderr, "towreplay: %s: %s\n", a.log, err);
+        return a.format != NULL ? TOW_EXIT_USAGE : TOW_EXIT_RUNTIME;
+    }
+    const long total = (in != stdin && fstat(fileno(in), &stt) == 0) ? (long)stt.st_size : 0;
+    sink_t *sk = &r.sk;
+    sk->worst_margin = INFINITY;
+    sk->first_outside_t = NAN;
+    sk->out = a.out ? open_w(a.out) : stdout;
+    sk->dt = 1.0 / cfg.rate_hz;
+    if (sk->out == NULL || (a.frames && (sk->frames = open_w(a.frames)) == NULL)) return TOW_EXIT_RUNTIME;
+    if (a.plot) {
+        int fd = mkstemp(plotdata);
+        if (fd < 0 || (sk->plot = fdopen(fd, "w")) == NULL) {
+            fprintf(stderr, "towreplay: cannot create plot data: %s\n", strerror(errno));
+            return TOW_EXIT_RUNTIME;
+        }
+    }
+    setvbuf(sk->out, outbuf, _IOFBF, sizeof outbuf);
+    tow_advcsv_write_header(sk->out);
+
+    rc = replay(&r, &a, &rd, total);
+    if (rc == TOW_EXIT_RUNTIME && r.records == 0 && r.bad == 0) return rc; /* an unreadable log: said */
+    if (ferror(in)) {
+        fprintf(stderr, "towreplay: %s: read error\n", a.log);
+        rc = TOW_EXIT_RUNTIME;
+    }
+    if (in != stdin) fclose(in);
+    if (sk->frames && fclose(sk->frames) != 0) {
+        fprintf(stderr, "towreplay: writing %s: %s\n", a.frames, strerror(errno));
+        rc = TOW_EXIT_RUNTIME;
+    }
+    if (fflush(sk->out) != 0 || (a.out && fclose(sk->out) != 0)) {
+        fprintf(stderr, "towreplay: writing output: %s\n", strerror(errno));
+        rc = TOW_EXIT_RUNTIME;
+    }
+    summary(&r, &a, &rd);
+    if (a.plot) {
+        fclose(sk->plot);
+        if (make_plot(a.plot, plotdata, sk, a.log) != 0) {
             fprintf(stderr, "towreplay: gnuplot failed; no plot written\n");
-            rc = rc ? rc : 1;
+            rc = rc ? rc : TOW_EXIT_RUNTIME;
         } else {
-            fprintf(stderr, "  plot: %s\n", plotpath);
+            fprintf(stderr, "  plot: %s\n", a.plot);
         }
         unlink(plotdata);
     }

@@ -39,9 +39,9 @@
 
 #include "tow_frames.h"
 #include "tow_ini.h"
-#include "tow_log.h"
-#include "tx_advise.h"
-#include "tx_exact.h"
+#include "tow_candump.h"
+#include "ref_advise.h"
+#include "ref_exact.h"
 
 #define MAXPTS 256
 
@@ -224,7 +224,7 @@ static int make_logs(const scenario_t *s, const char *cd, const char *csv, const
                 if (!on[i]) continue;
                 tow_can_frame_t fr;
                 tow_encode_float(&fr, tow_inputs[i].can_id, (uint8_t)s->node, code[i]++, (float)v[i]);
-                tow_log_write_candump(fc, (uint64_t)llround((s->epoch + t) * 1e6), s->iface, &fr);
+                tow_candump_write(fc, (uint64_t)llround((s->epoch + t) * 1e6), s->iface, &fr);
             }
         }
         if (fv) {
@@ -295,9 +295,9 @@ static double max_real_root(const double *c, int n)
 
 static int integrate(const tow_config_t *cfg, double v, double s, double rho, int lateral, double tau_end)
 {
-    tx_chain_t ch;
-    tx_wire_t w;
-    if (tx_chain(cfg, s, v, rho, &ch) != 0 || tx_wire_from_sigma(ch.phi_rad, ch.sigma, &w) != 0) {
+    ref_chain_t ch;
+    ref_wire_t w;
+    if (ref_chain(cfg, s, v, rho, &ch) != 0 || ref_wire_from_sigma(ch.phi_rad, ch.sigma, &w) != 0) {
         fprintf(stderr, "towsim: no wire shape for V %g, s %g\n", v, s);
         return 1;
     }
@@ -306,9 +306,9 @@ static int integrate(const tow_config_t *cfg, double v, double s, double rho, in
     double c[7];
     int n = lateral ? 4 : 6;
     if (lateral) {
-        tx_quartic61(sy.gamma, &ch.body, c);
+        ref_quartic61(sy.gamma, &ch.body, c);
     } else {
-        tx_sextic39(&w, &ch.body, c);
+        ref_sextic39(&w, &ch.body, c);
     }
     double re = max_real_root(c, n);
     /* fastest mode sets the step: sqrt(largest coefficient ratio) */

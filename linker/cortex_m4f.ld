@@ -4,7 +4,7 @@
  * No heap: nothing defines `end`, `_end` or an sbrk, and the image links
  * with -nostdlib (libm and libgcc only), so any call of malloc is an
  * undefined reference and the link fails (tests/check_target.sh proves it).
- * Budgets the issue sets are asserted below: the link fails when exceeded.
+ * The flash budget is asserted below: the link fails when it is exceeded.
  */
 MEMORY
 {
@@ -65,7 +65,9 @@ SECTIONS
     /DISCARD/ : { *(.heap*) *(.ARM.attributes) }
 }
 
-/* flash for code plus tables: 64 KiB (everything but the self-test's vectors) */
-ASSERT(SIZEOF(.isr_vector) + SIZEOF(.text) + SIZEOF(.ARM.exidx) + SIZEOF(.data) <= 64K,
-       "flash budget exceeded: code + tables over 64 KiB")
+/* flash for code plus tables (everything but the self-test's vectors):
+ * BUDGET_FLASH comes from linker/cortex_m4f.mk (the Makefile passes
+ * --defsym BUDGET_FLASH=...) */
+ASSERT(SIZEOF(.isr_vector) + SIZEOF(.text) + SIZEOF(.ARM.exidx) + SIZEOF(.data) <= BUDGET_FLASH,
+       "flash budget exceeded: code + tables over BUDGET_FLASH")
 ASSERT(_estack <= ORIGIN(RAM) + LENGTH(RAM), "RAM overflow")

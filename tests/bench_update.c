@@ -1,5 +1,5 @@
 /* bench_update - one full advisory update, table path (firmware core) vs
- * the exact double path (host_sim/tx_advise.c, no tables).
+ * the exact double path (host_sim/ref_advise.c, no tables).
  *
  *   bench_update table|exact N [case]   N updates over a fixed input set
  *   bench_update time                   median ns per update, both paths
@@ -17,7 +17,7 @@
 
 #include "../tests/example_config.h"
 #include "tow_advisor.h"
-#include "tx_advise.h"
+#include "ref_advise.h"
 
 static tow_config_t cfg;
 static volatile float sink;
@@ -60,9 +60,9 @@ static void run_exact(int n)
 {
     for (int i = 0; i < n; ++i) {
         float v, s;
-        tx_advice_t x;
+        ref_advice_t x;
         inputs(i, &v, &s);
-        tx_advise(&cfg, s, v, 1.225, &x);
+        ref_advise(&cfg, s, v, 1.225, &x);
         sink += (float)x.s_min_m;
     }
 }

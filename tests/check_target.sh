@@ -1,9 +1,13 @@
 #!/bin/sh
-# Cortex-M4F: the self-test under QEMU (exit status is the verdict), the
-# memory budgets, and the proof that a stray malloc does not link.
+# The MCU target: the self-test under its emulator (exit status is the
+# verdict), the memory budgets, and the proof that a stray malloc does not
+# link. The MCU's compiler, flags and emulator come from linker/$(MCU).mk
+# through the environment make exports.
 B=${1:-build}
 T=$B/target
-out=$(timeout 300 qemu-system-arm -M mps2-an386 -nographic -semihosting -kernel "$T/selftest.elf" 2>&1); rc=$?
+: "${MCU_CC:?not set: run through make (make test)}" "${MCU_QEMU:?}" "${MCU_ARCH:?}" "${MCU_LDFLAGS_STRAY:?}"
+# shellcheck disable=SC2086
+out=$(timeout 300 $MCU_QEMU "$T/selftest.elf" 2>&1); rc=$?
 printf '%s\n' "$out" | sed 's/^/  qemu: /'
 [ $rc -eq 0 ] || { echo "self-test exit status $rc"; exit 1; }
 printf '%s\n' "$out" | grep -q "^[0-9]* passed, 0 failed" || { echo "no clean verdict line"; exit 1; }
@@ -11,8 +15,10 @@ printf '%s\n' "$out" | grep -q "largest difference 0 ulp" || { echo "not bit-exa
 python3 tests/size_report.py "$T" --check > "$T/size.txt" || { cat "$T/size.txt"; exit 1; }
 grep -E "code \+ tables|data \+ .bss|deepest" "$T/size.txt" | sed 's/^/  /'
 # a stray malloc must fail the link
-arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -O2 -c tests/stray_malloc.c -o "$T/stray.o" || exit 1
-if arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -nostdlib -T linker/cortex_m4f.ld \
+# shellcheck disable=SC2086
+$MCU_CC $MCU_ARCH -O2 -c tests/stray_malloc.c -o "$T/stray.o" || exit 1
+# shellcheck disable=SC2086
+if $MCU_CC $MCU_LDFLAGS_STRAY \
         "$T/stray.o" "$T"/fw/*.o "$T/hal/startup.o" "$T/hal/semihost.o" "$T/hal/libc_min.o" -lgcc \
         -o "$T/stray.elf" 2> "$T/stray.err"; then
     echo "a translation unit calling malloc linked against the target script"; exit 1

@@ -2,7 +2,8 @@
 # coverage.sh BUILD - run the unit tests of a --coverage build, then gcov
 # line and branch coverage of every firmware/ file, and the total.
 B=${1:-build-cov}
-for t in $(sed -n 's/^TEST_NAMES *:= *//p' Makefile); do "$B/tests/$t" > /dev/null 2>&1 || { echo "$t failed"; exit 1; }; done
+[ -n "${TEST_NAMES:-}" ] || { echo "coverage.sh: TEST_NAMES not set (run it through make coverage)"; exit 2; }
+for t in $TEST_NAMES; do "$B/tests/$t" > /dev/null 2>&1 || { echo "$t failed"; exit 1; }; done
 # the host programs exercise firmware/ too (replay, sim): count them as well
 sh tests/t_replay_errors.sh "$B" > /dev/null 2>&1
 sh tests/t_replay_equiv.sh "$B" > /dev/null 2>&1

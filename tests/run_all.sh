@@ -34,9 +34,10 @@ check() {
     fi
 }
 
-# the unit tests are the Makefile's TEST_NAMES: one list, so that a test
-# the Makefile builds is a test this runs
-for t in $(sed -n 's/^TEST_NAMES *:= *//p' Makefile); do
+# the unit tests: the Makefile's TEST_NAMES, handed over in the environment
+# (make exports it), so that a test the Makefile builds is a test this runs
+[ -n "${TEST_NAMES:-}" ] || { echo "run_all.sh: TEST_NAMES not set (run it through make: make test / make check)"; exit 2; }
+for t in $TEST_NAMES; do
     cmocka "$t" "$B/tests/$t"
 done
 check tables-regenerate sh tests/check_tables.sh "$B"

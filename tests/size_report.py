@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
-"""size_report.py TGT [--check] - memory report of the Cortex-M4F build.
+"""size_report.py TGT [--check] - memory report of the MCU build.
 
 Flash (code, tables) and RAM (.data, .bss) of the firmware core's objects,
 from arm-none-eabi-size; the worst-case stack of each public entry point
 along its deepest call chain, from GCC's -fstack-usage frames joined by the
 -fcallgraph-info call graph (no recursion allowed: a cycle is an error; a
 callee with no frame information is an error, so nothing is left out).
---check fails (exit 1) when a budget of issue 5 is exceeded:
-core RAM <= 2 KiB, worst-case stack <= 1 KiB, flash code + tables <= 64 KiB.
+--check fails (exit 1) when a budget is exceeded. The budgets and the
+tools come from the MCU's make file (linker/$(MCU).mk) through the
+environment the Makefile exports: BUDGET_FLASH, BUDGET_RAM, BUDGET_STACK,
+MCU_SIZE, MCU_NM, MCU_NAME.
 """
 import glob
 import os
@@ -15,14 +17,22 @@ import re
 import subprocess
 import sys
 
-BUDGET_RAM, BUDGET_STACK, BUDGET_FLASH = 2048, 1024, 65536
+def env(name):
+    v = os.environ.get(name)
+    if not v:
+        sys.exit("size_report.py: %s not set (run it through make: make size)" % name)
+    return v
+
+
+BUDGET_RAM, BUDGET_STACK, BUDGET_FLASH = int(env("BUDGET_RAM")), int(env("BUDGET_STACK")), int(env("BUDGET_FLASH"))
+SIZE, NM, MCU_NAME = env("MCU_SIZE"), env("MCU_NM"), env("MCU_NAME")
 ENTRIES = ["tow_app_tick", "tow_app_rx", "tow_app_rx_decoded", "tow_app_init", "tow_adv_update",
            "tow_adv_update_partial", "tow_adv_complete", "tow_adv_init", "tow_adv_set_input",
            "tow_config_validate"]
 
 
 def sizes(objs):
-    out = subprocess.run(["arm-none-eabi-size", "-A"] + objs, check=True, capture_output=True,
+    out = subprocess.run([SIZE, "-A"] + objs, check=True, capture_output=True,
                          text=True).stdout
     res, cur = {}, None
     for line in out.splitlines():
@@ -83,7 +93,7 @@ def main():
     other_ro = sum(v["rodata"] for k, v in sz.items() if k != "tow_wire_table.o")
     ram_d = sum(v["data"] for v in sz.values())
     ram_b = sum(v["bss"] for v in sz.values())
-    print("Cortex-M4F memory report (arm-none-eabi-gcc -O2, core = firmware/*.c)")
+    print("%s memory report (-O2, core = firmware/*.c)" % MCU_NAME)
     print("  %-34s %8s" % ("", "bytes"))
     print("  %-34s %8d" % ("flash: core code (.text)", code))
     print("  %-34s %8d" % ("flash: wire table (const)", tables))
@@ -93,7 +103,7 @@ def main():
     print("  %-34s %8d" % ("RAM: core .bss", ram_b))
     print("  %-34s %8d   budget %d" % ("RAM: core .data + .bss", ram_d + ram_b, BUDGET_RAM))
     elf = os.path.join(tgt, "selftest.elf")
-    nm = subprocess.run(["arm-none-eabi-nm", "-S", elf], capture_output=True, text=True).stdout
+    nm = subprocess.run([NM, "-S", elf], capture_output=True, text=True).stdout
     adv = [int(l.split()[1], 16) for l in nm.splitlines() if l.endswith(" adv")]
     if adv:
         print("  (the advisor's state, a tow_adv_t, belongs to the caller: %d bytes in the"

@@ -9,7 +9,7 @@
 #include "example_config.h"
 #include "same_record.h"
 #include "tow_advisor.h"
-#include "tx_advise.h"
+#include "ref_advise.h"
 
 static tow_adv_t adv;
 static tow_advisory_t out;
@@ -62,8 +62,8 @@ static void test_against_exact(void **state)
         for (int m = 0; m < 3; ++m) {
             c.margin = 0.15f * (float)m;
             run_at(&c, speeds[i], 150.0f, 1000u);
-            tx_advice_t x;
-            assert_int_equal(tx_advise(&c, 150.0, speeds[i], 1.225, &x), 0);
+            ref_advice_t x;
+            assert_int_equal(ref_advise(&c, 150.0, speeds[i], 1.225, &x), 0);
             CHECK_REL(out.s_min51_m, x.s_min51_m, 1e-3, "s_min51 at %g m/s", (double)speeds[i]);
             assert_true(out.s_min_exact_m >= x.s_min_exact_m);
             CHECK_REL(out.s_min_exact_m, x.s_min_exact_m, 3e-3, "s_min exact at %g", (double)speeds[i]);
@@ -112,8 +112,8 @@ static void test_vmin_vs_exact(void **state)
             c.tas_max_mps = 150.0f;
             if (body == 1) c.cma *= 0.45f; /* mu m_w 45: the exact limit binds */
             for (size_t i = 0; i < sizeof lens / sizeof lens[0]; ++i) {
-                tx_advice_t x;
-                assert_int_equal(tx_advise(&c, lens[i], 60.0, 1.225, &x), 0);
+                ref_advice_t x;
+                assert_int_equal(ref_advise(&c, lens[i], 60.0, 1.225, &x), 0);
                 for (size_t k = 0; k < sizeof speeds / sizeof speeds[0]; ++k) {
                     run_at(&c, speeds[k], lens[i], 1000u);
                     if (isfinite(x.v_min_mps) && x.v_min_mps > c.tas_min_mps) {
@@ -206,8 +206,8 @@ static void test_property_random(void **state)
         adv2 = adv;
         assert_int_equal(tow_adv_update(&adv, 5000u, &out), TOW_OK);
         assert_partial_same(&adv2, 5000u, &out);
-        tx_chain_t ch;
-        assert_int_equal(tx_chain(&c, s, v, out.rho_kgm3, &ch), 0);
+        ref_chain_t ch;
+        assert_int_equal(ref_chain(&c, s, v, out.rho_kgm3, &ch), 0);
         if (ch.phi_rad > 60.0 * M_PI / 180.0) {
             assert_int_equal(out.command, TOW_CMD_INVALID);
             assert_true(out.flags & TOW_F_OUT_OF_ENVELOPE);
@@ -215,7 +215,7 @@ static void test_property_random(void **state)
         }
         assert_int_not_equal(out.command, TOW_CMD_INVALID);
         double s51, sex;
-        tx_long_limits(ch.phi_rad, &ch.body, c.margin, 3000, &s51, &sex);
+        ref_long_limits(ch.phi_rad, &ch.body, c.margin, 3000, &s51, &sex);
         double lim = sex * ch.c_m;
         if (isfinite(lim)) {
             if (!(out.s_min_m >= lim)) {
@@ -231,7 +231,7 @@ static void test_property_random(void **state)
         if (ch.body.mu_mw < 50.0) ++low_mu;
         if (out.command == TOW_CMD_HOLD) {
             ++holds;
-            bool ok = tx_long_stable(ch.phi_rad, ch.sigma, &ch.body) && tx_lat_stable(ch.phi_rad, ch.sigma, &ch.body);
+            bool ok = ref_long_stable(ch.phi_rad, ch.sigma, &ch.body) && ref_lat_stable(ch.phi_rad, ch.sigma, &ch.body);
             if (!ok) {
                 print_error("case %d: HOLD at s %.6g where the exact test is unstable\n", n, (double)s);
                 fail();
@@ -430,7 +430,7 @@ static void test_limits(void **state)
     tow_adv_update(&adv, 1000u, &out);
     assert_false(out.flags & TOW_F_NO_RADIO);
     double phi = out.phi_deg * M_PI / 180.0;
-    double beta = tx_beta_of_sigma(phi, out.s_max_ground_m / out.c_m);
+    double beta = ref_beta_of_sigma(phi, out.s_max_ground_m / out.c_m);
     CHECK_NEAR(beta * out.c_m, 70.0, 0.01, "depth at the ground-clearance limit");
     CHECK_NEAR(out.s_max_m, out.s_max_ground_m, 0.0, "ground limit binds");
     /* radio height below the clearance: s_max 0 */
@@ -462,8 +462,8 @@ static void test_limits(void **state)
     run_at(&c, 40.0f, 39.0f, 1000u);
     assert_int_equal(out.command, TOW_CMD_NO_SAFE_RANGE);
     assert_true(out.v_min_mps > 40.0f);
-    tx_advice_t x;
-    tx_advise(&c, 39.0, 40.0, 1.225, &x);
+    ref_advice_t x;
+    ref_advise(&c, 39.0, 40.0, 1.225, &x);
     CHECK_REL(out.v_min_mps, x.v_min_mps, 5e-3, "V_min");
     run_at(&c, out.v_min_mps * 1.001f, 39.0f, 1000u);
     assert_true(out.margin >= 0.0f && out.exact_stable);

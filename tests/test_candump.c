@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "ref_candump.h"
-#include "tow_log.h"
+#include "tow_candump.h"
 
 static unsigned long long rng = 0x9E3779B97F4A7C15ULL;
 static uint32_t xr(void)
@@ -23,7 +23,7 @@ static void test_values(void **state)
     uint64_t t = 0;
     tow_can_frame_t f;
     char why[128];
-    assert_int_equal(tow_log_parse_candump("(1700000123.045678) can0 708#0A02000142F00000", &t, &f, why,
+    assert_int_equal(tow_candump_parse("(1700000123.045678) can0 708#0A02000142F00000", &t, &f, why,
                                            sizeof why),
                      TOW_CD_FRAME);
     assert_true(t == 1700000123045678ULL);
@@ -32,25 +32,25 @@ static void test_values(void **state)
     const uint8_t want[8] = {0x0A, 0x02, 0x00, 0x01, 0x42, 0xF0, 0x00, 0x00};
     assert_memory_equal(f.data, want, 8);
     /* short data: the rest zero; dots between bytes; a trailing direction mark */
-    assert_int_equal(tow_log_parse_candump("(0000000001.000001)  vcan0  7ff#ab.CD R", &t, &f, why, sizeof why),
+    assert_int_equal(tow_candump_parse("(0000000001.000001)  vcan0  7ff#ab.CD R", &t, &f, why, sizeof why),
                      TOW_CD_FRAME);
     assert_true(t == 1000001ULL);
     assert_int_equal(f.id, 0x7FF);
     assert_int_equal(f.dlc, 2);
     const uint8_t want2[8] = {0xAB, 0xCD, 0, 0, 0, 0, 0, 0};
     assert_memory_equal(f.data, want2, 8);
-    assert_int_equal(tow_log_parse_candump("(1.000000) can0 12345678#R", &t, &f, why, sizeof why), TOW_CD_OTHER);
-    assert_int_equal(tow_log_parse_candump("(1.000000) can0 123##1001122", &t, &f, why, sizeof why), TOW_CD_OTHER);
-    assert_int_equal(tow_log_parse_candump("(1.000000) can0 800#00", &t, &f, why, sizeof why), TOW_CD_BAD);
+    assert_int_equal(tow_candump_parse("(1.000000) can0 12345678#R", &t, &f, why, sizeof why), TOW_CD_OTHER);
+    assert_int_equal(tow_candump_parse("(1.000000) can0 123##1001122", &t, &f, why, sizeof why), TOW_CD_OTHER);
+    assert_int_equal(tow_candump_parse("(1.000000) can0 800#00", &t, &f, why, sizeof why), TOW_CD_BAD);
     assert_string_equal(why, "11-bit identifier above 7FF");
-    assert_int_equal(tow_log_parse_candump("(1.00000) can0 100#00", &t, &f, why, sizeof why), TOW_CD_BAD);
+    assert_int_equal(tow_candump_parse("(1.00000) can0 100#00", &t, &f, why, sizeof why), TOW_CD_BAD);
     assert_string_equal(why, "time stamp needs 6 digits of microseconds and ')'");
-    assert_int_equal(tow_log_parse_candump("(18446744073709551616.000000) can0 100#00", &t, &f, why, sizeof why),
+    assert_int_equal(tow_candump_parse("(18446744073709551616.000000) can0 100#00", &t, &f, why, sizeof why),
                      TOW_CD_BAD);
     assert_string_equal(why, "time stamp is not 'seconds.microseconds'");
-    assert_int_equal(tow_log_parse_candump("(1.000000) can0 10g#00", &t, &f, why, sizeof why), TOW_CD_BAD);
+    assert_int_equal(tow_candump_parse("(1.000000) can0 10g#00", &t, &f, why, sizeof why), TOW_CD_BAD);
     assert_string_equal(why, "identifier is not hexadecimal");
-    assert_int_equal(tow_log_parse_candump("(1.000000) can0 100#001122334455667788", &t, &f, why, sizeof why),
+    assert_int_equal(tow_candump_parse("(1.000000) can0 100#001122334455667788", &t, &f, why, sizeof why),
                      TOW_CD_BAD);
     assert_string_equal(why, "more than 8 data bytes");
 }
@@ -63,7 +63,7 @@ static int same(const char *line)
     char wa[128] = "", wb[128] = "";
     memset(&fa, 0x5A, sizeof fa);
     memset(&fb, 0x5A, sizeof fb);
-    tow_cd_t ka = tow_log_parse_candump(line, &ta, &fa, wa, sizeof wa);
+    tow_cd_t ka = tow_candump_parse(line, &ta, &fa, wa, sizeof wa);
     tow_cd_t kb = ref_parse_candump(line, &tb, &fb, wb, sizeof wb);
     int differ = ka != kb || ta != tb || strcmp(wa, wb) != 0 ||
                  (ka == TOW_CD_FRAME && (fa.id != fb.id || fa.dlc != fb.dlc || memcmp(fa.data, fb.data, 8) != 0));

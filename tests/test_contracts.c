@@ -33,9 +33,9 @@ static void test_math_specials(void **state)
             for (int k = 0; k < 8; ++k) bad += memcmp(&v[k], &ref[k], sizeof v[k]) != 0;
             for (int k = 0; k < 8; ++k) {
                 v[k] = expf(-87.0f + 175.0f * (float)(i + k) / (float)(1 << 21)); /* 1.6e-38 .. 1e38 */
-                ref[k] = tow_log(v[k]);
+                ref[k] = tow_ln(v[k]);
             }
-            tow_log_lanes(v, 2);
+            tow_ln_lanes(v, 2);
             for (int k = 0; k < 8; ++k) bad += memcmp(&v[k], &ref[k], sizeof v[k]) != 0;
         }
         assert_int_equal(bad, 0);
@@ -46,19 +46,19 @@ static void test_math_specials(void **state)
         assert_true(v[7] == tow_exp(88.3f));
         const float nonpos[8] = {0.0f, -1.0f, NAN, INFINITY, 1e-40f, -INFINITY, -0.0f, 1.0f};
         memcpy(v, nonpos, sizeof v);
-        tow_log_lanes(v, 2);
+        tow_ln_lanes(v, 2);
         for (int k = 0; k < 7; ++k) assert_true(isnan(v[k]));
         assert_true(v[7] == 0.0f);
         tow_exp_lanes(v, 0); /* nothing */
         assert_true(v[7] == 0.0f);
     }
-    assert_true(isnan(tow_log(NAN)));
-    assert_true(isnan(tow_log(-1.0f)));
-    assert_true(tow_log(0.0f) == -INFINITY);
-    assert_true(tow_log(INFINITY) == INFINITY);
-    CHECK_REL(tow_log(1e-40f), log(1e-40), 3e-7, "log of a subnormal");
-    CHECK_REL(tow_log(FLT_MAX), log((double)FLT_MAX), 3e-7, "log of FLT_MAX");
-    assert_true(tow_log(1.0f) == 0.0f);
+    assert_true(isnan(tow_ln(NAN)));
+    assert_true(isnan(tow_ln(-1.0f)));
+    assert_true(tow_ln(0.0f) == -INFINITY);
+    assert_true(tow_ln(INFINITY) == INFINITY);
+    CHECK_REL(tow_ln(1e-40f), log(1e-40), 3e-7, "log of a subnormal");
+    CHECK_REL(tow_ln(FLT_MAX), log((double)FLT_MAX), 3e-7, "log of FLT_MAX");
+    assert_true(tow_ln(1.0f) == 0.0f);
     CHECK_REL(tow_log1p(1e-6f), log1p(1e-6), 3e-7, "log1p small");
     CHECK_REL(tow_log1p(3.0f), log(4.0), 3e-7, "log1p large");
     CHECK_REL(tow_log1p(-0.5f), log(0.5), 3e-7, "log1p negative");

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "tow_log.h"
+#include "tow_advcsv.h"
 
 static unsigned long long rng = 88172645463325252ULL;
 static uint32_t xr(void)
@@ -72,7 +72,7 @@ static void test_row(void **state)
             size_t len = 0;
             FILE *m = open_memstream(&buf, &len);
             assert_non_null(m);
-            tow_log_write_row(m, 12.3456, &a);
+            tow_advcsv_write_row(m, 12.3456, &a);
             fclose(m);
             const float v[] = {a.cable_m, a.tas_mps, a.rho_kgm3, a.phi_deg, a.c_m, a.sigma, a.s_min_m,
                                a.s_max_m, a.margin};

@@ -17,7 +17,7 @@
 
 #include "paper_tables.h"
 #include "tow_stability.h"
-#include "tx_exact.h"
+#include "ref_exact.h"
 
 #define DEG (M_PI / 180.0)
 
@@ -35,8 +35,8 @@ static double rule_tol(const char *printed)
 
 static void t3_exact(int row, double v[10])
 {
-    tx_wire_t w;
-    assert_int_equal(tx_wire_from_beta(atof(paper_t3[row][0]) * DEG, atof(paper_t3[row][1]), &w), 0);
+    ref_wire_t w;
+    assert_int_equal(ref_wire_from_beta(atof(paper_t3[row][0]) * DEG, atof(paper_t3[row][1]), &w), 0);
     v[0] = v[1] = 0.0;
     v[2] = w.alpha;
     v[3] = w.sigma;
@@ -132,8 +132,8 @@ static void test_wire_identities(void **state)
     for (int d = 0; d <= 60; d += 5) {
         for (double beta = 0.02; beta < 7.0; beta *= 1.3) {
             double phi = d * DEG, s = sin(phi), c = cos(phi);
-            tx_wire_t w;
-            assert_int_equal(tx_wire_from_beta(phi, beta, &w), 0);
+            ref_wire_t w;
+            assert_int_equal(ref_wire_from_beta(phi, beta, &w), 0);
             double sg = w.sigma, al = w.alpha;
             CHECK_REL((sg * sg - al * al) * c, 2.0 * (al - sg * s), 1e-11, "(11) phi %d beta %g", d, beta);
             double d1 = (sg - al * s) * beta - 2.0 * (al - sg * s);
@@ -156,8 +156,8 @@ static void test_small_beta_series(void **state)
 {
     (void)state;
     for (double beta = 1e-3; beta < 0.2; beta *= 2.0) {
-        tx_wire_t w;
-        assert_int_equal(tx_wire_from_beta(0.0, beta, &w), 0);
+        ref_wire_t w;
+        assert_int_equal(ref_wire_from_beta(0.0, beta, &w), 0);
         /* b2 = sinh b / (b^4/12 + b^6/180 + ...): relative correction ~ beta^2 */
         double approx = sinh(beta) / (pow(beta, 4) / 12.0 + pow(beta, 6) / 180.0 + pow(beta, 8) / 6720.0);
         /* the next series term is 8 beta^10 / 10!, relative 2.6e-5 beta^6 */
@@ -183,8 +183,8 @@ static void test_table4(void **state)
     int checked = 0, listed = 0;
     for (int r = 0; r < 21; ++r) {
         double phi = atof(paper_t4[r][0]) * DEG, beta = 0.5 + 0.25 * (r % 7), cp = cos(phi);
-        tx_wire_t w;
-        assert_int_equal(tx_wire_from_beta(phi, beta, &w), 0);
+        ref_wire_t w;
+        assert_int_equal(ref_wire_from_beta(phi, beta, &w), 0);
         /* (29) is 2 pi sqrt(cos phi / A); the paper multiplied by cos phi
          * instead of sqrt(cos phi) (SPEC 2): compare the print with its own
          * formula, and check what the correct one differs by */
@@ -210,8 +210,8 @@ static void test_table4(void **state)
         }
     }
     /* the s/c misprint against the published correction */
-    tx_wire_t w;
-    tx_wire_from_beta(10 * DEG, 1.75, &w);
+    ref_wire_t w;
+    ref_wire_from_beta(10 * DEG, 1.75, &w);
     CHECK_NEAR(w.sigma, 3.18, 0.005, "Table 4 phi 10: s/c 3.13 should be 3.18");
     /* at 10 deg the correct p_A, p_B are sqrt(1/cos 10) - 1 = 0.77 % above the print's formula */
     CHECK_NEAR(100.0 * (1.0 / sqrt(cos(10 * DEG)) - 1.0), 0.77, 0.01, "cos vs sqrt(cos) at 10 deg");
@@ -224,12 +224,12 @@ static void test_table4(void **state)
 static void test_table1(void **state)
 {
     (void)state;
-    tx_body_t b = {0.05, 0.5, 1.5, 0.0};
+    ref_body_t b = {0.05, 0.5, 1.5, 0.0};
     for (int r = 0; r < 4; ++r) {
-        tx_wire_t w;
+        ref_wire_t w;
         double pe, bo, lo, hi;
-        tx_wire_from_beta(0.0, 0.5 + 0.25 * r, &w);
-        tx_table1(&w, &b, &pe, &bo, &lo, &hi);
+        ref_wire_from_beta(0.0, 0.5 + 0.25 * r, &w);
+        ref_table1(&w, &b, &pe, &bo, &lo, &hi);
         CHECK_NEAR(w.sigma, atof(paper_t1[r][0]), 0.005, "Table 1 s/c row %d", r);
         double v[5] = {0, pe, bo, lo, hi};
         for (int c = 1; c < 5; ++c) {
@@ -260,10 +260,10 @@ static void test_table1(void **state)
 static void test_table2(void **state)
 {
     (void)state;
-    tx_body_t b = {0.05, 0.5, 1.5, 0.0};
+    ref_body_t b = {0.05, 0.5, 1.5, 0.0};
     for (int r = 0; r < 4; ++r) {
         double lo, hi, bc = atof(paper_t2[r][0]);
-        assert_int_equal(tx_table2(1.0 / bc, &b, &lo, &hi), 2);
+        assert_int_equal(ref_table2(1.0 / bc, &b, &lo, &hi), 2);
         CHECK_NEAR(lo, atof(paper_t2[r][1]), rule_tol(paper_t2[r][1]), "Table 2 b/c %g lo", bc);
         if (r == 2) {
             /* misprint: 26.3 (SPEC 2: exact 36.4) */
@@ -281,21 +281,21 @@ static void test_table2(void **state)
 static void test_gamma63(void **state)
 {
     (void)state;
-    tx_body_t b = {0.05, 0.5, 1.5, 0.0};
+    ref_body_t b = {0.05, 0.5, 1.5, 0.0};
     double lo, hi;
-    tx_gamma63(&b, &lo, &hi);
+    ref_gamma63(&b, &lo, &hi);
     CHECK_NEAR(lo, 0.005, 0.0005, "(63) small gamma");
     CHECK_NEAR(hi, 1.27, 0.005, "(63) large gamma");
     CHECK_NEAR(1.0 / hi, 0.79, 0.005, "b/c limit 0.79");
     for (double g = lo * 0.9; g > 1e-6; g *= 0.5) {
         double m1, m2;
-        if (tx_table2(g, &b, &m1, &m2) == 2) {
+        if (ref_table2(g, &b, &m1, &m2) == 2) {
             assert_true(m1 < 0.0 && m2 < 0.0);
         }
     }
     /* between the critical values: stable for every mu (no real root pair) */
     double m1, m2;
-    assert_int_equal(tx_table2(0.5, &b, &m1, &m2), 0);
+    assert_int_equal(ref_table2(0.5, &b, &m1, &m2), 0);
 }
 
 /* The exact range at s/c = 1.18 (b/c = 1.0): 15.9 - 110.9 by (44),
@@ -303,14 +303,14 @@ static void test_gamma63(void **state)
 static void test_exact_range_118(void **state)
 {
     (void)state;
-    tx_body_t b = {0.05, 0.5, 1.5, 0.0};
-    tx_wire_t w;
+    ref_body_t b = {0.05, 0.5, 1.5, 0.0};
+    ref_wire_t w;
     double lo, hi;
-    tx_wire_from_beta(0.0, 1.0, &w);
-    assert_int_equal(tx_unstable_mu_range(&w, &b, true, &lo, &hi), 1);
+    ref_wire_from_beta(0.0, 1.0, &w);
+    assert_int_equal(ref_unstable_mu_range(&w, &b, true, &lo, &hi), 1);
     CHECK_NEAR(lo, 15.9, 0.05, "(44) lower");
     CHECK_NEAR(hi, 110.9, 0.05, "(44) upper");
-    assert_int_equal(tx_unstable_mu_range(&w, &b, false, &lo, &hi), 1);
+    assert_int_equal(ref_unstable_mu_range(&w, &b, false, &lo, &hi), 1);
     CHECK_NEAR(lo, 16.2, 0.05, "(39) lower");
     CHECK_NEAR(hi, 109.5, 0.05, "(39) upper");
     assert_true(fabs(hi - 122.0) > 10.0); /* the paper's 122 is not reproduced */
@@ -342,12 +342,12 @@ static void test_float_table1_bowing(void **state)
     (void)state;
     tow_body_nd_t b = {0.05f, 0.5f, 1.5f, 0.0f};
     for (int r = 0; r < 4; ++r) {
-        tx_wire_t x;
-        tx_wire_from_beta(0.0, 0.5 + 0.25 * r, &x);
+        ref_wire_t x;
+        ref_wire_from_beta(0.0, 0.5 + 0.25 * r, &x);
         tow_wire_t w;
         assert_int_equal(tow_table_lookup(0.0f, (float)x.sigma, &w), TOW_OK);
-        tx_body_t bd = {0.05, 0.5, 1.5, 0.0};
-        CHECK_REL(tow_rhs51(&w, &b), tx_rhs51(&x, &bd), 1e-4, "float bowing row %d", r);
+        ref_body_t bd = {0.05, 0.5, 1.5, 0.0};
+        CHECK_REL(tow_rhs51(&w, &b), ref_rhs51(&x, &bd), 1e-4, "float bowing row %d", r);
         if (r == 0) CHECK_NEAR(tow_rhs51(&w, &b), 939.8, 0.06, "bowing at 0.52 (SPEC 2: 939.8)");
     }
 }

@@ -5,8 +5,8 @@
 #include <stdlib.h>
 
 #include "tow_stability.h"
-#include "tx_advise.h"
-#include "tx_exact.h"
+#include "ref_advise.h"
+#include "ref_exact.h"
 
 #define DEG (M_PI / 180.0)
 
@@ -31,23 +31,23 @@ static void test_interp_accuracy(void **state)
 {
     (void)state;
     /* bodies: the paper's (w = 9), a low-drag one (w = 30) and w = 1 */
-    const tx_body_t bodies[3] = {{0.05, 0.5, 1.5, 100}, {0.016, 0.5, 1.5, 100}, {0.25, 0.5, 1.5, 100}};
+    const ref_body_t bodies[3] = {{0.05, 0.5, 1.5, 100}, {0.016, 0.5, 1.5, 100}, {0.25, 0.5, 1.5, 100}};
     double worst[5] = {0}, at_phi[5] = {0}, at_sig[5] = {0};
     const char *name[5] = {"B", "p", "q", "beta", "RHS(51)"};
     for (int i = 0; i <= NPHI; ++i) {
         for (int j = 0; j <= NSIG; ++j) {
             double phi = grid_phi(i), sg = grid_sigma(j);
             tow_wire_t w;
-            tx_wire_t x;
+            ref_wire_t x;
             assert_int_equal(tow_table_lookup((float)phi, (float)sg, &w), TOW_OK);
-            assert_int_equal(tx_wire_from_sigma(phi, sg, &x), 0);
+            assert_int_equal(ref_wire_from_sigma(phi, sg, &x), 0);
             float beta = tow_beta_of_sigma(tanf((float)phi), (float)sg);
             double scale = x.B - x.A;
             double e[5] = {fabs(w.B - x.B) / x.B, fabs(w.p - x.p) / fmax(fabs(x.p), scale),
                            fabs(w.q - x.q) / fmax(fabs(x.q), scale), fabs(beta - x.beta) / x.beta, 0};
             for (int b = 0; b < 3; ++b) {
                 tow_body_nd_t fb = {(float)bodies[b].k_d, (float)bodies[b].z_w, (float)bodies[b].m_q, 100.0f};
-                double r = tx_rhs51(&x, &bodies[b]);
+                double r = ref_rhs51(&x, &bodies[b]);
                 e[4] = fmax(e[4], fabs(tow_rhs51(&w, &fb) - r) / fmax(fabs(r), x.B));
             }
             for (int k = 0; k < 5; ++k) {
@@ -78,10 +78,10 @@ static void test_columns(void **state)
         assert_int_equal(tow_table_phi_weights((float)phi, &pw), TOW_OK);
         for (int col = TOW_TBL_COL_LO; col <= TOW_TBL_COL_HI; ++col) {
             float v[TOW_TBL_NQ];
-            tx_wire_t x;
+            ref_wire_t x;
             assert_int_equal(tow_table_column(&pw, col, v), TOW_OK);
             for (int q = 0; q < TOW_Q_T; ++q) v[q] = expf(v[q]);
-            tx_wire_from_sigma(phi, (double)tow_table_sigma_of_col(col), &x);
+            ref_wire_from_sigma(phi, (double)tow_table_sigma_of_col(col), &x);
             worst = fmax(worst, fabs(v[TOW_Q_A1] - x.a1) / x.a1);
             worst = fmax(worst, fabs(v[TOW_Q_B2] - x.b2) / x.b2);
             worst = fmax(worst, fabs(v[TOW_Q_P] - x.P) / x.P);
@@ -97,7 +97,7 @@ static void test_columns(void **state)
 static void test_limits_vs_exact(void **state)
 {
     (void)state;
-    const tx_body_t bodies[4] = {
+    const ref_body_t bodies[4] = {
         {0.0496, 0.496, 1.49, 100.0}, {0.03, 0.6, 1.2, 250.0}, {0.08, 0.4, 2.0, 40.0}, {0.05, 0.5, 1.5, 20.0}};
     double worst51 = 0, worst_ex = 0;
     int n51 = 0, nex = 0;
@@ -111,7 +111,7 @@ static void test_limits_vs_exact(void **state)
                 tow_long_limits_t L;
                 double s51, sex;
                 assert_int_equal(tow_long_limits((float)phi, &fb, (float)margin, &L), TOW_OK);
-                tx_long_limits(phi, &bodies[b], margin, 4000, &s51, &sex);
+                ref_long_limits(phi, &bodies[b], margin, 4000, &s51, &sex);
                 if (isfinite(s51)) {
                     assert_true(isfinite(L.sigma51));
                     worst51 = fmax(worst51, fabs(L.sigma51 - s51) / s51);
@@ -167,7 +167,7 @@ static void test_limits_random_bodies(void **state)
         for (int q = TOW_Q_A1; q <= TOW_Q_B; ++q)
             for (int j = 0; j < TOW_TBL_NU; ++j) assert_true(fabsf(tow_wire_tbl[i][q][j]) < 40.0f);
     for (int c = 0; c < cases; ++c) {
-        tx_body_t xb = {exp(log(0.005) + urand01(&seed) * log(40.0)), 0.1 + 1.9 * urand01(&seed),
+        ref_body_t xb = {exp(log(0.005) + urand01(&seed) * log(40.0)), 0.1 + 1.9 * urand01(&seed),
                         0.2 + 3.8 * urand01(&seed), exp(log(3.0) + urand01(&seed) * log(400.0 / 3.0))};
         double phi = (double)(float)(60.0 * urand01(&seed) * DEG), s51, sex;
         tow_body_nd_t fb = {(float)xb.k_d, (float)xb.z_w, (float)xb.m_q, (float)xb.mu_mw};
@@ -177,7 +177,7 @@ static void test_limits_random_bodies(void **state)
         xb.m_q = fb.m_q;
         xb.mu_mw = fb.mu_mw;
         assert_int_equal(tow_long_limits((float)phi, &fb, 0.0f, &L), TOW_OK);
-        tx_long_limits(phi, &xb, 0.0, 3000, &s51, &sex);
+        ref_long_limits(phi, &xb, 0.0, 3000, &s51, &sex);
         ++n;
         /* (51) too: within 1e-3 of the exact path, reported apart for low-drag
          * bodies (w = (z_w - k_D) / k_D of 25 and more), where RHS(51) = B (1
@@ -236,10 +236,10 @@ typedef struct {
 static void check_limits(const char *what, int c, const limit_case_t *lc, double *s51, double *sex)
 {
     tow_body_nd_t fb = {lc->k_d, lc->z_w, lc->m_q, lc->mu};
-    tx_body_t xb = {lc->k_d, lc->z_w, lc->m_q, lc->mu};
+    ref_body_t xb = {lc->k_d, lc->z_w, lc->m_q, lc->mu};
     tow_long_limits_t L;
     assert_int_equal(tow_long_limits(lc->phi, &fb, 0.0f, &L), TOW_OK);
-    tx_long_limits(lc->phi, &xb, 0.0, 4000, s51, sex);
+    ref_long_limits(lc->phi, &xb, 0.0, 4000, s51, sex);
     printf("%s %d: (51) %.6g vs %.6g, exact %.6g vs %.6g\n", what, c, (double)L.sigma51, *s51,
            (double)L.sigma_exact, *sex);
     if (isfinite(*sex)) {
@@ -377,8 +377,8 @@ static void test_table_monotone(void **state)
  * max(|slope|, 1): t's slope passes through zero. */
 static double exact_lnb_t(double phi, double lns, double *t)
 {
-    tx_wire_t x;
-    assert_int_equal(tx_wire_from_sigma(phi, exp(lns), &x), 0);
+    ref_wire_t x;
+    assert_int_equal(ref_wire_from_sigma(phi, exp(lns), &x), 0);
     *t = x.p / (x.p + x.q);
     return log(x.B);
 }
@@ -420,10 +420,10 @@ static void test_shape_formulas(void **state)
         const double phi = i * 0.5 * DEG;
         for (int j = 0; j <= 200; ++j) {
             const double sg = 0.01 * pow(1e5, j / 200.0); /* 0.01 .. 1000 */
-            const double bx = tx_beta_of_sigma(phi, sg);
+            const double bx = ref_beta_of_sigma(phi, sg);
             const float bf = tow_beta_of_sigma(tanf((float)phi), (float)sg);
             e_beta = fmax(e_beta, fabs(bf - bx) / bx);
-            const double sx = tx_sigma_of_beta(phi, bx);
+            const double sx = ref_sigma_of_beta(phi, bx);
             const float sf = tow_sigma_of_beta(sinf((float)phi), cosf((float)phi), (float)bx);
             e_sig = fmax(e_sig, fabs(sf - sx) / sx);
         }
@@ -517,7 +517,7 @@ static void test_routh(void **state)
         float cf[7];
         for (int i = 0; i < 7; ++i) cf[i] = (float)c[i];
         assert_int_equal(tow_routh_stable(cf, 6), stable);
-        assert_int_equal(tx_hurwitz_stable(c, 6), stable);
+        assert_int_equal(ref_hurwitz_stable(c, 6), stable);
         ++agree;
     }
     assert_true(agree > 10000);

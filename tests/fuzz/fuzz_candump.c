@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "ref_candump.h"
-#include "tow_log.h"
+#include "tow_candump.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n)
 {
@@ -19,7 +19,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n)
     memset(&f, 0, sizeof f);
     memset(&f2, 0, sizeof f2);
     why[0] = why2[0] = '\0';
-    tow_cd_t k = tow_log_parse_candump(line, &t, &f, why, sizeof why);
+    tow_cd_t k = tow_candump_parse(line, &t, &f, why, sizeof why);
     tow_cd_t k2 = ref_parse_candump(line, &t2, &f2, why2, sizeof why2);
     if (k != k2 || t != t2 || strcmp(why, why2) != 0 || memcmp(&f, &f2, sizeof f) != 0) abort();
     if (k == TOW_CD_FRAME && (f.dlc > 8 || f.id > 0x7FF)) abort();

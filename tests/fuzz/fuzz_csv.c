@@ -4,7 +4,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "tow_log.h"
+#include "tow_csvlog.h"
+#include "tow_lines.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n)
 {
@@ -14,10 +15,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n)
     buf[n] = '\0';
     char *save = NULL, *line = strtok_r(buf, "\n", &save);
     tow_csv_header_t h;
-    if (line == NULL || tow_log_csv_header(line, &h, why, sizeof why) != 0) return 0;
+    if (line == NULL || tow_csvlog_header(line, &h, why, sizeof why) != 0) return 0;
     while ((line = strtok_r(NULL, "\n", &save)) != NULL) {
         tow_csv_row_t r;
-        if (tow_log_csv_row(line, &h, &r, why, sizeof why) == 0) {
+        if (tow_csvlog_row(line, &h, &r, why, sizeof why) == 0) {
             if (!isfinite(r.t_s)) abort();
             for (int c = 1; c < C_COUNT; ++c)
                 if (!isnan(r.v[c]) && !isfinite(r.v[c])) abort();

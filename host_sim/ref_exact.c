@@ -1,5 +1,5 @@
-/* tx_exact.c - double-precision exact path (see tx_exact.h). */
-#include "tx_exact.h"
+/* ref_exact.c - double-precision exact path (see ref_exact.h). */
+#include "ref_exact.h"
 
 #include <math.h>
 
@@ -39,20 +39,20 @@ static void hyp_diffs(ld beta, ld *d0, ld *e1, ld *e2)
     }
 }
 
-double tx_beta_of_sigma(double phi_rad, double sigma)
+double ref_beta_of_sigma(double phi_rad, double sigma)
 {
     ld t = tanl((ld)phi_rad);
     return (double)(asinhl((ld)sigma + t) - asinhl(t));
 }
 
-double tx_sigma_of_beta(double phi_rad, double beta)
+double ref_sigma_of_beta(double phi_rad, double beta)
 {
     ld s = sinl((ld)phi_rad), co = cosl((ld)phi_rad);
     ld ch1 = 2.0L * sinhl((ld)beta / 2) * sinhl((ld)beta / 2);
     return (double)((sinhl((ld)beta) + ch1 * s) / co);
 }
 
-int tx_wire_from_beta(double phi_rad, double beta, tx_wire_t *w)
+int ref_wire_from_beta(double phi_rad, double beta, ref_wire_t *w)
 {
     if (!(phi_rad >= 0.0 && phi_rad < 1.5 && beta > 0.0 && beta < 50.0)) return -1;
     ld s = sinl((ld)phi_rad), co = cosl((ld)phi_rad);
@@ -94,18 +94,18 @@ int tx_wire_from_beta(double phi_rad, double beta, tx_wire_t *w)
     return 0;
 }
 
-int tx_wire_from_sigma(double phi_rad, double sigma, tx_wire_t *w)
+int ref_wire_from_sigma(double phi_rad, double sigma, ref_wire_t *w)
 {
     if (!(sigma > 0.0)) return -1;
-    return tx_wire_from_beta(phi_rad, tx_beta_of_sigma(phi_rad, sigma), w);
+    return ref_wire_from_beta(phi_rad, ref_beta_of_sigma(phi_rad, sigma), w);
 }
 
-double tx_rhs51(const tx_wire_t *w, const tx_body_t *b)
+double ref_rhs51(const ref_wire_t *w, const ref_body_t *b)
 {
     return w->B * (1.0 + w->p * (b->z_w - b->k_d) / ((w->p + 2.0 * w->q) * b->k_d));
 }
 
-double tx_rhs52(const tx_wire_t *w, const tx_body_t *b)
+double ref_rhs52(const ref_wire_t *w, const ref_body_t *b)
 {
     return w->b2 * b->z_w / b->k_d;
 }
@@ -118,7 +118,7 @@ static void pmul(const double *x, int nx, const double *y, int ny, double *r)
         for (int j = 0; j <= ny; ++j) r[i + j] += x[i] * y[j];
 }
 
-void tx_sextic39(const tx_wire_t *w, const tx_body_t *b, double c[7])
+void ref_sextic39(const ref_wire_t *w, const ref_body_t *b, double c[7])
 {
     /* det of (39): X Y Z - mu m_w (z_w - k_D) lambda X - a2 b1 Z */
     double xu = 2.0 * b->k_d;
@@ -135,7 +135,7 @@ void tx_sextic39(const tx_wire_t *w, const tx_body_t *b, double c[7])
     }
 }
 
-void tx_sextic44(const tx_wire_t *w, const tx_body_t *b, double c[7])
+void ref_sextic44(const ref_wire_t *w, const ref_body_t *b, double c[7])
 {
     double xu = 2.0 * b->k_d, mu = b->mu_mw, mq = b->m_q;
     double g = w->a1 * b->z_w + w->b2 * xu;
@@ -148,7 +148,7 @@ void tx_sextic44(const tx_wire_t *w, const tx_body_t *b, double c[7])
     c[0] = mu * w->P;
 }
 
-void tx_quartic61(double gamma, const tx_body_t *b, double c[5])
+void ref_quartic61(double gamma, const ref_body_t *b, double c[5])
 {
     c[4] = 1.0;
     c[3] = b->z_w + b->m_q;
@@ -157,7 +157,7 @@ void tx_quartic61(double gamma, const tx_body_t *b, double c[5])
     c[0] = gamma * b->mu_mw;
 }
 
-bool tx_hurwitz_stable(const double *c, int n)
+bool ref_hurwitz_stable(const double *c, int n)
 {
     double r[10][6] = {{0.0}};
     int cols = n / 2 + 1;
@@ -179,20 +179,20 @@ bool tx_hurwitz_stable(const double *c, int n)
     return r[n][0] > 0.0;
 }
 
-bool tx_long_stable(double phi_rad, double sigma, const tx_body_t *b)
+bool ref_long_stable(double phi_rad, double sigma, const ref_body_t *b)
 {
-    tx_wire_t w;
+    ref_wire_t w;
     double c[7];
-    if (tx_wire_from_sigma(phi_rad, sigma, &w) != 0) return false;
-    tx_sextic39(&w, b, c);
-    return tx_hurwitz_stable(c, 6);
+    if (ref_wire_from_sigma(phi_rad, sigma, &w) != 0) return false;
+    ref_sextic39(&w, b, c);
+    return ref_hurwitz_stable(c, 6);
 }
 
-bool tx_lat_stable(double phi_rad, double sigma, const tx_body_t *b)
+bool ref_lat_stable(double phi_rad, double sigma, const ref_body_t *b)
 {
     double c[5];
-    tx_quartic61(1.0 / tx_beta_of_sigma(phi_rad, sigma), b, c);
-    return tx_hurwitz_stable(c, 4);
+    ref_quartic61(1.0 / ref_beta_of_sigma(phi_rad, sigma), b, c);
+    return ref_hurwitz_stable(c, 4);
 }
 
 static int quad_roots(double a, double b, double c, double *lo, double *hi)
@@ -210,17 +210,17 @@ static int quad_roots(double a, double b, double c, double *lo, double *hi)
     return 2;
 }
 
-void tx_table1(const tx_wire_t *w, const tx_body_t *b, double *pend, double *bow,
+void ref_table1(const ref_wire_t *w, const ref_body_t *b, double *pend, double *bow,
                double *pitch_lo, double *pitch_hi)
 {
     double d = b->z_w - b->k_d;
     *pend = w->A * (1.0 + w->q * d / ((2.0 * w->p + w->q) * b->k_d));
-    *bow = tx_rhs51(w, b);
+    *bow = ref_rhs51(w, b);
     double a = d + b->m_q;
     (void)quad_roots(a, -(w->a1 * a + w->b2 * b->m_q), b->m_q * w->P, pitch_lo, pitch_hi);
 }
 
-int tx_table2(double gamma, const tx_body_t *b, double *mu_lo, double *mu_hi)
+int ref_table2(double gamma, const ref_body_t *b, double *mu_lo, double *mu_hi)
 {
     double a = b->z_w + b->m_q, kd = b->k_d, zw = b->z_w, mq = b->m_q, g = gamma;
     double A1 = kd * (a - kd);
@@ -229,7 +229,7 @@ int tx_table2(double gamma, const tx_body_t *b, double *mu_lo, double *mu_hi)
     return quad_roots(A1, Bm, C1, mu_lo, mu_hi);
 }
 
-void tx_gamma63(const tx_body_t *b, double *g_lo, double *g_hi)
+void ref_gamma63(const ref_body_t *b, double *g_lo, double *g_hi)
 {
     double d = b->z_w - b->k_d;
     double f = b->k_d * b->z_w * b->m_q / (d * d);
@@ -238,19 +238,19 @@ void tx_gamma63(const tx_body_t *b, double *g_lo, double *g_hi)
     *g_hi = f * (r1 + r2) * (r1 + r2);
 }
 
-static bool mu_stable(const tx_wire_t *w, const tx_body_t *b0, bool use44, double mu)
+static bool mu_stable(const ref_wire_t *w, const ref_body_t *b0, bool use44, double mu)
 {
-    tx_body_t b = *b0;
+    ref_body_t b = *b0;
     double c[7];
     b.mu_mw = mu;
     if (use44)
-        tx_sextic44(w, &b, c);
+        ref_sextic44(w, &b, c);
     else
-        tx_sextic39(w, &b, c);
-    return tx_hurwitz_stable(c, 6);
+        ref_sextic39(w, &b, c);
+    return ref_hurwitz_stable(c, 6);
 }
 
-int tx_unstable_mu_range(const tx_wire_t *w, const tx_body_t *b, bool use44,
+int ref_unstable_mu_range(const ref_wire_t *w, const ref_body_t *b, bool use44,
                          double *r_lo, double *r_hi)
 {
     const int n = 4000;

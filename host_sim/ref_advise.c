@@ -1,5 +1,5 @@
-/* tx_advise.c - exact double path of the advisory (see tx_advise.h). */
-#include "tx_advise.h"
+/* ref_advise.c - exact double path of the advisory (see ref_advise.h). */
+#include "ref_advise.h"
 
 #include <math.h>
 
@@ -8,7 +8,7 @@
 #define SIG_LO ((double)TOW_TBL_SIGMA_LO)
 #define SIG_HI ((double)TOW_TBL_SIGMA_HI)
 
-int tx_chain(const tow_config_t *c, double s, double v, double rho, tx_chain_t *o)
+int ref_chain(const tow_config_t *c, double s, double v, double rho, ref_chain_t *o)
 {
     if (!(s >= 0 && v > 0 && rho > 0)) return -1;
     double qbar = 0.5 * rho * v * v, m = c->mass_kg;
@@ -28,19 +28,19 @@ int tx_chain(const tow_config_t *c, double s, double v, double rho, tx_chain_t *
     return 0;
 }
 
-static bool ok51(double phi, double sigma, const tx_body_t *b, double need)
+static bool ok51(double phi, double sigma, const ref_body_t *b, double need)
 {
-    tx_wire_t w;
-    tx_wire_from_sigma(phi, sigma, &w);
-    return b->mu_mw >= need * tx_rhs51(&w, b);
+    ref_wire_t w;
+    ref_wire_from_sigma(phi, sigma, &w);
+    return b->mu_mw >= need * ref_rhs51(&w, b);
 }
 
-static bool pred(int which, double phi, double sigma, const tx_body_t *b, double need)
+static bool pred(int which, double phi, double sigma, const ref_body_t *b, double need)
 {
-    return which ? tx_long_stable(phi, sigma, b) : ok51(phi, sigma, b, need);
+    return which ? ref_long_stable(phi, sigma, b) : ok51(phi, sigma, b, need);
 }
 
-static double last_crossing(int which, double phi, const tx_body_t *b, double need, int n)
+static double last_crossing(int which, double phi, const ref_body_t *b, double need, int n)
 {
     double u0 = log(SIG_LO), u1 = log(SIG_HI);
     if (!pred(which, phi, SIG_HI, b, need)) return INFINITY;
@@ -61,36 +61,36 @@ static double last_crossing(int which, double phi, const tx_body_t *b, double ne
     return NAN;
 }
 
-void tx_long_limits(double phi_rad, const tx_body_t *b, double margin, int n, double *s51,
+void ref_long_limits(double phi_rad, const ref_body_t *b, double margin, int n, double *s51,
                     double *sex)
 {
     *s51 = last_crossing(0, phi_rad, b, 1.0 + margin, n);
     *sex = last_crossing(1, phi_rad, b, 1.0 + margin, n);
 }
 
-static double lat_sigma(const tx_chain_t *ch, double beta)
+static double lat_sigma(const ref_chain_t *ch, double beta)
 {
-    return tx_sigma_of_beta(ch->phi_rad, beta);
+    return ref_sigma_of_beta(ch->phi_rad, beta);
 }
 
 static bool stable_at(const tow_config_t *c, double s, double v, double rho)
 {
-    tx_chain_t ch;
-    tx_wire_t w;
-    if (tx_chain(c, s, v, rho, &ch) != 0 || ch.sigma < SIG_LO || ch.sigma > SIG_HI) return false;
-    tx_wire_from_sigma(ch.phi_rad, ch.sigma, &w);
-    return ch.body.mu_mw >= (1.0 + c->margin) * tx_rhs51(&w, &ch.body) &&
-           tx_long_stable(ch.phi_rad, ch.sigma, &ch.body);
+    ref_chain_t ch;
+    ref_wire_t w;
+    if (ref_chain(c, s, v, rho, &ch) != 0 || ch.sigma < SIG_LO || ch.sigma > SIG_HI) return false;
+    ref_wire_from_sigma(ch.phi_rad, ch.sigma, &w);
+    return ch.body.mu_mw >= (1.0 + c->margin) * ref_rhs51(&w, &ch.body) &&
+           ref_long_stable(ch.phi_rad, ch.sigma, &ch.body);
 }
 
-int tx_advise(const tow_config_t *c, double s, double v, double rho, tx_advice_t *o)
+int ref_advise(const tow_config_t *c, double s, double v, double rho, ref_advice_t *o)
 {
-    tx_chain_t *ch = &o->ch;
-    if (tx_chain(c, s, v, rho, ch) != 0) return -1;
+    ref_chain_t *ch = &o->ch;
+    if (ref_chain(c, s, v, rho, ch) != 0) return -1;
     if (ch->phi_rad * 180.0 / M_PI > (double)TOW_TBL_PHI_MAX_DEG) return -1;
-    const tx_body_t *b = &ch->body;
+    const ref_body_t *b = &ch->body;
     double cc = ch->c_m;
-    tx_long_limits(ch->phi_rad, b, c->margin, 3000, &o->sigma51, &o->sigma_exact);
+    ref_long_limits(ch->phi_rad, b, c->margin, 3000, &o->sigma51, &o->sigma_exact);
     o->s_min51_m = o->sigma51 * cc;
     o->s_min_exact_m = o->sigma_exact * cc;
     o->s_min_lateral_m = o->s_max_lateral_m = NAN;
@@ -124,10 +124,10 @@ int tx_advise(const tow_config_t *c, double s, double v, double rho, tx_advice_t
     o->exact_stable = false;
     o->p_l_s = o->p_a_s = o->p_b_s = NAN;
     if (ch->sigma >= SIG_LO && ch->sigma <= SIG_HI) {
-        tx_wire_t w;
-        tx_wire_from_sigma(ch->phi_rad, ch->sigma, &w);
-        o->margin = b->mu_mw / tx_rhs51(&w, b) - 1.0;
-        o->exact_stable = tx_long_stable(ch->phi_rad, ch->sigma, b) && tx_lat_stable(ch->phi_rad, ch->sigma, b);
+        ref_wire_t w;
+        ref_wire_from_sigma(ch->phi_rad, ch->sigma, &w);
+        o->margin = b->mu_mw / ref_rhs51(&w, b) - 1.0;
+        o->exact_stable = ref_long_stable(ch->phi_rad, ch->sigma, b) && ref_lat_stable(ch->phi_rad, ch->sigma, b);
         double k = 2 * M_PI * sqrt(cc / 9.80665), cp = cos(ch->phi_rad);
         o->p_l_s = k * sqrt(w.beta);
         o->p_a_s = k * sqrt(cp / w.A);
