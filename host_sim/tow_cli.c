@@ -1,7 +1,10 @@
 /* tow_cli.c - see tow_cli.h. */
 #include "tow_cli.h"
 
+#include <errno.h>
 #include <getopt.h>
+#include <math.h>
+#include <stdlib.h>
 
 #include "tow_table.h"
 
@@ -34,4 +37,18 @@ int tow_cli_simple(int argc, char **argv, const char *prog, void (*usage)(FILE *
         rc = TOW_EXIT_USAGE;
     }
     return rc;
+}
+
+bool tow_cli_number(const char *prog, const char *opt, const char *s, double lo, double hi, double *out)
+{
+    char *end;
+    double v;
+    errno = 0;
+    v = strtod(s, &end);
+    if (end == s || *end != '\0' || errno == ERANGE || !isfinite(v) || v < lo || v > hi) {
+        fprintf(stderr, "%s: %s: '%s' is not a number in [%g, %g]\n", prog, opt, s, lo, hi);
+        return false;
+    }
+    *out = v;
+    return true;
 }

@@ -7,6 +7,7 @@
 #ifndef TOW_CLI_H
 #define TOW_CLI_H
 
+#include <stdbool.h>
 #include <stdio.h>
 
 /* One version for the project (every program prints it). */
@@ -30,5 +31,10 @@ void tow_cli_version(const char *prog);
  * on stderr) for any other argument, -1 when there are no arguments (go
  * on). */
 int tow_cli_simple(int argc, char **argv, const char *prog, void (*usage)(FILE *));
+
+/* tow_cli_number: the whole of s as a finite number within [lo, hi];
+ * false (and "PROG: OPT: 'S' is not a number in [lo, hi]" on stderr)
+ * otherwise. No silent atof: a typo is a usage error. */
+bool tow_cli_number(const char *prog, const char *opt, const char *s, double lo, double hi, double *out);
 
 #endif

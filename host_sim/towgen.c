@@ -15,6 +15,7 @@
 
 #include "tow_table.h"
 #include "ref_exact.h"
+#include "tow_cli.h"
 
 static const char *const qname[TOW_TBL_NQ] = {"ln a1", "ln b2", "ln P", "ln B", "p / (p + q)"};
 
@@ -32,13 +33,18 @@ static double qval(const ref_wire_t *w, int q)
     return log(v);
 }
 
+static void usage(FILE *f)
+{
+    fprintf(f, "usage: towgen > firmware/tow_wire_table.c   (make tables)\n"
+               "Writes the firmware's wire-coefficient table (C source) from R&M 1312's closed forms.\n"
+               "  -h, --help     this text\n"
+               "  -V, --version  the project's version and the built-in table's CRC\n");
+}
+
 int main(int argc, char **argv)
 {
-    (void)argv;
-    if (argc != 1) {
-        fprintf(stderr, "usage: towgen > tow_wire_table.c\n");
-        return 2;
-    }
+    int rc = tow_cli_simple(argc, argv, "towgen", usage);
+    if (rc >= 0) return rc;
     printf("/* tow_wire_table.c - GENERATED, do not edit. Regenerate with `make tables`.\n"
            " *\n"
            " * command:   host_sim/towgen > firmware/tow_wire_table.c\n"

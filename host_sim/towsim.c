@@ -32,6 +32,7 @@
 #define _GNU_SOURCE
 #include <complex.h>
 #include <errno.h>
+#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -42,6 +43,7 @@
 #include "tow_candump.h"
 #include "ref_advise.h"
 #include "ref_exact.h"
+#include "tow_cli.h"
 
 #define MAXPTS 256
 
@@ -351,36 +353,66 @@ static int integrate(const tow_config_t *cfg, double v, double s, double rho, in
     return 0;
 }
 
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: towsim SCENARIO [--candump OUT.log] [--csv OUT.csv] [--config FILE]\n"
+            "       towsim --integrate --config FILE --tas V --cable S [--rho R] [--tau T] [--lateral]\n"
+            "Makes flight logs from a scenario, or integrates the linear equations of motion.\n"
+            "      --candump FILE  write the scenario's input frames as a candump log (default: none)\n"
+            "      --csv FILE      write the scenario's inputs as a CSV log (default: none)\n"
+            "  -c, --config FILE   body and wire (needed for tension frames and --integrate)\n"
+            "      --integrate     integrate (37) (or (57) with --lateral) from a small disturbance\n"
+            "      --lateral       the lateral equations (57) instead of the longitudinal (37)\n"
+            "      --tas V         airspeed, m/s (--integrate; required)\n"
+            "      --cable S       cable length, m (--integrate; required)\n"
+            "      --rho R         air density, kg/m^3 (default 1.225)\n"
+            "      --tau T         non-dimensional time to integrate to (default: 40 / the largest\n"
+            "                      real part of the roots, within 60 .. 4000)\n"
+            "  -h, --help          this text\n"
+            "  -V, --version       the version and the wire table's CRC\n");
+}
+
 int main(int argc, char **argv)
 {
+    enum { O_CANDUMP = 256, O_CSV, O_INTEGRATE, O_LATERAL, O_TAS, O_CABLE, O_RHO, O_TAU };
+    static const struct option opts[] = {
+        {"candump", required_argument, 0, O_CANDUMP}, {"csv", required_argument, 0, O_CSV},
+        {"config", required_argument, 0, 'c'},        {"integrate", no_argument, 0, O_INTEGRATE},
+        {"lateral", no_argument, 0, O_LATERAL},       {"tas", required_argument, 0, O_TAS},
+        {"cable", required_argument, 0, O_CABLE},     {"rho", required_argument, 0, O_RHO},
+        {"tau", required_argument, 0, O_TAU},         {"help", no_argument, 0, 'h'},
+        {"version", no_argument, 0, 'V'},             {0, 0, 0, 0}};
     const char *scen = NULL, *cd = NULL, *csv = NULL, *cfgp = NULL;
     double tas = NAN, cable = NAN, rho = 1.225, tau = 0;
-    int integ = 0, lateral = 0;
-    for (int i = 1; i < argc; ++i) {
-        if (!strcmp(argv[i], "--candump") && i + 1 < argc) {
-            cd = argv[++i];
-        } else if (!strcmp(argv[i], "--csv") && i + 1 < argc) {
-            csv = argv[++i];
-        } else if (!strcmp(argv[i], "--config") && i + 1 < argc) {
-            cfgp = argv[++i];
-        } else if (!strcmp(argv[i], "--integrate")) {
-            integ = 1;
-        } else if (!strcmp(argv[i], "--lateral")) {
-            lateral = 1;
-        } else if (!strcmp(argv[i], "--tas") && i + 1 < argc) {
-            tas = atof(argv[++i]);
-        } else if (!strcmp(argv[i], "--cable") && i + 1 < argc) {
-            cable = atof(argv[++i]);
-        } else if (!strcmp(argv[i], "--rho") && i + 1 < argc) {
-            rho = atof(argv[++i]);
-        } else if (!strcmp(argv[i], "--tau") && i + 1 < argc) {
-            tau = atof(argv[++i]);
-        } else if (argv[i][0] != '-' && !scen) {
-            scen = argv[i];
-        } else {
-            fprintf(stderr, "towsim: bad argument '%s'\n", argv[i]);
-            return 2;
+    int integ = 0, lateral = 0, c;
+    bool ok = true;
+    opterr = 0;
+    while (ok && (c = getopt_long(argc, argv, ":c:hV", opts, NULL)) != -1) {
+        switch (c) {
+        case O_CANDUMP: cd = optarg; break;
+        case O_CSV: csv = optarg; break;
+        case 'c': cfgp = optarg; break;
+        case O_INTEGRATE: integ = 1; break;
+        case O_LATERAL: lateral = 1; break;
+        case O_TAS: ok = tow_cli_number("towsim", "--tas", optarg, 0.0, 1000.0, &tas); break;
+        case O_CABLE: ok = tow_cli_number("towsim", "--cable", optarg, 0.0, 1.0e5, &cable); break;
+        case O_RHO: ok = tow_cli_number("towsim", "--rho", optarg, 0.0, 10.0, &rho); break;
+        case O_TAU: ok = tow_cli_number("towsim", "--tau", optarg, 0.0, 1.0e9, &tau); break;
+        case 'h': usage(stdout); return TOW_EXIT_OK;
+        case 'V': tow_cli_version("towsim"); return TOW_EXIT_OK;
+        case ':': fprintf(stderr, "towsim: option '%s' needs a value\n", argv[optind - 1]); ok = false; break;
+        default: fprintf(stderr, "towsim: bad argument '%s'\n", argv[optind - 1]); ok = false; break;
         }
+    }
+    if (ok && optind < argc) scen = argv[optind++];
+    if (ok && optind < argc) {
+        fprintf(stderr, "towsim: bad argument '%s'\n", argv[optind]);
+        ok = false;
+    }
+    if (!ok) {
+        usage(stderr);
+        return TOW_EXIT_USAGE;
     }
     tow_config_t cfg;
     char err[512];

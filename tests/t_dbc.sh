@@ -1,69 +1,111 @@
 #!/bin/sh
-# The DBC describes every frame: an independent decoder (tests/dbc_decode.py,
-# DBC rules only) reads the advisory sets towreplay encodes and the input
-# frames towsim encodes, and gets the same values as their CSVs.
+# The DBC (hal/towadvisor.dbc) is towdbc's output byte for byte (make dbc),
+# and Debian's python3-canmatrix, an independent DBC library, loads it and
+# decodes every frame of the example sortie to the values of the CSVs the
+# programs wrote: the advisory sets towreplay encodes and the input frames
+# towsim encodes. Also: no two signals of a frame share a bit, and the
+# inputs' cycle times are those the example log sends them at.
 B=${1:-build}
 t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
+"$B/bin/towdbc" > "$t/gen.dbc" || exit 1
+[ -n "${DBC:-}" ] || cmp -s "$t/gen.dbc" hal/towadvisor.dbc || { echo "hal/towadvisor.dbc is not towdbc's output (make dbc):"; diff hal/towadvisor.dbc "$t/gen.dbc" | head; exit 1; }
 "$B/bin/towsim" examples/sortie.scn --config examples/sortie.ini --candump "$t/in.log" --csv "$t/in.csv" || exit 1
 "$B/bin/towreplay" --config examples/sortie.ini -o "$t/adv.csv" --candump-out "$t/sets.log" "$t/in.log" 2>/dev/null || exit 1
-python3 tests/dbc_decode.py hal/towadvisor.dbc "$t/sets.log" > "$t/sets.txt" || exit 1
-python3 tests/dbc_decode.py hal/towadvisor.dbc "$t/in.log" > "$t/in.txt" || exit 1
-python3 - "$t" <<'PY'
-import sys, csv, struct
-t = sys.argv[1]
+DBC=${DBC:-hal/towadvisor.dbc}
+/usr/bin/python3 -W ignore - "$t" "$DBC" examples/sortie.log > "$t/out" 2>&1 <<'PY'; rc=$?
+import collections, csv, math, struct, sys
+import canmatrix, canmatrix.formats
+t, dbc, example = sys.argv[1:4]
+db = canmatrix.formats.loadp_flat(dbc)
+bad = 0
+
+def motorola_bits(sig):
+    """the bits (byte * 8 + bit) a big-endian DBC signal covers: from its start (MSB) down"""
+    b, out = sig.get_startbit(bit_numbering=1), set()
+    for _ in range(sig.size):
+        out.add(b)
+        b = b - 1 if b % 8 else b + 15
+    return out
+
+for fr in db.frames:  # no overlapping signals
+    seen = {}
+    for s in fr.signals:
+        assert not s.is_little_endian, (fr.name, s.name)
+        for b in motorola_bits(s):
+            if b in seen:
+                print("overlap in %s: %s and %s at bit %d" % (fr.name, seen[b], s.name, b)); bad += 1
+            seen[b] = s.name
+
+def frames(path):
+    for line in open(path):
+        ts, _, fd = line.split()
+        cid, data = fd.split("#")
+        yield float(ts.strip("()")), int(cid, 16), bytes.fromhex(data)
+
+def decode(cid, data):
+    return {k: v for k, v in db.frame_by_id(canmatrix.ArbitrationId(cid)).decode(data).items()}
+
 def f32(x):
     return struct.unpack(">f", struct.pack(">f", float(x)))[0]
-def fmt(s):  # a CSV cell as the float32 it stands for, printed as the decoder prints
-    return "nan" if s in ("", "nan") else "%.9g" % f32(s)
-def dec7(s):  # a decoded value (exact float32 in %.9g) printed once with %.7g, as towreplay does
-    return "nan" if s == "nan" else "%.7g" % f32(s)
-def csv7(s):  # the advisory CSV's own text
-    return "nan" if s == "" else s
+
+def same(value, cell):  # a decoded float against a CSV cell (%.7g, empty for NaN)
+    if cell in ("", "nan"):
+        return math.isnan(value)
+    return "%.7g" % value == cell
+
+def same9(value, cell):  # towsim's CSV: %.9g of the float sent, empty when not sent
+    return "%.9g" % value == "%.9g" % f32(cell)
+
 # outputs: every set against the advisory CSV, row by row
 rows = list(csv.DictReader(open(t + "/adv.csv")))
 sets, cur = [], {}
-for line in open(t + "/sets.txt"):
-    p = line.split()
-    kv = dict(x.split("=", 1) for x in p[2:])
-    cur[p[1]] = kv
-    if p[1] == "ADV_P_PENDULUM":
+for _, cid, data in frames(t + "/sets.log"):
+    cur[cid] = decode(cid, data)
+    if cid == 206:
         sets.append(cur); cur = {}
 assert len(sets) == len(rows), (len(sets), len(rows))
-bad = 0
-flagbits = ["stale_tas", "stale_cable", "stale_air", "isa_density", "implausible_input", "out_of_envelope",
-            "tension_over_load", "disagree_51_exact", "exact_unstable", "no_radio_height", "light_wire_exceeded",
-            "min_by_exact", "min_by_lateral", "vmin_none", "stale_tension", "length_frozen", "length_jump"]
+flag_sigs = sorted((s for s in db.frame_by_id(canmatrix.ArbitrationId(203)).signals if s.name.startswith("flag_")),
+                   key=lambda s: int(s.comment.split()[2].rstrip(":")))
+col = {200: ("s_min", "s_min_m"), 201: ("s_max", "s_max_m"), 202: ("margin", "margin"), 204: ("v_min", "v_min_mps"),
+       205: ("p_bowing", "p_b_s"), 206: ("p_pendulum", "p_a_s")}
 for s, r in zip(sets, rows):
-    st = s["ADV_STATUS"]
-    got = [dec7(s["ADV_S_MIN"]["s_min"]), dec7(s["ADV_S_MAX"]["s_max"]), dec7(s["ADV_MARGIN"]["margin"]),
-           st["command_text"], "0x%06x" % int(float(st["status_flags"])), dec7(s["ADV_V_MIN"]["v_min"]),
-           dec7(s["ADV_P_BOWING"]["p_bowing"]), dec7(s["ADV_P_PENDULUM"]["p_pendulum"])]
-    want = [csv7(r["s_min_m"]), csv7(r["s_max_m"]), csv7(r["margin"]), r["command"], r["flags"], csv7(r["v_min_mps"]),
-            csv7(r["p_b_s"]), csv7(r["p_a_s"])]
-    flags = int(float(st["status_flags"]))
-    if got != want or any(int(float(st["flag_" + f])) != (flags >> k) & 1 for k, f in enumerate(flagbits)):
+    ok = all(same(s[cid][sig].raw_value, r[c]) for cid, (sig, c) in col.items())
+    st = s[203]
+    flags = sum(int(st[x.name].raw_value) << k for k, x in enumerate(flag_sigs))
+    ok = ok and st["command"].named_value == r["command"] and "0x%06x" % flags == r["flags"]
+    ok = ok and len({s[c]["message_code"].raw_value for c in s}) == 1 and len(s) == 7
+    if not ok:
         bad += 1
-        if bad < 4: print("set differs:", got, want)
-# inputs: decoded against towsim's CSV
+        if bad < 4: print("set differs:", {c: {k: v.raw_value for k, v in s[c].items()} for c in s}, r)
+# inputs: decoded against towsim's CSV, row k = the k-th time stamp
 rows = list(csv.DictReader(open(t + "/in.csv")))
-col = {"TRUE_AIRSPEED": ("tas", "tas_mps"), "CABLE_PAID_OUT": ("cable_length", "cable_m"),
-       "STATIC_PRESSURE": ("p_static", "p_static_hpa"), "STATIC_AIR_TEMPERATURE": ("sat", "sat_k"),
-       "RADIO_HEIGHT": ("radio_height", "radio_height_m"), "CABLE_TENSION": ("cable_tension", "tension_n"),
-       "WINCH_PAYOUT_RATE": ("payout_rate", "payout_rate_mps")}
-n = 0
-k = -1
-last_t = None
-for line in open(t + "/in.txt"):
-    p = line.split()
-    if p[0] != last_t:
-        k += 1; last_t = p[0]
-    kv = dict(x.split("=", 1) for x in p[2:])
-    sig, c = col[p[1]]
-    if kv[sig] != fmt(rows[k][c]) or kv["data_type_text"] != "FLOAT":
+sig_col = {316: ("tas", "tas_mps"), 1800: ("cable_length", "cable_m"), 326: ("p_static", "p_static_hpa"),
+           324: ("sat", "sat_k"), 1070: ("radio_height", "radio_height_m"), 1801: ("cable_tension", "tension_n"),
+           1802: ("payout_rate", "payout_rate_mps")}
+n, k, last = 0, -1, None
+for ts, cid, data in frames(t + "/in.log"):
+    if ts != last:
+        k += 1; last = ts
+    d = decode(cid, data)
+    sig, c = sig_col[cid]
+    if not same9(d[sig].raw_value, rows[k][c]) or d["data_type"].named_value != "FLOAT":
         bad += 1
-        if bad < 8: print("input differs:", p[1], kv[sig], rows[k][c])
+        if bad < 8: print("input differs:", cid, d[sig].raw_value, rows[k][c])
     n += 1
-print("%d advisory sets (%d frames) and %d input frames decoded by the DBC alone; %d differ"
-      % (len(sets), 7 * len(sets), n, bad))
+# cycle times: the DBC's against the example log's median interval per input
+times = collections.defaultdict(list)
+for ts, cid, _ in frames(example):
+    times[cid].append(ts)
+for cid, ts in times.items():
+    dt = sorted(b - a for a, b in zip(ts, ts[1:]))[len(ts) // 2]
+    want = db.frame_by_id(canmatrix.ArbitrationId(cid)).cycle_time
+    if round(dt * 1000) != want:
+        print("frame %d: the example log sends every %.0f ms, the DBC says %d" % (cid, dt * 1000, want)); bad += 1
+print("canmatrix%s: %d advisory sets (%d frames) and %d input frames decoded; %d frames, no overlapping "
+      "signals, input cycles as the example log; %d differ"
+      % ("", len(sets), 7 * len(sets), n, len(db.frames), bad))
 sys.exit(1 if bad else 0)
 PY
+# canmatrix says which of its optional formats it lacks: not ours
+grep -v "is not supported$" "$t/out"
+exit $rc

@@ -14,6 +14,7 @@
  */
 #define _GNU_SOURCE
 #include <errno.h>
+#include <getopt.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -22,6 +23,7 @@
 #include <time.h>
 
 #include "hal_socketcan.h"
+#include "tow_cli.h"
 #include "tow_ini.h"
 #include "tow_loop.h"
 
@@ -65,33 +67,50 @@ static void dump(const tow_app_t *app, const hal_can_t *can, const tow_loop_stat
           can->stats.tx_dropped, can->stats.rx_overflows, can->stats.rx_error_frames, can->stats.down_events);
 }
 
+static void usage(FILE *f)
+{
+    fprintf(f, "usage: towadvd --iface IFACE --config FILE [--node-id N] [--quiet]\n"
+               "The flight-computer daemon: reads the inputs on a SocketCAN interface, sends the advisory sets.\n"
+               "  -i, --iface IFACE   SocketCAN interface (can0, vcan0); required\n"
+               "  -c, --config FILE   configuration (INI); required\n"
+               "  -n, --node-id N     CANaerospace node-ID of our frames, 0..255 (default 0x50)\n"
+               "  -q, --quiet         log only errors (default: also start, stop and command changes)\n"
+               "  -h, --help          this text\n"
+               "  -V, --version       the version and the wire table's CRC\n");
+}
+
 int main(int argc, char **argv)
 {
+    static const struct option opts[] = {
+        {"iface", required_argument, 0, 'i'}, {"config", required_argument, 0, 'c'},
+        {"node-id", required_argument, 0, 'n'}, {"quiet", no_argument, 0, 'q'},
+        {"help", no_argument, 0, 'h'}, {"version", no_argument, 0, 'V'}, {0, 0, 0, 0}};
     const char *iface = NULL, *cfgp = NULL;
-    int node = 0x50, quiet = 0;
-    for (int i = 1; i < argc; ++i) {
-        if (!strcmp(argv[i], "--iface") && i + 1 < argc) {
-            iface = argv[++i];
-        } else if (!strcmp(argv[i], "--config") && i + 1 < argc) {
-            cfgp = argv[++i];
-        } else if (!strcmp(argv[i], "--node-id") && i + 1 < argc) {
-            char *e;
-            long v = strtol(argv[++i], &e, 0);
-            if (*e || v < 0 || v > 255) {
+    int node = 0x50, quiet = 0, c;
+    opterr = 0;
+    while ((c = getopt_long(argc, argv, ":i:c:n:qhV", opts, NULL)) != -1) {
+        char *e;
+        long v;
+        switch (c) {
+        case 'i': iface = optarg; break;
+        case 'c': cfgp = optarg; break;
+        case 'n':
+            v = strtol(optarg, &e, 0);
+            if (*optarg == '\0' || *e || v < 0 || v > 255) {
                 fprintf(stderr, "towadvd: --node-id must be 0..255\n");
-                return 2;
+                return TOW_EXIT_USAGE;
             }
             node = (int)v;
-        } else if (!strcmp(argv[i], "--quiet")) {
-            quiet = 1;
-        } else {
-            fprintf(stderr, "usage: towadvd --iface IFACE --config FILE [--node-id N] [--quiet]\n");
-            return 2;
+            break;
+        case 'q': quiet = 1; break;
+        case 'h': usage(stdout); return TOW_EXIT_OK;
+        case 'V': tow_cli_version("towadvd"); return TOW_EXIT_OK;
+        default: usage(stderr); return TOW_EXIT_USAGE;
         }
     }
-    if (!iface || !cfgp) {
-        fprintf(stderr, "usage: towadvd --iface IFACE --config FILE [--node-id N] [--quiet]\n");
-        return 2;
+    if (!iface || !cfgp || optind < argc) {
+        usage(stderr);
+        return TOW_EXIT_USAGE;
     }
     clock_gettime(CLOCK_MONOTONIC, &t_start);
     static tow_config_t cfg;
