@@ -37,7 +37,7 @@ TEST_BINS := $(TEST_NAMES:%=$(BUILD)/tests/%)
 LIBS     := $(HOST_LIB) $(FW_LIB) -lm
 
 .PHONY: all help run test check tables dbc bench bench-replay fuzz lint asan coverage clean \
-        deps example-log firmware size stack
+        deps example-log firmware target-check size stack
 .DEFAULT_GOAL := all
 
 all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) ## build the core, every program and every unit test
@@ -129,7 +129,7 @@ bench-replay: $(BUILD)/bin/towreplay $(BUILD)/bin/towsim ## replay speed against
 
 $(BUILD)/bench/bench_update: $(call obj,tests/bench_update.c) $(REF_OBJ) $(FW_LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) -lm -o $@
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(FW_LIB) -lm -o $@
 
 # ---- the MCU target (linker/$(MCU).mk) ----
 TGT := $(BUILD)/target
@@ -138,6 +138,7 @@ MCU_CFLAGS := $(FW_STRICT) $(MCU_ARCH) -O2 -g -ffunction-sections -fdata-section
 MCU_LDFLAGS := $(MCU_ARCH) -nostdlib -T $(MCU_LDSCRIPT) -Wl,--defsym=BUDGET_FLASH=$(BUDGET_FLASH) \
                -Wl,--gc-sections -Wl,-Map=$(TGT)/selftest.map
 MCU_FW_OBJ := $(FW_SRC:firmware/%.c=$(TGT)/fw/%.o)
+export MCU_FW_OBJ
 MCU_HAL_OBJ := $(TGT)/hal/startup.o $(TGT)/hal/semihost.o $(TGT)/hal/selftest.o $(TGT)/hal/libc_min.o \
                $(TGT)/st_vectors.o
 export MCU_LDFLAGS_STRAY := $(MCU_ARCH) -nostdlib -T $(MCU_LDSCRIPT) -Wl,--defsym=BUDGET_FLASH=$(BUDGET_FLASH)
@@ -169,6 +170,9 @@ $(TGT)/selftest.elf: $(MCU_FW_OBJ) $(MCU_HAL_OBJ) $(MCU_LDSCRIPT)
 firmware: $(TGT)/selftest.elf ## the MCU self-test image, failing when a memory budget is exceeded
 	$(MCU_SIZE) $<
 	python3 tests/size_report.py $(TGT) --check > $(TGT)/size.txt || { cat $(TGT)/size.txt; exit 1; }
+
+target-check: firmware ## the MCU self-test under its emulator (bit-exact against the host), budgets, stray malloc
+	sh tests/check_target.sh $(BUILD)
 
 size stack: $(TGT)/selftest.elf ## the MCU memory report: flash, RAM, worst-case stack per entry point
 	python3 tests/size_report.py $(TGT)

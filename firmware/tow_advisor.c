@@ -21,7 +21,7 @@ static const char *const cmd_names[TOW_CMD_COUNT] = {
 const tow_input_desc_t tow_inputs[TOW_IN_COUNT] = {
 #define TOW_X_IN(name, id, csv, msg, sig, sender, unit, lo, hi, scale, lo_open, stale, req, dmin, \
                  dmax, cyc)                                                                      \
-    {id, csv, unit, lo, hi, scale, (lo_open) != 0, stale, (req) != 0},
+    {csv, unit, id, lo, hi, scale, stale, (lo_open) != 0, (req) != 0},
     TOW_INPUT_LIST(TOW_X_IN)
 #undef TOW_X_IN
 };

@@ -13,7 +13,7 @@
 #include "tow_config.h"
 #include "tow_port.h"
 #include "tow_signals.h"
-#include "tow_stability.h"
+#include "tow_search.h"
 
 /* Command (TOW_CMD_LIST in tow_signals.h); 0 is INVALID so a zeroed record
  * can never read as advice: INVALID inputs missing, stale or implausible,
@@ -21,7 +21,7 @@
  * REEL_IN s > s_max; NO_SAFE_RANGE s_min > s_max at this airspeed (see
  * v_min). */
 typedef enum {
-#define TOW_X_CMD(name, value) TOW_CMD_##name = value,
+#define TOW_X_CMD(name, value) TOW_CMD_##name = (value),
     TOW_CMD_LIST(TOW_X_CMD)
 #undef TOW_X_CMD
     TOW_CMD_COUNT
@@ -59,14 +59,14 @@ typedef enum {
 
 /* One input's facts, from TOW_INPUT_LIST: tow_inputs[TOW_IN_<NAME>]. */
 typedef struct {
-    uint32_t can_id;
-    const char *csv;  /* CSV column (SPEC 5) */
+    const char *csv;     /* CSV column (SPEC 5) */
     const char *unit;
-    float lo, hi;     /* plausible: lo S <= v <= hi S, S by scale */
+    uint32_t can_id;
+    float lo, hi;        /* plausible: lo S <= v <= hi S, S by scale */
     tow_scale_t scale;
-    bool lo_open;     /* lo S < v */
     uint32_t stale_flag; /* set while missing or stale; 0: none */
-    bool required;    /* the advisory is INVALID without it */
+    bool lo_open;        /* lo S < v */
+    bool required;       /* the advisory is INVALID without it */
 } tow_input_desc_t;
 extern const tow_input_desc_t tow_inputs[TOW_IN_COUNT];
 

@@ -80,7 +80,7 @@ typedef struct {
 } tow_wire_t;
 
 /* Interpolation weights along phi, computed once and reused for many
- * sigma columns (the scans in tow_stability.c). */
+ * sigma columns (the scans in tow_search.c). */
 typedef struct {
     int32_t row0;  /* first of the four rows of the stencil */
     float w[4];

@@ -5,7 +5,7 @@
 # through the environment make exports.
 B=${1:-build}
 T=$B/target
-: "${MCU_CC:?not set: run through make (make test)}" "${MCU_QEMU:?}" "${MCU_ARCH:?}" "${MCU_LDFLAGS_STRAY:?}"
+: "${MCU_CC:?not set: run through make (make test)}" "${MCU_QEMU:?}" "${MCU_ARCH:?}" "${MCU_LDFLAGS_STRAY:?}" "${MCU_FW_OBJ:?}"
 # shellcheck disable=SC2086
 out=$(timeout 300 $MCU_QEMU "$T/selftest.elf" 2>&1); rc=$?
 printf '%s\n' "$out" | sed 's/^/  qemu: /'
@@ -19,7 +19,7 @@ grep -E "code \+ tables|data \+ .bss|deepest" "$T/size.txt" | sed 's/^/  /'
 $MCU_CC $MCU_ARCH -O2 -c tests/stray_malloc.c -o "$T/stray.o" || exit 1
 # shellcheck disable=SC2086
 if $MCU_CC $MCU_LDFLAGS_STRAY \
-        "$T/stray.o" "$T"/fw/*.o "$T/hal/startup.o" "$T/hal/semihost.o" "$T/hal/libc_min.o" -lgcc \
+        "$T/stray.o" $MCU_FW_OBJ "$T/hal/startup.o" "$T/hal/semihost.o" "$T/hal/libc_min.o" -lgcc \
         -o "$T/stray.elf" 2> "$T/stray.err"; then
     echo "a translation unit calling malloc linked against the target script"; exit 1
 fi

@@ -9,7 +9,7 @@ callee with no frame information is an error, so nothing is left out).
 --check fails (exit 1) when a budget is exceeded. The budgets and the
 tools come from the MCU's make file (linker/$(MCU).mk) through the
 environment the Makefile exports: BUDGET_FLASH, BUDGET_RAM, BUDGET_STACK,
-MCU_SIZE, MCU_NM, MCU_NAME.
+MCU_SIZE, MCU_NM, MCU_NAME, MCU_FW_OBJ (the core's objects).
 """
 import glob
 import os
@@ -86,7 +86,9 @@ def short(name):
 def main():
     tgt = sys.argv[1] if len(sys.argv) > 1 else "build/target"
     check = "--check" in sys.argv
-    objs = sorted(glob.glob(os.path.join(tgt, "fw", "*.o")))
+    # the core's objects as the Makefile lists them (a glob would count a
+    # stale object of a file that no longer exists)
+    objs = sorted(env("MCU_FW_OBJ").split())
     sz = sizes(objs)
     code = sum(v["text"] for v in sz.values())
     tables = sz.get("tow_wire_table.o", {}).get("rodata", 0)
@@ -113,7 +115,7 @@ def main():
         v = sz[k]
         print("    %-22s %7d %7d %5d %5d" % (k, v["text"], v["rodata"], v["data"], v["bss"]))
     # the core's graph, plus libc_min's memcpy / memset that struct copies call
-    frame, edges = callgraph(sorted(glob.glob(os.path.join(tgt, "fw", "*.ci"))) +
+    frame, edges = callgraph([o[:-2] + ".ci" for o in objs] +
                              [os.path.join(tgt, "hal", "libc_min.ci")])
     print("worst-case stack per entry point (own frames along the deepest call chain):")
     deepest = 0

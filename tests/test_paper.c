@@ -16,7 +16,7 @@
 #include <string.h>
 
 #include "paper_tables.h"
-#include "tow_stability.h"
+#include "tow_search.h"
 #include "ref_exact.h"
 
 #define DEG (M_PI / 180.0)

@@ -4,7 +4,7 @@
 
 #include <stdlib.h>
 
-#include "tow_stability.h"
+#include "tow_search.h"
 #include "ref_advise.h"
 #include "ref_exact.h"
 
@@ -308,7 +308,7 @@ static void test_limits_unusual_bodies(void **state)
     }
 }
 
-/* What the scan's top-of-table certificate (tow_stability.c) rests on:
+/* What the scan's top-of-table certificate (tow_search.c) rests on:
  * a1, b2, P and B, as the interpolated table gives them, fall strictly
  * with sigma at every phi: checked on 1201 phi values (0.05 deg apart) at
  * nine points per cell of every column stencil. */
@@ -343,7 +343,7 @@ static void test_table_monotone(void **state)
     printf("table monotone: %ld points, least fall per eighth of a cell %.3g (in ln)\n", n, least);
     /* t = p / (p + q) along sigma, at every phi: it falls, or falls and
      * then rises, never the other way round, so over any range its largest
-     * value is at an end (the (51) certificate in tow_stability.c) */
+     * value is at an end (the (51) certificate in tow_search.c) */
     long nt = 0;
     for (int i = 0; i <= 1200; ++i) {
         tow_phi_w_t pw;
