@@ -10,7 +10,10 @@ include linker/$(MCU).mk
 FW_STRICT := -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror
 EXTRA_CFLAGS ?=
 DEPFLAGS := -MMD -MP
-CFLAGS_FW := $(FW_STRICT) -O2 -g -fno-math-errno -fno-trapping-math $(DEPFLAGS) $(EXTRA_CFLAGS)
+# TOW_ASSERT_HOOK: the core's invariants call tow_assert_failed (tow_port.h),
+# which each platform provides (host_sim/tow_assert.c, the self-test)
+FW_DEFS := -DTOW_ASSERT_HOOK
+CFLAGS_FW := $(FW_STRICT) -O2 -g -fno-math-errno -fno-trapping-math $(FW_DEFS) $(DEPFLAGS) $(EXTRA_CFLAGS)
 CFLAGS_HOST := -std=gnu11 -Wall -Wextra -Wshadow -Werror -O2 -g $(DEPFLAGS) $(EXTRA_CFLAGS)
 SAN     := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 INC     := -Ifirmware -Ihost_sim -Ihal -Ihal/linux -Ihal/fake -Itests
@@ -34,6 +37,8 @@ HOST_LIB := $(BUILD)/libtowhost.a
 REF_OBJ  := $(call obj,$(REF_SRC))
 BINS     := $(PROGRAMS:%=$(BUILD)/bin/%)
 TEST_BINS := $(TEST_NAMES:%=$(BUILD)/tests/%)
+# the host's tow_assert_failed as an object: linked whatever the archives' order
+ASSERT_OBJ := $(BUILD)/host_sim/tow_assert.o
 LIBS     := $(HOST_LIB) $(FW_LIB) -lm
 
 .PHONY: all help run test check tables dbc bench bench-replay fuzz lint asan coverage clean \
@@ -43,7 +48,7 @@ LIBS     := $(HOST_LIB) $(FW_LIB) -lm
 all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) ## build the core, every program and every unit test
 
 help: ## this list
-	@awk -F':.*## ' '/^[a-zA-Z_-]+:.*## /{printf "  make %-13s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
+	@awk -F':.*## ' '/^[a-zA-Z_][a-zA-Z_ -]*:.*## /{printf "  make %-13s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
 
 # ---- compiling: the core strict C99, everything else gnu11 ----
 $(BUILD)/firmware/%.o: firmware/%.c
@@ -61,23 +66,23 @@ $(HOST_LIB): $(call obj,$(HOST_SRC))
 	ar rcs $@ $^
 
 # ---- programs ----
-$(BUILD)/bin/towreplay: $(call obj,host_sim/towreplay.c host_sim/tow_feed.c) $(HOST_LIB) $(FW_LIB)
+$(BUILD)/bin/towreplay: $(call obj,host_sim/towreplay.c host_sim/tow_feed.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lpthread -o $@
 
-$(BUILD)/bin/towadvd: $(call obj,hal/linux/towadvd.c hal/linux/hal_socketcan.c hal/tow_loop.c) $(HOST_LIB) $(FW_LIB)
+$(BUILD)/bin/towadvd: $(call obj,hal/linux/towadvd.c hal/linux/hal_socketcan.c hal/tow_loop.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
 
-$(BUILD)/bin/towsim: $(call obj,host_sim/towsim.c) $(REF_OBJ) $(HOST_LIB) $(FW_LIB)
+$(BUILD)/bin/towsim: $(call obj,host_sim/towsim.c) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
 
-$(BUILD)/bin/towgen: $(call obj,host_sim/towgen.c host_sim/ref_exact.c) $(HOST_LIB) $(FW_LIB)
+$(BUILD)/bin/towgen: $(call obj,host_sim/towgen.c host_sim/ref_exact.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
 
-$(BUILD)/bin/towdbc: $(call obj,host_sim/towdbc.c) $(HOST_LIB) $(FW_LIB)
+$(BUILD)/bin/towdbc: $(call obj,host_sim/towdbc.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
 
@@ -98,13 +103,13 @@ dbc: $(BUILD)/bin/towdbc ## regenerate hal/towadvisor.dbc from firmware/tow_sign
 	$(BUILD)/bin/towdbc > hal/towadvisor.dbc
 
 # ---- tests ----
-$(filter-out %/test_candump %/test_frames,$(TEST_BINS)): $(BUILD)/tests/%: $(BUILD)/tests/%.o $(REF_OBJ) $(HOST_LIB) $(FW_LIB)
-	$(CC) $(CFLAGS_HOST) $< $(REF_OBJ) $(LIBS) -lcmocka -o $@
+$(filter-out %/test_candump %/test_frames,$(TEST_BINS)): $(BUILD)/tests/%: $(BUILD)/tests/%.o $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+	$(CC) $(CFLAGS_HOST) $< $(REF_OBJ) $(ASSERT_OBJ) $(LIBS) -lcmocka -o $@
 
-$(BUILD)/tests/test_candump: $(call obj,tests/test_candump.c tests/ref_candump.c) $(HOST_LIB) $(FW_LIB)
+$(BUILD)/tests/test_candump: $(call obj,tests/test_candump.c tests/ref_candump.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lcmocka -o $@
 
-$(BUILD)/tests/test_frames: $(call obj,tests/test_frames.c hal/fake/hal_fake.c hal/tow_loop.c) $(HOST_LIB) $(FW_LIB)
+$(BUILD)/tests/test_frames: $(call obj,tests/test_frames.c hal/fake/hal_fake.c hal/tow_loop.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lcmocka -o $@
 
 deps: ## install the Debian packages the tests need (CI and a fresh machine call it)
@@ -127,13 +132,13 @@ bench: $(BUILD)/bench/bench_update ## instructions per advisory update (callgrin
 bench-replay: $(BUILD)/bin/towreplay $(BUILD)/bin/towsim ## replay speed against python-can, and peak memory
 	sh tests/bench_replay.sh $(BUILD)
 
-$(BUILD)/bench/bench_update: $(call obj,tests/bench_update.c) $(REF_OBJ) $(FW_LIB)
+$(BUILD)/bench/bench_update: $(call obj,tests/bench_update.c) $(REF_OBJ) $(ASSERT_OBJ) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(FW_LIB) -lm -o $@
 
 # ---- the MCU target (linker/$(MCU).mk) ----
 TGT := $(BUILD)/target
-MCU_CFLAGS := $(FW_STRICT) $(MCU_ARCH) -O2 -g -ffunction-sections -fdata-sections \
+MCU_CFLAGS := $(FW_STRICT) $(FW_DEFS) $(MCU_ARCH) -O2 -g -ffunction-sections -fdata-sections \
               -fno-math-errno -fno-trapping-math -fstack-usage -fcallgraph-info=su $(DEPFLAGS)
 MCU_LDFLAGS := $(MCU_ARCH) -nostdlib -T $(MCU_LDSCRIPT) -Wl,--defsym=BUDGET_FLASH=$(BUDGET_FLASH) \
                -Wl,--gc-sections -Wl,-Map=$(TGT)/selftest.map
@@ -151,7 +156,7 @@ $(TGT)/hal/%.o: hal/cortex_m/%.c
 	@mkdir -p $(dir $@)
 	$(MCU_CC) $(MCU_CFLAGS) -fno-tree-loop-distribute-patterns -Ifirmware -Ihal/cortex_m -c $< -o $@
 
-$(BUILD)/bin/gen_vectors: $(call obj,tests/gen_vectors.c) $(FW_LIB)
+$(BUILD)/bin/gen_vectors: $(call obj,tests/gen_vectors.c) $(ASSERT_OBJ) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $^ -lm -o $@
 
@@ -174,15 +179,17 @@ firmware: $(TGT)/selftest.elf ## the MCU self-test image, failing when a memory 
 target-check: firmware ## the MCU self-test under its emulator (bit-exact against the host), budgets, stray malloc
 	sh tests/check_target.sh $(BUILD)
 
-size stack: $(TGT)/selftest.elf ## the MCU memory report: flash, RAM, worst-case stack per entry point
-	python3 tests/size_report.py $(TGT)
+size stack: $(TGT)/selftest.elf ## the MCU memory report (flash, RAM, stack per entry point), recorded in docs/measurements.md
+	python3 tests/size_report.py $(TGT) > $(TGT)/size_report.txt || { cat $(TGT)/size_report.txt; exit 1; }
+	cat $(TGT)/size_report.txt
+	sh tests/record.sh size $(TGT)/size_report.txt
 
 # ---- reliability ----
 FUZZ_SECONDS ?= 600
 FUZZ_NAMES := frames candump csv ini
 FUZZ_BINS := $(FUZZ_NAMES:%=$(BUILD)/fuzz/fuzz_%)
-FUZZ_CFLAGS := -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(INC) $(DEPFLAGS)
-FUZZ_OBJ := $(patsubst %.c,$(BUILD)/fuzz/obj/%.o,$(FW_SRC) $(HOST_SRC) tests/ref_candump.c)
+FUZZ_CFLAGS := -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(FW_DEFS) $(INC) $(DEPFLAGS)
+FUZZ_OBJ := $(patsubst %.c,$(BUILD)/fuzz/obj/%.o,$(FW_SRC) $(HOST_SRC) host_sim/tow_assert.c tests/ref_candump.c)
 
 $(BUILD)/fuzz/obj/%.o: %.c
 	@mkdir -p $(dir $@)

@@ -361,16 +361,26 @@ TOW_NOINLINE static void present_checks(const tow_adv_t *a, const tow_chain_t *c
     }
 }
 
-/* limits and present-length checks once the chain is known */
-static void evaluate(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
+/* limits and present-length checks once the chain is known; false (flag
+ * 5, the command stays INVALID) when a limit cannot be computed */
+static bool evaluate(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
 {
     const tow_config_t *cfg = &a->cfg;
     const float c = ch->c_m;
     tow_long_limits_t L;
     float beta_lo, beta_hi, s_min, s_max, sigma_req;
+    const tow_status_t st_long = tow_long_limits(ch->phi_rad, &ch->body, cfg->margin, &L);
+    const tow_status_t st_lat = tow_lateral_band(&ch->body, &beta_lo, &beta_hi);
 
-    (void)tow_long_limits(ch->phi_rad, &ch->body, cfg->margin, &L);
-    (void)tow_lateral_band(&ch->body, &beta_lo, &beta_hi);
+    /* the caller checked phi against the envelope (the same expression as
+     * the table's) and the chain the body: neither can fail here. Were one
+     * to, its limits would be NaN, which the min / max below read as "no
+     * limit": so a failure is INVALID, never an advisory without it. */
+    TOW_ASSERT(st_long == TOW_OK && st_lat == TOW_OK);
+    if (st_long != TOW_OK || st_lat != TOW_OK) {
+        o->flags |= TOW_F_OUT_OF_ENVELOPE;
+        return false;
+    }
     o->s_min51_m = L.sigma51 * c;
     o->s_min_exact_m = L.sigma_exact * c;
     if (tow_finite(beta_hi)) {
@@ -409,6 +419,7 @@ static void evaluate(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
     sigma_req = max_lim(max_lim(TOW_TBL_SIGMA_LO, L.sigma51), L.sigma_exact);
     a->vmin_sigma_req = sigma_req;
     a->vmin_due = true;
+    return true;
 }
 
 tow_status_t tow_adv_complete(tow_adv_t *a, tow_advisory_t *out)
@@ -470,8 +481,7 @@ tow_status_t tow_adv_update_partial(tow_adv_t *a, uint32_t now_ms, tow_advisory_
             }
             if (out->phi_deg > TOW_TBL_PHI_MAX_DEG) {
                 out->flags |= TOW_F_OUT_OF_ENVELOPE; /* phi beyond the table: INVALID */
-            } else {
-                evaluate(a, ch, out);
+            } else if (evaluate(a, ch, out)) {
                 cmd = command(a->last_cmd, out->cable_m, out->s_min_m, out->s_max_m,
                               cfg->hysteresis_m, out->exact_stable);
             }

@@ -121,7 +121,7 @@ typedef struct {
  * Copies *cfg after validating it. Returns TOW_OK, TOW_ERR_ARG for NULL,
  * TOW_ERR_CONFIG when tow_config_validate fails (*err, if not NULL, gets the
  * reason; the advisor is then unusable and every update gives INVALID). */
-tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *err);
+TOW_CHECKRETURN tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *err);
 
 /* tow_adv_set_input
  * Records a measurement taken at t_ms. A NaN, Inf or out-of-range value is

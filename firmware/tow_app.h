@@ -39,7 +39,7 @@ typedef struct {
 
 /* tow_app_init: as tow_adv_init (TOW_ERR_CONFIG with *err on a bad config;
  * the app then sends INVALID sets). node_id goes into byte 0 of each frame. */
-tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_id,
+TOW_CHECKRETURN tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_id,
                           tow_cfg_err_t *err);
 
 /* tow_app_rx: one received frame at now_ms; see tow_rx_frame for results.

@@ -35,7 +35,7 @@ typedef struct {
  * Returns TOW_OK and fills *out; TOW_ERR_ARG for NULL or non-finite input,
  * TOW_ERR_RANGE for cable_m < 0, tas_mps <= 0 or rho_kgm3 <= 0 (then *out
  * is all NaN). O(1): one sqrtf, one atanf, no loops. */
-tow_status_t tow_chain_eval(const tow_config_t *cfg, float cable_m, float tas_mps,
+TOW_CHECKRETURN tow_status_t tow_chain_eval(const tow_config_t *cfg, float cable_m, float tas_mps,
                             float rho_kgm3, tow_chain_t *out);
 
 /* tow_chain_tas_for_sigma

@@ -75,7 +75,7 @@ void tow_config_defaults(tow_config_t *cfg);
 
 /* tow_config_validate: TOW_CFG_OK or the first error, in the order of the
  * enum. NULL gives TOW_CFG_NOT_FINITE. O(1). */
-tow_cfg_err_t tow_config_validate(const tow_config_t *cfg);
+TOW_CHECKRETURN tow_cfg_err_t tow_config_validate(const tow_config_t *cfg);
 
 /* tow_config_error_text: a constant English sentence for an error code
  * ("cma >= 0: body is statically unstable"); never NULL. */

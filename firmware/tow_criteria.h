@@ -167,7 +167,7 @@ static inline void tow_routh6_core(float c0, float c1, float c2, float c3, float
  * *beta_lo = 1/g2, *beta_hi = 1/g1 (INFINITY when g1 <= 0); both NaN when
  * there is no band (discriminant <= 0 or g2 <= 0). Returns TOW_ERR_ARG on
  * NULL / non-finite input. O(1). */
-tow_status_t tow_lateral_band(const tow_body_nd_t *b, float *beta_lo, float *beta_hi);
+TOW_CHECKRETURN tow_status_t tow_lateral_band(const tow_body_nd_t *b, float *beta_lo, float *beta_hi);
 
 /* Periods in seconds (13), (29) times sqrt(c/g): P_L = 2 pi sqrt(beta),
  * P_A = 2 pi sqrt(cos phi / A), P_B = 2 pi sqrt(cos phi / B). NaN on bad input. */

@@ -101,6 +101,7 @@ tow_rx_t tow_rx_apply(tow_rx_state_t *rx, tow_adv_t *a, const tow_rx_dec_t *d, u
             }
         }
     }
+    TOW_ASSERT((unsigned)r < (unsigned)TOW_RX_COUNT);
     if (rx != NULL) rx->count[r]++;
     return r;
 }

@@ -25,6 +25,32 @@
 #define TOW_NOINLINE
 #endif
 
+/* TOW_CHECKRETURN on a function whose status the caller must read: the
+ * compiler warns (an error under -Werror) when a call drops it. GCC warns
+ * even through a (void) cast, so it marks only the calls that have no
+ * reason to be ignored: configuration, initialisation, lookups. */
+#if defined(__GNUC__)
+#define TOW_CHECKRETURN __attribute__((warn_unused_result))
+#else
+#define TOW_CHECKRETURN
+#endif
+
+/* TOW_ASSERT(cond): an internal invariant of the core (never bad input:
+ * that gets a status or a flag). Override it by defining TOW_ASSERT
+ * before this header (e.g. -D'TOW_ASSERT(c)=...'). Otherwise, with
+ * TOW_ASSERT_HOOK defined, a failed invariant calls the platform's
+ * tow_assert_failed(file, line), which must not return (the host programs
+ * print and abort; the target self-test reports over semihosting and
+ * exits 1); without it the check compiles to nothing. O(1) each. */
+#ifndef TOW_ASSERT
+#ifdef TOW_ASSERT_HOOK
+void tow_assert_failed(const char *file, int line);
+#define TOW_ASSERT(c) ((c) ? (void)0 : tow_assert_failed(__FILE__, __LINE__))
+#else
+#define TOW_ASSERT(c) ((void)sizeof(c)) /* not evaluated; its variables count as used */
+#endif
+#endif
+
 /* a float and its bits through a union: defined in C99 (6.5.2.3, note 82),
  * unlike a pointer cast; the codec and the elementary functions share it */
 typedef union {

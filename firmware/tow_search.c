@@ -101,6 +101,14 @@ static void certify_chain(scan_t *sc, int32_t *lim51, int32_t *limex);
 static int32_t look(float v, tow_crit_t cr, float lb, float lb2);
 static bool decide(scan_t *sc, int32_t j, int32_t i, tow_crit_t cr, bool dip, bool dip5, float *lim);
 
+/* a block of four columns the scan asks for: always inside the table by
+ * the scan's own bounds (were it not, the block would be NaN, which every
+ * criterion reads as failing) */
+static inline void load_block(const tow_phi_w_t *pw, int32_t col0, float g[TOW_TBL_NQ][TOW_BLK])
+{
+    const tow_status_t st = tow_table_block(pw, col0, g);
+    TOW_ASSERT(st == TOW_OK);
+}
 
 /* sc->m from sc->g for the criteria asked for (a measure not asked for is
  * set to 1). (51) is measured as the margin fraction 1 - need B F / mu m_w,
@@ -227,7 +235,7 @@ TOW_NOINLINE static float crossing(scan_t *sc, int32_t j, tow_crit_t cr, float x
     } else {
         for (k = 0; k < TOW_BLK; ++k) x[k] = even[k];
     }
-    (void)tow_table_block(sc->pw, j - 1, sc->g4);
+    load_block(sc->pw, j - 1, sc->g4);
     eval_at(sc, x, cr);
     v = meas_of(&sc->m, cr);
     top = top_failing(v, cr);
@@ -323,7 +331,7 @@ TOW_NOINLINE static float crossing_direct(scan_t *sc, int32_t j, tow_crit_t cr, 
                 const float xk = 1.0f + t + off[k];
                 x[k] = (xk > 1.0f) ? ((xk < 2.0f) ? xk : 2.0f) : 1.0f;
             }
-            (void)tow_table_block(sc->pw, j - 1, sc->g4);
+            load_block(sc->pw, j - 1, sc->g4);
             eval_at(sc, x, TOW_CRIT_EXACT);
             top = top_failing(sc->m.d5n, TOW_CRIT_EXACT);
             if (top >= 0 && top + 1 < TOW_BLK) {
@@ -445,6 +453,7 @@ static bool decide(scan_t *sc, int32_t j, int32_t i, tow_crit_t cr, bool dip, bo
 {
     const float *v = cr == TOW_CRIT_EXACT ? sc->wd5n : sc->wf51;
     const bool col_fails = tow_crit_fails(v[i], cr);
+    TOW_ASSERT(i >= 1 && i <= TOW_BLK); /* column j's place in the window: v[i - 1 .. i + 2] */
     bool found = false;
     if (j == TOW_TBL_COL_HI) {
         if (col_fails) {
@@ -520,7 +529,7 @@ tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin
         for (; blk >= 0 && !(sc.done51 && sc.doneex); --blk) {
             float lb51[TOW_BLK], lb3[TOW_BLK], lb5[TOW_BLK];
             int32_t any = 0;
-            (void)tow_table_block(&pw, blk * TOW_BLK, sc.g);
+            load_block(&pw, blk * TOW_BLK, sc.g);
             eval4(&sc, !sc.done51 && TOW_BLK * blk <= lim51 + 1,
                   !sc.doneex && TOW_BLK * blk <= limex + 1);
             for (k = 0; k < TOW_BLK; ++k) {

@@ -65,7 +65,7 @@ typedef struct {
  * columns, and per criterion one crossing: a four-point sample and at most
  * TOW_SECT_EXACT + 1 (TOW_SECT_51 + 1) four-point steps; every loop has a
  * fixed bound. */
-tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin,
+TOW_CHECKRETURN tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin,
                              tow_long_limits_t *out);
 
 #endif

@@ -90,7 +90,7 @@ typedef struct {
  * phi_rad: wire angle at the body, radians, valid [0, 60 deg].
  * Returns TOW_OK; TOW_ERR_ARG for NULL or NaN/Inf; TOW_ERR_PHI outside the
  * envelope (out is then untouched). O(1). */
-tow_status_t tow_table_phi_weights(float phi_rad, tow_phi_w_t *out);
+TOW_CHECKRETURN tow_status_t tow_table_phi_weights(float phi_rad, tow_phi_w_t *out);
 
 /* tow_table_column
  * The five tabulated functions (ln a1, ln b2, ln P, ln B, t) at sigma column
@@ -112,7 +112,7 @@ tow_status_t tow_table_block(const tow_phi_w_t *pw, int32_t col0, float g[TOW_TB
  * as tow_wire_derive does (beta untouched); TOW_ERR_ARG for NULL or x
  * outside [0, 3]. g4 is only read (not const: C99 cannot pass a
  * float[N][4] as const float[N][4]). */
-tow_status_t tow_table_cell(float g4[TOW_TBL_NQ][TOW_BLK], float x, tow_wire_t *w);
+TOW_CHECKRETURN tow_status_t tow_table_cell(float g4[TOW_TBL_NQ][TOW_BLK], float x, tow_wire_t *w);
 
 /* tow_table_sigma_of_col: sigma at a column (exp(U0 + col DU)); NaN outside. */
 float tow_table_sigma_of_col(int32_t col);
@@ -139,7 +139,7 @@ static inline void tow_lagrange4_inline(float x, float *w, ptrdiff_t stride)
  * Returns TOW_OK; TOW_ERR_ARG (NULL, NaN or Inf), TOW_ERR_PHI,
  * TOW_ERR_SIGMA_LOW or TOW_ERR_SIGMA_HIGH, in that order of checking; on any
  * error every field of *out is NaN. O(80) multiply-adds, 4 expf, 1 logf. */
-tow_status_t tow_table_lookup(float phi_rad, float sigma, tow_wire_t *out);
+TOW_CHECKRETURN tow_status_t tow_table_lookup(float phi_rad, float sigma, tow_wire_t *out);
 
 /* tow_table_lookup_bt
  * B and t = p / (p + q) only (what RHS(51) needs), same checks and
@@ -149,7 +149,7 @@ tow_status_t tow_table_lookup(float phi_rad, float sigma, tow_wire_t *out);
  * dt/d(ln sigma). Returns TOW_OK, or tow_table_lookup's error codes with
  * every output NaN (TOW_ERR_ARG for NULL b_out or t_out).
  * O(32) multiply-adds and 1 expf, with grad O(80). */
-tow_status_t tow_table_lookup_bt(float phi_rad, float sigma, float *b_out, float *t_out,
+TOW_CHECKRETURN tow_status_t tow_table_lookup_bt(float phi_rad, float sigma, float *b_out, float *t_out,
                                  float grad[4]);
 
 /* tow_wire_derive
@@ -158,7 +158,7 @@ tow_status_t tow_table_lookup_bt(float phi_rad, float sigma, float *b_out, float
  * Returns TOW_ERR_RANGE (those fields NaN) if the values are not a
  * possible wire (B <= A, t outside [-1, 1], a logarithm NaN or beyond
  * +-80: the table's lie within +-40). O(1), one run of 4 expf. */
-tow_status_t tow_wire_derive(const float g[TOW_TBL_NQ], tow_wire_t *w);
+TOW_CHECKRETURN tow_status_t tow_wire_derive(const float g[TOW_TBL_NQ], tow_wire_t *w);
 
 /* tow_beta_of_sigma: beta = asinh(sigma + tan phi) - asinh(tan phi), eq (5).
  * NaN for sigma <= 0 or non-finite arguments. */

@@ -58,7 +58,7 @@ typedef struct {
 /* tow_feed_start: read rd's records on a new thread (rd is the thread's
  * until tow_feed_stop). -1 when the thread cannot be started (then
  * nothing is running). */
-int tow_feed_start(tow_feed_t *fd, tow_logrd_t *rd);
+TOW_CHECKRETURN int tow_feed_start(tow_feed_t *fd, tow_logrd_t *rd);
 /* tow_feed_next: the next record, or NULL at the end. Inline for the
  * records within a batch; the batch hand-over is the call. */
 const tow_feed_rec_t *tow_feed_next_batch(tow_feed_t *fd);

@@ -15,6 +15,8 @@
 
 #include <stdio.h>
 
+#include "tow_port.h"
+
 #include "tow_config.h"
 
 #define TOW_INI_LINE_MAX 256
@@ -23,7 +25,7 @@
  * Fill *cfg from the file at path (or the open stream f, named name in
  * messages). Return 0, or -1 with "NAME:LINE: [section] key: what" in
  * err (NUL-terminated, at most errlen bytes; LINE is 0 for a missing key). */
-int tow_ini_load(const char *path, tow_config_t *cfg, char *err, size_t errlen);
-int tow_ini_parse(FILE *f, const char *name, tow_config_t *cfg, char *err, size_t errlen);
+TOW_CHECKRETURN int tow_ini_load(const char *path, tow_config_t *cfg, char *err, size_t errlen);
+TOW_CHECKRETURN int tow_ini_parse(FILE *f, const char *name, tow_config_t *cfg, char *err, size_t errlen);
 
 #endif

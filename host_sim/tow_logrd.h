@@ -16,6 +16,8 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "tow_port.h"
+
 #include "tow_csvlog.h"
 #include "tow_frames.h"
 #include "tow_lines.h"
@@ -78,7 +80,7 @@ struct tow_logrd {
 /* tow_logrd_open: read f (from its start) as format `name`, or, name NULL,
  * as the format its first bytes show. -1 with why when the name is
  * unknown or no format matches. */
-int tow_logrd_open(tow_logrd_t *r, FILE *f, const char *name, char *why, size_t whylen);
+TOW_CHECKRETURN int tow_logrd_open(tow_logrd_t *r, FILE *f, const char *name, char *why, size_t whylen);
 
 /* the next record (format rule 2) */
 static inline bool tow_logrd_next(tow_logrd_t *r, tow_rec_t *rec)

@@ -15,12 +15,16 @@ per() { # mode n1 n2 [case]
     a=$(instr "$1" "$2" $4) || exit 1; b=$(instr "$1" "$3" $4) || exit 1
     echo $(( (b - a) / ($3 - $2) ))
 }
+out=$B/bench/bench.txt
 t=$(per table 200 1200) || exit 1
 tf=$(per table 200 1200 full) || exit 1
 e=$(per exact 2 6) || exit 1
+{
 echo "instructions per full advisory update (x86-64, gcc -O2, callgrind):"
 echo "  table path, sortie mix:        $t"
 echo "  table path, a body stable over the whole table (the scan runs to the bottom): $tf"
 echo "  exact double path:             $e"
 echo "  ratio exact / table:           $((e / t)) (worst case $((e / tf)))"
 "$X" time
+} | tee "$out"
+sh tests/record.sh bench "$out"

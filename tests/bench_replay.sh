@@ -50,6 +50,7 @@ print(n, d)" "$D/big.log")
 done
 r1=$(rss "$B/bin/towreplay" --config examples/sortie.ini -o /dev/null "$D/half.log")
 r2=$(rss "$B/bin/towreplay" --config examples/sortie.ini -o /dev/null "$D/big.log")
+{
 awk -v L="$L" -v r1="$r1" -v r2="$r2" -v rounds="$ROUNDS" -v trruns="$TR_RUNS" '
 { tr[NR] = $1; n = $2; tp[NR] = $3; q[NR] = $3 / $1 }
 END {
@@ -79,3 +80,5 @@ if command -v valgrind > /dev/null; then
         awk -v n="$n" -v w="$what" 'BEGIN { printf "  instructions per line, %s: %.0f\n", w, n / 200000 }'
     done
 fi
+} 2>&1 | tee "$D/bench_replay.txt"
+sh tests/record.sh bench-replay "$D/bench_replay.txt"

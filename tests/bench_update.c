@@ -40,7 +40,10 @@ static void run_table(int n)
 {
     tow_adv_t a;
     tow_advisory_t o;
-    tow_adv_init(&a, &cfg, NULL);
+    if (tow_adv_init(&a, &cfg, NULL) != TOW_OK) {
+        fprintf(stderr, "bench_update: configuration refused\n");
+        exit(1);
+    }
     for (int i = 0; i < n; ++i) {
         float v, s;
         uint32_t t = 1000u + (uint32_t)i * 100u;

@@ -79,7 +79,10 @@ int main(void)
                 if (n % 41 == 7) v.in[TOW_IN_CABLE] = -4.0f; /* a bad length */
                 tow_adv_t a;
                 tow_advisory_t o;
-                tow_adv_init(&a, &cfg[c], NULL);
+                if (tow_adv_init(&a, &cfg[c], NULL) != TOW_OK) {
+                    fprintf(stderr, "gen_vectors: configuration %d refused\n", c);
+                    return 1;
+                }
                 for (int k = 0; k < TOW_IN_COUNT; ++k)
                     if (ST_SENDS(&v, k)) tow_adv_set_input(&a, (tow_input_t)k, v.in[k], 1000u);
                 tow_adv_update(&a, 1000u, &o);

@@ -114,9 +114,10 @@ def main():
     for k in sorted(sz):
         v = sz[k]
         print("    %-22s %7d %7d %5d %5d" % (k, v["text"], v["rodata"], v["data"], v["bss"]))
-    # the core's graph, plus libc_min's memcpy / memset that struct copies call
+    # the core's graph, plus libc_min's memcpy / memset that struct copies
+    # call and the platform's tow_assert_failed (self-test, semihosting)
     frame, edges = callgraph([o[:-2] + ".ci" for o in objs] +
-                             [os.path.join(tgt, "hal", "libc_min.ci")])
+                             [os.path.join(tgt, "hal", n + ".ci") for n in ("libc_min", "selftest", "semihost")])
     print("worst-case stack per entry point (own frames along the deepest call chain):")
     deepest = 0
     for e in ENTRIES:

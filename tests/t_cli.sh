@@ -40,4 +40,8 @@ printf '[body]\nmass_kg = -1\n' > "$t/bad.ini"
 [ $rc -eq 2 ] && grep -qF "towsim: --tas: '4O' is not a number" "$t/e" || { echo "towsim --tas 4O: exit $rc"; cat "$t/e"; exit 1; }
 "$B/bin/towreplay" --config examples/sortie.ini --format nosuch examples/sortie.log >/dev/null 2> "$t/e"; rc=$?
 [ $rc -eq 2 ] && grep -qF "unknown log format 'nosuch' (known: candump, csv)" "$t/e" || { echo "--format nosuch: exit $rc"; cat "$t/e"; exit 1; }
-echo "5 programs: --help describes every option, --version '$version' crc32 $want (= zlib over the table's source), exit 2 usage, 3 configuration"
+# the README's list of targets is make help's
+make -s help > "$t/help.txt"
+awk '/`make help` lists every target:/ { f = 1; next } f && /^```$/ { if (n++) exit; next } f && n' README.md > "$t/readme.txt"
+cmp -s "$t/help.txt" "$t/readme.txt" || { echo "README's target list is not make help's:"; diff "$t/readme.txt" "$t/help.txt"; exit 1; }
+echo "5 programs: --help describes every option, --version '$version' crc32 $want (= zlib over the table's source), exit 2 usage, 3 configuration; README lists make help's $(wc -l < "$t/help.txt") targets"

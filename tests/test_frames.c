@@ -66,7 +66,7 @@ static void test_decoder(void **state)
     example_config(&c);
     tow_adv_t a;
     tow_rx_state_t rx;
-    tow_adv_init(&a, &c, NULL);
+    assert_int_equal(tow_adv_init(&a, &c, NULL), TOW_OK);
     tow_rx_init(&rx);
     tow_can_frame_t f = in_frame(TOW_ID_TAS, 0u, 40.0f);
     assert_int_equal(tow_rx_frame(&rx, &a, &f, 100u), TOW_RX_OK);
@@ -198,7 +198,7 @@ static void test_app_command_change(void **state)
     tow_config_t c;
     example_config(&c);
     static tow_app_t app;
-    tow_app_init(&app, &c, 0x50u, NULL);
+    assert_int_equal(tow_app_init(&app, &c, 0x50u, NULL), TOW_OK);
     tow_can_frame_t out[TOW_OUT_FRAMES], f;
     f = in_frame(TOW_ID_TAS, 0u, 40.0f);
     tow_app_rx(&app, &f, 0u);
@@ -228,7 +228,7 @@ static void test_loop_fake(void **state)
     static tow_app_t app;
     static hal_fake_t fk;
     tow_loop_stats_t st = {0};
-    tow_app_init(&app, &c, 0x50u, NULL);
+    assert_int_equal(tow_app_init(&app, &c, 0x50u, NULL), TOW_OK);
     hal_fake_init(&fk, 0);
     uint8_t code = 0;
     for (sim_ms = 0; sim_ms < 3000u; sim_ms += 10u) {

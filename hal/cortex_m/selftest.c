@@ -31,6 +31,17 @@ static uint32_t ulps(uint32_t a, uint32_t b)
     return (uint32_t)(ia > ib ? ia - ib : ib - ia);
 }
 
+/* tow_port.h's hook: an internal invariant of the core failed */
+void tow_assert_failed(const char *file, int line)
+{
+    sh_puts("internal invariant failed at ");
+    sh_puts(file);
+    sh_puts(":");
+    sh_put_u32((uint32_t)line);
+    sh_puts("\n");
+    sh_exit(3);
+}
+
 int main(void)
 {
     uint32_t pass = 0, fail = 0, worst = 0, shown = 0;
@@ -38,12 +49,12 @@ int main(void)
     for (uint32_t n = 0; n < st_nvectors; ++n) {
         const st_vector_t *v = &st_vectors[n];
         tow_advisory_t o;
-        tow_adv_init(&adv, &st_configs[v->cfg], 0);
+        const bool cfg_ok = tow_adv_init(&adv, &st_configs[v->cfg], 0) == TOW_OK;
         for (int k = 0; k < TOW_IN_COUNT; ++k)
             if (ST_SENDS(v, k)) (void)tow_adv_set_input(&adv, (tow_input_t)k, v->in[k], 1000u);
         (void)tow_adv_update(&adv, 1000u, &o);
         const float out[ST_NOUT] = ST_OUTPUTS(o);
-        int ok = ((uint32_t)o.command == v->command) && (o.flags == v->flags);
+        int ok = cfg_ok && ((uint32_t)o.command == v->command) && (o.flags == v->flags);
         for (int k = 0; k < ST_NOUT; ++k) {
             uint32_t d = ulps(bits(out[k]), v->out[k]);
             if (d > worst && !(isnan(out[k]) && (v->out[k] & 0x7F800000u) == 0x7F800000u)) worst = d;
