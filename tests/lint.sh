@@ -3,13 +3,13 @@
 # errors (configuration: .clang-tidy; the cppcheck flags below).
 set -e
 SRC="firmware/*.c hal/*.c hal/linux/*.c hal/fake/*.c host_sim/tow_ini.c"
-cppcheck --enable=warning,style,performance,portability --std=c99 --inline-suppr --error-exitcode=1 -q \
+cppcheck --enable=warning,style,performance,portability --std=c99 -DTOW_ASSERT_HOOK --inline-suppr --error-exitcode=1 -q \
     -Ifirmware -Ihost_sim -Ihal -Ihal/linux -Ihal/fake -Ihal/cortex_m --suppress=missingIncludeSystem $SRC hal/cortex_m/*.c
 echo "cppcheck: clean"
 for f in firmware/*.c; do
-    clang-tidy -quiet "$f" -- -std=c99 -Ifirmware -fno-math-errno 2>/dev/null
+    clang-tidy -quiet "$f" -- -std=c99 -Ifirmware -fno-math-errno -DTOW_ASSERT_HOOK 2>/dev/null
 done
 for f in hal/*.c hal/linux/*.c hal/fake/*.c host_sim/tow_ini.c; do
-    clang-tidy -quiet "$f" -- -std=gnu11 -Ifirmware -Ihost_sim -Ihal -Ihal/linux -Ihal/fake 2>/dev/null
+    clang-tidy -quiet "$f" -- -std=gnu11 -DTOW_ASSERT_HOOK -Ifirmware -Ihost_sim -Ihal -Ihal/linux -Ihal/fake 2>/dev/null
 done
 echo "clang-tidy: clean"
