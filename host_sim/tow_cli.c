@@ -13,27 +13,32 @@ void tow_cli_version(const char *prog)
     printf("%s (towadvisor %s) wire table crc32 %08x\n", prog, TOW_VERSION, (unsigned)tow_table_crc32());
 }
 
-int tow_cli_simple(int argc, char **argv, const char *prog, void (*usage)(FILE *))
+static void simple_usage(FILE *f, const char *about)
+{
+    fprintf(f, "%s  -h, --help     this text\n  -V, --version  the version and the wire table's CRC\n", about);
+}
+
+int tow_cli_simple(int argc, char **argv, const char *prog, const char *about)
 {
     static const struct option opts[] = {{"help", no_argument, 0, 'h'}, {"version", no_argument, 0, 'V'}, {0, 0, 0, 0}};
     int c, rc = -1;
     opterr = 0;
     while (rc < 0 && (c = getopt_long(argc, argv, "hV", opts, NULL)) != -1) {
         if (c == 'h') {
-            usage(stdout);
+            simple_usage(stdout, about);
             rc = TOW_EXIT_OK;
         } else if (c == 'V') {
             tow_cli_version(prog);
             rc = TOW_EXIT_OK;
         } else {
             fprintf(stderr, "%s: unknown option '%s'\n", prog, argv[optind - 1]);
-            usage(stderr);
+            simple_usage(stderr, about);
             rc = TOW_EXIT_USAGE;
         }
     }
     if (rc < 0 && optind < argc) {
         fprintf(stderr, "%s: unexpected argument '%s'\n", prog, argv[optind]);
-        usage(stderr);
+        simple_usage(stderr, about);
         rc = TOW_EXIT_USAGE;
     }
     return rc;

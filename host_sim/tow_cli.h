@@ -29,8 +29,9 @@ void tow_cli_version(const char *prog);
 /* tow_cli_simple: for a program whose only options are -h/--help and
  * -V/--version: TOW_EXIT_OK after printing either, TOW_EXIT_USAGE (usage
  * on stderr) for any other argument, -1 when there are no arguments (go
- * on). */
-int tow_cli_simple(int argc, char **argv, const char *prog, void (*usage)(FILE *));
+ * on). about: the usage line and what the program does, one line each;
+ * the two options' lines are added. */
+int tow_cli_simple(int argc, char **argv, const char *prog, const char *about);
 
 /* tow_cli_number: the whole of s as a finite number within [lo, hi];
  * false (and "PROG: OPT: 'S' is not a number in [lo, hi]" on stderr)

@@ -51,17 +51,13 @@ static int flag_start_bit(int b)
     return (6 - b / 8) * 8 + b % 8;
 }
 
-static void usage(FILE *f)
-{
-    fprintf(f, "usage: towdbc [--help] [--version]\n"
-               "Writes the towadvisor DBC (SPEC 4), generated from firmware/tow_signals.h, on stdout.\n"
-               "  -h, --help     this text\n"
-               "  -V, --version  the project's version\n");
-}
+static const char about[] =
+    "usage: towdbc > hal/towadvisor.dbc   (make dbc)\n"
+    "Writes the towadvisor DBC (SPEC 4), generated from firmware/tow_signals.h, on stdout.\n";
 
 int main(int argc, char **argv)
 {
-    int rc = tow_cli_simple(argc, argv, "towdbc", usage);
+    int rc = tow_cli_simple(argc, argv, "towdbc", about);
     if (rc >= 0) return rc;
     printf("VERSION \"towadvisor 1\"\n\nNS_ :\n\tCM_\n\tBA_DEF_\n\tBA_\n\tVAL_\n\tBA_DEF_DEF_\n\tSIG_VALTYPE_\n\n"
            "BS_:\n\n");

@@ -33,17 +33,13 @@ static double qval(const ref_wire_t *w, int q)
     return log(v);
 }
 
-static void usage(FILE *f)
-{
-    fprintf(f, "usage: towgen > firmware/tow_wire_table.c   (make tables)\n"
-               "Writes the firmware's wire-coefficient table (C source) from R&M 1312's closed forms.\n"
-               "  -h, --help     this text\n"
-               "  -V, --version  the project's version and the built-in table's CRC\n");
-}
+static const char about[] =
+    "usage: towgen > firmware/tow_wire_table.c   (make tables)\n"
+    "Writes the firmware's wire-coefficient table (C source) from R&M 1312's closed forms.\n";
 
 int main(int argc, char **argv)
 {
-    int rc = tow_cli_simple(argc, argv, "towgen", usage);
+    int rc = tow_cli_simple(argc, argv, "towgen", about);
     if (rc >= 0) return rc;
     printf("/* tow_wire_table.c - GENERATED, do not edit. Regenerate with `make tables`.\n"
            " *\n"
