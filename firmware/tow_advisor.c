@@ -468,8 +468,10 @@ tow_status_t tow_adv_update_partial(tow_adv_t *a, uint32_t now_ms, tow_advisory_
             out->flags |= TOW_F_ISA_RHO;
         }
         out->rho_kgm3 = rho;
-        if (a->cfg_ok && (out->flags & blocking) == 0u && tow_finite(rho) &&
-            tow_chain_eval(cfg, out->cable_m, out->tas_mps, rho, ch) == TOW_OK) {
+        const bool usable = a->cfg_ok && (out->flags & blocking) == 0u && tow_finite(rho);
+        if (usable && tow_chain_eval(cfg, out->cable_m, out->tas_mps, rho, ch) != TOW_OK) {
+            out->flags |= TOW_F_OUT_OF_ENVELOPE; /* the inputs together are outside the model */
+        } else if (usable) {
             out->phi_deg = ch->phi_rad * (180.0f / TOW_PI_F);
             out->c_m = ch->c_m;
             out->sigma = ch->sigma;

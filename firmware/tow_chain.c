@@ -41,6 +41,13 @@ tow_status_t tow_chain_eval(const tow_config_t *cfg, float cable_m, float tas_mp
                         cfg->pitch_inertia_kgm2 * out->tau_s;
         out->body.mu_mw = -tas_mps * half_rho_v_s * cfg->ref_length_m * cfg->cma /
                           cfg->pitch_inertia_kgm2 * tau2;
+        /* a valid configuration gives positive values unless the products
+         * under- or overflow: then the model has nothing to say */
+        if (!(out->r_npm > 0.0f) || !tow_finite(out->c_m) || !tow_finite(out->tau_s) ||
+            !(out->body.k_d > 0.0f) || !tow_finite(out->body.k_d) || !tow_finite(out->body.z_w) ||
+            !tow_finite(out->body.m_q) || !(out->body.mu_mw > 0.0f) || !tow_finite(out->body.mu_mw)) {
+            st = TOW_ERR_RANGE;
+        }
     }
     if (st != TOW_OK && out != NULL) {
         out->cable_m = out->tas_mps = out->rho_kgm3 = out->r_npm = NAN;

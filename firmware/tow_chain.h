@@ -33,8 +33,11 @@ typedef struct {
  * cfg: validated configuration (tow_config_validate == TOW_CFG_OK).
  * cable_m >= 0, tas_mps > 0, rho_kgm3 > 0, all finite.
  * Returns TOW_OK and fills *out; TOW_ERR_ARG for NULL or non-finite input,
- * TOW_ERR_RANGE for cable_m < 0, tas_mps <= 0 or rho_kgm3 <= 0 (then *out
- * is all NaN). O(1): one sqrtf, one atanf, no loops. */
+ * TOW_ERR_RANGE for cable_m < 0, tas_mps <= 0 or rho_kgm3 <= 0, and also
+ * when the derived quantities are not finite and positive (c, tau, k_D,
+ * z_w, m_q, mu m_w: a dynamic pressure that underflows, e.g. an airspeed
+ * of 1e-34 m/s, found by fuzzing); then *out is all NaN. O(1): one sqrtf,
+ * one atanf, no loops. */
 TOW_CHECKRETURN tow_status_t tow_chain_eval(const tow_config_t *cfg, float cable_m, float tas_mps,
                             float rho_kgm3, tow_chain_t *out);
 

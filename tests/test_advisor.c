@@ -518,6 +518,30 @@ static void test_length_sensor(void **state)
     assert_int_not_equal(out.command, TOW_CMD_INVALID);
 }
 
+/* Airspeeds so small that the dynamic pressure underflows (found by
+ * fuzz_frames: 4e-34 m/s passed "tas > 0" and the chain went on with
+ * R = 0, c = inf and a NaN body): INVALID with the envelope flag, never
+ * an advisory, and the smallest normal airspeed the same. */
+static void test_underflowing_airspeed(void **state)
+{
+    tow_config_t c;
+    tow_chain_t ch;
+    (void)state;
+    example_config(&c);
+    static const float tiny[] = {4.06345346e-34f, 1.0e-30f, 1.17549435e-38f, 1.0e-44f};
+    for (size_t i = 0; i < sizeof tiny / sizeof tiny[0]; ++i) {
+        run_at(&c, tiny[i], 136.0f, 1000u);
+        assert_int_equal(out.command, TOW_CMD_INVALID);
+        assert_true(out.flags & TOW_F_OUT_OF_ENVELOPE);
+        assert_true(isnan(out.s_min_m) && isnan(out.s_max_m) && isnan(out.margin));
+        assert_int_equal(tow_chain_eval(&c, 136.0f, tiny[i], 1.225f, &ch), TOW_ERR_RANGE);
+        assert_true(isnan(ch.c_m) && isnan(ch.body.mu_mw));
+    }
+    /* a slow but real airspeed is still advised */
+    run_at(&c, 20.0f, 136.0f, 1000u);
+    assert_int_not_equal(out.command, TOW_CMD_INVALID);
+}
+
 static void test_names(void **state)
 {
     (void)state;
@@ -538,6 +562,7 @@ int main(void)
         cmocka_unit_test(test_envelope),        cmocka_unit_test(test_stale_and_time),
         cmocka_unit_test(test_hysteresis),      cmocka_unit_test(test_limits),
         cmocka_unit_test(test_length_sensor),   cmocka_unit_test(test_names),
+        cmocka_unit_test(test_underflowing_airspeed),
     };
     return cmocka_run_group_tests_name("advisor", tests, NULL, NULL);
 }

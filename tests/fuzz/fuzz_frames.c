@@ -16,7 +16,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n)
     static tow_app_t app;
     tow_config_t c;
     example_config(&c);
-    tow_app_init(&app, &c, 0x50u, NULL);
+    if (tow_app_init(&app, &c, 0x50u, NULL) != TOW_OK) abort();
     uint32_t t = 1000u;
     tow_can_frame_t out[TOW_OUT_FRAMES];
     for (size_t i = 0; i + 12 <= n; i += 12) {
