@@ -92,6 +92,8 @@ tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *
         a->len_jump_seen = false;
         a->rate_on_t_ms = 0u;
         a->vmin_due = false;
+        a->mon.low = a->mon.parted = a->mon.back = a->mon.dev = false;
+        a->mon.low_t_ms = a->mon.back_t_ms = a->mon.dev_t_ms = 0u;
         a->vmin_sigma_req = NAN;
     }
     if (err != NULL) *err = e;
@@ -116,6 +118,67 @@ static void watch_length(tow_adv_t *a, float len_m, uint32_t t_ms)
     }
 }
 
+/* ---- the tension monitor (SPEC 2 "Tension and uncertainty") ---- */
+
+/* One tension sample: is it too low for a body on the wire (with more
+ * than min_length_m out)? The low and back timers start at the sample
+ * that begins the run, so a run is judged from its first sample. */
+static void monitor_sample(tow_adv_t *a, float tension_n, uint32_t t_ms)
+{
+    const tow_config_t *cfg = &a->cfg;
+    const bool out = fresh(a, TOW_IN_CABLE, t_ms) && a->in[TOW_IN_CABLE].value > cfg->min_length_m;
+    const bool low = out && tension_n < cfg->tension_low_fraction * cfg->mass_kg * TOW_G_MPS2;
+    if (low) {
+        if (!a->mon.low) a->mon.low_t_ms = t_ms;
+        a->mon.low = true;
+        a->mon.back = false;
+    } else {
+        a->mon.low = false;
+        if (a->mon.parted && !a->mon.back) {
+            a->mon.back = true;
+            a->mon.back_t_ms = t_ms;
+        }
+    }
+}
+
+/* flag 17 at now_ms from the samples' timers; without fresh tension (no
+ * load cell, or it stopped) the monitor is off and forgets */
+static uint32_t monitor_low(tow_adv_t *a, uint32_t now_ms)
+{
+    const uint32_t hold = (uint32_t)a->cfg.tension_low_ms;
+    if (!fresh(a, TOW_IN_TENSION, now_ms)) {
+        a->mon.low = a->mon.parted = a->mon.back = a->mon.dev = false;
+    } else {
+        if (a->mon.low && (uint32_t)(now_ms - a->mon.low_t_ms) >= hold) a->mon.parted = true;
+        if (a->mon.parted && a->mon.back && (uint32_t)(now_ms - a->mon.back_t_ms) >= hold) {
+            a->mon.parted = a->mon.back = false;
+        }
+    }
+    return a->mon.parted ? (uint32_t)TOW_F_TENSION_LOW : 0u;
+}
+
+/* flag 18 and cd_implied once the model's tension is known (fresh tension
+ * only: otherwise the monitor is off) */
+static void monitor_model(tow_adv_t *a, const tow_chain_t *ch, uint32_t now_ms, tow_advisory_t *o)
+{
+    const tow_config_t *cfg = &a->cfg;
+    if (fresh(a, TOW_IN_TENSION, now_ms)) {
+        const tow_in_slot_t *t = &a->in[TOW_IN_TENSION];
+        a->mon.modeled = true;
+        const float w = ch->weight_n, d2 = (t->value - w) * (t->value + w);
+        const bool dev = fabsf(t->value / ch->tension_n - 1.0f) > cfg->tension_tolerance;
+        if (dev && !a->mon.dev) a->mon.dev_t_ms = t->t_ms;
+        a->mon.dev = dev;
+        if (dev && (uint32_t)(now_ms - a->mon.dev_t_ms) >= (uint32_t)cfg->tension_persist_ms) {
+            o->flags |= TOW_F_TENSION_MODEL;
+        }
+        /* D = sqrt(T^2 - W^2) only where dD / D = T dT / D^2 is small enough */
+        if (d2 > 0.0f && t->value * tow_config_accuracy_n(cfg) <= TOW_CD_IMPLIED_REL * d2) {
+            o->cd_implied = cfg->cd * sqrtf(d2) / ch->drag_n;
+        }
+    }
+}
+
 tow_status_t tow_adv_set_input(tow_adv_t *a, tow_input_t which, float value, uint32_t t_ms)
 {
     tow_status_t st = TOW_OK;
@@ -128,6 +191,7 @@ tow_status_t tow_adv_set_input(tow_adv_t *a, tow_input_t which, float value, uin
         a->in[which].bad_seen = true;
     } else {
         if (which == TOW_IN_CABLE) watch_length(a, value, t_ms);
+        if (which == TOW_IN_TENSION) monitor_sample(a, value, t_ms);
         if (which == TOW_IN_PAYOUT_RATE && fabsf(value) >= TOW_LEN_FROZEN_RATE_MPS &&
             !(fresh(a, which, t_ms) && fabsf(a->in[which].value) >= TOW_LEN_FROZEN_RATE_MPS)) {
             a->rate_on_t_ms = t_ms; /* the winch starts moving now */
@@ -152,6 +216,7 @@ static void clear_out(tow_advisory_t *o, uint32_t now_ms)
     o->s_min51_m = o->s_min_exact_m = o->s_min_lateral_m = o->s_max_lateral_m = NAN;
     o->s_max_drum_m = o->s_max_ground_m = o->s_max_light_m = NAN;
     o->s_max_envelope_m = o->s_min_envelope_m = NAN;
+    o->cd_implied = o->s_min_nominal_m = NAN;
 }
 
 /* larger / smaller of a limit and a candidate that may be NaN ("none") */
@@ -409,6 +474,7 @@ static bool evaluate(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
     s_max = min_lim(min_lim(o->s_max_envelope_m, o->s_max_drum_m), o->s_max_light_m);
     s_max = min_lim(min_lim(s_max, o->s_max_ground_m), o->s_max_lateral_m);
     o->s_min_m = s_min;
+    o->s_min_nominal_m = s_min;
     o->s_max_m = s_max;
     if (o->s_max_light_m < ch->cable_m) o->flags |= TOW_F_LIGHT_WIRE;
 
@@ -453,12 +519,13 @@ tow_status_t tow_adv_update_partial(tow_adv_t *a, uint32_t now_ms, tow_advisory_
         a->vmin_due = false;
         const tow_config_t *cfg = &a->cfg;
         const uint32_t blocking = TOW_F_STALE_TAS | TOW_F_STALE_CABLE | TOW_F_LENGTH_JUMP |
-                                  TOW_F_LENGTH_FROZEN;
+                                  TOW_F_LENGTH_FROZEN | TOW_F_TENSION_LOW;
         float rho = NAN;
         tow_chain_t *ch = &a->ch;
         tow_cmd_t cmd = TOW_CMD_INVALID;
         clear_out(out, now_ms);
-        out->flags = input_flags(a, now_ms);
+        out->flags = input_flags(a, now_ms) | monitor_low(a, now_ms);
+        a->mon.modeled = false; /* set where the model's tension is compared */
         if (fresh(a, TOW_IN_TAS, now_ms)) out->tas_mps = a->in[TOW_IN_TAS].value;
         if (fresh(a, TOW_IN_CABLE, now_ms)) out->cable_m = a->in[TOW_IN_CABLE].value;
         if ((out->flags & TOW_F_STALE_AIR) == 0u) {
@@ -476,6 +543,7 @@ tow_status_t tow_adv_update_partial(tow_adv_t *a, uint32_t now_ms, tow_advisory_
             out->c_m = ch->c_m;
             out->sigma = ch->sigma;
             out->tension_n = ch->tension_n;
+            monitor_model(a, ch, now_ms, out);
             if (ch->tension_n > cfg->wire_working_load_n ||
                 ((out->flags & TOW_F_STALE_TENSION) == 0u &&
                  a->in[TOW_IN_TENSION].value > cfg->wire_working_load_n)) {
@@ -488,6 +556,7 @@ tow_status_t tow_adv_update_partial(tow_adv_t *a, uint32_t now_ms, tow_advisory_
                               cfg->hysteresis_m, out->exact_stable);
             }
         }
+        if (!a->mon.modeled) a->mon.dev = false; /* a run of disagreement must be seen unbroken */
         out->command = cmd;
         a->last_cmd = cmd;
     }

@@ -70,6 +70,10 @@ typedef struct {
 } tow_input_desc_t;
 extern const tow_input_desc_t tow_inputs[TOW_IN_COUNT];
 
+/* cd_implied is given only where the load cell determines it this well:
+ * dC_D / C_D = T dT / D^2 <= this (SPEC 2: ill-conditioned for small phi) */
+#define TOW_CD_IMPLIED_REL 0.2f
+
 /* Limits for the length-counter checks (SPEC leaves them to us; see README). */
 #define TOW_LEN_RATE_MAX_MPS 20.0f   /* faster than any winch: a jump */
 #define TOW_LEN_FROZEN_RATE_MPS 0.5f /* winch reports at least this ... */
@@ -96,6 +100,17 @@ typedef struct {
     uint32_t rate_on_t_ms;  /* since when the payout rate has been >= the frozen threshold */
     /* scratch of one update (here, not on the stack: the stack budget is 1 KiB) */
     tow_chain_t ch;
+    /* the tension monitor (flags 17, 18): times are the tension samples' */
+    struct {
+        bool low;          /* the latest sample is below tension_low_fraction x W with the body out */
+        uint32_t low_t_ms; /* ... since this sample */
+        bool parted;       /* flag 17 holds (latched until the tension has been back low_ms) */
+        bool back;         /* parted, and the tension is back ... */
+        uint32_t back_t_ms; /* ... since this sample */
+        bool dev;          /* the latest sample is off the model by more than tension_tolerance */
+        uint32_t dev_t_ms; /* ... since this sample */
+        bool modeled;      /* this update compared the tension with the model */
+    } mon;
     /* V_min owed by the latest tow_adv_update_partial (see there) */
     bool vmin_due;
     float vmin_sigma_req;
@@ -115,6 +130,9 @@ typedef struct {
     bool exact_stable; /* (39) and (61) both stable at the present length; false outside the tables */
     float s_min51_m, s_min_exact_m, s_min_lateral_m, s_max_lateral_m;
     float s_max_drum_m, s_max_ground_m, s_max_light_m, s_max_envelope_m, s_min_envelope_m;
+    float cd_implied;      /* C_D from the measured tension, sqrt(T^2 - W^2) / (q S_ref); NaN
+                              unless the load cell's accuracy determines it to 20 % */
+    float s_min_nominal_m; /* s_min of the nominal body (= s_min_m without a tolerance box) */
 } tow_advisory_t;
 
 /* tow_adv_init

@@ -25,6 +25,16 @@ static const char *const err_text[TOW_CFG_COUNT] = {
     "stale_ms must be in [1, 60000]",
     "hysteresis_m must be >= 0 and below drum_length_m",
     "tas_min_mps must be >= 0 and below tas_max_mps",
+    "tension_low_fraction must be in (0, 1)",
+    "tension_low_ms must be in [0, 60000]",
+    "tension_tolerance must be in (0, 10]",
+    "tension_persist_ms must be in [0, 600000]",
+    "tension_accuracy_n must be >= 0 (0: 2 % of working_load_n)",
+    "the cd tolerance must be in [0, 0.5)",
+    "the czw tolerance must be in [0, 0.5)",
+    "the cma tolerance must be in [0, 0.5)",
+    "the cmq tolerance must be in [0, 0.5)",
+    "the pitch_inertia tolerance must be in [0, 0.5)",
 };
 
 void tow_config_defaults(tow_config_t *cfg)
@@ -40,6 +50,12 @@ void tow_config_defaults(tow_config_t *cfg)
         cfg->allow_isa = true;
         cfg->tas_min_mps = 0.0f;
         cfg->tas_max_mps = 200.0f;
+        cfg->tension_low_fraction = 0.5f;
+        cfg->tension_low_ms = 1000.0f;
+        cfg->tension_tolerance = 0.25f;
+        cfg->tension_persist_ms = 5000.0f;
+        cfg->tension_accuracy_n = 0.0f;
+        cfg->tol_cd = cfg->tol_czw = cfg->tol_cma = cfg->tol_cmq = cfg->tol_inertia = 0.0f;
     }
 }
 
@@ -54,7 +70,10 @@ tow_cfg_err_t tow_config_validate(const tow_config_t *c)
                              c->wire_cd_normal, c->wire_mass_per_m_kg, c->wire_working_load_n,
                              c->drum_length_m, c->min_length_m, c->ground_clearance_m,
                              c->light_wire_fraction, c->margin, c->rate_hz, c->stale_ms,
-                             c->hysteresis_m, c->tas_min_mps, c->tas_max_mps};
+                             c->hysteresis_m, c->tas_min_mps, c->tas_max_mps,
+                             c->tension_low_fraction, c->tension_low_ms, c->tension_tolerance,
+                             c->tension_persist_ms, c->tension_accuracy_n, c->tol_cd, c->tol_czw,
+                             c->tol_cma, c->tol_cmq, c->tol_inertia};
         size_t i;
         for (i = 0; i < sizeof all / sizeof all[0]; ++i) {
             if (!tow_finite(all[i])) e = TOW_CFG_NOT_FINITE;
@@ -103,6 +122,26 @@ tow_cfg_err_t tow_config_validate(const tow_config_t *c)
             e = TOW_CFG_HYSTERESIS;
         } else if (!(c->tas_min_mps >= 0.0f && c->tas_max_mps > c->tas_min_mps)) {
             e = TOW_CFG_TAS_RANGE;
+        } else if (!(c->tension_low_fraction > 0.0f && c->tension_low_fraction < 1.0f)) {
+            e = TOW_CFG_TENSION_LOW_FRACTION;
+        } else if (!(c->tension_low_ms >= 0.0f && c->tension_low_ms <= 60000.0f)) {
+            e = TOW_CFG_TENSION_LOW_MS;
+        } else if (!(c->tension_tolerance > 0.0f && c->tension_tolerance <= 10.0f)) {
+            e = TOW_CFG_TENSION_TOLERANCE;
+        } else if (!(c->tension_persist_ms >= 0.0f && c->tension_persist_ms <= 600000.0f)) {
+            e = TOW_CFG_TENSION_PERSIST_MS;
+        } else if (!(c->tension_accuracy_n >= 0.0f)) {
+            e = TOW_CFG_TENSION_ACCURACY;
+        } else if (!(c->tol_cd >= 0.0f && c->tol_cd < 0.5f)) {
+            e = TOW_CFG_TOL_CD;
+        } else if (!(c->tol_czw >= 0.0f && c->tol_czw < 0.5f)) {
+            e = TOW_CFG_TOL_CZW;
+        } else if (!(c->tol_cma >= 0.0f && c->tol_cma < 0.5f)) {
+            e = TOW_CFG_TOL_CMA;
+        } else if (!(c->tol_cmq >= 0.0f && c->tol_cmq < 0.5f)) {
+            e = TOW_CFG_TOL_CMQ;
+        } else if (!(c->tol_inertia >= 0.0f && c->tol_inertia < 0.5f)) {
+            e = TOW_CFG_TOL_INERTIA;
         } else {
             e = TOW_CFG_OK;
         }

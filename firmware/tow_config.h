@@ -1,6 +1,6 @@
 /* tow_config.h - body, wire, limits and advisor settings, and their checks.
  *
- * SI units throughout; the names carry the unit. The INI loader (hal/linux)
+ * SI units throughout; the names carry the unit. The INI loader (host_sim)
  * fills this struct key by key; tow_config_validate is the single place that
  * decides whether a configuration is usable.
  */
@@ -38,6 +38,18 @@ typedef struct {
     bool allow_isa;      /* use rho = 1.225 when static p / T are absent (default true) */
     float tas_min_mps;   /* plausible airspeed range (defaults 0 .. 200); */
     float tas_max_mps;   /*  V_min is searched in [tas_min, tas_max] */
+    /* [monitor], optional (SPEC 5): the tension monitor, flags 17 and 18 */
+    float tension_low_fraction; /* flag 17 below this x W, (0, 1); default 0.5 */
+    float tension_low_ms;       /* ... held this long while more than min_length_m
+                                   is out, [0, 60000]; default 1000 */
+    float tension_tolerance;    /* flag 18 when |T / T_exp - 1| is above this, (0, 10];
+                                   default 0.25 */
+    float tension_persist_ms;   /* ... held this long, [0, 600000]; default 5000 */
+    float tension_accuracy_n;   /* load-cell accuracy, N, >= 0; 0 (the default): 2 % of
+                                   wire_working_load_n (tow_config_accuracy_n) */
+    /* [tolerance], optional: each coefficient anywhere within +-f of its
+     * value, f in [0, 0.5); default 0 (the nominal body, today's advisory) */
+    float tol_cd, tol_czw, tol_cma, tol_cmq, tol_inertia;
 } tow_config_t;
 
 /* Validation results: each names the first field found wrong. */
@@ -65,6 +77,16 @@ typedef enum {
     TOW_CFG_STALE,        /* stale_ms outside [1, 60000] */
     TOW_CFG_HYSTERESIS,   /* hysteresis_m < 0 or >= drum_length_m */
     TOW_CFG_TAS_RANGE,    /* tas_min_mps < 0 or tas_max_mps <= tas_min_mps */
+    TOW_CFG_TENSION_LOW_FRACTION, /* outside (0, 1) */
+    TOW_CFG_TENSION_LOW_MS,       /* outside [0, 60000] */
+    TOW_CFG_TENSION_TOLERANCE,    /* outside (0, 10] */
+    TOW_CFG_TENSION_PERSIST_MS,   /* outside [0, 600000] */
+    TOW_CFG_TENSION_ACCURACY,     /* < 0 */
+    TOW_CFG_TOL_CD,               /* each tolerance outside [0, 0.5) */
+    TOW_CFG_TOL_CZW,
+    TOW_CFG_TOL_CMA,
+    TOW_CFG_TOL_CMQ,
+    TOW_CFG_TOL_INERTIA,
     TOW_CFG_COUNT
 } tow_cfg_err_t;
 
@@ -76,6 +98,21 @@ void tow_config_defaults(tow_config_t *cfg);
 /* tow_config_validate: TOW_CFG_OK or the first error, in the order of the
  * enum. NULL gives TOW_CFG_NOT_FINITE. O(1). */
 TOW_CHECKRETURN tow_cfg_err_t tow_config_validate(const tow_config_t *cfg);
+
+/* tow_config_accuracy_n: the load cell's accuracy in N (the configured
+ * value, or 2 % of the working load when it is 0). No checks. */
+static inline float tow_config_accuracy_n(const tow_config_t *cfg)
+{
+    return (cfg->tension_accuracy_n > 0.0f) ? cfg->tension_accuracy_n
+                                             : 0.02f * cfg->wire_working_load_n;
+}
+
+/* tow_config_has_tolerance: any tolerance above 0 (the robust limits are on) */
+static inline bool tow_config_has_tolerance(const tow_config_t *cfg)
+{
+    return cfg->tol_cd > 0.0f || cfg->tol_czw > 0.0f || cfg->tol_cma > 0.0f || cfg->tol_cmq > 0.0f ||
+           cfg->tol_inertia > 0.0f;
+}
 
 /* tow_config_error_text: a constant English sentence for an error code
  * ("cma >= 0: body is statically unstable"); never NULL. */

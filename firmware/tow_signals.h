@@ -60,7 +60,13 @@
     X(VMIN_NONE, 13, "vmin_none", "no airspeed in range makes the present length stable")         \
     X(STALE_TENSION, 14, "stale_tension", "measured tension missing or stale")                    \
     X(LENGTH_FROZEN, 15, "length_frozen", "length not moving while the winch pays out")           \
-    X(LENGTH_JUMP, 16, "length_jump", "length changed faster than the winch can")
+    X(LENGTH_JUMP, 16, "length_jump", "length changed faster than the winch can")                 \
+    X(TENSION_LOW, 17, "tension_low",                                                              \
+      "tension too low for a body on the wire (cable parted, body lost or load cell failed); "     \
+      "command INVALID")                                                                           \
+    X(TENSION_MODEL, 18, "tension_disagrees",                                                      \
+      "tension disagrees with the model (a snag, icing, a wrong configuration); advisory goes on") \
+    X(MIN_BY_TOLERANCE, 21, "min_by_tolerance", "s_min set by the tolerance box, not the nominal body")
 
 /* ---- commands ---- X(NAME, value); 0 is INVALID so a zeroed record never
  * reads as advice */
@@ -111,6 +117,8 @@
     X("s_min51_m", s_min51_m, G7)                                                                  \
     X("s_min_exact_m", s_min_exact_m, G7)                                                          \
     X("s_min_lateral_m", s_min_lateral_m, G7)                                                      \
-    X("s_max_lateral_m", s_max_lateral_m, G7)
+    X("s_max_lateral_m", s_max_lateral_m, G7)                                                      \
+    X("cd_implied", cd_implied, G7)                                                                \
+    X("s_min_nominal_m", s_min_nominal_m, G7)
 
 #endif

@@ -42,6 +42,16 @@ static const key_t_ keys[] = {
     {"advisor", "allow_isa", OFF(allow_isa), K_BOOL, 0},
     {"advisor", "tas_min_mps", OFF(tas_min_mps), K_FLOAT, 0},
     {"advisor", "tas_max_mps", OFF(tas_max_mps), K_FLOAT, 0},
+    {"monitor", "tension_low_fraction", OFF(tension_low_fraction), K_FLOAT, 0},
+    {"monitor", "tension_low_ms", OFF(tension_low_ms), K_FLOAT, 0},
+    {"monitor", "tension_tolerance", OFF(tension_tolerance), K_FLOAT, 0},
+    {"monitor", "tension_persist_ms", OFF(tension_persist_ms), K_FLOAT, 0},
+    {"monitor", "tension_accuracy_n", OFF(tension_accuracy_n), K_FLOAT, 0},
+    {"tolerance", "cd", OFF(tol_cd), K_FLOAT, 0},
+    {"tolerance", "czw", OFF(tol_czw), K_FLOAT, 0},
+    {"tolerance", "cma", OFF(tol_cma), K_FLOAT, 0},
+    {"tolerance", "cmq", OFF(tol_cmq), K_FLOAT, 0},
+    {"tolerance", "pitch_inertia", OFF(tol_inertia), K_FLOAT, 0},
 };
 #define NKEYS (sizeof keys / sizeof keys[0])
 
@@ -71,6 +81,16 @@ static const struct {
     {TOW_CFG_STALE, OFF(stale_ms)},
     {TOW_CFG_HYSTERESIS, OFF(hysteresis_m)},
     {TOW_CFG_TAS_RANGE, OFF(tas_max_mps)},
+    {TOW_CFG_TENSION_LOW_FRACTION, OFF(tension_low_fraction)},
+    {TOW_CFG_TENSION_LOW_MS, OFF(tension_low_ms)},
+    {TOW_CFG_TENSION_TOLERANCE, OFF(tension_tolerance)},
+    {TOW_CFG_TENSION_PERSIST_MS, OFF(tension_persist_ms)},
+    {TOW_CFG_TENSION_ACCURACY, OFF(tension_accuracy_n)},
+    {TOW_CFG_TOL_CD, OFF(tol_cd)},
+    {TOW_CFG_TOL_CZW, OFF(tol_czw)},
+    {TOW_CFG_TOL_CMA, OFF(tol_cma)},
+    {TOW_CFG_TOL_CMQ, OFF(tol_cmq)},
+    {TOW_CFG_TOL_INERTIA, OFF(tol_inertia)},
 };
 
 static char *trim(char *s)
@@ -174,7 +194,7 @@ int tow_ini_parse(FILE *f, const char *name, tow_config_t *cfg, char *err, size_
             int known = 0;
             for (size_t i = 0; i < NKEYS; ++i) known |= !strcmp(keys[i].section, sec);
             if (!known || strlen(sec) >= sizeof section) {
-                snprintf(err, errlen, "%s:%d: [%.31s]: unknown section (body, wire, limits, advisor)", name,
+                snprintf(err, errlen, "%s:%d: [%.31s]: unknown section (body, wire, limits, advisor, monitor, tolerance)", name,
                          lineno, sec);
                 rc = -1;
                 break;

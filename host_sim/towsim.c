@@ -19,6 +19,12 @@
  *   fault frozen_length T1 T2   counter holds its value from T1 to T2
  *   fault tas_dropout T1 T2     no airspeed frames from T1 to T2
  *   fault length_jump T DELTA   counter reads DELTA more from T on
+ *   fault cable_parted T F      from T the tension reads F x W (no body on the wire)
+ *   fault snag T F              from T the tension reads F x the model's
+ *   fault icing T1 T2 F         the body's drag coefficient grows to F x cd from
+ *                               T1 to T2 (linearly), and stays: the tension with it
+ *   tension_noise A HZ SEED     the tension times 1 + A n(t): n a sum of three sines
+ *                               near HZ with phases from SEED, |n| <= 1 (turbulence)
  * With --config the tension (T = sqrt(W^2 + D^2), light wire) is sent too.
  * The payout rate frame is the slope of cable_m.
  *
@@ -34,6 +40,7 @@
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -72,6 +79,8 @@ typedef struct {
     profile_t tas, cable, alt, terrain;
     int no_air, no_radio;
     double frz1, frz2, drop1, drop2, jump_t, jump_d;
+    double part_t, part_f, snag_t, snag_f, ice_t1, ice_t2, ice_f;
+    double noise_a, noise_hz, noise_ph[3];
 } scenario_t;
 
 static int fail_line(const char *file, int line, const char *what)
@@ -93,6 +102,7 @@ static int read_scenario(const char *file, scenario_t *s)
     strcpy(s->iface, "can0");
     s->node = 10;
     s->frz1 = s->frz2 = s->drop1 = s->drop2 = s->jump_t = -1;
+    s->part_t = s->snag_t = s->ice_t1 = -1;
     char line[4096];
     int ln = 0, rc = 0;
     while (rc == 0 && fgets(line, sizeof line, f)) {
@@ -145,6 +155,24 @@ static int read_scenario(const char *file, scenario_t *s)
             s->drop1 = v[0], s->drop2 = v[1];
         } else if (!strcmp(tok[0], "fault") && n >= 2 && !strcmp(tok[1], "length_jump") && nv == 2) {
             s->jump_t = v[0], s->jump_d = v[1];
+        } else if (!strcmp(tok[0], "fault") && n >= 2 && !strcmp(tok[1], "cable_parted") && nv == 2 &&
+                   v[0] >= 0 && v[1] >= 0) {
+            s->part_t = v[0], s->part_f = v[1];
+        } else if (!strcmp(tok[0], "fault") && n >= 2 && !strcmp(tok[1], "snag") && nv == 2 && v[0] >= 0 &&
+                   v[1] > 0) {
+            s->snag_t = v[0], s->snag_f = v[1];
+        } else if (!strcmp(tok[0], "fault") && n >= 2 && !strcmp(tok[1], "icing") && nv == 3 && v[0] >= 0 &&
+                   v[1] > v[0] && v[2] > 0) {
+            s->ice_t1 = v[0], s->ice_t2 = v[1], s->ice_f = v[2];
+        } else if (!strcmp(tok[0], "tension_noise") && nv == 3 && v[0] >= 0 && v[0] < 1 && v[1] > 0 &&
+                   v[2] >= 0 && v[2] == floor(v[2])) {
+            /* phases from the seed: a 64-bit LCG (Knuth's MMIX constants), top bits */
+            uint64_t x = (uint64_t)v[2] * 2862933555777941757ull + 3037000493ull;
+            s->noise_a = v[0], s->noise_hz = v[1];
+            for (int k = 0; k < 3; ++k) {
+                x = x * 6364136223846793005ull + 1442695040888963407ull;
+                s->noise_ph[k] = 2.0 * M_PI * (double)(x >> 11) / 9007199254740992.0;
+            }
         } else {
             rc = fail_line(file, ln, "unknown key or wrong number of values");
         }
@@ -208,8 +236,18 @@ static int make_logs(const scenario_t *s, const char *cd, const char *csv, const
         double tension = NAN;
         if (cfg) {
             double rho = s->no_air ? 1.225 : p * 100.0 / (287.053 * tk);
-            double W = cfg->mass_kg * 9.80665, D = cfg->cd * 0.5 * rho * tas * tas * cfg->ref_area_m2;
+            double cd_now = cfg->cd;
+            if (s->ice_t1 >= 0 && t > s->ice_t1) /* the drag the iced body really has */
+                cd_now *= 1.0 + (s->ice_f - 1.0) * fmin((t - s->ice_t1) / (s->ice_t2 - s->ice_t1), 1.0);
+            double W = cfg->mass_kg * 9.80665, D = cd_now * 0.5 * rho * tas * tas * cfg->ref_area_m2;
             tension = sqrt(W * W + D * D);
+            if (s->snag_t >= 0 && t >= s->snag_t) tension *= s->snag_f;
+            if (s->part_t >= 0 && t >= s->part_t) tension = s->part_f * W;
+            if (s->noise_a > 0) {
+                const double w = 2.0 * M_PI * s->noise_hz * t;
+                tension *= 1.0 + s->noise_a * (0.5 * sin(w + s->noise_ph[0]) + 0.3 * sin(1.7 * w + s->noise_ph[1]) +
+                                               0.2 * sin(2.9 * w + s->noise_ph[2]));
+            }
         }
         /* each input's value and whether the scenario sends it, by tow_input_t */
         double v[TOW_IN_COUNT];

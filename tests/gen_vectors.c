@@ -56,6 +56,13 @@ int main(void)
         pf(c->tas_min_mps);
         printf(", ");
         pf(c->tas_max_mps);
+        const float *mon[] = {&c->tension_low_fraction, &c->tension_low_ms, &c->tension_tolerance,
+                              &c->tension_persist_ms, &c->tension_accuracy_n, &c->tol_cd, &c->tol_czw,
+                              &c->tol_cma, &c->tol_cmq, &c->tol_inertia};
+        for (size_t k = 0; k < sizeof mon / sizeof mon[0]; ++k) {
+            printf(", ");
+            pf(*mon[k]);
+        }
         printf("},\n");
     }
     printf("};\n\n__attribute__((section(\".testvec\"))) const st_vector_t st_vectors[] = {\n");

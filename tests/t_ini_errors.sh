@@ -26,6 +26,16 @@ try "no equals" 's/^cd = 0.34.*/cd 0.34/' "c13.ini:10: expected 'key = value'"
 try "bad bool" 's/^\[advisor\]/[advisor]\nallow_isa = maybe/' "[advisor] allow_isa: 'maybe' is not true or false"
 try "min over drum" 's/^min_length_m = 10/min_length_m = 500/' "[limits] min_length_m: min_length_m must be >= 0 and below drum_length_m"
 try "zero rate" 's/^rate_hz = 10/rate_hz = 0/' "[advisor] rate_hz: rate_hz must be in (0, 1000]"
+# the optional sections: [monitor] and [tolerance] keys out of range (the
+# example has 31 lines; hysteresis_m is on line 31, the key lands on 33)
+try "tension fraction 1.5" 's/^hysteresis_m = 3/hysteresis_m = 3\n[monitor]\ntension_low_fraction = 1.5/' "c17.ini:33: [monitor] tension_low_fraction: tension_low_fraction must be in (0, 1)"
+try "negative low_ms" 's/^hysteresis_m = 3/hysteresis_m = 3\n[monitor]\ntension_low_ms = -1/' "c18.ini:33: [monitor] tension_low_ms: tension_low_ms must be in [0, 60000]"
+try "zero tension tolerance" 's/^hysteresis_m = 3/hysteresis_m = 3\n[monitor]\ntension_tolerance = 0/' "c19.ini:33: [monitor] tension_tolerance: tension_tolerance must be in (0, 10]"
+try "persist too long" 's/^hysteresis_m = 3/hysteresis_m = 3\n[monitor]\ntension_persist_ms = 1e6/' "c20.ini:33: [monitor] tension_persist_ms: tension_persist_ms must be in [0, 600000]"
+try "negative accuracy" 's/^hysteresis_m = 3/hysteresis_m = 3\n[monitor]\ntension_accuracy_n = -2/' "c21.ini:33: [monitor] tension_accuracy_n: tension_accuracy_n must be >= 0"
+try "tolerance 0.5" 's/^hysteresis_m = 3/hysteresis_m = 3\n[tolerance]\ncd = 0.5/' "c22.ini:33: [tolerance] cd: the cd tolerance must be in [0, 0.5)"
+try "negative tolerance" 's/^hysteresis_m = 3/hysteresis_m = 3\n[tolerance]\npitch_inertia = -0.1/' "c23.ini:33: [tolerance] pitch_inertia: the pitch_inertia tolerance must be in [0, 0.5)"
+try "unknown tolerance key" 's/^hysteresis_m = 3/hysteresis_m = 3\n[tolerance]\nmass = 0.1/' "c24.ini:33: [tolerance] mass: unknown key"
 printf 'mass_kg = 20\n' > "$t/o.ini"
 out=$("$B/bin/towreplay" --config "$t/o.ini" /dev/null 2>&1)
 printf '%s' "$out" | grep -qF "o.ini:1: mass_kg: key outside any [section]" || { echo "outside section: $out"; exit 1; }

@@ -294,6 +294,21 @@ static void test_bad_input(void **state)
     assert_int_equal(tow_adv_set_input(NULL, TOW_IN_TAS, 1.0f, 1500u), TOW_ERR_ARG);
     assert_int_equal(tow_adv_update(NULL, 0u, &out), TOW_ERR_ARG);
     assert_int_equal(tow_adv_update(&adv, 0u, NULL), TOW_ERR_ARG);
+    /* tension: NaN, Inf and readings below -0.1 x the working load are
+     * refused like any other input (counted, flag 4) and never reach the
+     * monitor; a small negative reading (a load cell's zero offset with no
+     * body on the wire) is a reading, and a low one */
+    assert_int_equal(tow_adv_set_input(&adv, TOW_IN_TENSION, NAN, 1500u), TOW_ERR_ARG);
+    assert_int_equal(tow_adv_set_input(&adv, TOW_IN_TENSION, INFINITY, 1500u), TOW_ERR_ARG);
+    assert_int_equal(tow_adv_set_input(&adv, TOW_IN_TENSION, -0.11f * c.wire_working_load_n, 1500u),
+                     TOW_ERR_RANGE);
+    assert_int_equal(tow_adv_set_input(&adv, TOW_IN_TENSION, 10.5f * c.wire_working_load_n, 1500u),
+                     TOW_ERR_RANGE);
+    assert_int_equal(adv.rejected[TOW_IN_TENSION], 4u);
+    assert_false(adv.mon.low);
+    assert_int_equal(tow_adv_set_input(&adv, TOW_IN_CABLE, 100.0f, 1500u), TOW_OK);
+    assert_int_equal(tow_adv_set_input(&adv, TOW_IN_TENSION, -5.0f, 1500u), TOW_OK);
+    assert_true(adv.mon.low);
     /* no ISA allowed: without air data, INVALID */
     c.allow_isa = false;
     run_at(&c, 50.0f, 100.0f, 1000u);
@@ -542,6 +557,78 @@ static void test_underflowing_airspeed(void **state)
     assert_int_not_equal(out.command, TOW_CMD_INVALID);
 }
 
+/* The tension monitor at its boundaries (SPEC 2, flags 17 and 18): the
+ * low run is judged from its first sample; 17 latches until the tension
+ * has been back as long; with min_length_m or less out it does not count;
+ * without fresh tension the monitor is off. */
+static void feed(tow_config_t *c, float tension, uint32_t t)
+{
+    (void)c;
+    tow_adv_set_input(&adv, TOW_IN_TAS, 50.0f, t);
+    tow_adv_set_input(&adv, TOW_IN_CABLE, 150.0f, t);
+    tow_adv_set_input(&adv, TOW_IN_TENSION, tension, t);
+}
+
+static void test_tension_monitor(void **state)
+{
+    tow_config_t c;
+    uint32_t t;
+    (void)state;
+    example_config(&c);
+    const float w = c.mass_kg * 9.80665f;
+    assert_int_equal(tow_adv_init(&adv, &c, NULL), TOW_OK);
+    for (t = 1000u; t < 2000u; t += 100u) feed(&c, 1.02f * w, t);
+    tow_adv_update(&adv, 1950u, &out);
+    assert_int_equal(out.command, TOW_CMD_HOLD);
+    const float t_exp = out.tension_n;
+    for (t = 2000u; t <= 3000u; t += 100u) {
+        feed(&c, 0.02f * w, t); /* parted at 2000 */
+        tow_adv_update(&adv, t, &out);
+        if (t < 3000u) {
+            assert_false(out.flags & TOW_F_TENSION_LOW);
+            assert_int_not_equal(out.command, TOW_CMD_INVALID);
+        }
+    }
+    assert_true(out.flags & TOW_F_TENSION_LOW); /* at 3000: 1000 ms after the first low sample */
+    assert_int_equal(out.command, TOW_CMD_INVALID);
+    assert_true(isnan(out.s_min_m)); /* no advice without a body */
+    for (t = 3100u; t < 4100u; t += 100u) { /* back at 3100: still latched for 1000 ms */
+        feed(&c, t_exp, t);
+        tow_adv_update(&adv, t, &out);
+        assert_true(out.flags & TOW_F_TENSION_LOW);
+    }
+    feed(&c, t_exp, 4100u);
+    tow_adv_update(&adv, 4100u, &out);
+    assert_false(out.flags & TOW_F_TENSION_LOW);
+    assert_int_equal(out.command, TOW_CMD_HOLD);
+    /* 18: 30 % over the model for tension_persist_ms, then the advisory goes
+     * on, flagged */
+    for (t = 4200u; t <= 9200u; t += 100u) {
+        feed(&c, 1.3f * t_exp, t);
+        tow_adv_update(&adv, t, &out);
+        assert_true(((out.flags & TOW_F_TENSION_MODEL) != 0u) == (t >= 9200u));
+    }
+    assert_int_equal(out.command, TOW_CMD_HOLD);
+    /* reeled in to min_length_m: low tension is the body stowed, not lost */
+    for (t = 10000u; t <= 12000u; t += 100u) {
+        tow_adv_set_input(&adv, TOW_IN_TAS, 50.0f, t);
+        tow_adv_set_input(&adv, TOW_IN_CABLE, c.min_length_m, t);
+        tow_adv_set_input(&adv, TOW_IN_TENSION, 0.0f, t);
+        tow_adv_update(&adv, t, &out);
+        assert_false(out.flags & TOW_F_TENSION_LOW);
+    }
+    /* the load cell falls silent: the monitor is off (flag 14 only) */
+    tow_adv_set_input(&adv, TOW_IN_TAS, 50.0f, 12600u);
+    tow_adv_set_input(&adv, TOW_IN_CABLE, 150.0f, 12600u);
+    tow_adv_update(&adv, 13300u, &out); /* the jump from min_length_m back to 150 m has passed */
+    tow_adv_set_input(&adv, TOW_IN_TAS, 50.0f, 13300u);
+    tow_adv_set_input(&adv, TOW_IN_CABLE, 150.0f, 13300u);
+    tow_adv_update(&adv, 13300u, &out);
+    assert_true(out.flags & TOW_F_STALE_TENSION);
+    assert_false(out.flags & (TOW_F_TENSION_LOW | TOW_F_TENSION_MODEL));
+    assert_int_equal(out.command, TOW_CMD_HOLD);
+}
+
 static void test_names(void **state)
 {
     (void)state;
@@ -562,7 +649,7 @@ int main(void)
         cmocka_unit_test(test_envelope),        cmocka_unit_test(test_stale_and_time),
         cmocka_unit_test(test_hysteresis),      cmocka_unit_test(test_limits),
         cmocka_unit_test(test_length_sensor),   cmocka_unit_test(test_names),
-        cmocka_unit_test(test_underflowing_airspeed),
+        cmocka_unit_test(test_underflowing_airspeed), cmocka_unit_test(test_tension_monitor),
     };
     return cmocka_run_group_tests_name("advisor", tests, NULL, NULL);
 }
