@@ -28,7 +28,7 @@ REF_SRC  := host_sim/ref_exact.c host_sim/ref_advise.c
 PROGRAMS := towgen towreplay towsim towadvd towdbc
 # the unit tests (cmocka), handed to tests/run_all.sh
 TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt \
-              test_candump
+              test_candump test_box
 export TEST_NAMES
 
 obj = $(patsubst %.c,$(BUILD)/%.o,$(1))

@@ -2,15 +2,7 @@
 #include "tow_advisor.h"
 
 #include "tow_math.h"
-
-/* V_min is bracketed within [V0 / span, V0 span] around the closed-form
- * estimate; the estimate is off only by how much the limit in sigma moves
- * with phi between the present and the V_min airspeed (measured: < 4 %). */
-#define VMIN_SPAN 1.25f
-#define VMIN_STEPS 9     /* fallback bisection: span^2 / 2^9, 0.3 % */
-#define VMIN_GUARD 1.0e-3f /* the Newton answer is claimed 0.1 % above its root */
-#define VMIN_NEWTON 3      /* Newton steps at most (one is usual) */
-#define VMIN_ABOVE 2.0e-3f /* a claim at most this far (of V) above the root stands */
+#include "tow_vmin.h"
 
 static const char *const cmd_names[TOW_CMD_COUNT] = {
 #define TOW_X_CMD(name, value) [value] = #name,
@@ -94,6 +86,7 @@ tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *
         a->vmin_due = false;
         a->mon.low = a->mon.parted = a->mon.back = a->mon.dev = false;
         a->mon.low_t_ms = a->mon.back_t_ms = a->mon.dev_t_ms = 0u;
+        a->box_on = a->cfg_ok && tow_config_has_tolerance(&a->cfg);
         a->vmin_sigma_req = NAN;
     }
     if (err != NULL) *err = e;
@@ -146,7 +139,9 @@ static void monitor_sample(tow_adv_t *a, float tension_n, uint32_t t_ms)
 static uint32_t monitor_low(tow_adv_t *a, uint32_t now_ms)
 {
     const uint32_t hold = (uint32_t)a->cfg.tension_low_ms;
-    if (!fresh(a, TOW_IN_TENSION, now_ms)) {
+    if (!a->in[TOW_IN_TENSION].seen) {
+        /* no load cell has spoken: nothing to forget */
+    } else if (!fresh(a, TOW_IN_TENSION, now_ms)) {
         a->mon.low = a->mon.parted = a->mon.back = a->mon.dev = false;
     } else {
         if (a->mon.low && (uint32_t)(now_ms - a->mon.low_t_ms) >= hold) a->mon.parted = true;
@@ -229,133 +224,6 @@ static float min_lim(float lim, float cand)
     return (cand < lim) ? cand : lim;
 }
 
-/* The wire's shape at airspeed v for the present length and density, and
- * its rates with v. The body coefficients do not depend on V (SPEC 2: they
- * scale with sqrt(rho) only), so only the shape moves. With D and R both
- * proportional to V^2 and W fixed: tan phi = D / W gives
- * dphi/dV = 2 sin phi cos phi / V, and sigma = s R / sqrt(W^2 + D^2) gives
- * d(ln sigma)/dV = 2 cos^2 phi / V. */
-typedef struct {
-    float phi_rad, sigma;
-    float dphi, dlns; /* per m/s */
-} shape_t;
-
-static void shape_at_tas(const tow_adv_t *a, const tow_chain_t *ch, float v, shape_t *sh)
-{
-    const tow_config_t *cfg = &a->cfg;
-    const float qbar = 0.5f * ch->rho_kgm3 * v * v;
-    const float r = cfg->wire_cd_normal * cfg->wire_diameter_m * qbar;
-    const float d = cfg->cd * qbar * cfg->ref_area_m2, w = ch->weight_n;
-    const float t2 = w * w + d * d, k = 2.0f / (t2 * v);
-    sh->phi_rad = tow_atan(d / w);
-    sh->sigma = ch->cable_m * r / sqrtf(t2);
-    sh->dphi = k * d * w;
-    sh->dlns = k * w * w;
-}
-
-/* (51) margin function at airspeed v, mu m_w - need RHS(51), and its slope
- * dg/dV from the table's slopes along the shape's path: -INF and NaN
- * off the table. */
-static float g51_at_tas(const tow_adv_t *a, const tow_chain_t *ch, float v, float *dg)
-{
-    shape_t sh;
-    float B, t, gr[4], g = -INFINITY;
-    *dg = NAN;
-    shape_at_tas(a, ch, v, &sh);
-    if (v > 0.0f && tow_table_lookup_bt(sh.phi_rad, sh.sigma, &B, &t, gr) == TOW_OK) {
-        /* RHS = B F(t), F = 1 + w t / (2 - t), F' = 2 w / (2 - t)^2 */
-        const float need = 1.0f + a->cfg.margin;
-        const float w = tow_w51(&ch->body), u = 2.0f - t;
-        const float rhs = tow_rhs51_bt(B, t, &ch->body);
-        const float dlnb = gr[0] * sh.dphi + gr[1] * sh.dlns;
-        const float dt = gr[2] * sh.dphi + gr[3] * sh.dlns;
-        g = ch->body.mu_mw - need * rhs;
-        *dg = -need * (rhs * dlnb + B * (2.0f * w / (u * u)) * dt);
-    }
-    return g;
-}
-
-/* The present length stable at airspeed v: (51) with margin and the
- * sextic. *g51 (may be NULL) gets the (51) margin function there, as
- * g51_at_tas gives it (NaN off the table). */
-static bool stable_at_tas(const tow_adv_t *a, const tow_chain_t *ch, float v, float *g51)
-{
-    tow_wire_t w;
-    shape_t sh;
-    float g = NAN;
-    bool ok = false;
-    shape_at_tas(a, ch, v, &sh);
-    if (v > 0.0f && tow_table_lookup(sh.phi_rad, sh.sigma, &w) == TOW_OK) {
-        g = ch->body.mu_mw - (1.0f + a->cfg.margin) * tow_rhs51(&w, &ch->body);
-        ok = (g >= 0.0f) && tow_long_stable(&w, &ch->body);
-    }
-    if (g51 != NULL) *g51 = g;
-    return ok;
-}
-
-/* bisect "stable at airspeed" on [lo, hi] (unstable at lo, stable at hi) */
-static float bisect_tas(const tow_adv_t *a, const tow_chain_t *ch, float lo, float hi)
-{
-    int32_t k;
-    for (k = 0; k < VMIN_STEPS; ++k) {
-        const float mid = 0.5f * (lo + hi);
-        if (stable_at_tas(a, ch, mid, NULL)) {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
-    return hi;
-}
-
-/* V_min, the lowest airspeed at which the present length is stable ((51)
- * with margin and the exact sextic), density held.
- * 1. v0: the airspeed at which s/c reaches the present phi's longitudinal
- *    requirement (closed form). The true answer differs only because the
- *    requirement in sigma moves with phi (about 1 % from 5 to 11 deg).
- * 2. The (51) margin g is smooth in V and its slope comes with the lookup:
- *    a Newton step from v0, and the answer is claimed at x = the step's
- *    root (1 + VMIN_GUARD).
- * 3. The full check at x (both tests) also gives g(x): the claim stands
- *    if both hold and x lies within VMIN_ABOVE of g's root by the slope
- *    (the slope from the last Newton point is good to a few per cent over
- *    the step, ample for a distance of 0.1 %). Otherwise one more Newton
- *    step from x, up to VMIN_NEWTON in all.
- * 4. Failing that (the exact limit binds: (51) holds at x and the sextic
- *    not; no convergence; the estimate left the table), bisect both tests on [v0 / span, v0 span].
- * NaN when no airspeed in that bracket makes the length stable. */
-TOW_NOINLINE static float v_min(const tow_adv_t *a, const tow_chain_t *ch, float sigma_req)
-{
-    float v = NAN;
-    const float v0 = tow_chain_tas_for_sigma(&a->cfg, ch->cable_m, ch->rho_kgm3, sigma_req);
-    if (tow_finite(v0) && v0 > 0.0f) {
-        float x = v0;
-        int32_t k;
-        for (k = 0; k < VMIN_NEWTON && !(v > 0.0f); ++k) {
-            float dg = NAN, gx = NAN;
-            const float g = g51_at_tas(a, ch, x, &dg);
-            const float dx = g / dg; /* NaN or Inf when off the table or flat */
-            if (!(dg > 0.0f) || !tow_finite(dx)) break;
-            x = (x - dx) * (1.0f + VMIN_GUARD);
-            if (!(x <= a->cfg.tas_max_mps && x >= a->cfg.tas_min_mps)) break;
-            if (stable_at_tas(a, ch, x, &gx)) {
-                if (gx <= VMIN_ABOVE * x * dg) v = x;
-            } else if (gx >= 0.0f) {
-                break; /* (51) holds, the sextic does not: the exact limit binds */
-            }
-        }
-        if (!(v > 0.0f)) {
-            float lo = v0 / VMIN_SPAN, hi = v0 * VMIN_SPAN;
-            if (hi > a->cfg.tas_max_mps) hi = a->cfg.tas_max_mps;
-            if (lo < a->cfg.tas_min_mps) lo = a->cfg.tas_min_mps;
-            if (lo > 0.0f && lo < hi && stable_at_tas(a, ch, hi, NULL)) {
-                v = stable_at_tas(a, ch, lo, NULL) ? lo : bisect_tas(a, ch, lo, hi);
-            }
-        }
-    }
-    return v;
-}
-
 /* command from the zone and the previous command; HOLD only inside the band
  * and only where the exact tests pass at the present length itself (a band
  * of instability too thin for the scan: pay out past it, or no safe range
@@ -398,6 +266,26 @@ static uint32_t input_flags(const tow_adv_t *a, uint32_t now_ms)
     return f;
 }
 
+/* the present length stable for every body of the box: at each shape's
+ * own phi and sigma, the sextic's and the quartic's Kharitonov vertices
+ * (a shape off the table: not known stable) */
+static bool box_present_stable(const tow_adv_t *a)
+{
+    const tow_box_t *box = &a->box;
+    bool ok = true;
+    int32_t k;
+    for (k = 0; ok && k < box->n; ++k) {
+        const tow_chain_t *c = &box->ch[k];
+        tow_wire_t w;
+        ok = tow_table_lookup(c->phi_rad, c->sigma, &w) == TOW_OK;
+        if (ok) {
+            w.beta = tow_beta_of_sigma(c->tan_phi, c->sigma);
+            ok = tow_box_long_stable(box, k, &w) && tow_box_lat_stable(box, k, w.beta);
+        }
+    }
+    return ok;
+}
+
 /* The present length's own checks: (51) margin, the exact tests, the
  * periods. Kept out of evaluate's frame, which the scan sits on. */
 TOW_NOINLINE static void present_checks(const tow_adv_t *a, const tow_chain_t *ch,
@@ -413,6 +301,7 @@ TOW_NOINLINE static void present_checks(const tow_adv_t *a, const tow_chain_t *c
         o->margin = ch->body.mu_mw / rhs - 1.0f;
         w.beta = tow_beta_of_sigma(ch->tan_phi, ch->sigma);
         o->exact_stable = tow_long_stable(&w, &ch->body) && tow_lat_stable(w.beta, &ch->body);
+        if (a->box_on) o->exact_stable = o->exact_stable && box_present_stable(a);
         if (!o->exact_stable) o->flags |= TOW_F_EXACT_UNSTABLE;
         if (ok51 != o->exact_stable) o->flags |= TOW_F_DISAGREE;
         tow_periods(&w, ch->cos_phi, ch->c_m, &per);
@@ -426,16 +315,78 @@ TOW_NOINLINE static void present_checks(const tow_adv_t *a, const tow_chain_t *c
     }
 }
 
+/* one shape's limits in metres from its scans and lateral band, into the
+ * per-limit fields of x */
+static void shape_lims(const tow_adv_t *a, const tow_chain_t *ch, const tow_long_limits_t *L,
+                       float beta_lo, float beta_hi, uint32_t flags, tow_advisory_t *x)
+{
+    const tow_config_t *cfg = &a->cfg;
+    const float c = ch->c_m;
+    x->s_min51_m = L->sigma51 * c;
+    x->s_min_exact_m = L->sigma_exact * c;
+    x->s_min_lateral_m = x->s_max_lateral_m = x->s_max_ground_m = NAN;
+    if (tow_finite(beta_hi)) {
+        x->s_min_lateral_m = tow_sigma_of_beta(ch->sin_phi, ch->cos_phi, beta_hi) * c;
+    } else if (tow_finite(beta_lo)) {
+        x->s_max_lateral_m = tow_sigma_of_beta(ch->sin_phi, ch->cos_phi, beta_lo) * c;
+    }
+    x->s_min_envelope_m = TOW_TBL_SIGMA_LO * c;
+    x->s_max_envelope_m = TOW_TBL_SIGMA_HI * c;
+    if ((flags & TOW_F_NO_RADIO) == 0u) {
+        const float beta_max = (a->in[TOW_IN_RADIO_HEIGHT].value - cfg->ground_clearance_m) / c;
+        x->s_max_ground_m =
+            (beta_max > 0.0f) ? tow_sigma_of_beta(ch->sin_phi, ch->cos_phi, beta_max) * c : 0.0f;
+    }
+}
+
+/* the shortest safe payout of the limits in o; sets flags 11, 12 when given flags */
+static float lower_limit(const tow_advisory_t *o, const tow_config_t *cfg, uint32_t *flags)
+{
+    float s = max_lim(max_lim(o->s_min_envelope_m, cfg->min_length_m), o->s_min51_m);
+    if (flags != NULL && o->s_min_exact_m > s) *flags |= TOW_F_MIN_BY_EXACT;
+    s = max_lim(s, o->s_min_exact_m);
+    if (flags != NULL && o->s_min_lateral_m > s) *flags |= TOW_F_MIN_BY_LATERAL;
+    return max_lim(s, o->s_min_lateral_m);
+}
+
+/* The limits over the tolerance box: each one the worst of the nominal
+ * body's and of every shape's (tow_box.h); false when a shape cannot be
+ * evaluated (the inputs outside the model for one end of C_D). Scratch in
+ * a (the stack budget). */
+static bool box_limits(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
+{
+    const tow_config_t *cfg = &a->cfg;
+    tow_box_t *box = &a->box;
+    tow_advisory_t *x = &a->box_o;
+    int32_t k;
+    bool ok = tow_box_make(cfg, ch->cable_m, ch->tas_mps, ch->rho_kgm3, box) == TOW_OK;
+    for (k = 0; ok && k < box->n; ++k) {
+        ok = tow_box_long_limits(box, k, cfg->margin, &a->box_L) == TOW_OK &&
+             tow_box_lateral_band(box, k, &a->beta_lo, &a->beta_hi) == TOW_OK;
+        if (ok) {
+            shape_lims(a, &box->ch[k], &a->box_L, a->beta_lo, a->beta_hi, o->flags, x);
+            o->s_min51_m = tow_box_worst_lo(o->s_min51_m, x->s_min51_m);
+            o->s_min_exact_m = tow_box_worst_lo(o->s_min_exact_m, x->s_min_exact_m);
+            o->s_min_lateral_m = tow_box_worst_lo(o->s_min_lateral_m, x->s_min_lateral_m);
+            o->s_min_envelope_m = tow_box_worst_lo(o->s_min_envelope_m, x->s_min_envelope_m);
+            o->s_max_lateral_m = tow_box_worst_hi(o->s_max_lateral_m, x->s_max_lateral_m);
+            o->s_max_envelope_m = tow_box_worst_hi(o->s_max_envelope_m, x->s_max_envelope_m);
+            o->s_max_ground_m = tow_box_worst_hi(o->s_max_ground_m, x->s_max_ground_m);
+            a->box_sigma_req[k] = max_lim(max_lim(TOW_TBL_SIGMA_LO, a->box_L.sigma51), a->box_L.sigma_exact);
+        }
+    }
+    return ok;
+}
+
 /* limits and present-length checks once the chain is known; false (flag
  * 5, the command stays INVALID) when a limit cannot be computed */
 static bool evaluate(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
 {
     const tow_config_t *cfg = &a->cfg;
-    const float c = ch->c_m;
-    tow_long_limits_t L;
-    float beta_lo, beta_hi, s_min, s_max, sigma_req;
-    const tow_status_t st_long = tow_long_limits(ch->phi_rad, &ch->body, cfg->margin, &L);
-    const tow_status_t st_lat = tow_lateral_band(&ch->body, &beta_lo, &beta_hi);
+    tow_long_limits_t *L = &a->nom_L; /* scratch in a: the stack budget */
+    float s_min, s_max, s_nom;
+    const tow_status_t st_long = tow_long_limits(ch->phi_rad, &ch->body, cfg->margin, L);
+    const tow_status_t st_lat = tow_lateral_band(&ch->body, &a->beta_lo, &a->beta_hi);
 
     /* the caller checked phi against the envelope (the same expression as
      * the table's) and the chain the body: neither can fail here. Were one
@@ -446,46 +397,75 @@ static bool evaluate(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
         o->flags |= TOW_F_OUT_OF_ENVELOPE;
         return false;
     }
-    o->s_min51_m = L.sigma51 * c;
-    o->s_min_exact_m = L.sigma_exact * c;
-    if (tow_finite(beta_hi)) {
-        o->s_min_lateral_m = tow_sigma_of_beta(ch->sin_phi, ch->cos_phi, beta_hi) * c;
-    } else if (tow_finite(beta_lo)) {
-        o->s_max_lateral_m = tow_sigma_of_beta(ch->sin_phi, ch->cos_phi, beta_lo) * c;
-    }
-    o->s_min_envelope_m = TOW_TBL_SIGMA_LO * c;
-    o->s_max_envelope_m = TOW_TBL_SIGMA_HI * c;
+    shape_lims(a, ch, L, a->beta_lo, a->beta_hi, o->flags, o);
     o->s_max_drum_m = cfg->drum_length_m;
     if (cfg->wire_mass_per_m_kg > 0.0f) {
         /* wire weight s mu g <= fraction W = fraction m g */
         o->s_max_light_m = cfg->light_wire_fraction * cfg->mass_kg / cfg->wire_mass_per_m_kg;
     }
-    if ((o->flags & TOW_F_NO_RADIO) == 0u) {
-        const float beta_max = (a->in[TOW_IN_RADIO_HEIGHT].value - cfg->ground_clearance_m) / c;
-        o->s_max_ground_m =
-            (beta_max > 0.0f) ? tow_sigma_of_beta(ch->sin_phi, ch->cos_phi, beta_max) * c : 0.0f;
+    /* V_min concerns stability only: (51) and the exact limit (or the table's
+     * floor); tow_adv_complete computes it */
+    a->vmin_sigma_req = max_lim(max_lim(TOW_TBL_SIGMA_LO, L->sigma51), L->sigma_exact);
+    if (a->box_on) {
+        s_nom = lower_limit(o, cfg, NULL);
+        if (!box_limits(a, ch, o)) {
+            o->flags |= TOW_F_OUT_OF_ENVELOPE;
+            return false;
+        }
+        s_min = lower_limit(o, cfg, &o->flags);
+        if (s_min > s_nom) o->flags |= TOW_F_MIN_BY_TOLERANCE;
+    } else {
+        s_min = s_nom = lower_limit(o, cfg, &o->flags);
     }
-
-    s_min = max_lim(max_lim(o->s_min_envelope_m, cfg->min_length_m), o->s_min51_m);
-    if (o->s_min_exact_m > s_min) o->flags |= TOW_F_MIN_BY_EXACT;
-    s_min = max_lim(s_min, o->s_min_exact_m);
-    if (o->s_min_lateral_m > s_min) o->flags |= TOW_F_MIN_BY_LATERAL;
-    s_min = max_lim(s_min, o->s_min_lateral_m);
     s_max = min_lim(min_lim(o->s_max_envelope_m, o->s_max_drum_m), o->s_max_light_m);
     s_max = min_lim(min_lim(s_max, o->s_max_ground_m), o->s_max_lateral_m);
     o->s_min_m = s_min;
-    o->s_min_nominal_m = s_min;
+    o->s_min_nominal_m = s_nom;
     o->s_max_m = s_max;
     if (o->s_max_light_m < ch->cable_m) o->flags |= TOW_F_LIGHT_WIRE;
 
     present_checks(a, ch, o);
-
-    /* V_min concerns stability only: (51) and the exact limit (or the table's
-     * floor); tow_adv_complete computes it */
-    sigma_req = max_lim(max_lim(TOW_TBL_SIGMA_LO, L.sigma51), L.sigma_exact);
-    a->vmin_sigma_req = sigma_req;
     a->vmin_due = true;
     return true;
+}
+
+static float nominal_vmin(const tow_adv_t *a)
+{
+    tow_vmin_member_t m;
+    m.cfg = &a->cfg;
+    m.ch = &a->ch;
+    m.body51[0] = m.body51[1] = &a->ch.body;
+    m.n51 = 1;
+    m.mu51 = a->ch.body.mu_mw;
+    m.box = NULL;
+    m.k = 0;
+    return tow_vmin(&m, a->vmin_sigma_req);
+}
+
+/* V_min over the box: the highest of the nominal body's and every shape's
+ * (each with the box's worse (51) body and its Kharitonov vertices); none
+ * (NaN) when any has none */
+TOW_NOINLINE static float box_vmin(tow_adv_t *a)
+{
+    tow_box_t *box = &a->box;
+    float v = nominal_vmin(a);
+    int32_t k;
+    for (k = 0; k < box->n && v == v; ++k) {
+        tow_vmin_member_t m;
+        float vk;
+        box->cfg.cd = box->cd[k]; /* the shape's C_D for its airspeed path */
+        m.cfg = &box->cfg;
+        m.ch = &box->ch[k];
+        m.body51[0] = &box->lo[k]; /* w_lo */
+        m.body51[1] = &box->hi[k]; /* w_hi */
+        m.n51 = 2;
+        m.mu51 = box->lo[k].mu_mw;
+        m.box = box;
+        m.k = k;
+        vk = tow_vmin(&m, a->box_sigma_req[k]);
+        v = (vk == vk && vk > v) ? vk : ((vk == vk) ? v : NAN);
+    }
+    return v;
 }
 
 tow_status_t tow_adv_complete(tow_adv_t *a, tow_advisory_t *out)
@@ -495,7 +475,7 @@ tow_status_t tow_adv_complete(tow_adv_t *a, tow_advisory_t *out)
         st = TOW_ERR_ARG;
     } else if (a->vmin_due) {
         a->vmin_due = false;
-        out->v_min_mps = v_min(a, &a->ch, a->vmin_sigma_req);
+        out->v_min_mps = a->box_on ? box_vmin(a) : nominal_vmin(a);
         if (!tow_finite(out->v_min_mps)) out->flags |= TOW_F_VMIN_NONE;
     } else {
         /* nothing owed */

@@ -13,6 +13,7 @@
 #include "tow_config.h"
 #include "tow_port.h"
 #include "tow_signals.h"
+#include "tow_box.h"
 #include "tow_search.h"
 
 /* Command (TOW_CMD_LIST in tow_signals.h); 0 is INVALID so a zeroed record
@@ -79,6 +80,25 @@ extern const tow_input_desc_t tow_inputs[TOW_IN_COUNT];
 #define TOW_LEN_FROZEN_RATE_MPS 0.5f /* winch reports at least this ... */
 #define TOW_LEN_FROZEN_MS 2000u      /* ... for this long with no change in length */
 
+/* One evaluation. Lengths m, speeds m/s, periods s; NaN where a value does
+ * not exist (see the SPEC 5 CSV: empty), +INFINITY for "no stable length". */
+typedef struct {
+    uint32_t t_ms;
+    tow_cmd_t command;
+    uint32_t flags;
+    float cable_m, tas_mps, rho_kgm3, phi_deg, c_m, sigma, tension_n;
+    float s_min_m, s_max_m;
+    float margin;      /* mu m_w / RHS(51) - 1 at the present length, before the configured margin */
+    float v_min_mps;   /* lowest airspeed at which the present length is stable */
+    float p_b_s, p_a_s, p_l_s;
+    bool exact_stable; /* (39) and (61) both stable at the present length; false outside the tables */
+    float s_min51_m, s_min_exact_m, s_min_lateral_m, s_max_lateral_m;
+    float s_max_drum_m, s_max_ground_m, s_max_light_m, s_max_envelope_m, s_min_envelope_m;
+    float cd_implied;      /* C_D from the measured tension, sqrt(T^2 - W^2) / (q S_ref); NaN
+                              unless the load cell's accuracy determines it to 20 % */
+    float s_min_nominal_m; /* s_min of the nominal body (= s_min_m without a tolerance box) */
+} tow_advisory_t;
+
 typedef struct {
     float value;
     uint32_t t_ms;      /* time of the last accepted value */
@@ -114,26 +134,16 @@ typedef struct {
     /* V_min owed by the latest tow_adv_update_partial (see there) */
     bool vmin_due;
     float vmin_sigma_req;
+    /* the tolerance box ([tolerance] > 0): its shapes, each one's V_min
+     * requirement, and one update's scratch (here: the stack budget) */
+    bool box_on;
+    tow_box_t box;
+    float box_sigma_req[TOW_BOX_SHAPES];
+    tow_long_limits_t box_L, nom_L;
+    float beta_lo, beta_hi;
+    tow_advisory_t box_o; /* one shape's limits before they are combined */
 } tow_adv_t;
 
-/* One evaluation. Lengths m, speeds m/s, periods s; NaN where a value does
- * not exist (see the SPEC 5 CSV: empty), +INFINITY for "no stable length". */
-typedef struct {
-    uint32_t t_ms;
-    tow_cmd_t command;
-    uint32_t flags;
-    float cable_m, tas_mps, rho_kgm3, phi_deg, c_m, sigma, tension_n;
-    float s_min_m, s_max_m;
-    float margin;      /* mu m_w / RHS(51) - 1 at the present length, before the configured margin */
-    float v_min_mps;   /* lowest airspeed at which the present length is stable */
-    float p_b_s, p_a_s, p_l_s;
-    bool exact_stable; /* (39) and (61) both stable at the present length; false outside the tables */
-    float s_min51_m, s_min_exact_m, s_min_lateral_m, s_max_lateral_m;
-    float s_max_drum_m, s_max_ground_m, s_max_light_m, s_max_envelope_m, s_min_envelope_m;
-    float cd_implied;      /* C_D from the measured tension, sqrt(T^2 - W^2) / (q S_ref); NaN
-                              unless the load cell's accuracy determines it to 20 % */
-    float s_min_nominal_m; /* s_min of the nominal body (= s_min_m without a tolerance box) */
-} tow_advisory_t;
 
 /* tow_adv_init
  * Copies *cfg after validating it. Returns TOW_OK, TOW_ERR_ARG for NULL,

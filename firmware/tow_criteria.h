@@ -105,7 +105,6 @@ typedef struct {
 } tow_sextic_pre_t;
 /* tow_sextic_pre: the body's part of (39)'s coefficients, once per body */
 void tow_sextic_pre(const tow_body_nd_t *b, tow_sextic_pre_t *s);
-
 /* c0 .. c4 at one wire, into every stride-th float of c: strided so that
  * the scan's lanes (stride TOW_BLK) and one polynomial (stride 1) share
  * the formulas */

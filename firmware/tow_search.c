@@ -492,6 +492,70 @@ static bool decide(scan_t *sc, int32_t j, int32_t i, tow_crit_t cr, bool dip, bo
     return found;
 }
 
+/* The scan (the contract of tow_long_limits) with sc's body part, (51)
+ * constants and criteria set; a criterion already done is not scanned.
+ * Inlined: no frame of its own on the deepest stack path. */
+static TOW_ALWAYS_INLINE void scan_run(scan_t *sc, const tow_phi_w_t *pw, tow_long_limits_t *out)
+{
+    int32_t blk, k, lim51, limex;
+    sc->pw = pw;
+    /* The top of the table certified at once where it can be: the
+     * scan decides the cells below lim51, limex */
+    certify_chain(sc, &lim51, &limex);
+    /* a criterion not asked for does not hold the scan's start up */
+    if (sc->done51) lim51 = TOW_TBL_COL_LO;
+    if (sc->doneex) limex = TOW_TBL_COL_LO;
+    for (k = 0; k < 2 * TOW_BLK; ++k) sc->wf51[k] = sc->wd3n[k] = sc->wd5n[k] = 1.0f;
+    /* Top down, a block of four columns at a time. With block blk in
+     * the window's lower half, the stencils of the cells [j, j + 1],
+     * j = 4 blk + 1 .. 4 blk + 4, are complete: decide them from the
+     * top, each cell's inside with its lower column. The first
+     * failure met is the last crossing. The scan starts at the block
+     * that holds column lim + 1, the top of the highest stencil; a
+     * criterion is evaluated in the blocks from there down. */
+    blk = (((lim51 > limex) ? lim51 : limex) + 1) / TOW_BLK;
+    if (blk > TOW_TBL_NU / TOW_BLK - 1) blk = TOW_TBL_NU / TOW_BLK - 1;
+    for (; blk >= 0 && !(sc->done51 && sc->doneex); --blk) {
+        float lb51[TOW_BLK], lb3[TOW_BLK], lb5[TOW_BLK];
+        int32_t any = 0;
+        load_block(pw, blk * TOW_BLK, sc->g);
+        eval4(sc, !sc->done51 && TOW_BLK * blk <= lim51 + 1,
+              !sc->doneex && TOW_BLK * blk <= limex + 1);
+        for (k = 0; k < TOW_BLK; ++k) {
+            sc->wf51[k + TOW_BLK] = sc->wf51[k];
+            sc->wd3n[k + TOW_BLK] = sc->wd3n[k];
+            sc->wd5n[k + TOW_BLK] = sc->wd5n[k];
+            sc->wf51[k] = sc->m.f51[k];
+            sc->wd3n[k] = sc->m.d3n[k];
+            sc->wd5n[k] = sc->m.d5n[k];
+        }
+        cubic_lower_bounds(sc->wf51, lb51);
+        cubic_lower_bounds(sc->wd3n, lb3);
+        cubic_lower_bounds(sc->wd5n, lb5);
+        /* most cells need nothing: both ends hold and no dip (one
+         * branch-free pass over the block's four cells first; NaN
+         * fails). The loop below asks look() again for the cells it
+         * decides: cheaper than keeping this pass's answers as bits,
+         * which stops the pass vectorising (docs/measurements.md). */
+        for (k = 0; k < TOW_BLK; ++k) {
+            any |= look(sc->wf51[k + 1], TOW_CRIT_51, lb51[k], lb51[k]) |
+                   look(sc->wd5n[k + 1], TOW_CRIT_EXACT, lb3[k], lb5[k]);
+        }
+        for (k = TOW_BLK - 1; k >= 0 && any != 0 && !(sc->done51 && sc->doneex); --k) {
+            const int32_t j = blk * TOW_BLK + 1 + k;
+            if (j >= TOW_TBL_COL_LO && j <= TOW_TBL_COL_HI) {
+                if (!sc->done51 && j < lim51 && look(sc->wf51[k + 1], TOW_CRIT_51, lb51[k], lb51[k])) {
+                    sc->done51 = decide(sc, j, k + 1, TOW_CRIT_51, lb51[k] < TOW_DIP, false, &out->sigma51);
+                }
+                if (!sc->doneex && j < limex && look(sc->wd5n[k + 1], TOW_CRIT_EXACT, lb3[k], lb5[k])) {
+                    sc->doneex = decide(sc, j, k + 1, TOW_CRIT_EXACT, lb3[k] < TOW_DIP, lb5[k] < TOW_DIP,
+                                       &out->sigma_exact);
+                }
+            }
+        }
+    }
+}
+
 tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin,
                              tow_long_limits_t *out)
 {
@@ -507,65 +571,11 @@ tow_status_t tow_long_limits(float phi_rad, const tow_body_nd_t *b, float margin
     if (out != NULL) out->sigma51 = out->sigma_exact = NAN;
     if (st == TOW_OK) {
         scan_t sc;
-        int32_t blk, k, lim51, limex;
         tow_sextic_pre(b, &sc.sp);
         sc.k51 = (1.0f + margin) / b->mu_mw;
         sc.w51 = tow_w51(b);
-        sc.pw = &pw;
         sc.done51 = sc.doneex = false;
-        /* The top of the table certified at once where it can be: the
-         * scan decides the cells below lim51, limex */
-        certify_chain(&sc, &lim51, &limex);
-        for (k = 0; k < 2 * TOW_BLK; ++k) sc.wf51[k] = sc.wd3n[k] = sc.wd5n[k] = 1.0f;
-        /* Top down, a block of four columns at a time. With block blk in
-         * the window's lower half, the stencils of the cells [j, j + 1],
-         * j = 4 blk + 1 .. 4 blk + 4, are complete: decide them from the
-         * top, each cell's inside with its lower column. The first
-         * failure met is the last crossing. The scan starts at the block
-         * that holds column lim + 1, the top of the highest stencil; a
-         * criterion is evaluated in the blocks from there down. */
-        blk = (((lim51 > limex) ? lim51 : limex) + 1) / TOW_BLK;
-        if (blk > TOW_TBL_NU / TOW_BLK - 1) blk = TOW_TBL_NU / TOW_BLK - 1;
-        for (; blk >= 0 && !(sc.done51 && sc.doneex); --blk) {
-            float lb51[TOW_BLK], lb3[TOW_BLK], lb5[TOW_BLK];
-            int32_t any = 0;
-            load_block(&pw, blk * TOW_BLK, sc.g);
-            eval4(&sc, !sc.done51 && TOW_BLK * blk <= lim51 + 1,
-                  !sc.doneex && TOW_BLK * blk <= limex + 1);
-            for (k = 0; k < TOW_BLK; ++k) {
-                sc.wf51[k + TOW_BLK] = sc.wf51[k];
-                sc.wd3n[k + TOW_BLK] = sc.wd3n[k];
-                sc.wd5n[k + TOW_BLK] = sc.wd5n[k];
-                sc.wf51[k] = sc.m.f51[k];
-                sc.wd3n[k] = sc.m.d3n[k];
-                sc.wd5n[k] = sc.m.d5n[k];
-            }
-            cubic_lower_bounds(sc.wf51, lb51);
-            cubic_lower_bounds(sc.wd3n, lb3);
-            cubic_lower_bounds(sc.wd5n, lb5);
-            /* most cells need nothing: both ends hold and no dip (one
-             * branch-free pass over the block's four cells first; NaN
-             * fails). The loop below asks look() again for the cells it
-             * decides: cheaper than keeping this pass's answers as bits,
-             * which stops the pass vectorising (docs/measurements.md). */
-            for (k = 0; k < TOW_BLK; ++k) {
-                any |= look(sc.wf51[k + 1], TOW_CRIT_51, lb51[k], lb51[k]) |
-                       look(sc.wd5n[k + 1], TOW_CRIT_EXACT, lb3[k], lb5[k]);
-            }
-            for (k = TOW_BLK - 1; k >= 0 && any != 0 && !(sc.done51 && sc.doneex); --k) {
-                const int32_t j = blk * TOW_BLK + 1 + k;
-                if (j >= TOW_TBL_COL_LO && j <= TOW_TBL_COL_HI) {
-                    if (!sc.done51 && j < lim51 && look(sc.wf51[k + 1], TOW_CRIT_51, lb51[k], lb51[k])) {
-                        sc.done51 = decide(&sc, j, k + 1, TOW_CRIT_51, lb51[k] < TOW_DIP, false, &out->sigma51);
-                    }
-                    if (!sc.doneex && j < limex && look(sc.wd5n[k + 1], TOW_CRIT_EXACT, lb3[k], lb5[k])) {
-                        sc.doneex = decide(&sc, j, k + 1, TOW_CRIT_EXACT, lb3[k] < TOW_DIP, lb5[k] < TOW_DIP,
-                                           &out->sigma_exact);
-                    }
-                }
-            }
-        }
+        scan_run(&sc, &pw, out);
     }
     return st;
 }
-

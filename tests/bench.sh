@@ -18,11 +18,13 @@ per() { # mode n1 n2 [case]
 out=$B/bench/bench.txt
 t=$(per table 200 1200) || exit 1
 tf=$(per table 200 1200 full) || exit 1
+tb=$(per table 200 1200 box) || exit 1
 e=$(per exact 2 6) || exit 1
 {
 echo "instructions per full advisory update (x86-64, gcc -O2, callgrind):"
 echo "  table path, sortie mix:        $t"
 echo "  table path, a body stable over the whole table (the scan runs to the bottom): $tf"
+echo "  table path, sortie mix with a tolerance box of +-15 % on every coefficient: $tb ($(awk -v a="$tb" -v b="$t" 'BEGIN { printf "%.2f", a / b }')x the nominal)"
 echo "  exact double path:             $e"
 echo "  ratio exact / table:           $((e / t)) (worst case $((e / tf)))"
 "$X" time

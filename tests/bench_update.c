@@ -106,6 +106,9 @@ int main(int argc, char **argv)
         cfg.cma = -5.0f; /* mu m_w ~ 900: every column stable, the scan runs to the bottom */
         cfg.czw = 1.0f;
     }
+    if (argc > 3 && strcmp(argv[3], "box") == 0) { /* the sortie mix with +-15 % on every coefficient */
+        cfg.tol_cd = cfg.tol_czw = cfg.tol_cma = cfg.tol_cmq = cfg.tol_inertia = 0.15f;
+    }
     if (argc >= 3 && strcmp(argv[1], "table") == 0) {
         run_table(atoi(argv[2]));
     } else if (argc >= 3 && strcmp(argv[1], "exact") == 0) {
@@ -114,7 +117,7 @@ int main(int argc, char **argv)
         double tt = median_ns(run_table, 41, 200), te = median_ns(run_exact, 9, 4);
         printf("median ns per update: table %.0f, exact %.0f, ratio %.0f\n", tt, te, te / tt);
     } else {
-        fprintf(stderr, "usage: bench_update table|exact N [full] | time\n");
+        fprintf(stderr, "usage: bench_update table|exact N [full|box] | time\n");
         return 2;
     }
     return 0;

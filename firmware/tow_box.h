@@ -1,0 +1,86 @@
+/* tow_box.h - the stability criteria over the tolerance box (SPEC 2
+ * "Tension and uncertainty"): each of C_D, C_Zw, C_ma, C_mq and B anywhere
+ * within +-f of its value ([tolerance] in the configuration).
+ *
+ * C_D moves the wire's shape (phi, c, sigma through D) and k_D, so it is
+ * taken at its two ends, each a shape with its own chain. At one shape k_D
+ * is fixed and z_w (C_Zw), m_q (C_mq / B) and mu m_w (C_ma / B) range over
+ * intervals (B's correlation between m_q and mu m_w is dropped: the
+ * intervals hold the whole box, and more). At each shape two bodies are
+ * judged, both with the smallest mu m_w and m_q (the least stiffness and
+ * damping), one with the smallest z_w and one with the largest:
+ *  - (51) is linear in w = (z_w - k_D) / k_D and needs most where mu m_w is
+ *    smallest, so it holds over the box iff it holds for these two;
+ *  - for the sextic (39) and the quartic (61) the same two bodies (and for
+ *    the lateral band all eight corners) are taken as the worst; this is
+ *    not a theorem: tests/test_box.c checks it against the exact path's
+ *    dense sampling of the box (the 3^5 grid and random interior points)
+ *    and docs/measurements.md gives how far above that the limits lie.
+ * Kharitonov's theorem on the box of the sextic's coefficients was tried
+ * first: it is exact for independent coefficients, but these move together
+ * with the body, and the coefficient box is so much larger that at +-15 %
+ * a vertex sextic fails even at the table's top (every length unstable).
+ *
+ * Memory: one tow_box_t, the caller's (the scans' inputs live here, not on
+ * the stack, whose budget is 1 KiB). No heap.
+ */
+#ifndef TOW_BOX_H
+#define TOW_BOX_H
+
+#include "tow_chain.h"
+#include "tow_config.h"
+#include "tow_search.h"
+
+#define TOW_BOX_SHAPES 2
+
+typedef struct {
+    int32_t n;                        /* shapes: 1 (no C_D tolerance) or 2 */
+    tow_chain_t ch[TOW_BOX_SHAPES];   /* the chain at each shape's C_D */
+    float cd[TOW_BOX_SHAPES];         /* that C_D */
+    tow_body_nd_t lo[TOW_BOX_SHAPES]; /* the lowest body of the box at each shape */
+    tow_body_nd_t hi[TOW_BOX_SHAPES]; /* the highest (k_D the same as lo's) */
+    /* the two bodies judged at each shape (above): w_lo and w_hi */
+    tow_body_nd_t worst[TOW_BOX_SHAPES][2];
+    /* scratch of tow_box_long_limits */
+    tow_long_limits_t L;
+    tow_config_t cfg; /* the configuration with a shape's C_D */
+} tow_box_t;
+
+/* tow_box_make
+ * The box for the measurements (the arguments of tow_chain_eval) and the
+ * configuration's tolerances. TOW_OK; TOW_ERR_ARG for NULL; a chain's
+ * error when one of the shapes is outside the model (then the box is
+ * unusable). O(1): at most two chains. */
+TOW_CHECKRETURN tow_status_t tow_box_make(const tow_config_t *cfg, float cable_m, float tas_mps,
+                                          float rho_kgm3, tow_box_t *box);
+
+/* tow_box_long_limits: the lower limits in sigma over the box at shape k
+ * (0 .. n-1), the worse of the two bodies' (NaN, INFINITY as for
+ * tow_long_limits). Errors as tow_long_limits; TOW_ERR_ARG for a bad k.
+ * Cost: two scans. */
+TOW_CHECKRETURN tow_status_t tow_box_long_limits(tow_box_t *box, int32_t k, float margin,
+                                                 tow_long_limits_t *out);
+
+/* tow_box_lateral_band: the band of beta in which the lateral quartic
+ * (61) is unstable for some body of the box at shape k: the union of the
+ * bands at the eight corners of (z_w, m_q, mu m_w) (the band's ends move
+ * monotonically between them on the bodies measured; tests/test_box.c
+ * checks against dense sampling). NaN, NaN when no corner has a band. */
+TOW_CHECKRETURN tow_status_t tow_box_lateral_band(const tow_box_t *box, int32_t k, float *beta_lo,
+                                                  float *beta_hi);
+
+/* tow_box_long_stable: the sextic (39) at wire w (a lookup at shape k's
+ * phi and sigma) stable for the box's two bodies at shape k;
+ * tow_box_lat_stable: the quartic (61) at beta stable at the eight
+ * corners. (51) is not part of either (it is a limit). False on bad
+ * arguments. */
+bool tow_box_long_stable(const tow_box_t *box, int32_t k, const tow_wire_t *w);
+bool tow_box_lat_stable(const tow_box_t *box, int32_t k, float beta);
+
+/* tow_box_worst_lo / _hi: the worse of two lower (upper) limits in the
+ * NaN / INFINITY convention: INFINITY (none stable) wins, NaN (no limit)
+ * loses; a lower limit's worst is the larger, an upper one's the smaller. */
+float tow_box_worst_lo(float a, float b);
+float tow_box_worst_hi(float a, float b);
+
+#endif

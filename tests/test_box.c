@@ -1,0 +1,205 @@
+/* test_box.c - the limits over the tolerance box (firmware/tow_box.h)
+ * against the exact double path's dense sampling of the box: for random
+ * bodies, boxes, margins and airspeeds, every point of the 3^5 grid (each
+ * of C_D, C_Zw, C_ma, C_mq, B at -f, 0, +f) and random interior points is
+ * a body of its own, its limits computed by ref_long_limits (dense scan,
+ * bisection); the float advisor's limit over the box must never be below
+ * their worst (beyond the float core's own accuracy for one body, 1e-3),
+ * and how far above it is reported. Also: tolerance 0 gives the nominal
+ * advisory bit for bit; the box's flag 21 and s_min_nominal_m.
+ * TOW_BOX_CASES, TOW_BOX_SEED: more cases offline. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "example_config.h"
+#include "ref_advise.h"
+#include "tow_advisor.h"
+
+static tow_adv_t adv;
+
+static double urand(unsigned *s, double lo, double hi)
+{
+    *s = *s * 1664525u + 1013904223u;
+    return lo + (hi - lo) * ((*s >> 8) & 0xFFFFFF) / 16777216.0;
+}
+
+static void advise(const tow_config_t *c, float tas, float cable, tow_advisory_t *o)
+{
+    memset(o, 0, sizeof *o); /* padding too: records are compared as bytes */
+    assert_int_equal(tow_adv_init(&adv, c, NULL), TOW_OK);
+    tow_adv_set_input(&adv, TOW_IN_TAS, tas, 1000u);
+    tow_adv_set_input(&adv, TOW_IN_CABLE, cable, 1000u);
+    assert_int_equal(tow_adv_update(&adv, 1000u, o), TOW_OK);
+}
+
+/* a limit in metres as a number to compare: NaN (none) is 0 */
+static double as_len(double v)
+{
+    return (v == v) ? v : 0.0;
+}
+
+static int cmp_d(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static void report(const char *what, double *r, int n)
+{
+    if (n == 0) return;
+    qsort(r, (size_t)n, sizeof r[0], cmp_d);
+    printf("  %-22s %4d cases: box / dense worst  min %.4f  median %.4f  90%% %.4f  max %.4f\n", what, n, r[0],
+           r[n / 2], r[(9 * n) / 10], r[n - 1]);
+}
+
+static void test_box_vs_dense(void **state)
+{
+    (void)state;
+    const char *ec = getenv("TOW_BOX_CASES"), *es = getenv("TOW_BOX_SEED");
+    const int ncases = ec ? atoi(ec) : 30;
+    unsigned seed = es ? (unsigned)atoi(es) : 4242u;
+    const unsigned seed0 = seed;
+    static double r51[100000], rex[100000];
+    static double rmin[100000];
+    int n51 = 0, nex = 0, nmin = 0, done = 0, worse = 0, ex_below = 0;
+    double ex_gap = 0.0;
+    for (int cs = 0; cs < ncases; ++cs) {
+        tow_config_t c;
+        tow_advisory_t o;
+        example_config(&c);
+        c.cd = (float)urand(&seed, 0.12, 0.8);
+        c.czw = (float)urand(&seed, 1.5, 6.0);
+        c.cma = (float)urand(&seed, -1.5, -0.15);
+        c.cmq = (float)urand(&seed, -1.5, -0.2);
+        c.pitch_inertia_kgm2 = (float)urand(&seed, 0.8, 4.0);
+        c.margin = (cs % 2) ? 0.1f : 0.0f;
+        float *tol[5] = {&c.tol_cd, &c.tol_czw, &c.tol_cma, &c.tol_cmq, &c.tol_inertia};
+        for (int k = 0; k < 5; ++k) *tol[k] = (urand(&seed, 0, 1) < 0.2) ? 0.0f : (float)urand(&seed, 0.02, 0.3);
+        const float tas = (float)urand(&seed, 30, 100);
+        advise(&c, tas, 150.0f, &o);
+        if (o.command == TOW_CMD_INVALID) continue; /* phi beyond the table at some shape */
+        /* the dense sample: the grid, then random points inside */
+        double w51 = 0.0, wex = 0.0, wmin = 0.0, arg[5] = {0, 0, 0, 0, 0};
+        const double base[5] = {c.cd, c.czw, c.cma, c.cmq, c.pitch_inertia_kgm2};
+        for (int p = 0; p < 243 + 32; ++p) {
+            tow_config_t x = c;
+            double f[5];
+            for (int k = 0, g = p; k < 5; ++k, g /= 3) {
+                const double u = (p < 243) ? (double)(g % 3 - 1) : urand(&seed, -1, 1);
+                f[k] = base[k] * (1.0 + u * (double)*tol[k]);
+            }
+            x.cd = (float)f[0], x.czw = (float)f[1], x.cma = (float)f[2], x.cmq = (float)f[3];
+            x.pitch_inertia_kgm2 = (float)f[4];
+            ref_chain_t ch;
+            double s51, sex;
+            assert_int_equal(ref_chain(&x, 150.0, tas, 1.225, &ch), 0);
+            ref_long_limits(ch.phi_rad, &ch.body, c.margin, 600, &s51, &sex);
+            w51 = fmax(w51, as_len(s51 * ch.c_m));
+            wmin = fmax(wmin, fmax(as_len(s51 * ch.c_m), as_len(sex * ch.c_m)));
+            if (as_len(sex * ch.c_m) > wex) {
+                wex = as_len(sex * ch.c_m);
+                for (int k = 0; k < 5; ++k) arg[k] = (f[k] / base[k] - 1.0) / ((*tol[k] > 0) ? (double)*tol[k] : 1.0);
+            }
+        }
+        const double b51 = as_len(o.s_min51_m), bex = as_len(o.s_min_exact_m);
+        const double bmin = fmax(b51, bex);
+        /* (51) over the box is exact by construction, and s_min (the larger
+         * of the two) must hold; the sextic's own limit over the box is
+         * taken at two corner bodies, which is not always its worst: counted */
+        if (b51 < w51 * (1.0 - 1e-3) || bmin < wmin * (1.0 - 1e-3)) {
+            ++worse;
+            print_error("case %d: box (51) %.6g, s_min %.6g below the dense worst %.6g, %.6g\n", cs, b51, bmin, w51,
+                        wmin);
+        }
+        if (bex < wex * (1.0 - 1e-3)) {
+            ++ex_below;
+            ex_gap = fmax(ex_gap, 1.0 - bex / wex);
+            printf("  case %d: the box's exact limit %.5g below the dense worst %.5g (at cd %+.2f czw %+.2f cma %+.2f "
+                   "cmq %+.2f B %+.2f of their tolerances); (51) %.5g sets s_min above both\n",
+                   cs, bex, wex, arg[0], arg[1], arg[2], arg[3], arg[4], b51);
+        }
+        if (wmin > 0) rmin[nmin++] = bmin / wmin;
+        if (isfinite(b51) && isfinite(w51) && w51 > 0) r51[n51++] = b51 / w51;
+        if (isfinite(bex) && isfinite(wex) && wex > 0) rex[nex++] = bex / wex;
+        /* the box's flag and the nominal column */
+        tow_config_t nom = c;
+        tow_advisory_t on;
+        nom.tol_cd = nom.tol_czw = nom.tol_cma = nom.tol_cmq = nom.tol_inertia = 0.0f;
+        advise(&nom, tas, 150.0f, &on);
+        assert_true(o.s_min_nominal_m == on.s_min_m || (isnan(o.s_min_nominal_m) && isnan(on.s_min_m)));
+        assert_true(((o.flags & TOW_F_MIN_BY_TOLERANCE) != 0u) == (o.s_min_m > on.s_min_m));
+        assert_true(as_len(o.s_min_m) >= as_len(on.s_min_m));
+        assert_true(!(o.s_max_m > on.s_max_m));
+        ++done;
+    }
+    printf("  tolerance box against dense sampling (3^5 grid + 32 interior points each), seed %u:\n", seed0);
+    report("(51) lower limit", r51, n51);
+    report("exact lower limit", rex, nex);
+    report("s_min (max of the two)", rmin, nmin);
+    printf("  %d of %d cases evaluated; (51) or s_min below the dense worst: %d; the exact limit alone below it: %d "
+           "(by up to %.1f %%)\n", done, ncases, worse, ex_below, 100.0 * ex_gap);
+    assert_int_equal(worse, 0);
+    assert_true(done >= ncases / 2);
+}
+
+/* tolerance 0 is today's advisory bit for bit: the record of a config
+ * without [tolerance] and of one with explicit zeros are the same bits */
+static void test_zero_tolerance(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    const float speeds[] = {30, 40, 60, 90};
+    for (size_t i = 0; i < 4; ++i) {
+        tow_advisory_t a, b;
+        advise(&c, speeds[i], 150.0f, &a);
+        assert_false(adv.box_on);
+        tow_config_t z = c;
+        z.tol_cd = z.tol_czw = z.tol_cma = z.tol_cmq = z.tol_inertia = 0.0f;
+        advise(&z, speeds[i], 150.0f, &b);
+        assert_memory_equal(&a, &b, sizeof a);
+        assert_false(a.flags & TOW_F_MIN_BY_TOLERANCE);
+        assert_true(a.s_min_nominal_m == a.s_min_m);
+    }
+}
+
+/* a box makes HOLD stricter, never looser: along a sweep of lengths the
+ * box never says HOLD where the nominal body does not, and its V_min is
+ * never below the nominal one */
+static void test_box_stricter(void **state)
+{
+    (void)state;
+    tow_config_t c, t;
+    example_config(&c);
+    t = c;
+    t.tol_cd = t.tol_czw = t.tol_cma = t.tol_cmq = t.tol_inertia = 0.15f;
+    int holds_nom = 0, holds_box = 0;
+    for (float s = 20.0f; s <= 400.0f; s += 5.0f) {
+        tow_advisory_t a, b;
+        advise(&c, 50.0f, s, &a);
+        advise(&t, 50.0f, s, &b);
+        holds_nom += a.command == TOW_CMD_HOLD;
+        holds_box += b.command == TOW_CMD_HOLD;
+        assert_false(b.command == TOW_CMD_HOLD && a.command != TOW_CMD_HOLD);
+        if (isfinite(b.v_min_mps) && isfinite(a.v_min_mps)) assert_true(b.v_min_mps >= a.v_min_mps);
+        if (isfinite(a.v_min_mps) == 0) assert_false(isfinite(b.v_min_mps));
+    }
+    assert_true(holds_box > 0 && holds_box < holds_nom);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_box_vs_dense),
+        cmocka_unit_test(test_zero_tolerance),
+        cmocka_unit_test(test_box_stricter),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
