@@ -33,7 +33,7 @@ for p in "$R/bin/candump" "$R/bin/canplayer" "$R/bin/cansend" "$R/bin/cangen" "$
 done | sort -u | while read -r lib; do
     mkdir -p "$R$(dirname "$lib")"; cp -L "$lib" "$R$lib"
 done
-cp "$V/main.log" "$V/test.ini" "$R/data/"
+cp "$V/main.log" "$V/parted.log" "$V/test.ini" "$R/data/"
 cp tests/vm/scenario.sh "$R/scenario.sh"
 cat > "$R/init" <<'INIT'
 #!/bin/sh

@@ -13,7 +13,10 @@ offline path: same core) and checks, printing what it measured:
  5. link down/up: sets resume within 1 s of the link coming back;
  6. a flood of unrelated frames: the rate holds;
  7. malformed frames: counted by reason, flagged in the advisory;
- 8. interop, the daemon alive at the end, exit status 0 on SIGTERM.
+ 8. a parted cable: HOLD before, then INVALID with flag 17 from within
+    tension_low_ms plus one period of the first low tension frame, never
+    before, to the end of the step;
+ 9. interop, the daemon alive at the end, exit status 0 on SIGTERM.
 """
 import argparse
 import math
@@ -63,10 +66,10 @@ def main():
     res = open(os.path.join(a.out, "results.txt")).read()
     marks = {}
     for t, i, d, _ in ev:
-        if 0x7E0 <= i <= 0x7E7:
+        if 0x7E0 <= i <= 0x7E9:
             marks.setdefault(i, t)
     print("recorded %d frames; markers %s" % (len(ev), " ".join("%X" % k for k in sorted(marks))))
-    need = [0x7E5, 0x7E6, 0x7E0, 0x7E1, 0x7E2, 0x7E3, 0x7E4, 0x7E7]
+    need = [0x7E5, 0x7E6, 0x7E0, 0x7E1, 0x7E2, 0x7E3, 0x7E4, 0x7E7, 0x7E8, 0x7E9]
     check(all(k in marks for k in need), "every phase marker recorded")
     if fails:
         return 1
@@ -168,10 +171,24 @@ def main():
     t4, t7 = marks[0x7E4], marks[0x7E7]
     flagged = [s for s in sets if t4 < s[0][0] < t7 and (struct.unpack(">I", s[3][2][4:8])[0] >> 8) & 0x10]
     check(len(flagged) > 0, "the NaN airspeed flagged IMPLAUSIBLE in %d sets" % len(flagged))
-    # 8. interop and the end
+    # 8. the cable parts: the first tension frame below half the body's
+    # weight (20 kg) starts the run; flag 17 and INVALID from 1 s after it
+    t8, t9 = marks[0x7E8], marks[0x7E9]
+    low = [t for t, i, d, _ in ev if i == 0x709 and t8 < t < t9 and f32(d) < 0.5 * 20 * 9.80665]
+    step = [(s[0][0], struct.unpack(">I", s[3][2][4:8])[0]) for s in sets if t8 < s[0][0] < t9]
+    f17 = [t for t, st in step if (st >> 8) & (1 << 17)]
+    tl17 = low[0] if low else float("inf")
+    d17 = (f17[0] - tl17) if f17 else float("inf")
+    holds = [t for t, st in step if (st & 0xFF) == 2 and t < tl17]
+    after = [st for t, st in step if t >= (f17[0] if f17 else float("inf"))]
+    check(len(holds) > 0 and 1.0 - 0.02 <= d17 <= 1.0 + 1.0 / RATE + 0.05 and
+          all((st & 0xFF) == 0 and (st >> 8) & (1 << 17) for st in after),
+          "parted cable: HOLD in %d sets before, INVALID with flag 17 %.3f s after the first low tension frame "
+          "(tension_low_ms 1 s), and in all %d sets after" % (len(holds), d17, len(after)))
+    # 9. interop and the end
     check("INTEROP OK" in res, "cansend -> candump with id 13C: " + ("same frame" if "INTEROP OK" in res else res))
     check("DAEMON ALIVE" in res and "DAEMON EXIT 0" in res, "daemon running at the end, exit status 0 on SIGTERM")
-    print("%d passed, %d failed" % (11 - len(fails), len(fails)))
+    print("%d passed, %d failed" % (12 - len(fails), len(fails)))
     return 1 if fails else 0
 
 

@@ -11,6 +11,7 @@ V=$B/vm
 mkdir -p "$V"
 rm -rf "$V/out" && mkdir -p "$V/out"
 "$B/bin/towsim" tests/vm/main.scn --config examples/sortie.ini --candump "$V/main.log" || exit 1
+"$B/bin/towsim" tests/vm/parted.scn --config examples/sortie.ini --candump "$V/parted.log" || exit 1
 cp examples/sortie.ini "$V/test.ini"
 
 if ip link add dev towvcan0 type vcan 2>/dev/null; then

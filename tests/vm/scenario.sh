@@ -64,6 +64,12 @@ cansend "$IF" 13C#0A02052142200000
 sleep 0.6
 mark 7E7
 
+# the cable parts (tension 2 % of the body's weight at 3 s of this log)
+mark 7E8
+canplayer -I "$DATA/parted.log" "$IF=can0"
+sleep 0.3
+mark 7E9
+
 if kill -0 $dpid 2>/dev/null; then res "DAEMON ALIVE"; else res "DAEMON DEAD"; fi
 kill -USR1 $dpid; sleep 0.2
 kill -TERM $dpid
