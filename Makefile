@@ -22,10 +22,10 @@ INC     := -Ifirmware -Ihost_sim -Ihal -Ihal/linux -Ihal/fake -Itests
 FW_SRC   := $(sort $(wildcard firmware/*.c))
 # the Linux programs' shared code: log formats, the INI loader, the CLI
 HOST_SRC := host_sim/tow_lines.c host_sim/tow_candump.c host_sim/tow_csvlog.c host_sim/tow_logrd.c \
-            host_sim/tow_advcsv.c host_sim/tow_ini.c host_sim/tow_cli.c
+            host_sim/tow_advcsv.c host_sim/tow_ini.c host_sim/tow_cli.c host_sim/tow_display.c
 # the double-precision reference path (the independent oracle of the core)
 REF_SRC  := host_sim/ref_exact.c host_sim/ref_advise.c
-PROGRAMS := towgen towreplay towsim towadvd towdbc
+PROGRAMS := towgen towreplay towsim towadvd towdbc towview
 # the unit tests (cmocka), handed to tests/run_all.sh
 TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt \
               test_candump test_box
@@ -42,7 +42,7 @@ ASSERT_OBJ := $(BUILD)/host_sim/tow_assert.o
 LIBS     := $(HOST_LIB) $(FW_LIB) -lm
 
 .PHONY: all help run test check tables dbc bench bench-replay fuzz lint asan coverage clean \
-        deps example-log firmware target-check size stack
+        deps example-log firmware target-check size stack screenshots
 .DEFAULT_GOAL := all
 
 all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) ## build the core, every program and every unit test
@@ -73,6 +73,10 @@ $(BUILD)/bin/towreplay: $(call obj,host_sim/towreplay.c host_sim/tow_feed.c) $(A
 $(BUILD)/bin/towadvd: $(call obj,hal/linux/towadvd.c hal/linux/hal_socketcan.c hal/tow_loop.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
+
+$(BUILD)/bin/towview: $(call obj,hal/linux/towview.c hal/linux/hal_socketcan.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lmicrohttpd -lpthread -o $@
 
 $(BUILD)/bin/towsim: $(call obj,host_sim/towsim.c) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
@@ -124,7 +128,10 @@ test: ## everything: packages, build, unit tests, host checks, target, vcan VM, 
 	sh tests/run_all.sh $(BUILD)
 
 check: all ## the fast loop: build, unit tests and host checks (no installs, no VMs, no fuzzing)
-	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 sh tests/run_all.sh $(BUILD)
+	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 SKIP_DISPLAY=1 sh tests/run_all.sh $(BUILD)
+
+screenshots: all ## refresh docs/towview-*.png (the display in chromium, 1024x600 and 1920x1080, light and dark)
+	/usr/bin/python3 tests/t_towview.py $(BUILD) docs
 
 bench: $(BUILD)/bench/bench_update ## instructions per advisory update (callgrind), table vs exact path
 	sh tests/bench.sh $(BUILD)
@@ -206,7 +213,7 @@ lint: ## clang-tidy and cppcheck on firmware/, hal/ and the INI loader
 
 asan: ## the host suite under AddressSanitizer + UndefinedBehaviorSanitizer
 	$(MAKE) BUILD=build-asan EXTRA_CFLAGS="$(SAN)" all
-	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 SKIP_PURITY=1 sh tests/run_all.sh build-asan
+	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 SKIP_PURITY=1 SKIP_DISPLAY=1 sh tests/run_all.sh build-asan
 
 coverage: ## gcov line and branch coverage of firmware/ from the unit tests
 	rm -rf build-cov

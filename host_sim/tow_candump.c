@@ -174,13 +174,12 @@ static bool cd_probe(const char *head, size_t n)
 static bool cd_next(tow_logrd_t *r, tow_rec_t *rec)
 {
     size_t len;
-    tow_can_frame_t f;
     const char *line = tow_logrd_line(r, rec, &len);
     if (line != NULL && rec->kind != TOW_REC_BAD && len > 0) {
-        switch (tow_candump_parse(line, &rec->t_us, &f, r->why, sizeof r->why)) {
+        switch (tow_candump_parse(line, &rec->t_us, &rec->frame, r->why, sizeof r->why)) {
         case TOW_CD_FRAME:
             rec->kind = TOW_REC_FRAME;
-            (void)tow_rx_decode(&f, &rec->u.dec); /* no state: the reader thread can do it */
+            (void)tow_rx_decode(&rec->frame, &rec->u.dec); /* no state: the reader thread can do it */
             break;
         case TOW_CD_OTHER: rec->kind = TOW_REC_OTHER; break;
         default: rec->kind = TOW_REC_BAD; break;

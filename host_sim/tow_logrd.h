@@ -38,6 +38,7 @@ typedef struct {
     long long pos;    /* where the record starts: line number (1 = first) or byte offset */
     uint64_t t_us;    /* FRAME, OTHER, ROW: time stamp, microseconds of the log's clock */
     double t_s;       /* ROW: the row's t_s as written (t_us is it rounded) */
+    tow_can_frame_t frame; /* FRAME: the frame itself (a display shows any frame of ours) */
     union {
         tow_rx_dec_t dec;
         float in[TOW_IN_COUNT];

@@ -1,0 +1,238 @@
+#!/usr/bin/python3
+"""t_towview.py BUILD [SHOTS_DIR] - towview in a real browser (Debian's
+chromium + chromium-driver through python3-selenium, headless):
+ 1. the page fed by the example sortie (towview advising: the log holds no
+    advisory frames) shows, value for value, the set it last received, which
+    is /api/state's (same message code) and towreplay's for that log time;
+ 2. every command change reaches the DOM within 250 ms of its set's frame
+    (the frame's time in the event, the render time in the page);
+ 3. after the bus goes quiet the page is NO DATA within stale_ms + 250 ms;
+ 4. an alarm (data-flag) for each flag a scripted log (a parted cable)
+    sets, and only those;
+ 5. screenshots at 1024x600 and 1920x1080, light and dark (into SHOTS_DIR).
+Prints what it measured; exit 1 on any failure."""
+import csv
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.request
+
+from selenium import webdriver
+from selenium.webdriver.chrome.options import Options
+from selenium.webdriver.chrome.service import Service
+
+B = sys.argv[1] if len(sys.argv) > 1 else "build"
+SHOTS = sys.argv[2] if len(sys.argv) > 2 else None
+fails = []
+M_TO_FT = 3.28084
+
+
+def check(ok, what):
+    print(("  ok    " if ok else "  FAIL  ") + what)
+    if not ok:
+        fails.append(what)
+
+
+def free_port():
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    p = s.getsockname()[1]
+    s.close()
+    return p
+
+
+def towview(log, speed, extra=()):
+    port = free_port()
+    p = subprocess.Popen([B + "/bin/towview", "--http", "127.0.0.1:%d" % port, "--log", log, "--speed", str(speed),
+                          "--config", "examples/sortie.ini", "--share", "web"] + list(extra),
+                         stderr=subprocess.PIPE, stdout=subprocess.DEVNULL)
+    url = "http://127.0.0.1:%d" % port
+    for _ in range(50):
+        try:
+            urllib.request.urlopen(url + "/api/config", timeout=1).read()
+            return p, url
+        except OSError:
+            time.sleep(0.1)
+    raise SystemExit("towview did not start: " + p.stderr.read().decode())
+
+
+def browser(w, h):
+    o = Options()
+    for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+              "--window-size=%d,%d" % (w, h), "--hide-scrollbars", "--force-device-scale-factor=1"):
+        o.add_argument(a)
+    o.binary_location = "/usr/bin/chromium"
+    return webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=o)
+
+
+def fmt(key, v, units="si"):
+    """the page's text for an api value (towview.js FIELDS)"""
+    dec = {"s_min_m": 1, "s_max_m": 1, "cable_m": 1, "radio_height_m": 0, "tas_mps": 1, "v_min_mps": 1,
+           "margin": 3, "tension_n": 0, "p_b_s": 1, "p_a_s": 1}[key]
+    if v is None:
+        return "-"
+    return "%.*f" % (dec, v)
+
+
+def dom(d):
+    return d.execute_script(
+        "const o = {}; document.querySelectorAll('[data-field]').forEach(e => { o[e.dataset.field] = e.textContent; });"
+        "return {fields: o, last: window.__tv.last, state: document.body.dataset.state,"
+        " command: document.body.dataset.command,"
+        " flags: [...document.querySelectorAll('[data-flag]')].map(e => e.dataset.flag).sort()};")
+
+
+def main():
+    t = tempfile.mkdtemp()
+    # the offline truth: towreplay on the same log and config
+    subprocess.run([B + "/bin/towreplay", "--config", "examples/sortie.ini", "-o", t + "/rep.csv",
+                    "examples/sortie.log"], check=True, stderr=subprocess.DEVNULL)
+    rep = {round(float(r["t_s"]), 3): r for r in csv.DictReader(open(t + "/rep.csv"))}
+
+    # 1 + 2: the sortie at 10x
+    p, url = towview("examples/sortie.log", 10)
+    d = browser(1280, 800)
+    try:
+        d.get(url + "/")
+        for _ in range(100):
+            if dom(d)["state"] == "live":
+                break
+            time.sleep(0.1)
+        n_cmp = bad = 0
+        for k in range(40):
+            s = dom(d)
+            e = s["last"]
+            if e is None:
+                continue
+            got = s["fields"]
+            want = {key: fmt(key, e[key]) for key in got if key != "command"}
+            want["command"] = e["command"]
+            diff = {key: (got[key], want[key]) for key in want if got[key] != want[key]}
+            r = rep.get(round(e["t_log_s"], 3))
+            cell = lambda v: "" if v is None else "%.7g" % v
+            off = [] if r is None else [(x, cell(e[x]), r[x]) for x in ("s_min_m", "s_max_m", "margin", "v_min_mps",
+                                                                        "p_b_s", "p_a_s") if cell(e[x]) != r[x]]
+            if r is not None and (e["command"] != r["command"] or e["flags_hex"] != r["flags"]):
+                off.append(("command/flags", e["command"] + e["flags_hex"], r["command"] + r["flags"]))
+            st = json.loads(urllib.request.urlopen(url + "/api/state", timeout=2).read())
+            later = (st["message_code"] - e["message_code"]) % 256 < 128
+            if diff or off or r is None or not later or s["command"] != e["command"]:
+                bad += 1
+                if bad < 4:
+                    print("    at log %.1f s: DOM vs event %s; event vs towreplay %s; state code %s, event %s" %
+                          (e["t_log_s"], diff, off if r else "no row", st["message_code"], e["message_code"]))
+            n_cmp += 1
+            if st["message_code"] == e["message_code"]:
+                same = all(st[x] == e[x] for x in ("command", "flags_hex", "s_min_m", "s_max_m", "margin"))
+                if not same:
+                    bad += 1
+            time.sleep(0.25)
+        check(n_cmp >= 30 and bad == 0,
+              "the page shows, value for value, its last set, /api/state's and towreplay's at that log time: %d "
+              "comparisons, %d differ" % (n_cmp, bad))
+    finally:
+        d.quit()
+        p.send_signal(signal.SIGTERM)
+        p.wait()
+
+    # 5. screenshots of the live page, the sortie 400 s in (the trend full: 20x)
+    if SHOTS:
+        p, url = towview("examples/sortie.log", 20)
+        d = browser(1024, 600)
+        try:
+            d.get(url + "/")
+            time.sleep(22)
+            for (w, h) in ((1024, 600), (1920, 1080)):
+                for theme in ("light", "dark"):
+                    d.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
+                                      {"width": w, "height": h, "deviceScaleFactor": 1, "mobile": False})
+                    d.execute_script("document.getElementById('theme').click()"
+                                     if d.execute_script("return document.body.dataset.theme") != theme else "")
+                    time.sleep(1.2)
+                    d.save_screenshot(os.path.join(SHOTS, "towview-%dx%d-%s.png" % (w, h, theme)))
+            print("  screenshots in %s" % SHOTS)
+        finally:
+            d.quit()
+            p.send_signal(signal.SIGTERM)
+            p.wait()
+
+    # 2: command changes: the cable swings across s_min (70 m at 40 m/s) every 2 s
+    open(t + "/swing.scn", "w").write(
+        "duration_s 40\nframe_rate_hz 10\ntas_mps 0 40 40 40\naltitude_m 0 600\nterrain_m 0 100\ncable_m 0 60 " +
+        " ".join("%d %d" % (k, 60 if k % 4 == 0 else 95) for k in range(2, 41, 2)) + "\n")
+    subprocess.run([B + "/bin/towsim", t + "/swing.scn", "--config", "examples/sortie.ini", "--candump",
+                    t + "/swing.log"], check=True)
+    p, url = towview(t + "/swing.log", 2)
+    d = browser(1024, 600)
+    try:
+        d.get(url + "/")
+        time.sleep(19)
+        ch = d.execute_script("return window.__tv.changes")
+        lat = sorted(c["latency_ms"] for c in ch)
+        lall = sorted(d.execute_script("return window.__tv.latencies"))
+        check(len(lat) >= 3 and lat[-1] < 250,
+              "command changes reach the DOM within 250 ms of their frame: %d changes, %s ms (min / median / max); "
+              "all %d sets: median %d ms, 99th %d ms" % (len(lat), "/".join("%d" % x for x in
+                                                          (lat[0], lat[len(lat) // 2], lat[-1])) if lat else "-",
+                                                         len(lall), lall[len(lall) // 2], lall[int(0.99 * len(lall))]))
+    finally:
+        d.quit()
+        p.send_signal(signal.SIGTERM)
+        p.wait()
+
+    # 3: the bus goes quiet (a short log ends): NO DATA within stale_ms + 250 ms
+    lines = open("examples/sortie.log").readlines()[:1400]  # 40 s of the sortie
+    open(t + "/short.log", "w").writelines(lines)
+    p, url = towview(t + "/short.log", 4)
+    d = browser(1024, 600)
+    try:
+        d.get(url + "/")
+        for _ in range(200):
+            s = d.execute_script("return [document.body.dataset.state, window.__tv.staleAt, window.__tv.lastRx]")
+            if s[1]:
+                break
+            time.sleep(0.05)
+        stale_ms = json.loads(urllib.request.urlopen(url + "/api/config").read())["stale_ms"]
+        late = s[1] - s[2] if s[1] else float("inf")
+        text = d.execute_script("return document.getElementById('nodata').textContent")
+        check(s[0] == "stale" and stale_ms <= late <= stale_ms + 250 and "NO DATA" in text,
+              "bus quiet: the page says '%s' %d ms after the last set (stale_ms %d)" % (text.strip(), late, stale_ms))
+    finally:
+        d.quit()
+        p.send_signal(signal.SIGTERM)
+        p.wait()
+
+    # 4: alarms for the flags a scripted log sets: a parted cable
+    subprocess.run([B + "/bin/towsim", "examples/parted.scn", "--config", "examples/sortie.ini", "--candump",
+                    t + "/parted.log"], check=True)
+    p, url = towview(t + "/parted.log", 4)
+    d = browser(1024, 600)
+    seen_dom, seen_ev, bad = set(), set(), 0
+    try:
+        d.get(url + "/")
+        for _ in range(140):
+            s = dom(d)
+            if s["last"]:
+                want = sorted(s["last"]["flags"])
+                if s["flags"] != want:
+                    bad += 1
+                seen_dom |= set(s["flags"])
+                seen_ev |= set(want)
+            time.sleep(0.2)
+    finally:
+        d.quit()
+        p.send_signal(signal.SIGTERM)
+        p.wait()
+    check(bad <= 1 and "tension_low" in seen_dom and seen_dom == seen_ev,
+          "alarms: the page shows an alarm for each flag of the parted-cable log (%s), and only those (%d samples "
+          "off, a set arriving between the two reads)" % (", ".join(sorted(seen_dom)), bad))
+    print("%d passed, %d failed" % (4 - len(fails), len(fails)))
+    return 1 if fails else 0
+
+
+sys.exit(main())
