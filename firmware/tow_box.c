@@ -41,7 +41,6 @@ tow_status_t tow_box_make(const tow_config_t *cfg, float cable_m, float tas_mps,
                           tow_box_t *box)
 {
     tow_status_t st = TOW_OK;
-    int32_t k;
     if (cfg == NULL || box == NULL) {
         st = TOW_ERR_ARG;
     } else {
@@ -49,7 +48,7 @@ tow_status_t tow_box_make(const tow_config_t *cfg, float cable_m, float tas_mps,
         box->n = (cfg->tol_cd > 0.0f) ? 2 : 1;
         box->cd[0] = cfg->cd * ((box->n == 2) ? 1.0f - cfg->tol_cd : 1.0f);
         box->cd[1] = cfg->cd * (1.0f + cfg->tol_cd);
-        for (k = 0; k < box->n && st == TOW_OK; ++k) {
+        for (int32_t k = 0; k < box->n && st == TOW_OK; ++k) {
             box->cfg.cd = box->cd[k];
             st = tow_chain_eval(&box->cfg, cable_m, tas_mps, rho_kgm3, &box->ch[k]);
             if (st == TOW_OK) {
@@ -65,12 +64,11 @@ tow_status_t tow_box_make(const tow_config_t *cfg, float cable_m, float tas_mps,
 tow_status_t tow_box_long_limits(tow_box_t *box, int32_t k, float margin, tow_long_limits_t *out)
 {
     tow_status_t st = TOW_OK;
-    int32_t i;
     if (out != NULL) out->sigma51 = out->sigma_exact = NAN;
     if (box == NULL || out == NULL || k < 0 || k >= box->n) {
         st = TOW_ERR_ARG;
     } else {
-        for (i = 0; i < 2 && st == TOW_OK; ++i) {
+        for (int32_t i = 0; i < 2 && st == TOW_OK; ++i) {
             st = tow_long_limits(box->ch[k].phi_rad, &box->worst[k][i], margin, &box->L);
             if (st == TOW_OK) {
                 out->sigma51 = (i == 0) ? box->L.sigma51 : tow_box_worst_lo(out->sigma51, box->L.sigma51);
@@ -95,13 +93,12 @@ static void corner(const tow_box_t *box, int32_t k, int32_t c, tow_body_nd_t *b)
 tow_status_t tow_box_lateral_band(const tow_box_t *box, int32_t k, float *beta_lo, float *beta_hi)
 {
     tow_status_t st = TOW_OK;
-    int32_t c;
     if (beta_lo != NULL) *beta_lo = NAN;
     if (beta_hi != NULL) *beta_hi = NAN;
     if (box == NULL || beta_lo == NULL || beta_hi == NULL || k < 0 || k >= box->n) {
         st = TOW_ERR_ARG;
     } else {
-        for (c = 0; c < 8 && st == TOW_OK; ++c) {
+        for (int32_t c = 0; c < 8 && st == TOW_OK; ++c) {
             tow_body_nd_t b;
             float lo, hi;
             corner(box, k, c, &b);

@@ -335,11 +335,12 @@ static enum MHD_Result events(struct MHD_Connection *c)
     return ok;
 }
 
+/* the signature is libmicrohttpd's MHD_AccessHandlerCallback */
 static enum MHD_Result handler(void *cls, struct MHD_Connection *c, const char *url, const char *method,
-                               const char *version, const char *upload, size_t *upload_size, void **con_cls)
+                               const char *version, const char *upload,
+                               size_t *upload_size, // NOLINT(readability-non-const-parameter)
+                               void **con_cls)
 {
-    static char body[MAX_CONN][8192 + 900 * 64];
-    static int slot; /* history bodies: a rotating pool under mu */
     (void)cls, (void)version, (void)upload, (void)upload_size, (void)con_cls;
     if (strcmp(method, "GET") != 0 && strcmp(method, "HEAD") != 0) {
         return text(c, MHD_HTTP_METHOD_NOT_ALLOWED, "GET and HEAD only\n");
@@ -363,16 +364,15 @@ static enum MHD_Result handler(void *cls, struct MHD_Connection *c, const char *
                 return text(c, MHD_HTTP_BAD_REQUEST, "seconds must be a number in (0, 900]\n");
             }
         }
+        /* on this connection's own thread's stack (a thread per connection),
+         * rendered under the lock and copied out by MHD */
+        char b[8192 + 9000 * 48];
         pthread_mutex_lock(&G.mu);
-        char *b = body[slot];
-        slot = (slot + 1) % MAX_CONN;
         const int n = (url[5] == 's') ? tow_display_json(&G.disp, &G.disp.last, now_us(), G.stale_ms, b, 8192)
-                                      : tow_display_history_json(&G.disp, now_us(), secs, b, sizeof body[0]);
-        char copy[8192 + 900 * 64];
-        if (n > 0) memcpy(copy, b, (size_t)n);
+                                      : tow_display_history_json(&G.disp, now_us(), secs, b, sizeof b);
         pthread_mutex_unlock(&G.mu);
         if (n < 0) return text(c, MHD_HTTP_INTERNAL_SERVER_ERROR, "too large\n");
-        return reply(c, MHD_HTTP_OK, "application/json", copy, (size_t)n, MHD_RESPMEM_MUST_COPY);
+        return reply(c, MHD_HTTP_OK, "application/json", b, (size_t)n, MHD_RESPMEM_MUST_COPY);
     }
     return text(c, MHD_HTTP_NOT_FOUND, "not found\n");
 }
