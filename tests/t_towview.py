@@ -12,6 +12,7 @@ chromium + chromium-driver through python3-selenium, headless):
  5. screenshots at 1024x600 and 1920x1080, light and dark (into SHOTS_DIR).
 Prints what it measured; exit 1 on any failure."""
 import csv
+import decimal
 import json
 import os
 import signal
@@ -71,12 +72,14 @@ def browser(w, h):
 
 
 def fmt(key, v, units="si"):
-    """the page's text for an api value (towview.js FIELDS)"""
+    """the page's text for an api value (towview.js FIELDS): JavaScript's
+    toFixed, which rounds the exact binary value half away from zero (Python's
+    %f rounds half to even: 39.25 is 39.3 on the page, 39.2 in %.1f)"""
     dec = {"s_min_m": 1, "s_max_m": 1, "cable_m": 1, "radio_height_m": 0, "tas_mps": 1, "v_min_mps": 1,
            "margin": 3, "tension_n": 0, "p_b_s": 1, "p_a_s": 1}[key]
     if v is None:
         return "-"
-    return "%.*f" % (dec, v)
+    return str(decimal.Decimal(v).quantize(decimal.Decimal(1).scaleb(-dec), rounding=decimal.ROUND_HALF_UP))
 
 
 def dom(d):

@@ -1,7 +1,8 @@
 #!/bin/sh
 # build_initramfs.sh BUILD - the test VM: Debian's stock kernel (fetched with
 # apt-get download, unpacked with dpkg-deb -x, never installed) and an
-# initramfs with busybox-static, the CAN modules, can-utils, towadvd and the
+# initramfs with busybox-static, the CAN modules, can-utils, towadvd, towview,
+# curl and the
 # shared libraries they need (from ldd), the scenario and its data.
 set -eu
 B=${1:-build}
@@ -26,19 +27,23 @@ for m in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko driver
     cp "$kmod/$m" "$R/mod/"
 done
 for p in candump canplayer cansend cangen; do cp "$(command -v $p)" "$R/bin/"; done
-cp "$B/bin/towadvd" "$R/bin/"
+cp "$B/bin/towadvd" "$B/bin/towview" "$(command -v curl)" "$R/bin/"
 # shared libraries of the dynamically linked programs, at their own paths
-for p in "$R/bin/candump" "$R/bin/canplayer" "$R/bin/cansend" "$R/bin/cangen" "$R/bin/towadvd"; do
+for p in "$R/bin/candump" "$R/bin/canplayer" "$R/bin/cansend" "$R/bin/cangen" "$R/bin/towadvd" "$R/bin/towview" \
+         "$R/bin/curl"; do
     ldd "$p" | awk '/=> \// { print $3 } /^\t\/lib/ { print $1 }'
 done | sort -u | while read -r lib; do
     mkdir -p "$R$(dirname "$lib")"; cp -L "$lib" "$R$lib"
 done
 cp "$V/main.log" "$V/parted.log" "$V/test.ini" "$R/data/"
+cp -r web "$R/data/web"
+cp /usr/share/javascript/chart.js/chart.min.js "$R/data/chart.min.js"
 cp tests/vm/scenario.sh "$R/scenario.sh"
 cat > "$R/init" <<'INIT'
 #!/bin/sh
 mount -t proc proc /proc; mount -t sysfs sys /sys; mount -t devtmpfs dev /dev
 for m in can can-raw can-dev vcan; do insmod /mod/$m.ko || echo "insmod $m failed"; done
+ip link set lo up
 ip link add dev vcan0 type vcan && ip link set vcan0 up
 echo "@@VM up: $(uname -r)"
 sh /scenario.sh vcan0 /out /bin /data

@@ -16,7 +16,12 @@ offline path: same core) and checks, printing what it measured:
  8. a parted cable: HOLD before, then INVALID with flag 17 from within
     tension_low_ms plus one period of the first low tension frame, never
     before, to the end of the step;
- 9. interop, the daemon alive at the end, exit status 0 on SIGTERM.
+ 9. the display (towview on the same bus): every event curl read from
+    /events and every /api/state equals, value for value, the set candump
+    recorded with its message code and the inputs heard before it; towview
+    killed (SIGKILL) and restarted mid-flight: towadvd's sets run on at the
+    rate, without a gap, and the new towview answers;
+10. interop, the daemon alive at the end, exit status 0 on SIGTERM.
 """
 import argparse
 import math
@@ -66,10 +71,10 @@ def main():
     res = open(os.path.join(a.out, "results.txt")).read()
     marks = {}
     for t, i, d, _ in ev:
-        if 0x7E0 <= i <= 0x7E9:
+        if 0x7E0 <= i <= 0x7EB:
             marks.setdefault(i, t)
     print("recorded %d frames; markers %s" % (len(ev), " ".join("%X" % k for k in sorted(marks))))
-    need = [0x7E5, 0x7E6, 0x7E0, 0x7E1, 0x7E2, 0x7E3, 0x7E4, 0x7E7, 0x7E8, 0x7E9]
+    need = [0x7E5, 0x7E6, 0x7E0, 0x7E1, 0x7E2, 0x7E3, 0x7E4, 0x7E7, 0x7E8, 0x7E9, 0x7EA, 0x7EB]
     check(all(k in marks for k in need), "every phase marker recorded")
     if fails:
         return 1
@@ -185,10 +190,55 @@ def main():
           all((st & 0xFF) == 0 and (st >> 8) & (1 << 17) for st in after),
           "parted cable: HOLD in %d sets before, INVALID with flag 17 %.3f s after the first low tension frame "
           "(tension_low_ms 1 s), and in all %d sets after" % (len(holds), d17, len(after)))
-    # 9. interop and the end
+    # 9. the display: its events and states against the recorded frames
+    import json
+    def objs(name):
+        path = os.path.join(a.out, name)
+        if not os.path.exists(path):
+            return []
+        out = []
+        for l in open(path):
+            l = l.strip()
+            if l.startswith("data: "):
+                l = l[6:]
+            if l.startswith("{"):
+                out.append(json.loads(l))
+        return out
+    evs, sts = objs("events.txt"), objs("state.txt") + objs("state_after.txt")
+    def matches(o):
+        ts = o["t_frame_ms"] / 1000.0
+        cands = [s for s in sets if s[0][2][3] == o["message_code"] and abs(s[6][0] - ts) < 1.5]
+        if not cands:
+            return False
+        s = min(cands, key=lambda s: abs(s[6][0] - ts))
+        status = struct.unpack(">I", s[3][2][4:8])[0]
+        cell = lambda v: "" if v is None else "%.7g" % v
+        got = [cell(o[k]) for k in ("s_min_m", "s_max_m", "margin", "v_min_mps", "p_b_s", "p_a_s")]
+        want = [fmt(f32(s[k][2])) for k in (0, 1, 2, 4, 5, 6)]
+        # the inputs towview shows are the latest frames heard before the set's last frame
+        before = {}
+        for t, i, d, _ in ev:
+            if t > s[6][0]:
+                break
+            if i in (0x13C, 0x708):
+                before[i] = f32(d)
+        ins = [cell(o["tas_mps"]), cell(o["cable_m"])] == ["%.7g" % before.get(0x13C, float("nan")),
+                                                          "%.7g" % before.get(0x708, float("nan"))]
+        return got == want and o["command"] == ["INVALID", "PAY_OUT", "HOLD", "REEL_IN", "NO_SAFE_RANGE"][status & 0xFF] \
+            and o["flags_hex"] == "0x%06x" % (status >> 8) and ins
+    bad = [o["message_code"] for o in evs + sts if not matches(o)]
+    check(len(evs) >= 30 and len(sts) >= 6 and not bad,
+          "towview on the bus: %d events (curl /events) and %d states (/api/state) equal the recorded sets value "
+          "for value%s" % (len(evs), len(sts), "" if not bad else "; differ: %s" % bad[:5]))
+    ta, tb = marks[0x7EA], marks[0x7EB]
+    during = [s for s in sets if ta <= s[0][0] <= tb]
+    check(abs(len(during) - (tb - ta) * RATE) <= 1.5 and objs("state_after.txt"),
+          "towview killed and restarted mid-flight: towadvd sent %d sets in those %.2f s (%.1f Hz), and the new "
+          "towview answered" % (len(during), tb - ta, len(during) / max(tb - ta, 1e-9)))
+    # 10. interop and the end
     check("INTEROP OK" in res, "cansend -> candump with id 13C: " + ("same frame" if "INTEROP OK" in res else res))
     check("DAEMON ALIVE" in res and "DAEMON EXIT 0" in res, "daemon running at the end, exit status 0 on SIGTERM")
-    print("%d passed, %d failed" % (12 - len(fails), len(fails)))
+    print("%d passed, %d failed" % (14 - len(fails), len(fails)))
     return 1 if fails else 0
 
 

@@ -26,6 +26,22 @@ sleep 0.3
 "$BIN/towadvd" --iface "$IF" --config "$DATA/test.ini" 2> "$OUT/towadvd.log" &
 dpid=$!
 sleep 0.5
+# the display on the same bus, read with curl; killed and restarted mid-flight
+view() { "$BIN/towview" --iface "$IF" --http 127.0.0.1:8080 --config "$DATA/test.ini" --share "$DATA/web" \
+    --chartjs "$DATA/chart.min.js" 2>> "$OUT/towview.log" & echo $! > "$OUT/towview.pid"; }
+view
+(
+    sleep 4
+    curl -s -N --max-time 5 http://127.0.0.1:8080/events > "$OUT/events.txt"
+    for i in 1 2 3 4 5 6; do curl -s http://127.0.0.1:8080/api/state >> "$OUT/state.txt"; echo >> "$OUT/state.txt"; sleep 0.5; done
+    mark 7EA
+    kill -9 "$(cat "$OUT/towview.pid")"
+    sleep 3
+    view
+    sleep 1
+    mark 7EB
+    curl -s http://127.0.0.1:8080/api/state > "$OUT/state_after.txt"; echo >> "$OUT/state_after.txt"
+) &
 mark 7E5                               # main replay starts
 canplayer -I "$DATA/main.log" "$IF=can0"
 mark 7E6                               # main replay done
@@ -70,6 +86,7 @@ canplayer -I "$DATA/parted.log" "$IF=can0"
 sleep 0.3
 mark 7E9
 
+kill "$(cat "$OUT/towview.pid")" 2>/dev/null
 if kill -0 $dpid 2>/dev/null; then res "DAEMON ALIVE"; else res "DAEMON DEAD"; fi
 kill -USR1 $dpid; sleep 0.2
 kill -TERM $dpid
