@@ -72,6 +72,15 @@ def browser(w, h):
 
 
 def fmt(key, v, units="si"):
+    if units == "aviation" and v is not None:
+        if key in ("s_min_m", "s_max_m", "cable_m", "radio_height_m"):
+            v, key = v * M_TO_FT, "radio_height_m"  # feet, whole
+        elif key in ("tas_mps", "v_min_mps"):
+            v = v * 1.943844                          # knots, one decimal
+    return fmt_si(key, v)
+
+
+def fmt_si(key, v):
     """the page's text for an api value (towview.js FIELDS): JavaScript's
     toFixed, which rounds the exact binary value half away from zero (Python's
     %f rounds half to even: 39.25 is 39.3 on the page, 39.2 in %.1f)"""
@@ -138,6 +147,25 @@ def main():
         check(n_cmp >= 30 and bad == 0,
               "the page shows, value for value, its last set, /api/state's and towreplay's at that log time: %d "
               "comparisons, %d differ" % (n_cmp, bad))
+        # the units switch: lengths in ft, speeds in kt, the same set
+        d.execute_script("document.getElementById('units').click()")
+        n_av = bad_av = 0
+        for k in range(8):
+            s = dom(d)
+            e = s["last"]
+            want = {key: fmt(key, e[key], "aviation") for key in s["fields"] if key != "command"}
+            off = {key: (s["fields"][key], want[key]) for key in want if s["fields"][key] != want[key]}
+            units = d.execute_script("return [...document.querySelectorAll('[data-field=cable_m],[data-field=tas_mps]')]"
+                                     ".map(e => e.dataset.unit)")
+            if off or units != ["ft", "ft", "kt"][:len(units)]:
+                bad_av += 1
+                if bad_av < 3:
+                    print("    aviation: %s, units %s" % (off, units))
+            n_av += 1
+            time.sleep(0.2)
+        check(n_av == 8 and bad_av == 0, "aviation units: lengths in ft, speeds in kt, %d samples, %d differ" %
+              (n_av, bad_av))
+        d.execute_script("document.getElementById('units').click()")
     finally:
         d.quit()
         p.send_signal(signal.SIGTERM)
@@ -234,7 +262,7 @@ def main():
     check(bad <= 1 and "tension_low" in seen_dom and seen_dom == seen_ev,
           "alarms: the page shows an alarm for each flag of the parted-cable log (%s), and only those (%d samples "
           "off, a set arriving between the two reads)" % (", ".join(sorted(seen_dom)), bad))
-    print("%d passed, %d failed" % (4 - len(fails), len(fails)))
+    print("%d passed, %d failed" % (5 - len(fails), len(fails)))
     return 1 if fails else 0
 
 
