@@ -8,7 +8,7 @@ name=$1; file=$2; doc=docs/measurements.md
 grep -q "^<!-- $name: begin -->$" "$doc" || { echo "record.sh: no '$name' block in $doc"; exit 1; }
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 rev=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
-dirty=$(git status --porcelain 2>/dev/null | grep -qv '^??' && echo " + uncommitted changes" || true)
+dirty=$(git status --porcelain 2>/dev/null | grep -v '^??' | grep -qv ' docs/measurements.md$' && echo " + uncommitted changes" || true)
 tmp=$(mktemp)
 {
     echo "Measured $(date -u '+%Y-%m-%d %H:%M UTC') on $(uname -sm) $(uname -r), ${cpu:-unknown CPU}, $(nproc) cores; commit $rev$dirty:"
