@@ -50,7 +50,7 @@ static bool in_range(const tow_config_t *c, tow_input_t which, float v)
 static bool fresh(const tow_adv_t *a, tow_input_t which, uint32_t now_ms)
 {
     const tow_in_slot_t *s = &a->in[which];
-    return s->seen && (uint32_t)(now_ms - s->t_ms) <= (uint32_t)a->cfg.stale_ms;
+    return s->seen && !s->failed && (uint32_t)(now_ms - s->t_ms) <= (uint32_t)a->cfg.stale_ms;
 }
 
 static bool recent(uint32_t t_ms, bool seen, uint32_t now_ms, uint32_t window_ms)
@@ -75,7 +75,7 @@ tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *
         for (int32_t i = 0; i < TOW_IN_COUNT; ++i) {
             a->in[i].value = NAN;
             a->in[i].t_ms = a->in[i].bad_t_ms = 0u;
-            a->in[i].seen = a->in[i].bad_seen = false;
+            a->in[i].seen = a->in[i].bad_seen = a->in[i].failed = false;
             a->rejected[i] = 0u;
         }
         a->last_cmd = TOW_CMD_INVALID;
@@ -184,6 +184,7 @@ tow_status_t tow_adv_set_input(tow_adv_t *a, tow_input_t which, float value, uin
         a->rejected[which]++;
         a->in[which].bad_t_ms = t_ms;
         a->in[which].bad_seen = true;
+        a->in[which].failed = true;
     } else {
         if (which == TOW_IN_CABLE) watch_length(a, value, t_ms);
         if (which == TOW_IN_TENSION) monitor_sample(a, value, t_ms);
@@ -194,6 +195,7 @@ tow_status_t tow_adv_set_input(tow_adv_t *a, tow_input_t which, float value, uin
         a->in[which].value = value;
         a->in[which].t_ms = t_ms;
         a->in[which].seen = true;
+        a->in[which].failed = false;
     }
     return st;
 }
@@ -487,6 +489,20 @@ tow_status_t tow_adv_update(tow_adv_t *a, uint32_t now_ms, tow_advisory_t *out)
 {
     tow_status_t st = tow_adv_update_partial(a, now_ms, out);
     if (st == TOW_OK) st = tow_adv_complete(a, out);
+    return st;
+}
+
+tow_status_t tow_adv_fail_input(tow_adv_t *a, tow_input_t which, uint32_t t_ms)
+{
+    tow_status_t st = TOW_OK;
+    if (a == NULL || (unsigned)which >= (unsigned)TOW_IN_COUNT) {
+        st = TOW_ERR_ARG;
+    } else {
+        a->rejected[which]++;
+        a->in[which].bad_t_ms = t_ms;
+        a->in[which].bad_seen = true;
+        a->in[which].failed = true;
+    }
     return st;
 }
 

@@ -104,6 +104,7 @@ typedef struct {
     uint32_t t_ms;      /* time of the last accepted value */
     uint32_t bad_t_ms;  /* time of the last rejected value */
     bool seen, bad_seen;
+    bool failed;        /* refused since the last good value: that value is not used */
 } tow_in_slot_t;
 
 typedef struct {
@@ -153,10 +154,19 @@ TOW_CHECKRETURN tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg,
 
 /* tow_adv_set_input
  * Records a measurement taken at t_ms. A NaN, Inf or out-of-range value is
- * rejected: the previous value is kept (and will go stale), rejected[] is
- * counted, TOW_F_IMPLAUSIBLE shows for stale_ms, and TOW_ERR_RANGE (finite
- * but out of range) or TOW_ERR_ARG (NaN/Inf, bad input id, NULL) returns. */
+ * refused: the input fails at once (its last good value is not used until
+ * a good one arrives: SPEC 4), rejected[] is counted, TOW_F_IMPLAUSIBLE
+ * shows for stale_ms, and TOW_ERR_RANGE (finite but out of range) or
+ * TOW_ERR_ARG (NaN/Inf, bad input id, NULL) returns. */
 tow_status_t tow_adv_set_input(tow_adv_t *a, tow_input_t which, float value, uint32_t t_ms);
+
+/* tow_adv_fail_input
+ * The sender marked a reading of input `which` at t_ms as not usable (the
+ * frame's service code, data type or length; tow_rx_apply calls this): as
+ * for a refused value, the input fails at once, its last good value is not
+ * used, rejected[] counts it and TOW_F_IMPLAUSIBLE shows for stale_ms.
+ * TOW_ERR_ARG for NULL or a bad input id, else TOW_OK. O(1). */
+tow_status_t tow_adv_fail_input(tow_adv_t *a, tow_input_t which, uint32_t t_ms);
 
 /* tow_adv_update
  * Evaluates the advisory at now_ms from the inputs fresh at that time.

@@ -83,8 +83,11 @@ tow_rx_t tow_rx_apply(tow_rx_state_t *rx, tow_adv_t *a, const tow_rx_dec_t *d, u
         (unsigned)d->which < (unsigned)TOW_IN_COUNT) {
         const tow_input_t which = d->which;
         r = d->r;
-        if (r != TOW_RX_OK) {
-            /* refused by its own bytes */
+        if (r == TOW_RX_BAD_DLC || r == TOW_RX_BAD_TYPE || r == TOW_RX_BAD_SERVICE) {
+            /* refused by its own bytes: the input fails at once (SPEC 4) */
+            (void)tow_adv_fail_input(a, which, t_ms);
+        } else if (r != TOW_RX_OK) {
+            /* not an input frame */
         } else if (rx->seen[which] && d->code == rx->last_code[which]) {
             r = TOW_RX_REPEAT;
         } else {

@@ -274,18 +274,34 @@ static void test_bad_input(void **state)
         assert_true(out.flags & (rows[i].in == TOW_IN_TAS ? TOW_F_STALE_TAS : TOW_F_STALE_CABLE));
         assert_true(isnan(out.s_min_m) && isnan(out.s_max_m) && isnan(out.margin) && isnan(out.v_min_mps));
     }
-    /* a bad value after a good one: the good one stays until it is stale */
+    /* a bad value after a good one fails the input at once (SPEC 4): the
+     * last good value is not used after it, until the next good one */
     assert_int_equal(tow_adv_init(&adv, &c, NULL), TOW_OK);
     tow_adv_set_input(&adv, TOW_IN_TAS, 50.0f, 1000u);
     tow_adv_set_input(&adv, TOW_IN_CABLE, 100.0f, 1000u);
+    tow_adv_update(&adv, 1050u, &out);
+    assert_int_not_equal(out.command, TOW_CMD_INVALID);
     assert_int_equal(tow_adv_set_input(&adv, TOW_IN_TAS, NAN, 1100u), TOW_ERR_ARG);
+    tow_adv_update(&adv, 1100u, &out);
+    assert_int_equal(out.command, TOW_CMD_INVALID);
+    assert_true((out.flags & TOW_F_IMPLAUSIBLE) && (out.flags & TOW_F_STALE_TAS));
+    assert_true(isnan(out.tas_mps) && isnan(out.s_min_m));
+    tow_adv_set_input(&adv, TOW_IN_TAS, 50.0f, 1200u); /* the next good reading */
     tow_adv_update(&adv, 1200u, &out);
     assert_int_not_equal(out.command, TOW_CMD_INVALID);
-    assert_true(out.flags & TOW_F_IMPLAUSIBLE);
-    CHECK_NEAR(out.tas_mps, 50.0, 0.0, "previous airspeed kept");
-    tow_adv_update(&adv, 1501u, &out);
+    assert_false(out.flags & TOW_F_STALE_TAS);
+    tow_adv_update(&adv, 1701u, &out);
     assert_int_equal(out.command, TOW_CMD_INVALID);
     assert_true(out.flags & TOW_F_STALE_TAS);
+    /* the sender marks a reading unusable (service code, type, length) */
+    tow_adv_set_input(&adv, TOW_IN_TAS, 50.0f, 1800u);
+    tow_adv_set_input(&adv, TOW_IN_CABLE, 100.0f, 1800u);
+    assert_int_equal(tow_adv_fail_input(&adv, TOW_IN_CABLE, 1810u), TOW_OK);
+    tow_adv_update(&adv, 1810u, &out);
+    assert_int_equal(out.command, TOW_CMD_INVALID);
+    assert_true(out.flags & TOW_F_STALE_CABLE);
+    assert_int_equal(tow_adv_fail_input(&adv, (tow_input_t)42, 1810u), TOW_ERR_ARG);
+    assert_int_equal(tow_adv_fail_input(NULL, TOW_IN_TAS, 1810u), TOW_ERR_ARG);
     /* bad air data: pressure and temperature out of range or NaN */
     assert_int_equal(tow_adv_set_input(&adv, TOW_IN_P_STATIC, -3.0f, 1500u), TOW_ERR_RANGE);
     assert_int_equal(tow_adv_set_input(&adv, TOW_IN_SAT, NAN, 1500u), TOW_ERR_ARG);

@@ -79,7 +79,9 @@ static void test_decoder(void **state)
     assert_int_equal(tow_rx_frame(&rx, &a, &f, 130u), TOW_RX_BAD_TYPE);
     f = in_frame(TOW_ID_TAS, 1u, 40.0f);
     f.data[2] = 3;
+    assert_true(a.in[TOW_IN_TAS].failed); /* the wrong length and type failed it already */
     assert_int_equal(tow_rx_frame(&rx, &a, &f, 140u), TOW_RX_BAD_SERVICE);
+    assert_true(a.in[TOW_IN_TAS].failed);
     f = in_frame(TOW_ID_TAS, 1u, NAN);
     assert_int_equal(tow_rx_frame(&rx, &a, &f, 150u), TOW_RX_NOT_FINITE);
     f = in_frame(TOW_ID_TAS, 2u, INFINITY);
@@ -88,6 +90,7 @@ static void test_decoder(void **state)
     assert_int_equal(tow_rx_frame(&rx, &a, &f, 160u), TOW_RX_RANGE);
     f = in_frame(TOW_ID_TAS, 9u, 41.0f); /* codes 4..8 lost */
     assert_int_equal(tow_rx_frame(&rx, &a, &f, 170u), TOW_RX_OK);
+    assert_false(a.in[TOW_IN_TAS].failed); /* a good reading ends it */
     assert_int_equal(rx.gaps, 5u);
     f = in_frame(TOW_ID_TAS, 10u, 41.0f);
     assert_int_equal(tow_rx_frame(&rx, &a, &f, 180u), TOW_RX_OK);
@@ -102,7 +105,9 @@ static void test_decoder(void **state)
     assert_int_equal(rx.gaps, 5u);
     const uint32_t want[TOW_RX_COUNT] = {5, 1, 1, 1, 1, 1, 2, 1};
     for (int i = 0; i < TOW_RX_COUNT; ++i) assert_int_equal(rx.count[i], want[i]);
-    assert_int_equal(a.rejected[TOW_IN_TAS], 3u); /* NaN, Inf, -5 reached the advisor and were refused */
+    /* NaN, Inf, -5 refused by the advisor; the wrong length, type and
+     * service code failed the input through tow_adv_fail_input */
+    assert_int_equal(a.rejected[TOW_IN_TAS], 6u);
 }
 
 /* the schedule: first set at once, then every 100 ms, message code +1 per set */
