@@ -174,6 +174,16 @@ static void monitor_model(tow_adv_t *a, const tow_chain_t *ch, uint32_t now_ms, 
     }
 }
 
+/* a reading of `which` refused at t_ms: counted, flag 4 for stale_ms, and
+ * the input fails until its next good reading (SPEC 4) */
+static void refuse(tow_adv_t *a, tow_input_t which, uint32_t t_ms)
+{
+    a->rejected[which]++;
+    a->in[which].bad_t_ms = t_ms;
+    a->in[which].bad_seen = true;
+    a->in[which].failed = true;
+}
+
 tow_status_t tow_adv_set_input(tow_adv_t *a, tow_input_t which, float value, uint32_t t_ms)
 {
     tow_status_t st = TOW_OK;
@@ -181,10 +191,7 @@ tow_status_t tow_adv_set_input(tow_adv_t *a, tow_input_t which, float value, uin
         st = TOW_ERR_ARG;
     } else if (!tow_finite(value) || !in_range(&a->cfg, which, value)) {
         st = tow_finite(value) ? TOW_ERR_RANGE : TOW_ERR_ARG;
-        a->rejected[which]++;
-        a->in[which].bad_t_ms = t_ms;
-        a->in[which].bad_seen = true;
-        a->in[which].failed = true;
+        refuse(a, which, t_ms);
     } else {
         if (which == TOW_IN_CABLE) watch_length(a, value, t_ms);
         if (which == TOW_IN_TENSION) monitor_sample(a, value, t_ms);
@@ -268,9 +275,9 @@ static uint32_t input_flags(const tow_adv_t *a, uint32_t now_ms)
     return f;
 }
 
-/* the present length stable for every body of the box: at each shape's
- * own phi and sigma, the sextic's and the quartic's Kharitonov vertices
- * (a shape off the table: not known stable) */
+/* the present length stable for the box: at each shape's own phi and
+ * sigma, the sextic for its two bodies and the quartic at its eight
+ * corners (tow_box.h; a shape off the table: not known stable) */
 static bool box_present_stable(const tow_adv_t *a)
 {
     const tow_box_t *box = &a->box;
@@ -341,6 +348,13 @@ static void shape_lims(const tow_adv_t *a, const tow_chain_t *ch, const tow_long
     }
 }
 
+/* what V_min needs in sigma: stability only, (51) and the exact limit (or
+ * the table's floor) */
+static float vmin_sigma_req(const tow_long_limits_t *L)
+{
+    return max_lim(max_lim(TOW_TBL_SIGMA_LO, L->sigma51), L->sigma_exact);
+}
+
 /* the shortest safe payout of the limits in o; sets flags 11, 12 when given flags */
 static float lower_limit(const tow_advisory_t *o, const tow_config_t *cfg, uint32_t *flags)
 {
@@ -374,7 +388,7 @@ static bool box_limits(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
             o->s_max_lateral_m = tow_box_worst_hi(o->s_max_lateral_m, x->s_max_lateral_m);
             o->s_max_envelope_m = tow_box_worst_hi(o->s_max_envelope_m, x->s_max_envelope_m);
             o->s_max_ground_m = tow_box_worst_hi(o->s_max_ground_m, x->s_max_ground_m);
-            a->box_sigma_req[k] = max_lim(max_lim(TOW_TBL_SIGMA_LO, a->box_L.sigma51), a->box_L.sigma_exact);
+            a->box_sigma_req[k] = vmin_sigma_req(&a->box_L);
         }
     }
     return ok;
@@ -405,9 +419,7 @@ static bool evaluate(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
         /* wire weight s mu g <= fraction W = fraction m g */
         o->s_max_light_m = cfg->light_wire_fraction * cfg->mass_kg / cfg->wire_mass_per_m_kg;
     }
-    /* V_min concerns stability only: (51) and the exact limit (or the table's
-     * floor); tow_adv_complete computes it */
-    a->vmin_sigma_req = max_lim(max_lim(TOW_TBL_SIGMA_LO, L->sigma51), L->sigma_exact);
+    a->vmin_sigma_req = vmin_sigma_req(L); /* tow_adv_complete computes V_min */
     if (a->box_on) {
         s_nom = lower_limit(o, cfg, NULL);
         if (!box_limits(a, ch, o)) {
@@ -445,8 +457,8 @@ static float nominal_vmin(const tow_adv_t *a)
 }
 
 /* V_min over the box: the highest of the nominal body's and every shape's
- * (each with the box's worse (51) body and its Kharitonov vertices); none
- * (NaN) when any has none */
+ * (each with the worse of the shape's two bodies, tow_box.h); none (NaN)
+ * when any has none */
 TOW_NOINLINE static float box_vmin(tow_adv_t *a)
 {
     tow_box_t *box = &a->box;
@@ -458,8 +470,8 @@ TOW_NOINLINE static float box_vmin(tow_adv_t *a)
         box->cfg.cd = box->cd[k]; /* the shape's C_D for its airspeed path */
         m.cfg = &box->cfg;
         m.ch = &box->ch[k];
-        m.body51[0] = &box->lo[k]; /* w_lo */
-        m.body51[1] = &box->hi[k]; /* w_hi */
+        m.body51[0] = &box->worst[k][0]; /* w_lo */
+        m.body51[1] = &box->worst[k][1]; /* w_hi */
         m.n51 = 2;
         m.mu51 = box->lo[k].mu_mw;
         m.box = box;
@@ -498,10 +510,7 @@ tow_status_t tow_adv_fail_input(tow_adv_t *a, tow_input_t which, uint32_t t_ms)
     if (a == NULL || (unsigned)which >= (unsigned)TOW_IN_COUNT) {
         st = TOW_ERR_ARG;
     } else {
-        a->rejected[which]++;
-        a->in[which].bad_t_ms = t_ms;
-        a->in[which].bad_seen = true;
-        a->in[which].failed = true;
+        refuse(a, which, t_ms);
     }
     return st;
 }

@@ -51,14 +51,6 @@ void tow_assert_failed(const char *file, int line);
 #endif
 #endif
 
-/* Inlines a helper into each of its callers: one body of code serves two
- * entry points without a frame of its own on the deepest stack path. */
-#if defined(__GNUC__)
-#define TOW_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define TOW_ALWAYS_INLINE inline
-#endif
-
 /* a float and its bits through a union: defined in C99 (6.5.2.3, note 82),
  * unlike a pointer cast; the codec and the elementary functions share it */
 typedef union {

@@ -492,19 +492,16 @@ static bool decide(scan_t *sc, int32_t j, int32_t i, tow_crit_t cr, bool dip, bo
     return found;
 }
 
-/* The scan (the contract of tow_long_limits) with sc's body part, (51)
- * constants and criteria set; a criterion already done is not scanned.
- * Inlined: no frame of its own on the deepest stack path. */
-static TOW_ALWAYS_INLINE void scan_run(scan_t *sc, const tow_phi_w_t *pw, tow_long_limits_t *out)
+/* The scan (the contract of tow_long_limits) with sc's body part and (51)
+ * constants set. Its one caller inlines it: no frame of its own on the
+ * deepest stack path (make firmware checks the budget). */
+static inline void scan_run(scan_t *sc, const tow_phi_w_t *pw, tow_long_limits_t *out)
 {
     int32_t blk, k, lim51, limex;
     sc->pw = pw;
     /* The top of the table certified at once where it can be: the
      * scan decides the cells below lim51, limex */
     certify_chain(sc, &lim51, &limex);
-    /* a criterion not asked for does not hold the scan's start up */
-    if (sc->done51) lim51 = TOW_TBL_COL_LO;
-    if (sc->doneex) limex = TOW_TBL_COL_LO;
     for (k = 0; k < 2 * TOW_BLK; ++k) sc->wf51[k] = sc->wd3n[k] = sc->wd5n[k] = 1.0f;
     /* Top down, a block of four columns at a time. With block blk in
      * the window's lower half, the stencils of the cells [j, j + 1],
