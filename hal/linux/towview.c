@@ -74,10 +74,9 @@ static struct {
     tow_display_t disp;
     char ev[EV_RING][EV_LEN];
     uint64_t ev_seq;          /* events published; event n is ev[n % EV_RING] */
-    double t_log_s;           /* log playback: the log time of the latest set */
     volatile sig_atomic_t stop;
     /* served files */
-    file_t files[5];
+    file_t files[4];
     /* SSE readers: a fixed pool */
     struct sse {
         bool used;
@@ -92,7 +91,7 @@ static void usage(FILE *f)
     fprintf(f,
             "usage: towview --http ADDR:PORT (--iface IFACE | --log FILE [--speed X] [--loop]) [options]\n"
             "The operator display: a live web page of the advisory on the bus (or a candump log played as the bus).\n"
-            "      --http ADDR:PORT  where to serve (ADDR 127.0.0.1 unless told otherwise); required\n"
+            "      --http ADDR:PORT  where to serve; an empty ADDR (:8080) is 127.0.0.1; required\n"
             "  -i, --iface IFACE     listen on this SocketCAN interface\n"
             "      --log FILE        play this candump log as the bus instead\n"
             "      --speed X         play the log at X times real time (default 1)\n"
@@ -102,7 +101,7 @@ static void usage(FILE *f)
             "      --units si|aviation  the page's first units (default si)\n"
             "      --stale-ms N      no set for N ms: the page shows NO DATA (default: the config's\n"
             "                        stale_ms, else 2000)\n"
-            "      --share DIR       the web files (default: web, beside the working directory)\n"
+            "      --share DIR       the web files (default: ./web)\n"
             "      --chartjs FILE    Chart.js (default /usr/share/javascript/chart.js/chart.min.js)\n"
             "  -h, --help            this text\n"
             "  -V, --version         the version and the wire table's CRC\n");
@@ -121,7 +120,6 @@ static void publish(uint64_t t_us, double t_log_s)
     char *e = G.ev[G.ev_seq % EV_RING];
     int n = tow_display_json(&G.disp, &G.disp.last, t_us, G.stale_ms, e, EV_LEN - 32);
     if (n > 0 && t_log_s == t_log_s) snprintf(e + n - 1, EV_LEN - (size_t)n, ",\"t_log_s\":%.3f}", t_log_s);
-    G.t_log_s = t_log_s;
     G.ev_seq++;
     pthread_cond_broadcast(&G.cv);
 }
@@ -354,7 +352,8 @@ static enum MHD_Result handler(void *cls, struct MHD_Connection *c, const char *
         return reply(c, MHD_HTTP_OK, "application/json", page_cfg, strlen(page_cfg), MHD_RESPMEM_PERSISTENT);
     }
     if (strcmp(url, "/events") == 0) return events(c);
-    if (strcmp(url, "/api/state") == 0 || strcmp(url, "/api/history") == 0) {
+    const bool state = strcmp(url, "/api/state") == 0;
+    if (state || strcmp(url, "/api/history") == 0) {
         double secs = 600.0;
         const char *q = MHD_lookup_connection_value(c, MHD_GET_ARGUMENT_KIND, "seconds");
         if (q != NULL) {
@@ -368,7 +367,7 @@ static enum MHD_Result handler(void *cls, struct MHD_Connection *c, const char *
          * rendered under the lock and copied out by MHD */
         char b[8192 + 9000 * 48];
         pthread_mutex_lock(&G.mu);
-        const int n = (url[5] == 's') ? tow_display_json(&G.disp, &G.disp.last, now_us(), G.stale_ms, b, 8192)
+        const int n = state ? tow_display_json(&G.disp, &G.disp.last, now_us(), G.stale_ms, b, 8192)
                                       : tow_display_history_json(&G.disp, now_us(), secs, b, sizeof b);
         pthread_mutex_unlock(&G.mu);
         if (n < 0) return text(c, MHD_HTTP_INTERNAL_SERVER_ERROR, "too large\n");
@@ -391,8 +390,10 @@ static int load_file(file_t *f, const char *url, const char *path, const char *t
         return -1;
     }
     f->len = fread(f->data, 1, FILE_MAX, in);
+    const bool whole = f->len < FILE_MAX && !ferror(in);
     fclose(in);
-    return 0;
+    if (!whole) fprintf(stderr, "towview: %s: unreadable or over %d bytes\n", path, FILE_MAX);
+    return whole ? 0 : -1;
 }
 
 static void on_signal(int s)
