@@ -21,11 +21,11 @@ INC     := -Ifirmware -Ihost_sim -Ihal -Ihal/linux -Ihal/fake -Itests
 # ---- the lists ----
 FW_SRC   := $(sort $(wildcard firmware/*.c))
 # the Linux programs' shared code: log formats, the INI loader, the CLI
-HOST_SRC := host_sim/tow_lines.c host_sim/tow_candump.c host_sim/tow_csvlog.c host_sim/tow_logrd.c \
+HOST_SRC := host_sim/tow_isa.c host_sim/tow_scn.c host_sim/tow_lines.c host_sim/tow_candump.c host_sim/tow_csvlog.c host_sim/tow_logrd.c \
             host_sim/tow_advcsv.c host_sim/tow_ini.c host_sim/tow_cli.c host_sim/tow_display.c
 # the double-precision reference path (the independent oracle of the core)
 REF_SRC  := host_sim/ref_exact.c host_sim/ref_advise.c
-PROGRAMS := towgen towreplay towsim towadvd towdbc towview
+PROGRAMS := towgen towreplay towsim towadvd towdbc towview towplan
 # the unit tests (cmocka), handed to tests/run_all.sh
 TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt \
               test_candump test_box
@@ -42,7 +42,7 @@ ASSERT_OBJ := $(BUILD)/host_sim/tow_assert.o
 LIBS     := $(HOST_LIB) $(FW_LIB) -lm
 
 .PHONY: all help run test check tables dbc bench bench-replay fuzz lint asan coverage clean \
-        deps example-log firmware target-check size stack screenshots
+        deps example-log plan-examples firmware target-check size stack screenshots
 .DEFAULT_GOAL := all
 
 all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) ## build the core, every program and every unit test
@@ -82,6 +82,10 @@ $(BUILD)/bin/towsim: $(call obj,host_sim/towsim.c) $(REF_OBJ) $(ASSERT_OBJ) $(HO
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
 
+$(BUILD)/bin/towplan: $(call obj,host_sim/towplan.c host_sim/tow_plan.c host_sim/tow_plan_chart.c host_sim/tow_digest.c) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lnettle -o $@
+
 $(BUILD)/bin/towgen: $(call obj,host_sim/towgen.c host_sim/ref_exact.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
@@ -96,6 +100,9 @@ run: ## replay the bundled sortie: summary on the terminal, CSV and plot in buil
 	$(BUILD)/bin/towreplay --config examples/sortie.ini -o $(BUILD)/sortie_advisory.csv \
 	    --plot $(BUILD)/sortie.png examples/sortie.log
 	@echo "advisory CSV: $(BUILD)/sortie_advisory.csv   plot: $(BUILD)/sortie.png"
+
+plan-examples: $(BUILD)/bin/towplan ## remake docs/towplan-*.png and the example card (a test checks they are current)
+	sh tests/plan_examples.sh $(BUILD) docs
 
 example-log: $(BUILD)/bin/towsim ## remake examples/sortie.log from its scenario (a test checks it is current)
 	$(BUILD)/bin/towsim examples/sortie.scn --config examples/sortie.ini --candump examples/sortie.log

@@ -348,11 +348,12 @@ static void shape_lims(const tow_adv_t *a, const tow_chain_t *ch, const tow_long
     }
 }
 
-/* what V_min needs in sigma: stability only, (51) and the exact limit (or
- * the table's floor) */
-static float vmin_sigma_req(const tow_long_limits_t *L)
+/* what V_min needs in sigma at the present phi: stability only, (51), the
+ * exact and the lateral lower limits (or the table's floor); lat_m: the
+ * lateral lower limit in metres (NaN: none), c_m the shape's c */
+static float vmin_sigma_req(const tow_long_limits_t *L, float lat_m, float c_m)
 {
-    return max_lim(max_lim(TOW_TBL_SIGMA_LO, L->sigma51), L->sigma_exact);
+    return max_lim(max_lim(max_lim(TOW_TBL_SIGMA_LO, L->sigma51), L->sigma_exact), lat_m / c_m);
 }
 
 /* the shortest safe payout of the limits in o; sets flags 11, 12 when given flags */
@@ -377,10 +378,11 @@ static bool box_limits(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
     int32_t k;
     bool ok = tow_box_make(cfg, ch->cable_m, ch->tas_mps, ch->rho_kgm3, box) == TOW_OK;
     for (k = 0; ok && k < box->n; ++k) {
+        float *lat = a->box_lat[k];
         ok = tow_box_long_limits(box, k, cfg->margin, &a->box_L) == TOW_OK &&
-             tow_box_lateral_band(box, k, &a->beta_lo, &a->beta_hi) == TOW_OK;
+             tow_box_lateral_band(box, k, &lat[0], &lat[1]) == TOW_OK;
         if (ok) {
-            shape_lims(a, &box->ch[k], &a->box_L, a->beta_lo, a->beta_hi, o->flags, x);
+            shape_lims(a, &box->ch[k], &a->box_L, lat[0], lat[1], o->flags, x);
             o->s_min51_m = tow_box_worst_lo(o->s_min51_m, x->s_min51_m);
             o->s_min_exact_m = tow_box_worst_lo(o->s_min_exact_m, x->s_min_exact_m);
             o->s_min_lateral_m = tow_box_worst_lo(o->s_min_lateral_m, x->s_min_lateral_m);
@@ -388,7 +390,7 @@ static bool box_limits(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
             o->s_max_lateral_m = tow_box_worst_hi(o->s_max_lateral_m, x->s_max_lateral_m);
             o->s_max_envelope_m = tow_box_worst_hi(o->s_max_envelope_m, x->s_max_envelope_m);
             o->s_max_ground_m = tow_box_worst_hi(o->s_max_ground_m, x->s_max_ground_m);
-            a->box_sigma_req[k] = vmin_sigma_req(&a->box_L);
+            a->box_sigma_req[k] = vmin_sigma_req(&a->box_L, x->s_min_lateral_m, box->ch[k].c_m);
         }
     }
     return ok;
@@ -419,7 +421,7 @@ static bool evaluate(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
         /* wire weight s mu g <= fraction W = fraction m g */
         o->s_max_light_m = cfg->light_wire_fraction * cfg->mass_kg / cfg->wire_mass_per_m_kg;
     }
-    a->vmin_sigma_req = vmin_sigma_req(L); /* tow_adv_complete computes V_min */
+    a->vmin_sigma_req = vmin_sigma_req(L, o->s_min_lateral_m, ch->c_m); /* tow_adv_complete: V_min */
     if (a->box_on) {
         s_nom = lower_limit(o, cfg, NULL);
         if (!box_limits(a, ch, o)) {
@@ -453,6 +455,8 @@ static float nominal_vmin(const tow_adv_t *a)
     m.mu51 = a->ch.body.mu_mw;
     m.box = NULL;
     m.k = 0;
+    m.lat_lo = a->beta_lo;
+    m.lat_hi = a->beta_hi;
     return tow_vmin(&m, a->vmin_sigma_req);
 }
 
@@ -476,6 +480,8 @@ TOW_NOINLINE static float box_vmin(tow_adv_t *a)
         m.mu51 = box->lo[k].mu_mw;
         m.box = box;
         m.k = k;
+        m.lat_lo = a->box_lat[k][0];
+        m.lat_hi = a->box_lat[k][1];
         vk = tow_vmin(&m, a->box_sigma_req[k]);
         v = (vk == vk && vk > v) ? vk : ((vk == vk) ? v : NAN);
     }

@@ -141,7 +141,8 @@ typedef struct {
     tow_box_t box;
     float box_sigma_req[TOW_BOX_SHAPES];
     tow_long_limits_t box_L, nom_L;
-    float beta_lo, beta_hi;
+    float beta_lo, beta_hi;           /* the nominal body's lateral band (also for V_min) */
+    float box_lat[TOW_BOX_SHAPES][2]; /* each shape's (the hull of its corners') */
     tow_advisory_t box_o; /* one shape's limits before they are combined */
 } tow_adv_t;
 

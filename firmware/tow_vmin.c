@@ -17,6 +17,7 @@
 typedef struct shape shape_t;
 static void shape_at_tas(const tow_vmin_member_t *m, float v, shape_t *sh);
 static float g51_at_tas(const tow_vmin_member_t *m, float v, float *dg);
+static bool lat_ok(const tow_vmin_member_t *m, const shape_t *sh);
 static bool stable_at_tas(const tow_vmin_member_t *m, float v, float *g51);
 static float bisect_tas(const tow_vmin_member_t *m, float lo, float hi);
 
@@ -27,7 +28,7 @@ static float bisect_tas(const tow_vmin_member_t *m, float lo, float hi);
  * dphi/dV = 2 sin phi cos phi / V, and sigma = s R / sqrt(W^2 + D^2) gives
  * d(ln sigma)/dV = 2 cos^2 phi / V. */
 struct shape {
-    float phi_rad, sigma;
+    float phi_rad, tan_phi, sigma;
     float dphi, dlns; /* per m/s */
 };
 
@@ -39,7 +40,8 @@ static void shape_at_tas(const tow_vmin_member_t *m, float v, shape_t *sh)
     const float r = cfg->wire_cd_normal * cfg->wire_diameter_m * qbar;
     const float d = cfg->cd * qbar * cfg->ref_area_m2, w = ch->weight_n;
     const float t2 = w * w + d * d, k = 2.0f / (t2 * v);
-    sh->phi_rad = tow_atan(d / w);
+    sh->tan_phi = d / w;
+    sh->phi_rad = tow_atan(sh->tan_phi);
     sh->sigma = ch->cable_m * r / sqrtf(t2);
     sh->dphi = k * d * w;
     sh->dlns = k * w * w;
@@ -81,8 +83,27 @@ static float g51_at_tas(const tow_vmin_member_t *m, float v, float *dg)
     return g;
 }
 
-/* The present length stable at airspeed v: (51) with margin and the
- * sextic. *g51 (may be NULL) gets the (51) margin function there, as
+/* The lateral test at a shape: stable unless beta lies inside the band.
+ * beta = asinh(t + sigma) - asinh(t), t = tan phi, lies within
+ * [sigma / sqrt(1 + (t + sigma)^2), sigma / sqrt(1 + t^2)] (the mean value
+ * theorem, asinh' = 1 / sqrt(1 + x^2) falling): where that interval is
+ * clear of the band, which is nearly always, no asinh is needed. */
+static bool lat_ok(const tow_vmin_member_t *m, const shape_t *sh)
+{
+    bool ok = true;
+    if (m->lat_lo == m->lat_lo) {
+        const float t = sh->tan_phi, s = sh->sigma, u = t + s;
+        /* the usual case first: the whole interval above the band */
+        if (s / sqrtf(1.0f + u * u) < m->lat_hi && s / sqrtf(1.0f + t * t) > m->lat_lo) {
+            const float beta = tow_beta_of_sigma(t, s);
+            ok = !(beta > m->lat_lo && beta < m->lat_hi);
+        }
+    }
+    return ok;
+}
+
+/* The present length stable at airspeed v: (51) with margin, the sextic
+ * and the lateral band. *g51 (may be NULL) gets the (51) margin function there, as
  * g51_at_tas gives it (NaN off the table). */
 static bool stable_at_tas(const tow_vmin_member_t *m, float v, float *g51)
 {
@@ -98,8 +119,9 @@ static bool stable_at_tas(const tow_vmin_member_t *m, float v, float *g51)
             const float g2 = m->mu51 - need * tow_rhs51(&w, m->body51[1]);
             g = (g2 < g) ? g2 : g;
         }
-        ok = (g >= 0.0f) && ((m->box != NULL) ? tow_box_long_stable(m->box, m->k, &w)
-                                               : tow_long_stable(&w, m->body51[0]));
+        ok = (g >= 0.0f) &&
+             ((m->box != NULL) ? tow_box_long_stable(m->box, m->k, &w) : tow_long_stable(&w, m->body51[0])) &&
+             lat_ok(m, &sh);
     }
     if (g51 != NULL) *g51 = g;
     return ok;
@@ -138,7 +160,7 @@ float tow_vmin(const tow_vmin_member_t *m, float sigma_req)
             if (stable_at_tas(m, x, &gx)) {
                 if (gx <= VMIN_ABOVE * x * dg) v = x;
             } else if (gx >= 0.0f) {
-                break; /* (51) holds, the sextic does not: the exact limit binds */
+                break; /* (51) holds, the sextic or the lateral test not: that limit binds */
             }
         }
         if (!(v > 0.0f)) {

@@ -77,10 +77,12 @@ static bool stable_at(const tow_config_t *c, double s, double v, double rho)
 {
     ref_chain_t ch;
     ref_wire_t w;
-    if (ref_chain(c, s, v, rho, &ch) != 0 || ch.sigma < SIG_LO || ch.sigma > SIG_HI) return false;
+    if (ref_chain(c, s, v, rho, &ch) != 0 || ch.sigma < SIG_LO || ch.sigma > SIG_HI ||
+        ch.phi_rad * 180.0 / M_PI > (double)TOW_TBL_PHI_MAX_DEG)
+        return false;
     ref_wire_from_sigma(ch.phi_rad, ch.sigma, &w);
     return ch.body.mu_mw >= (1.0 + c->margin) * ref_rhs51(&w, &ch.body) &&
-           ref_long_stable(ch.phi_rad, ch.sigma, &ch.body);
+           ref_long_stable(ch.phi_rad, ch.sigma, &ch.body) && ref_lat_stable(ch.phi_rad, ch.sigma, &ch.body);
 }
 
 int ref_advise(const tow_config_t *c, double s, double v, double rho, ref_advice_t *o)
@@ -133,14 +135,18 @@ int ref_advise(const tow_config_t *c, double s, double v, double rho, ref_advice
         o->p_a_s = k * sqrt(cp / w.A);
         o->p_b_s = k * sqrt(cp / w.B);
     }
-    /* V_min: scan airspeed down from tas_max in 0.1 m/s, last crossing, bisect */
+    /* V_min, the lowest airspeed at which the length is stable by (51),
+     * (39) and (61): scan up from tas_min in 0.1 m/s to the first stable
+     * airspeed, bisect. No assumption that stability, once reached, holds
+     * on to tas_max (a body whose exact limit rises again at high speed). */
     o->v_min_mps = NAN;
     double vh = c->tas_max_mps, vl = fmax(c->tas_min_mps, 0.5);
-    if (stable_at(c, s, vh, rho)) {
-        double prev = vh;
-        for (double vv = vh - 0.1; vv >= vl; vv -= 0.1) {
-            if (!stable_at(c, s, vv, rho)) {
-                double lo = vv, hi = prev;
+    if (stable_at(c, s, vl, rho)) {
+        o->v_min_mps = vl;
+    } else {
+        for (double vv = vl + 0.1; vv <= vh; vv += 0.1) {
+            if (stable_at(c, s, vv, rho)) {
+                double lo = vv - 0.1, hi = vv;
                 for (int k = 0; k < 50; ++k) {
                     double mid = 0.5 * (lo + hi);
                     if (stable_at(c, s, mid, rho))
@@ -151,9 +157,7 @@ int ref_advise(const tow_config_t *c, double s, double v, double rho, ref_advice
                 o->v_min_mps = hi;
                 break;
             }
-            prev = vv;
         }
-        if (!(o->v_min_mps > 0)) o->v_min_mps = vl;
     }
     return 0;
 }

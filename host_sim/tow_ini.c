@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef enum { K_FLOAT, K_BOOL } ktype_t;
+typedef enum { K_FLOAT, K_BOOL, K_TEXT } ktype_t; /* K_TEXT: off into tow_ini_text_t */
 
 typedef struct {
     const char *section, *key;
@@ -19,6 +19,7 @@ typedef struct {
 
 #define OFF(f) offsetof(tow_config_t, f)
 static const key_t_ keys[] = {
+    {"body", "name", offsetof(tow_ini_text_t, body_name), K_TEXT, 0},
     {"body", "mass_kg", OFF(mass_kg), K_FLOAT, 1},
     {"body", "pitch_inertia_kgm2", OFF(pitch_inertia_kgm2), K_FLOAT, 1},
     {"body", "ref_area_m2", OFF(ref_area_m2), K_FLOAT, 1},
@@ -157,7 +158,18 @@ static int read_line(FILE *f, char *buf, size_t cap)
     return (c == EOF && !any) ? 0 : rc;
 }
 
-int tow_ini_parse(FILE *f, const char *name, tow_config_t *cfg, char *err, size_t errlen)
+static int parse_text(const char *v, char *out)
+{
+    size_t n = strlen(v);
+    if (n >= TOW_INI_NAME_MAX) return -1;
+    for (size_t i = 0; i < n; ++i)
+        if ((unsigned char)v[i] < 0x20 || (unsigned char)v[i] > 0x7e) return -2;
+    memcpy(out, v, n + 1);
+    return 0;
+}
+
+static int parse_all(FILE *f, const char *name, tow_config_t *cfg, tow_ini_text_t *text, char *err,
+                     size_t errlen)
 {
     char line[TOW_INI_LINE_MAX + 2];
     char section[32] = "";
@@ -234,7 +246,21 @@ int tow_ini_parse(FILE *f, const char *name, tow_config_t *cfg, char *err, size_
             rc = -1;
             break;
         }
-        if (keys[k].type == K_BOOL) {
+        if (keys[k].type == K_TEXT) {
+            char buf[TOW_INI_NAME_MAX];
+            int pr = parse_text(val, buf);
+            if (pr != 0) {
+                if (pr == -1) {
+                    snprintf(err, errlen, "%s:%d: [%s] %s: longer than %d characters", name, lineno,
+                             section, key, TOW_INI_NAME_MAX - 1);
+                } else {
+                    snprintf(err, errlen, "%s:%d: [%s] %s: not printable ASCII", name, lineno, section, key);
+                }
+                rc = -1;
+                break;
+            }
+            if (text != NULL) memcpy((char *)text + keys[k].off, buf, sizeof buf);
+        } else if (keys[k].type == K_BOOL) {
             bool b;
             if (parse_bool(val, &b) != 0) {
                 snprintf(err, errlen, "%s:%d: [%s] %s: '%.40s' is not true or false", name, lineno, section,
@@ -273,7 +299,7 @@ int tow_ini_parse(FILE *f, const char *name, tow_config_t *cfg, char *err, size_
             for (size_t j = 0; j < sizeof err_key / sizeof err_key[0]; ++j) {
                 if (err_key[j].err != e) continue;
                 for (size_t i = 0; i < NKEYS; ++i)
-                    if (keys[i].off == err_key[j].off) k = i;
+                    if (keys[i].type != K_TEXT && keys[i].off == err_key[j].off) k = i;
             }
             snprintf(err, errlen, "%s:%d: [%s] %s: %s", name, set_line[k], keys[k].section, keys[k].key,
                      tow_config_error_text(e));
@@ -283,14 +309,25 @@ int tow_ini_parse(FILE *f, const char *name, tow_config_t *cfg, char *err, size_
     return rc;
 }
 
-int tow_ini_load(const char *path, tow_config_t *cfg, char *err, size_t errlen)
+int tow_ini_parse(FILE *f, const char *name, tow_config_t *cfg, char *err, size_t errlen)
+{
+    return parse_all(f, name, cfg, NULL, err, errlen);
+}
+
+int tow_ini_load_text(const char *path, tow_config_t *cfg, tow_ini_text_t *text, char *err, size_t errlen)
 {
     FILE *f = fopen(path, "r");
     if (f == NULL) {
         snprintf(err, errlen, "%s:0: cannot open: %s", path, strerror(errno));
         return -1;
     }
-    int rc = tow_ini_parse(f, path, cfg, err, errlen);
+    if (text != NULL) text->body_name[0] = '\0';
+    int rc = parse_all(f, path, cfg, text, err, errlen);
     fclose(f);
     return rc;
+}
+
+int tow_ini_load(const char *path, tow_config_t *cfg, char *err, size_t errlen)
+{
+    return tow_ini_load_text(path, cfg, NULL, err, errlen);
 }

@@ -4,27 +4,7 @@
  *   towsim SCENARIO [--candump OUT.log] [--csv OUT.csv] [--config FILE]
  *   towsim --integrate --config FILE --tas V --cable S [--rho R] [--lateral] [--tau T]
  *
- * Scenario file: one "key values..." per line, '#' comments, times in s.
- *   duration_s T            length of the log
- *   frame_rate_hz F         every input is sent at F Hz, all at the same instants
- *   start_epoch_s E         candump time stamps start at E (default 1700000000)
- *   iface NAME              interface name in the candump log (default can0)
- *   node_id N               CANaerospace node-ID of the senders (default 10)
- *   tas_mps t v t v ...     piecewise-linear profiles (held before the first
- *   cable_m t v ...          and after the last point)
- *   altitude_m t v ...      pressure altitude (ISA p, T); default 0
- *   terrain_m t v ...       terrain height; radio height = altitude - terrain
- *   no_air_data             do not send static pressure and temperature
- *   no_radio_height         do not send radio height
- *   fault frozen_length T1 T2   counter holds its value from T1 to T2
- *   fault tas_dropout T1 T2     no airspeed frames from T1 to T2
- *   fault length_jump T DELTA   counter reads DELTA more from T on
- *   fault cable_parted T F      from T the tension reads F x W (no body on the wire)
- *   fault snag T F              from T the tension reads F x the model's
- *   fault icing T1 T2 F         the body's drag coefficient grows to F x cd from
- *                               T1 to T2 (linearly), and stays: the tension with it
- *   tension_noise A HZ SEED     the tension times 1 + A n(t): n a sum of three sines
- *                               near HZ with phases from SEED, |n| <= 1 (turbulence)
+ * SCENARIO: the scenario file of tow_scn.h (the one reader towplan shares).
  * With --config the tension (T = sqrt(W^2 + D^2), light wire) is sent too.
  * The payout rate frame is the slope of cable_m.
  *
@@ -51,158 +31,10 @@
 #include "ref_advise.h"
 #include "ref_exact.h"
 #include "tow_cli.h"
+#include "tow_isa.h"
+#include "tow_scn.h"
 
-#define MAXPTS 256
-
-typedef struct {
-    int n;
-    double t[MAXPTS], v[MAXPTS];
-} profile_t;
-
-static double prof(const profile_t *p, double t, double dflt)
-{
-    if (p->n == 0) return dflt;
-    if (t <= p->t[0]) return p->v[0];
-    for (int i = 1; i < p->n; ++i) {
-        if (t <= p->t[i]) {
-            double a = (t - p->t[i - 1]) / (p->t[i] - p->t[i - 1]);
-            return p->v[i - 1] + a * (p->v[i] - p->v[i - 1]);
-        }
-    }
-    return p->v[p->n - 1];
-}
-
-typedef struct {
-    double duration, rate, epoch;
-    char iface[16];
-    int node;
-    profile_t tas, cable, alt, terrain;
-    int no_air, no_radio;
-    double frz1, frz2, drop1, drop2, jump_t, jump_d;
-    double part_t, part_f, snag_t, snag_f, ice_t1, ice_t2, ice_f;
-    double noise_a, noise_hz, noise_ph[3];
-} scenario_t;
-
-static int fail_line(const char *file, int line, const char *what)
-{
-    fprintf(stderr, "towsim: %s:%d: %s\n", file, line, what);
-    return -1;
-}
-
-static int read_scenario(const char *file, scenario_t *s)
-{
-    FILE *f = fopen(file, "r");
-    if (!f) {
-        fprintf(stderr, "towsim: %s: %s\n", file, strerror(errno));
-        return -1;
-    }
-    memset(s, 0, sizeof *s);
-    s->rate = 10;
-    s->epoch = 1700000000;
-    strcpy(s->iface, "can0");
-    s->node = 10;
-    s->frz1 = s->frz2 = s->drop1 = s->drop2 = s->jump_t = -1;
-    s->part_t = s->snag_t = s->ice_t1 = -1;
-    char line[4096];
-    int ln = 0, rc = 0;
-    while (rc == 0 && fgets(line, sizeof line, f)) {
-        ++ln;
-        char *h = strchr(line, '#');
-        if (h) *h = '\0';
-        char *tok[2 * MAXPTS + 4];
-        int n = 0;
-        for (char *p = strtok(line, " \t\r\n"); p && n < (int)(sizeof tok / sizeof tok[0]); p = strtok(NULL, " \t\r\n"))
-            tok[n++] = p;
-        if (n == 0) continue;
-        double v[2 * MAXPTS + 2];
-        int nv = 0;
-        int first = (!strcmp(tok[0], "fault") || !strcmp(tok[0], "iface")) ? 2 : 1;
-        for (int i = first; i < n; ++i) {
-            char *e;
-            v[nv++] = strtod(tok[i], &e);
-            if (*e || !isfinite(v[nv - 1])) {
-                if (strcmp(tok[0], "iface")) rc = fail_line(file, ln, "value is not a number");
-                break;
-            }
-        }
-        if (rc) break;
-        profile_t *p = NULL;
-        if (!strcmp(tok[0], "duration_s") && nv == 1 && v[0] > 0) {
-            s->duration = v[0];
-        } else if (!strcmp(tok[0], "frame_rate_hz") && nv == 1 && v[0] > 0 && v[0] <= 1000) {
-            s->rate = v[0];
-        } else if (!strcmp(tok[0], "start_epoch_s") && nv == 1 && v[0] >= 0) {
-            s->epoch = v[0];
-        } else if (!strcmp(tok[0], "node_id") && nv == 1 && v[0] >= 0 && v[0] <= 255) {
-            s->node = (int)v[0];
-        } else if (!strcmp(tok[0], "iface") && n == 2 && strlen(tok[1]) < sizeof s->iface) {
-            strcpy(s->iface, tok[1]);
-        } else if (!strcmp(tok[0], "no_air_data") && n == 1) {
-            s->no_air = 1;
-        } else if (!strcmp(tok[0], "no_radio_height") && n == 1) {
-            s->no_radio = 1;
-        } else if (!strcmp(tok[0], "tas_mps")) {
-            p = &s->tas;
-        } else if (!strcmp(tok[0], "cable_m")) {
-            p = &s->cable;
-        } else if (!strcmp(tok[0], "altitude_m")) {
-            p = &s->alt;
-        } else if (!strcmp(tok[0], "terrain_m")) {
-            p = &s->terrain;
-        } else if (!strcmp(tok[0], "fault") && n >= 2 && !strcmp(tok[1], "frozen_length") && nv == 2) {
-            s->frz1 = v[0], s->frz2 = v[1];
-        } else if (!strcmp(tok[0], "fault") && n >= 2 && !strcmp(tok[1], "tas_dropout") && nv == 2) {
-            s->drop1 = v[0], s->drop2 = v[1];
-        } else if (!strcmp(tok[0], "fault") && n >= 2 && !strcmp(tok[1], "length_jump") && nv == 2) {
-            s->jump_t = v[0], s->jump_d = v[1];
-        } else if (!strcmp(tok[0], "fault") && n >= 2 && !strcmp(tok[1], "cable_parted") && nv == 2 &&
-                   v[0] >= 0 && v[1] >= 0) {
-            s->part_t = v[0], s->part_f = v[1];
-        } else if (!strcmp(tok[0], "fault") && n >= 2 && !strcmp(tok[1], "snag") && nv == 2 && v[0] >= 0 &&
-                   v[1] > 0) {
-            s->snag_t = v[0], s->snag_f = v[1];
-        } else if (!strcmp(tok[0], "fault") && n >= 2 && !strcmp(tok[1], "icing") && nv == 3 && v[0] >= 0 &&
-                   v[1] > v[0] && v[2] > 0) {
-            s->ice_t1 = v[0], s->ice_t2 = v[1], s->ice_f = v[2];
-        } else if (!strcmp(tok[0], "tension_noise") && nv == 3 && v[0] >= 0 && v[0] < 1 && v[1] > 0 &&
-                   v[2] >= 0 && v[2] == floor(v[2])) {
-            /* phases from the seed: a 64-bit LCG (Knuth's MMIX constants), top bits */
-            uint64_t x = (uint64_t)v[2] * 2862933555777941757ull + 3037000493ull;
-            s->noise_a = v[0], s->noise_hz = v[1];
-            for (int k = 0; k < 3; ++k) {
-                x = x * 6364136223846793005ull + 1442695040888963407ull;
-                s->noise_ph[k] = 2.0 * M_PI * (double)(x >> 11) / 9007199254740992.0;
-            }
-        } else {
-            rc = fail_line(file, ln, "unknown key or wrong number of values");
-        }
-        if (p && rc == 0) {
-            if (nv < 2 || nv % 2 || nv / 2 > MAXPTS) {
-                rc = fail_line(file, ln, "a profile needs pairs 't v' (at most 256)");
-            } else {
-                p->n = nv / 2;
-                for (int i = 0; i < p->n; ++i) {
-                    p->t[i] = v[2 * i];
-                    p->v[i] = v[2 * i + 1];
-                    if (i && p->t[i] <= p->t[i - 1]) rc = fail_line(file, ln, "profile times must increase");
-                }
-            }
-        }
-    }
-    fclose(f);
-    if (rc == 0 && s->duration <= 0) rc = fail_line(file, 0, "duration_s missing");
-    if (rc == 0 && (s->tas.n == 0 || s->cable.n == 0)) rc = fail_line(file, 0, "tas_mps and cable_m profiles are required");
-    return rc;
-}
-
-/* ISA troposphere: T = 288.15 - 0.0065 h, p = 1013.25 (T/288.15)^5.25588 hPa */
-static void isa(double h, double *p_hpa, double *t_k)
-{
-    *t_k = 288.15 - 0.0065 * h;
-    *p_hpa = 1013.25 * pow(*t_k / 288.15, 5.25588);
-}
-
-static int make_logs(const scenario_t *s, const char *cd, const char *csv, const tow_config_t *cfg)
+static int make_logs(const tow_scn_t *s, const char *cd, const char *csv, const tow_config_t *cfg)
 {
     FILE *fc = cd ? fopen(cd, "w") : NULL, *fv = csv ? fopen(csv, "w") : NULL;
     if ((cd && !fc) || (csv && !fv)) {
@@ -222,11 +54,11 @@ static int make_logs(const scenario_t *s, const char *cd, const char *csv, const
     double frozen_val = NAN;
     for (long k = 0; k <= n; ++k) {
         double t = k / s->rate;
-        double tas = prof(&s->tas, t, 0), cab = prof(&s->cable, t, 0);
+        double tas = tow_scn_at(&s->tas, t, 0), cab = tow_scn_at(&s->cable, t, 0);
         double dt = 0.5 / s->rate;
-        double rate = (prof(&s->cable, t + dt, 0) - prof(&s->cable, t - dt, 0)) / (2 * dt);
-        double h = prof(&s->alt, t, 0), terr = prof(&s->terrain, t, 0), p, tk;
-        isa(h, &p, &tk);
+        double rate = (tow_scn_at(&s->cable, t + dt, 0) - tow_scn_at(&s->cable, t - dt, 0)) / (2 * dt);
+        double h = tow_scn_at(&s->alt, t, 0), terr = tow_scn_at(&s->terrain, t, 0), p, tk;
+        (void)tow_isa(h, &p, &tk); /* h within the ISA range: tow_scn_read */
         if (s->jump_t >= 0 && t >= s->jump_t) cab += s->jump_d;
         if (s->frz1 >= 0 && t >= s->frz1 && t <= s->frz2) {
             if (isnan(frozen_val)) frozen_val = cab;
@@ -469,7 +301,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: towsim SCENARIO [--candump OUT.log] [--csv OUT.csv] [--config FILE]\n");
         return 2;
     }
-    scenario_t s;
-    if (read_scenario(scen, &s) != 0) return 1;
+    tow_scn_t s;
+    if (tow_scn_read("towsim", scen, &s) != 0) return 1;
     return make_logs(&s, cd, csv, cfgp ? &cfg : NULL);
 }

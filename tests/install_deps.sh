@@ -9,7 +9,8 @@ else
     pkgs="build-essential libcmocka-dev gnuplot-nox valgrind can-utils python3-can python3
           qemu-system-x86 qemu-system-arm busybox-static kmod cpio iproute2 time
           gcc-arm-none-eabi libnewlib-arm-none-eabi clang clang-tidy cppcheck lcov python3-canmatrix
-          libmicrohttpd-dev libjs-chart.js chromium chromium-driver python3-selenium curl"
+          libmicrohttpd-dev libjs-chart.js chromium chromium-driver python3-selenium curl
+          nettle-dev poppler-utils fonts-dejavu-core"
 fi
 missing=""
 for p in $pkgs; do

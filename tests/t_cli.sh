@@ -17,7 +17,7 @@ print("%08x" % zlib.crc32(struct.pack("<%df" % len(vals), *vals)))
 PY
 ) || exit 1
 version=$(sed -n 's/^#define TOW_VERSION "\(.*\)"/\1/p' host_sim/tow_cli.h)
-for p in towgen towreplay towsim towadvd towdbc towview; do
+for p in towgen towreplay towsim towadvd towdbc towview towplan; do
     "$B/bin/$p" --help > "$t/help" || { echo "$p --help failed"; exit 1; }
     head -1 "$t/help" | grep -q "^usage: $p" || { echo "$p --help: no usage line"; exit 1; }
     # every long option in the source's option table has a line in --help
@@ -36,6 +36,8 @@ printf '[body]\nmass_kg = -1\n' > "$t/bad.ini"
 [ $rc -eq 3 ] || { echo "towadvd: bad config exited $rc, want 3"; exit 1; }
 "$B/bin/towview" --http 127.0.0.1:1 --log examples/sortie.log --config "$t/bad.ini" >/dev/null 2>&1; rc=$?
 [ $rc -eq 3 ] || { echo "towview: bad config exited $rc, want 3"; exit 1; }
+"$B/bin/towplan" --config "$t/bad.ini" >/dev/null 2>&1; rc=$?
+[ $rc -eq 3 ] || { echo "towplan: bad config exited $rc, want 3"; exit 1; }
 "$B/bin/towsim" --integrate --config "$t/bad.ini" --tas 40 --cable 80 >/dev/null 2>&1; rc=$?
 [ $rc -eq 3 ] || { echo "towsim: bad config exited $rc, want 3"; exit 1; }
 "$B/bin/towsim" --integrate --config examples/sortie.ini --tas 4O --cable 80 >/dev/null 2> "$t/e"; rc=$?
@@ -46,4 +48,4 @@ printf '[body]\nmass_kg = -1\n' > "$t/bad.ini"
 make -s help > "$t/help.txt"
 awk '/`make help` lists every target:/ { f = 1; next } f && /^```$/ { if (n++) exit; next } f && n' README.md > "$t/readme.txt"
 cmp -s "$t/help.txt" "$t/readme.txt" || { echo "README's target list is not make help's:"; diff "$t/readme.txt" "$t/help.txt"; exit 1; }
-echo "6 programs: --help describes every option, --version '$version' crc32 $want (= zlib over the table's source), exit 2 usage, 3 configuration; README lists make help's $(wc -l < "$t/help.txt") targets"
+echo "7 programs: --help describes every option, --version '$version' crc32 $want (= zlib over the table's source), exit 2 usage, 3 configuration; README lists make help's $(wc -l < "$t/help.txt") targets"
