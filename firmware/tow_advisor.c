@@ -88,6 +88,8 @@ tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *
         a->mon.low_t_ms = a->mon.back_t_ms = a->mon.dev_t_ms = 0u;
         a->box_on = a->cfg_ok && tow_config_has_tolerance(&a->cfg);
         a->vmin_sigma_req = NAN;
+        a->foreign_t_ms = 0u;
+        a->foreign_seen = false;
     }
     if (err != NULL) *err = e;
     return st;
@@ -266,6 +268,7 @@ static uint32_t input_flags(const tow_adv_t *a, uint32_t now_ms)
         if (recent(a->in[i].bad_t_ms, a->in[i].bad_seen, now_ms, stale)) f |= TOW_F_IMPLAUSIBLE;
     }
     if (recent(a->len_jump_t_ms, a->len_jump_seen, now_ms, stale)) f |= TOW_F_LENGTH_JUMP;
+    if (recent(a->foreign_t_ms, a->foreign_seen, now_ms, stale)) f |= TOW_F_FOREIGN_SOURCE;
     if (fresh(a, TOW_IN_PAYOUT_RATE, now_ms) && fresh(a, TOW_IN_CABLE, now_ms) &&
         fabsf(a->in[TOW_IN_PAYOUT_RATE].value) >= TOW_LEN_FROZEN_RATE_MPS &&
         (uint32_t)(now_ms - a->len_ref_t_ms) >= TOW_LEN_FROZEN_MS &&
@@ -517,6 +520,19 @@ tow_status_t tow_adv_fail_input(tow_adv_t *a, tow_input_t which, uint32_t t_ms)
         st = TOW_ERR_ARG;
     } else {
         refuse(a, which, t_ms);
+    }
+    return st;
+}
+
+tow_status_t tow_adv_foreign(tow_adv_t *a, tow_input_t which, bool fail, uint32_t t_ms)
+{
+    tow_status_t st = TOW_OK;
+    if (a == NULL || (unsigned)which >= (unsigned)TOW_IN_COUNT) {
+        st = TOW_ERR_ARG;
+    } else {
+        a->foreign_t_ms = t_ms;
+        a->foreign_seen = true;
+        if (fail) a->in[which].failed = true;
     }
     return st;
 }

@@ -119,6 +119,8 @@ typedef struct {
     uint32_t len_jump_t_ms;
     bool len_jump_seen;
     uint32_t rate_on_t_ms;  /* since when the payout rate has been >= the frozen threshold */
+    uint32_t foreign_t_ms;  /* the latest frame from a foreign node, or of a source conflict */
+    bool foreign_seen;
     /* scratch of one update (here, not on the stack: the stack budget is 1 KiB) */
     tow_chain_t ch;
     /* the tension monitor (flags 17, 18): times are the tension samples' */
@@ -168,6 +170,14 @@ tow_status_t tow_adv_set_input(tow_adv_t *a, tow_input_t which, float value, uin
  * used, rejected[] counts it and TOW_F_IMPLAUSIBLE shows for stale_ms.
  * TOW_ERR_ARG for NULL or a bad input id, else TOW_OK. O(1). */
 tow_status_t tow_adv_fail_input(tow_adv_t *a, tow_input_t which, uint32_t t_ms);
+
+/* tow_adv_foreign
+ * A frame of input `which` at t_ms came from a node that is not its source
+ * (tow_rx_apply decides, SPEC 4 "Sources"): TOW_F_FOREIGN_SOURCE shows for
+ * stale_ms. fail: two nodes are sending it (a conflict): the input also
+ * fails at once, its last good value not used until a good reading of its
+ * source arrives. TOW_ERR_ARG for NULL or a bad input id, else TOW_OK. O(1). */
+tow_status_t tow_adv_foreign(tow_adv_t *a, tow_input_t which, bool fail, uint32_t t_ms);
 
 /* tow_adv_update
  * Evaluates the advisory at now_ms from the inputs fresh at that time.

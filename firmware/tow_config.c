@@ -35,7 +35,14 @@ static const char *const err_text[TOW_CFG_COUNT] = {
     "the cma tolerance must be in [0, 0.5)",
     "the cmq tolerance must be in [0, 0.5)",
     "the pitch_inertia tolerance must be in [0, 0.5)",
+    "a node-ID must be a whole number in [1, 255]",
 };
+
+/* 0 (unbound) or a whole node-ID 1 .. 255 */
+static bool node_ok(float n)
+{
+    return n == 0.0f || (n >= 1.0f && n <= 255.0f && (float)(int32_t)n == n);
+}
 
 void tow_config_defaults(tow_config_t *cfg)
 {
@@ -56,6 +63,8 @@ void tow_config_defaults(tow_config_t *cfg)
         cfg->tension_persist_ms = 5000.0f;
         cfg->tension_accuracy_n = 0.0f;
         cfg->tol_cd = cfg->tol_czw = cfg->tol_cma = cfg->tol_cmq = cfg->tol_inertia = 0.0f;
+        for (int32_t i = 0; i < TOW_CFG_INPUTS; ++i) cfg->node_in[i] = 0.0f;
+        cfg->node_id = 0.0f;
     }
 }
 
@@ -143,7 +152,9 @@ tow_cfg_err_t tow_config_validate(const tow_config_t *c)
         } else if (!(c->tol_inertia >= 0.0f && c->tol_inertia < 0.5f)) {
             e = TOW_CFG_TOL_INERTIA;
         } else {
-            e = TOW_CFG_OK;
+            bool nodes = node_ok(c->node_id);
+            for (i = 0; i < (size_t)TOW_CFG_INPUTS; ++i) nodes = nodes && node_ok(c->node_in[i]);
+            e = nodes ? TOW_CFG_OK : TOW_CFG_NODE;
         }
     }
     return e;

@@ -8,6 +8,16 @@
 #define TOW_CONFIG_H
 
 #include "tow_port.h"
+#include "tow_signals.h"
+
+/* the number of inputs (TOW_INPUT_LIST), for [can]'s per-input keys
+ * (tow_advisor.h's TOW_IN_COUNT, which tow_ini.c checks is the same) */
+enum {
+#define TOW_X_CFG_IN(name, ...) TOW_CFG_IN_##name,
+    TOW_INPUT_LIST(TOW_X_CFG_IN)
+#undef TOW_X_CFG_IN
+    TOW_CFG_INPUTS
+};
 
 typedef struct {
     /* [body] */
@@ -50,6 +60,13 @@ typedef struct {
     /* [tolerance], optional: each coefficient anywhere within +-f of its
      * value, f in [0, 0.5); default 0 (the nominal body, today's advisory) */
     float tol_cd, tol_czw, tol_cma, tol_cmq, tol_inertia;
+    /* [can], optional (SPEC 4 "Sources"): the CANaerospace node-ID each input
+     * must come from, in TOW_INPUT_LIST's order (node_tas ... node_payout_rate),
+     * 1 .. 255; 0 (the default): unbound, the first node heard is taken.
+     * node_id: our own frames' node-ID, 1 .. 255; 0 (the default): the
+     * program's (towadvd --node-id, default 1). Whole numbers. */
+    float node_in[TOW_CFG_INPUTS];
+    float node_id;
 } tow_config_t;
 
 /* Validation results: each names the first field found wrong. */
@@ -87,6 +104,7 @@ typedef enum {
     TOW_CFG_TOL_CMA,
     TOW_CFG_TOL_CMQ,
     TOW_CFG_TOL_INERTIA,
+    TOW_CFG_NODE,                 /* a [can] node key not 0 or a whole number in [1, 255] */
     TOW_CFG_COUNT
 } tow_cfg_err_t;
 

@@ -10,6 +10,18 @@ void tow_rx_init(tow_rx_state_t *rx)
         }
         for (int32_t i = 0; i < TOW_RX_COUNT; ++i) rx->count[i] = 0u;
         rx->gaps = 0u;
+        for (int32_t i = 0; i < TOW_IN_COUNT; ++i) {
+            rx->src[i].node = 0u;
+            rx->src[i].seen = rx->src[i].other_seen = false;
+            rx->src[i].t_ms = rx->src[i].other_t_ms = 0u;
+        }
+        for (int32_t i = 0; i < TOW_RX_FOREIGN_MAX; ++i) {
+            rx->foreign[i].which = 0u;
+            rx->foreign[i].node = 0u;
+            rx->foreign[i].conflict = false;
+            rx->foreign[i].count = 0u;
+        }
+        rx->n_foreign = rx->foreign_unlisted = 0u;
     }
 }
 
@@ -56,6 +68,7 @@ tow_rx_t tow_rx_decode(const tow_can_frame_t *f, tow_rx_dec_t *d)
     tow_rx_t r = TOW_RX_UNKNOWN_ID;
     if (d != NULL) {
         d->which = TOW_IN_TAS;
+        d->node = (f != NULL && f->dlc >= 1u) ? f->data[0] : 256u;
         d->code = 0u;
         d->value = 0.0f;
         if (f == NULL || !tow_frame_input(f->id, &d->which)) {
@@ -76,18 +89,78 @@ tow_rx_t tow_rx_decode(const tow_can_frame_t *f, tow_rx_dec_t *d)
     return r;
 }
 
+/* count a foreign frame by (input, node) */
+static void note_foreign(tow_rx_state_t *rx, tow_input_t which, uint16_t node, bool conflict)
+{
+    uint32_t k;
+    for (k = 0u; k < rx->n_foreign; ++k) {
+        if (rx->foreign[k].which == (uint8_t)which && rx->foreign[k].node == node) break;
+    }
+    if (k < rx->n_foreign) {
+        rx->foreign[k].count++;
+    } else if (k < TOW_RX_FOREIGN_MAX) {
+        rx->foreign[k].which = (uint8_t)which;
+        rx->foreign[k].node = node;
+        rx->foreign[k].conflict = conflict;
+        rx->foreign[k].count = 1u;
+        rx->n_foreign = k + 1u;
+    } else {
+        rx->foreign_unlisted++;
+    }
+}
+
+/* the source check of tow_rx_apply: TOW_RX_OK for the input's source */
+static tow_rx_t source(tow_rx_state_t *rx, tow_adv_t *a, const tow_rx_dec_t *d, uint32_t t_ms)
+{
+    const tow_input_t w = d->which;
+    const float bound = a->cfg.node_in[w];
+    const uint32_t stale = (uint32_t)a->cfg.stale_ms;
+    tow_rx_src_t *s = &rx->src[w];
+    tow_rx_t r = TOW_RX_OK;
+    if (bound > 0.0f) {
+        if ((float)d->node != bound) r = TOW_RX_FOREIGN;
+    } else if (!s->seen || (d->node != s->node && (uint32_t)(t_ms - s->t_ms) > stale)) {
+        /* the first source, or the taken one silent for stale_ms: this node
+         * has been alone that long, and is the source from now on */
+        if (s->seen) rx->seen[w] = false; /* its own message codes */
+        s->seen = true;
+        s->other_seen = false;
+        s->node = d->node;
+        s->t_ms = t_ms;
+    } else if (d->node == s->node) {
+        s->t_ms = t_ms;
+        if (s->other_seen && (uint32_t)(t_ms - s->other_t_ms) <= stale) r = TOW_RX_CONFLICT;
+    } else {
+        s->other_seen = true;
+        s->other_t_ms = t_ms;
+        r = TOW_RX_CONFLICT;
+    }
+    if (r != TOW_RX_OK) {
+        if (d->node != s->node || bound > 0.0f) note_foreign(rx, w, d->node, r == TOW_RX_CONFLICT);
+        (void)tow_adv_foreign(a, w, r == TOW_RX_CONFLICT, t_ms);
+    }
+    return r;
+}
+
 tow_rx_t tow_rx_apply(tow_rx_state_t *rx, tow_adv_t *a, const tow_rx_dec_t *d, uint32_t t_ms)
 {
     tow_rx_t r = TOW_RX_UNKNOWN_ID;
-    if (rx != NULL && a != NULL && d != NULL && (unsigned)d->r < (unsigned)TOW_RX_COUNT &&
+    if (rx != NULL && a != NULL && d != NULL && (unsigned)d->r < (unsigned)TOW_RX_REPEAT &&
         (unsigned)d->which < (unsigned)TOW_IN_COUNT) {
         const tow_input_t which = d->which;
-        r = d->r;
-        if (r == TOW_RX_BAD_DLC || r == TOW_RX_BAD_TYPE || r == TOW_RX_BAD_SERVICE) {
-            /* refused by its own bytes: the input fails at once (SPEC 4) */
+        if (d->r == TOW_RX_UNKNOWN_ID) {
+            r = TOW_RX_UNKNOWN_ID; /* not an input frame */
+        } else if ((r = source(rx, a, d, t_ms)) != TOW_RX_OK) {
+            /* not from the input's source (counted, flag 19), or the source
+             * itself in a conflict: its message codes still run on */
+            if (r == TOW_RX_CONFLICT && d->r == TOW_RX_OK && d->node == rx->src[which].node) {
+                rx->seen[which] = true;
+                rx->last_code[which] = d->code;
+            }
+        } else if ((r = d->r) != TOW_RX_OK) {
+            /* refused by its own bytes (DLC, type, service code): the input
+             * fails at once (SPEC 4) */
             (void)tow_adv_fail_input(a, which, t_ms);
-        } else if (r != TOW_RX_OK) {
-            /* not an input frame */
         } else if (rx->seen[which] && d->code == rx->last_code[which]) {
             r = TOW_RX_REPEAT;
         } else {

@@ -46,15 +46,42 @@ typedef enum {
     TOW_RX_REPEAT,        /* message code equal to the last one: duplicate, dropped */
     TOW_RX_NOT_FINITE,    /* NaN or Inf */
     TOW_RX_RANGE,         /* the advisor refused the value (out of range) */
+    TOW_RX_FOREIGN,       /* from a node other than the one the input is bound to: ignored */
+    TOW_RX_CONFLICT,      /* unbound input, two nodes sending it within stale_ms: the input fails */
     TOW_RX_COUNT
 } tow_rx_t;
 
-/* Per-input sequence state and counters. */
+/* Foreign (input, node) pairs remembered with their frame counts. */
+#define TOW_RX_FOREIGN_MAX 8
+
+/* One unbound input's source (SPEC 4 "Sources"): the first node heard is
+ * taken; another node within stale_ms of it is a conflict, which lasts
+ * until one of them has been alone for stale_ms. */
+typedef struct {
+    uint16_t node;      /* the source's node-ID (0 .. 255) */
+    bool seen;          /* a source has been taken */
+    bool other_seen;    /* another node has been heard since */
+    uint32_t t_ms;      /* the source's latest frame */
+    uint32_t other_t_ms; /* the other node's latest frame */
+} tow_rx_src_t;
+
+/* Per-input sequence state, sources and counters. */
 typedef struct {
     uint8_t last_code[TOW_IN_COUNT];
     bool seen[TOW_IN_COUNT];
     uint32_t count[TOW_RX_COUNT]; /* frames by result */
     uint32_t gaps;                /* message codes skipped (frames lost upstream) */
+    tow_rx_src_t src[TOW_IN_COUNT];
+    /* foreign frames by (input, node), in the order first heard (a daemon
+     * logs each new one once: entries n_logged .. n_foreign - 1 are new) */
+    struct {
+        uint8_t which;  /* tow_input_t */
+        uint16_t node;  /* 256: a frame too short to carry one */
+        bool conflict;  /* heard as a second source (unbound), not against a binding */
+        uint32_t count;
+    } foreign[TOW_RX_FOREIGN_MAX];
+    uint32_t n_foreign;
+    uint32_t foreign_unlisted; /* frames of pairs beyond TOW_RX_FOREIGN_MAX */
 } tow_rx_state_t;
 
 void tow_rx_init(tow_rx_state_t *rx);
@@ -71,6 +98,7 @@ typedef struct {
                           TOW_RX_BAD_DLC, TOW_RX_BAD_TYPE or TOW_RX_BAD_SERVICE
                           (which set for the last three) */
     tow_input_t which; /* the input the id carries */
+    uint16_t node;     /* the sender's node-ID, byte 0 (256: DLC 0, none) */
     uint8_t code;      /* message code, byte 3 */
     float value;       /* bytes 4..7; may be NaN or Inf (tow_rx_apply judges) */
 } tow_rx_dec_t;
@@ -80,7 +108,15 @@ typedef struct {
 tow_rx_t tow_rx_decode(const tow_can_frame_t *f, tow_rx_dec_t *d);
 
 /* tow_rx_apply
- * A decoded frame's result against the sequence state: a good input frame's
+ * A decoded frame's result against the sources and the sequence state.
+ * Sources first (SPEC 4; a's configuration binds inputs to nodes): a frame
+ * from a node other than the bound one is TOW_RX_FOREIGN, ignored, flag 19
+ * (tow_adv_foreign); unbound, a second node within stale_ms of the taken
+ * one is TOW_RX_CONFLICT, and so is the taken one's while the other has
+ * been heard within stale_ms: the input fails (INVALID) with flag 19, until
+ * one node has been alone for stale_ms (if that is the new one, it becomes
+ * the source). Both are counted per (input, node) in rx->foreign. Then, for
+ * the source's frames: a good input frame's
  * value goes to a at t_ms (TOW_RX_OK, or TOW_RX_NOT_FINITE / TOW_RX_RANGE
  * when the advisor refuses it); a repeated message code is TOW_RX_REPEAT; a
  * gap in the code (lost frames) is counted in rx->gaps and the frame is

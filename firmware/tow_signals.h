@@ -66,6 +66,8 @@
       "command INVALID")                                                                           \
     X(TENSION_MODEL, 18, "tension_disagrees",                                                      \
       "tension disagrees with the model (a snag, icing, a wrong configuration); advisory goes on") \
+    X(FOREIGN_SOURCE, 19, "foreign_source",                                                        \
+      "a frame from a foreign node, or two nodes sending one input, within stale_ms")              \
     X(MIN_BY_TOLERANCE, 21, "min_by_tolerance", "s_min set by the tolerance box, not the nominal body")
 
 /* ---- commands ---- X(NAME, value); 0 is INVALID so a zeroed record never

@@ -1,6 +1,8 @@
 /* tow_ini.c - INI loader (see tow_ini.h). */
 #include "tow_ini.h"
 
+#include "tow_advisor.h" /* the input enum, for [can] */
+
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
@@ -8,7 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef enum { K_FLOAT, K_BOOL, K_TEXT } ktype_t; /* K_TEXT: off into tow_ini_text_t */
+typedef enum { K_FLOAT, K_BOOL, K_TEXT, K_NODE } ktype_t; /* K_TEXT: off into tow_ini_text_t;
+                                                            K_NODE: a float, a whole 1 .. 255 */
 
 typedef struct {
     const char *section, *key;
@@ -53,7 +56,18 @@ static const key_t_ keys[] = {
     {"tolerance", "cma", OFF(tol_cma), K_FLOAT, 0},
     {"tolerance", "cmq", OFF(tol_cmq), K_FLOAT, 0},
     {"tolerance", "pitch_inertia", OFF(tol_inertia), K_FLOAT, 0},
+    /* [can]: node_<input> in TOW_INPUT_LIST's order (the assert below) */
+    {"can", "node_tas", OFF(node_in[TOW_IN_TAS]), K_NODE, 0},
+    {"can", "node_p_static", OFF(node_in[TOW_IN_P_STATIC]), K_NODE, 0},
+    {"can", "node_sat", OFF(node_in[TOW_IN_SAT]), K_NODE, 0},
+    {"can", "node_radio_height", OFF(node_in[TOW_IN_RADIO_HEIGHT]), K_NODE, 0},
+    {"can", "node_cable", OFF(node_in[TOW_IN_CABLE]), K_NODE, 0},
+    {"can", "node_tension", OFF(node_in[TOW_IN_TENSION]), K_NODE, 0},
+    {"can", "node_payout_rate", OFF(node_in[TOW_IN_PAYOUT_RATE]), K_NODE, 0},
+    {"can", "node_id", OFF(node_id), K_NODE, 0},
 };
+/* one node key per input and node_id: a new input needs its key here */
+_Static_assert((int)TOW_IN_COUNT == 7 && (int)TOW_CFG_INPUTS == (int)TOW_IN_COUNT, "a [can] node key per input");
 #define NKEYS (sizeof keys / sizeof keys[0])
 
 /* the key each validation error is about (by offset) */
@@ -92,6 +106,7 @@ static const struct {
     {TOW_CFG_TOL_CMA, OFF(tol_cma)},
     {TOW_CFG_TOL_CMQ, OFF(tol_cmq)},
     {TOW_CFG_TOL_INERTIA, OFF(tol_inertia)},
+    {TOW_CFG_NODE, OFF(node_id)}, /* the loader checks each node key itself (K_NODE) */
 };
 
 static char *trim(char *s)
@@ -206,7 +221,7 @@ static int parse_all(FILE *f, const char *name, tow_config_t *cfg, tow_ini_text_
             int known = 0;
             for (size_t i = 0; i < NKEYS; ++i) known |= !strcmp(keys[i].section, sec);
             if (!known || strlen(sec) >= sizeof section) {
-                snprintf(err, errlen, "%s:%d: [%.31s]: unknown section (body, wire, limits, advisor, monitor, tolerance)", name,
+                snprintf(err, errlen, "%s:%d: [%.31s]: unknown section (body, wire, limits, advisor, monitor, tolerance, can)", name,
                          lineno, sec);
                 rc = -1;
                 break;
@@ -260,6 +275,15 @@ static int parse_all(FILE *f, const char *name, tow_config_t *cfg, tow_ini_text_
                 break;
             }
             if (text != NULL) memcpy((char *)text + keys[k].off, buf, sizeof buf);
+        } else if (keys[k].type == K_NODE) {
+            float v;
+            if (parse_float(val, &v) != 0 || !(v >= 1.0f && v <= 255.0f && v == (float)(int)v)) {
+                snprintf(err, errlen, "%s:%d: [%s] %s: '%.40s' is not a node-ID (a whole number 1 .. 255)", name,
+                         lineno, section, key, val);
+                rc = -1;
+                break;
+            }
+            memcpy((char *)cfg + keys[k].off, &v, sizeof v);
         } else if (keys[k].type == K_BOOL) {
             bool b;
             if (parse_bool(val, &b) != 0) {

@@ -293,10 +293,18 @@ static void summary(const replay_t *r, const args_t *a, const tow_logrd_t *rd)
         const tow_rx_state_t *x = &r->app.rx;
         fprintf(stderr,
                 "  frames: used %u, unknown id %u, wrong DLC %u, wrong type %u, service code %u, "
-                "repeated code %u, NaN/Inf %u, out of range %u; message codes lost %u\n",
+                "repeated code %u, NaN/Inf %u, out of range %u, foreign node %u, two sources %u; "
+                "message codes lost %u\n",
                 x->count[TOW_RX_OK], x->count[TOW_RX_UNKNOWN_ID], x->count[TOW_RX_BAD_DLC],
                 x->count[TOW_RX_BAD_TYPE], x->count[TOW_RX_BAD_SERVICE], x->count[TOW_RX_REPEAT],
-                x->count[TOW_RX_NOT_FINITE], x->count[TOW_RX_RANGE], x->gaps);
+                x->count[TOW_RX_NOT_FINITE], x->count[TOW_RX_RANGE], x->count[TOW_RX_FOREIGN],
+                x->count[TOW_RX_CONFLICT], x->gaps);
+        for (uint32_t k = 0; k < x->n_foreign; ++k)
+            fprintf(stderr, "  foreign node %u sent %s (id %u): %u frames%s\n", (unsigned)x->foreign[k].node,
+                    tow_inputs[x->foreign[k].which].csv, (unsigned)tow_inputs[x->foreign[k].which].can_id,
+                    (unsigned)x->foreign[k].count, x->foreign[k].conflict ? ", a second source" : ", ignored");
+        if (x->foreign_unlisted)
+            fprintf(stderr, "  %u more frames from further foreign (input, node) pairs\n", (unsigned)x->foreign_unlisted);
         fprintf(stderr, "  advisory sets: %u (%u on a change of command)\n", r->app.sets_sent,
                 r->app.sets_on_change);
     }

@@ -63,6 +63,12 @@ int main(void)
             printf(", ");
             pf(*mon[k]);
         }
+        printf(", {");
+        for (int k = 0; k < TOW_CFG_INPUTS; ++k) {
+            pf(c->node_in[k]);
+            printf("%s", k + 1 < TOW_CFG_INPUTS ? ", " : "}, ");
+        }
+        pf(c->node_id);
         printf("},\n");
     }
     printf("};\n\n__attribute__((section(\".testvec\"))) const st_vector_t st_vectors[] = {\n");

@@ -36,6 +36,10 @@ try "negative accuracy" 's/^hysteresis_m = 3/hysteresis_m = 3\n[monitor]\ntensio
 try "tolerance 0.5" 's/^hysteresis_m = 3/hysteresis_m = 3\n[tolerance]\ncd = 0.5/' "c22.ini:34: [tolerance] cd: the cd tolerance must be in [0, 0.5)"
 try "negative tolerance" 's/^hysteresis_m = 3/hysteresis_m = 3\n[tolerance]\npitch_inertia = -0.1/' "c23.ini:34: [tolerance] pitch_inertia: the pitch_inertia tolerance must be in [0, 0.5)"
 try "unknown tolerance key" 's/^hysteresis_m = 3/hysteresis_m = 3\n[tolerance]\nmass = 0.1/' "c24.ini:34: [tolerance] mass: unknown key"
+try "node 0" 's/^hysteresis_m = 3/hysteresis_m = 3\n[can]\nnode_tas = 0/' "c25.ini:34: [can] node_tas: '0' is not a node-ID (a whole number 1 .. 255)"
+try "node 256" 's/^hysteresis_m = 3/hysteresis_m = 3\n[can]\nnode_cable = 256/' "c26.ini:34: [can] node_cable: '256' is not a node-ID"
+try "node 10.5" 's/^hysteresis_m = 3/hysteresis_m = 3\n[can]\nnode_id = 10.5/' "c27.ini:34: [can] node_id: '10.5' is not a node-ID"
+try "unknown node key" 's/^hysteresis_m = 3/hysteresis_m = 3\n[can]\nnode_altitude = 3/' "c28.ini:34: [can] node_altitude: unknown key"
 printf 'mass_kg = 20\n' > "$t/o.ini"
 out=$("$B/bin/towreplay" --config "$t/o.ini" /dev/null 2>&1)
 printf '%s' "$out" | grep -qF "o.ini:1: mass_kg: key outside any [section]" || { echo "outside section: $out"; exit 1; }

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "example_config.h"
+#include "tow_advisor.h"
 
 typedef struct {
     size_t off;     /* field offset in tow_config_t */
@@ -48,6 +49,11 @@ static const bad_t rows[] = {
     {F(mass_kg), NAN, TOW_CFG_NOT_FINITE},
     {F(cma), INFINITY, TOW_CFG_NOT_FINITE},
     {F(margin), -INFINITY, TOW_CFG_NOT_FINITE},
+    {F(node_in[TOW_IN_TAS]), 10.5f, TOW_CFG_NODE},
+    {F(node_in[TOW_IN_PAYOUT_RATE]), 256.0f, TOW_CFG_NODE},
+    {F(node_in[TOW_IN_CABLE]), -1.0f, TOW_CFG_NODE},
+    {F(node_in[TOW_IN_SAT]), NAN, TOW_CFG_NODE},
+    {F(node_id), 0.5f, TOW_CFG_NODE},
 };
 
 static void test_example_is_valid(void **state)

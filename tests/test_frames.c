@@ -110,6 +110,99 @@ static void test_decoder(void **state)
     assert_int_equal(a.rejected[TOW_IN_TAS], 6u);
 }
 
+static tow_can_frame_t node_frame(uint32_t id, uint8_t node, uint8_t code, float v)
+{
+    tow_can_frame_t f;
+    tow_encode_float(&f, id, node, code, v);
+    return f;
+}
+
+/* sources (SPEC 4): a bound input ignores other nodes; an unbound one takes
+ * the first node, and a second one within stale_ms is a conflict that fails
+ * it until one node has been alone for stale_ms */
+static void test_sources(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c); /* stale_ms 500 */
+    tow_adv_t a;
+    tow_rx_state_t rx;
+    tow_can_frame_t f;
+    /* ---- bound: node_tas = 10 ---- */
+    c.node_in[TOW_IN_TAS] = 10.0f;
+    assert_int_equal(tow_adv_init(&a, &c, NULL), TOW_OK);
+    tow_rx_init(&rx);
+    f = node_frame(TOW_ID_TAS, 10u, 0u, 60.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 100u), TOW_RX_OK);
+    f = node_frame(TOW_ID_TAS, 11u, 0u, 30.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 150u), TOW_RX_FOREIGN);
+    assert_true(a.in[TOW_IN_TAS].value == 60.0f && !a.in[TOW_IN_TAS].failed);
+    f = node_frame(TOW_ID_TAS, 11u, 1u, 30.0f);
+    f.data[2] = 5u; /* a foreign node's "not OK" does not fail our input */
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 160u), TOW_RX_FOREIGN);
+    assert_false(a.in[TOW_IN_TAS].failed);
+    f.dlc = 0u; /* no node byte: never the source */
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 170u), TOW_RX_FOREIGN);
+    f = node_frame(TOW_ID_TAS, 10u, 1u, 61.0f); /* the bound node's codes run on */
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 200u), TOW_RX_OK);
+    assert_int_equal(rx.gaps, 0u);
+    assert_int_equal(rx.count[TOW_RX_FOREIGN], 3u);
+    assert_int_equal(rx.n_foreign, 2u); /* (TAS, 11) and (TAS, none) */
+    assert_int_equal(rx.foreign[0].node, 11u);
+    assert_int_equal(rx.foreign[0].count, 2u);
+    assert_false(rx.foreign[0].conflict);
+    assert_int_equal(rx.foreign[1].node, 256u);
+    tow_advisory_t out;
+    f = node_frame(TOW_ID_CABLE, 10u, 0u, 80.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 200u), TOW_RX_OK);
+    assert_int_equal(tow_adv_update(&a, 200u, &out), TOW_OK);
+    assert_true((out.flags & TOW_F_FOREIGN_SOURCE) != 0u && out.command != TOW_CMD_INVALID);
+    f = node_frame(TOW_ID_TAS, 10u, 2u, 61.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 680u), TOW_RX_OK);
+    f = node_frame(TOW_ID_CABLE, 10u, 1u, 80.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 680u), TOW_RX_OK);
+    assert_int_equal(tow_adv_update(&a, 680u, &out), TOW_OK); /* 510 ms after the last foreign frame */
+    assert_true((out.flags & TOW_F_FOREIGN_SOURCE) == 0u);
+
+    /* ---- unbound: the first node is taken ---- */
+    c.node_in[TOW_IN_TAS] = 0.0f;
+    assert_int_equal(tow_adv_init(&a, &c, NULL), TOW_OK);
+    tow_rx_init(&rx);
+    f = node_frame(TOW_ID_TAS, 10u, 0u, 60.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 100u), TOW_RX_OK);
+    f = node_frame(TOW_ID_TAS, 11u, 0u, 30.0f); /* a second node: conflict, the input fails */
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 150u), TOW_RX_CONFLICT);
+    assert_true(a.in[TOW_IN_TAS].failed && a.in[TOW_IN_TAS].value == 60.0f);
+    assert_true(rx.foreign[0].conflict && rx.foreign[0].node == 11u && rx.src[TOW_IN_TAS].node == 10u);
+    f = node_frame(TOW_ID_TAS, 10u, 1u, 60.0f); /* the taken node too, while the other is heard */
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 200u), TOW_RX_CONFLICT);
+    assert_true(a.in[TOW_IN_TAS].failed);
+    f = node_frame(TOW_ID_CABLE, 10u, 0u, 80.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 200u), TOW_RX_OK);
+    assert_int_equal(tow_adv_update(&a, 200u, &out), TOW_OK);
+    assert_int_equal(out.command, TOW_CMD_INVALID);
+    assert_true((out.flags & (TOW_F_FOREIGN_SOURCE | TOW_F_STALE_TAS)) == (TOW_F_FOREIGN_SOURCE | TOW_F_STALE_TAS));
+    /* node 11 falls silent: at 650 ms node 10 has been alone for 500 ms */
+    f = node_frame(TOW_ID_TAS, 10u, 2u, 60.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 640u), TOW_RX_CONFLICT);
+    f = node_frame(TOW_ID_TAS, 10u, 3u, 60.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 660u), TOW_RX_OK);
+    assert_false(a.in[TOW_IN_TAS].failed);
+    /* node 10 falls silent, node 11 goes on: after 500 ms it is the source */
+    f = node_frame(TOW_ID_TAS, 11u, 1u, 30.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 700u), TOW_RX_CONFLICT);
+    f = node_frame(TOW_ID_TAS, 11u, 2u, 30.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 1100u), TOW_RX_CONFLICT);
+    f = node_frame(TOW_ID_TAS, 11u, 3u, 31.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 1170u), TOW_RX_OK); /* 510 ms after node 10's last */
+    assert_int_equal(rx.src[TOW_IN_TAS].node, 11u);
+    assert_true(a.in[TOW_IN_TAS].value == 31.0f && !a.in[TOW_IN_TAS].failed);
+    assert_int_equal(rx.gaps, 0u); /* the new source's own message codes */
+    assert_int_equal(rx.n_foreign, 1u);
+    assert_int_equal(rx.foreign[0].count, 3u);
+    assert_int_equal(rx.count[TOW_RX_CONFLICT], 5u);
+}
+
 /* the schedule: first set at once, then every 100 ms, message code +1 per set */
 static void test_app_schedule(void **state)
 {
@@ -275,7 +368,7 @@ static void test_loop_fake(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_codec),        cmocka_unit_test(test_decoder),
+        cmocka_unit_test(test_codec),        cmocka_unit_test(test_decoder), cmocka_unit_test(test_sources),
         cmocka_unit_test(test_app_schedule),
         cmocka_unit_test(test_app_partial_evaluations), cmocka_unit_test(test_app_command_change),
         cmocka_unit_test(test_loop_fake),

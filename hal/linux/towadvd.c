@@ -59,11 +59,12 @@ static void logf_(const char *fmt, ...)
 static void dump(const tow_app_t *app, const hal_can_t *can, const tow_loop_stats_t *st, const char *why)
 {
     const tow_rx_state_t *x = &app->rx;
-    logf_("%s: rx used %u unknown_id %u bad_dlc %u bad_type %u bad_service %u repeat %u nan %u range %u gaps %u;"
+    logf_("%s: rx used %u unknown_id %u bad_dlc %u bad_type %u bad_service %u repeat %u nan %u range %u"
+          " foreign %u conflict %u gaps %u;"
           " sets %u (on change %u) failed %u; driver rx %u tx %u tx_dropped %u overflows %u error_frames %u down %u",
           why, x->count[TOW_RX_OK], x->count[TOW_RX_UNKNOWN_ID], x->count[TOW_RX_BAD_DLC], x->count[TOW_RX_BAD_TYPE],
           x->count[TOW_RX_BAD_SERVICE], x->count[TOW_RX_REPEAT], x->count[TOW_RX_NOT_FINITE], x->count[TOW_RX_RANGE],
-          x->gaps, st->sets_sent, app->sets_on_change, st->sets_failed, can->stats.rx_frames, can->stats.tx_frames,
+          x->count[TOW_RX_FOREIGN], x->count[TOW_RX_CONFLICT], x->gaps, st->sets_sent, app->sets_on_change, st->sets_failed, can->stats.rx_frames, can->stats.tx_frames,
           can->stats.tx_dropped, can->stats.rx_overflows, can->stats.rx_error_frames, can->stats.down_events);
 }
 
@@ -73,7 +74,7 @@ static void usage(FILE *f)
                "The flight-computer daemon: reads the inputs on a SocketCAN interface, sends the advisory sets.\n"
                "  -i, --iface IFACE   SocketCAN interface (can0, vcan0); required\n"
                "  -c, --config FILE   configuration (INI); required\n"
-               "  -n, --node-id N     CANaerospace node-ID of our frames, 0..255 (default 0x50)\n"
+               "  -n, --node-id N     CANaerospace node-ID of our frames, 0..255 (default: [can] node_id, else 0x50)\n"
                "  -q, --quiet         log only errors (default: also start, stop and command changes)\n"
                "  -h, --help          this text\n"
                "  -V, --version       the version and the wire table's CRC\n");
@@ -86,7 +87,7 @@ int main(int argc, char **argv)
         {"node-id", required_argument, 0, 'n'}, {"quiet", no_argument, 0, 'q'},
         {"help", no_argument, 0, 'h'}, {"version", no_argument, 0, 'V'}, {0, 0, 0, 0}};
     const char *iface = NULL, *cfgp = NULL;
-    int node = 0x50, quiet = 0, c;
+    int node = -1, quiet = 0, c; /* -1: the config's node_id, else 0x50 */
     opterr = 0;
     while ((c = getopt_long(argc, argv, ":i:c:n:qhV", opts, NULL)) != -1) {
         char *e;
@@ -119,6 +120,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "towadvd: %s\n", err);
         return 3;
     }
+    if (node < 0) node = cfg.node_id > 0.0f ? (int)cfg.node_id : 0x50;
     static tow_app_t app;
     tow_cfg_err_t ce;
     if (tow_app_init(&app, &cfg, (uint8_t)node, &ce) != TOW_OK) {
@@ -142,7 +144,7 @@ int main(int argc, char **argv)
     tow_loop_stats_t st = {0};
     int was_down = 0;
     tow_cmd_t last_cmd = TOW_CMD_COUNT;
-    uint32_t next_link_check = 0;
+    uint32_t next_link_check = 0, foreign_logged = 0;
     while (!stop_sig) {
         int r = tow_loop_once(&app, &sc.base, mono_ms, 200, &st);
         if (r < 0 && r != -EINTR && r != -ENETDOWN && r != -EAGAIN) {
@@ -165,6 +167,21 @@ int main(int argc, char **argv)
                 was_down = 0;
                 st.link_down = 0;
                 logf_("interface %s is up again: sending", iface);
+            }
+        }
+        /* each new foreign (input, node) once */
+        for (; foreign_logged < app.rx.n_foreign; ++foreign_logged) {
+            const tow_rx_state_t *x = &app.rx;
+            const int w = x->foreign[foreign_logged].which;
+            const float bound = cfg.node_in[w];
+            if (x->foreign[foreign_logged].conflict) {
+                logf_("node %u also sends %s (id %u), taken from node %u: a conflict, %s INVALID until one node "
+                      "is alone for %.0f ms",
+                      (unsigned)x->foreign[foreign_logged].node, tow_inputs[w].csv, (unsigned)tow_inputs[w].can_id,
+                      (unsigned)x->src[w].node, tow_inputs[w].csv, (double)cfg.stale_ms);
+            } else {
+                logf_("node %u sends %s (id %u), bound to node %.0f: ignored", (unsigned)x->foreign[foreign_logged].node,
+                      tow_inputs[w].csv, (unsigned)tow_inputs[w].can_id, (double)bound);
             }
         }
         if (!quiet && app.last.command != last_cmd && app.sets_sent > 0) {
