@@ -42,10 +42,10 @@ ASSERT_OBJ := $(BUILD)/host_sim/tow_assert.o
 LIBS     := $(HOST_LIB) $(FW_LIB) -lm
 
 .PHONY: all help run test check tables dbc bench bench-replay fuzz lint asan coverage clean \
-        deps example-log plan-examples firmware target-check size stack screenshots
+        deps example-log plan-examples bit-builds firmware target-check size stack screenshots
 .DEFAULT_GOAL := all
 
-all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) ## build the core, every program and every unit test
+all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds ## build the core, every program and every unit test
 
 help: ## this list
 	@awk -F':.*## ' '/^[a-zA-Z_][a-zA-Z_ -]*:.*## /{printf "  make %-13s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -93,6 +93,20 @@ $(BUILD)/bin/towgen: $(call obj,host_sim/towgen.c host_sim/ref_exact.c) $(ASSERT
 $(BUILD)/bin/towdbc: $(call obj,host_sim/towdbc.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
+
+# ---- the built-in test's corrupted builds (tests/t_bit.sh): one bit of the
+# wire table flipped, linked in place of the table ----
+FW_NOTABLE := $(filter-out $(BUILD)/firmware/tow_wire_table.o,$(call obj,$(FW_SRC)))
+$(BUILD)/bit/tow_wire_table_flip.c: firmware/tow_wire_table.c tests/flip_table.py
+	@mkdir -p $(dir $@)
+	python3 tests/flip_table.py $< $@
+$(BUILD)/bit/tow_wire_table_flip.o: $(BUILD)/bit/tow_wire_table_flip.c
+	$(CC) $(CFLAGS_FW) -Ifirmware -c $< -o $@
+$(BUILD)/bit/towreplay: $(call obj,host_sim/towreplay.c host_sim/tow_feed.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm -lpthread -o $@
+$(BUILD)/bit/towplan: $(call obj,host_sim/towplan.c host_sim/tow_plan.c host_sim/tow_plan_chart.c host_sim/tow_digest.c) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm -lnettle -o $@
+bit-builds: $(BUILD)/bit/towreplay $(BUILD)/bit/towplan
 
 run: ## replay the bundled sortie: summary on the terminal, CSV and plot in build/
 	sh tests/install_deps.sh run
@@ -184,13 +198,20 @@ $(TGT)/st_vectors.o: $(TGT)/st_vectors.c
 $(TGT)/selftest.elf: $(MCU_FW_OBJ) $(MCU_HAL_OBJ) $(MCU_LDSCRIPT)
 	$(MCU_CC) $(MCU_LDFLAGS) $(MCU_FW_OBJ) $(MCU_HAL_OBJ) -lgcc -o $@
 
+# the self-test with one bit of the wire table flipped (the built-in test must say so)
+$(TGT)/bit/tow_wire_table_flip.o: $(BUILD)/bit/tow_wire_table_flip.c
+	@mkdir -p $(dir $@)
+	$(MCU_CC) $(MCU_CFLAGS) -Ifirmware -c $< -o $@
+$(TGT)/selftest_flip.elf: $(filter-out $(TGT)/fw/tow_wire_table.o,$(MCU_FW_OBJ)) $(TGT)/bit/tow_wire_table_flip.o $(MCU_HAL_OBJ) $(MCU_LDSCRIPT)
+	$(MCU_CC) $(MCU_LDFLAGS) $(filter %.o,$^) -lgcc -o $@
+
 # the build fails when a budget is exceeded: flash by the linker script's
 # ASSERT, core RAM and worst-case stack by the report's --check
 firmware: $(TGT)/selftest.elf ## the MCU self-test image, failing when a memory budget is exceeded
 	$(MCU_SIZE) $<
 	python3 tests/size_report.py $(TGT) --check > $(TGT)/size.txt || { cat $(TGT)/size.txt; exit 1; }
 
-target-check: firmware ## the MCU self-test under its emulator (bit-exact against the host), budgets, stray malloc
+target-check: firmware $(TGT)/selftest_flip.elf ## the MCU self-test under its emulator (bit-exact against the host), budgets, stray malloc
 	sh tests/check_target.sh $(BUILD)
 
 size stack: $(TGT)/selftest.elf ## the MCU memory report (flash, RAM, stack per entry point), recorded in docs/measurements.md

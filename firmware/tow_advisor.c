@@ -1,7 +1,9 @@
 /* tow_advisor.c - from timed inputs to the payout advisory. */
 #include "tow_advisor.h"
 
+#include "tow_bit.h"
 #include "tow_math.h"
+#include "tow_table.h"
 #include "tow_vmin.h"
 
 static const char *const cmd_names[TOW_CMD_COUNT] = {
@@ -90,6 +92,9 @@ tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *
         a->vmin_sigma_req = NAN;
         a->foreign_t_ms = 0u;
         a->foreign_seen = false;
+        a->bit.cfg_crc = tow_bit_config_crc(&a->cfg);
+        a->bit.pos = a->bit.crc = a->bit.passes = 0u;
+        a->bit.failed = tow_table_crc32() != tow_wire_tbl_crc32;
     }
     if (err != NULL) *err = e;
     return st;
@@ -546,12 +551,12 @@ tow_status_t tow_adv_update_partial(tow_adv_t *a, uint32_t now_ms, tow_advisory_
         a->vmin_due = false;
         const tow_config_t *cfg = &a->cfg;
         const uint32_t blocking = TOW_F_STALE_TAS | TOW_F_STALE_CABLE | TOW_F_LENGTH_JUMP |
-                                  TOW_F_LENGTH_FROZEN | TOW_F_TENSION_LOW;
+                                  TOW_F_LENGTH_FROZEN | TOW_F_TENSION_LOW | TOW_F_BIT_FAILED;
         float rho = NAN;
         tow_chain_t *ch = &a->ch;
         tow_cmd_t cmd = TOW_CMD_INVALID;
         clear_out(out, now_ms);
-        out->flags = input_flags(a, now_ms) | monitor_low(a, now_ms);
+        out->flags = input_flags(a, now_ms) | monitor_low(a, now_ms) | (a->bit.failed ? TOW_F_BIT_FAILED : 0u);
         a->mon.modeled = false; /* set where the model's tension is compared */
         if (fresh(a, TOW_IN_TAS, now_ms)) out->tas_mps = a->in[TOW_IN_TAS].value;
         if (fresh(a, TOW_IN_CABLE, now_ms)) out->cable_m = a->in[TOW_IN_CABLE].value;

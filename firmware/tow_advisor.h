@@ -107,9 +107,19 @@ typedef struct {
     bool failed;        /* refused since the last good value: that value is not used */
 } tow_in_slot_t;
 
+/* the built-in test's state (tow_bit.h) */
+typedef struct {
+    uint32_t cfg_crc; /* the configuration's CRC when it was validated */
+    uint32_t pos;     /* bytes of the present pass: the table's, then the configuration's */
+    uint32_t crc;     /* the pass's running CRC */
+    uint32_t passes;  /* complete continuous passes */
+    bool failed;      /* a mismatch, at init or since: flag 20, INVALID (latched) */
+} tow_bit_state_t;
+
 typedef struct {
     tow_config_t cfg;
     bool cfg_ok;            /* false: every update is INVALID */
+    tow_bit_state_t bit;
     tow_in_slot_t in[TOW_IN_COUNT];
     uint32_t rejected[TOW_IN_COUNT]; /* implausible values per input */
     tow_cmd_t last_cmd;
@@ -150,9 +160,13 @@ typedef struct {
 
 
 /* tow_adv_init
- * Copies *cfg after validating it. Returns TOW_OK, TOW_ERR_ARG for NULL,
- * TOW_ERR_CONFIG when tow_config_validate fails (*err, if not NULL, gets the
- * reason; the advisor is then unusable and every update gives INVALID). */
+ * Copies *cfg after validating it, and runs the built-in test whole: the
+ * wire table against its recorded CRC (a mismatch: every update INVALID
+ * with flag 20; a->bit.failed), and the configuration copy's CRC taken
+ * (tow_bit.h). Returns TOW_OK, TOW_ERR_ARG for NULL, TOW_ERR_CONFIG when
+ * tow_config_validate fails (*err, if not NULL, gets the reason; the
+ * advisor is then unusable and every update gives INVALID). Cost: the
+ * table's CRC, about 320,000 instructions. */
 TOW_CHECKRETURN tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *err);
 
 /* tow_adv_set_input

@@ -1,6 +1,8 @@
 /* tow_app.c - the shared frame-in / set-out loop body (see tow_app.h). */
 #include "tow_app.h"
 
+#include "tow_bit.h"
+
 tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_id,
                           tow_cfg_err_t *err)
 {
@@ -17,6 +19,7 @@ tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_
         app->started = app->input_pending = false;
         app->last_sent_cmd = TOW_CMD_INVALID;
         app->sets_sent = app->sets_on_change = 0u;
+        app->bit_slice_bytes = TOW_BIT_SLICE_BYTES;
         /* an INVALID record, all NaN (the two steps: as in tow_app_tick) */
         (void)tow_adv_update_partial(&app->adv, 0u, &app->last);
         (void)tow_adv_complete(&app->adv, &app->last);
@@ -78,6 +81,7 @@ int32_t tow_app_tick(tow_app_t *app, uint32_t now_ms, tow_can_frame_t out[TOW_OU
             app->next_due_ms += app->period_ms;
             if ((int32_t)(now_ms - app->next_due_ms) >= 0) app->next_due_ms = now_ms + app->period_ms;
             n = send(app, out);
+            tow_bit_step(&app->adv, app->bit_slice_bytes); /* the next slice of the built-in test */
         } else if (app->input_pending && (uint32_t)(now_ms - app->last_eval_ms) >= TOW_APP_MIN_GAP_MS) {
             /* for the command; V_min only if the set goes out */
             (void)tow_adv_update_partial(&app->adv, now_ms, &app->last);

@@ -31,6 +31,8 @@ typedef struct {
     uint32_t last_eval_ms;
     bool started, input_pending;
     tow_cmd_t last_sent_cmd;
+    uint32_t bit_slice_bytes; /* the built-in test's slice per scheduled set (tow_bit.h);
+                                 TOW_BIT_SLICE_BYTES from init, 0: off */
     uint32_t sets_sent;    /* sets on schedule + on command change */
     uint32_t sets_on_change;
     tow_advisory_t last;   /* the latest evaluation (one that sent no set has

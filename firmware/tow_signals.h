@@ -68,6 +68,8 @@
       "tension disagrees with the model (a snag, icing, a wrong configuration); advisory goes on") \
     X(FOREIGN_SOURCE, 19, "foreign_source",                                                        \
       "a frame from a foreign node, or two nodes sending one input, within stale_ms")              \
+    X(BIT_FAILED, 20, "bit_failed",                                                                \
+      "built-in test failed: the wire table's or the configuration's checksum; command INVALID")  \
     X(MIN_BY_TOLERANCE, 21, "min_by_tolerance", "s_min set by the tolerance box, not the nominal body")
 
 /* ---- commands ---- X(NAME, value); 0 is INVALID so a zeroed record never

@@ -57,10 +57,13 @@ typedef char tow_q_logs_first[(TOW_Q_A1 == 0 && TOW_Q_B2 == 1 && TOW_Q_P == 2 &&
 extern const float tow_wire_tbl[TOW_TBL_NP][TOW_TBL_NQ][TOW_TBL_NU];
 typedef char tow_nu_blocks[(TOW_TBL_NU % TOW_BLK == 0) ? 1 : -1];
 
+/* The CRC-32 towgen recorded for the table it wrote (tow_wire_table.c). */
+extern const uint32_t tow_wire_tbl_crc32;
+
 /* tow_crc32: CRC-32 (IEEE 802.3, the zlib / PNG one: reflected, polynomial
  * 0xEDB88320, initial and final XOR 0xFFFFFFFF) of n bytes at p, continued
- * from crc (0 to start). Bitwise: 8 steps a byte, no table. NULL p gives
- * crc unchanged. */
+ * from crc (0 to start). Four bits a step from a 16-entry table (64 bytes
+ * of flash; about 12 instructions a byte). NULL p gives crc unchanged. */
 uint32_t tow_crc32(uint32_t crc, const void *p, size_t n);
 /* tow_table_crc32: tow_crc32 of the wire table's bytes (as stored: the
  * target and the host are both little-endian IEEE single), the table's

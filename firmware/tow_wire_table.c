@@ -1432,3 +1432,7 @@ const float tow_wire_tbl[TOW_TBL_NP][TOW_TBL_NQ][TOW_TBL_NU] = {
      -0.150872052f, -0.155910581f, -0.160472885f, -0.164575711f},
   },
 };
+
+/* tow_crc32 of the table's bytes as generated (little-endian IEEE single, as
+ * on the host and the target): the built-in test's reference (tow_bit.h) */
+const uint32_t tow_wire_tbl_crc32 = 0x76f01645u;

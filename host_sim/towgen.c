@@ -62,6 +62,7 @@ int main(int argc, char **argv)
     {
         /* [phi][quantity][sigma]: the scans read four neighbouring columns of
          * one quantity as one contiguous run */
+        static float tbl[TOW_TBL_NP][TOW_TBL_NQ][TOW_TBL_NU]; /* as printed: for the CRC */
         printf("const float tow_wire_tbl[TOW_TBL_NP][TOW_TBL_NQ][TOW_TBL_NU] = {\n");
         for (int i = 0; i < TOW_TBL_NP; ++i) {
             double phi = i * (double)TOW_TBL_PHI_STEP_DEG * M_PI / 180.0;
@@ -76,14 +77,17 @@ int main(int argc, char **argv)
             for (int q = 0; q < TOW_TBL_NQ; ++q) {
                 printf("    /* %s, sigma %.6g .. %.6g */\n    {", qname[q], exp(u0), exp(u0 + (TOW_TBL_NU - 1) * du));
                 for (int j = 0; j < TOW_TBL_NU; ++j) {
-                    printf("%s%.9gf", (j == 0) ? "" : (j % 6 == 0) ? ",\n     " : ", ",
-                           (double)(float)qval(&w[j], q));
+                    tbl[i][q][j] = (float)qval(&w[j], q);
+                    printf("%s%.9gf", (j == 0) ? "" : (j % 6 == 0) ? ",\n     " : ", ", (double)tbl[i][q][j]);
                 }
                 printf("},\n");
             }
             printf("  },\n");
         }
-        printf("};\n");
+        printf("};\n\n/* tow_crc32 of the table's bytes as generated (little-endian IEEE single, as\n"
+               " * on the host and the target): the built-in test's reference (tow_bit.h) */\n"
+               "const uint32_t tow_wire_tbl_crc32 = 0x%08xu;\n",
+               (unsigned)tow_crc32(0u, tbl, sizeof tbl));
     }
     return 0;
 }

@@ -11,8 +11,8 @@
  *
  * The table goes to -o (default stdout), the summary to stderr. Numbers
  * are printed with nine significant digits: a float reads back bit for
- * bit. Exit 0; 2 bad command line; 3 configuration; 1 a file cannot be
- * written or gnuplot fails.
+ * bit. Exit 0; 2 bad command line; 3 configuration; 4 the wire table fails
+ * its built-in test; 1 a file cannot be written or gnuplot fails.
  */
 #define _GNU_SOURCE
 #include <errno.h>
@@ -26,6 +26,7 @@
 #include "tow_cli.h"
 #include "tow_isa.h"
 #include "tow_plan.h"
+#include "tow_table.h"
 
 #define PROG "towplan"
 #define FT_M 0.3048
@@ -439,6 +440,11 @@ int main(int argc, char **argv)
         return TOW_EXIT_USAGE;
     }
 
+    if (tow_table_crc32() != tow_wire_tbl_crc32) {
+        fprintf(stderr, PROG ": built-in test failed: the wire table's CRC-32 is %08x, towgen recorded %08x\n",
+                (unsigned)tow_table_crc32(), (unsigned)tow_wire_tbl_crc32);
+        return TOW_EXIT_BIT;
+    }
     char err[512];
     if (tow_ini_load_text(p->cfg_path, &p->cfg, &p->text, err, sizeof err) != 0) {
         fprintf(stderr, PROG ": %s\n", err);

@@ -12,6 +12,16 @@ printf '%s\n' "$out" | sed 's/^/  qemu: /'
 [ $rc -eq 0 ] || { echo "self-test exit status $rc"; exit 1; }
 printf '%s\n' "$out" | grep -q "^[0-9]* passed, 0 failed" || { echo "no clean verdict line"; exit 1; }
 printf '%s\n' "$out" | grep -q "largest difference 0 ulp" || { echo "not bit-exact"; exit 1; }
+printf '%s\n' "$out" | grep -q "^built-in test at start: wire table CRC-32 0x76f01645, recorded 0x76f01645: ok$" ||
+    { echo "the built-in test at start did not pass"; exit 1; }
+printf '%s\n' "$out" | grep -q "a flipped configuration bit caught after [0-9]* sets, then INVALID with flag 20" ||
+    { echo "the continuous built-in test did not catch the flipped configuration bit"; exit 1; }
+# the same image with one bit of the wire table flipped: the built-in test says so
+# shellcheck disable=SC2086
+fout=$(timeout 300 $MCU_QEMU "$T/selftest_flip.elf" 2>&1); frc=$?
+printf '%s\n' "$fout" | grep -q "^built-in test at start: wire table CRC-32 0x[0-9a-f]*, recorded 0x76f01645: FAILED$" &&
+    [ $frc -ne 0 ] || { echo "flipped table: exit $frc"; printf '%s\n' "$fout" | head -5; exit 1; }
+echo "  qemu, a wire table bit flipped: $(printf '%s\n' "$fout" | grep '^built-in test at start') (exit $frc)"
 python3 tests/size_report.py "$T" --check > "$T/size.txt" || { cat "$T/size.txt"; exit 1; }
 grep -E "code \+ tables|data \+ .bss|deepest" "$T/size.txt" | sed 's/^/  /'
 # a stray malloc must fail the link

@@ -9,6 +9,8 @@
 #include "same_record.h"
 #include "hal_fake.h"
 #include "tow_app.h"
+#include "tow_bit.h"
+#include "tow_table.h"
 #include "tow_loop.h"
 
 static uint32_t sim_ms;
@@ -203,6 +205,59 @@ static void test_sources(void **state)
     assert_int_equal(rx.count[TOW_RX_CONFLICT], 5u);
 }
 
+/* the built-in test's continuous pass: a clean pass in 52 scheduled sets
+ * (26,400 table bytes and the configuration in 512-byte slices); a bit of
+ * the configuration flipped in RAM is caught within the next pass: flag 20
+ * and INVALID from then on (latched) */
+static void test_bit_config(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    static tow_app_t app;
+    tow_can_frame_t out[TOW_OUT_FRAMES];
+    assert_int_equal(tow_app_init(&app, &c, 0x50u, NULL), TOW_OK);
+    assert_false(app.adv.bit.failed); /* the table as generated: the check at init holds */
+    uint32_t t = 0u;
+    uint8_t code = 0u;
+    const uint32_t pass_sets = (uint32_t)((sizeof tow_wire_tbl + sizeof c + TOW_BIT_SLICE_BYTES - 1u) /
+                                          TOW_BIT_SLICE_BYTES);
+    assert_int_equal(pass_sets, 52u);
+    for (uint32_t k = 0; k < pass_sets; ++k, t += 100u) {
+        tow_can_frame_t f = in_frame(TOW_ID_TAS, code, 60.0f);
+        (void)tow_app_rx(&app, &f, t);
+        f = in_frame(TOW_ID_CABLE, code++, 60.0f);
+        (void)tow_app_rx(&app, &f, t);
+        assert_int_equal(tow_app_tick(&app, t, out), TOW_OUT_FRAMES);
+        assert_int_equal(app.last.command, TOW_CMD_HOLD);
+    }
+    assert_int_equal(app.adv.bit.passes, 1u);
+    assert_false(app.adv.bit.failed);
+    /* one bit of the margin's mantissa, as a RAM upset would flip it */
+    uint32_t u;
+    memcpy(&u, &app.adv.cfg.margin, sizeof u);
+    u ^= 1u;
+    memcpy(&app.adv.cfg.margin, &u, sizeof u);
+    uint32_t caught = 0u;
+    for (uint32_t k = 0; k < pass_sets + 1u; ++k, t += 100u) {
+        tow_can_frame_t f = in_frame(TOW_ID_TAS, code, 60.0f);
+        (void)tow_app_rx(&app, &f, t);
+        f = in_frame(TOW_ID_CABLE, code++, 60.0f);
+        (void)tow_app_rx(&app, &f, t);
+        assert_int_equal(tow_app_tick(&app, t, out), TOW_OUT_FRAMES);
+        if (caught == 0u && app.adv.bit.failed) caught = k + 1u;
+        if (caught != 0u && k + 1u > caught) {
+            /* the set after the one that found it */
+            assert_int_equal(app.last.command, TOW_CMD_INVALID);
+            assert_true((app.last.flags & TOW_F_BIT_FAILED) != 0u);
+            assert_int_equal(tow_decode_ulong(&out[TOW_OUT_STATUS]) & 0xFFu, TOW_CMD_INVALID);
+        }
+    }
+    assert_true(caught == pass_sets); /* at the end of the pass that read it */
+    print_message("built-in test: clean pass in %u sets; a flipped configuration bit caught at set %u of the next pass\n",
+                  (unsigned)pass_sets, (unsigned)caught);
+}
+
 /* the schedule: first set at once, then every 100 ms, message code +1 per set */
 static void test_app_schedule(void **state)
 {
@@ -369,6 +424,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_codec),        cmocka_unit_test(test_decoder), cmocka_unit_test(test_sources),
+        cmocka_unit_test(test_bit_config),
         cmocka_unit_test(test_app_schedule),
         cmocka_unit_test(test_app_partial_evaluations), cmocka_unit_test(test_app_command_change),
         cmocka_unit_test(test_loop_fake),

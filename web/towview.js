@@ -22,7 +22,7 @@
     stale_tension: ["caution", "NO TENSION"], length_frozen: ["warning", "LENGTH FROZEN"],
     length_jump: ["warning", "LENGTH JUMP"], tension_low: ["warning", "CABLE PARTED?"],
     tension_disagrees: ["caution", "TENSION OFF MODEL"], min_by_tolerance: ["caution", "MIN BY TOLERANCE"],
-    foreign_source: ["warning", "FOREIGN NODE"],
+    foreign_source: ["warning", "FOREIGN NODE"], bit_failed: ["warning", "BUILT-IN TEST FAILED"],
   };
   // api key -> [kind, decimals SI, decimals aviation]
   const FIELDS = {

@@ -24,6 +24,7 @@
 
 #include "hal_socketcan.h"
 #include "tow_cli.h"
+#include "tow_table.h"
 #include "tow_ini.h"
 #include "tow_loop.h"
 
@@ -145,6 +146,7 @@ int main(int argc, char **argv)
     int was_down = 0;
     tow_cmd_t last_cmd = TOW_CMD_COUNT;
     uint32_t next_link_check = 0, foreign_logged = 0;
+    int bit_logged = 0;
     while (!stop_sig) {
         int r = tow_loop_once(&app, &sc.base, mono_ms, 200, &st);
         if (r < 0 && r != -EINTR && r != -ENETDOWN && r != -EAGAIN) {
@@ -168,6 +170,12 @@ int main(int argc, char **argv)
                 st.link_down = 0;
                 logf_("interface %s is up again: sending", iface);
             }
+        }
+        if (app.adv.bit.failed && !bit_logged) {
+            bit_logged = 1;
+            logf_("built-in test FAILED (wire table CRC-32 %08x, recorded %08x; or the configuration changed in "
+                  "memory): broadcasting INVALID with flag 20",
+                  (unsigned)tow_table_crc32(), (unsigned)tow_wire_tbl_crc32);
         }
         /* each new foreign (input, node) once */
         for (; foreign_logged < app.rx.n_foreign; ++foreign_logged) {
