@@ -184,7 +184,7 @@ $(TGT)/hal/%.o: hal/cortex_m/%.c
 	@mkdir -p $(dir $@)
 	$(MCU_CC) $(MCU_CFLAGS) -fno-tree-loop-distribute-patterns -Ifirmware -Ihal/cortex_m -c $< -o $@
 
-$(BUILD)/bin/gen_vectors: $(call obj,tests/gen_vectors.c) $(ASSERT_OBJ) $(FW_LIB)
+$(BUILD)/bin/gen_vectors: $(call obj,tests/gen_vectors.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $^ -lm -o $@
 
@@ -198,12 +198,21 @@ $(TGT)/st_vectors.o: $(TGT)/st_vectors.c
 $(TGT)/selftest.elf: $(MCU_FW_OBJ) $(MCU_HAL_OBJ) $(MCU_LDSCRIPT)
 	$(MCU_CC) $(MCU_LDFLAGS) $(MCU_FW_OBJ) $(MCU_HAL_OBJ) -lgcc -o $@
 
+# the whole application over the example sortie (tests/t_flight_target.sh)
+$(TGT)/flight_cfg.c: $(BUILD)/bin/gen_vectors examples/sortie.ini
+	@mkdir -p $(dir $@)
+	$(BUILD)/bin/gen_vectors --config examples/sortie.ini > $@
+$(TGT)/flight_cfg.o: $(TGT)/flight_cfg.c
+	$(MCU_CC) $(MCU_CFLAGS) -Ifirmware -c $< -o $@
+$(TGT)/flight.elf: $(MCU_FW_OBJ) $(TGT)/hal/startup.o $(TGT)/hal/semihost.o $(TGT)/hal/libc_min.o $(TGT)/hal/flight.o $(TGT)/flight_cfg.o $(MCU_LDSCRIPT)
+	$(MCU_CC) $(subst selftest.map,flight.map,$(MCU_LDFLAGS)) $(filter %.o,$^) -lgcc -o $@
+
 # the self-test with one bit of the wire table flipped (the built-in test must say so)
 $(TGT)/bit/tow_wire_table_flip.o: $(BUILD)/bit/tow_wire_table_flip.c
 	@mkdir -p $(dir $@)
 	$(MCU_CC) $(MCU_CFLAGS) -Ifirmware -c $< -o $@
 $(TGT)/selftest_flip.elf: $(filter-out $(TGT)/fw/tow_wire_table.o,$(MCU_FW_OBJ)) $(TGT)/bit/tow_wire_table_flip.o $(MCU_HAL_OBJ) $(MCU_LDSCRIPT)
-	$(MCU_CC) $(MCU_LDFLAGS) $(filter %.o,$^) -lgcc -o $@
+	$(MCU_CC) $(subst selftest.map,selftest_flip.map,$(MCU_LDFLAGS)) $(filter %.o,$^) -lgcc -o $@
 
 # the build fails when a budget is exceeded: flash by the linker script's
 # ASSERT, core RAM and worst-case stack by the report's --check
@@ -211,7 +220,7 @@ firmware: $(TGT)/selftest.elf ## the MCU self-test image, failing when a memory 
 	$(MCU_SIZE) $<
 	python3 tests/size_report.py $(TGT) --check > $(TGT)/size.txt || { cat $(TGT)/size.txt; exit 1; }
 
-target-check: firmware $(TGT)/selftest_flip.elf ## the MCU self-test under its emulator (bit-exact against the host), budgets, stray malloc
+target-check: firmware $(TGT)/selftest_flip.elf $(TGT)/flight.elf ## the MCU self-test under its emulator (bit-exact against the host), budgets, stray malloc
 	sh tests/check_target.sh $(BUILD)
 
 size stack: $(TGT)/selftest.elf ## the MCU memory report (flash, RAM, stack per entry point), recorded in docs/measurements.md

@@ -112,3 +112,42 @@ uint32_t tow_app_ms_to_next(const tow_app_t *app, uint32_t now_ms)
     }
     return ms;
 }
+
+/* ---- a recorded flight on the daemon's schedule ---- */
+
+static void tick_emit(tow_app_t *app, uint32_t g_ms, tow_app_emit_fn emit, void *ctx)
+{
+    tow_can_frame_t out[TOW_OUT_FRAMES];
+    if (tow_app_tick(app, g_ms, out) > 0) emit(ctx, g_ms, app, out);
+}
+
+void tow_app_feed(tow_app_t *app, tow_app_clock_t *clock, const tow_rx_dec_t *d, uint64_t t_us,
+                  tow_app_emit_fn emit, void *ctx)
+{
+    if (app != NULL && clock != NULL && d != NULL && emit != NULL) {
+        const uint32_t now = (uint32_t)(t_us / 1000u);
+        if (!clock->have_group || t_us != clock->group_us) {
+            /* the previous group is complete: its tick, then the schedule up to now */
+            if (clock->have_group) {
+                uint32_t g = (uint32_t)(clock->group_us / 1000u);
+                tick_emit(app, g, emit, ctx);
+                /* bounded: each pass moves g on by a period (at least 1 ms) towards now */
+                while (tow_app_ms_to_next(app, g) > 0u &&
+                       (int32_t)(now - (g + tow_app_ms_to_next(app, g))) > 0) {
+                    g += tow_app_ms_to_next(app, g);
+                    tick_emit(app, g, emit, ctx);
+                }
+            }
+            clock->group_us = t_us;
+            clock->have_group = true;
+        }
+        (void)tow_app_rx_decoded(app, d, now);
+    }
+}
+
+void tow_app_feed_end(tow_app_t *app, tow_app_clock_t *clock, tow_app_emit_fn emit, void *ctx)
+{
+    if (app != NULL && clock != NULL && emit != NULL && clock->have_group) {
+        tick_emit(app, (uint32_t)(clock->group_us / 1000u), emit, ctx);
+    }
+}

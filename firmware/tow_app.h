@@ -67,4 +67,26 @@ void tow_app_set_failed(tow_app_t *app);
 /* ms until the next scheduled set (0 if due, or before the first tick) */
 uint32_t tow_app_ms_to_next(const tow_app_t *app, uint32_t now_ms);
 
+/* ---- a recorded flight on the daemon's schedule (the replay, the target's flight) ----
+ * Frames with one time stamp form a group (as a logger writes a burst);
+ * when a later stamp arrives, the previous group is complete: the app
+ * ticks at its time, then at every scheduled set up to the new one, as
+ * the daemon's clock would have. Times are microseconds since the log's
+ * first record and must not decrease (the caller refuses those). */
+typedef struct {
+    bool have_group;
+    uint64_t group_us;
+} tow_app_clock_t;
+
+/* A set the app sent at t_ms (log time), frames in set. */
+typedef void (*tow_app_emit_fn)(void *ctx, uint32_t t_ms, const tow_app_t *app,
+                                const tow_can_frame_t set[TOW_OUT_FRAMES]);
+
+/* tow_app_feed: one decoded frame d at t_us: the ticks its arrival makes
+ * due (emit for each set sent), then tow_app_rx_decoded. NULL app, clock,
+ * d or emit: nothing. tow_app_feed_end: the last group's tick. */
+void tow_app_feed(tow_app_t *app, tow_app_clock_t *clock, const tow_rx_dec_t *d, uint64_t t_us,
+                  tow_app_emit_fn emit, void *ctx);
+void tow_app_feed_end(tow_app_t *app, tow_app_clock_t *clock, tow_app_emit_fn emit, void *ctx);
+
 #endif

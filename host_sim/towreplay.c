@@ -219,15 +219,14 @@ typedef struct {
     sink_t sk;
     long long pos;    /* where the last record stood */
     long records, bad, other;
-    uint64_t t0_us, group_us;
-    bool have_group;
+    uint64_t t0_us;
+    tow_app_clock_t clock; /* the daemon's schedule over the log's frames (tow_app_feed) */
     double t0_s;
-    tow_can_frame_t outf[TOW_OUT_FRAMES];
 } replay_t;
 
-static void tick_emit(replay_t *r, uint32_t g)
+static void on_set(void *ctx, uint32_t t_ms, const tow_app_t *app, const tow_can_frame_t set[TOW_OUT_FRAMES])
 {
-    if (tow_app_tick(&r->app, g, r->outf) > 0) emit(&r->sk, g / 1000.0, &r->app.last, r->outf);
+    emit(&((replay_t *)ctx)->sk, t_ms / 1000.0, &app->last, set);
 }
 
 /* a frame (or a record not ours) at t_us; NULL why when it was taken */
@@ -235,28 +234,14 @@ static const char *on_frame(replay_t *r, const tow_rec_t *rec)
 {
     const uint64_t t_us = rec->t_us;
     if (r->records == 0) r->t0_us = r->sk.t0_us = t_us;
-    if (t_us < r->t0_us || (r->have_group && t_us < r->group_us)) return "time stamp goes backwards";
+    if (t_us < r->t0_us || (r->clock.have_group && t_us - r->t0_us < r->clock.group_us))
+        return "time stamp goes backwards";
     ++r->records;
     if (rec->kind == TOW_REC_OTHER) {
         ++r->other;
         return NULL;
     }
-    if (!r->have_group || t_us != r->group_us) {
-        /* the previous group is complete: its tick, then the schedule up to now */
-        const uint32_t now = (uint32_t)((t_us - r->t0_us) / 1000u);
-        if (r->have_group) {
-            uint32_t g = (uint32_t)((r->group_us - r->t0_us) / 1000u);
-            tick_emit(r, g);
-            while (tow_app_ms_to_next(&r->app, g) > 0 &&
-                   (int32_t)(now - (g + tow_app_ms_to_next(&r->app, g))) > 0) {
-                g += tow_app_ms_to_next(&r->app, g);
-                tick_emit(r, g);
-            }
-        }
-        r->group_us = t_us;
-        r->have_group = true;
-    }
-    (void)tow_app_rx_decoded(&r->app, &rec->u.dec, (uint32_t)((t_us - r->t0_us) / 1000u));
+    tow_app_feed(&r->app, &r->clock, &rec->u.dec, t_us - r->t0_us, on_set, r);
     return NULL;
 }
 
@@ -374,7 +359,7 @@ static int replay(replay_t *r, const args_t *a, tow_logrd_t *rd, long total)
         if (r->bad <= MAX_SHOWN) fprintf(stderr, "%s:%lld: %s (skipped)\n", a->log, rec->pos, why);
     }
     tow_feed_stop(&feed);
-    if (r->have_group && rc == TOW_EXIT_OK) tick_emit(r, (uint32_t)((r->group_us - r->t0_us) / 1000u));
+    if (rc == TOW_EXIT_OK) tow_app_feed_end(&r->app, &r->clock, on_set, r);
     if (bar) progress(total, total, &shown);
     return rc;
 }

@@ -45,3 +45,37 @@ void sh_exit(int code)
     for (;;) {
     }
 }
+
+static uint32_t sh_strlen(const char *s)
+{
+    uint32_t n = 0u;
+    while (s[n] != '\0') ++n;
+    return n;
+}
+
+int32_t sh_open(const char *path, const char *mode)
+{
+    /* SYS_OPEN: the ISO C mode as an index, "rb" 1, "wb" 5 */
+    const uint32_t block[3] = {(uint32_t)path, (mode[0] == 'w') ? 5u : 1u, sh_strlen(path)};
+    return (int32_t)sh_call(0x01u, block);
+}
+
+uint32_t sh_read(int32_t h, void *buf, uint32_t n)
+{
+    /* SYS_READ returns the number of bytes NOT read */
+    const uint32_t block[3] = {(uint32_t)h, (uint32_t)buf, n};
+    const uint32_t left = sh_call(0x06u, block);
+    return (left <= n) ? n - left : 0u;
+}
+
+int32_t sh_write(int32_t h, const void *buf, uint32_t n)
+{
+    const uint32_t block[3] = {(uint32_t)h, (uint32_t)buf, n};
+    return (sh_call(0x05u, block) == 0u) ? 0 : -1;
+}
+
+int32_t sh_close(int32_t h)
+{
+    const uint32_t block[1] = {(uint32_t)h};
+    return (int32_t)sh_call(0x02u, block);
+}
