@@ -6,11 +6,6 @@
 #include "tow_table.h"
 #include "tow_vmin.h"
 
-static const char *const cmd_names[TOW_CMD_COUNT] = {
-#define TOW_X_CMD(name, value) [value] = #name,
-    TOW_CMD_LIST(TOW_X_CMD)
-#undef TOW_X_CMD
-};
 
 const tow_input_desc_t tow_inputs[TOW_IN_COUNT] = {
 #define TOW_X_IN(name, id, csv, msg, sig, sender, unit, lo, hi, scale, lo_open, stale, req, dmin, \
@@ -22,6 +17,11 @@ const tow_input_desc_t tow_inputs[TOW_IN_COUNT] = {
 
 const char *tow_cmd_name(tow_cmd_t c)
 {
+    static const char *const cmd_names[TOW_CMD_COUNT] = {
+#define TOW_X_CMD(name, value) [value] = #name,
+        TOW_CMD_LIST(TOW_X_CMD)
+#undef TOW_X_CMD
+    };
     const char *n = cmd_names[0];
     if ((unsigned)c < (unsigned)TOW_CMD_COUNT) n = cmd_names[c];
     return n;
@@ -346,6 +346,8 @@ static void shape_lims(const tow_adv_t *a, const tow_chain_t *ch, const tow_long
         x->s_min_lateral_m = tow_sigma_of_beta(ch->sin_phi, ch->cos_phi, beta_hi) * c;
     } else if (tow_finite(beta_lo)) {
         x->s_max_lateral_m = tow_sigma_of_beta(ch->sin_phi, ch->cos_phi, beta_lo) * c;
+    } else {
+        /* none of the above */
     }
     x->s_min_envelope_m = TOW_TBL_SIGMA_LO * c;
     x->s_max_envelope_m = TOW_TBL_SIGMA_HI * c;
@@ -565,6 +567,8 @@ tow_status_t tow_adv_update_partial(tow_adv_t *a, uint32_t now_ms, tow_advisory_
         } else if (cfg->allow_isa) {
             rho = TOW_RHO_ISA;
             out->flags |= TOW_F_ISA_RHO;
+        } else {
+            /* none of the above */
         }
         out->rho_kgm3 = rho;
         const bool usable = a->cfg_ok && (out->flags & blocking) == 0u && tow_finite(rho);
@@ -586,7 +590,11 @@ tow_status_t tow_adv_update_partial(tow_adv_t *a, uint32_t now_ms, tow_advisory_
             } else if (evaluate(a, ch, out)) {
                 cmd = command(a->last_cmd, out->cable_m, out->s_min_m, out->s_max_m,
                               cfg->hysteresis_m, out->exact_stable);
+            } else {
+                /* none of the above */
             }
+        } else {
+            /* none of the above */
         }
         if (!a->mon.modeled) a->mon.dev = false; /* a run of disagreement must be seen unbroken */
         out->command = cmd;

@@ -17,7 +17,7 @@ void tow_bit_step(tow_adv_t *a, uint32_t max_bytes)
         /* the table's bytes, then the configuration's, then compare */
         if (b->pos < nt) {
             const uint32_t k = (nt - b->pos < left) ? nt - b->pos : left;
-            b->crc = tow_crc32(b->crc, (const uint8_t *)tow_wire_tbl + b->pos, k);
+            b->crc = tow_crc32(b->crc, &((const uint8_t *)tow_wire_tbl)[b->pos], k);
             b->pos += k;
             left -= k;
             if (b->pos == nt) {
@@ -27,7 +27,7 @@ void tow_bit_step(tow_adv_t *a, uint32_t max_bytes)
         }
         if (b->pos >= nt && left > 0u) {
             const uint32_t done = b->pos - nt, k = (nc - done < left) ? nc - done : left;
-            b->crc = tow_crc32(b->crc, (const uint8_t *)&a->cfg + done, k);
+            b->crc = tow_crc32(b->crc, &((const uint8_t *)&a->cfg)[done], k);
             b->pos += k;
             if (b->pos == nt + nc) {
                 if (b->crc != b->cfg_crc) b->failed = true;

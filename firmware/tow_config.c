@@ -1,42 +1,6 @@
 /* tow_config.c - configuration defaults and validation. */
 #include "tow_config.h"
 
-static const char *const err_text[TOW_CFG_COUNT] = {
-    "ok",
-    "a required value is missing, NaN or infinite",
-    "mass_kg must be > 0",
-    "pitch_inertia_kgm2 must be > 0",
-    "ref_area_m2 must be > 0",
-    "ref_length_m must be > 0",
-    "cd must be > 0",
-    "czw must be > 0",
-    "cma must be < 0 (cma >= 0: body is statically unstable)",
-    "cmq must be < 0 (cmq >= 0: body has no pitch damping)",
-    "diameter_m must be > 0",
-    "cd_normal must be > 0",
-    "mass_per_m_kg must be >= 0",
-    "working_load_n must be > 0",
-    "drum_length_m must be > 0",
-    "min_length_m must be >= 0 and below drum_length_m",
-    "ground_clearance_m must be >= 0",
-    "light_wire_fraction must be in (0, 1]",
-    "margin must be in [0, 10]",
-    "rate_hz must be in (0, 1000]",
-    "stale_ms must be in [1, 60000]",
-    "hysteresis_m must be >= 0 and below drum_length_m",
-    "tas_min_mps must be >= 0 and below tas_max_mps",
-    "tension_low_fraction must be in (0, 1)",
-    "tension_low_ms must be in [0, 60000]",
-    "tension_tolerance must be in (0, 10]",
-    "tension_persist_ms must be in [0, 600000]",
-    "tension_accuracy_n must be >= 0 (0: 2 % of working_load_n)",
-    "the cd tolerance must be in [0, 0.5)",
-    "the czw tolerance must be in [0, 0.5)",
-    "the cma tolerance must be in [0, 0.5)",
-    "the cmq tolerance must be in [0, 0.5)",
-    "the pitch_inertia tolerance must be in [0, 0.5)",
-    "a node-ID must be a whole number in [1, 255]",
-};
 
 /* 0 (unbound) or a whole node-ID 1 .. 255 */
 static bool node_ok(float n)
@@ -162,6 +126,43 @@ tow_cfg_err_t tow_config_validate(const tow_config_t *c)
 
 const char *tow_config_error_text(tow_cfg_err_t err)
 {
+    static const char *const err_text[TOW_CFG_COUNT] = {
+        "ok",
+        "a required value is missing, NaN or infinite",
+        "mass_kg must be > 0",
+        "pitch_inertia_kgm2 must be > 0",
+        "ref_area_m2 must be > 0",
+        "ref_length_m must be > 0",
+        "cd must be > 0",
+        "czw must be > 0",
+        "cma must be < 0 (cma >= 0: body is statically unstable)",
+        "cmq must be < 0 (cmq >= 0: body has no pitch damping)",
+        "diameter_m must be > 0",
+        "cd_normal must be > 0",
+        "mass_per_m_kg must be >= 0",
+        "working_load_n must be > 0",
+        "drum_length_m must be > 0",
+        "min_length_m must be >= 0 and below drum_length_m",
+        "ground_clearance_m must be >= 0",
+        "light_wire_fraction must be in (0, 1]",
+        "margin must be in [0, 10]",
+        "rate_hz must be in (0, 1000]",
+        "stale_ms must be in [1, 60000]",
+        "hysteresis_m must be >= 0 and below drum_length_m",
+        "tas_min_mps must be >= 0 and below tas_max_mps",
+        "tension_low_fraction must be in (0, 1)",
+        "tension_low_ms must be in [0, 60000]",
+        "tension_tolerance must be in (0, 10]",
+        "tension_persist_ms must be in [0, 600000]",
+        "tension_accuracy_n must be >= 0 (0: 2 % of working_load_n)",
+        "the cd tolerance must be in [0, 0.5)",
+        "the czw tolerance must be in [0, 0.5)",
+        "the cma tolerance must be in [0, 0.5)",
+        "the cmq tolerance must be in [0, 0.5)",
+        "the pitch_inertia tolerance must be in [0, 0.5)",
+        "a node-ID must be a whole number in [1, 255]",
+    };
+
     const char *t = "unknown configuration error";
     if ((unsigned)err < (unsigned)TOW_CFG_COUNT) t = err_text[err];
     return t;

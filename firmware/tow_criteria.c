@@ -99,6 +99,8 @@ bool tow_routh_stable(const float *c, int32_t n)
         ok = routh6(c);
     } else if (c != NULL && n == 4) {
         ok = routh4(c);
+    } else {
+        /* none of the above */
     }
     return ok;
 }

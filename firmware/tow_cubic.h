@@ -68,6 +68,8 @@ static void cubic_of(const float v[4], cubic_t *p)
     } else if (fabsf(p->p2) > 1.0e-30f) {
         r[0] = -p->p1 / (2.0f * p->p2);
         n = 1;
+    } else {
+        /* none of the above */
     }
     p->nc = 0;
     for (i = 0; i < n; ++i) {
@@ -149,6 +151,8 @@ static float cubic_top_root(const cubic_t *p, float *dip_above)
             r = x;
         } else if (i > 1) {
             if (pl < *dip_above) *dip_above = pl; /* a critical point above the root */
+        } else {
+            /* none of the above */
         }
     }
     return r;

@@ -174,6 +174,8 @@ tow_rx_t tow_rx_apply(tow_rx_state_t *rx, tow_adv_t *a, const tow_rx_dec_t *d, u
                 (void)tow_adv_set_input(a, which, d->value, t_ms); /* the advisor counts and flags it */
             } else if (tow_adv_set_input(a, which, d->value, t_ms) != TOW_OK) {
                 r = TOW_RX_RANGE;
+            } else {
+                /* none of the above */
             }
         }
     }

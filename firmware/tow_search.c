@@ -249,6 +249,8 @@ TOW_NOINLINE static float crossing(scan_t *sc, int32_t j, tow_crit_t cr, float x
     } else if (col_fails) {
         hi = x[0];
         fhi = v[0];
+    } else {
+        /* none of the above */
     }
     if (top >= 0 || col_fails) {
         /* steps for the bracket's width: each takes a fifth; the sextic's

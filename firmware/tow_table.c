@@ -312,16 +312,15 @@ uint32_t tow_crc32(uint32_t crc, const void *p, size_t n)
         0x00000000u, 0x1DB71064u, 0x3B6E20C8u, 0x26D930ACu, 0x76DC4190u, 0x6B6B51F4u,
         0x4DB26158u, 0x5005713Cu, 0xEDB88320u, 0xF00F9344u, 0xD6D6A3E8u, 0xCB61B38Cu,
         0x9B64C2B0u, 0x86D3D2D4u, 0xA00AE278u, 0xBDBDF21Cu};
-    const uint8_t *b = (const uint8_t *)p;
+    const uint8_t *b = (const uint8_t *)p; /* the object's bytes (MISRA 11.5: docs/misra.md) */
     uint32_t c = crc ^ 0xFFFFFFFFu;
     size_t i;
-    if (b == NULL) return crc;
-    for (i = 0; i < n; ++i) {
+    for (i = 0; b != NULL && i < n; ++i) {
         c ^= b[i];
         c = (c >> 4) ^ nib[c & 15u];
         c = (c >> 4) ^ nib[c & 15u];
     }
-    return c ^ 0xFFFFFFFFu;
+    return (b != NULL) ? (c ^ 0xFFFFFFFFu) : crc;
 }
 
 uint32_t tow_table_crc32(void)

@@ -128,8 +128,9 @@ static bool stable_at_tas(const tow_vmin_member_t *m, float v, float *g51)
 }
 
 /* bisect "stable at airspeed" on [lo, hi] (unstable at lo, stable at hi) */
-static float bisect_tas(const tow_vmin_member_t *m, float lo, float hi)
+static float bisect_tas(const tow_vmin_member_t *m, float lo_in, float hi_in)
 {
+    float lo = lo_in, hi = hi_in;
     int32_t k;
     for (k = 0; k < VMIN_STEPS; ++k) {
         const float mid = 0.5f * (lo + hi);
@@ -161,6 +162,8 @@ float tow_vmin(const tow_vmin_member_t *m, float sigma_req)
                 if (gx <= VMIN_ABOVE * x * dg) v = x;
             } else if (gx >= 0.0f) {
                 break; /* (51) holds, the sextic or the lateral test not: that limit binds */
+            } else {
+                /* none of the above */
             }
         }
         if (!(v > 0.0f)) {

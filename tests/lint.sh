@@ -1,6 +1,8 @@
 #!/bin/sh
 # make lint: cppcheck and clang-tidy over firmware/ and hal/, warnings as
-# errors (configuration: .clang-tidy; the cppcheck flags below).
+# errors (configuration: .clang-tidy; the cppcheck flags below), and MISRA
+# C:2012 over firmware/ against its deviation list (tests/misra.sh,
+# docs/misra.md).
 set -e
 SRC="firmware/*.c hal/*.c hal/linux/*.c hal/fake/*.c host_sim/tow_ini.c"
 cppcheck --enable=warning,style,performance,portability --std=c99 -DTOW_ASSERT_HOOK --inline-suppr --error-exitcode=1 -q \
@@ -13,3 +15,4 @@ for f in hal/*.c hal/linux/*.c hal/fake/*.c host_sim/tow_ini.c; do
     clang-tidy -quiet "$f" -- -std=gnu11 -DTOW_ASSERT_HOOK -Ifirmware -Ihost_sim -Ihal -Ihal/linux -Ihal/fake 2>/dev/null
 done
 echo "clang-tidy: clean"
+sh tests/misra.sh
