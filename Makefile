@@ -28,7 +28,7 @@ REF_SRC  := host_sim/ref_exact.c host_sim/ref_advise.c
 PROGRAMS := towgen towreplay towsim towadvd towdbc towview towplan
 # the unit tests (cmocka), handed to tests/run_all.sh
 TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt \
-              test_candump test_box
+              test_candump test_box test_gaps
 export TEST_NAMES
 
 obj = $(patsubst %.c,$(BUILD)/%.o,$(1))
@@ -42,7 +42,7 @@ ASSERT_OBJ := $(BUILD)/host_sim/tow_assert.o
 LIBS     := $(HOST_LIB) $(FW_LIB) -lm
 
 .PHONY: all help run test check tables dbc bench bench-replay fuzz lint asan coverage clean \
-        deps example-log plan-examples bit-builds firmware target-check size stack screenshots
+        deps example-log plan-examples bit-builds mutate firmware target-check size stack screenshots
 .DEFAULT_GOAL := all
 
 all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds ## build the core, every program and every unit test
@@ -107,6 +107,9 @@ $(BUILD)/bit/towreplay: $(call obj,host_sim/towreplay.c host_sim/tow_feed.c) $(A
 $(BUILD)/bit/towplan: $(call obj,host_sim/towplan.c host_sim/tow_plan.c host_sim/tow_plan_chart.c host_sim/tow_digest.c) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm -lnettle -o $@
 bit-builds: $(BUILD)/bit/towreplay $(BUILD)/bit/towplan
+
+mutate: ## mutation testing of firmware/ against the unit tests (tests/mutate.py; slow, not in make test)
+	python3 tests/mutate.py --jobs 2 --out $(BUILD)/mutate.txt
 
 run: ## replay the bundled sortie: summary on the terminal, CSV and plot in build/
 	sh tests/install_deps.sh run

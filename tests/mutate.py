@@ -31,7 +31,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 FILES = ["tow_advisor.c", "tow_frames.c", "tow_criteria.c", "tow_search.c", "tow_table.c"]
 # the killers, fastest first (tests/run_all.sh runs the same binaries)
-TESTS = ["test_paper", "test_config", "test_frames", "test_contracts", "test_candump", "test_logfmt",
+TESTS = ["test_paper", "test_config", "test_frames", "test_contracts", "test_candump", "test_gaps", "test_logfmt",
          "test_advisor", "test_box", "test_table"]
 TIMEOUT_S = 120
 
@@ -96,8 +96,10 @@ def mutants(src):
         elif tok in "+-*/" and len(tok) == 1:
             if not (prev.isalnum() or prev in ")]_"):
                 continue  # unary
-            if tok in "*" and re.match(r"\s*\w+\s*[=;,)]", m[b:]) and prev in "(,":
-                continue
+            pw = re.search(r"(\w+)\s*$", m[:a])
+            if tok == "*" and pw and (pw.group(1).endswith("_t") or pw.group(1) in (
+                    "float", "double", "char", "void", "bool", "int", "const", "unsigned")):
+                continue  # a pointer declarator, not a product
             found.append(("AOR", a, b, {"+": "-", "-": "+", "*": "/", "/": "*"}[tok]))
         elif tok[0].isdigit():
             if m[max(0, a - 1)] in "[" or re.match(r"\s*\]", m[b:]):
@@ -182,7 +184,9 @@ def main():
     ap.add_argument("--seed", type=int, default=15)
     ap.add_argument("--files", default=",".join(FILES))
     ap.add_argument("--out", default="build/mutate.txt")
+    ap.add_argument("--tests", default=",".join(TESTS), help="the killers, in order (default: all unit tests)")
     a = ap.parse_args()
+    TESTS[:] = a.tests.split(",")
     root = subprocess.run(["git", "rev-parse", "--show-toplevel"], capture_output=True, check=True,
                           text=True).stdout.strip()
     rng = random.Random(a.seed)
@@ -213,8 +217,8 @@ def main():
             results += r
     for d in trees:
         shutil.rmtree(d, ignore_errors=True)
-    lines = ["mutation testing of firmware/ (tests/mutate.py --per-file %d --seed %d), %s" %
-             (a.per_file, a.seed, time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())),
+    lines = ["mutation testing of firmware/ (tests/mutate.py --per-file %d --seed %d), %s; killers: %s" %
+             (a.per_file, a.seed, time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), " ".join(TESTS)),
              "%-16s %7s %7s %8s %7s %7s" % ("file", "mutants", "killed", "survived", "invalid", "score")]
     tot = [0, 0, 0]
     for rel in a.files.split(","):

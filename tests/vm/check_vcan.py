@@ -235,7 +235,12 @@ def main():
     check(abs(len(during) - (tb - ta) * RATE) <= 1.5 and objs("state_after.txt"),
           "towview killed and restarted mid-flight: towadvd sent %d sets in those %.2f s (%.1f Hz), and the new "
           "towview answered" % (len(during), tb - ta, len(during) / max(tb - ta, 1e-9)))
-    # 10. interop and the end
+    # 10. a second node sending airspeed: logged once, counted
+    n11 = log.count("node 11 also sends tas_mps (id 316), taken from node 10: a conflict")
+    check(n11 == 1 and re.search(r"conflict [1-9]\d*", log) is not None,
+          "a second node (11) sending airspeed: towadvd logged it %d time(s) for 5 frames, and counted the conflict"
+          % n11)
+    # 11. interop and the end
     check("INTEROP OK" in res, "cansend -> candump with id 13C: " + ("same frame" if "INTEROP OK" in res else res))
     check("DAEMON ALIVE" in res and "DAEMON EXIT 0" in res, "daemon running at the end, exit status 0 on SIGTERM")
     print("%d passed, %d failed" % (14 - len(fails), len(fails)))

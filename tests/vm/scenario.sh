@@ -86,6 +86,15 @@ canplayer -I "$DATA/parted.log" "$IF=can0"
 sleep 0.3
 mark 7E9
 
+# a second node (11) sending airspeed beside node 10: a conflict, which the
+# daemon logs once however many frames come (checked in towadvd.log)
+for c in 30 31 32 33 34; do
+    cansend "$IF" "13C#0A0200${c}42700000"
+    cansend "$IF" "13C#0B0200${c}420C0000"
+    sleep 0.05
+done
+sleep 0.3
+
 kill "$(cat "$OUT/towview.pid")" 2>/dev/null
 if kill -0 $dpid 2>/dev/null; then res "DAEMON ALIVE"; else res "DAEMON DEAD"; fi
 kill -USR1 $dpid; sleep 0.2

@@ -1,0 +1,294 @@
+/* test_gaps.c - what the first mutation run (tests/mutate.py, issue 15)
+ * found the other unit tests did not hold: that init resets every field
+ * (the tests' advisors were static, so zeroed, so deleting a reset to 0 was
+ * invisible), cd_implied's value, and the payout-rate thresholds of the
+ * frozen-length check at their edges. */
+#include "tcheck.h"
+
+#include <string.h>
+
+#include "example_config.h"
+#include "same_record.h"
+#include "ref_advise.h"
+#include "tow_app.h"
+
+static tow_adv_t clean_a, dirty_a;
+static tow_app_t clean_app, dirty_app;
+
+/* the same timed inputs into an advisor: every input, the length moving
+ * and frozen, the tension off the model, a refused value, a foreign node */
+static void drive(tow_adv_t *a, const tow_config_t *c, uint32_t t, tow_advisory_t *out)
+{
+    const float k = (float)(t / 100u);
+    const float cable = 60.0f + 0.2f * ((t < 7000u) ? k : 70.0f); /* moving, then frozen from 7 s */
+    (void)tow_adv_set_input(a, TOW_IN_TAS, 50.0f + 0.05f * k, t);
+    (void)tow_adv_set_input(a, TOW_IN_P_STATIC, 950.0f, t);
+    (void)tow_adv_set_input(a, TOW_IN_SAT, 280.0f, t);
+    (void)tow_adv_set_input(a, TOW_IN_RADIO_HEIGHT, 900.0f, t);
+    (void)tow_adv_set_input(a, TOW_IN_CABLE, cable, t);
+    (void)tow_adv_set_input(a, TOW_IN_PAYOUT_RATE, 2.0f, t);
+    (void)tow_adv_set_input(a, TOW_IN_TENSION, (t < 1500u) ? 200.0f : 320.0f, t); /* off the model */
+    if (t == 2500u) (void)tow_adv_set_input(a, TOW_IN_SAT, 0.0f, t); /* refused */
+    if (t == 5000u) (void)tow_adv_foreign(a, TOW_IN_TAS, false, t);
+    (void)c;
+    (void)tow_adv_update(a, t, out);
+}
+
+static bool same_all(const tow_advisory_t *x, const tow_advisory_t *y)
+{
+    uint32_t u[4];
+    memcpy(&u[0], &x->cd_implied, 4);
+    memcpy(&u[1], &y->cd_implied, 4);
+    memcpy(&u[2], &x->s_min_nominal_m, 4);
+    memcpy(&u[3], &y->s_min_nominal_m, 4);
+    return same_record(x, y) && u[0] == u[1] && u[2] == u[3];
+}
+
+/* tow_adv_init resets every field: an advisor whose memory held garbage
+ * gives the same records as a zeroed one, and so does a tow_app_t */
+static void test_init_resets_everything(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    c.tension_accuracy_n = 1.0f;
+    c.tol_cd = 0.1f; /* the box's state too */
+    memset(&clean_a, 0, sizeof clean_a);
+    memset(&dirty_a, 0xA5, sizeof dirty_a);
+    assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
+    assert_int_equal(tow_adv_init(&dirty_a, &c, NULL), TOW_OK);
+    uint32_t flags_seen = 0u;
+    for (uint32_t t = 1000u; t <= 9500u; t += 100u) {
+        tow_advisory_t x, y;
+        drive(&clean_a, &c, t, &x);
+        drive(&dirty_a, &c, t, &y);
+        if (!same_all(&x, &y)) {
+            print_error("at %u ms: clean %s 0x%06x s_min %g, dirty %s 0x%06x s_min %g\n", (unsigned)t,
+                        tow_cmd_name(x.command), (unsigned)x.flags, (double)x.s_min_m, tow_cmd_name(y.command),
+                        (unsigned)y.flags, (double)y.s_min_m);
+            fail();
+        }
+        flags_seen |= x.flags;
+    }
+    print_message("init from garbage: flags seen 0x%06x\n", (unsigned)flags_seen);
+    /* the scenario reached what it is for */
+    assert_true((flags_seen & (TOW_F_LENGTH_FROZEN | TOW_F_IMPLAUSIBLE | TOW_F_TENSION_MODEL |
+                               TOW_F_FOREIGN_SOURCE)) ==
+                (TOW_F_LENGTH_FROZEN | TOW_F_IMPLAUSIBLE | TOW_F_TENSION_MODEL | TOW_F_FOREIGN_SOURCE));
+    /* the app: decoder state, schedule and sets, from garbage or zero */
+    memset(&clean_app, 0, sizeof clean_app);
+    memset(&dirty_app, 0x5A, sizeof dirty_app);
+    assert_int_equal(tow_app_init(&clean_app, &c, 0x50u, NULL), TOW_OK);
+    assert_int_equal(tow_app_init(&dirty_app, &c, 0x50u, NULL), TOW_OK);
+    uint8_t code = 0u;
+    int sets = 0;
+    for (uint32_t t = 1000u; t <= 8000u; t += 50u) {
+        tow_can_frame_t f, o1[TOW_OUT_FRAMES], o2[TOW_OUT_FRAMES];
+        const uint8_t node = (t == 3000u) ? 11u : 10u; /* one frame of a second node */
+        tow_encode_float(&f, TOW_ID_TAS, node, code, 55.0f);
+        assert_int_equal(tow_app_rx(&clean_app, &f, t), tow_app_rx(&dirty_app, &f, t));
+        tow_encode_float(&f, TOW_ID_CABLE, 10u, code, 80.0f);
+        assert_int_equal(tow_app_rx(&clean_app, &f, t), tow_app_rx(&dirty_app, &f, t));
+        code = (uint8_t)(code + ((t % 200u == 0u) ? 2u : 1u)); /* some codes lost */
+        const int32_t n1 = tow_app_tick(&clean_app, t, o1), n2 = tow_app_tick(&dirty_app, t, o2);
+        assert_int_equal(n1, n2);
+        if (n1 > 0) {
+            ++sets;
+            assert_memory_equal(o1, o2, sizeof o1);
+        }
+    }
+    assert_memory_equal(clean_app.rx.count, dirty_app.rx.count, sizeof clean_app.rx.count);
+    assert_int_equal(clean_app.rx.gaps, dirty_app.rx.gaps);
+    assert_int_equal(clean_app.rx.n_foreign, dirty_app.rx.n_foreign);
+    assert_int_equal(clean_app.adv.bit.passes, dirty_app.adv.bit.passes);
+    assert_true(sets > 60 && clean_app.rx.gaps > 0u && clean_app.rx.n_foreign == 1u);
+}
+
+/* cd_implied = sqrt(T^2 - W^2) / (q S_ref), computed here in double */
+static void test_cd_implied_value(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    c.tension_accuracy_n = 1.0f; /* a 1 N load cell */
+    const float tas = 60.0f, tension = 320.0f;
+    assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
+    (void)tow_adv_set_input(&clean_a, TOW_IN_TAS, tas, 1000u);
+    (void)tow_adv_set_input(&clean_a, TOW_IN_CABLE, 100.0f, 1000u);
+    (void)tow_adv_set_input(&clean_a, TOW_IN_TENSION, tension, 1000u);
+    tow_advisory_t o;
+    assert_int_equal(tow_adv_update(&clean_a, 1000u, &o), TOW_OK);
+    const double w = (double)c.mass_kg * 9.80665, q = 0.5 * 1.225 * (double)tas * (double)tas;
+    const double want = sqrt((double)tension * tension - w * w) / (q * (double)c.ref_area_m2);
+    CHECK_REL(o.cd_implied, want, 2e-6, "cd_implied");
+    /* where the tension cannot determine it (the default 40 N accuracy): empty */
+    example_config(&c);
+    assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
+    (void)tow_adv_set_input(&clean_a, TOW_IN_TAS, tas, 1000u);
+    (void)tow_adv_set_input(&clean_a, TOW_IN_CABLE, 100.0f, 1000u);
+    (void)tow_adv_set_input(&clean_a, TOW_IN_TENSION, tension, 1000u);
+    assert_int_equal(tow_adv_update(&clean_a, 1000u, &o), TOW_OK);
+    assert_true(isnan(o.cd_implied));
+}
+
+/* the frozen-length check's edges: a payout rate of exactly
+ * TOW_LEN_FROZEN_RATE_MPS counts as moving, just below it does not; the
+ * flag needs TOW_LEN_FROZEN_MS both of an unchanged length and of the rate */
+static void test_frozen_edges(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    const float rates[2] = {TOW_LEN_FROZEN_RATE_MPS, nextafterf(TOW_LEN_FROZEN_RATE_MPS, 0.0f)};
+    for (int r = 0; r < 2; ++r) {
+        assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
+        for (uint32_t t = 1000u; t <= 6000u; t += 100u) {
+            tow_advisory_t o;
+            /* the length unchanged from 1000; the winch reports the rate from 2000 */
+            (void)tow_adv_set_input(&clean_a, TOW_IN_TAS, 50.0f, t);
+            (void)tow_adv_set_input(&clean_a, TOW_IN_CABLE, 80.0f, t);
+            (void)tow_adv_set_input(&clean_a, TOW_IN_PAYOUT_RATE, (t >= 2000u) ? -rates[r] : 0.0f, t);
+            (void)tow_adv_update(&clean_a, t, &o);
+            const bool want = r == 0 && t >= 2000u + TOW_LEN_FROZEN_MS;
+            if (((o.flags & TOW_F_LENGTH_FROZEN) != 0u) != want) {
+                print_error("rate %.9g at %u ms: frozen %d, want %d\n", (double)rates[r], (unsigned)t,
+                            (o.flags & TOW_F_LENGTH_FROZEN) != 0u, want);
+                fail();
+            }
+        }
+    }
+}
+
+/* one evaluation of a fresh advisor (a: clean_a) at V, s, sea-level ISA
+ * (no static pressure: allow_isa), radio height r (NaN: none) */
+static void eval_at(const tow_config_t *c, float tas, float s, float r, uint32_t t, tow_advisory_t *o)
+{
+    (void)tow_adv_set_input(&clean_a, TOW_IN_TAS, tas, t);
+    (void)tow_adv_set_input(&clean_a, TOW_IN_CABLE, s, t);
+    if (!isnan(r)) (void)tow_adv_set_input(&clean_a, TOW_IN_RADIO_HEIGHT, r, t);
+    (void)c;
+    (void)tow_adv_update(&clean_a, t, o);
+}
+
+/* hysteresis on the way into HOLD from above too: REEL_IN holds until
+ * s_max - hysteresis_m; leaving HOLD past s_max is immediate */
+static void test_reel_in_hysteresis(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    c.hysteresis_m = 3.0f;
+    assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
+    tow_advisory_t o;
+    eval_at(&c, 50.0f, 100.0f, NAN, 500u, &o);
+    const float smax = o.s_max_m; /* the light-wire limit, 500 m */
+    assert_true(smax > 300.0f && o.command == TOW_CMD_HOLD);
+    /* s_max - 3 m exactly: out of REEL_IN (the band is s <= s_max - hysteresis) */
+    const float path[] = {-5.0f, -0.5f, 1.0f, -1.0f, -2.5f, -3.0f, -0.1f, 0.0f, 0.5f};
+    const tow_cmd_t want[] = {TOW_CMD_HOLD, TOW_CMD_HOLD, TOW_CMD_REEL_IN, TOW_CMD_REEL_IN, TOW_CMD_REEL_IN,
+                              TOW_CMD_HOLD, TOW_CMD_HOLD, TOW_CMD_HOLD, TOW_CMD_REEL_IN};
+    uint32_t t = 60000u; /* 400 m from 100 m takes a minute: no length jump */
+    for (size_t i = 0; i < sizeof path / sizeof path[0]; ++i, t += 500u) {
+        eval_at(&c, 50.0f, smax + path[i], NAN, t, &o);
+        assert_true(o.s_max_m == smax);
+        if (o.command != want[i]) {
+            print_error("s_max %+.1f m: %s, want %s\n", (double)path[i], tow_cmd_name(o.command),
+                        tow_cmd_name(want[i]));
+            fail();
+        }
+    }
+}
+
+/* examples/lateral.ini's body, whose lateral limit binds from 60 to 105
+ * m/s at sea level: the lateral lower limit against the exact path, the
+ * flag that says it binds, and a length stable by (51) and the sextic but
+ * not laterally is never HOLD */
+static void test_lateral_body(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    c.mass_kg = 56.0f;
+    c.pitch_inertia_kgm2 = 5.1f;
+    c.ref_area_m2 = 0.098f;
+    c.ref_length_m = 0.7f;
+    c.cd = 0.12f;
+    c.czw = 6.3f;
+    c.cma = -0.07f;
+    c.cmq = -0.032f;
+    c.drum_length_m = 1500.0f;
+    int binds = 0;
+    for (float v = 60.0f; v <= 150.0f; v += 10.0f) {
+        tow_advisory_t o;
+        ref_advice_t x;
+        assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
+        eval_at(&c, v, 1000.0f, NAN, 1000u, &o);
+        assert_int_equal(ref_advise(&c, 1000.0, (double)v, 1.225, &x), 0);
+        CHECK_REL(o.s_min_lateral_m, x.s_min_lateral_m, 1e-4, "lateral lower limit at %g m/s", (double)v);
+        const bool lat = o.s_min_lateral_m > o.s_min_exact_m && o.s_min_lateral_m > o.s_min51_m;
+        assert_true(((o.flags & TOW_F_MIN_BY_LATERAL) != 0u) == lat);
+        if (lat) {
+            ++binds;
+            assert_true(o.s_min_m == o.s_min_lateral_m);
+            /* halfway between the longitudinal limits and the lateral one */
+            const float lon = (o.s_min51_m > o.s_min_exact_m) ? o.s_min51_m : o.s_min_exact_m;
+            const float s = 0.5f * (lon + o.s_min_lateral_m);
+            assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
+            eval_at(&c, v, s, NAN, 2000u, &o);
+            assert_false(o.exact_stable);
+            assert_true(o.flags & TOW_F_EXACT_UNSTABLE);
+            assert_int_equal(o.command, TOW_CMD_PAY_OUT);
+        }
+    }
+    assert_true(binds >= 4);
+}
+
+/* a binding to node-ID 1, the lowest there is, binds (0 is "unbound") */
+static void test_node_one(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    c.node_in[TOW_IN_TAS] = 1.0f;
+    tow_rx_state_t rx;
+    tow_can_frame_t f;
+    assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
+    tow_rx_init(&rx);
+    tow_encode_float(&f, TOW_ID_TAS, 1u, 0u, 60.0f);
+    assert_int_equal(tow_rx_frame(&rx, &clean_a, &f, 100u), TOW_RX_OK);
+    tow_encode_float(&f, TOW_ID_TAS, 2u, 0u, 30.0f);
+    assert_int_equal(tow_rx_frame(&rx, &clean_a, &f, 110u), TOW_RX_FOREIGN);
+    tow_encode_float(&f, TOW_ID_TAS, 1u, 1u, 61.0f);
+    assert_int_equal(tow_rx_frame(&rx, &clean_a, &f, 120u), TOW_RX_OK);
+    assert_true(clean_a.in[TOW_IN_TAS].value == 61.0f);
+}
+
+/* the ground limit at its edge: radio height just above the clearance
+ * gives a small s_max, just below none */
+static void test_ground_edge(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c); /* clearance 60 m */
+    tow_advisory_t o;
+    assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
+    eval_at(&c, 50.0f, 20.0f, c.ground_clearance_m + 0.5f, 1000u, &o);
+    assert_true(o.s_max_ground_m > 0.4f && o.s_max_ground_m < 10.0f && o.s_max_m == o.s_max_ground_m);
+    assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
+    eval_at(&c, 50.0f, 20.0f, c.ground_clearance_m - 0.5f, 1000u, &o);
+    assert_true(o.s_max_ground_m == 0.0f && o.command == TOW_CMD_NO_SAFE_RANGE);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_init_resets_everything),
+        cmocka_unit_test(test_cd_implied_value),
+        cmocka_unit_test(test_frozen_edges),
+        cmocka_unit_test(test_reel_in_hysteresis),
+        cmocka_unit_test(test_lateral_body),
+        cmocka_unit_test(test_ground_edge),
+        cmocka_unit_test(test_node_one),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
