@@ -10,6 +10,7 @@
 #include "example_config.h"
 #include "same_record.h"
 #include "ref_advise.h"
+#include "tow_table.h"
 #include "tow_app.h"
 
 static tow_adv_t clean_a, dirty_a;
@@ -279,6 +280,64 @@ static void test_ground_edge(void **state)
     assert_true(o.s_max_ground_m == 0.0f && o.command == TOW_CMD_NO_SAFE_RANGE);
 }
 
+/* the lookup at the envelope's top and bottom edges against the exact
+ * path, and beta NaN after a lookup (its contract: the caller derives it) */
+static void test_lookup_edges(void **state)
+{
+    (void)state;
+    const float sig[] = {TOW_TBL_SIGMA_LO, 0.31f, 250.0f, 290.0f, TOW_TBL_SIGMA_HI};
+    const float phid[] = {1.0f, 30.0f, 59.5f};
+    for (size_t i = 0; i < sizeof sig / sizeof sig[0]; ++i) {
+        for (size_t j = 0; j < sizeof phid / sizeof phid[0]; ++j) {
+            tow_wire_t w;
+            ref_wire_t x;
+            const float phi = phid[j] * 3.14159265f / 180.0f;
+            assert_int_equal(tow_table_lookup(phi, sig[i], &w), TOW_OK);
+            assert_int_equal(ref_wire_from_sigma((double)phi, (double)sig[i], &x), 0);
+            assert_true(isnan(w.beta));
+            CHECK_REL(w.B, x.B, 3e-4, "B at sigma %g, phi %g", (double)sig[i], (double)phid[j]);
+            CHECK_REL(w.a1, x.a1, 3e-4, "a1 at sigma %g, phi %g", (double)sig[i], (double)phid[j]);
+        }
+    }
+}
+
+/* V_min over the tolerance box is at least every corner body's own V_min
+ * (each corner is a body of the box; 0.5 % for the two searches' tolerances) */
+static void test_box_vmin_corners(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    c.tol_cd = c.tol_czw = c.tol_cma = c.tol_cmq = c.tol_inertia = 0.15f;
+    const float s = 120.0f;
+    tow_advisory_t o;
+    assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
+    eval_at(&c, 50.0f, s, NAN, 1000u, &o);
+    const float vbox = o.v_min_mps;
+    assert_true(isfinite(vbox));
+    float vmax = 0.0f;
+    for (int k = 0; k < 32; ++k) {
+        tow_config_t b = c;
+        b.tol_cd = b.tol_czw = b.tol_cma = b.tol_cmq = b.tol_inertia = 0.0f;
+        b.cd *= (k & 1) ? 1.15f : 0.85f;
+        b.czw *= (k & 2) ? 1.15f : 0.85f;
+        b.cma *= (k & 4) ? 1.15f : 0.85f;
+        b.cmq *= (k & 8) ? 1.15f : 0.85f;
+        b.pitch_inertia_kgm2 *= (k & 16) ? 1.15f : 0.85f;
+        assert_int_equal(tow_adv_init(&clean_a, &b, NULL), TOW_OK);
+        eval_at(&b, 50.0f, s, NAN, 1000u, &o);
+        assert_true(isfinite(o.v_min_mps));
+        if (o.v_min_mps > vmax) vmax = o.v_min_mps;
+        if (!(vbox >= 0.995f * o.v_min_mps)) {
+            print_error("corner %d: V_min %g above the box's %g\n", k, (double)o.v_min_mps, (double)vbox);
+            fail();
+        }
+    }
+    /* and not far above the worst corner: the box is those corners' hull */
+    assert_true(vbox <= 1.1f * vmax);
+    print_message("box V_min %.3f m/s, the worst of 32 corners %.3f m/s\n", (double)vbox, (double)vmax);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -289,6 +348,8 @@ int main(void)
         cmocka_unit_test(test_lateral_body),
         cmocka_unit_test(test_ground_edge),
         cmocka_unit_test(test_node_one),
+        cmocka_unit_test(test_lookup_edges),
+        cmocka_unit_test(test_box_vmin_corners),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
