@@ -301,6 +301,23 @@ static void test_lookup_edges(void **state)
     }
 }
 
+/* tow_table_column off the table: TOW_ERR_RANGE, every output NaN and
+ * nothing written past them; the sigma of column 0 is the table's first */
+static void test_column_contract(void **state)
+{
+    (void)state;
+    tow_phi_w_t pw;
+    float g[TOW_TBL_NQ + 1];
+    assert_int_equal(tow_table_phi_weights(0.3f, &pw), TOW_OK);
+    for (int i = 0; i <= TOW_TBL_NQ; ++i) g[i] = 7.0f;
+    assert_int_equal(tow_table_column(&pw, -1, g), TOW_ERR_RANGE);
+    for (int i = 0; i < TOW_TBL_NQ; ++i) assert_true(isnan(g[i]));
+    assert_true(g[TOW_TBL_NQ] == 7.0f);
+    assert_int_equal(tow_table_column(&pw, TOW_TBL_NU, g), TOW_ERR_RANGE);
+    CHECK_REL(tow_table_sigma_of_col(0), exp((double)TOW_TBL_U0), 1e-6, "sigma of column 0");
+    assert_true(isnan(tow_table_sigma_of_col(-1)) && isnan(tow_table_sigma_of_col(TOW_TBL_NU)));
+}
+
 /* V_min over the tolerance box is at least every corner body's own V_min
  * (each corner is a body of the box; 0.5 % for the two searches' tolerances) */
 static void test_box_vmin_corners(void **state)
@@ -350,6 +367,7 @@ int main(void)
         cmocka_unit_test(test_node_one),
         cmocka_unit_test(test_lookup_edges),
         cmocka_unit_test(test_box_vmin_corners),
+        cmocka_unit_test(test_column_contract),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
