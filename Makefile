@@ -219,11 +219,11 @@ $(TGT)/selftest_flip.elf: $(filter-out $(TGT)/fw/tow_wire_table.o,$(MCU_FW_OBJ))
 
 # the build fails when a budget is exceeded: flash by the linker script's
 # ASSERT, core RAM and worst-case stack by the report's --check
-firmware: $(TGT)/selftest.elf ## the MCU self-test image, failing when a memory budget is exceeded
+firmware: $(TGT)/selftest.elf $(TGT)/selftest_flip.elf $(TGT)/flight.elf ## the MCU images (self-test, flipped-table self-test, flight), failing when a budget is exceeded
 	$(MCU_SIZE) $<
 	python3 tests/size_report.py $(TGT) --check > $(TGT)/size.txt || { cat $(TGT)/size.txt; exit 1; }
 
-target-check: firmware $(TGT)/selftest_flip.elf $(TGT)/flight.elf ## the MCU self-test under its emulator (bit-exact against the host), budgets, stray malloc
+target-check: firmware ## the MCU self-test under its emulator (bit-exact against the host), budgets, stray malloc
 	sh tests/check_target.sh $(BUILD)
 
 size stack: $(TGT)/selftest.elf ## the MCU memory report (flash, RAM, stack per entry point), recorded in docs/measurements.md

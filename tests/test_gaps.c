@@ -95,7 +95,11 @@ static void test_init_resets_everything(void **state)
         assert_int_equal(n1, n2);
         if (n1 > 0) {
             ++sets;
-            assert_memory_equal(o1, o2, sizeof o1);
+            for (int k = 0; k < TOW_OUT_FRAMES; ++k) { /* field by field: the struct has padding */
+                assert_int_equal(o1[k].id, o2[k].id);
+                assert_int_equal(o1[k].dlc, o2[k].dlc);
+                assert_memory_equal(o1[k].data, o2[k].data, sizeof o1[k].data);
+            }
         }
     }
     assert_memory_equal(clean_app.rx.count, dirty_app.rx.count, sizeof clean_app.rx.count);
