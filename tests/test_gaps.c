@@ -175,6 +175,20 @@ static void eval_at(const tow_config_t *c, float tas, float s, float r, uint32_t
     (void)tow_adv_update(&clean_a, t, o);
 }
 
+static void lateral_body(tow_config_t *c)
+{
+    example_config(c);
+    c->mass_kg = 56.0f;
+    c->pitch_inertia_kgm2 = 5.1f;
+    c->ref_area_m2 = 0.098f;
+    c->ref_length_m = 0.7f;
+    c->cd = 0.12f;
+    c->czw = 6.3f;
+    c->cma = -0.07f;
+    c->cmq = -0.032f;
+    c->drum_length_m = 1500.0f;
+}
+
 /* hysteresis on the way into HOLD from above too: REEL_IN holds until
  * s_max - hysteresis_m; leaving HOLD past s_max is immediate */
 static void test_reel_in_hysteresis(void **state)
@@ -212,16 +226,7 @@ static void test_lateral_body(void **state)
 {
     (void)state;
     tow_config_t c;
-    example_config(&c);
-    c.mass_kg = 56.0f;
-    c.pitch_inertia_kgm2 = 5.1f;
-    c.ref_area_m2 = 0.098f;
-    c.ref_length_m = 0.7f;
-    c.cd = 0.12f;
-    c.czw = 6.3f;
-    c.cma = -0.07f;
-    c.cmq = -0.032f;
-    c.drum_length_m = 1500.0f;
+    lateral_body(&c);
     int binds = 0;
     for (float v = 60.0f; v <= 150.0f; v += 10.0f) {
         tow_advisory_t o;
@@ -324,29 +329,31 @@ static void test_column_contract(void **state)
 
 /* V_min over the tolerance box is at least every corner body's own V_min
  * (each corner is a body of the box; 0.5 % for the two searches' tolerances) */
-static void test_box_vmin_corners(void **state)
+static void box_vmin_corners(int body, float tas, float s, float tol)
 {
-    (void)state;
     tow_config_t c;
-    example_config(&c);
-    c.tol_cd = c.tol_czw = c.tol_cma = c.tol_cmq = c.tol_inertia = 0.15f;
-    const float s = 120.0f;
+    if (body == 0) {
+        example_config(&c);
+    } else {
+        lateral_body(&c);
+    }
+    c.tol_cd = c.tol_czw = c.tol_cma = c.tol_cmq = c.tol_inertia = tol;
     tow_advisory_t o;
     assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
-    eval_at(&c, 50.0f, s, NAN, 1000u, &o);
+    eval_at(&c, tas, s, NAN, 1000u, &o);
     const float vbox = o.v_min_mps;
     assert_true(isfinite(vbox));
     float vmax = 0.0f;
     for (int k = 0; k < 32; ++k) {
         tow_config_t b = c;
         b.tol_cd = b.tol_czw = b.tol_cma = b.tol_cmq = b.tol_inertia = 0.0f;
-        b.cd *= (k & 1) ? 1.15f : 0.85f;
-        b.czw *= (k & 2) ? 1.15f : 0.85f;
-        b.cma *= (k & 4) ? 1.15f : 0.85f;
-        b.cmq *= (k & 8) ? 1.15f : 0.85f;
-        b.pitch_inertia_kgm2 *= (k & 16) ? 1.15f : 0.85f;
+        b.cd *= (k & 1) ? 1.0f + tol : 1.0f - tol;
+        b.czw *= (k & 2) ? 1.0f + tol : 1.0f - tol;
+        b.cma *= (k & 4) ? 1.0f + tol : 1.0f - tol;
+        b.cmq *= (k & 8) ? 1.0f + tol : 1.0f - tol;
+        b.pitch_inertia_kgm2 *= (k & 16) ? 1.0f + tol : 1.0f - tol;
         assert_int_equal(tow_adv_init(&clean_a, &b, NULL), TOW_OK);
-        eval_at(&b, 50.0f, s, NAN, 1000u, &o);
+        eval_at(&b, tas, s, NAN, 1000u, &o);
         assert_true(isfinite(o.v_min_mps));
         if (o.v_min_mps > vmax) vmax = o.v_min_mps;
         if (!(vbox >= 0.995f * o.v_min_mps)) {
@@ -357,6 +364,15 @@ static void test_box_vmin_corners(void **state)
     /* and not far above the worst corner: the box is those corners' hull */
     assert_true(vbox <= 1.1f * vmax);
     print_message("box V_min %.3f m/s, the worst of 32 corners %.3f m/s\n", (double)vbox, (double)vmax);
+}
+
+/* the example body at 120 m (+-15 %), and the lateral body at 1,000 m
+ * (+-2 %), where the lateral limit sets the box's V_min (81 m/s) */
+static void test_box_vmin_corners(void **state)
+{
+    (void)state;
+    box_vmin_corners(0, 50.0f, 120.0f, 0.15f);
+    box_vmin_corners(1, 80.0f, 1000.0f, 0.02f); /* a marginal body: +-5 % leaves no stable length */
 }
 
 int main(void)
