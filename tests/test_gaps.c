@@ -273,6 +273,37 @@ static void test_node_one(void **state)
     assert_true(clean_a.in[TOW_IN_TAS].value == 61.0f);
 }
 
+/* a body whose lateral band lies above beta = 1 (1.13 .. 3.37): its
+ * lateral lower limit against the exact path (the band's existence test
+ * must not ask for more than g2 > 0) */
+static void test_lateral_band_above_one(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    c.mass_kg = 56.352f;
+    c.pitch_inertia_kgm2 = 6.162f;
+    c.ref_area_m2 = 0.039f;
+    c.ref_length_m = 0.534f;
+    c.cd = 0.515f;
+    c.czw = 4.607f;
+    c.cma = -0.022f;
+    c.cmq = -3.717f;
+    c.drum_length_m = 5000.0f;
+    int n = 0;
+    for (float v = 30.0f; v <= 90.0f; v += 20.0f) {
+        tow_advisory_t o;
+        ref_advice_t x;
+        assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
+        eval_at(&c, v, 500.0f, NAN, 1000u, &o);
+        assert_int_equal(ref_advise(&c, 500.0, (double)v, 1.225, &x), 0);
+        assert_true(isfinite(x.s_min_lateral_m));
+        CHECK_REL(o.s_min_lateral_m, x.s_min_lateral_m, 1e-4, "lateral lower limit at %g m/s", (double)v);
+        ++n;
+    }
+    assert_int_equal(n, 4);
+}
+
 /* the ground limit at its edge: radio height just above the clearance
  * gives a small s_max, just below none */
 static void test_ground_edge(void **state)
@@ -384,6 +415,7 @@ int main(void)
         cmocka_unit_test(test_reel_in_hysteresis),
         cmocka_unit_test(test_lateral_body),
         cmocka_unit_test(test_ground_edge),
+        cmocka_unit_test(test_lateral_band_above_one),
         cmocka_unit_test(test_node_one),
         cmocka_unit_test(test_lookup_edges),
         cmocka_unit_test(test_box_vmin_corners),
