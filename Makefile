@@ -106,7 +106,9 @@ $(BUILD)/bit/towreplay: $(call obj,host_sim/towreplay.c host_sim/tow_feed.c) $(A
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm -lpthread -o $@
 $(BUILD)/bit/towplan: $(call obj,host_sim/towplan.c host_sim/tow_plan.c host_sim/tow_plan_chart.c host_sim/tow_digest.c) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm -lnettle -o $@
-bit-builds: $(BUILD)/bit/towreplay $(BUILD)/bit/towplan
+$(BUILD)/bit/towadvd: $(call obj,hal/linux/towadvd.c hal/linux/hal_socketcan.c hal/tow_loop.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm -o $@
+bit-builds: $(BUILD)/bit/towreplay $(BUILD)/bit/towplan $(BUILD)/bit/towadvd
 
 mutate: ## mutation testing of firmware/ against the unit tests (tests/mutate.py; slow, not in make test)
 	python3 tests/mutate.py --jobs 2 --out $(BUILD)/mutate.txt

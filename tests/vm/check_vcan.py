@@ -81,7 +81,7 @@ def main():
     # advisory sets: 7 frames 200..206 with one message code
     sets, cur = [], []
     for t, i, d, _ in ev:
-        if i in OUTS:
+        if i in OUTS and d[0] != 0x51:  # 0x51: the flipped-table daemon at the end (check 11)
             if cur and (d[3] != cur[0][2][3] or i != OUTS[len(cur)]):
                 cur = []
             cur.append((t, i, d))
@@ -240,7 +240,15 @@ def main():
     check(n11 == 1 and re.search(r"conflict [1-9]\d*", log) is not None,
           "a second node (11) sending airspeed: towadvd logged it %d time(s) for 5 frames, and counted the conflict"
           % n11)
-    # 11. interop and the end
+    # 11. the daemon with a flipped table bit: every set INVALID with flag 20, logged once
+    flip = [struct.unpack(">I", d[4:8])[0] for t, i, d, _ in ev if i == 0xCB and d[0] == 0x51]
+    flog = open(os.path.join(a.out, "towadvd_flip.log")).read()
+    nlog = flog.count("built-in test FAILED")
+    check(len(flip) >= 10 and all((st & 0xFF) == 0 and (st >> 8) & (1 << 20) for st in flip) and nlog == 1
+          and "FLIP EXIT 0" in res,
+          "a wire-table bit flipped: towadvd broadcast %d sets, all INVALID with flag 20, logged it %d time(s), "
+          "exit 0 on SIGTERM" % (len(flip), nlog))
+    # 12. interop and the end
     check("INTEROP OK" in res, "cansend -> candump with id 13C: " + ("same frame" if "INTEROP OK" in res else res))
     check("DAEMON ALIVE" in res and "DAEMON EXIT 0" in res, "daemon running at the end, exit status 0 on SIGTERM")
     print("%d passed, %d failed" % (14 - len(fails), len(fails)))

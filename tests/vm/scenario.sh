@@ -102,5 +102,15 @@ kill -TERM $dpid
 wait $dpid
 res "DAEMON EXIT $?"
 sleep 0.3
+# a daemon whose wire table has one bit flipped (node-ID 0x51): INVALID sets
+# with flag 20 throughout, and the failure logged once
+"$BIN/towadvd_flip" --iface "$IF" --config "$DATA/test.ini" --node-id 0x51 2> "$OUT/towadvd_flip.log" &
+fpid=$!
+for c in 40 41 42 43 44 45 46 47 48 49; do
+    cansend "$IF" "13C#0A0200${c}42700000"; cansend "$IF" "708#0A0200${c}42A00000"; sleep 0.15
+done
+kill -TERM $fpid; wait $fpid
+res "FLIP EXIT $?"
+sleep 0.3
 kill $cdpid 2>/dev/null; wait $cdpid 2>/dev/null
 res "DONE"
