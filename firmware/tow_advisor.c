@@ -3,7 +3,6 @@
 
 #include "tow_bit.h"
 #include "tow_math.h"
-#include "tow_table.h"
 #include "tow_vmin.h"
 
 
@@ -94,7 +93,7 @@ tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *
         a->foreign_seen = false;
         a->bit.cfg_crc = tow_bit_config_crc(&a->cfg);
         a->bit.pos = a->bit.crc = a->bit.passes = 0u;
-        a->bit.failed = tow_table_crc32() != tow_wire_tbl_crc32;
+        a->bit.failed = false; /* the table is checked once a program, by tow_app_init */
     }
     if (err != NULL) *err = e;
     return st;

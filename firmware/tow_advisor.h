@@ -160,13 +160,13 @@ typedef struct {
 
 
 /* tow_adv_init
- * Copies *cfg after validating it, and runs the built-in test whole: the
- * wire table against its recorded CRC (a mismatch: every update INVALID
- * with flag 20; a->bit.failed), and the configuration copy's CRC taken
- * (tow_bit.h). Returns TOW_OK, TOW_ERR_ARG for NULL, TOW_ERR_CONFIG when
- * tow_config_validate fails (*err, if not NULL, gets the reason; the
- * advisor is then unusable and every update gives INVALID). Cost: the
- * table's CRC, about 320,000 instructions. */
+ * Copies *cfg after validating it, and takes the configuration copy's CRC
+ * for the built-in test (tow_bit.h; the table itself is checked once a
+ * program, by tow_app_init, not once an advisor: a tool that makes an
+ * advisor per point would read the table thousands of times). Returns
+ * TOW_OK, TOW_ERR_ARG for NULL, TOW_ERR_CONFIG when tow_config_validate
+ * fails (*err, if not NULL, gets the reason; the advisor is then unusable
+ * and every update gives INVALID). */
 TOW_CHECKRETURN tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *err);
 
 /* tow_adv_set_input

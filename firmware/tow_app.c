@@ -2,6 +2,7 @@
 #include "tow_app.h"
 
 #include "tow_bit.h"
+#include "tow_table.h"
 
 tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_id,
                           tow_cfg_err_t *err)
@@ -9,6 +10,8 @@ tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_
     tow_status_t st = TOW_ERR_ARG;
     if (app != NULL && cfg != NULL) {
         st = tow_adv_init(&app->adv, cfg, err);
+        /* the built-in test at start: the whole table against towgen's CRC */
+        app->adv.bit.failed = tow_table_crc32() != tow_wire_tbl_crc32;
         tow_rx_init(&app->rx);
         app->node_id = node_id;
         app->code = 0u;

@@ -40,7 +40,10 @@ typedef struct {
 } tow_app_t;
 
 /* tow_app_init: as tow_adv_init (TOW_ERR_CONFIG with *err on a bad config;
- * the app then sends INVALID sets). node_id goes into byte 0 of each frame. */
+ * the app then sends INVALID sets), and the built-in test at start: the
+ * whole wire table against towgen's CRC (a mismatch: app->adv.bit.failed,
+ * every set INVALID with flag 20; about 350,000 instructions). node_id goes
+ * into byte 0 of each frame. */
 TOW_CHECKRETURN tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_id,
                           tow_cfg_err_t *err);
 

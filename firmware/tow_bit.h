@@ -2,7 +2,8 @@
  * the CRC-32 towgen recorded with it, and the advisor's copy of the
  * configuration against the CRC taken when it was validated.
  *
- * At init (tow_adv_init) both are checked whole; afterwards tow_bit_step
+ * At start the table is checked whole (tow_app_init) and the configuration's
+ * CRC taken (tow_adv_init); afterwards tow_bit_step
  * checks them again a slice at a time (tow_app_tick: one slice per
  * scheduled set), so flash or RAM corruption is found within one pass:
  * 26,400 table bytes and the configuration in TOW_BIT_SLICE_BYTES slices,

@@ -18,6 +18,12 @@ static void simple_usage(FILE *f, const char *about)
     fprintf(f, "%s  -h, --help     this text\n  -V, --version  the version and the wire table's CRC\n", about);
 }
 
+void tow_cli_bit_failed(const char *prog)
+{
+    fprintf(stderr, "%s: built-in test failed: the wire table's CRC-32 is %08x, towgen recorded %08x\n", prog,
+            (unsigned)tow_table_crc32(), (unsigned)tow_wire_tbl_crc32);
+}
+
 int tow_cli_simple(int argc, char **argv, const char *prog, const char *about)
 {
     static const struct option opts[] = {{"help", no_argument, 0, 'h'}, {"version", no_argument, 0, 'V'}, {0, 0, 0, 0}};

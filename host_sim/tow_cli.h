@@ -26,6 +26,11 @@ enum {
  * on stdout. */
 void tow_cli_version(const char *prog);
 
+/* tow_cli_bit_failed: "PROG: built-in test failed: the wire table's CRC-32
+ * is X, towgen recorded Y" on stderr, for a program whose built-in test
+ * failed (the caller decides that, and exits TOW_EXIT_BIT). */
+void tow_cli_bit_failed(const char *prog);
+
 /* tow_cli_simple: for a program whose only options are -h/--help and
  * -V/--version: TOW_EXIT_OK after printing either, TOW_EXIT_USAGE (usage
  * on stderr) for any other argument, -1 when there are no arguments (go

@@ -440,9 +440,10 @@ int main(int argc, char **argv)
         return TOW_EXIT_USAGE;
     }
 
+    /* the built-in test at start (its advisors are made per point: tow_adv_init
+     * leaves the table to the program) */
     if (tow_table_crc32() != tow_wire_tbl_crc32) {
-        fprintf(stderr, PROG ": built-in test failed: the wire table's CRC-32 is %08x, towgen recorded %08x\n",
-                (unsigned)tow_table_crc32(), (unsigned)tow_wire_tbl_crc32);
+        tow_cli_bit_failed(PROG);
         return TOW_EXIT_BIT;
     }
     char err[512];

@@ -32,7 +32,6 @@
 #include "tow_app.h"
 #include "tow_candump.h"
 #include "tow_cli.h"
-#include "tow_table.h"
 #include "tow_feed.h"
 #include "tow_ini.h"
 #include "tow_logrd.h"
@@ -388,10 +387,7 @@ int main(int argc, char **argv)
     /* the built-in test ran whole at init (tow_adv_init); its continuous
      * slices, a third of a replay's work, are the flight computer's */
     r.app.bit_slice_bytes = 0u;
-    if (r.app.adv.bit.failed)
-        fprintf(stderr, "towreplay: built-in test failed: the wire table's CRC-32 is %08x, towgen recorded "
-                        "%08x; every advisory INVALID (flag 20)\n",
-                (unsigned)tow_table_crc32(), (unsigned)tow_wire_tbl_crc32);
+    if (r.app.adv.bit.failed) tow_cli_bit_failed("towreplay"); /* every advisory INVALID, flag 20 */
     FILE *in = strcmp(a.log, "-") ? fopen(a.log, "r") : stdin;
     if (in == NULL) {
         fprintf(stderr, "towreplay: %s: %s\n", a.log, strerror(errno));

@@ -98,6 +98,7 @@ int main(void)
         sh_puts(", recorded ");
         sh_put_hex(tow_wire_tbl_crc32);
         sh_puts(crc == tow_wire_tbl_crc32 ? ": ok\n" : ": FAILED\n");
+        if (crc != tow_wire_tbl_crc32) ++fail;
     }
     for (uint32_t n = 0; n < st_nvectors; ++n) {
         const st_vector_t *v = &st_vectors[n];
