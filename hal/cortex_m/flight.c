@@ -33,17 +33,6 @@ static uint32_t out_n, sets;
 static int32_t out_h = -1;
 static int out_bad;
 
-/* tow_port.h's hook: an internal invariant of the core failed */
-void tow_assert_failed(const char *file, int line)
-{
-    sh_puts("internal invariant failed at ");
-    sh_puts(file);
-    sh_puts(":");
-    sh_put_u32((uint32_t)line);
-    sh_puts("\n");
-    sh_exit(3);
-}
-
 static void put32(uint8_t *p, uint32_t v)
 {
     p[0] = (uint8_t)v;

@@ -32,17 +32,6 @@ static uint32_t ulps(uint32_t a, uint32_t b)
     return (uint32_t)(ia > ib ? ia - ib : ib - ia);
 }
 
-/* tow_port.h's hook: an internal invariant of the core failed */
-void tow_assert_failed(const char *file, int line)
-{
-    sh_puts("internal invariant failed at ");
-    sh_puts(file);
-    sh_puts(":");
-    sh_put_u32((uint32_t)line);
-    sh_puts("\n");
-    sh_exit(3);
-}
-
 /* one scheduled set of the app at t with airspeed and length frames */
 static int32_t bit_set(uint32_t t, uint8_t code, tow_can_frame_t out[TOW_OUT_FRAMES])
 {

@@ -1,6 +1,8 @@
 /* semihost.c - see semihost.h */
 #include "semihost.h"
 
+#include "tow_port.h" /* tow_assert_failed's declaration */
+
 static uint32_t sh_call(uint32_t op, const void *arg)
 {
     register uint32_t r0 __asm__("r0") = op;
@@ -78,4 +80,16 @@ int32_t sh_close(int32_t h)
 {
     const uint32_t block[1] = {(uint32_t)h};
     return (int32_t)sh_call(0x02u, block);
+}
+
+/* tow_port.h's hook for every target image: an internal invariant of the
+ * core failed; the emulator's exit status 3 says so */
+void tow_assert_failed(const char *file, int line)
+{
+    sh_puts("internal invariant failed at ");
+    sh_puts(file);
+    sh_puts(":");
+    sh_put_u32((uint32_t)line);
+    sh_puts("\n");
+    sh_exit(3);
 }
