@@ -178,11 +178,7 @@ static int close_out(FILE *f, const char *path)
 
 static void atm_cells(FILE *f, const tow_plan_atm_t *at, const tow_advisory_t *a)
 {
-    if (isnan(at->alt_m)) {
-        fputs("", f);
-    } else {
-        fprintf(f, "%.10g", at->alt_m);
-    }
+    if (!isnan(at->alt_m)) fprintf(f, "%.10g", at->alt_m); /* empty: given as p and T */
     cell(f, at->p_hpa);
     cell(f, at->sat_k);
     cell(f, a->rho_kgm3);

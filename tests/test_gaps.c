@@ -18,7 +18,7 @@ static tow_app_t clean_app, dirty_app;
 
 /* the same timed inputs into an advisor: every input, the length moving
  * and frozen, the tension off the model, a refused value, a foreign node */
-static void drive(tow_adv_t *a, const tow_config_t *c, uint32_t t, tow_advisory_t *out)
+static void drive(tow_adv_t *a, uint32_t t, tow_advisory_t *out)
 {
     const float k = (float)(t / 100u);
     const float cable = 60.0f + 0.2f * ((t < 7000u) ? k : 70.0f); /* moving, then frozen from 7 s */
@@ -31,7 +31,6 @@ static void drive(tow_adv_t *a, const tow_config_t *c, uint32_t t, tow_advisory_
     (void)tow_adv_set_input(a, TOW_IN_TENSION, (t < 1500u) ? 200.0f : 320.0f, t); /* off the model */
     if (t == 2500u) (void)tow_adv_set_input(a, TOW_IN_SAT, 0.0f, t); /* refused */
     if (t == 5000u) (void)tow_adv_foreign(a, TOW_IN_TAS, false, t);
-    (void)c;
     (void)tow_adv_update(a, t, out);
 }
 
@@ -61,8 +60,8 @@ static void test_init_resets_everything(void **state)
     uint32_t flags_seen = 0u;
     for (uint32_t t = 1000u; t <= 9500u; t += 100u) {
         tow_advisory_t x, y;
-        drive(&clean_a, &c, t, &x);
-        drive(&dirty_a, &c, t, &y);
+        drive(&clean_a, t, &x);
+        drive(&dirty_a, t, &y);
         if (!same_all(&x, &y)) {
             print_error("at %u ms: clean %s 0x%06x s_min %g, dirty %s 0x%06x s_min %g\n", (unsigned)t,
                         tow_cmd_name(x.command), (unsigned)x.flags, (double)x.s_min_m, tow_cmd_name(y.command),
@@ -164,14 +163,14 @@ static void test_frozen_edges(void **state)
     }
 }
 
-/* one evaluation of a fresh advisor (a: clean_a) at V, s, sea-level ISA
- * (no static pressure: allow_isa), radio height r (NaN: none) */
-static void eval_at(const tow_config_t *c, float tas, float s, float r, uint32_t t, tow_advisory_t *o)
+/* one evaluation of clean_a (its configuration: the caller's init) at V,
+ * s, sea-level ISA (no static pressure: allow_isa), radio height r (NaN:
+ * none) */
+static void eval_at(float tas, float s, float r, uint32_t t, tow_advisory_t *o)
 {
     (void)tow_adv_set_input(&clean_a, TOW_IN_TAS, tas, t);
     (void)tow_adv_set_input(&clean_a, TOW_IN_CABLE, s, t);
     if (!isnan(r)) (void)tow_adv_set_input(&clean_a, TOW_IN_RADIO_HEIGHT, r, t);
-    (void)c;
     (void)tow_adv_update(&clean_a, t, o);
 }
 
@@ -189,6 +188,18 @@ static void lateral_body(tow_config_t *c)
     c->drum_length_m = 1500.0f;
 }
 
+/* a fresh advisor for c at V and s: its record in *o, and its lateral
+ * lower limit against the exact path's (which must have one when want) */
+static void lateral_vs_exact(const tow_config_t *c, float v, float s, bool want, tow_advisory_t *o)
+{
+    ref_advice_t x;
+    assert_int_equal(tow_adv_init(&clean_a, c, NULL), TOW_OK);
+    eval_at(v, s, NAN, 1000u, o);
+    assert_int_equal(ref_advise(c, (double)s, (double)v, 1.225, &x), 0);
+    if (want) assert_true(isfinite(x.s_min_lateral_m));
+    CHECK_REL(o->s_min_lateral_m, x.s_min_lateral_m, 1e-4, "lateral lower limit at %g m/s", (double)v);
+}
+
 /* hysteresis on the way into HOLD from above too: REEL_IN holds until
  * s_max - hysteresis_m; leaving HOLD past s_max is immediate */
 static void test_reel_in_hysteresis(void **state)
@@ -199,7 +210,7 @@ static void test_reel_in_hysteresis(void **state)
     c.hysteresis_m = 3.0f;
     assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
     tow_advisory_t o;
-    eval_at(&c, 50.0f, 100.0f, NAN, 500u, &o);
+    eval_at(50.0f, 100.0f, NAN, 500u, &o);
     const float smax = o.s_max_m; /* the light-wire limit, 500 m */
     assert_true(smax > 300.0f && o.command == TOW_CMD_HOLD);
     /* s_max - 3 m exactly: out of REEL_IN (the band is s <= s_max - hysteresis) */
@@ -208,7 +219,7 @@ static void test_reel_in_hysteresis(void **state)
                               TOW_CMD_HOLD, TOW_CMD_HOLD, TOW_CMD_HOLD, TOW_CMD_REEL_IN};
     uint32_t t = 60000u; /* 400 m from 100 m takes a minute: no length jump */
     for (size_t i = 0; i < sizeof path / sizeof path[0]; ++i, t += 500u) {
-        eval_at(&c, 50.0f, smax + path[i], NAN, t, &o);
+        eval_at(50.0f, smax + path[i], NAN, t, &o);
         assert_true(o.s_max_m == smax);
         if (o.command != want[i]) {
             print_error("s_max %+.1f m: %s, want %s\n", (double)path[i], tow_cmd_name(o.command),
@@ -230,11 +241,7 @@ static void test_lateral_body(void **state)
     int binds = 0;
     for (float v = 60.0f; v <= 150.0f; v += 10.0f) {
         tow_advisory_t o;
-        ref_advice_t x;
-        assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
-        eval_at(&c, v, 1000.0f, NAN, 1000u, &o);
-        assert_int_equal(ref_advise(&c, 1000.0, (double)v, 1.225, &x), 0);
-        CHECK_REL(o.s_min_lateral_m, x.s_min_lateral_m, 1e-4, "lateral lower limit at %g m/s", (double)v);
+        lateral_vs_exact(&c, v, 1000.0f, false, &o);
         const bool lat = o.s_min_lateral_m > o.s_min_exact_m && o.s_min_lateral_m > o.s_min51_m;
         assert_true(((o.flags & TOW_F_MIN_BY_LATERAL) != 0u) == lat);
         if (lat) {
@@ -244,7 +251,7 @@ static void test_lateral_body(void **state)
             const float lon = (o.s_min51_m > o.s_min_exact_m) ? o.s_min51_m : o.s_min_exact_m;
             const float s = 0.5f * (lon + o.s_min_lateral_m);
             assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
-            eval_at(&c, v, s, NAN, 2000u, &o);
+            eval_at(v, s, NAN, 2000u, &o);
             assert_false(o.exact_stable);
             assert_true(o.flags & TOW_F_EXACT_UNSTABLE);
             assert_int_equal(o.command, TOW_CMD_PAY_OUT);
@@ -293,12 +300,7 @@ static void test_lateral_band_above_one(void **state)
     int n = 0;
     for (float v = 30.0f; v <= 90.0f; v += 20.0f) {
         tow_advisory_t o;
-        ref_advice_t x;
-        assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
-        eval_at(&c, v, 500.0f, NAN, 1000u, &o);
-        assert_int_equal(ref_advise(&c, 500.0, (double)v, 1.225, &x), 0);
-        assert_true(isfinite(x.s_min_lateral_m));
-        CHECK_REL(o.s_min_lateral_m, x.s_min_lateral_m, 1e-4, "lateral lower limit at %g m/s", (double)v);
+        lateral_vs_exact(&c, v, 500.0f, true, &o);
         ++n;
     }
     assert_int_equal(n, 4);
@@ -313,10 +315,10 @@ static void test_ground_edge(void **state)
     example_config(&c); /* clearance 60 m */
     tow_advisory_t o;
     assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
-    eval_at(&c, 50.0f, 20.0f, c.ground_clearance_m + 0.5f, 1000u, &o);
+    eval_at(50.0f, 20.0f, c.ground_clearance_m + 0.5f, 1000u, &o);
     assert_true(o.s_max_ground_m > 0.4f && o.s_max_ground_m < 10.0f && o.s_max_m == o.s_max_ground_m);
     assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
-    eval_at(&c, 50.0f, 20.0f, c.ground_clearance_m - 0.5f, 1000u, &o);
+    eval_at(50.0f, 20.0f, c.ground_clearance_m - 0.5f, 1000u, &o);
     assert_true(o.s_max_ground_m == 0.0f && o.command == TOW_CMD_NO_SAFE_RANGE);
 }
 
@@ -371,7 +373,7 @@ static void box_vmin_corners(int body, float tas, float s, float tol)
     c.tol_cd = c.tol_czw = c.tol_cma = c.tol_cmq = c.tol_inertia = tol;
     tow_advisory_t o;
     assert_int_equal(tow_adv_init(&clean_a, &c, NULL), TOW_OK);
-    eval_at(&c, tas, s, NAN, 1000u, &o);
+    eval_at(tas, s, NAN, 1000u, &o);
     const float vbox = o.v_min_mps;
     assert_true(isfinite(vbox));
     float vmax = 0.0f;
@@ -384,7 +386,7 @@ static void box_vmin_corners(int body, float tas, float s, float tol)
         b.cmq *= (k & 8) ? 1.0f + tol : 1.0f - tol;
         b.pitch_inertia_kgm2 *= (k & 16) ? 1.0f + tol : 1.0f - tol;
         assert_int_equal(tow_adv_init(&clean_a, &b, NULL), TOW_OK);
-        eval_at(&b, tas, s, NAN, 1000u, &o);
+        eval_at(tas, s, NAN, 1000u, &o);
         assert_true(isfinite(o.v_min_mps));
         if (o.v_min_mps > vmax) vmax = o.v_min_mps;
         if (!(vbox >= 0.995f * o.v_min_mps)) {
