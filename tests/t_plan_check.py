@@ -22,6 +22,8 @@ import re
 import struct
 import sys
 
+import flight_io  # tests/: the one candump-line reader of the Python checks
+
 
 def rows(path):
     with open(path, newline="") as f:
@@ -60,14 +62,12 @@ def make_log(table, vmin, rate, cable, out):
 
 
 def frames(path):
-    """the advisory sets of a candump log: one dict id -> 8 data bytes per set"""
+    """the advisory sets of a candump log: one dict id -> data bytes per set
+    (the lines parsed by tests/flight_io.py's reader)"""
     sets, cur = [], {}
-    pat = re.compile(r"^\(\d+\.\d+\) \S+ ([0-9A-F]{3})#([0-9A-F]{16})$")
-    for line in open(path):
-        m = pat.match(line.strip())
-        if not m:
-            raise SystemExit("bad frame line: " + line)
-        i, d = int(m.group(1), 16), bytes.fromhex(m.group(2))
+    for _, i, d in flight_io.frames(path):
+        if len(d) != 8:
+            raise SystemExit("%s: frame %03X has %d data bytes, not 8" % (path, i, len(d)))
         if i in cur:
             sets.append(cur)
             cur = {}
