@@ -22,6 +22,7 @@ INC     := -Ifirmware -Ihost_sim -Ihal -Ihal/linux -Ihal/fake -Itests
 FW_SRC   := $(sort $(wildcard firmware/*.c))
 # the Linux programs' shared code: log formats, the INI loader, the CLI
 HOST_SRC := host_sim/tow_isa.c host_sim/tow_scn.c host_sim/tow_lines.c host_sim/tow_candump.c host_sim/tow_csvlog.c host_sim/tow_logrd.c \
+            host_sim/tow_zlog.c host_sim/tow_asc.c host_sim/tow_trc.c host_sim/tow_blf.c host_sim/tow_sqlite.c host_sim/tow_digest.c \
             host_sim/tow_advcsv.c host_sim/tow_ini.c host_sim/tow_cli.c host_sim/tow_display.c
 # the double-precision reference path (the independent oracle of the core)
 REF_SRC  := host_sim/ref_exact.c host_sim/ref_advise.c
@@ -39,7 +40,10 @@ BINS     := $(PROGRAMS:%=$(BUILD)/bin/%)
 TEST_BINS := $(TEST_NAMES:%=$(BUILD)/tests/%)
 # the host's tow_assert_failed as an object: linked whatever the archives' order
 ASSERT_OBJ := $(BUILD)/host_sim/tow_assert.o
-LIBS     := $(HOST_LIB) $(FW_LIB) -lm
+# the host code's Debian libraries: the log formats' zlib, liblzma and
+# libsqlite3, nettle's SHA-256
+LOG_LIBS := -lz -llzma -lsqlite3 -lnettle
+LIBS     := $(HOST_LIB) $(FW_LIB) -lm $(LOG_LIBS)
 
 .PHONY: all help run test check tables dbc bench bench-replay fuzz lint asan coverage clean \
         deps example-log plan-examples bit-builds mutate firmware target-check size stack screenshots
@@ -82,9 +86,9 @@ $(BUILD)/bin/towsim: $(call obj,host_sim/towsim.c) $(REF_OBJ) $(ASSERT_OBJ) $(HO
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
 
-$(BUILD)/bin/towplan: $(call obj,host_sim/towplan.c host_sim/tow_plan.c host_sim/tow_plan_chart.c host_sim/tow_digest.c) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+$(BUILD)/bin/towplan: $(call obj,host_sim/towplan.c host_sim/tow_plan.c host_sim/tow_plan_chart.c) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lnettle -o $@
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
 
 $(BUILD)/bin/towgen: $(call obj,host_sim/towgen.c host_sim/ref_exact.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
@@ -103,11 +107,11 @@ $(BUILD)/bit/tow_wire_table_flip.c: firmware/tow_wire_table.c tests/flip_table.p
 $(BUILD)/bit/tow_wire_table_flip.o: $(BUILD)/bit/tow_wire_table_flip.c
 	$(CC) $(CFLAGS_FW) -Ifirmware -c $< -o $@
 $(BUILD)/bit/towreplay: $(call obj,host_sim/towreplay.c host_sim/tow_feed.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm -lpthread -o $@
-$(BUILD)/bit/towplan: $(call obj,host_sim/towplan.c host_sim/tow_plan.c host_sim/tow_plan_chart.c host_sim/tow_digest.c) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm -lnettle -o $@
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm $(LOG_LIBS) -lpthread -o $@
+$(BUILD)/bit/towplan: $(call obj,host_sim/towplan.c host_sim/tow_plan.c host_sim/tow_plan_chart.c) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm $(LOG_LIBS) -o $@
 $(BUILD)/bit/towadvd: $(call obj,hal/linux/towadvd.c hal/linux/hal_socketcan.c hal/tow_loop.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm -o $@
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm $(LOG_LIBS) -o $@
 bit-builds: $(BUILD)/bit/towreplay $(BUILD)/bit/towplan $(BUILD)/bit/towadvd
 
 mutate: ## mutation testing of firmware/ against the unit tests (tests/mutate.py; slow, not in make test)
@@ -245,7 +249,7 @@ $(BUILD)/fuzz/obj/%.o: %.c
 	clang $(FUZZ_CFLAGS) -c $< -o $@
 
 $(BUILD)/fuzz/fuzz_%: $(BUILD)/fuzz/obj/tests/fuzz/fuzz_%.o $(FUZZ_OBJ)
-	clang $(FUZZ_CFLAGS) $^ -lm -o $@
+	clang $(FUZZ_CFLAGS) $^ -lm $(LOG_LIBS) -o $@
 
 fuzz: $(FUZZ_BINS) ## each fuzzer for FUZZ_SECONDS (600)
 	sh tests/fuzz/run.sh $(BUILD) $(FUZZ_SECONDS)

@@ -188,4 +188,4 @@ static bool cd_next(tow_logrd_t *r, tow_rec_t *rec)
     return line != NULL;
 }
 
-const tow_log_format_t tow_fmt_candump = {"candump", "candump", "line", cd_probe, cd_next};
+const tow_log_format_t tow_fmt_candump = {"candump", "candump", "line", cd_probe, cd_next, NULL};

@@ -162,4 +162,4 @@ static bool csv_next(tow_logrd_t *r, tow_rec_t *rec)
     return line != NULL;
 }
 
-const tow_log_format_t tow_fmt_csv = {"csv", "CSV", "line", csv_probe, csv_next};
+const tow_log_format_t tow_fmt_csv = {"csv", "CSV", "line", csv_probe, csv_next, NULL};

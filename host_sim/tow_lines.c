@@ -93,3 +93,83 @@ const char *tow_lines_peek(tow_lines_t *r, size_t n, size_t *got)
     *got = (r->end - r->beg < n) ? r->end - r->beg : n;
     return r->buf + r->beg;
 }
+
+const uint8_t *tow_lines_take(tow_lines_t *r, size_t n, size_t *got)
+{
+    const uint8_t *p = (const uint8_t *)tow_lines_peek(r, n, got);
+    r->beg += *got;
+    r->offset += (long long)*got;
+    return p;
+}
+
+unsigned long long tow_lines_skip(tow_lines_t *r, unsigned long long n)
+{
+    unsigned long long done = 0;
+    size_t got = 1;
+    while (done < n && got > 0) {
+        const unsigned long long left = n - done;
+        (void)tow_lines_take(r, left < TOW_LINES_TAKE_MAX ? (size_t)left : TOW_LINES_TAKE_MAX, &got);
+        done += got;
+    }
+    return done;
+}
+
+int tow_split(char *line, char **tok, int max)
+{
+    int n = 0;
+    char *p = line;
+    for (;;) {
+        while (*p == ' ' || *p == '\t') ++p;
+        if (*p == '\0') return n;
+        if (n == max) return max + 1;
+        tok[n++] = p;
+        while (*p != '\0' && *p != ' ' && *p != '\t') ++p;
+        if (*p == '\0') return n;
+        *p++ = '\0';
+    }
+}
+
+bool tow_parse_fixed(const char *s, int frac, uint64_t *out)
+{
+    const uint64_t lim = 1ull << 62;
+    uint64_t v = 0;
+    int k = 0;
+    bool any = false;
+    for (; tow_is_digit(*s); ++s, any = true) {
+        v = v * 10u + (unsigned)(*s - '0');
+        if (v > lim) return false;
+    }
+    if (*s == '.') {
+        ++s;
+        for (; tow_is_digit(*s); ++s, any = true) {
+            if (k < frac) {
+                v = v * 10u + (unsigned)(*s - '0');
+                if (v > lim) return false;
+            } else if (k == frac && *s >= '5') {
+                v += 1u; /* half up, on the first digit beyond */
+            }
+            ++k;
+        }
+    }
+    if (!any || *s != '\0') return false;
+    for (; k < frac; ++k) {
+        v *= 10u;
+        if (v > lim) return false;
+    }
+    *out = v;
+    return true;
+}
+
+bool tow_parse_uint(const char *s, int base, uint32_t max, uint32_t *out)
+{
+    uint64_t v = 0;
+    if (*s == '\0') return false;
+    for (; *s != '\0'; ++s) {
+        const unsigned d = base == 16 ? tow_hex1(*s) : (tow_is_digit(*s) ? (unsigned)(*s - '0') + 1u : 0u);
+        if (d == 0u) return false;
+        v = v * (unsigned)base + (d - 1u);
+        if (v > max) return false;
+    }
+    *out = (uint32_t)v;
+    return true;
+}

@@ -29,6 +29,14 @@ void tow_lines_init(tow_lines_t *r, FILE *f);
  * detection before the first line is taken. */
 const char *tow_lines_peek(tow_lines_t *r, size_t n, size_t *got);
 char *tow_lines_next(tow_lines_t *r, size_t *len, bool *too_long);
+/* For binary formats. tow_lines_take: the next n bytes (n at most
+ * TOW_LINES_TAKE_MAX), contiguous in the buffer, consumed; *got < n only
+ * at the end of the file (or on a read error). The pointer is good until
+ * the next call. tow_lines_skip: consume n bytes of any count; the bytes
+ * skipped (fewer only at the end). */
+#define TOW_LINES_TAKE_MAX ((1u << 18) - 1u)
+const uint8_t *tow_lines_take(tow_lines_t *r, size_t n, size_t *got);
+unsigned long long tow_lines_skip(tow_lines_t *r, unsigned long long n);
 
 
 /* C-locale classes without the locale lookup of <ctype.h>, as one table
@@ -52,5 +60,19 @@ static inline unsigned tow_hex1(char c)
 {
     return tow_cclass[(unsigned char)c] & TOW_CC_HEX;
 }
+
+/* ---- what the text log formats (ASC, TRC) parse ---- */
+
+/* tow_split: line's words (runs of characters other than space and tab),
+ * NUL-terminated in place, into tok[0..]; their count, or max + 1 when
+ * there are more than max (tok[] then holds the first max). */
+int tow_split(char *line, char **tok, int max);
+/* tow_parse_fixed: a decimal "DIGITS[.DIGITS]" as an integer in units of
+ * 10^-frac (frac 6: seconds to microseconds), rounded half up from the
+ * digits beyond; false for anything else, or above 2^62. */
+bool tow_parse_fixed(const char *s, int frac, uint64_t *out);
+/* tow_parse_uint: the whole of s as an unsigned integer in base 10 or 16
+ * (no sign, no prefix), at most max; false otherwise */
+bool tow_parse_uint(const char *s, int base, uint32_t max, uint32_t *out);
 
 #endif

@@ -1,11 +1,13 @@
 /* towreplay - replay a flight log through the firmware core (SPEC 5).
  *
  *   towreplay --config FILE [-o OUT.csv] [--plot FILE.png] [--candump-out F]
- *             [--format NAME] [--strict] LOG
+ *             [--summary-json F] [--format NAME] [--strict] LOG
  *
  * LOG is read by the log format its first bytes show (tow_logrd.h; --format
- * overrides): a candump log (as `candump -l` writes and canplayer reads) or
- * a CSV with a header (t_s and the inputs' columns, SPEC 5). Frames go
+ * overrides): a candump log (as `candump -l` writes and canplayer reads),
+ * Vector ASC or BLF, PEAK TRC 1.1 or 2.1, python-can's SQLite, or a CSV
+ * with a header (t_s and the inputs' columns, SPEC 5); any of the streams
+ * compressed with gzip or xz. Frames go
  * through tow_app, the code the daemon runs, which evaluates at the
  * configured rate in the log's own time (and on a change of command);
  * frames with one time stamp are taken together, then the tick. A CSV row
@@ -15,6 +17,7 @@
  * Output: the SPEC 5 CSV on stdout (or -o), a summary on stderr. t_s is
  * seconds since the log's first record. --candump-out writes the advisory
  * sets as the daemon would have sent them (frames 200-206, candump -l format).
+ * --summary-json writes the summary as one JSON object (write_json).
  * Exit (tow_cli.h): 0; 1 a malformed record under --strict, an unreadable
  * log or an I/O error; 2 usage; 3 configuration error.
  */
@@ -32,6 +35,7 @@
 #include "tow_app.h"
 #include "tow_candump.h"
 #include "tow_cli.h"
+#include "tow_digest.h"
 #include "tow_feed.h"
 #include "tow_ini.h"
 #include "tow_logrd.h"
@@ -146,7 +150,7 @@ static int make_plot(const char *png, const char *data, const sink_t *s, const c
 }
 
 typedef struct {
-    const char *cfg, *out, *plot, *log, *frames, *format;
+    const char *cfg, *out, *plot, *log, *frames, *format, *json;
     bool strict;
 } args_t;
 
@@ -159,6 +163,7 @@ static void usage(FILE *f)
             "  -o, --output FILE       advisory CSV to FILE (default: stdout)\n"
             "  -p, --plot FILE.png     plot of cable length against the advised band (default: none)\n"
             "      --candump-out FILE  the advisory sets as candump frames (default: none)\n"
+            "      --summary-json FILE the summary as JSON, for fleet analysis (default: none)\n"
             "  -f, --format NAME       log format, one of: %s (default: detected from the content)\n"
             "      --strict            stop at the first malformed record, exit 1 (default: skip and count)\n"
             "  -h, --help              this text\n"
@@ -169,11 +174,12 @@ static void usage(FILE *f)
 /* the command line into *a; TOW_EXIT_OK to go on, else the exit code */
 static int parse_args(int argc, char **argv, args_t *a, bool *done)
 {
-    enum { OPT_CANDUMP_OUT = 256, OPT_STRICT };
+    enum { OPT_CANDUMP_OUT = 256, OPT_STRICT, OPT_JSON };
     static const struct option opts[] = {
         {"config", required_argument, 0, 'c'}, {"output", required_argument, 0, 'o'},
         {"plot", required_argument, 0, 'p'},   {"candump-out", required_argument, 0, OPT_CANDUMP_OUT},
         {"format", required_argument, 0, 'f'}, {"strict", no_argument, 0, OPT_STRICT},
+        {"summary-json", required_argument, 0, OPT_JSON},
         {"help", no_argument, 0, 'h'},         {"version", no_argument, 0, 'V'},
         {0, 0, 0, 0}};
     int c;
@@ -188,6 +194,7 @@ static int parse_args(int argc, char **argv, args_t *a, bool *done)
         case 'f': a->format = optarg; break;
         case OPT_CANDUMP_OUT: a->frames = optarg; break;
         case OPT_STRICT: a->strict = true; break;
+        case OPT_JSON: a->json = optarg; break;
         case 'h': usage(stdout); *done = true; return TOW_EXIT_OK;
         case 'V': tow_cli_version("towreplay"); *done = true; return TOW_EXIT_OK;
         case ':':
@@ -219,6 +226,7 @@ typedef struct {
     long long pos;    /* where the last record stood */
     long records, bad, other;
     uint64_t t0_us;
+    uint64_t t_last_us;    /* the last record's time stamp */
     tow_app_clock_t clock; /* the daemon's schedule over the log's frames (tow_app_feed) */
     double t0_s;
 } replay_t;
@@ -236,6 +244,7 @@ static const char *on_frame(replay_t *r, const tow_rec_t *rec)
     if (t_us < r->t0_us || (r->clock.have_group && t_us - r->t0_us < r->clock.group_us))
         return "time stamp goes backwards";
     ++r->records;
+    r->t_last_us = t_us;
     if (rec->kind == TOW_REC_OTHER) {
         ++r->other;
         return NULL;
@@ -256,6 +265,7 @@ static const char *on_row(replay_t *r, const tow_rec_t *rec)
     }
     if (rec->t_s < r->t0_s || (r->sk.have_prev && rec->t_s - r->t0_s < r->sk.t_prev)) return "t_s goes backwards";
     ++r->records;
+    r->t_last_us = rec->t_us;
     ts = rec->t_s - r->t0_s;
     t = (uint32_t)llround(ts * 1000.0);
     for (int i = 0; i < TOW_IN_COUNT; ++i) {
@@ -271,9 +281,17 @@ static void summary(const replay_t *r, const args_t *a, const tow_logrd_t *rd)
     const sink_t *sk = &r->sk;
     const double dur = sk->have_prev ? sk->t_prev : 0.0;
     const bool frames = rd->fmt != &tow_fmt_csv;
-    fprintf(stderr, "towreplay summary: %s (%s)\n", a->log, rd->fmt->label);
-    fprintf(stderr, "  lines %lld, records %ld, malformed and skipped %ld, not ours (29-bit/RTR/FD) %ld\n",
-            r->pos, r->records, r->bad, r->other);
+    char label[64];
+    fprintf(stderr, "towreplay summary: %s (%s)\n", a->log, tow_logrd_label(rd, label, sizeof label));
+    if (strcmp(rd->fmt->pos_unit, "byte") == 0) {
+        fprintf(stderr, "  bytes %lld, records %ld, malformed and skipped %ld, not ours (29-bit/RTR/FD/error) %ld",
+                tow_logrd_offset(rd), r->records, r->bad, r->other);
+    } else {
+        fprintf(stderr, "  %ss %lld, records %ld, malformed and skipped %ld, not ours (29-bit/RTR/FD/error) %ld",
+                rd->fmt->pos_unit, r->pos, r->records, r->bad, r->other);
+    }
+    if (rd->skipped > 0) fprintf(stderr, ", other objects %llu", rd->skipped);
+    fputc('\n', stderr);
     if (frames) {
         const tow_rx_state_t *x = &r->app.rx;
         fprintf(stderr,
@@ -319,6 +337,104 @@ static FILE *open_w(const char *path)
     return f;
 }
 
+/* where a record stands: FILE:LINE, FILE@OFFSET (binary), FILE:row N */
+static const char *where(const args_t *a, const tow_logrd_t *rd, long long pos)
+{
+    static char buf[600];
+    const char *u = rd->fmt->pos_unit;
+    snprintf(buf, sizeof buf, strcmp(u, "byte") == 0 ? "%s@%lld" : strcmp(u, "row") == 0 ? "%s:row %lld" : "%s:%lld",
+             a->log, pos);
+    return buf;
+}
+
+/* ---- the summary as JSON (--summary-json): one object, a fleet's row ---- */
+
+static void json_str(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s != '\0'; ++s) {
+        const unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\') {
+            fprintf(f, "\\%c", c);
+        } else if (c < 0x20u) {
+            fprintf(f, "\\u%04x", c);
+        } else {
+            fputc(c, f);
+        }
+    }
+    fputc('"', f);
+}
+
+/* a number (seconds to the microsecond; other values to 9 digits, a
+ * float's every bit), or null when it is not one */
+static void json_num(FILE *f, const char *key, double v, bool more)
+{
+    const size_t n = strlen(key);
+    fprintf(f, "  \"%s\": ", key);
+    if (isfinite(v)) {
+        fprintf(f, n > 2 && strcmp(key + n - 2, "_s") == 0 ? "%.6f" : "%.9g", v);
+    } else {
+        fputs("null", f);
+    }
+    fputs(more ? ",\n" : "\n", f);
+}
+
+/* the summary's facts as JSON: the keys are the README's (Fleet analysis) */
+static int write_json(const char *path, const replay_t *r, const args_t *a, const tow_logrd_t *rd, int rc)
+{
+    const sink_t *sk = &r->sk;
+    const tow_rx_state_t *x = &r->app.rx;
+    const bool frames = rd->fmt != &tow_fmt_csv;
+    char sha[TOW_SHA256_HEX], label[64];
+    FILE *f = fopen(path, "w");
+    if (f == NULL) {
+        fprintf(stderr, "towreplay: %s: %s\n", path, strerror(errno));
+        return TOW_EXIT_RUNTIME;
+    }
+    if (tow_sha256_file(a->cfg, sha) != 0) sha[0] = '\0';
+    fputs("{\n  \"log\": ", f);
+    json_str(f, a->log);
+    fputs(",\n  \"format\": ", f);
+    json_str(f, tow_logrd_label(rd, label, sizeof label));
+    fputs(",\n  \"config\": ", f);
+    json_str(f, a->cfg);
+    fputs(",\n  \"config_sha256\": ", f);
+    json_str(f, sha);
+    fprintf(f, ",\n  \"exit_code\": %d,\n", rc);
+    json_num(f, "first_time_s", r->records > 0 ? (double)(frames ? r->t0_us : sk->t0_us) / 1e6 : NAN, true);
+    json_num(f, "last_time_s", r->records > 0 ? (double)r->t_last_us / 1e6 : NAN, true);
+    json_num(f, "duration_s", sk->have_prev ? sk->t_prev : 0.0, true);
+    fprintf(f, "  \"evaluations\": %llu,\n  \"time_in_s\": {", (unsigned long long)sk->rows);
+    for (int c = 0; c < TOW_CMD_COUNT; ++c)
+        fprintf(f, "%s\"%s\": %.6f", c ? ", " : "", tow_cmd_name((tow_cmd_t)c), sk->time_in[c]);
+    fputs("},\n", f);
+    json_num(f, "worst_margin", isfinite(sk->worst_margin) ? (double)sk->worst_margin : NAN, true);
+    json_num(f, "worst_margin_t_s", isfinite(sk->worst_margin) ? sk->worst_t : NAN, true);
+    json_num(f, "time_outside_s", sk->time_outside, true);
+    json_num(f, "first_outside_t_s", sk->first_outside_t, true);
+    fprintf(f,
+            "  \"counters\": {\"records\": %ld, \"malformed\": %ld, \"not_ours\": %ld, \"other_objects\": %llu, "
+            "\"frames_used\": %u, \"unknown_id\": %u, \"wrong_dlc\": %u, \"wrong_type\": %u, \"service_code\": %u, "
+            "\"repeated_code\": %u, \"not_finite\": %u, \"out_of_range\": %u, \"foreign_node\": %u, "
+            "\"two_sources\": %u, \"message_codes_lost\": %u, \"advisory_sets\": %u, \"sets_on_change\": %u},\n",
+            r->records, r->bad, r->other, rd->skipped, x->count[TOW_RX_OK], x->count[TOW_RX_UNKNOWN_ID],
+            x->count[TOW_RX_BAD_DLC], x->count[TOW_RX_BAD_TYPE], x->count[TOW_RX_BAD_SERVICE],
+            x->count[TOW_RX_REPEAT], x->count[TOW_RX_NOT_FINITE], x->count[TOW_RX_RANGE], x->count[TOW_RX_FOREIGN],
+            x->count[TOW_RX_CONFLICT], x->gaps, r->app.sets_sent, r->app.sets_on_change);
+    fputs("  \"foreign_nodes\": [", f);
+    for (uint32_t k = 0; k < x->n_foreign; ++k)
+        fprintf(f, "%s{\"node\": %u, \"input\": \"%s\", \"id\": %u, \"frames\": %u, \"second_source\": %s}",
+                k ? ", " : "", (unsigned)x->foreign[k].node, tow_inputs[x->foreign[k].which].csv,
+                (unsigned)tow_inputs[x->foreign[k].which].can_id, (unsigned)x->foreign[k].count,
+                x->foreign[k].conflict ? "true" : "false");
+    fprintf(f, "],\n  \"bit_failed\": %s\n}\n", r->app.adv.bit.failed ? "true" : "false");
+    if (fclose(f) != 0) {
+        fprintf(stderr, "towreplay: writing %s: %s\n", path, strerror(errno));
+        return TOW_EXIT_RUNTIME;
+    }
+    return TOW_EXIT_OK;
+}
+
 /* every record of the log through the app; the exit code */
 static int replay(replay_t *r, const args_t *a, tow_logrd_t *rd, long total)
 {
@@ -345,17 +461,17 @@ static int replay(replay_t *r, const args_t *a, tow_logrd_t *rd, long total)
         }
         if (why == NULL) continue;
         if (rec->fatal) {
-            fprintf(stderr, "%s:%lld: %s\n", a->log, rec->pos, why);
+            fprintf(stderr, "%s: %s\n", where(a, rd, rec->pos), why);
             tow_feed_stop(&feed);
             return TOW_EXIT_RUNTIME;
         }
         ++r->bad;
         if (a->strict) {
-            fprintf(stderr, "%s:%lld: %s (--strict: stopping)\n", a->log, rec->pos, why);
+            fprintf(stderr, "%s: %s (--strict: stopping)\n", where(a, rd, rec->pos), why);
             rc = TOW_EXIT_RUNTIME;
             break;
         }
-        if (r->bad <= MAX_SHOWN) fprintf(stderr, "%s:%lld: %s (skipped)\n", a->log, rec->pos, why);
+        if (r->bad <= MAX_SHOWN) fprintf(stderr, "%s: %s (skipped)\n", where(a, rd, rec->pos), why);
     }
     tow_feed_stop(&feed);
     if (rc == TOW_EXIT_OK) tow_app_feed_end(&r->app, &r->clock, on_set, r);
@@ -393,7 +509,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "towreplay: %s: %s\n", a.log, strerror(errno));
         return TOW_EXIT_RUNTIME;
     }
-    if (tow_logrd_open(&rd, in, a.format, err, sizeof err) != 0) {
+    if (tow_logrd_open(&rd, in, in != stdin ? a.log : NULL, a.format, err, sizeof err) != 0) {
         fprintf(stderr, "towreplay: %s: %s\n", a.log, err);
         return a.format != NULL ? TOW_EXIT_USAGE : TOW_EXIT_RUNTIME;
     }
@@ -416,11 +532,10 @@ int main(int argc, char **argv)
 
     rc = replay(&r, &a, &rd, total);
     if (rc == TOW_EXIT_RUNTIME && r.records == 0 && r.bad == 0) return rc; /* an unreadable log: said */
-    if (ferror(in)) {
-        fprintf(stderr, "towreplay: %s: read error\n", a.log);
+    if (ferror(rd.f) || ferror(in)) {
+        fprintf(stderr, "towreplay: %s: %s\n", a.log, tow_logrd_read_error(&rd));
         rc = TOW_EXIT_RUNTIME;
     }
-    if (in != stdin) fclose(in);
     if (sk->frames && fclose(sk->frames) != 0) {
         fprintf(stderr, "towreplay: writing %s: %s\n", a.frames, strerror(errno));
         rc = TOW_EXIT_RUNTIME;
@@ -430,6 +545,10 @@ int main(int argc, char **argv)
         rc = TOW_EXIT_RUNTIME;
     }
     summary(&r, &a, &rd);
+    if (rc == TOW_EXIT_OK && r.app.adv.bit.failed) rc = TOW_EXIT_BIT;
+    if (a.json != NULL && write_json(a.json, &r, &a, &rd, rc) != TOW_EXIT_OK && rc == TOW_EXIT_OK) rc = TOW_EXIT_RUNTIME;
+    tow_logrd_close(&rd);
+    if (in != stdin) fclose(in);
     if (a.plot) {
         fclose(sk->plot);
         if (make_plot(a.plot, plotdata, sk, a.log) != 0) {
@@ -440,6 +559,5 @@ int main(int argc, char **argv)
         }
         unlink(plotdata);
     }
-    if (rc == TOW_EXIT_OK && r.app.adv.bit.failed) rc = TOW_EXIT_BIT;
     return rc;
 }

@@ -167,13 +167,14 @@ static int log_has_sets(const char *path, bool *has)
     char why[256];
     FILE *f = fopen(path, "r");
     *has = false;
-    if (f == NULL || tow_logrd_open(&rd, f, "candump", why, sizeof why) != 0) {
+    if (f == NULL || tow_logrd_open(&rd, f, path, "candump", why, sizeof why) != 0) {
         if (f) fclose(f);
         return -1;
     }
     while (!*has && tow_logrd_next(&rd, &rec)) {
         *has = rec.kind == TOW_REC_FRAME && rec.frame.id >= TOW_ID_S_MIN && rec.frame.id <= TOW_ID_P_A;
     }
+    tow_logrd_close(&rd);
     fclose(f);
     return 0;
 }
@@ -222,7 +223,7 @@ static void *log_thread(void *arg)
         uint64_t t0_log = 0;
         uint32_t group = 0;
         bool first = true, have_group = false, ok = true;
-        if (f == NULL || tow_logrd_open(&rd, f, "candump", why, sizeof why) != 0 ||
+        if (f == NULL || tow_logrd_open(&rd, f, G.log, "candump", why, sizeof why) != 0 ||
             (advise && tow_app_init(&app, &G.cfg, 0x50u, NULL) != TOW_OK)) {
             fprintf(stderr, "towview: %s: cannot play\n", G.log);
             if (f) fclose(f);
@@ -244,6 +245,7 @@ static void *log_thread(void *arg)
             if (advise) (void)tow_app_rx_decoded(&app, &rec.u.dec, t_ms);
         }
         if (advise && have_group && ok) (void)tick_at(group);
+        tow_logrd_close(&rd);
         fclose(f);
     } while (G.loop && !G.stop);
     return NULL;
