@@ -45,8 +45,8 @@ ASSERT_OBJ := $(BUILD)/host_sim/tow_assert.o
 LOG_LIBS := -lz -llzma -lsqlite3 -lnettle
 LIBS     := $(HOST_LIB) $(FW_LIB) -lm $(LOG_LIBS)
 
-.PHONY: all help run test check tables dbc bench bench-replay fuzz lint asan coverage clean \
-        deps example-log plan-examples bit-builds mutate firmware target-check size stack screenshots
+.PHONY: all help run test check tables dbc bench bench-replay bench-formats fuzz lint asan coverage clean \
+        deps example-log plan-examples bit-builds fuzz-bins mutate firmware target-check size stack screenshots
 .DEFAULT_GOAL := all
 
 all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds ## build the core, every program and every unit test
@@ -169,6 +169,9 @@ bench: $(BUILD)/bench/bench_update ## instructions per advisory update (callgrin
 bench-replay: $(BUILD)/bin/towreplay $(BUILD)/bin/towsim ## replay speed against python-can, and peak memory
 	sh tests/bench_replay.sh $(BUILD)
 
+bench-formats: $(BUILD)/bin/towreplay $(BUILD)/bin/towsim ## frames a second per log format against python-can's reader
+	sh tests/bench_formats.sh $(BUILD)
+
 $(BUILD)/bench/bench_update: $(call obj,tests/bench_update.c) $(REF_OBJ) $(ASSERT_OBJ) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(FW_LIB) -lm -o $@
@@ -239,7 +242,8 @@ size stack: $(TGT)/selftest.elf ## the MCU memory report (flash, RAM, stack per 
 
 # ---- reliability ----
 FUZZ_SECONDS ?= 600
-FUZZ_NAMES := frames candump csv ini
+FUZZ_NAMES := frames candump csv ini asc trc blf sqlite zlog
+export FUZZ_NAMES
 FUZZ_BINS := $(FUZZ_NAMES:%=$(BUILD)/fuzz/fuzz_%)
 FUZZ_CFLAGS := -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(FW_DEFS) $(INC) $(DEPFLAGS)
 FUZZ_OBJ := $(patsubst %.c,$(BUILD)/fuzz/obj/%.o,$(FW_SRC) $(HOST_SRC) host_sim/tow_assert.c tests/ref_candump.c)
@@ -250,6 +254,8 @@ $(BUILD)/fuzz/obj/%.o: %.c
 
 $(BUILD)/fuzz/fuzz_%: $(BUILD)/fuzz/obj/tests/fuzz/fuzz_%.o $(FUZZ_OBJ)
 	clang $(FUZZ_CFLAGS) $^ -lm $(LOG_LIBS) -o $@
+
+fuzz-bins: $(FUZZ_BINS)
 
 fuzz: $(FUZZ_BINS) ## each fuzzer for FUZZ_SECONDS (600)
 	sh tests/fuzz/run.sh $(BUILD) $(FUZZ_SECONDS)

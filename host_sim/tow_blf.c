@@ -253,11 +253,11 @@ static bool blf_next(tow_logrd_t *r, tow_rec_t *rec)
         return true;
     }
     o = (const uint8_t *)tow_lines_peek(&r->lines, sz, &got);
-    if (got < sz) {
+    if (got < sz) { /* a truncated file: what came before stands */
         snprintf(r->why, sizeof r->why, "object of %u bytes (type %u) runs past the end of the file (%zu bytes left)",
                  sz, type, got);
         rec->kind = TOW_REC_BAD;
-        rec->fatal = true;
+        (void)tow_lines_take(&r->lines, got, &got);
         return true;
     }
     if (type == T_LOG_CONTAINER) {

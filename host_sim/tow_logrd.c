@@ -29,6 +29,7 @@ int tow_logrd_open(tow_logrd_t *r, FILE *f, const char *path, const char *name, 
     r->fmt = NULL;
     r->lineno = 0;
     r->skipped = 0;
+    r->ended = false;
     r->why[0] = '\0';
     r->z.kind = TOW_Z_NONE;
     r->z.inited = false;

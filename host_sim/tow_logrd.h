@@ -93,6 +93,7 @@ struct tow_logrd {
     const char *path;  /* its name, NULL for a pipe (SQLite needs a name) */
     tow_zlog_t z;      /* the decompressor, z.kind TOW_Z_NONE for none */
     unsigned long long skipped; /* objects of other kinds (BLF: not CAN) skipped */
+    bool ended;        /* a fatal record was given: nothing more is read */
     tow_lines_t lines; /* text formats read lines through it */
     long long lineno;  /* lines taken so far */
     char why[TOW_WHY_MAX]; /* the reason of the last TOW_REC_BAD */
@@ -140,10 +141,13 @@ const char *tow_logrd_read_error(const tow_logrd_t *r);
 /* how the summary names the log: "candump", "BLF (gzip)", ... */
 const char *tow_logrd_label(const tow_logrd_t *r, char *buf, size_t len);
 
-/* the next record (format rule 2) */
+/* the next record (format rule 2); after a fatal one, false: the reader
+ * does not go on where it cannot find its place */
 static inline bool tow_logrd_next(tow_logrd_t *r, tow_rec_t *rec)
 {
-    return r->fmt->next(r, rec);
+    bool more = !r->ended && r->fmt->next(r, rec);
+    if (more && rec->kind == TOW_REC_BAD && rec->fatal) r->ended = true;
+    return more;
 }
 
 /* bytes of the log file consumed so far (a progress bar; the compressed

@@ -227,6 +227,7 @@ typedef struct {
     long records, bad, other;
     uint64_t t0_us;
     uint64_t t_last_us;    /* the last record's time stamp */
+    tow_ini_text_t text;   /* the configuration's text keys ([body] name) */
     tow_app_clock_t clock; /* the daemon's schedule over the log's frames (tow_app_feed) */
     double t0_s;
 } replay_t;
@@ -396,6 +397,8 @@ static int write_json(const char *path, const replay_t *r, const args_t *a, cons
     json_str(f, a->log);
     fputs(",\n  \"format\": ", f);
     json_str(f, tow_logrd_label(rd, label, sizeof label));
+    fputs(",\n  \"body\": ", f);
+    json_str(f, r->text.body_name);
     fputs(",\n  \"config\": ", f);
     json_str(f, a->cfg);
     fputs(",\n  \"config_sha256\": ", f);
@@ -492,7 +495,7 @@ int main(int argc, char **argv)
     struct stat stt;
     int rc = parse_args(argc, argv, &a, &done);
     if (rc != TOW_EXIT_OK || done) return rc;
-    if (tow_ini_load(a.cfg, &cfg, err, sizeof err) != 0) {
+    if (tow_ini_load_text(a.cfg, &cfg, &r.text, err, sizeof err) != 0) {
         fprintf(stderr, "towreplay: %s\n", err);
         return TOW_EXIT_CONFIG;
     }

@@ -43,7 +43,7 @@ printf '[body]\nmass_kg = -1\n' > "$t/bad.ini"
 "$B/bin/towsim" --integrate --config examples/sortie.ini --tas 4O --cable 80 >/dev/null 2> "$t/e"; rc=$?
 [ $rc -eq 2 ] && grep -qF "towsim: --tas: '4O' is not a number" "$t/e" || { echo "towsim --tas 4O: exit $rc"; cat "$t/e"; exit 1; }
 "$B/bin/towreplay" --config examples/sortie.ini --format nosuch examples/sortie.log >/dev/null 2> "$t/e"; rc=$?
-[ $rc -eq 2 ] && grep -qF "unknown log format 'nosuch' (known: candump, csv)" "$t/e" || { echo "--format nosuch: exit $rc"; cat "$t/e"; exit 1; }
+[ $rc -eq 2 ] && grep -qF "unknown log format 'nosuch' (known: blf, sqlite, candump, asc, trc, csv)" "$t/e" || { echo "--format nosuch: exit $rc"; cat "$t/e"; exit 1; }
 # the README's list of targets is make help's
 make -s help > "$t/help.txt"
 awk '/`make help` lists every target:/ { f = 1; next } f && /^```$/ { if (n++) exit; next } f && n' README.md > "$t/readme.txt"

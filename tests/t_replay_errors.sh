@@ -26,7 +26,7 @@ for want in "bad.log:2: expected '(' and a time stamp" "bad.log:3: frame has no 
             "bad.log:4: data is not pairs of hex digits" "bad.log:5: more than 8 data bytes" \
             "bad.log:6: 11-bit identifier above 7FF" "bad.log:7: unexpected text after the frame" \
             "bad.log:9: time stamp goes backwards" \
-            "malformed and skipped 7" "not ours (29-bit/RTR/FD) 3" "unknown id 1" "service code 1"; do
+            "malformed and skipped 7" "not ours (29-bit/RTR/FD/error) 3" "unknown id 1" "service code 1"; do
     grep -qF "$want" "$t/err" || { echo "missing: $want"; cat "$t/err"; exit 1; }
 done
 "$R" --strict --config examples/sortie.ini -o "$t/o.csv" "$t/bad.log" 2> "$t/err2"; rc=$?
