@@ -169,8 +169,12 @@ bench: $(BUILD)/bench/bench_update ## instructions per advisory update (callgrin
 bench-replay: $(BUILD)/bin/towreplay $(BUILD)/bin/towsim ## replay speed against python-can, and peak memory
 	sh tests/bench_replay.sh $(BUILD)
 
-bench-formats: $(BUILD)/bin/towreplay $(BUILD)/bin/towsim ## frames a second per log format against python-can's reader
+bench-formats: $(BUILD)/bin/towreplay $(BUILD)/bin/towsim $(BUILD)/bench/bench_logrd ## frames a second per log format against python-can's reader
 	sh tests/bench_formats.sh $(BUILD)
+
+$(BUILD)/bench/bench_logrd: $(call obj,tests/bench_logrd.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
 
 $(BUILD)/bench/bench_update: $(call obj,tests/bench_update.c) $(REF_OBJ) $(ASSERT_OBJ) $(FW_LIB)
 	@mkdir -p $(dir $@)

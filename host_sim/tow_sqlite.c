@@ -16,7 +16,10 @@
 
 #include "tow_logrd.h"
 
-static const char QUERY[] = "SELECT ts, arbitration_id, extended, remote, error, dlc, data FROM messages ORDER BY rowid";
+/* the three flags as one column: a frame not ours either way (five column
+ * reads a row, not seven) */
+static const char QUERY[] =
+    "SELECT ts, arbitration_id, extended OR remote OR error, dlc, data FROM messages ORDER BY rowid";
 
 static bool sql_probe(const char *head, size_t n)
 {
@@ -41,7 +44,9 @@ static bool sql_next(tow_logrd_t *r, tow_rec_t *rec)
             fatal(r, rec, "an SQLite log is read from its file, not from a pipe or a compressed stream", NULL);
             return true;
         }
-        if (sqlite3_open_v2(r->path, &r->st.sql.db, SQLITE_OPEN_READONLY, NULL) != SQLITE_OK) {
+        /* NOMUTEX: the connection is this thread's alone; the serialized
+         * mode's lock around every column read was a quarter of a row's cost */
+        if (sqlite3_open_v2(r->path, &r->st.sql.db, SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX, NULL) != SQLITE_OK) {
             fatal(r, rec, "cannot open the database", sqlite3_errmsg(r->st.sql.db));
             return true;
         }
@@ -63,16 +68,16 @@ static bool sql_next(tow_logrd_t *r, tow_rec_t *rec)
     }
     sqlite3_stmt *q = r->st.sql.q;
     const double ts = sqlite3_column_double(q, 0);
-    const sqlite3_int64 id = sqlite3_column_int64(q, 1), dlc = sqlite3_column_int64(q, 5);
-    const int nb = sqlite3_column_bytes(q, 6);
-    const void *data = sqlite3_column_blob(q, 6);
+    const sqlite3_int64 id = sqlite3_column_int64(q, 1), dlc = sqlite3_column_int64(q, 3);
+    const void *data = sqlite3_column_blob(q, 4);
+    const int nb = sqlite3_column_bytes(q, 4);
     rec->kind = TOW_REC_BAD;
     if (sqlite3_column_type(q, 0) == SQLITE_NULL || !isfinite(ts) || ts < 0.0 || ts > 1.8e10) {
         snprintf(r->why, sizeof r->why, "ts is not seconds since 1970");
         return true;
     }
     rec->t_us = (uint64_t)llround(ts * 1e6);
-    if (sqlite3_column_int64(q, 2) != 0 || sqlite3_column_int64(q, 3) != 0 || sqlite3_column_int64(q, 4) != 0) {
+    if (sqlite3_column_int(q, 2) != 0) {
         rec->kind = TOW_REC_OTHER; /* 29-bit, remote or error frame */
         return true;
     }
