@@ -49,7 +49,7 @@ LIBS     := $(HOST_LIB) $(FW_LIB) -lm $(LOG_LIBS)
         deps example-log plan-examples bit-builds fuzz-bins mutate firmware target-check size stack screenshots
 .DEFAULT_GOAL := all
 
-all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds ## build the core, every program and every unit test
+all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen ## build the core, every program and every unit test
 
 help: ## this list
 	@awk -F':.*## ' '/^[a-zA-Z_][a-zA-Z_ -]*:.*## /{printf "  make %-13s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -76,7 +76,7 @@ $(BUILD)/bin/towreplay: $(call obj,host_sim/towreplay.c host_sim/tow_feed.c) $(A
 
 $(BUILD)/bin/towadvd: $(call obj,hal/linux/towadvd.c hal/linux/hal_socketcan.c hal/tow_loop.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lsystemd -o $@
 
 $(BUILD)/bin/towview: $(call obj,hal/linux/towview.c hal/linux/hal_socketcan.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
@@ -111,7 +111,11 @@ $(BUILD)/bit/towreplay: $(call obj,host_sim/towreplay.c host_sim/tow_feed.c) $(A
 $(BUILD)/bit/towplan: $(call obj,host_sim/towplan.c host_sim/tow_plan.c host_sim/tow_plan_chart.c) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm $(LOG_LIBS) -o $@
 $(BUILD)/bit/towadvd: $(call obj,hal/linux/towadvd.c hal/linux/hal_socketcan.c hal/tow_loop.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm $(LOG_LIBS) -o $@
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm $(LOG_LIBS) -lsystemd -o $@
+$(BUILD)/tests/notify_listen: tests/vm/notify_listen.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_HOST) $< -o $@
+
 bit-builds: $(BUILD)/bit/towreplay $(BUILD)/bit/towplan $(BUILD)/bit/towadvd
 
 mutate: ## mutation testing of firmware/ against the unit tests (tests/mutate.py; slow, not in make test)

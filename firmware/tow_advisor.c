@@ -99,6 +99,30 @@ tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *
     return st;
 }
 
+tow_status_t tow_adv_reconfigure(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *err)
+{
+    tow_status_t st = TOW_ERR_ARG;
+    tow_cfg_err_t e = TOW_CFG_NOT_FINITE;
+    if ((a != NULL) && (cfg != NULL)) {
+        e = tow_config_validate(cfg);
+        st = TOW_ERR_CONFIG;
+        if (e == TOW_CFG_OK) {
+            st = TOW_OK;
+            a->cfg = *cfg;
+            a->cfg_ok = true;
+            a->box_on = tow_config_has_tolerance(&a->cfg);
+            a->vmin_sigma_req = NAN;
+            a->bit.cfg_crc = tow_bit_config_crc(&a->cfg);
+            a->bit.pos = 0u;
+            a->bit.crc = 0u;
+        }
+    }
+    if (err != NULL) {
+        *err = e;
+    }
+    return st;
+}
+
 /* length counter: a change faster than any winch is a jump; the reference
  * point moves whenever the length really moves (by more than 5 cm) */
 static void watch_length(tow_adv_t *a, float len_m, uint32_t t_ms)

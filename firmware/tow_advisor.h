@@ -169,6 +169,16 @@ typedef struct {
  * and every update gives INVALID). */
 TOW_CHECKRETURN tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *err);
 
+/* tow_adv_reconfigure
+ * A new configuration for a running advisor (the daemon's SIGHUP): *cfg is
+ * validated first, and on any error nothing changes (TOW_ERR_CONFIG, *err
+ * the reason). Otherwise it is copied in force from the next update; the
+ * inputs, their freshness, the length-sensor and tension monitors' state
+ * and the command's hysteresis carry on, so the advisory has no gap; the
+ * built-in test takes the new copy's CRC and starts its pass again.
+ * TOW_ERR_ARG for NULL. Cost: one validation and one CRC of the struct. */
+TOW_CHECKRETURN tow_status_t tow_adv_reconfigure(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *err);
+
 /* tow_adv_set_input
  * Records a measurement taken at t_ms. A NaN, Inf or out-of-range value is
  * refused: the input fails at once (its last good value is not used until

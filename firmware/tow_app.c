@@ -4,6 +4,13 @@
 #include "tow_bit.h"
 #include "tow_table.h"
 
+/* the set period of a valid configuration: 1000 / rate_hz ms, rounded, at least 1 */
+static uint32_t period_of(const tow_config_t *cfg)
+{
+    const uint32_t p = (uint32_t)(1000.0f / cfg->rate_hz + 0.5f);
+    return (p > 0u) ? p : 1u;
+}
+
 tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_id,
                           tow_cfg_err_t *err)
 {
@@ -15,9 +22,7 @@ tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_
         tow_rx_init(&app->rx);
         app->node_id = node_id;
         app->code = 0u;
-        app->period_ms = 100u;
-        if (st == TOW_OK) app->period_ms = (uint32_t)(1000.0f / cfg->rate_hz + 0.5f);
-        if (app->period_ms == 0u) app->period_ms = 1u;
+        app->period_ms = (st == TOW_OK) ? period_of(cfg) : 100u;
         app->next_due_ms = app->last_eval_ms = 0u;
         app->started = app->input_pending = false;
         app->last_sent_cmd = TOW_CMD_INVALID;
@@ -26,6 +31,22 @@ tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_
         /* an INVALID record, all NaN (the two steps: as in tow_app_tick) */
         (void)tow_adv_update_partial(&app->adv, 0u, &app->last);
         (void)tow_adv_complete(&app->adv, &app->last);
+    }
+    return st;
+}
+
+tow_status_t tow_app_reconfigure(tow_app_t *app, const tow_config_t *cfg, tow_cfg_err_t *err)
+{
+    tow_status_t st = TOW_ERR_ARG;
+    if (app != NULL) {
+        st = tow_adv_reconfigure(&app->adv, cfg, err);
+        if (st == TOW_OK) {
+            app->period_ms = period_of(cfg);
+        }
+    } else {
+        if (err != NULL) {
+            *err = TOW_CFG_NOT_FINITE;
+        }
     }
     return st;
 }

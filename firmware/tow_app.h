@@ -47,6 +47,12 @@ typedef struct {
 TOW_CHECKRETURN tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_id,
                           tow_cfg_err_t *err);
 
+/* tow_app_reconfigure: a new configuration while running (tow_adv_reconfigure:
+ * validated first, nothing changes on an error). The schedule, the message
+ * codes, the receive state and the counters carry on; a new rate_hz sets
+ * the period from the next set on. node_id stays (it names the sender). */
+TOW_CHECKRETURN tow_status_t tow_app_reconfigure(tow_app_t *app, const tow_config_t *cfg, tow_cfg_err_t *err);
+
 /* tow_app_rx: one received frame at now_ms; see tow_rx_frame for results.
  * The same as tow_rx_decode then tow_app_rx_decoded. */
 tow_rx_t tow_app_rx(tow_app_t *app, const tow_can_frame_t *f, uint32_t now_ms);

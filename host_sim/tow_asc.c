@@ -14,7 +14,6 @@
  * body is malformed.
  */
 #define _GNU_SOURCE
-#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 #include <time.h>
@@ -34,7 +33,7 @@ static bool asc_probe(const char *head, size_t n)
 {
     size_t i = 0;
     while (i < n && (head[i] == '\n' || head[i] == '\r' || head[i] == ' ')) ++i;
-    return n - i >= 5 && (strncasecmp(head + i, "date ", 5) == 0 || strncasecmp(head + i, "base ", 5) == 0);
+    return i + 5 <= n && (strncasecmp(head + i, "date ", 5) == 0 || strncasecmp(head + i, "base ", 5) == 0);
 }
 
 /* "date Sat Dec 13 10:00:00 2025" (log2asc), "date Mon Jan 01 12:00:00.000 pm 2024" (Vector):
@@ -43,27 +42,37 @@ static uint64_t parse_date(char **tok, int n)
 {
     static const char months[] = "JanFebMarAprMayJunJulAugSepOctNovDec";
     struct tm tm;
-    unsigned h, m, sec, ms = 0;
-    int i = 4, year;
-    char *mon;
+    uint32_t day, h, m, sec, ms = 0, year;
+    int i = 5;
+    char hms[16], *mon, *dot, *c1, *c2;
     memset(&tm, 0, sizeof tm);
-    if (n < 6 || strlen(tok[2]) != 3 || (mon = strstr(months, tok[2])) == NULL || (mon - months) % 3 != 0) return 0;
-    tm.tm_mon = (int)((mon - months) / 3);
-    tm.tm_mday = atoi(tok[3]);
-    if (sscanf(tok[i], "%u:%u:%u.%u", &h, &m, &sec, &ms) < 3 || h > 23 || m > 59 || sec > 60 || ms > 999) return 0;
-    ++i;
+    if (n < 6 || strlen(tok[2]) != 3 || (mon = strstr(months, tok[2])) == NULL || (mon - months) % 3 != 0 ||
+        !tow_parse_uint(tok[3], 10, 31u, &day) || day < 1u || strlen(tok[4]) >= sizeof hms)
+        return 0;
+    memcpy(hms, tok[4], strlen(tok[4]) + 1);
+    if ((c1 = strchr(hms, ':')) == NULL || (c2 = strchr(c1 + 1, ':')) == NULL) return 0;
+    *c1 = *c2 = '\0';
+    if ((dot = strchr(c2 + 1, '.')) != NULL) {
+        *dot = '\0';
+        if (!tow_parse_uint(dot + 1, 10, 999u, &ms)) return 0;
+    }
+    if (!tow_parse_uint(hms, 10, 23u, &h) || !tow_parse_uint(c1 + 1, 10, 59u, &m) ||
+        !tow_parse_uint(c2 + 1, 10, 60u, &sec))
+        return 0;
     if (i < n && (strcasecmp(tok[i], "am") == 0 || strcasecmp(tok[i], "pm") == 0)) {
-        if (h == 0 || h > 12) return 0;
+        if (h == 0u || h > 12u) return 0;
         h = (h % 12u) + (strcasecmp(tok[i], "pm") == 0 ? 12u : 0u);
         ++i;
     }
-    if (i >= n || (year = atoi(tok[i])) < 1980 || year > 2200 || tm.tm_mday < 1 || tm.tm_mday > 31) return 0;
-    tm.tm_year = year - 1900;
+    if (i >= n || !tow_parse_uint(tok[i], 10, 2200u, &year) || year < 1980u) return 0;
+    tm.tm_mon = (int)((mon - months) / 3);
+    tm.tm_mday = (int)day;
+    tm.tm_year = (int)year - 1900;
     tm.tm_hour = (int)h;
     tm.tm_min = (int)m;
     tm.tm_sec = (int)sec;
     const time_t t = timegm(&tm);
-    return t < 0 ? 0 : (uint64_t)t * 1000000u + ms * 1000u;
+    return t < 0 ? 0 : (uint64_t)t * 1000000u + (uint64_t)ms * 1000u;
 }
 
 static void bad(tow_logrd_t *r, tow_rec_t *rec, const char *why, const char *what)

@@ -172,7 +172,7 @@ static void container(tow_logrd_t *r, tow_rec_t *rec, const uint8_t *d, uint32_t
             bad(r, rec, true, "cannot restart zlib");
             return;
         }
-        s->zs.next_in = (Bytef *)(uintptr_t)(d + 16);
+        s->zs.next_in = d + 16;
         s->zs.avail_in = n - 16u;
         s->zs.next_out = s->ubuf + s->ulen;
         s->zs.avail_out = usz;

@@ -38,11 +38,12 @@ static int split(char *s, char **cells, int max)
 int tow_csvlog_header(const char *line, tow_csv_header_t *h, char *why, size_t whylen)
 {
     char buf[1024], *cells[32];
-    if (strlen(line) >= sizeof buf) {
+    const size_t len = strlen(line);
+    if (len >= sizeof buf) {
         snprintf(why, whylen, "header line too long");
         return -1;
     }
-    strcpy(buf, line);
+    memcpy(buf, line, len + 1);
     int n = split(buf, cells, 32);
     if (n < 0) {
         snprintf(why, whylen, "more than 32 columns");
@@ -81,11 +82,12 @@ int tow_csvlog_row(const char *line, const tow_csv_header_t *h, tow_csv_row_t *r
                    size_t whylen)
 {
     char buf[1024], *cells[32];
-    if (strlen(line) >= sizeof buf) {
+    const size_t len = strlen(line);
+    if (len >= sizeof buf) {
         snprintf(why, whylen, "line too long");
         return -1;
     }
-    strcpy(buf, line);
+    memcpy(buf, line, len + 1);
     int n = split(buf, cells, 32);
     if (n != h->ncols) {
         snprintf(why, whylen, "%d cells, the header has %d", n < 0 ? 33 : n, h->ncols);

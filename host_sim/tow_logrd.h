@@ -18,8 +18,6 @@
 #include <stdint.h>
 #include <stdio.h>
 
-#include <zlib.h>
-
 #include "tow_port.h"
 
 #include "tow_csvlog.h"

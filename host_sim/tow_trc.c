@@ -63,7 +63,7 @@ static const char *directive(tow_logrd_t *r, char *line)
         const char *p = line + 10;
         r->st.trc.ncol = 0;
         while (*p != '\0') {
-            if (strchr(COLUMNS, *p) == NULL || *p == '\0' || r->st.trc.ncol >= (int)sizeof r->st.trc.col) {
+            if (strchr(COLUMNS, *p) == NULL || r->st.trc.ncol >= (int)sizeof r->st.trc.col) {
                 snprintf(r->why, sizeof r->why, "unknown column '%c' in $COLUMNS (known: N,O,T,B,I,d,R,L,l,D)", *p);
                 return r->why;
             }

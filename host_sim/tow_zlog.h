@@ -16,6 +16,7 @@
 #include <stdio.h>
 
 #include <lzma.h>
+#define ZLIB_CONST /* next_in points at const input */
 #include <zlib.h>
 
 typedef enum { TOW_Z_NONE = 0, TOW_Z_GZIP, TOW_Z_XZ } tow_zkind_t;

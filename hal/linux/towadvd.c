@@ -9,6 +9,14 @@
  * interface going down (reports it, keeps evaluating, resumes when it is
  * up), bus errors and bursts; bad frames are counted and never stop it.
  * SIGUSR1 prints the counters; SIGINT / SIGTERM print them and exit 0.
+ * SIGHUP reloads FILE: the new file is read and validated first; on any
+ * error the configuration in force stays and the error is logged (with its
+ * FILE:LINE); otherwise it is in force from the next set, and the sets,
+ * their schedule and message codes run on without a gap (tow_app_reconfigure).
+ * Under systemd (Type=notify): READY=1 once the interface is open,
+ * RELOADING=1 / READY=1 around a reload, STOPPING=1, and WATCHDOG=1 from the
+ * loop every quarter of WatchdogSec, so a loop that hangs stops the pings
+ * (libsystemd's sd_notify; without NOTIFY_SOCKET they do nothing).
  * Exit 1: cannot open the interface; 2: usage; 3: configuration error.
  * Memory is fixed after start-up: one static tow_app_t, no allocation.
  */
@@ -22,19 +30,23 @@
 #include <string.h>
 #include <time.h>
 
+#include <systemd/sd-daemon.h>
+
 #include "hal_socketcan.h"
 #include "tow_cli.h"
 #include "tow_table.h"
 #include "tow_ini.h"
 #include "tow_loop.h"
 
-static volatile sig_atomic_t stop_sig, dump_req;
+static volatile sig_atomic_t stop_sig, dump_req, reload_req;
 static struct timespec t_start;
 
 static void on_signal(int s)
 {
     if (s == SIGUSR1)
         dump_req = 1;
+    else if (s == SIGHUP)
+        reload_req = 1;
     else
         stop_sig = s;
 }
@@ -55,6 +67,25 @@ static void logf_(const char *fmt, ...)
     vfprintf(stderr, fmt, ap);
     va_end(ap);
     fputc('\n', stderr);
+}
+
+/* SIGHUP: the file again, in force only when it loads and validates whole */
+static void reload(tow_app_t *app, const char *path, tow_config_t *cfg, int node)
+{
+    static tow_config_t next;
+    char err[512];
+    tow_cfg_err_t ce;
+    (void)sd_notify(0, "RELOADING=1");
+    if (tow_ini_load(path, &next, err, sizeof err) != 0) {
+        logf_("reload refused: %s; the configuration in force stays", err);
+    } else if (tow_app_reconfigure(app, &next, &ce) != TOW_OK) {
+        logf_("reload refused: %s: %s; the configuration in force stays", path, tow_config_error_text(ce));
+    } else {
+        *cfg = next;
+        logf_("reloaded %s: %.1f Hz, margin %.3f%s", path, (double)cfg->rate_hz, (double)cfg->margin,
+              (cfg->node_id > 0.0f && (int)cfg->node_id != node) ? " (node_id is not reloaded: restart for it)" : "");
+    }
+    (void)sd_notify(0, "READY=1");
 }
 
 static void dump(const tow_app_t *app, const hal_can_t *can, const tow_loop_stats_t *st, const char *why)
@@ -141,14 +172,34 @@ int main(int argc, char **argv)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
     sigaction(SIGUSR1, &sa, NULL);
+    sigaction(SIGHUP, &sa, NULL);
     logf_("started on %s, config %s, %.1f Hz, node-ID %d", iface, cfgp, (double)cfg.rate_hz, node);
+    /* the watchdog: a ping every quarter of WatchdogSec, from the loop
+     * itself (systemd asks for half; a quarter leaves the loop's own poll
+     * wait of up to 200 ms inside that half) */
+    uint64_t wd_usec = 0;
+    const int wd_on = sd_watchdog_enabled(0, &wd_usec) > 0 && wd_usec >= 4000u;
+    const uint32_t wd_ms = wd_on ? (uint32_t)(wd_usec / 4000u) : 0u;
+    uint32_t wd_next = 0;
+    if (wd_on) logf_("watchdog on: a ping every %u ms", (unsigned)wd_ms);
+    (void)sd_notifyf(0, "READY=1\nSTATUS=advising on %s at %.1f Hz", iface, (double)cfg.rate_hz);
     tow_loop_stats_t st = {0};
     int was_down = 0;
     tow_cmd_t last_cmd = TOW_CMD_COUNT;
     uint32_t next_link_check = 0, foreign_logged = 0;
     int bit_logged = 0;
     while (!stop_sig) {
-        int r = tow_loop_once(&app, &sc.base, mono_ms, 200, &st);
+        /* poll waits at most 200 ms, or less under a short WatchdogSec */
+        const int wait_ms = (wd_on && wd_ms < 400u) ? (int)(wd_ms / 2u + 1u) : 200;
+        int r = tow_loop_once(&app, &sc.base, mono_ms, wait_ms, &st);
+        if (wd_on && (int32_t)(mono_ms() - wd_next) >= 0) {
+            wd_next = mono_ms() + wd_ms;
+            (void)sd_notify(0, "WATCHDOG=1");
+        }
+        if (reload_req) {
+            reload_req = 0;
+            reload(&app, cfgp, &cfg, node);
+        }
         if (r < 0 && r != -EINTR && r != -ENETDOWN && r != -EAGAIN) {
             logf_("receive error: %s (continuing)", strerror(-r));
         }
@@ -203,6 +254,7 @@ int main(int argc, char **argv)
             dump(&app, &sc.base, &st, "counters");
         }
     }
+    (void)sd_notify(0, "STOPPING=1");
     dump(&app, &sc.base, &st, stop_sig == SIGINT ? "SIGINT, exiting" : "SIGTERM, exiting");
     hal_socketcan_close(&sc);
     return 0;

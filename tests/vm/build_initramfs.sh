@@ -29,9 +29,10 @@ done
 for p in candump canplayer cansend cangen; do cp "$(command -v $p)" "$R/bin/"; done
 cp "$B/bin/towadvd" "$B/bin/towview" "$(command -v curl)" "$R/bin/"
 cp "$B/bit/towadvd" "$R/bin/towadvd_flip" # one wire-table bit flipped (make bit-builds)
+cp "$B/tests/notify_listen" "$R/bin/"      # systemd's notify socket, stood in for
 # shared libraries of the dynamically linked programs, at their own paths
 for p in "$R/bin/candump" "$R/bin/canplayer" "$R/bin/cansend" "$R/bin/cangen" "$R/bin/towadvd" "$R/bin/towview" \
-         "$R/bin/towadvd_flip" \
+         "$R/bin/towadvd_flip" "$R/bin/notify_listen" \
          "$R/bin/curl"; do
     ldd "$p" | awk '/=> \// { print $3 } /^\t\/lib/ { print $1 }'
 done | sort -u | while read -r lib; do

@@ -21,7 +21,15 @@ offline path: same core) and checks, printing what it measured:
     recorded with its message code and the inputs heard before it; towview
     killed (SIGKILL) and restarted mid-flight: towadvd's sets run on at the
     rate, without a gap, and the new towview answers;
-10. interop, the daemon alive at the end, exit status 0 on SIGTERM.
+10. interop, the daemon alive at the end, exit status 0 on SIGTERM;
+11. a flipped wire-table bit: every set INVALID with flag 20, logged once;
+12. SIGHUP (a daemon on a bus of its own): a good config (rate 10 -> 20 Hz)
+    in force within one period, a bad one refused with its FILE:LINE and
+    the old one kept, the message codes without a gap throughout;
+13. systemd's notify socket, stood in for: READY=1, WATCHDOG=1 pings
+    at least every half WatchdogSec, none while the daemon is stopped
+    (SIGSTOP) for longer than WatchdogSec, so systemd's watchdog would kill
+    and, Restart=on-failure, restart it; pings again after SIGCONT.
 """
 import argparse
 import math
@@ -248,10 +256,57 @@ def main():
           and "FLIP EXIT 0" in res,
           "a wire-table bit flipped: towadvd broadcast %d sets, all INVALID with flag 20, logged it %d time(s), "
           "exit 0 on SIGTERM" % (len(flip), nlog))
-    # 12. interop and the end
+    # 12. SIGHUP on the daemon's own bus (hup.log): rate 10 -> 20 Hz, then a bad file refused
+    hev = parse(os.path.join(a.out, "hup.log"))
+    hm = {i: t for t, i, d, _ in hev if 0x7E0 <= i <= 0x7EF}
+    c8 = [(t, d[3]) for t, i, d, _ in hev if i == 0xC8]
+    hlog = open(os.path.join(a.out, "towadvd_hup.log")).read()
+    if 0x7E8 in hm and 0x7E9 in hm and len(c8) > 20:
+        t8, t9 = hm[0x7E8], hm[0x7E9]
+        before = [q[0] - p[0] for p, q in zip(c8, c8[1:]) if q[0] < t8]
+        after8 = [t for t, _ in c8 if t > t8]
+        mid = [q[0] - p[0] for p, q in zip(c8, c8[1:]) if p[0] > after8[1] and q[0] < t9]
+        late = [q[0] - p[0] for p, q in zip(c8, c8[1:]) if p[0] > t9 + 0.2 and q[0] < t9 + 2.9]
+        gaps = [(p[1], q[1]) for p, q in zip(c8, c8[1:]) if q[1] != (p[1] + 1) & 0xFF]
+        med = lambda v: sorted(v)[len(v) // 2] if v else float("nan")
+        first_fast = next((q[0] for p, q in zip(c8, c8[1:]) if p[0] > t8 and q[0] - p[0] < 0.075), float("nan"))
+        ref = re.search(r"reload refused: (/tmp/hup.ini:\d+): \[\w+\] margin: [^\n]*", hlog)
+        check(abs(med(before) - 0.1) < 0.01 and abs(med(mid) - 0.05) < 0.006 and first_fast - t8 <= 0.1 + 0.05 + 0.02
+              and abs(med(late) - 0.05) < 0.006 and not gaps and "reloaded /tmp/hup.ini: 20.0 Hz" in hlog
+              and ref is not None and "HUP EXIT 0" in res,
+              "SIGHUP: the rate went from %.0f ms to %.0f ms a set, the first set at the new rate %.0f ms after the "
+              "signal; the bad file refused (%s), the rate kept (%.0f ms); %d sets, %d code gaps"
+              % (1000 * med(before), 1000 * med(mid), 1000 * (first_fast - t8), ref.group(0) if ref else "no message",
+                 1000 * med(late), len(c8), len(gaps)))
+    else:
+        check(False, "SIGHUP step: markers or sets missing from hup.log (%d sets)" % len(c8))
+    # 13. the notify socket: READY, watchdog pings, none while stopped
+    nt = []
+    for line in open(os.path.join(a.out, "notify.txt")):
+        tt, _, msg = line.strip().partition(" ")
+        nt.append((float(tt), msg))
+    ready = [t for t, m in nt if "READY=1" in m]
+    stop = next((t for t, m in nt if m == "MARK STOP"), None)
+    cont = next((t for t, m in nt if m == "MARK CONT"), None)
+    pings = [t for t, m in nt if m == "WATCHDOG=1"]
+    if ready and stop and cont and pings:
+        run = [p for p in pings if p < stop]
+        gap_run = max(q - p for p, q in zip(run, run[1:]))
+        during = [p for p in pings if stop + 0.05 < p < cont]
+        stopped_gap = min([p for p in pings if p > cont], default=float("inf")) - max(run)
+        resumed = min([p for p in pings if p > cont], default=float("inf")) - cont
+        reloads = sum(1 for t, m in nt if m == "RELOADING=1")
+        check(ready[0] <= run[0] and gap_run <= 0.6 and not during and stopped_gap > 1.0 and resumed <= 0.6
+              and reloads == 2 and any(m == "STOPPING=1" for t, m in nt),
+              "notify socket: READY=1, %d watchdog pings at most %.0f ms apart (WatchdogSec 1 s), none for %.1f s "
+              "while stopped (more than WatchdogSec: systemd would kill and restart it), again %.0f ms after "
+              "SIGCONT; RELOADING=1 twice, STOPPING=1" % (len(run), 1000 * gap_run, stopped_gap, 1000 * resumed))
+    else:
+        check(False, "notify socket: READY, marks or pings missing (%d messages)" % len(nt))
+    # 14. interop and the end
     check("INTEROP OK" in res, "cansend -> candump with id 13C: " + ("same frame" if "INTEROP OK" in res else res))
     check("DAEMON ALIVE" in res and "DAEMON EXIT 0" in res, "daemon running at the end, exit status 0 on SIGTERM")
-    print("%d passed, %d failed" % (14 - len(fails), len(fails)))
+    print("%d passed, %d failed" % (16 - len(fails), len(fails)))
     return 1 if fails else 0
 
 

@@ -113,4 +113,36 @@ kill -TERM $fpid; wait $fpid
 res "FLIP EXIT $?"
 sleep 0.3
 kill $cdpid 2>/dev/null; wait $cdpid 2>/dev/null
+
+# ---- systemd's side of towadvd, stood in for, on a bus of its own ----
+# (vcan1): READY and watchdog pings to a notify socket, SIGHUP with a good
+# config (rate 10 -> 20 Hz) and with a bad one, SIGSTOP stopping the pings
+H=${IF}h
+ip link add dev "$H" type vcan && ip link set "$H" up
+"$BIN/notify_listen" /tmp/notify > "$OUT/notify.txt" &
+nlp=$!
+cp "$DATA/test.ini" /tmp/hup.ini
+( cd "$OUT" && candump -L -s 0 "$H,0C8:7F8,7E0:7F0" > hup.log 2> /dev/null ) &
+hcd=$!
+sleep 0.3
+NOTIFY_SOCKET=/tmp/notify WATCHDOG_USEC=1000000 "$BIN/towadvd" --iface "$H" --config /tmp/hup.ini \
+    2> "$OUT/towadvd_hup.log" &
+hp=$!
+canplayer -I "$DATA/main.log" "$H=can0" &
+hpl=$!
+sleep 3
+sed 's/^rate_hz = .*/rate_hz = 20/' "$DATA/test.ini" > /tmp/hup.ini
+cansend "$H" 7E8#00; kill -HUP $hp
+sleep 3
+sed 's/^margin = .*/margin = banana/' "$DATA/test.ini" > /tmp/hup.ini
+cansend "$H" 7E9#00; kill -HUP $hp
+sleep 3
+"$BIN/notify_listen" --send /tmp/notify "MARK STOP"; kill -STOP $hp
+sleep 2.5
+"$BIN/notify_listen" --send /tmp/notify "MARK CONT"; kill -CONT $hp
+sleep 1.5
+kill -TERM $hp; wait $hp
+res "HUP EXIT $?"
+kill $hpl 2>/dev/null; sleep 0.3
+kill $hcd $nlp 2>/dev/null
 res "DONE"
