@@ -45,7 +45,7 @@ ASSERT_OBJ := $(BUILD)/host_sim/tow_assert.o
 LOG_LIBS := -lz -llzma -lsqlite3 -lnettle
 LIBS     := $(HOST_LIB) $(FW_LIB) -lm $(LOG_LIBS)
 
-.PHONY: all help run test check tables dbc bench bench-replay bench-formats fuzz lint asan coverage clean \
+.PHONY: install man programs deb all help run test check tables dbc bench bench-replay bench-formats fuzz lint asan coverage clean \
         deps example-log plan-examples bit-builds fuzz-bins mutate firmware target-check size stack screenshots
 .DEFAULT_GOAL := all
 
@@ -247,6 +247,57 @@ size stack: $(TGT)/selftest.elf ## the MCU memory report (flash, RAM, stack per 
 	python3 tests/size_report.py $(TGT) > $(TGT)/size_report.txt || { cat $(TGT)/size_report.txt; exit 1; }
 	cat $(TGT)/size_report.txt
 	sh tests/record.sh size $(TGT)/size_report.txt
+
+# ---- installing (GNU conventions: PREFIX, DESTDIR) ----
+PREFIX  ?= /usr/local
+BINDIR  ?= $(PREFIX)/bin
+SBINDIR ?= $(PREFIX)/sbin
+MANDIR  ?= $(PREFIX)/share/man
+DATADIR ?= $(PREFIX)/share/towadvisor
+# /etc and /lib/systemd/system for the system's own prefix, else under PREFIX
+SYSCONFDIR ?= $(if $(filter /usr,$(PREFIX)),/etc,$(PREFIX)/etc)
+UNITDIR    ?= $(if $(filter /usr,$(PREFIX)),/lib/systemd/system,$(PREFIX)/lib/systemd/system)
+VERSION := $(shell sed -n 's/^\#define TOW_VERSION "\(.*\)"/\1/p' host_sim/tow_cli.h)
+# the pages' date: the last commit's (a tree without git: the version file's)
+MAN_EPOCH := $(shell git log -1 --format=%ct 2>/dev/null || stat -c %Y host_sim/tow_cli.h)
+MAN1 := towreplay towsim towplan towgen towdbc towview
+MANS := $(MAN1:%=$(BUILD)/man/%.1) $(BUILD)/man/towadvd.8 $(BUILD)/man/towadvisor.ini.5
+UNITS := towadvd@.service towview.service
+
+programs: $(BINS)
+
+man: $(MANS) ## the man pages (help2man from each program's --help, towadvisor.ini(5) from the README's table)
+
+$(BUILD)/man/%.1: $(BUILD)/bin/% docs/man/%.h2m
+	@mkdir -p $(dir $@)
+	SOURCE_DATE_EPOCH=$(MAN_EPOCH) help2man --no-info --version-string=$(VERSION) -s 1 -i docs/man/$*.h2m $< > $@
+
+$(BUILD)/man/towadvd.8: $(BUILD)/bin/towadvd docs/man/towadvd.h2m
+	@mkdir -p $(dir $@)
+	SOURCE_DATE_EPOCH=$(MAN_EPOCH) help2man --no-info --version-string=$(VERSION) -s 8 -i docs/man/towadvd.h2m $< > $@
+
+$(BUILD)/man/towadvisor.ini.5: README.md tools/mkman_ini.py
+	@mkdir -p $(dir $@)
+	python3 tools/mkman_ini.py README.md $(VERSION) "$$(LC_ALL=C date -u -d @$(MAN_EPOCH) '+%B %Y')" > $@
+
+SUBST = sed -e 's|@BINDIR@|$(BINDIR)|g' -e 's|@SBINDIR@|$(SBINDIR)|g' -e 's|@SYSCONFDIR@|$(SYSCONFDIR)|g' \
+            -e 's|@DATADIR@|$(DATADIR)|g'
+
+install: programs man ## install under DESTDIR/PREFIX: programs, man pages, example configs, web files, DBC, systemd units
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(SBINDIR) $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man5 \
+	    $(DESTDIR)$(MANDIR)/man8 $(DESTDIR)$(SYSCONFDIR)/towadvisor $(DESTDIR)$(SYSCONFDIR)/default \
+	    $(DESTDIR)$(DATADIR)/web $(DESTDIR)$(DATADIR)/examples $(DESTDIR)$(UNITDIR)
+	install -m 755 $(MAN1:%=$(BUILD)/bin/%) $(DESTDIR)$(BINDIR)
+	install -m 755 $(BUILD)/bin/towadvd $(DESTDIR)$(SBINDIR)
+	install -m 644 $(MAN1:%=$(BUILD)/man/%.1) $(DESTDIR)$(MANDIR)/man1
+	install -m 644 $(BUILD)/man/towadvd.8 $(DESTDIR)$(MANDIR)/man8
+	install -m 644 $(BUILD)/man/towadvisor.ini.5 $(DESTDIR)$(MANDIR)/man5
+	install -m 644 examples/sortie.ini examples/loadcell.ini examples/lateral.ini $(DESTDIR)$(SYSCONFDIR)/towadvisor
+	install -m 644 web/index.html web/towview.js web/towview.css $(DESTDIR)$(DATADIR)/web
+	install -m 644 hal/towadvisor.dbc hal/linux/systemd/80-can0.network $(DESTDIR)$(DATADIR)
+	install -m 644 examples/sortie.log examples/*.scn $(DESTDIR)$(DATADIR)/examples
+	for u in $(UNITS); do $(SUBST) hal/linux/systemd/$$u.in > $(DESTDIR)$(UNITDIR)/$$u; chmod 644 $(DESTDIR)$(UNITDIR)/$$u; done
+	$(SUBST) hal/linux/systemd/towview.default.in > $(DESTDIR)$(SYSCONFDIR)/default/towview
 
 # ---- reliability ----
 FUZZ_SECONDS ?= 600

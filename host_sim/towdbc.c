@@ -52,7 +52,7 @@ static int flag_start_bit(int b)
 }
 
 static const char about[] =
-    "usage: towdbc > hal/towadvisor.dbc   (make dbc)\n"
+    "Usage: towdbc > hal/towadvisor.dbc   (make dbc)\n"
     "Writes the towadvisor DBC (SPEC 4), generated from firmware/tow_signals.h, on stdout.\n";
 
 int main(int argc, char **argv)

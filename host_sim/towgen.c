@@ -34,7 +34,7 @@ static double qval(const ref_wire_t *w, int q)
 }
 
 static const char about[] =
-    "usage: towgen > firmware/tow_wire_table.c   (make tables)\n"
+    "Usage: towgen > firmware/tow_wire_table.c   (make tables)\n"
     "Writes the firmware's wire-coefficient table (C source) from R&M 1312's closed forms.\n";
 
 int main(int argc, char **argv)

@@ -45,9 +45,7 @@ static tow_plan_t plan; /* 10 MB of points: static */
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: towplan --config FILE [--tas MIN:MAX:STEP] [--altitude-m LIST | --altitude-ft LIST |\n"
-            "               --p-hpa P --sat-k T] [--margin X] [-o TABLE.csv] [--vmin-out FILE.csv]\n"
-            "               [--plot CHART.png|.svg] [--card CARD.pdf] [--units si|aviation] [--sortie SCENARIO]\n"
+            "Usage: towplan --config FILE [options]\n"
             "Pre-flight planning: the safe payout band against airspeed, V_min against length, from the core.\n"
             "  -c, --config FILE      body, wire, limits (required)\n"
             "      --tas MIN:MAX:STEP airspeeds, m/s (default: the configured plausible range in 5 m/s steps)\n"

@@ -157,13 +157,13 @@ typedef struct {
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: towreplay --config FILE [options] LOG\n"
+            "Usage: towreplay --config FILE [options] LOG\n"
             "Replays a flight log (LOG, or - for stdin) through the advisor; the advisory CSV on stdout.\n"
             "  -c, --config FILE       configuration (INI, README: Configuration); required\n"
             "  -o, --output FILE       advisory CSV to FILE (default: stdout)\n"
             "  -p, --plot FILE.png     plot of cable length against the advised band (default: none)\n"
             "      --candump-out FILE  the advisory sets as candump frames (default: none)\n"
-            "      --summary-json FILE the summary as JSON, for fleet analysis (default: none)\n"
+            "      --summary-json FILE  the summary as JSON, for fleet analysis (default: none)\n"
             "  -f, --format NAME       log format, one of: %s (default: detected from the content)\n"
             "      --strict            stop at the first malformed record, exit 1 (default: skip and count)\n"
             "  -h, --help              this text\n"

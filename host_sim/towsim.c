@@ -226,8 +226,8 @@ static int integrate(const tow_config_t *cfg, double v, double s, double rho, in
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: towsim SCENARIO [--candump OUT.log] [--csv OUT.csv] [--config FILE]\n"
-            "       towsim --integrate --config FILE --tas V --cable S [--rho R] [--tau T] [--lateral]\n"
+            "Usage: towsim SCENARIO [--candump OUT.log] [--csv OUT.csv] [--config FILE]\n"
+            "  or:  towsim --integrate --config FILE --tas V --cable S [--rho R] [--tau T] [--lateral]\n"
             "Makes flight logs from a scenario, or integrates the linear equations of motion.\n"
             "      --candump FILE  write the scenario's input frames as a candump log (default: none)\n"
             "      --csv FILE      write the scenario's inputs as a CSV log (default: none)\n"
@@ -292,13 +292,13 @@ int main(int argc, char **argv)
     }
     if (integ) {
         if (!cfgp || !(tas > 0) || !(cable > 0) || !(rho > 0)) {
-            fprintf(stderr, "usage: towsim --integrate --config FILE --tas V --cable S [--rho R] [--lateral]\n");
+            fprintf(stderr, "Usage: towsim --integrate --config FILE --tas V --cable S [--rho R] [--lateral]\n");
             return 2;
         }
         return integrate(&cfg, tas, cable, rho, lateral, tau);
     }
     if (!scen || (!cd && !csv)) {
-        fprintf(stderr, "usage: towsim SCENARIO [--candump OUT.log] [--csv OUT.csv] [--config FILE]\n");
+        fprintf(stderr, "Usage: towsim SCENARIO [--candump OUT.log] [--csv OUT.csv] [--config FILE]\n");
         return 2;
     }
     tow_scn_t s;

@@ -4,14 +4,14 @@
 # "install_deps.sh run": only what `make run` needs.
 set -e
 if [ "${1:-}" = run ]; then
-    pkgs="build-essential gnuplot-nox zlib1g-dev liblzma-dev libsqlite3-dev nettle-dev"
+    pkgs="build-essential gnuplot-nox zlib1g-dev liblzma-dev libsqlite3-dev nettle-dev libsystemd-dev"
 else
     pkgs="build-essential libcmocka-dev gnuplot-nox valgrind can-utils python3-can python3
           qemu-system-x86 qemu-system-arm busybox-static kmod cpio iproute2 time
           gcc-arm-none-eabi libnewlib-arm-none-eabi clang clang-tidy cppcheck lcov python3-canmatrix
           libmicrohttpd-dev libjs-chart.js chromium chromium-driver python3-selenium curl
           nettle-dev poppler-utils fonts-dejavu-core zlib1g-dev liblzma-dev libsqlite3-dev sqlite3 xz-utils gzip
-          parallel"
+          parallel libsystemd-dev help2man man-db systemd debhelper lintian fakeroot dpkg-dev"
 fi
 missing=""
 for p in $pkgs; do

@@ -19,7 +19,7 @@ PY
 version=$(sed -n 's/^#define TOW_VERSION "\(.*\)"/\1/p' host_sim/tow_cli.h)
 for p in towgen towreplay towsim towadvd towdbc towview towplan; do
     "$B/bin/$p" --help > "$t/help" || { echo "$p --help failed"; exit 1; }
-    head -1 "$t/help" | grep -q "^usage: $p" || { echo "$p --help: no usage line"; exit 1; }
+    head -1 "$t/help" | grep -q "^Usage: $p" || { echo "$p --help: no usage line"; exit 1; }
     # every long option in the source's option table has a line in --help
     for o in $(grep -ho '{"[a-z-]*", [a-z_]*_argument' host_sim/$p.c hal/linux/$p.c 2>/dev/null | sed 's/{"\([a-z-]*\)".*/\1/'); do
         grep -q -- "--$o\b" "$t/help" || { echo "$p --help does not describe --$o"; exit 1; }

@@ -102,7 +102,7 @@ static void dump(const tow_app_t *app, const hal_can_t *can, const tow_loop_stat
 
 static void usage(FILE *f)
 {
-    fprintf(f, "usage: towadvd --iface IFACE --config FILE [--node-id N] [--quiet]\n"
+    fprintf(f, "Usage: towadvd --iface IFACE --config FILE [--node-id N] [--quiet]\n"
                "The flight-computer daemon: reads the inputs on a SocketCAN interface, sends the advisory sets.\n"
                "  -i, --iface IFACE   SocketCAN interface (can0, vcan0); required\n"
                "  -c, --config FILE   configuration (INI); required\n"

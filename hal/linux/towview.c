@@ -89,7 +89,7 @@ static char page_cfg[512]; /* /api/config */
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: towview --http ADDR:PORT (--iface IFACE | --log FILE [--speed X] [--loop]) [options]\n"
+            "Usage: towview --http ADDR:PORT (--iface IFACE | --log FILE [--speed X] [--loop]) [options]\n"
             "The operator display: a live web page of the advisory on the bus (or a candump log played as the bus).\n"
             "      --http ADDR:PORT  where to serve; an empty ADDR (:8080) is 127.0.0.1; required\n"
             "  -i, --iface IFACE     listen on this SocketCAN interface\n"
