@@ -299,6 +299,13 @@ install: programs man ## install under DESTDIR/PREFIX: programs, man pages, exam
 	for u in $(UNITS); do $(SUBST) hal/linux/systemd/$$u.in > $(DESTDIR)$(UNITDIR)/$$u; chmod 644 $(DESTDIR)$(UNITDIR)/$$u; done
 	$(SUBST) hal/linux/systemd/towview.default.in > $(DESTDIR)$(SYSCONFDIR)/default/towview
 
+deb: ## the Debian package from the committed tree (debian/, dpkg-buildpackage) in BUILD/deb, lintian-checked
+	rm -rf $(BUILD)/deb && mkdir -p $(BUILD)/deb/towadvisor-$(VERSION)
+	git archive HEAD | tar -x -C $(BUILD)/deb/towadvisor-$(VERSION)
+	cd $(BUILD)/deb/towadvisor-$(VERSION) && dpkg-buildpackage -us -uc -b > ../build.log 2>&1 || { tail -30 ../build.log; exit 1; }
+	lintian --fail-on error $(BUILD)/deb/towadvisor_$(VERSION)_*.changes | tee $(BUILD)/deb/lintian.txt
+	ls -l $(BUILD)/deb/*.deb
+
 # ---- reliability ----
 FUZZ_SECONDS ?= 600
 FUZZ_NAMES := frames candump csv ini asc trc blf sqlite zlog
