@@ -45,7 +45,7 @@ ASSERT_OBJ := $(BUILD)/host_sim/tow_assert.o
 LOG_LIBS := -lz -llzma -lsqlite3 -lnettle
 LIBS     := $(HOST_LIB) $(FW_LIB) -lm $(LOG_LIBS)
 
-.PHONY: install man programs deb all help run test check tables dbc bench bench-replay bench-formats fuzz lint asan coverage clean \
+.PHONY: install man programs deb cross-arm64 all help run test check tables dbc bench bench-replay bench-formats fuzz lint asan coverage clean \
         deps example-log plan-examples bit-builds fuzz-bins mutate firmware target-check size stack screenshots
 .DEFAULT_GOAL := all
 
@@ -299,6 +299,13 @@ install: programs man ## install under DESTDIR/PREFIX: programs, man pages, exam
 	for u in $(UNITS); do $(SUBST) hal/linux/systemd/$$u.in > $(DESTDIR)$(UNITDIR)/$$u; chmod 644 $(DESTDIR)$(UNITDIR)/$$u; done
 	$(SUBST) hal/linux/systemd/towview.default.in > $(DESTDIR)$(SYSCONFDIR)/default/towview
 
+# ---- arm64 (Debian's cross compiler and the :arm64 libraries) ----
+# -ffp-contract=off everywhere: aarch64 fuses a*b+c into one rounding
+# (FMA), which the x86-64 build never does; the core's -std=c99 already
+# means off, the host code's gnu11 would mean fast
+cross-arm64: ## the daemon and host tools for arm64 in build-arm64/ (gcc-aarch64-linux-gnu; bit-exact with x86-64)
+	$(MAKE) BUILD=build-arm64 CC=aarch64-linux-gnu-gcc EXTRA_CFLAGS=-ffp-contract=off programs
+
 deb: ## the Debian package from the committed tree (debian/, dpkg-buildpackage) in BUILD/deb, lintian-checked
 	rm -rf $(BUILD)/deb && mkdir -p $(BUILD)/deb/towadvisor-$(VERSION)
 	git archive HEAD | tar -x -C $(BUILD)/deb/towadvisor-$(VERSION)
@@ -339,6 +346,6 @@ coverage: ## gcov line and branch coverage of firmware/ from the unit tests
 	sh tests/coverage.sh build-cov
 
 clean: ## remove every build directory
-	rm -rf $(BUILD) build-asan build-cov
+	rm -rf $(BUILD) build-asan build-cov build-arm64 build-deb
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

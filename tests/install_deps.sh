@@ -11,7 +11,9 @@ else
           gcc-arm-none-eabi libnewlib-arm-none-eabi clang clang-tidy cppcheck lcov python3-canmatrix
           libmicrohttpd-dev libjs-chart.js chromium chromium-driver python3-selenium curl
           nettle-dev poppler-utils fonts-dejavu-core zlib1g-dev liblzma-dev libsqlite3-dev sqlite3 xz-utils gzip
-          parallel libsystemd-dev help2man man-db systemd debhelper lintian fakeroot dpkg-dev"
+          parallel libsystemd-dev help2man man-db systemd debhelper lintian fakeroot dpkg-dev
+          gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user-static zlib1g-dev:arm64 liblzma-dev:arm64
+          libsqlite3-dev:arm64 nettle-dev:arm64 libsystemd-dev:arm64 libmicrohttpd-dev:arm64"
 fi
 missing=""
 for p in $pkgs; do
@@ -22,6 +24,8 @@ if [ -n "$missing" ]; then
     export DEBIAN_FRONTEND=noninteractive
     SUDO=""
     [ "$(id -u)" -eq 0 ] || SUDO=sudo
+    # the arm64 libraries of the cross build (make cross-arm64) are Debian's own, multiarch
+    case $missing in *:arm64*) dpkg --print-foreign-architectures | grep -qx arm64 || $SUDO dpkg --add-architecture arm64 ;; esac
     $SUDO apt-get update -q
     # shellcheck disable=SC2086
     $SUDO apt-get install -y -q --no-install-recommends $missing
