@@ -304,7 +304,8 @@ install: programs man ## install under DESTDIR/PREFIX: programs, man pages, exam
 # (FMA), which the x86-64 build never does; the core's -std=c99 already
 # means off, the host code's gnu11 would mean fast
 cross-arm64: ## the daemon and host tools for arm64 in build-arm64/ (gcc-aarch64-linux-gnu; bit-exact with x86-64)
-	$(MAKE) BUILD=build-arm64 CC=aarch64-linux-gnu-gcc EXTRA_CFLAGS=-ffp-contract=off programs
+	$(MAKE) BUILD=build-arm64 CC=aarch64-linux-gnu-gcc EXTRA_CFLAGS=-ffp-contract=off programs bit-builds \
+	    build-arm64/tests/notify_listen
 
 deb: ## the Debian package from the committed tree (debian/, dpkg-buildpackage) in BUILD/deb, lintian-checked
 	rm -rf $(BUILD)/deb && mkdir -p $(BUILD)/deb/towadvisor-$(VERSION)

@@ -17,16 +17,7 @@ ROUNDS=${ROUNDS:-3}
 TR_RUNS=${TR_RUNS:-3}
 PY=/usr/bin/python3
 mkdir -p "$D/w"
-dur=$((FRAMES / 350))
-cat > "$D/big.scn" <<SCN
-duration_s $dur
-frame_rate_hz 50
-tas_mps 0 40 $((dur / 3)) 60 $((2 * dur / 3)) 35 $dur 50
-cable_m 0 0 300 150 $((dur / 3)) 300 $((2 * dur / 3)) 120 $dur 200
-altitude_m 0 900
-terrain_m 0 100
-SCN
-"$B/bin/towsim" "$D/big.scn" --config examples/sortie.ini --candump "$D/big.log"
+sh tests/bench_log.sh "$B" "$FRAMES" "$D/big.log"
 $PY tests/logfmt_write.py "$D/big.log" "$D/w" > /dev/null
 log2asc -I "$D/big.log" -O "$D/w/log2asc.asc" can0
 gzip -c "$D/big.log" > "$D/w/candump.log.gz"

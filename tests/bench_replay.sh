@@ -9,18 +9,7 @@ set -e
 B=${1:-build}
 D=$B/bench
 mkdir -p "$D"
-mk() { # lines -> scenario duration at 7 frames per 1/50 s
-    dur=$(( $1 / 350 ))
-    cat > "$D/big.scn" <<SCN
-duration_s $dur
-frame_rate_hz 50
-tas_mps 0 40 $((dur / 3)) 60 $((2 * dur / 3)) 35 $dur 50
-cable_m 0 0 300 150 $((dur / 3)) 300 $((2 * dur / 3)) 120 $dur 200
-altitude_m 0 900
-terrain_m 0 100
-SCN
-    "$B/bin/towsim" "$D/big.scn" --config examples/sortie.ini --candump "$2"
-}
+mk() { sh tests/bench_log.sh "$B" "$1" "$2"; }
 mk 2000000 "$D/big.log"
 mk 1000000 "$D/half.log"
 L=$(wc -l < "$D/big.log")

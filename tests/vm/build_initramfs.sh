@@ -1,18 +1,25 @@
 #!/bin/sh
-# build_initramfs.sh BUILD - the test VM: Debian's stock kernel (fetched with
-# apt-get download, unpacked with dpkg-deb -x, never installed) and an
-# initramfs with busybox-static, the CAN modules, can-utils, towadvd, towview,
-# curl and the
-# shared libraries they need (from ldd), the scenario and its data.
+# build_initramfs.sh BUILD [ARCH] - the test VM for ARCH (amd64, the
+# default, or arm64): Debian's stock kernel (fetched with apt-get download,
+# unpacked with dpkg-deb -x, never installed) and an initramfs with
+# busybox-static, the CAN modules, can-utils, towadvd, towview, curl (amd64;
+# the arm64 VM uses busybox's wget) and the shared libraries they need, the
+# scenario and its data. amd64 takes the host's programs and BUILD's; arm64
+# takes Debian's arm64 packages (unpacked the same way) and build-arm64's
+# (make cross-arm64), their libraries found by the arm64 loader under
+# qemu-user. Into BUILD/vm (amd64) or BUILD/vm-arm64.
 set -eu
 B=${1:-build}
-V=$B/vm
-pkg=$(apt-cache depends linux-image-amd64 2>/dev/null | sed -n 's/^ *Depends: \(linux-image-[0-9].*-amd64\)$/\1/p' | head -1)
-[ -n "$pkg" ] || { apt-get update -q >/dev/null && pkg=$(apt-cache depends linux-image-amd64 | sed -n 's/^ *Depends: \(linux-image-[0-9].*-amd64\)$/\1/p' | head -1); }
-[ -n "$pkg" ] || { echo "cannot find Debian's linux-image package"; exit 1; }
+ARCH=${2:-amd64}
+if [ "$ARCH" = amd64 ]; then V=$B/vm; P=$B; else V=$B/vm-$ARCH; P=build-$ARCH; fi
+mkdir -p "$V"
+kpkg() { apt-cache depends "linux-image-$ARCH:$ARCH" 2>/dev/null | sed -n "s/^ *Depends: \\(linux-image-[0-9].*-$ARCH\\)\\(:$ARCH\\)\\{0,1\\}\$/\\1/p" | head -1; }
+pkg=$(kpkg)
+[ -n "$pkg" ] || { apt-get update -q >/dev/null && pkg=$(kpkg); }
+[ -n "$pkg" ] || { echo "cannot find Debian's linux-image package for $ARCH"; exit 1; }
 if [ ! -f "$V/kroot/.done-$pkg" ]; then
     rm -rf "$V/kroot" "$V"/linux-image-*.deb
-    (cd "$V" && apt-get download "$pkg" >/dev/null)
+    (cd "$V" && apt-get download "$pkg:$ARCH" >/dev/null 2>&1)
     dpkg-deb -x "$V"/linux-image-*.deb "$V/kroot"
     touch "$V/kroot/.done-$pkg"
 fi
@@ -21,24 +28,43 @@ cp "$V"/kroot/boot/vmlinuz-* "$V/vmlinuz"
 kmod=$(ls -d "$V"/kroot/lib/modules/*)/kernel
 R=$V/initrd
 rm -rf "$R"; mkdir -p "$R/bin" "$R/mod" "$R/proc" "$R/sys" "$R/dev" "$R/tmp" "$R/data" "$R/lib64" "$R/out"
-cp /bin/busybox "$R/bin/busybox"
-for a in $("$R/bin/busybox" --list); do [ "$a" = busybox ] || ln -sf busybox "$R/bin/$a"; done
+if [ "$ARCH" = amd64 ]; then
+    cp /bin/busybox "$R/bin/busybox"
+    for p in candump canplayer cansend cangen; do cp "$(command -v $p)" "$R/bin/"; done
+    cp "$(command -v curl)" "$R/bin/"
+    libs() { ldd "$1" | awk '/=> \// { print $3 } /^\t\/lib/ { print $1 }'; }
+    run=""
+else
+    # Debian's own arm64 busybox and can-utils, unpacked (not installed)
+    if [ ! -f "$V/pk/.done" ]; then
+        rm -rf "$V/pk"; mkdir -p "$V/pk"
+        (cd "$V/pk" && apt-get download "busybox-static:$ARCH" "can-utils:$ARCH" >/dev/null 2>&1)
+        for d in "$V"/pk/*.deb; do dpkg-deb -x "$d" "$V/pk/root"; done
+        touch "$V/pk/.done"
+    fi
+    cp "$V/pk/root/bin/busybox" "$R/bin/busybox"
+    for p in candump canplayer cansend cangen; do cp "$V/pk/root/usr/bin/$p" "$R/bin/"; done
+    # the arm64 loader (from the :arm64 libc the cross build installed) lists what a program needs
+    ld=/lib/ld-linux-aarch64.so.1
+    libs() { qemu-aarch64-static "$ld" --list "$1" | awk '/=> \// { print $3 } /^\t\/lib/ { print $1 }'; echo "$ld"; }
+fi
+for a in $("$R/bin/busybox" --list 2>/dev/null || qemu-aarch64-static "$R/bin/busybox" --list); do
+    [ "$a" = busybox ] || ln -sf busybox "$R/bin/$a"
+done
 for m in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko; do
     cp "$kmod/$m" "$R/mod/"
 done
-for p in candump canplayer cansend cangen; do cp "$(command -v $p)" "$R/bin/"; done
-cp "$B/bin/towadvd" "$B/bin/towview" "$(command -v curl)" "$R/bin/"
-cp "$B/bit/towadvd" "$R/bin/towadvd_flip" # one wire-table bit flipped (make bit-builds)
-cp "$B/tests/notify_listen" "$R/bin/"      # systemd's notify socket, stood in for
+cp "$P/bin/towadvd" "$P/bin/towview" "$R/bin/"
+cp "$P/bit/towadvd" "$R/bin/towadvd_flip" # one wire-table bit flipped (make bit-builds)
+cp "$P/tests/notify_listen" "$R/bin/"      # systemd's notify socket, stood in for
 # shared libraries of the dynamically linked programs, at their own paths
 for p in "$R/bin/candump" "$R/bin/canplayer" "$R/bin/cansend" "$R/bin/cangen" "$R/bin/towadvd" "$R/bin/towview" \
-         "$R/bin/towadvd_flip" "$R/bin/notify_listen" \
-         "$R/bin/curl"; do
-    ldd "$p" | awk '/=> \// { print $3 } /^\t\/lib/ { print $1 }'
+         "$R/bin/towadvd_flip" "$R/bin/notify_listen" $( [ -f "$R/bin/curl" ] && echo "$R/bin/curl"); do
+    libs "$p"
 done | sort -u | while read -r lib; do
     mkdir -p "$R$(dirname "$lib")"; cp -L "$lib" "$R$lib"
 done
-cp "$V/main.log" "$V/parted.log" "$V/test.ini" "$R/data/"
+cp "$B/vm/main.log" "$B/vm/parted.log" "$B/vm/test.ini" "$R/data/"
 cp -r web "$R/data/web"
 cp /usr/share/javascript/chart.js/chart.min.js "$R/data/chart.min.js"
 cp tests/vm/scenario.sh "$R/scenario.sh"
@@ -48,7 +74,7 @@ mount -t proc proc /proc; mount -t sysfs sys /sys; mount -t devtmpfs dev /dev
 for m in can can-raw can-dev vcan; do insmod /mod/$m.ko || echo "insmod $m failed"; done
 ip link set lo up
 ip link add dev vcan0 type vcan && ip link set vcan0 up
-echo "@@VM up: $(uname -r)"
+echo "@@VM up: $(uname -r) $(uname -m)"
 sh /scenario.sh vcan0 /out /bin /data
 for f in /out/*; do echo "@@FILE $(basename $f)"; cat "$f"; echo "@@END"; done
 poweroff -f

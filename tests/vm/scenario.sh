@@ -7,6 +7,14 @@
 # the one log when each phase began.
 IF=$1; OUT=$2; BIN=$3; DATA=$4
 mark() { cansend "$IF" "$1#00"; }
+# curl where there is one, else busybox's wget (the arm64 VM has no curl)
+if command -v curl > /dev/null 2>&1; then
+    fetch() { curl -s "$1"; }
+    stream() { curl -s -N --max-time "$2" "$1"; }
+else
+    fetch() { wget -q -O - "$1"; }
+    stream() { timeout "$2" wget -q -O - "$1"; }
+fi
 res() { echo "$*" >> "$OUT/results.txt"; }
 : > "$OUT/results.txt"
 
@@ -26,21 +34,21 @@ sleep 0.3
 "$BIN/towadvd" --iface "$IF" --config "$DATA/test.ini" 2> "$OUT/towadvd.log" &
 dpid=$!
 sleep 0.5
-# the display on the same bus, read with curl; killed and restarted mid-flight
+# the display on the same bus, read with curl (or wget); killed and restarted mid-flight
 view() { "$BIN/towview" --iface "$IF" --http 127.0.0.1:8080 --config "$DATA/test.ini" --share "$DATA/web" \
     --chartjs "$DATA/chart.min.js" 2>> "$OUT/towview.log" & echo $! > "$OUT/towview.pid"; }
 view
 (
     sleep 4
-    curl -s -N --max-time 5 http://127.0.0.1:8080/events > "$OUT/events.txt"
-    for i in 1 2 3 4 5 6; do curl -s http://127.0.0.1:8080/api/state >> "$OUT/state.txt"; echo >> "$OUT/state.txt"; sleep 0.5; done
+    stream http://127.0.0.1:8080/events 5 > "$OUT/events.txt"
+    for i in 1 2 3 4 5 6; do fetch http://127.0.0.1:8080/api/state >> "$OUT/state.txt"; echo >> "$OUT/state.txt"; sleep 0.5; done
     mark 7EA
     kill -9 "$(cat "$OUT/towview.pid")"
     sleep 3
     view
     sleep 1
     mark 7EB
-    curl -s http://127.0.0.1:8080/api/state > "$OUT/state_after.txt"; echo >> "$OUT/state_after.txt"
+    fetch http://127.0.0.1:8080/api/state > "$OUT/state_after.txt"; echo >> "$OUT/state_after.txt"
 ) &
 mark 7E5                               # main replay starts
 canplayer -I "$DATA/main.log" "$IF=can0"
