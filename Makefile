@@ -349,4 +349,4 @@ coverage: ## gcov line and branch coverage of firmware/ from the unit tests
 clean: ## remove every build directory
 	rm -rf $(BUILD) build-asan build-cov build-arm64 build-deb
 
--include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
+-include $(shell find $(BUILD) -name '*.d' -type f -not -path '*/vm*' 2>/dev/null)

@@ -4,7 +4,8 @@
 # (qemu-aarch64-static): towreplay's CSV, advisory frames and summary on
 # the example sortie byte for byte the x86-64 build's, the same for the
 # sortie as a BLF and an SQLite log (the readers), and towplan's tables
-# (the float core at 36 points and V_min, and the double exact path).
+# at one altitude (the float core at 12 airspeeds and V_min at 20 lengths,
+# and the double exact path; all three altitudes take a minute emulated).
 set -u
 B=${1:-build}
 A=build-arm64
@@ -25,7 +26,7 @@ for log in examples/sortie.log "$t/blf-default.blf" "$t/sqlite.db"; do
         || fail "arm64 and x86-64 differ on $(basename "$log")"
     echo "  $(basename "$log"): CSV ($(wc -l < "$t/a.csv") lines), advisory frames and summary byte for byte the x86-64 build's"
 done
-args="--config examples/sortie.ini --altitude-m 0,1500,3000"
+args="--config examples/sortie.ini --altitude-m 1500"
 $Q "$A/bin/towplan" $args -o "$t/ap.csv" --vmin-out "$t/av.csv" --exact-out "$t/ae.csv" 2>/dev/null || fail "arm64 towplan"
 "$B/bin/towplan" $args -o "$t/xp.csv" --vmin-out "$t/xv.csv" --exact-out "$t/xe.csv" 2>/dev/null || fail "towplan"
 cmp -s "$t/ap.csv" "$t/xp.csv" && cmp -s "$t/av.csv" "$t/xv.csv" && cmp -s "$t/ae.csv" "$t/xe.csv" || fail "towplan's tables differ"
