@@ -10,6 +10,7 @@
 #include "example_config.h"
 #include "same_record.h"
 #include "ref_advise.h"
+#include "tow_criteria.h"
 #include "tow_table.h"
 #include "tow_app.h"
 
@@ -408,6 +409,42 @@ static void test_box_vmin_corners(void **state)
     box_vmin_corners(1, 80.0f, 1000.0f, 0.02f); /* a marginal body: +-5 % leaves no stable length */
 }
 
+
+/* The Routh tests at their boundary: a root exactly on the imaginary axis
+ * (or at 0) is not stable, a polynomial moved off it by a hundredth is;
+ * and the sextic's test is the same for its coefficients times 1e18 or
+ * 1e-18 (it normalises by c6: unnormalised, the Routh products overflow
+ * or vanish in float). Small integers: every coefficient is exact. */
+static void test_routh_boundaries(void **state)
+{
+    (void)state;
+    const float marg4[5] = {1.0f, 1.0f, 2.0f, 1.0f, 1.0f};       /* (s^2 + 1)(s^2 + s + 1) */
+    const float off4[5] = {1.0f, 1.01f, 2.01f, 1.01f, 1.0f};     /* (s^2 + 0.01 s + 1)(s^2 + s + 1) */
+    const float zero4[5] = {0.0f, 1.0f, 2.0f, 1.0f, 1.0f};       /* s (s^3 + s^2 + 2 s + 1) */
+    const float marg6[7] = {1.0f, 3.0f, 5.0f, 6.0f, 5.0f, 3.0f, 1.0f};       /* (s^2 + 1)(s^2 + s + 1)(s + 1)^2 */
+    const float off6[7] = {1.0f, 3.01f, 5.03f, 6.04f, 5.03f, 3.01f, 1.0f};   /* (s^2 + 0.01 s + 1)(s^2 + s + 1)(s + 1)^2 */
+    const float zero6[7] = {0.0f, 1.0f, 3.0f, 5.0f, 6.0f, 5.0f, 3.0f};       /* not 1: c6 = 3, a root at 0 */
+    float big[7], small[7];
+    assert_false(tow_routh_stable(marg4, 4));
+    assert_true(tow_routh_stable(off4, 4));
+    assert_false(tow_routh_stable(zero4, 4));
+    assert_false(tow_routh_stable(marg6, 6));
+    assert_true(tow_routh_stable(off6, 6));
+    assert_false(tow_routh_stable(zero6, 6));
+    for (int i = 0; i < 7; ++i) {
+        big[i] = off6[i] * 1e18f;
+        small[i] = off6[i] * 1e-18f;
+    }
+    assert_true(tow_routh_stable(big, 6));
+    assert_true(tow_routh_stable(small, 6));
+    for (int i = 0; i < 7; ++i) {
+        big[i] = marg6[i] * 1e18f;
+        small[i] = marg6[i] * 1e-18f;
+    }
+    assert_false(tow_routh_stable(big, 6));
+    assert_false(tow_routh_stable(small, 6));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -422,6 +459,7 @@ int main(void)
         cmocka_unit_test(test_lookup_edges),
         cmocka_unit_test(test_box_vmin_corners),
         cmocka_unit_test(test_column_contract),
+        cmocka_unit_test(test_routh_boundaries),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
