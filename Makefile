@@ -339,7 +339,7 @@ lint: ## clang-tidy and cppcheck on firmware/, hal/ and the INI loader
 
 asan: ## the host suite under AddressSanitizer + UndefinedBehaviorSanitizer
 	$(MAKE) BUILD=build-asan EXTRA_CFLAGS="$(SAN)" all
-	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 SKIP_PURITY=1 SKIP_DISPLAY=1 sh tests/run_all.sh build-asan
+	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 SKIP_PURITY=1 SKIP_DISPLAY=1 SKIP_DEPLOY=1 sh tests/run_all.sh build-asan
 
 coverage: ## gcov line and branch coverage of firmware/ from the unit tests
 	rm -rf build-cov

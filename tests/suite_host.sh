@@ -16,6 +16,9 @@ check rogue-node-sources sh tests/t_sources.sh "$B"
 check built-in-test-flipped-table sh tests/t_bit.sh "$B"
 check log-formats-independent-writers sh tests/t_logformats.sh "$B"
 check fleet-recipe-parallel-sqlite sh tests/t_fleet.sh "$B"
-check install-man-units sh tests/t_install.sh "$B"
-check debian-package-lintian sh tests/t_deb.sh "$B"
-check arm64-cross-bit-exact sh tests/t_arm64.sh "$B"
+# deployment: the install tree, the package, the arm64 build (not again under ASan: SKIP_DEPLOY)
+if [ -z "${SKIP_DEPLOY:-}" ]; then
+    check install-man-units sh tests/t_install.sh "$B"
+    check debian-package-lintian sh tests/t_deb.sh "$B"
+    check arm64-cross-bit-exact sh tests/t_arm64.sh "$B"
+fi
