@@ -5,6 +5,7 @@
  * frozen-length check at their edges. */
 #include "tcheck.h"
 
+#include <math.h>
 #include <string.h>
 
 #include "example_config.h"
@@ -445,6 +446,127 @@ static void test_routh_boundaries(void **state)
     assert_false(tow_routh_stable(small, 6));
 }
 
+
+/* A running app's new configuration (the daemon's SIGHUP): a good one is in
+ * force at once (the period, the margin), the message codes and the inputs
+ * carry on, so the next set is valid and follows the last one's code; a bad
+ * one changes nothing and says why; NULL is refused. */
+static void test_reconfigure(void **state)
+{
+    (void)state;
+    static tow_app_t app;
+    tow_config_t c, c2, bad;
+    tow_cfg_err_t e = TOW_CFG_OK;
+    tow_can_frame_t out[TOW_OUT_FRAMES];
+    example_config(&c);
+    assert_int_equal(tow_app_init(&app, &c, 0x50u, NULL), TOW_OK);
+    (void)tow_adv_set_input(&app.adv, TOW_IN_TAS, 50.0f, 0u);
+    (void)tow_adv_set_input(&app.adv, TOW_IN_CABLE, 150.0f, 0u);
+    assert_true(tow_app_tick(&app, 0u, out) > 0);
+    const uint8_t code0 = out[0].data[3];
+    assert_int_equal(app.period_ms, 100u);
+    c2 = c;
+    c2.rate_hz = 20.0f;
+    c2.margin = 0.2f;
+    assert_int_equal(tow_app_reconfigure(&app, &c2, &e), TOW_OK);
+    assert_int_equal(e, TOW_CFG_OK);
+    assert_int_equal(app.period_ms, 50u);
+    assert_true(app.adv.cfg.margin == 0.2f);
+    assert_true(app.adv.in[TOW_IN_TAS].seen && app.adv.in[TOW_IN_TAS].value == 50.0f);
+    (void)tow_adv_set_input(&app.adv, TOW_IN_TAS, 50.0f, 90u);
+    (void)tow_adv_set_input(&app.adv, TOW_IN_CABLE, 150.0f, 90u);
+    assert_true(tow_app_tick(&app, 100u, out) > 0);
+    assert_int_equal(out[0].data[3], (uint8_t)(code0 + 1u));
+    assert_true(app.last.command != TOW_CMD_INVALID);
+    bad = c2;
+    bad.margin = -1.0f;
+    assert_int_equal(tow_app_reconfigure(&app, &bad, &e), TOW_ERR_CONFIG);
+    assert_int_equal(e, TOW_CFG_MARGIN);
+    assert_true(app.adv.cfg.margin == 0.2f);
+    assert_int_equal(app.period_ms, 50u);
+    assert_int_equal(tow_app_reconfigure(NULL, &c2, &e), TOW_ERR_ARG);
+    assert_int_equal(tow_app_reconfigure(&app, NULL, &e), TOW_ERR_ARG);
+    assert_int_equal(tow_adv_reconfigure(NULL, &c2, NULL), TOW_ERR_ARG);
+    assert_int_equal(tow_adv_reconfigure(&app.adv, NULL, NULL), TOW_ERR_ARG);
+}
+
+/* An input index one past the last is refused, not read beyond the array. */
+static void test_fail_input_bounds(void **state)
+{
+    (void)state;
+    static tow_adv_t a;
+    tow_config_t c;
+    example_config(&c);
+    assert_int_equal(tow_adv_init(&a, &c, NULL), TOW_OK);
+    assert_int_equal(tow_adv_fail_input(&a, (tow_input_t)TOW_IN_COUNT, 0u), TOW_ERR_ARG);
+    assert_int_equal(tow_adv_fail_input(&a, TOW_IN_TAS, 0u), TOW_OK);
+}
+
+/* The periods (13), (29) against their formulas with every argument below
+ * 1, and NaN at each guard's boundary (0). */
+static void test_periods_guards(void **state)
+{
+    (void)state;
+    tow_wire_t w;
+    tow_periods_t p;
+    memset(&w, 0, sizeof w);
+    w.A = 0.5f;
+    w.B = 0.7f;
+    w.beta = 0.6f;
+    tow_periods(&w, 0.5f, 0.8f, &p);
+    const double k = 2.0 * 3.14159265358979 * sqrt(0.8 / 9.80665);
+    assert_true(fabs(p.p_l_s - k * sqrt(0.6)) < 1e-5 * k);
+    assert_true(fabs(p.p_a_s - k * sqrt(0.5 / 0.5)) < 1e-5 * k);
+    assert_true(fabs(p.p_b_s - k * sqrt(0.5 / 0.7)) < 1e-5 * k);
+    tow_periods(&w, 0.0f, 0.8f, &p);
+    assert_true(isnan(p.p_a_s) && isnan(p.p_l_s));
+    tow_periods(&w, 0.5f, 0.0f, &p);
+    assert_true(isnan(p.p_l_s));
+    w.A = 0.0f;
+    tow_periods(&w, 0.5f, 0.8f, &p);
+    assert_true(isnan(p.p_a_s));
+    w.A = 0.5f;
+    w.B = 0.0f;
+    tow_periods(&w, 0.5f, 0.8f, &p);
+    assert_true(isnan(p.p_b_s));
+    w.B = 0.7f;
+    w.beta = 0.0f;
+    tow_periods(&w, 0.5f, 0.8f, &p);
+    assert_true(isnan(p.p_l_s));
+}
+
+/* (51)'s right-hand side needs k_D > 0: finite for k_D = 0.5, NaN at 0. */
+static void test_rhs51_kd(void **state)
+{
+    (void)state;
+    tow_body_nd_t b;
+    memset(&b, 0, sizeof b);
+    b.z_w = 2.0f;
+    b.k_d = 0.5f;
+    assert_true(tow_finite(tow_rhs51_bt(1.0f, 0.5f, &b)));
+    b.k_d = 0.0f;
+    assert_true(isnan(tow_rhs51_bt(1.0f, 0.5f, &b)));
+}
+
+/* The wire's derivation at its edges: d = B - A in (0, 1) and t = 1 are
+ * valid, d = 0 exactly is not; the cell's stencil takes x = 3 exactly. */
+static void test_wire_derive_edges(void **state)
+{
+    (void)state;
+    float g[TOW_TBL_NQ] = {0.0f, 0.0f, 0.2f, 0.5f, 1.0f}; /* P = e^0.2, B = e^0.5: d = 0.908, t = 1 */
+    float g4[TOW_TBL_NQ][TOW_BLK];
+    tow_wire_t w;
+    assert_int_equal(tow_wire_derive(g, &w), TOW_OK);
+    assert_true(w.B - w.A > 0.0f && w.B - w.A < 1.0f);
+    for (int q = 0; q < TOW_TBL_NQ; ++q)
+        for (int k = 0; k < TOW_BLK; ++k) g4[q][k] = g[q];
+    assert_int_equal(tow_table_cell(g4, 3.0f, &w), TOW_OK);
+    assert_int_equal(tow_table_cell(g4, 3.0001f, &w), TOW_ERR_ARG);
+    g[TOW_Q_P] = 0.0f; /* P = B = A = 1: d = 0 exactly */
+    g[TOW_Q_B] = 0.0f;
+    assert_int_equal(tow_wire_derive(g, &w), TOW_ERR_RANGE);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -460,6 +582,11 @@ int main(void)
         cmocka_unit_test(test_box_vmin_corners),
         cmocka_unit_test(test_column_contract),
         cmocka_unit_test(test_routh_boundaries),
+        cmocka_unit_test(test_reconfigure),
+        cmocka_unit_test(test_fail_input_bounds),
+        cmocka_unit_test(test_periods_guards),
+        cmocka_unit_test(test_rhs51_kd),
+        cmocka_unit_test(test_wire_derive_edges),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
