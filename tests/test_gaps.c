@@ -567,6 +567,107 @@ static void test_wire_derive_edges(void **state)
     assert_int_equal(tow_wire_derive(g, &w), TOW_ERR_RANGE);
 }
 
+
+/* What init and the decoders leave does not depend on what the memory held
+ * before (a daemon's static state is zero, a stack or a reused buffer is
+ * not): every field of tow_rx_init's and tow_adv_init's state, the same
+ * inputs then giving the same advisories, an update's record and a
+ * decoded frame are the same over zeroed and over 0xA5-filled memory. */
+static void test_independent_of_prior_memory(void **state)
+{
+    (void)state;
+    static tow_rx_state_t r1, r2;
+    static tow_adv_t a1, a2;
+    tow_config_t c, bad;
+    tow_advisory_t o1, o2;
+    tow_rx_dec_t d1, d2;
+    memset(&r1, 0, sizeof r1);
+    memset(&r2, 0xA5, sizeof r2);
+    tow_rx_init(&r1);
+    tow_rx_init(&r2);
+    for (int i = 0; i < TOW_IN_COUNT; ++i) {
+        assert_int_equal(r1.last_code[i], r2.last_code[i]);
+        assert_int_equal(r1.seen[i], r2.seen[i]);
+        assert_int_equal(r1.src[i].node, r2.src[i].node);
+        assert_int_equal(r1.src[i].seen, r2.src[i].seen);
+        assert_int_equal(r1.src[i].other_seen, r2.src[i].other_seen);
+        assert_int_equal(r1.src[i].t_ms, r2.src[i].t_ms);
+        assert_int_equal(r1.src[i].other_t_ms, r2.src[i].other_t_ms);
+    }
+    for (int i = 0; i < TOW_RX_COUNT; ++i) assert_int_equal(r1.count[i], r2.count[i]);
+    for (int i = 0; i < TOW_RX_FOREIGN_MAX; ++i) {
+        assert_int_equal(r1.foreign[i].which, r2.foreign[i].which);
+        assert_int_equal(r1.foreign[i].node, r2.foreign[i].node);
+        assert_int_equal(r1.foreign[i].conflict, r2.foreign[i].conflict);
+        assert_int_equal(r1.foreign[i].count, r2.foreign[i].count);
+    }
+    assert_int_equal(r1.gaps, r2.gaps);
+    assert_int_equal(r1.n_foreign, r2.n_foreign);
+    assert_int_equal(r1.foreign_unlisted, r2.foreign_unlisted);
+
+    example_config(&c);
+    memset(&a1, 0, sizeof a1);
+    memset(&a2, 0xA5, sizeof a2);
+    assert_int_equal(tow_adv_init(&a1, &c, NULL), TOW_OK);
+    assert_int_equal(tow_adv_init(&a2, &c, NULL), TOW_OK);
+    for (int i = 0; i < TOW_IN_COUNT; ++i) {
+        assert_true(isnan(a1.in[i].value) && isnan(a2.in[i].value));
+        assert_int_equal(a1.in[i].t_ms, a2.in[i].t_ms);
+        assert_int_equal(a1.in[i].seen, a2.in[i].seen);
+        assert_int_equal(a1.in[i].failed, a2.in[i].failed);
+        assert_int_equal(a1.rejected[i], a2.rejected[i]);
+    }
+    assert_int_equal(a1.last_cmd, a2.last_cmd);
+    assert_int_equal(a1.rate_on_t_ms, a2.rate_on_t_ms);
+    assert_int_equal(a1.len_jump_seen, a2.len_jump_seen);
+    assert_int_equal(a1.vmin_due, a2.vmin_due);
+    assert_int_equal(a1.foreign_seen, a2.foreign_seen);
+    /* the same inputs, the same advisories, into records that held zeros and 0xA5 */
+    for (uint32_t t = 0; t <= 3000u; t += 100u) {
+        const float cable = (t < 1500u) ? 150.0f : 150.0f + 0.6f * (float)(t - 1500u) / 1000.0f;
+        (void)tow_adv_set_input(&a1, TOW_IN_TAS, 50.0f, t);
+        (void)tow_adv_set_input(&a2, TOW_IN_TAS, 50.0f, t);
+        (void)tow_adv_set_input(&a1, TOW_IN_CABLE, cable, t);
+        (void)tow_adv_set_input(&a2, TOW_IN_CABLE, cable, t);
+        (void)tow_adv_set_input(&a1, TOW_IN_PAYOUT_RATE, t < 1500u ? 0.0f : 0.6f, t);
+        (void)tow_adv_set_input(&a2, TOW_IN_PAYOUT_RATE, t < 1500u ? 0.0f : 0.6f, t);
+        memset(&o1, 0, sizeof o1);
+        memset(&o2, 0xA5, sizeof o2);
+        (void)tow_adv_update(&a1, t, &o1);
+        (void)tow_adv_update(&a2, t, &o2);
+        assert_true(same_record(&o1, &o2));
+        assert_true(o1.command != TOW_CMD_INVALID);
+    }
+    /* a refused configuration: nothing is fresh in either */
+    bad = c;
+    bad.margin = -1.0f;
+    memset(&a1, 0, sizeof a1);
+    memset(&a2, 0xA5, sizeof a2);
+    assert_int_equal(tow_adv_init(&a1, &bad, NULL), TOW_ERR_CONFIG);
+    assert_int_equal(tow_adv_init(&a2, &bad, NULL), TOW_ERR_CONFIG);
+    assert_true(a1.cfg.stale_ms == 0.0f && a2.cfg.stale_ms == 0.0f);
+    /* a decoded frame: an input's and an unknown id's */
+    for (int k = 0; k < 2; ++k) {
+        tow_can_frame_t f;
+        memset(&f, 0, sizeof f);
+        f.id = k == 0 ? 0x13Cu : 0x555u;
+        f.dlc = 8u;
+        f.data[0] = 0x0A;
+        f.data[1] = 0x02;
+        f.data[3] = 0x07;
+        f.data[4] = 0x42;
+        f.data[5] = 0x48;
+        memset(&d1, 0, sizeof d1);
+        memset(&d2, 0xA5, sizeof d2);
+        assert_int_equal(tow_rx_decode(&f, &d1), tow_rx_decode(&f, &d2));
+        assert_int_equal(d1.r, d2.r);
+        assert_int_equal(d1.which, d2.which);
+        assert_int_equal(d1.node, d2.node);
+        assert_int_equal(d1.code, d2.code);
+        assert_true(d1.value == d2.value);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -587,6 +688,7 @@ int main(void)
         cmocka_unit_test(test_periods_guards),
         cmocka_unit_test(test_rhs51_kd),
         cmocka_unit_test(test_wire_derive_edges),
+        cmocka_unit_test(test_independent_of_prior_memory),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
