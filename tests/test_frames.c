@@ -420,10 +420,65 @@ static void test_loop_fake(void **state)
     assert_int_equal(q.base.stats.rx_overflows, 1u);
 }
 
+
+/* Sources at the edges the main test does not reach: the foreign list names
+ * the input (the cable's, not index 0's); a node that takes over after the
+ * first source fell silent starts with no conflict remembered, and its own
+ * codes anew, even when a third node had interjected before; a decoded
+ * record whose verdict is beyond the decoder's (a repeat is the state's
+ * verdict, never the decoder's) is not applied. */
+static void test_sources_edges(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c); /* stale_ms 500 */
+    static tow_adv_t a;
+    static tow_rx_state_t rx;
+    tow_can_frame_t f;
+    tow_rx_dec_t d;
+    assert_int_equal(tow_adv_init(&a, &c, NULL), TOW_OK);
+    tow_rx_init(&rx);
+    f = node_frame(TOW_ID_CABLE, 10u, 0u, 100.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 100u), TOW_RX_OK);
+    f = node_frame(TOW_ID_CABLE, 11u, 0u, 30.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 150u), TOW_RX_CONFLICT);
+    assert_int_equal(rx.n_foreign, 1u);
+    assert_int_equal(rx.foreign[0].which, TOW_IN_CABLE);
+    assert_int_equal(rx.foreign[0].node, 11u);
+    f = node_frame(TOW_ID_CABLE, 11u, 1u, 30.0f); /* still within stale_ms of node 10's last */
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 550u), TOW_RX_CONFLICT);
+    /* node 10 silent for more than stale_ms: node 11 takes over */
+    f = node_frame(TOW_ID_CABLE, 11u, 2u, 30.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 620u), TOW_RX_OK);
+    f = node_frame(TOW_ID_CABLE, 11u, 3u, 31.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 700u), TOW_RX_OK); /* its own interjection is not a conflict now */
+    /* a third node interjects: a conflict; the source's frames in it keep its code sequence */
+    f = node_frame(TOW_ID_CABLE, 12u, 0u, 50.0f);
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 850u), TOW_RX_CONFLICT);
+    /* node 12 alone after 11 falls silent: takes over, with a frame of the
+     * wrong length (refused by its bytes: its codes not yet begun) */
+    f = node_frame(TOW_ID_CABLE, 12u, 7u, 50.0f);
+    f.dlc = 4u;
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 1400u), TOW_RX_BAD_DLC);
+    f = node_frame(TOW_ID_CABLE, 13u, 0u, 60.0f); /* and a fourth: conflict */
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 1450u), TOW_RX_CONFLICT);
+    f = node_frame(TOW_ID_CABLE, 12u, 8u, 50.0f); /* the source in the conflict: its first code noted */
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 1460u), TOW_RX_CONFLICT);
+    f = node_frame(TOW_ID_CABLE, 12u, 8u, 50.0f); /* the same code again, after the conflict: a repeat */
+    assert_int_equal(tow_rx_frame(&rx, &a, &f, 2100u), TOW_RX_REPEAT);
+    /* a verdict beyond the decoder's is not applied */
+    f = node_frame(TOW_ID_CABLE, 12u, 9u, 50.0f);
+    (void)tow_rx_decode(&f, &d);
+    d.r = TOW_RX_REPEAT;
+    const uint32_t used = rx.count[TOW_RX_OK];
+    assert_int_equal(tow_rx_apply(&rx, &a, &d, 2200u), TOW_RX_UNKNOWN_ID);
+    assert_int_equal(rx.count[TOW_RX_OK], used);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_codec),        cmocka_unit_test(test_decoder), cmocka_unit_test(test_sources),
+        cmocka_unit_test(test_codec),        cmocka_unit_test(test_decoder), cmocka_unit_test(test_sources), cmocka_unit_test(test_sources_edges),
         cmocka_unit_test(test_bit_config),
         cmocka_unit_test(test_app_schedule),
         cmocka_unit_test(test_app_partial_evaluations), cmocka_unit_test(test_app_command_change),

@@ -429,6 +429,12 @@ static void test_routh_boundaries(void **state)
     assert_false(tow_routh_stable(marg4, 4));
     assert_true(tow_routh_stable(off4, 4));
     assert_false(tow_routh_stable(zero4, 4));
+    for (int i = 0; i < 5; ++i) { /* any coefficient 0: not stable (a root at 0, or a degree dropped) */
+        float z[5];
+        memcpy(z, off4, sizeof z);
+        z[i] = 0.0f;
+        assert_false(tow_routh_stable(z, 4));
+    }
     assert_false(tow_routh_stable(marg6, 6));
     assert_true(tow_routh_stable(off6, 6));
     assert_false(tow_routh_stable(zero6, 6));
@@ -668,6 +674,31 @@ static void test_independent_of_prior_memory(void **state)
     }
 }
 
+
+/* (51) and the exact path agree on a stable body, and the advisory says so:
+ * no DISAGREE flag at any length where both call it stable, including
+ * those whose (51) margin lies between the configured 0.1 and 0.6. */
+static void test_disagree_flag(void **state)
+{
+    (void)state;
+    static tow_adv_t a;
+    tow_config_t c;
+    tow_advisory_t o;
+    int both = 0, mid = 0;
+    example_config(&c);
+    for (float s = 40.0f; s <= 600.0f; s += 10.0f) {
+        assert_int_equal(tow_adv_init(&a, &c, NULL), TOW_OK);
+        (void)tow_adv_set_input(&a, TOW_IN_TAS, 50.0f, 0u);
+        (void)tow_adv_set_input(&a, TOW_IN_CABLE, s, 0u);
+        (void)tow_adv_update(&a, 0u, &o);
+        if (o.command == TOW_CMD_INVALID || !o.exact_stable || !(o.margin >= c.margin)) continue;
+        ++both;
+        if (o.margin < 0.6f) ++mid;
+        assert_true((o.flags & TOW_F_DISAGREE) == 0u);
+    }
+    assert_true(both >= 5 && mid >= 1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -689,6 +720,7 @@ int main(void)
         cmocka_unit_test(test_rhs51_kd),
         cmocka_unit_test(test_wire_derive_edges),
         cmocka_unit_test(test_independent_of_prior_memory),
+        cmocka_unit_test(test_disagree_flag),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
