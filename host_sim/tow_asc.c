@@ -118,6 +118,7 @@ static const char *event_line(tow_logrd_t *r, tow_rec_t *rec, char *line, const 
     const int base = r->st.asc.base != 0 ? r->st.asc.base : 16;
     uint64_t t;
     uint32_t ch, id, dlc, v;
+    uint8_t bytes[8];
     int n = tow_split(line, tok, MAXTOK), i;
     *what = tok[0];
     if (!tow_parse_fixed(tok[0], 6, &t)) return "time stamp is not seconds with decimals";
@@ -145,16 +146,12 @@ static const char *event_line(tow_logrd_t *r, tow_rec_t *rec, char *line, const 
     if (n < 6 || !tow_parse_uint(tok[5], 16, 8u, &dlc)) return "DLC not 0 to 8";
     *what = NULL;
     if (n > MAXTOK || n < 6 + (int)dlc) return "fewer data bytes than the DLC says";
-    rec->frame.id = id;
-    rec->frame.dlc = (uint8_t)dlc;
-    memset(rec->frame.data, 0, sizeof rec->frame.data);
     for (i = 0; i < (int)dlc; ++i) {
         *what = tok[6 + i];
         if (!tow_parse_uint(tok[6 + i], base, 0xFFu, &v)) return "data byte not a byte in the log's base";
-        rec->frame.data[i] = (uint8_t)v;
+        bytes[i] = (uint8_t)v;
     }
-    rec->kind = TOW_REC_FRAME;
-    (void)tow_rx_decode(&rec->frame, &rec->u.dec);
+    tow_rec_frame(rec, id, (uint8_t)dlc, bytes);
     return NULL;
 }
 

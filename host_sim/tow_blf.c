@@ -101,12 +101,7 @@ static void object(tow_logrd_t *r, tow_rec_t *rec, const uint8_t *o, uint32_t sz
             bad(r, rec, false, id > 0x7FFu ? "11-bit identifier above 7FF" : "classic CAN DLC above 8");
             return;
         }
-        rec->kind = TOW_REC_FRAME;
-        rec->frame.id = id;
-        rec->frame.dlc = dlc;
-        memset(rec->frame.data, 0, sizeof rec->frame.data);
-        memcpy(rec->frame.data, b + 8, dlc);
-        (void)tow_rx_decode(&rec->frame, &rec->u.dec);
+        tow_rec_frame(rec, id, dlc, b + 8);
     } else if (type == T_CAN_ERROR_EXT || type == T_CAN_FD_MESSAGE || type == T_CAN_FD_MESSAGE_64) {
         rec->kind = TOW_REC_OTHER;
     } else {

@@ -107,6 +107,16 @@ const char *tow_logrd_names(void)
     return names;
 }
 
+void tow_rec_frame(tow_rec_t *rec, uint32_t id, uint8_t dlc, const uint8_t *data)
+{
+    rec->kind = TOW_REC_FRAME;
+    rec->frame.id = id;
+    rec->frame.dlc = dlc;
+    memset(rec->frame.data, 0, sizeof rec->frame.data);
+    if (dlc > 0u) memcpy(rec->frame.data, data, dlc);
+    (void)tow_rx_decode(&rec->frame, &rec->u.dec);
+}
+
 char *tow_logrd_line(tow_logrd_t *r, tow_rec_t *rec, size_t *len)
 {
     bool too_long;

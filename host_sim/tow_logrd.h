@@ -158,6 +158,11 @@ const char *tow_logrd_names(void);
 /* the formats (each in its own file) */
 extern const tow_log_format_t tow_fmt_candump, tow_fmt_csv, tow_fmt_asc, tow_fmt_trc, tow_fmt_blf, tow_fmt_sqlite;
 
+/* a reader's frame record: kind TOW_REC_FRAME, the 11-bit frame (dlc <= 8
+ * bytes of data, NULL for none; the rest zero) and tow_rx_decode's verdict,
+ * which needs no state, so the reader thread does it */
+void tow_rec_frame(tow_rec_t *rec, uint32_t id, uint8_t dlc, const uint8_t *data);
+
 /* for the text formats: the next line (NULL at the end) with r->lineno
  * counted; an over-long line gives a TOW_REC_BAD record in *rec and an
  * empty line. */

@@ -86,12 +86,7 @@ static bool sql_next(tow_logrd_t *r, tow_rec_t *rec)
     } else if (dlc < 0 || dlc > 8 || nb != (int)dlc) {
         snprintf(r->why, sizeof r->why, "dlc %lld with %d data bytes", (long long)dlc, nb);
     } else {
-        rec->kind = TOW_REC_FRAME;
-        rec->frame.id = (uint32_t)id;
-        rec->frame.dlc = (uint8_t)dlc;
-        memset(rec->frame.data, 0, sizeof rec->frame.data);
-        if (nb > 0) memcpy(rec->frame.data, data, (size_t)nb);
-        (void)tow_rx_decode(&rec->frame, &rec->u.dec);
+        tow_rec_frame(rec, (uint32_t)id, (uint8_t)dlc, data);
     }
     return true;
 }

@@ -86,6 +86,7 @@ static const char *directive(tow_logrd_t *r, char *line)
 static const char *frame(tow_rec_t *rec, const char *idw, const char *dlcw, char **data, int ndata)
 {
     uint32_t id, dlc, v;
+    uint8_t bytes[8];
     const size_t idl = strlen(idw);
     rec->kind = TOW_REC_OTHER;
     if (idl > 4) return tow_parse_uint(idw, 16, 0x1FFFFFFFu, &id) ? NULL : "29-bit identifier not hexadecimal";
@@ -94,15 +95,11 @@ static const char *frame(tow_rec_t *rec, const char *idw, const char *dlcw, char
     if (ndata >= 1 && strcmp(data[0], "RTR") == 0) return NULL; /* 1.1's remote frame */
     if (ndata < (int)dlc) return "fewer data bytes than the DLC says";
     if (ndata > (int)dlc) return "more data bytes than the DLC says";
-    rec->frame.id = id;
-    rec->frame.dlc = (uint8_t)dlc;
-    memset(rec->frame.data, 0, sizeof rec->frame.data);
     for (int i = 0; i < (int)dlc; ++i) {
         if (!tow_parse_uint(data[i], 16, 0xFFu, &v) || strlen(data[i]) != 2) return "data byte not two hex digits";
-        rec->frame.data[i] = (uint8_t)v;
+        bytes[i] = (uint8_t)v;
     }
-    rec->kind = TOW_REC_FRAME;
-    (void)tow_rx_decode(&rec->frame, &rec->u.dec);
+    tow_rec_frame(rec, id, (uint8_t)dlc, bytes);
     return NULL;
 }
 

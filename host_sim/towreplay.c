@@ -385,7 +385,6 @@ static int write_json(const char *path, const replay_t *r, const args_t *a, cons
 {
     const sink_t *sk = &r->sk;
     const tow_rx_state_t *x = &r->app.rx;
-    const bool frames = rd->fmt != &tow_fmt_csv;
     char sha[TOW_SHA256_HEX], label[64];
     FILE *f = fopen(path, "w");
     if (f == NULL) {
@@ -404,7 +403,7 @@ static int write_json(const char *path, const replay_t *r, const args_t *a, cons
     fputs(",\n  \"config_sha256\": ", f);
     json_str(f, sha);
     fprintf(f, ",\n  \"exit_code\": %d,\n", rc);
-    json_num(f, "first_time_s", r->records > 0 ? (double)(frames ? r->t0_us : sk->t0_us) / 1e6 : NAN, true);
+    json_num(f, "first_time_s", r->records > 0 ? (double)sk->t0_us / 1e6 : NAN, true);
     json_num(f, "last_time_s", r->records > 0 ? (double)r->t_last_us / 1e6 : NAN, true);
     json_num(f, "duration_s", sk->have_prev ? sk->t_prev : 0.0, true);
     fprintf(f, "  \"evaluations\": %llu,\n  \"time_in_s\": {", (unsigned long long)sk->rows);
