@@ -26,6 +26,9 @@ HOST_SRC := host_sim/tow_isa.c host_sim/tow_scn.c host_sim/tow_lines.c host_sim/
             host_sim/tow_advcsv.c host_sim/tow_ini.c host_sim/tow_cli.c host_sim/tow_display.c
 # the double-precision reference path (the independent oracle of the core)
 REF_SRC  := host_sim/ref_exact.c host_sim/ref_advise.c
+# the lumped-mass model of wire and body (towsim --lumped, towplan --lumped)
+LUMPED_SRC := host_sim/tow_lumped.c
+LAPACK_LIBS := -llapacke -llapack -lblas
 PROGRAMS := towgen towreplay towsim towadvd towdbc towview towplan
 # the unit tests (cmocka), handed to tests/run_all.sh
 TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt \
@@ -46,10 +49,10 @@ LOG_LIBS := -lz -llzma -lsqlite3 -lnettle
 LIBS     := $(HOST_LIB) $(FW_LIB) -lm $(LOG_LIBS)
 
 .PHONY: install man programs deb cross-arm64 all help run test check tables dbc bench bench-replay bench-formats fuzz lint asan coverage clean \
-        deps example-log plan-examples bit-builds fuzz-bins mutate firmware target-check size stack screenshots
+        deps example-log plan-examples lumped-report bit-builds fuzz-bins mutate firmware target-check size stack screenshots
 .DEFAULT_GOAL := all
 
-all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen ## build the core, every program and every unit test
+all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen $(BUILD)/tests/lumped_check ## build the core, every program and every unit test
 
 help: ## this list
 	@awk -F':.*## ' '/^[a-zA-Z_][a-zA-Z_ -]*:.*## /{printf "  make %-13s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -82,13 +85,13 @@ $(BUILD)/bin/towview: $(call obj,hal/linux/towview.c hal/linux/hal_socketcan.c) 
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lmicrohttpd -lpthread -o $@
 
-$(BUILD)/bin/towsim: $(call obj,host_sim/towsim.c) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+$(BUILD)/bin/towsim: $(call obj,host_sim/towsim.c $(LUMPED_SRC)) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) $(LAPACK_LIBS) -o $@
 
-$(BUILD)/bin/towplan: $(call obj,host_sim/towplan.c host_sim/tow_plan.c host_sim/tow_plan_chart.c) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+$(BUILD)/bin/towplan: $(call obj,host_sim/towplan.c host_sim/tow_plan.c host_sim/tow_plan_chart.c $(LUMPED_SRC)) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) $(LAPACK_LIBS) -o $@
 
 $(BUILD)/bin/towgen: $(call obj,host_sim/towgen.c host_sim/ref_exact.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
@@ -115,6 +118,14 @@ $(BUILD)/bit/towadvd: $(call obj,hal/linux/towadvd.c hal/linux/hal_socketcan.c h
 $(BUILD)/tests/notify_listen: tests/vm/notify_listen.c
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $< -o $@
+
+# the lumped-mass model against the exact path (issue 19; --full: the report)
+$(BUILD)/tests/lumped_check: $(call obj,tests/lumped_check.c $(LUMPED_SRC)) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) $(LAPACK_LIBS) -o $@
+
+lumped-report: $(BUILD)/tests/lumped_check ## the lumped-mass model's full report (convergence, heavy wire, full drag; minutes)
+	$(BUILD)/tests/lumped_check --full
 
 bit-builds: $(BUILD)/bit/towreplay $(BUILD)/bit/towplan $(BUILD)/bit/towadvd
 

@@ -8,6 +8,9 @@
  * With --config the tension (T = sqrt(W^2 + D^2), light wire) is sent too.
  * The payout rate frame is the slope of cable_m.
  *
+ * --lumped: the first-principles lumped-mass model of wire and body
+ * (tow_lumped.h): --limit prints the lower limit, --cable S the modes.
+ *
  * --integrate: RK4 in the paper's time unit tau of (37) with z_q = 0 in the
  * form of (39) (pitch scaled as zeta' = -mu zeta), or of (57) in the form of
  * (61) with --lateral, for the configured body at V, s (and rho, default
@@ -32,6 +35,7 @@
 #include "ref_exact.h"
 #include "tow_cli.h"
 #include "tow_isa.h"
+#include "tow_lumped.h"
 #include "tow_scn.h"
 
 static int make_logs(const tow_scn_t *s, const char *cd, const char *csv, const tow_config_t *cfg)
@@ -223,12 +227,113 @@ static int integrate(const tow_config_t *cfg, double v, double s, double rho, in
     return 0;
 }
 
+/* ---- the lumped-mass model ---- */
+
+typedef struct {
+    tow_lm_drag_t drag;
+    double wire_mass; /* NAN: the config's */
+    double ea_over_t;
+    int segments, scan, richardson;
+} lumped_opts_t;
+
+static const char *drag_word(tow_lm_drag_t d) { return d == TOW_LM_FULL ? "full" : "quasi-static"; }
+
+static void print_len(const char *key, double v, const char *fmt)
+{
+    if (isnan(v))
+        printf("%s=none", key);
+    else if (isinf(v))
+        printf("%s=inf", key);
+    else {
+        printf("%s=", key);
+        printf(fmt, v);
+    }
+}
+
+/* --limit: one line, s_min_m=VALUE sigma=VALUE drag=WORD segments=N */
+static int lumped_limit(const tow_lm_t *m0, const lumped_opts_t *o)
+{
+    tow_lm_t m = *m0;
+    tow_lm_scale_t sc;
+    tow_lm_scale(&m, &sc);
+    double v[3] = {NAN, NAN, NAN};
+    int lv = o->richardson ? (o->segments / 4 >= TOW_LM_SEGMENTS_MIN ? 0 : 1) : 2;
+    for (int k = lv; k < 3; ++k) {
+        m.segments = o->segments >> (2 - k);
+        if (tow_lm_limit(&m, o->scan, &v[k]) != 0) {
+            fprintf(stderr, "towsim: the lumped model failed (steady state or eigenvalues) at %d segments\n", m.segments);
+            return TOW_EXIT_RUNTIME;
+        }
+    }
+    double s = v[2];
+    if (o->richardson && isfinite(v[1]) && isfinite(v[2]) && (lv == 1 || isfinite(v[0])))
+        s = tow_lm_richardson(v[0], v[1], v[2]);
+    print_len("s_min_m", s, "%.9g");
+    putchar(' ');
+    print_len("sigma", s / sc.c_m, "%.9g");
+    printf(" drag=%s segments=%d", drag_word(m0->drag), o->segments);
+    if (o->richardson) {
+        printf(" richardson=");
+        for (int k = lv; k < 3; ++k) printf("%s%d", k > lv ? "," : "", o->segments >> (2 - k));
+    }
+    putchar('\n');
+    return TOW_EXIT_OK;
+}
+
+/* --cable S: the modes, named, beside the roots of (39) */
+static int lumped_modes(const tow_lm_t *m, double cable_m)
+{
+    tow_lm_scale_t sc;
+    tow_lm_scale(m, &sc);
+    int cap = 2 * (2 * m->segments + 1) + 8, n = 0;
+    double complex *lam = malloc((size_t)cap * sizeof *lam), r39[6];
+    const char **nm = malloc((size_t)cap * sizeof *nm), *n39[6];
+    int rc = TOW_EXIT_RUNTIME;
+    if (!lam || !nm) goto out;
+    if (tow_lm_eig(m, cable_m, lam, cap, &n) != 0 || tow_lm_sextic_roots(m, cable_m, r39, n39) != 0) {
+        fprintf(stderr, "towsim: the lumped model failed (steady state or eigenvalues) at %g m\n", cable_m);
+        goto out;
+    }
+    tow_lm_name_modes(lam, n, r39, n39, nm);
+    printf("lumped drag=%s segments=%d wire_mass_per_m_kg=%g ea_over_t=%g tas_mps=%g rho=%g cable_m=%g sigma=%.6g "
+           "c_m=%.6g tau_s=%.6g\n",
+           drag_word(m->drag), m->segments, m->wire_mass_per_m_kg, tow_lm_ea_over_t(m), m->tas_mps, m->rho_kgm3,
+           cable_m, cable_m / sc.c_m, sc.c_m, sc.tau0_s);
+    printf("eigenvalues in the paper's time unit tau (t / tau_s); the upper root of each pair\n");
+    printf("%-9s %15s %15s %15s %15s\n", "mode", "lumped_re", "lumped_im", "sextic39_re", "sextic39_im");
+    static const char *const order[] = {"pendulum", "bowing", "pitching", "real"};
+    for (int o = 0; o < 4; ++o)
+        for (int i = 0; i < n; ++i) {
+            if (strcmp(nm[i], order[o]) != 0 || cimag(lam[i]) < 0) continue;
+            int j = 0;
+            double best = INFINITY;
+            for (int k = 0; k < 6; ++k) /* its (39) root: the closest of that name */
+                if (strcmp(n39[k], nm[i]) == 0 && cimag(r39[k]) >= 0 && cabs(r39[k] - lam[i]) < best)
+                    best = cabs(r39[k] - lam[i]), j = k;
+            printf("%-9s %15.9g %15.9g %15.9g %15.9g\n", nm[i], creal(lam[i]), cimag(lam[i]), creal(r39[j]),
+                   cimag(r39[j]));
+        }
+    int nw = 0;
+    double wmax = -INFINITY;
+    for (int i = 0; i < n; ++i)
+        if (strcmp(nm[i], "wire") == 0) ++nw, wmax = fmax(wmax, creal(lam[i]));
+    if (nw > 0) printf("wire      %d modes of the wire's own, the largest real part %.6g\n", nw, wmax);
+    printf("growth %.9g %s\n", tow_lm_growth(m, cable_m), tow_lm_growth(m, cable_m) > 0 ? "UNSTABLE" : "STABLE");
+    rc = TOW_EXIT_OK;
+out:
+    free(lam);
+    free(nm);
+    return rc;
+}
+
 static void usage(FILE *f)
 {
     fprintf(f,
             "Usage: towsim SCENARIO [--candump OUT.log] [--csv OUT.csv] [--config FILE]\n"
             "  or:  towsim --integrate --config FILE --tas V --cable S [--rho R] [--tau T] [--lateral]\n"
-            "Makes flight logs from a scenario, or integrates the linear equations of motion.\n"
+            "  or:  towsim --lumped --config FILE --tas V (--limit | --cable S) [--drag WORD] [--segments N] ...\n"
+            "Makes flight logs from a scenario, integrates the linear equations of motion, or solves the\n"
+            "lumped-mass model of wire and body.\n"
             "      --candump FILE  write the scenario's input frames as a candump log (default: none)\n"
             "      --csv FILE      write the scenario's inputs as a CSV log (default: none)\n"
             "  -c, --config FILE   body and wire (needed for tension frames and --integrate)\n"
@@ -239,23 +344,42 @@ static void usage(FILE *f)
             "      --rho R         air density, kg/m^3 (default 1.225)\n"
             "      --tau T         non-dimensional time to integrate to (default: 40 / the largest\n"
             "                      real part of the roots, within 60 .. 4000)\n"
+            "      --lumped        the first-principles lumped-mass model of wire and body (beyond the paper)\n"
+            "      --limit         --lumped: print the lower limit, s_min_m=VALUE sigma=VALUE drag=WORD segments=N\n"
+            "                      (none: stable over sigma 0.3-300; inf: unstable at its top)\n"
+            "      --drag WORD     --lumped: quasi-static (the wire's own velocity left out, the paper's\n"
+            "                      assumption) or full (default quasi-static)\n"
+            "      --segments N    --lumped: wire segments, 4 .. 1000 (default 40)\n"
+            "      --wire-mass-per-m X  --lumped: wire mass per metre, kg/m, >= 0 (default: the config's;\n"
+            "                      0 is the light wire)\n"
+            "      --richardson    --lumped --limit: extrapolate the limits at N/4, N/2 and N to infinity\n"
+            "      --ea-over-t X   --lumped: the wire's EA over the tension at the body (default: inextensible\n"
+            "                      with quasi-static drag, 1e8 with full drag)\n"
+            "      --scan K        --lumped --limit: scan points from sigma 300 down to 0.3 (default 60)\n"
             "  -h, --help          this text\n"
             "  -V, --version       the version and the wire table's CRC\n");
 }
 
 int main(int argc, char **argv)
 {
-    enum { O_CANDUMP = 256, O_CSV, O_INTEGRATE, O_LATERAL, O_TAS, O_CABLE, O_RHO, O_TAU };
+    enum { O_CANDUMP = 256, O_CSV, O_INTEGRATE, O_LATERAL, O_TAS, O_CABLE, O_RHO, O_TAU, O_LUMPED, O_LIMIT, O_DRAG,
+           O_SEGMENTS, O_WIRE_MASS, O_RICHARDSON, O_EA, O_SCAN };
     static const struct option opts[] = {
         {"candump", required_argument, 0, O_CANDUMP}, {"csv", required_argument, 0, O_CSV},
         {"config", required_argument, 0, 'c'},        {"integrate", no_argument, 0, O_INTEGRATE},
         {"lateral", no_argument, 0, O_LATERAL},       {"tas", required_argument, 0, O_TAS},
         {"cable", required_argument, 0, O_CABLE},     {"rho", required_argument, 0, O_RHO},
-        {"tau", required_argument, 0, O_TAU},         {"help", no_argument, 0, 'h'},
+        {"tau", required_argument, 0, O_TAU},         {"lumped", no_argument, 0, O_LUMPED},
+        {"limit", no_argument, 0, O_LIMIT},           {"drag", required_argument, 0, O_DRAG},
+        {"segments", required_argument, 0, O_SEGMENTS}, {"wire-mass-per-m", required_argument, 0, O_WIRE_MASS},
+        {"richardson", no_argument, 0, O_RICHARDSON}, {"ea-over-t", required_argument, 0, O_EA},
+        {"scan", required_argument, 0, O_SCAN},       {"help", no_argument, 0, 'h'},
         {"version", no_argument, 0, 'V'},             {0, 0, 0, 0}};
     const char *scen = NULL, *cd = NULL, *csv = NULL, *cfgp = NULL;
     double tas = NAN, cable = NAN, rho = 1.225, tau = 0;
-    int integ = 0, lateral = 0, c;
+    int integ = 0, lateral = 0, lumped = 0, limit = 0, c;
+    double segs = 40, scan = 60;
+    lumped_opts_t lo = {TOW_LM_QUASI_STATIC, NAN, 0.0, 40, 60, 0};
     bool ok = true;
     opterr = 0;
     while (ok && (c = getopt_long(argc, argv, ":c:hV", opts, NULL)) != -1) {
@@ -269,6 +393,35 @@ int main(int argc, char **argv)
         case O_CABLE: ok = tow_cli_number("towsim", "--cable", optarg, 0.0, 1.0e5, &cable); break;
         case O_RHO: ok = tow_cli_number("towsim", "--rho", optarg, 0.0, 10.0, &rho); break;
         case O_TAU: ok = tow_cli_number("towsim", "--tau", optarg, 0.0, 1.0e9, &tau); break;
+        case O_LUMPED: lumped = 1; break;
+        case O_LIMIT: limit = 1; break;
+        case O_DRAG:
+            if (strcmp(optarg, "quasi-static") == 0) {
+                lo.drag = TOW_LM_QUASI_STATIC;
+            } else if (strcmp(optarg, "full") == 0) {
+                lo.drag = TOW_LM_FULL;
+            } else {
+                fprintf(stderr, "towsim: --drag: '%s' is not quasi-static or full\n", optarg);
+                ok = false;
+            }
+            break;
+        case O_SEGMENTS:
+            ok = tow_cli_number("towsim", "--segments", optarg, TOW_LM_SEGMENTS_MIN, TOW_LM_SEGMENTS_MAX, &segs);
+            if (ok && segs != floor(segs)) {
+                fprintf(stderr, "towsim: --segments: '%s' is not a whole number\n", optarg);
+                ok = false;
+            }
+            break;
+        case O_WIRE_MASS: ok = tow_cli_number("towsim", "--wire-mass-per-m", optarg, 0.0, 1.0e3, &lo.wire_mass); break;
+        case O_RICHARDSON: lo.richardson = 1; break;
+        case O_EA: ok = tow_cli_number("towsim", "--ea-over-t", optarg, 10.0, 1.0e14, &lo.ea_over_t); break;
+        case O_SCAN:
+            ok = tow_cli_number("towsim", "--scan", optarg, 2.0, 100000.0, &scan);
+            if (ok && scan != floor(scan)) {
+                fprintf(stderr, "towsim: --scan: '%s' is not a whole number\n", optarg);
+                ok = false;
+            }
+            break;
         case 'h': usage(stdout); return TOW_EXIT_OK;
         case 'V': tow_cli_version("towsim"); return TOW_EXIT_OK;
         case ':': fprintf(stderr, "towsim: option '%s' needs a value\n", argv[optind - 1]); ok = false; break;
@@ -289,6 +442,20 @@ int main(int argc, char **argv)
     if (cfgp && tow_ini_load(cfgp, &cfg, err, sizeof err) != 0) {
         fprintf(stderr, "towsim: %s\n", err);
         return 3;
+    }
+    if (lumped) {
+        if (!cfgp || !(tas > 0) || !(rho > 0) || limit == !isnan(cable) || (!limit && !(cable > 0)) || integ) {
+            fprintf(stderr, "Usage: towsim --lumped --config FILE --tas V (--limit | --cable S) [--rho R] [--drag WORD] "
+                            "[--segments N] [--wire-mass-per-m X] [--richardson] [--ea-over-t X] [--scan K]\n");
+            return TOW_EXIT_USAGE;
+        }
+        lo.segments = (int)segs;
+        lo.scan = (int)scan;
+        tow_lm_t m;
+        tow_lm_from_config(&cfg, tas, rho, lo.segments, lo.drag, &m);
+        if (!isnan(lo.wire_mass)) m.wire_mass_per_m_kg = lo.wire_mass;
+        m.ea_over_t = lo.ea_over_t;
+        return limit ? lumped_limit(&m, &lo) : lumped_modes(&m, cable);
     }
     if (integ) {
         if (!cfgp || !(tas > 0) || !(cable > 0) || !(rho > 0)) {

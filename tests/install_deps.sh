@@ -6,7 +6,7 @@ set -e
 if [ "${1:-}" = run ]; then
     pkgs="build-essential gnuplot-nox zlib1g-dev liblzma-dev libsqlite3-dev nettle-dev libsystemd-dev"
 else
-    pkgs="build-essential libcmocka-dev gnuplot-nox valgrind can-utils python3-can python3
+    pkgs="build-essential libcmocka-dev liblapacke-dev gnuplot-nox valgrind can-utils python3-can python3
           qemu-system-x86 qemu-system-arm busybox-static kmod cpio iproute2 time
           gcc-arm-none-eabi libnewlib-arm-none-eabi clang clang-tidy cppcheck lcov python3-canmatrix
           libmicrohttpd-dev libjs-chart.js chromium chromium-driver python3-selenium curl

@@ -1,0 +1,739 @@
+/* tow_lumped.c - the lumped-mass model of wire and body (see tow_lumped.h). */
+#include "tow_lumped.h"
+
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ref_advise.h"
+#include "ref_exact.h"
+
+typedef double complex cplx;
+
+#define G0 9.80665
+#define BAND 3            /* a node's forces reach its neighbours' coordinates */
+#define NDIAG (2 * BAND + 1)
+#define CSTEP 1e-20       /* complex step; no difference error, any small size */
+#define NEUTRAL 1e-7 /* full drag: |Re| below this x |lambda| is a neutral root (the
+                      * axial waves of an elastic heavy wire, near 1e6 / tau, whose
+                      * real parts are the QZ's rounding: about 1e-8 |lambda|) */
+
+/* ---- contents ---- */
+typedef struct lm_ctx lm_ctx_t;
+static int ctx_open(const tow_lm_t *m, double cable_m, lm_ctx_t *c);
+static void ctx_close(lm_ctx_t *c);
+static void mesh(lm_ctx_t *c);
+static void forces(const lm_ctx_t *c, const cplx *q, const cplx *v, cplx *f);
+static void body_forces(const lm_ctx_t *c, cplx th, cplx vx, cplx vy, cplx thd, cplx fb[3]);
+static void jac_band(const lm_ctx_t *c, const double *q, const double *v, int wrt_v, double *jb);
+static int march(lm_ctx_t *c);
+static int wire_stiffness(const lm_ctx_t *c, double kw[2][2]);
+static int eig_quasi_static(lm_ctx_t *c, double complex *lam, int cap, int *count);
+static int eig_full(lm_ctx_t *c, double complex *lam, int cap, int *count);
+
+/* Working state for one length. q: x1, y1, .., xN, yN, theta (n = 2N + 1);
+ * node k's coordinates at 2 (k - 1). */
+struct lm_ctx {
+    const tow_lm_t *m;
+    int N, n;
+    double s_m, ea_n, krdr; /* krdr = k_R d rho */
+    double *l0_m;      /* N + 1: segment k's unstretched length at [k] */
+    double *wn_kg;     /* N + 1: the wire's mass lumped at node k (half of each segment it joins) */
+    double *pull_n;    /* 2 (N + 1): P_k = T_k t_k of the steady state at [2k], [2k + 1] */
+    double half_rho_s; /* 1/2 rho S_ref */
+    tow_lm_scale_t sc;
+    double *q;         /* n: the steady state */
+    double *jb;        /* n x NDIAG: a Jacobian's bands, jb[j * NDIAG + (r - j + BAND)] */
+    double *jv;        /* same, with respect to the velocities */
+};
+
+/* ---- set-up ---- */
+
+void tow_lm_from_config(const tow_config_t *cfg, double tas_mps, double rho_kgm3, int segments,
+                        tow_lm_drag_t drag, tow_lm_t *o)
+{
+    memset(o, 0, sizeof *o);
+    o->cfg = *cfg;
+    o->wire_mass_per_m_kg = (double)cfg->wire_mass_per_m_kg;
+    o->tas_mps = tas_mps;
+    o->rho_kgm3 = rho_kgm3;
+    o->ea_over_t = 0.0;
+    o->segments = segments;
+    o->drag = drag;
+}
+
+int tow_lm_check(const tow_lm_t *m)
+{
+    if (!m || m->segments < TOW_LM_SEGMENTS_MIN || m->segments > TOW_LM_SEGMENTS_MAX) return -1;
+    if (!(m->wire_mass_per_m_kg >= 0 && isfinite(m->wire_mass_per_m_kg))) return -1;
+    if (!(m->tas_mps > 0 && isfinite(m->tas_mps) && m->rho_kgm3 > 0 && isfinite(m->rho_kgm3))) return -1;
+    if (!(m->ea_over_t >= 0) || (m->drag == TOW_LM_FULL && isinf(m->ea_over_t))) return -1;
+    if (m->drag != TOW_LM_QUASI_STATIC && m->drag != TOW_LM_FULL) return -1;
+    return tow_config_validate(&m->cfg) == TOW_CFG_OK ? 0 : -1;
+}
+
+double tow_lm_ea_over_t(const tow_lm_t *m)
+{
+    if (m->ea_over_t > 0) return m->ea_over_t;
+    return m->drag == TOW_LM_FULL ? TOW_LM_EA_OVER_T_FULL : INFINITY;
+}
+
+void tow_lm_scale(const tow_lm_t *m, tow_lm_scale_t *o)
+{
+    ref_chain_t ch;
+    (void)ref_chain(&m->cfg, 1.0, m->tas_mps, m->rho_kgm3, &ch); /* V, rho > 0: tow_lm_check */
+    o->r_npm = (double)m->cfg.wire_cd_normal * (double)m->cfg.wire_diameter_m * 0.5 * m->rho_kgm3 *
+               m->tas_mps * m->tas_mps;
+    o->tension_n = ch.tension_n;
+    o->c_m = ch.c_m;
+    o->phi_rad = ch.phi_rad;
+    o->tau0_s = sqrt((double)m->cfg.mass_kg / o->r_npm);
+}
+
+static int ctx_open(const tow_lm_t *m, double cable_m, lm_ctx_t *c)
+{
+    memset(c, 0, sizeof *c);
+    if (tow_lm_check(m) != 0 || !(cable_m > 0 && isfinite(cable_m))) return -1;
+    c->m = m;
+    c->N = m->segments;
+    c->n = 2 * c->N + 1;
+    c->s_m = cable_m;
+    tow_lm_scale(m, &c->sc);
+    c->ea_n = tow_lm_ea_over_t(m) * c->sc.tension_n; /* INFINITY: inextensible */
+    c->krdr = 0.5 * (double)m->cfg.wire_cd_normal * (double)m->cfg.wire_diameter_m * m->rho_kgm3;
+    c->half_rho_s = 0.5 * m->rho_kgm3 * (double)m->cfg.ref_area_m2;
+    c->q = calloc((size_t)c->n, sizeof *c->q);
+    c->jb = calloc((size_t)c->n * NDIAG, sizeof *c->jb);
+    c->jv = calloc((size_t)c->n * NDIAG, sizeof *c->jv);
+    c->l0_m = calloc((size_t)c->N + 1, sizeof *c->l0_m);
+    c->wn_kg = calloc((size_t)c->N + 2, sizeof *c->wn_kg);
+    c->pull_n = calloc(2 * ((size_t)c->N + 1), sizeof *c->pull_n);
+    if (!c->q || !c->jb || !c->jv || !c->l0_m || !c->wn_kg || !c->pull_n) {
+        ctx_close(c);
+        return -1;
+    }
+    mesh(c);
+    return 0;
+}
+
+/* Segment ends at equal turning of the light wire's steady shape, whose
+ * curvature is cos^2(psi) / c (psi from the vertical): short segments near
+ * the body where the wire bends, long ones near the aircraft where it is
+ * nearly straight, so that a fixed N serves from sigma 0.3 to 300. A
+ * choice of mesh only; the forces do not use the shape. */
+static void mesh(lm_ctx_t *c)
+{
+    const int N = c->N;
+    const double tp = tan(c->sc.phi_rad), sg = c->s_m / c->sc.c_m;
+    const double p0 = c->sc.phi_rad, p1 = atan(tp + sg);
+    double prev = 0.0; /* arc length from the body, in c */
+    for (int k = N; k >= 1; --k) { /* segment k joins node k - 1 to k; k = N at the body */
+        int j = N - k + 1;
+        double at = (j == N) ? sg : tan(p0 + (p1 - p0) * j / N) - tp;
+        c->l0_m[k] = (at - prev) * c->sc.c_m;
+        prev = at;
+    }
+    for (int k = 1; k <= N; ++k)
+        c->wn_kg[k] = 0.5 * c->m->wire_mass_per_m_kg * (c->l0_m[k] + (k < N ? c->l0_m[k + 1] : 0.0));
+}
+
+static void ctx_close(lm_ctx_t *c)
+{
+    free(c->q);
+    free(c->jb);
+    free(c->jv);
+    free(c->l0_m);
+    free(c->wn_kg);
+    free(c->pull_n);
+    c->q = c->jb = c->jv = c->l0_m = c->wn_kg = c->pull_n = NULL;
+}
+
+/* ---- forces ----
+ * f: the generalized forces (N on each node's x and y, N m on theta) at
+ * positions q and velocities v; complex so that one evaluation at q + i h e_j
+ * gives a column of the Jacobian (the complex step). Only analytic
+ * operations: csqrt of a sum of squares, never cabs. */
+static void forces(const lm_ctx_t *c, const cplx *q, const cplx *v, cplx *f)
+{
+    const tow_lm_t *m = c->m;
+    const int N = c->N, full = m->drag == TOW_LM_FULL;
+    const double V = m->tas_mps;
+    for (int i = 0; i < c->n; ++i) f[i] = 0;
+    for (int i = 1; i <= N; ++i) { /* segment i joins node i - 1 (a) to node i (b) */
+        const int a = 2 * (i - 2), b = 2 * (i - 1);
+        cplx xa = (i > 1) ? q[a] : 0, ya = (i > 1) ? q[a + 1] : 0;
+        cplx dx = q[b] - xa, dy = q[b + 1] - ya;
+        cplx len = csqrt(dx * dx + dy * dy), tx = dx / len, ty = dy / len;
+        cplx ten = c->ea_n * (len / c->l0_m[i] - 1.0);
+        cplx ux = -V, uy = 0; /* the air relative to the segment */
+        if (full) {
+            cplx vax = (i > 1) ? v[a] : 0, vay = (i > 1) ? v[a + 1] : 0;
+            ux -= 0.5 * (vax + v[b]);
+            uy -= 0.5 * (vay + v[b + 1]);
+        }
+        cplx ut = ux * tx + uy * ty, nx = ux - ut * tx, ny = uy - ut * ty;
+        cplx k = c->krdr * csqrt(nx * nx + ny * ny) * len * 0.5; /* half to each end */
+        f[b] += -ten * tx + k * nx;
+        f[b + 1] += -ten * ty + k * ny;
+        if (i > 1) {
+            f[a] += ten * tx + k * nx;
+            f[a + 1] += ten * ty + k * ny;
+        }
+    }
+    for (int i = 1; i <= N; ++i) f[2 * (i - 1) + 1] -= c->wn_kg[i] * G0;
+    /* the body at node N, with pitch theta */
+    const int bx = 2 * (N - 1), th = 2 * N;
+    cplx fb[3];
+    body_forces(c, q[th], v[bx], v[bx + 1], v[th], fb);
+    f[bx] += fb[0];
+    f[bx + 1] += fb[1];
+    f[th] += fb[2];
+}
+
+/* The body's own forces (aerodynamic and its weight) on x, y, theta at
+ * pitch th, velocity (vx, vy) relative to the aircraft and pitch rate thd */
+static void body_forces(const lm_ctx_t *c, cplx th, cplx vx, cplx vy, cplx thd, cplx fb[3])
+{
+    const tow_config_t *g = &c->m->cfg;
+    cplx co = ccos(th), si = csin(th);
+    cplx ax = c->m->tas_mps + vx; /* the body's velocity through the air */
+    cplx u = ax * co + vy * si, w = ax * si - vy * co;
+    cplx X = -c->half_rho_s * (double)g->cd * u * u;
+    cplx Z = -c->half_rho_s * (double)g->czw * u * w;
+    cplx M = c->half_rho_s * (double)g->ref_length_m *
+             ((double)g->cma * u * w + (double)g->cmq * (double)g->ref_length_m * u * thd);
+    fb[0] = X * co + Z * si;
+    fb[1] = X * si - Z * co - (double)g->mass_kg * G0;
+    fb[2] = M;
+}
+
+/* The Jacobian of f with respect to q (wrt_v 0) or v (1), in bands, by the
+ * complex step on NDIAG colours of columns (columns NDIAG apart touch no
+ * common row). */
+static void jac_band(const lm_ctx_t *c, const double *q, const double *v, int wrt_v, double *jb)
+{
+    const int n = c->n;
+    cplx *qq = calloc(3 * (size_t)n, sizeof *qq);
+    if (!qq) return; /* jb keeps zeros; callers see no convergence */
+    cplx *vv = qq + n, *ff = vv + n;
+    memset(jb, 0, (size_t)n * NDIAG * sizeof *jb);
+    for (int col = 0; col < NDIAG && col < n; ++col) {
+        for (int j = 0; j < n; ++j) {
+            qq[j] = q[j];
+            vv[j] = v ? v[j] : 0.0;
+        }
+        for (int j = col; j < n; j += NDIAG) {
+            if (wrt_v)
+                vv[j] += CSTEP * I;
+            else
+                qq[j] += CSTEP * I;
+        }
+        forces(c, qq, vv, ff);
+        for (int j = col; j < n; j += NDIAG)
+            for (int r = j - BAND; r <= j + BAND; ++r)
+                if (r >= 0 && r < n) jb[j * NDIAG + (r - j + BAND)] = cimag(ff[r]) / CSTEP;
+    }
+    free(qq);
+}
+
+static double band_at(const double *jb, int r, int j)
+{
+    int d = r - j;
+    return (d < -BAND || d > BAND) ? 0.0 : jb[j * NDIAG + (d + BAND)];
+}
+
+/* ---- steady state ----
+ * The flow is uniform, so the steady state does not depend on where the
+ * wire is: march from the body up the wire. P_k = T_k t_k, the pull of
+ * segment k on node k - 1, follows from node k's balance
+ *     P_k = K_k + F_k(P_k) / 2,   K_N = (-D, -W_body - w/2),
+ *     K_k = P_(k+1) + F_(k+1) / 2 - (0, w)  (k < N),
+ * F_k the segment's drag at the direction of P_k and the length
+ * l0 (1 + |P_k| / EA), w a node's wire weight; a 2 x 2 Newton (complex-step
+ * Jacobian) for each. Then r_(k-1) = r_k - L_k t_k from the body up, and
+ * the whole shape moved so that node 0 is the towing point. Exact for the
+ * discrete model, O(N). */
+
+/* the segment's drag (half of it: at one end) at pull p, quasi-static */
+static void half_drag(const lm_ctx_t *c, double l0_m, const cplx p[2], cplx out[2], cplx *len)
+{
+    cplx ten = csqrt(p[0] * p[0] + p[1] * p[1]), tx = p[0] / ten, ty = p[1] / ten;
+    cplx ux = -c->m->tas_mps, ut = ux * tx, nx = ux - ut * tx, ny = -ut * ty;
+    *len = l0_m * (1.0 + ten / c->ea_n);
+    cplx k = c->krdr * csqrt(nx * nx + ny * ny) * *len * 0.5;
+    out[0] = k * nx;
+    out[1] = k * ny;
+}
+
+/* P = K + F(P) / 2 by Newton from P = K; 0, or -1 */
+static double pull_residual(const lm_ctx_t *c, double l0_m, const double kk[2], const double p[2], cplx jac[2][2],
+                            double r[2])
+{
+    for (int j = 0; j < 2; ++j) {
+        cplx pc[2] = {p[0] + (j == 0 ? CSTEP * I : 0), p[1] + (j == 1 ? CSTEP * I : 0)}, f[2], len;
+        half_drag(c, l0_m, pc, f, &len);
+        for (int i = 0; i < 2; ++i) {
+            cplx h = pc[i] - kk[i] - f[i];
+            if (jac) jac[i][j] = cimag(h) / CSTEP;
+            r[i] = creal(h);
+        }
+    }
+    return hypot(r[0], r[1]);
+}
+
+/* P = K + F(P) / 2 by Newton from p (in: the start, out: the pull),
+ * halving a step that does not lower the residual; 0, or -1 */
+static int pull_newton(const lm_ctx_t *c, double l0_m, const double kk[2], double p[2])
+{
+    double r[2], rn = pull_residual(c, l0_m, kk, p, NULL, r);
+    for (int it = 0; it < 200; ++it) {
+        cplx jac[2][2];
+        (void)pull_residual(c, l0_m, kk, p, jac, r);
+        double a = creal(jac[0][0]), b = creal(jac[0][1]), cc = creal(jac[1][0]), d = creal(jac[1][1]);
+        double det = a * d - b * cc;
+        if (!(fabs(det) > 0)) return -1;
+        double dx = -(d * r[0] - b * r[1]) / det, dy = -(-cc * r[0] + a * r[1]) / det, lam = 1.0, rt = rn;
+        double pt[2] = {p[0], p[1]};
+        for (int ls = 0; ls < 40; ++ls, lam *= 0.5) {
+            pt[0] = p[0] + lam * dx, pt[1] = p[1] + lam * dy;
+            rt = pull_residual(c, l0_m, kk, pt, NULL, r);
+            if (rt < rn) break;
+        }
+        double step = lam * hypot(dx, dy), size = hypot(pt[0], pt[1]);
+        if (!(rt < rn)) /* no lower residual along the step: converged to rounding, or stuck */
+            return rn <= 1e-12 * size ? 0 : -1;
+        p[0] = pt[0], p[1] = pt[1], rn = rt;
+        if (step <= 1e-15 * size) return 0;
+    }
+    return -1;
+}
+
+/* the pull K + F/2 for a segment along direction th (radians), and how far
+ * it is from pointing along th (the cross product) */
+static double pull_along(const lm_ctx_t *c, double l0_m, const double kk[2], double th, double p[2])
+{
+    cplx pc[2] = {cos(th), sin(th)}, f[2], len;
+    half_drag(c, l0_m, pc, f, &len); /* the direction sets the drag; EA's stretch is Newton's */
+    p[0] = kk[0] + creal(f[0]), p[1] = kk[1] + creal(f[1]);
+    return cos(th) * p[1] - sin(th) * p[0];
+}
+
+/* P = K + F(P) / 2 for the segment whose neighbour pulls along dir_prev:
+ * Newton from that direction, then from K; if both fail (a long segment
+ * whose drag can outweigh K many times: several directions balance), the
+ * direction nearest dir_prev at which K + F/2 points along the segment,
+ * bracketed on a 1440-step scan of the circle and bisected, then Newton. */
+static int node_pull(const lm_ctx_t *c, double l0_m, const double kk[2], double dir_prev, double p[2])
+{
+    double q[2];
+    (void)pull_along(c, l0_m, kk, dir_prev, q);
+    p[0] = q[0], p[1] = q[1];
+    if (pull_newton(c, l0_m, kk, p) == 0) return 0;
+    p[0] = kk[0], p[1] = kk[1];
+    if (pull_newton(c, l0_m, kk, p) == 0) return 0;
+    const int n = 1440;
+    double best = INFINITY, bt = 0;
+    double t0 = dir_prev - M_PI, g0 = pull_along(c, l0_m, kk, t0, q);
+    for (int i = 1; i <= n; ++i) {
+        double t1 = dir_prev - M_PI + 2 * M_PI * i / n, g1 = pull_along(c, l0_m, kk, t1, q);
+        if ((g0 < 0) != (g1 < 0)) {
+            double a = t0, b = t1, ga = g0;
+            for (int k = 0; k < 60; ++k) {
+                double mid = 0.5 * (a + b), gm = pull_along(c, l0_m, kk, mid, q);
+                if ((gm < 0) == (ga < 0))
+                    a = mid, ga = gm;
+                else
+                    b = mid;
+            }
+            double th = 0.5 * (a + b);
+            (void)pull_along(c, l0_m, kk, th, q);
+            if (cos(th) * q[0] + sin(th) * q[1] > 0 && fabs(th - dir_prev) < best) best = fabs(th - dir_prev), bt = th;
+        }
+        t0 = t1, g0 = g1;
+    }
+    if (isinf(best)) return -1;
+    (void)pull_along(c, l0_m, kk, bt, q);
+    p[0] = q[0], p[1] = q[1];
+    return pull_newton(c, l0_m, kk, p);
+}
+
+static int march(lm_ctx_t *c)
+{
+    const int N = c->N;
+    const tow_config_t *g = &c->m->cfg;
+    const double qs = 0.5 * c->m->rho_kgm3 * c->m->tas_mps * c->m->tas_mps;
+    double kk[2] = {-(double)g->cd * qs * (double)g->ref_area_m2, -((double)g->mass_kg + c->wn_kg[N]) * G0};
+    double x = 0, y = 0, dir = atan2(kk[1], kk[0]);
+    for (int k = N; k >= 1; --k) {
+        double p[2];
+        if (node_pull(c, c->l0_m[k], kk, dir, p) != 0) return -1;
+        dir = atan2(p[1], p[0]);
+        c->pull_n[2 * k] = p[0], c->pull_n[2 * k + 1] = p[1];
+        cplx pc[2] = {p[0], p[1]}, f[2], len;
+        half_drag(c, c->l0_m[k], pc, f, &len);
+        c->q[2 * (k - 1)] = x, c->q[2 * (k - 1) + 1] = y;
+        double t = hypot(p[0], p[1]);
+        x -= creal(len) * p[0] / t;
+        y -= creal(len) * p[1] / t;
+        kk[0] = p[0] + creal(f[0]);
+        kk[1] = p[1] + creal(f[1]) - c->wn_kg[k - 1] * G0; /* wn_kg[0]: A's, unused */
+    }
+    for (int k = 1; k <= N; ++k) { /* node 0 is at (x, y): move it to A */
+        c->q[2 * (k - 1)] -= x;
+        c->q[2 * (k - 1) + 1] -= y;
+    }
+    c->q[2 * N] = 0.0; /* no moment at zero incidence */
+    return 0;
+}
+
+int tow_lm_steady(const tow_lm_t *m, double cable_m, double *xy, double *tension_body_n)
+{
+    lm_ctx_t c;
+    if (ctx_open(m, cable_m, &c) != 0) return -1;
+    int rc = march(&c);
+    if (rc == 0) {
+        if (xy) {
+            xy[0] = xy[1] = 0.0;
+            memcpy(xy + 2, c.q, 2 * (size_t)c.N * sizeof *xy);
+        }
+        if (tension_body_n) *tension_body_n = hypot(c.pull_n[2 * c.N], c.pull_n[2 * c.N + 1]);
+    }
+    ctx_close(&c);
+    return rc;
+}
+
+/* ---- eigenvalues ---- */
+
+/* d(half drag)/dP and d(L t)/dP at the pull p of a segment of unstretched
+ * length l0 (2 x 2 each, by the complex step) */
+static void seg_jac(const lm_ctx_t *c, double l0_m, const double p[2], double jf[2][2], double jl[2][2])
+{
+    for (int j = 0; j < 2; ++j) {
+        cplx pc[2] = {p[0] + (j == 0 ? CSTEP * I : 0), p[1] + (j == 1 ? CSTEP * I : 0)}, f[2], len;
+        half_drag(c, l0_m, pc, f, &len);
+        cplx ten = csqrt(pc[0] * pc[0] + pc[1] * pc[1]);
+        for (int r = 0; r < 2; ++r) {
+            jf[r][j] = cimag(f[r]) / CSTEP;
+            jl[r][j] = cimag(len * pc[r] / ten) / CSTEP;
+        }
+    }
+}
+
+static void mul2(const double a[2][2], const double b[2][2], double o[2][2])
+{
+    double t[2][2];
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) t[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j];
+    memcpy(o, t, sizeof t);
+}
+
+static int inv2(const double a[2][2], double o[2][2])
+{
+    double d = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    if (!(fabs(d) > 0)) return -1;
+    double t[2][2] = {{a[1][1] / d, -a[0][1] / d}, {-a[1][0] / d, a[0][0] / d}};
+    memcpy(o, t, sizeof t);
+    return 0;
+}
+
+/* The wire's 2 x 2 stiffness at the body, K_w = -d f_w / d r_N, with every
+ * other node in equilibrium (the quasi-static wire: the steady shape for
+ * the displaced body). The tangent of the march: a change dP of the pull
+ * at the body moves each P_k by Pi_k dP, Pi_N = I,
+ *     Pi_(k-1) = (I - JF_(k-1))^-1 (I + JF_k) Pi_k      (JF = d(F/2)/dP),
+ * the body relative to A by dr_N = sum_k JL_k Pi_k dP (JL = d(L t)/dP),
+ * and the wire's force on the body f_w = -P_N + F_N / 2 by (-I + JF_N) dP.
+ * Exact for the discrete model; an inextensible wire needs no EA at all. */
+static int wire_stiffness(const lm_ctx_t *c, double kw[2][2])
+{
+    const int N = c->N;
+    double pi[2][2] = {{1, 0}, {0, 1}}, sum[2][2] = {{0, 0}, {0, 0}}, jf[2][2], jl[2][2], af[2][2];
+    double jf_next[2][2];
+    seg_jac(c, c->l0_m[N], &c->pull_n[2 * N], jf, jl);
+    af[0][0] = jf[0][0] - 1, af[0][1] = jf[0][1], af[1][0] = jf[1][0], af[1][1] = jf[1][1] - 1;
+    for (int k = N; k >= 1; --k) {
+        double t[2][2];
+        mul2(jl, pi, t);
+        for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j) sum[i][j] += t[i][j];
+        if (k == 1) break;
+        seg_jac(c, c->l0_m[k - 1], &c->pull_n[2 * (k - 1)], jf_next, jl);
+        double ip[2][2] = {{1 + jf[0][0], jf[0][1]}, {jf[1][0], 1 + jf[1][1]}};
+        double im[2][2] = {{1 - jf_next[0][0], -jf_next[0][1]}, {-jf_next[1][0], 1 - jf_next[1][1]}};
+        if (inv2(im, im) != 0) return -1;
+        mul2(ip, pi, pi);
+        mul2(im, pi, pi);
+        memcpy(jf, jf_next, sizeof jf);
+    }
+    /* dr_N = sum dP (r_N = r_0 + sum L_k t_k), df_w = af dP: K_w = -af sum^-1 */
+    if (inv2(sum, sum) != 0) return -1;
+    mul2(af, sum, kw);
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) kw[i][j] = -kw[i][j];
+    return 0;
+}
+
+/* Quasi-static drag: the wire's nodes carry no inertia and no velocity
+ * drag, so the body feels the wire only through K_w (wire_stiffness); with
+ * the body's own derivatives (complex step of body_forces), the 6 x 6
+ * first-order matrix of M q'' + C q' + K q = 0 in x, y, theta, to dgeev. */
+static int eig_quasi_static(lm_ctx_t *c, double complex *lam, int cap, int *count)
+{
+    double kw[2][2], kb[3][3] = {{0}}, cb[3][3];
+    if (wire_stiffness(c, kw) != 0) return -1;
+    for (int j = 0; j < 4; ++j) { /* columns: theta, then vx, vy, theta' */
+        cplx fb[3];
+        body_forces(c, j == 0 ? CSTEP * I : 0, j == 1 ? CSTEP * I : 0, j == 2 ? CSTEP * I : 0,
+                    j == 3 ? CSTEP * I : 0, fb);
+        for (int r = 0; r < 3; ++r) {
+            double d = -cimag(fb[r]) / CSTEP;
+            if (j == 0)
+                kb[r][2] = d;
+            else
+                cb[r][j - 1] = d;
+        }
+    }
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) kb[i][j] += kw[i][j];
+    const double mass[3] = {(double)c->m->cfg.mass_kg, (double)c->m->cfg.mass_kg,
+                            (double)c->m->cfg.pitch_inertia_kgm2};
+    double a6[36] = {0}, wr[6], wi[6], vl[1], vr[1];
+    for (int i = 0; i < 3; ++i) {
+        a6[(3 + i) * 6 + i] = 1.0; /* column-major: row i, column 3 + i */
+        for (int j = 0; j < 3; ++j) {
+            a6[j * 6 + (3 + i)] = -kb[i][j] / mass[i];
+            a6[(3 + j) * 6 + (3 + i)] = -cb[i][j] / mass[i];
+        }
+    }
+    if (LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', 6, a6, 6, wr, wi, vl, 1, vr, 1) != 0) return -1;
+    int k = 0;
+    for (int i = 0; i < 6 && k < cap; ++i) lam[k++] = (wr[i] + wi[i] * I) * c->sc.tau0_s;
+    *count = k;
+    return 0;
+}
+
+/* Full drag: every node keeps its coordinates, with its mass (if any) and
+ * the drag of its velocity. State z = [q; v of the coordinates with mass];
+ * E z' = A z with, for each coordinate with mass, q' = v, and for every
+ * coordinate M v' + C_(massless) q' = -K q - C_(with mass) v. dggev; the
+ * infinite eigenvalues (massless coordinates no drag acts on: along the
+ * wire) are dropped. */
+static int eig_full(lm_ctx_t *c, double complex *lam, int cap, int *count)
+{
+    const int n = c->n, N = c->N;
+    double *mass = calloc((size_t)n, sizeof *mass);
+    int *vi = malloc((size_t)n * sizeof *vi); /* index of v_j in z, or -1 */
+    if (!mass || !vi) {
+        free(mass);
+        free(vi);
+        return -1;
+    }
+    for (int k = 1; k <= N; ++k) mass[2 * (k - 1)] = mass[2 * (k - 1) + 1] = c->wn_kg[k];
+    mass[2 * (N - 1)] += (double)c->m->cfg.mass_kg;
+    mass[2 * (N - 1) + 1] += (double)c->m->cfg.mass_kg;
+    mass[2 * N] = (double)c->m->cfg.pitch_inertia_kgm2;
+    int nm = 0;
+    for (int j = 0; j < n; ++j) vi[j] = mass[j] > 0 ? n + nm++ : -1;
+    const int ns = n + nm;
+    double *E = calloc((size_t)ns * ns, sizeof *E), *A = calloc((size_t)ns * ns, sizeof *A);
+    double *ar = malloc(3 * (size_t)ns * sizeof *ar);
+    if (!E || !A || !ar) {
+        free(mass), free(vi), free(E), free(A), free(ar);
+        return -1;
+    }
+    double *ai = ar + ns, *be = ai + ns;
+    jac_band(c, c->q, NULL, 0, c->jb);
+    jac_band(c, c->q, NULL, 1, c->jv);
+#define AT(Mx, r, col) Mx[(size_t)(col) * ns + (r)]
+    int row = 0;
+    for (int j = 0; j < n; ++j)
+        if (vi[j] >= 0) { /* q_j' = v_j */
+            AT(E, row, j) = 1.0;
+            AT(A, row, vi[j]) = 1.0;
+            ++row;
+        }
+    for (int i = 0; i < n; ++i, ++row) {
+        if (vi[i] >= 0) AT(E, row, vi[i]) = mass[i];
+        for (int k = i - BAND; k <= i + BAND; ++k) {
+            if (k < 0 || k >= n) continue;
+            double K = -band_at(c->jb, i, k), C = -band_at(c->jv, i, k);
+            AT(A, row, k) = -K;
+            if (vi[k] >= 0)
+                AT(A, row, vi[k]) += -C;
+            else
+                AT(E, row, k) += C;
+        }
+    }
+#undef AT
+    double vl[1], vr[1];
+    int rc = LAPACKE_dggev(LAPACK_COL_MAJOR, 'N', 'N', ns, A, ns, E, ns, ar, ai, be, vl, 1, vr, 1) == 0 ? 0 : -1;
+    int k = 0;
+    if (rc == 0) {
+        /* a finite eigenvalue of this pencil is at most the fastest
+         * physical rate: the stiffest segment over the lightest damping */
+        for (int i = 0; i < ns && k < cap; ++i) {
+            double mag = hypot(ar[i], ai[i]);
+            if (!(fabs(be[i]) > 1e-9 * mag)) continue;
+            lam[k++] = (ar[i] + ai[i] * I) / be[i] * c->sc.tau0_s;
+        }
+    }
+    *count = k;
+    free(mass), free(vi), free(E), free(A), free(ar);
+    return rc;
+}
+
+int tow_lm_eig(const tow_lm_t *m, double cable_m, double complex *lam, int cap, int *count)
+{
+    lm_ctx_t c;
+    *count = 0;
+    if (ctx_open(m, cable_m, &c) != 0) return -1;
+    int rc = march(&c);
+    if (rc == 0) rc = (m->drag == TOW_LM_FULL) ? eig_full(&c, lam, cap, count) : eig_quasi_static(&c, lam, cap, count);
+    ctx_close(&c);
+    return rc;
+}
+
+double tow_lm_growth(const tow_lm_t *m, double cable_m)
+{
+    int cap = 2 * (2 * m->segments + 1) + 8, n = 0;
+    double complex *lam = malloc((size_t)cap * sizeof *lam);
+    if (!lam) return NAN;
+    double g = NAN;
+    if (tow_lm_eig(m, cable_m, lam, cap, &n) == 0) {
+        g = -INFINITY;
+        for (int i = 0; i < n; ++i) {
+            double re = creal(lam[i]);
+            if (m->drag == TOW_LM_FULL && fabs(re) <= NEUTRAL * cabs(lam[i])) continue;
+            g = fmax(g, re);
+        }
+    }
+    free(lam);
+    return g;
+}
+
+/* ---- the limit ---- */
+
+int tow_lm_limit(const tow_lm_t *m, int scan_points, double *s_min_m)
+{
+    tow_lm_scale_t sc;
+    *s_min_m = NAN;
+    if (tow_lm_check(m) != 0 || scan_points < 2) return -1;
+    tow_lm_scale(m, &sc);
+    double top = 300.0 * sc.c_m; /* a heavy wire: no longer than its weight is the body's */
+    if (m->wire_mass_per_m_kg > 0) top = fmin(top, (double)m->cfg.mass_kg / m->wire_mass_per_m_kg);
+    const double u_hi = log(top), u_lo = log(0.3 * sc.c_m);
+    if (!(u_hi > u_lo)) return -1;
+    double g_prev = tow_lm_growth(m, exp(u_hi));
+    if (isnan(g_prev)) return -1;
+    if (g_prev > 0) {
+        *s_min_m = INFINITY;
+        return 0;
+    }
+    double u_prev = u_hi;
+    for (int i = 1; i <= scan_points; ++i) {
+        double u = u_hi + (u_lo - u_hi) * i / scan_points, g = tow_lm_growth(m, exp(u));
+        if (isnan(g)) return -1;
+        if (g > 0) { /* unstable at u, stable at u_prev: Illinois on g(u) */
+            double a = u, ga = g, b = u_prev, gb = g_prev;
+            int side = 0;
+            for (int it = 0; it < 200 && fabs(b - a) > 1e-13; ++it) {
+                double x = (a * gb - b * ga) / (gb - ga);
+                if (!(x > fmin(a, b) && x < fmax(a, b))) x = 0.5 * (a + b);
+                double gx = tow_lm_growth(m, exp(x));
+                if (isnan(gx)) return -1;
+                if (gx > 0) {
+                    a = x, ga = gx;
+                    if (side == -1) gb *= 0.5;
+                    side = -1;
+                } else {
+                    b = x, gb = gx;
+                    if (side == 1) ga *= 0.5;
+                    side = 1;
+                }
+            }
+            *s_min_m = exp(b); /* the stable side */
+            return 0;
+        }
+        u_prev = u, g_prev = g;
+    }
+    return 0;
+}
+
+double tow_lm_richardson(double v4, double v2, double v1)
+{
+    double r1 = v1 + (v1 - v2) / 3.0; /* N^-2 */
+    if (isnan(v4)) return r1;
+    double r2 = v2 + (v2 - v4) / 3.0;
+    return r1 + (r1 - r2) / 15.0; /* N^-4 */
+}
+
+/* ---- modes ---- */
+
+int tow_lm_sextic_roots(const tow_lm_t *m, double cable_m, double complex roots[6], const char *names[6])
+{
+    ref_chain_t ch;
+    ref_wire_t w;
+    double c7[7];
+    if (ref_chain(&m->cfg, cable_m, m->tas_mps, m->rho_kgm3, &ch) != 0 ||
+        ref_wire_from_sigma(ch.phi_rad, ch.sigma, &w) != 0)
+        return -1;
+    ref_sextic39(&w, &ch.body, c7);
+    double a6[36] = {0}, wr[6], wi[6], vl[1], vr[1];
+    for (int i = 0; i < 6; ++i) a6[i * 6 + 0] = -c7[5 - i] / c7[6]; /* first row */
+    for (int i = 1; i < 6; ++i) a6[(i - 1) * 6 + i] = 1.0;
+    if (LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', 6, a6, 6, wr, wi, vl, 1, vr, 1) != 0) return -1;
+    static const char *const nm[3] = {"pendulum", "bowing", "pitching"};
+    const double om[3] = {sqrt(w.A), sqrt(w.B), sqrt(ch.body.mu_mw)};
+    int up[6], nu = 0;
+    for (int i = 0; i < 6; ++i) {
+        roots[i] = wr[i] + wi[i] * I;
+        names[i] = "real";
+        if (wi[i] > 0 && nu < 3) up[nu++] = i;
+    }
+    /* the assignment of names to the upper roots with the least sum of
+     * |Im - omega| (at most 3! orders) */
+    static const int perm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    double best = INFINITY;
+    int bp = 0;
+    for (int p = 0; p < 6; ++p) {
+        double s = 0;
+        for (int k = 0; k < nu; ++k) s += fabs(wi[up[k]] - om[perm[p][k]]);
+        if (s < best) best = s, bp = p;
+    }
+    for (int k = 0; k < nu; ++k) {
+        names[up[k]] = nm[perm[bp][k]];
+        for (int j = 0; j < 6; ++j) /* its conjugate */
+            if (j != up[k] && wr[j] == wr[up[k]] && wi[j] == -wi[up[k]]) names[j] = names[up[k]];
+    }
+    return 0;
+}
+
+void tow_lm_name_modes(const double complex *lam, int n, const double complex ref39[6], const char *const ref_names[6],
+                       const char **name)
+{
+    int taken[6] = {0};
+    for (int i = 0; i < n; ++i) name[i] = "wire";
+    /* greedy: the closest (eigenvalue, root) pair first, each used once;
+     * only upper-half or real roots, conjugates named after */
+    for (int round = 0; round < 6; ++round) {
+        double best = INFINITY;
+        int bi = -1, bj = -1;
+        for (int j = 0; j < 6; ++j) {
+            if (taken[j] || cimag(ref39[j]) < 0) continue;
+            for (int i = 0; i < n; ++i) {
+                if (strcmp(name[i], "wire") != 0 || cimag(lam[i]) < 0) continue;
+                if ((cimag(ref39[j]) == 0) != (fabs(cimag(lam[i])) <= 1e-12 * cabs(lam[i]))) continue;
+                double d = cabs(lam[i] - ref39[j]);
+                if (d < best) best = d, bi = i, bj = j;
+            }
+        }
+        if (bi < 0) break;
+        taken[bj] = 1;
+        name[bi] = ref_names[bj];
+        for (int i = 0; i < n; ++i)
+            if (i != bi && cimag(lam[bi]) != 0 && strcmp(name[i], "wire") == 0 &&
+                cabs(lam[i] - conj(lam[bi])) <= 1e-9 * cabs(lam[bi]))
+                name[i] = ref_names[bj];
+    }
+}

@@ -1,0 +1,135 @@
+/* tow_lumped.h - a first-principles lumped-mass model of wire and body
+ * (host only, double; issue 19, SPEC 2 "Beyond the paper").
+ *
+ * Built from the physics, not from the paper's algebra: nothing here uses
+ * a1, b1, a2, b2, (8) or (39) except as a starting guess for the steady
+ * shape (tow_lm_steady) and as the names of the modes (tow_lm_modes).
+ *
+ * The model (two dimensions, in the aircraft's frame, which moves steadily
+ * at V: X forward, Y up, the towing point A at the origin, the air moving
+ * past at (-V, 0)):
+ *   - the wire is N straight elastic segments of unstretched length s/N
+ *     between nodes 0 (A, fixed) .. N (the body's c.g.); tension
+ *     EA (L / l0 - 1), EA = ea_over_t x T_body (large: nearly inextensible);
+ *   - on each segment the normal drag of the vector sine-squared law,
+ *     k_R d rho |u_n| u_n per metre of its length, u_n the component normal
+ *     to the segment of the air's velocity relative to the segment (k_R =
+ *     cd_normal / 2); half of it acts at each end node. Quasi-static drag
+ *     takes the segment at rest (the paper's assumption); full drag uses the
+ *     mean velocity of its two nodes;
+ *   - node masses and weights from mass_per_m (each node the mass of half of
+ *     each segment it joins; 0 is the light wire);
+ *   - the body rigid at node N, with pitch theta: X = -1/2 rho S C_D u^2,
+ *     Z = -1/2 rho S C_Zw u w, M = 1/2 rho S L (C_ma u w + C_mq L u q) in
+ *     body axes (u, w the body's velocity through the air in its own axes,
+ *     q = theta'), so that its derivatives are SPEC 2's; weight m g.
+ *
+ * What "quasi-static" means for the wire's own motion: the wire has none.
+ * At every instant it takes the steady shape (with its weight, if heavy)
+ * for the displaced body; its inertia and the drag of its own motion are
+ * both left out. The wire's nodes are then algebraic and are eliminated
+ * exactly (a Schur complement of the stiffness): 3 degrees of freedom, 6
+ * eigenvalues, the counterpart of sextic (39). Full drag keeps every node:
+ * its mass (if any) and the drag of its velocity, a generalized eigenvalue
+ * problem (LAPACK dggev) whose infinite eigenvalues (massless nodes along
+ * the wire, where no drag acts) are dropped.
+ *
+ * Linearisation by complex step (no difference error); steady state by
+ * Newton with LAPACK's banded solver. Cost O(N) for quasi-static drag,
+ * O(N^3) for full drag (a dense QZ). Not for flight code: malloc, double.
+ * Eigenvalues are given in the paper's time unit tau = t / sqrt(m / R).
+ */
+#ifndef TOW_LUMPED_H
+#define TOW_LUMPED_H
+
+#include <complex.h>
+#include <stdbool.h>
+
+#include "tow_config.h"
+
+#define TOW_LM_SEGMENTS_MIN 4
+#define TOW_LM_SEGMENTS_MAX 1000
+/* EA / T at the body when the model's ea_over_t is 0: quasi-static drag
+ * is solved inextensible (EA infinite: the wire's stiffness comes from the
+ * march of tow_lm_steady, which needs no EA); full drag keeps every node's
+ * coordinates and needs a finite EA: 1e8 (strain 1e-8). */
+#define TOW_LM_EA_OVER_T_FULL 1.0e8
+
+typedef enum { TOW_LM_QUASI_STATIC = 0, TOW_LM_FULL = 1 } tow_lm_drag_t;
+
+typedef struct {
+    tow_config_t cfg;          /* the body and the wire (a copy) */
+    double wire_mass_per_m_kg; /* >= 0; the config's, or an override */
+    double tas_mps, rho_kgm3;  /* > 0 */
+    double ea_over_t;          /* EA / T_body, > 0; INFINITY: inextensible (quasi-static drag
+                                * only); 0: the default (tow_lm_ea_over_t) */
+    int segments;              /* N, TOW_LM_SEGMENTS_MIN .. _MAX */
+    tow_lm_drag_t drag;
+} tow_lm_t;
+
+/* The model of cfg at V, rho with N segments, the drag law, the config's
+ * wire mass and the default EA. No checks (tow_lm_check). */
+void tow_lm_from_config(const tow_config_t *cfg, double tas_mps, double rho_kgm3, int segments,
+                        tow_lm_drag_t drag, tow_lm_t *o);
+
+/* The EA / T in force: ea_over_t, or its default for the drag law. */
+double tow_lm_ea_over_t(const tow_lm_t *m);
+
+/* 0, or -1 when a field is out of its range (segments, a mass, V, EA
+ * infinite with full drag, ...). */
+int tow_lm_check(const tow_lm_t *m);
+
+/* The light-wire quantities that scale the model: R = k_R d rho V^2 (N/m),
+ * T = sqrt(W^2 + D^2) at the body (N), c = T / R (m), tau0 = sqrt(m / R) (s). */
+typedef struct {
+    double r_npm, tension_n, c_m, tau0_s, phi_rad;
+} tow_lm_scale_t;
+void tow_lm_scale(const tow_lm_t *m, tow_lm_scale_t *o);
+
+/* The steady shape for cable length s (m): node positions xy[2k], xy[2k+1]
+ * for k = 1..N (xy[0..1] the towing point, 0), by Newton from the light
+ * wire's shape. xy has 2 (N + 1) doubles (NULL: not wanted). *tension_body_n:
+ * the last segment's tension (may be NULL). 0, or -1 (no convergence). */
+int tow_lm_steady(const tow_lm_t *m, double cable_m, double *xy, double *tension_body_n);
+
+/* The finite eigenvalues at length s, in tau units, into lam[0..cap-1];
+ * *count their number (6 for quasi-static drag). 0, or -1 (no steady state,
+ * or LAPACK failed). */
+int tow_lm_eig(const tow_lm_t *m, double cable_m, double complex *lam, int cap, int *count);
+
+/* The largest real part of those eigenvalues (tau units). With full drag
+ * a root whose |Re| is below 1e-7 |lambda| is left out as neutral: the
+ * undamped axial waves of an elastic heavy wire (|lambda| near 1e6), whose
+ * computed real parts are rounding. -INFINITY when none is left; NAN on
+ * failure. */
+double tow_lm_growth(const tow_lm_t *m, double cable_m);
+
+/* The lower limit: the last crossing into stability as s grows over the
+ * envelope sigma in [0.3, 300], as the advisory defines it; a heavy wire's
+ * range ends where the wire weighs what the body does (the largest
+ * light_wire_fraction a config may have, 1), or at sigma 300 if sooner. A scan of
+ * scan_points from the top down, then a bracketed root of tow_lm_growth
+ * to 1e-13 in ln s. *s_min_m = NAN: stable over the whole range; INFINITY:
+ * unstable at its top. 0, or -1 (a failure on the way). */
+int tow_lm_limit(const tow_lm_t *m, int scan_points, double *s_min_m);
+
+/* Richardson extrapolation in N of values at N/4, N/2, N (error ~ N^-2
+ * and N^-4): the value at infinity. v4 may be NAN (two levels). */
+double tow_lm_richardson(double v_quarter, double v_half, double v_full);
+
+/* Mode names of an eigenvalue list: for each the name "pendulum",
+ * "bowing", "pitching" (the three oscillations, matched to the roots of
+ * sextic (39) at the same s: ref39 and ref_names from tow_lm_sextic_roots),
+ * "wire" (modes (39)
+ * does not have), "real" (a non-oscillatory root of (39)). name[i] points
+ * to a static string. */
+void tow_lm_name_modes(const double complex *lam, int n, const double complex ref39[6], const char *const ref_names[6],
+                       const char **name);
+
+/* The roots of sextic (39) at s for the model's body and light wire (LAPACK
+ * on the companion matrix), each named: the oscillatory pairs matched to
+ * the undamped frequencies sqrt(A), sqrt(B), sqrt(mu m_w) of (45), "real"
+ * for a real root. 0, or -1. */
+int tow_lm_sextic_roots(const tow_lm_t *m, double cable_m, double complex roots[6], const char *names[6]);
+
+#endif
