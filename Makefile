@@ -111,8 +111,8 @@ $(BUILD)/bit/tow_wire_table_flip.o: $(BUILD)/bit/tow_wire_table_flip.c
 	$(CC) $(CFLAGS_FW) -Ifirmware -c $< -o $@
 $(BUILD)/bit/towreplay: $(call obj,host_sim/towreplay.c host_sim/tow_feed.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm $(LOG_LIBS) -lpthread -o $@
-$(BUILD)/bit/towplan: $(call obj,host_sim/towplan.c host_sim/tow_plan.c host_sim/tow_plan_chart.c) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm $(LOG_LIBS) -o $@
+$(BUILD)/bit/towplan: $(call obj,host_sim/towplan.c host_sim/tow_plan.c host_sim/tow_plan_chart.c $(LUMPED_SRC)) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm $(LOG_LIBS) $(LAPACK_LIBS) -o $@
 $(BUILD)/bit/towadvd: $(call obj,hal/linux/towadvd.c hal/linux/hal_socketcan.c hal/tow_loop.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm $(LOG_LIBS) -lsystemd -o $@
 $(BUILD)/tests/notify_listen: tests/vm/notify_listen.c

@@ -620,10 +620,11 @@ int tow_lm_limit(const tow_lm_t *m, int scan_points, double *s_min_m)
     *s_min_m = NAN;
     if (tow_lm_check(m) != 0 || scan_points < 2) return -1;
     tow_lm_scale(m, &sc);
-    double top = 300.0 * sc.c_m; /* a heavy wire: no longer than its weight is the body's */
-    if (m->wire_mass_per_m_kg > 0) top = fmin(top, (double)m->cfg.mass_kg / m->wire_mass_per_m_kg);
+    double top = 300.0 * sc.c_m; /* a heavy wire: up to the advisory's light-wire limit of s_max */
+    if (m->wire_mass_per_m_kg > 0)
+        top = fmin(top, (double)m->cfg.light_wire_fraction * (double)m->cfg.mass_kg / m->wire_mass_per_m_kg);
     const double u_hi = log(top), u_lo = log(0.3 * sc.c_m);
-    if (!(u_hi > u_lo)) return -1;
+    if (!(u_hi > u_lo)) return 1; /* the wire is beyond that limit from sigma 0.3 on */
     double g_prev = tow_lm_growth(m, exp(u_hi));
     if (isnan(g_prev)) return -1;
     if (g_prev > 0) {

@@ -106,11 +106,13 @@ double tow_lm_growth(const tow_lm_t *m, double cable_m);
 
 /* The lower limit: the last crossing into stability as s grows over the
  * envelope sigma in [0.3, 300], as the advisory defines it; a heavy wire's
- * range ends where the wire weighs what the body does (the largest
- * light_wire_fraction a config may have, 1), or at sigma 300 if sooner. A scan of
+ * range ends at the advisory's own light-wire limit of s_max (the wire's
+ * weight light_wire_fraction x the body's), or at sigma 300 if sooner. A scan of
  * scan_points from the top down, then a bracketed root of tow_lm_growth
  * to 1e-13 in ln s. *s_min_m = NAN: stable over the whole range; INFINITY:
- * unstable at its top. 0, or -1 (a failure on the way). */
+ * unstable at its top. 0; 1 when the range is empty (a heavy wire beyond
+ * the light-wire limit already at sigma 0.3; *s_min_m NAN); -1 on a
+ * failure on the way (no steady shape, LAPACK). */
 int tow_lm_limit(const tow_lm_t *m, int scan_points, double *s_min_m);
 
 /* Richardson extrapolation in N of values at N/4, N/2, N (error ~ N^-2

@@ -50,6 +50,13 @@ typedef struct {
     tow_advisory_t nom; /* the nominal body's (the box off): what ref is compared with */
     ref_advice_t ref;   /* the double path at the same p, T, V, s */
     bool ref_ok;
+    /* --lumped (band points only): the lumped-mass model's lower limits
+     * (tow_lumped.h, 40 segments), to set beside s_min_exact_m: with the
+     * wire's own velocity in its drag (light wire), and with the config's
+     * heavy wire (quasi-static drag). NaN: stable at every length (or not
+     * computed: lm_ok false); INFINITY: unstable at the range's top. */
+    double lm_full_m, lm_heavy_m;
+    bool lm_ok;
 } tow_plan_pt_t;
 
 /* Largest relative differences float core - double path over the chart,
@@ -67,6 +74,7 @@ typedef struct {
     tow_ini_text_t text;
     char sha256[TOW_SHA256_HEX];
     bool aviation;      /* kt, ft on the chart and the card */
+    bool lumped;        /* --lumped: the band points' lm_* (beyond the paper) */
     char date[32];      /* on the card */
     int n_atm, n_tas, n_len;
     tow_plan_atm_t atm[TOW_PLAN_MAX_ATM];

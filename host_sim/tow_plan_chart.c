@@ -144,7 +144,11 @@ static void write_data(const gp_t *g, const tow_plan_t *p)
                 fputc('\n', b);
             } else {
                 const double smin = isinf(pt->a.s_min_m) ? 1e9 : pt->a.s_min_m * lk(p);
-                fprintf(b, "%.6g %.6g %.6g %d %d\n", x, smin, pt->a.s_max_m * lk(p), (int)pt->bind, pt->no_safe);
+                /* 6, 7: the lumped limits (nan: none); 8: the heavy wire unstable at its range's top; 9: (39) */
+                fprintf(b, "%.6g %.6g %.6g %d %d %.6g %.6g %d %.6g\n", x, smin, pt->a.s_max_m * lk(p), (int)pt->bind,
+                        pt->no_safe, pt->lm_ok && isfinite(pt->lm_heavy_m) ? pt->lm_heavy_m * lk(p) : NAN,
+                        pt->lm_ok && isfinite(pt->lm_full_m) ? pt->lm_full_m * lk(p) : NAN,
+                        pt->lm_ok && isinf(pt->lm_heavy_m), pt->a.s_min_exact_m * lk(p));
             }
             if (pt->ok && !pt->no_safe) {
                 fprintf(fl, "%.6g %.6g %.6g\n", x, pt->a.s_min_m * lk(p), pt->a.s_max_m * lk(p));
@@ -199,9 +203,12 @@ static void band_panel(const gp_t *g, const tow_plan_t *p, bool small)
     }
     fprintf(f, "set xrange [%g:%g]\nset yrange [0:%g]\n", xmin, xmax, ymax);
     fprintf(f, "set xlabel 'true airspeed (%s)'\nset ylabel 'cable paid out (%s)'\n", vu(p), lu(p));
-    fprintf(f, "set grid lc rgb '#b0b0b0'\nset key %s\n",
+    fprintf(f, "set grid lc rgb '#b0b0b0'\nset key %s%s\n",
             small ? "outside below horizontal maxrows 4 samplen 2.5 spacing 0.9"
-                  : "outside right top vertical samplen 3");
+                  : "outside right top vertical samplen 3",
+            p->lumped ? " title '* beyond the paper: not validated by flight data' "
+                        "textcolor rgb '#b00000'"
+                      : "");
     /* which markers occur: only those get a key entry */
     bool seen[TOW_BIND_COUNT] = {false}, nosafe = false;
     for (int i = 0; i < p->n_atm; ++i)
@@ -243,6 +250,29 @@ static void band_panel(const gp_t *g, const tow_plan_t *p, bool small)
         fprintf(f, "  '%s/band.dat' index %d u 1:($5 > 0 ? $3 : 1/0) w points pt 2 ps %s lw 2 lc black %s, \\\n",
                 g->dir, i, small ? "0.8" : "1.3",
                 i == 0 ? "t 'x on s_max: no safe payout (s_min above s_max)' noenhanced" : "notitle");
+    for (int i = 0; p->lumped && i < p->n_atm; ++i) {
+        bool any_full = false, any_inf = false;
+        for (int j = 0; j < p->n_tas; ++j) any_inf = any_inf || (p->band[i][j].lm_ok && isinf(p->band[i][j].lm_heavy_m));
+        fprintf(f, "  '%s/band.dat' index %d u 1:9 w lines lw 1 lc rgb '#808080' %s, \\\n", g->dir, i,
+                i == 0 ? "t 's_min by (39) alone (the paper)' noenhanced"
+                       : "notitle");
+        if (any_inf)
+            fprintf(f, "  '%s/band.dat' index %d u 1:($8 > 0 ? %g : 1/0) w points pt 11 ps 0.8 lc rgb '#b00000' %s, "
+                       "\\\n",
+                    g->dir, i, p->cfg.drum_length_m * lk(p) * 1.04,
+                    i == 0 ? "t 'heavy wire unstable up to s_max (lumped) *' noenhanced"
+                           : "notitle");
+        for (int j = 0; j < p->n_tas; ++j) any_full = any_full || (p->band[i][j].lm_ok && isfinite(p->band[i][j].lm_full_m));
+        fprintf(f, "  '%s/band.dat' index %d u 1:6 w lines lw 1.5 dt 3 lc rgb '#b00000' %s, \\\n", g->dir, i,
+                i == 0 ? "t 's_min, heavy wire (lumped) *' noenhanced" : "notitle");
+        if (any_full)
+            fprintf(f, "  '%s/band.dat' index %d u 1:7 w lines lw 1.5 dt 4 lc rgb '#0050b0' %s, \\\n", g->dir, i,
+                    i == 0 ? "t 's_min, full wire drag (lumped) *' noenhanced" : "notitle");
+        else if (i == 0)
+            fputs("  1/0 w lines lw 1.5 dt 4 lc rgb '#0050b0' t 'full wire drag: stable at every length (lumped) *' "
+                  "noenhanced, \\\n",
+                  f);
+    }
     if (p->sortie_path != NULL) {
         fprintf(f, "  '%s/sortie.dat' u 1:2 w lines lw 1 lc rgb '#404040' t 'planned sortie', \\\n", g->dir);
         fprintf(f, "  '' u 1:($3 > 0 ? $2 : 1/0) w points pt 3 ps 0.5 lc black t 'planned length outside its band (ground limit included)', \\\n");
@@ -289,6 +319,7 @@ int tow_plan_chart(const tow_plan_t *p, const char *path)
     gp_str(f, title);
     fputs(" noenhanced\n", f);
     band_panel(&g, p, false);
+    if (p->lumped) fputs("set key title ''\n", f);
     fputs("unset title\nset origin 0,0\nset size 1,0.36\n", f);
     vmin_panel(&g, p);
     fputs("unset multiplot\n", f);
@@ -437,6 +468,30 @@ int tow_plan_card(const tow_plan_t *p, const char *path)
              "M min length, T tolerance box", lu(p));
     gp_str(f, line);
     fputs(" font 'DejaVu Sans,6.5' noenhanced\n", f);
+    if (p->lumped) { /* the lumped model's range of limits over the table's airspeeds, at the first atmosphere */
+        double h0 = INFINITY, h1 = -INFINITY, f0 = INFINITY, f1 = -INFINITY;
+        for (int j = 0; j < p->n_tas; ++j) {
+            const tow_plan_pt_t *pt = &p->band[0][j];
+            if (!pt->lm_ok) continue;
+            if (isfinite(pt->lm_heavy_m)) h0 = fmin(h0, pt->lm_heavy_m), h1 = fmax(h1, pt->lm_heavy_m);
+            if (isfinite(pt->lm_full_m)) f0 = fmin(f0, pt->lm_full_m), f1 = fmax(f1, pt->lm_full_m);
+        }
+        char hv[48], fv[64];
+        if (isfinite(h0))
+            snprintf(hv, sizeof hv, "%.0f-%.0f %s", h0 * lk(p), h1 * lk(p), lu(p));
+        else
+            snprintf(hv, sizeof hv, "none");
+        if (isfinite(f0))
+            snprintf(fv, sizeof fv, "%.0f-%.0f %s", f0 * lk(p), f1 * lk(p), lu(p));
+        else
+            snprintf(fv, sizeof fv, "none (stable at every length)");
+        snprintf(line, sizeof line, "* BEYOND THE PAPER, NOT VALIDATED BY FLIGHT DATA (lumped model, %s): s_min heavy "
+                 "wire %s; full wire drag: %s", p->n_atm > 1 ? "first altitude" : "all airspeeds", hv, fv);
+        fprintf(f, "set label %d at screen 0.05,%g ", lab++, y - 0.018);
+        gp_str(f, line);
+        fputs(" font 'DejaVu Sans,6.5' noenhanced\n", f);
+        y -= 0.015;
+    }
     fprintf(f, "set label %d at screen 0.05,0.02 ", lab++);
     gp_str(f, "Planning aid from the aircraft's own core (towplan). In flight, the live advisory governs.");
     fputs(" font 'DejaVu Sans,6.5' noenhanced\n", f);

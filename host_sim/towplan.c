@@ -25,6 +25,7 @@
 
 #include "tow_cli.h"
 #include "tow_isa.h"
+#include "tow_lumped.h"
 #include "tow_plan.h"
 #include "tow_table.h"
 
@@ -39,6 +40,7 @@ static int write_band(const tow_plan_t *p, const char *path);
 static int write_vmin(const tow_plan_t *p, const char *path);
 static int write_exact(const tow_plan_t *p, const char *path);
 static void summary(const tow_plan_t *p);
+static int lumped_points(tow_plan_t *p);
 
 static tow_plan_t plan; /* 10 MB of points: static */
 
@@ -64,6 +66,9 @@ static void usage(FILE *f)
             "      --sortie FILE      a planned flight (towsim scenario) over the chart, its segments\n"
             "                         outside the band listed (default: none)\n"
             "      --date TEXT        the date on the card (default: today, UTC)\n"
+            "      --lumped           also the lumped-mass model's limits (beyond the paper, not validated\n"
+            "                         by flight data): columns s_min_full_drag_m, s_min_heavy_wire_m, and\n"
+            "                         on the chart and the card (about 0.1 s a point)\n"
             "  -h, --help             this text\n"
             "  -V, --version          the version and the wire table's CRC\n");
 }
@@ -187,8 +192,9 @@ static int write_band(const tow_plan_t *p, const char *path)
     FILE *f = open_out(path);
     if (f == NULL) return -1;
     fputs("altitude_m,p_static_hpa,sat_k,rho_kgm3,tas_mps,s_min_m,s_max_m,s_min51_m,s_min_exact_m,"
-          "s_min_lateral_m,s_max_lateral_m,binding\n",
+          "s_min_lateral_m,s_max_lateral_m,binding",
           f);
+    fputs(p->lumped ? ",s_min_full_drag_m,s_min_heavy_wire_m\n" : "\n", f);
     for (int i = 0; i < p->n_atm; ++i) {
         for (int j = 0; j < p->n_tas; ++j) {
             const tow_plan_pt_t *pt = &p->band[i][j];
@@ -201,10 +207,45 @@ static int write_band(const tow_plan_t *p, const char *path)
             cell(f, a->s_min_exact_m);
             cell(f, a->s_min_lateral_m);
             cell(f, a->s_max_lateral_m);
-            fprintf(f, ",%s\n", pt->no_safe ? "NO_SAFE_RANGE" : tow_bind_names[pt->bind]);
+            fprintf(f, ",%s", pt->no_safe ? "NO_SAFE_RANGE" : tow_bind_names[pt->bind]);
+            if (p->lumped) {
+                cell(f, pt->lm_full_m);
+                cell(f, pt->lm_heavy_m);
+            }
+            fputc('\n', f);
         }
     }
     return close_out(f, path);
+}
+
+/* --lumped: each band point's limits by the lumped-mass model, at the
+ * point's airspeed and the density the core used. A point the model
+ * fails at (no steady shape) is left empty and said on stderr. */
+static int lumped_points(tow_plan_t *p)
+{
+    int rc = 0;
+    for (int i = 0; i < p->n_atm; ++i)
+        for (int j = 0; j < p->n_tas; ++j) {
+            tow_plan_pt_t *pt = &p->band[i][j];
+            pt->lm_full_m = pt->lm_heavy_m = NAN;
+            pt->lm_ok = false;
+            if (!pt->ok) continue;
+            tow_lm_t m;
+            tow_lm_from_config(&p->cfg, pt->tas_mps, pt->a.rho_kgm3, 40, TOW_LM_QUASI_STATIC, &m);
+            int e = tow_lm_limit(&m, 60, &pt->lm_heavy_m); /* 1: a wire heavier than the body: empty */
+            tow_lm_from_config(&p->cfg, pt->tas_mps, pt->a.rho_kgm3, 40, TOW_LM_FULL, &m);
+            m.wire_mass_per_m_kg = 0.0;
+            if (e >= 0 && tow_lm_limit(&m, 60, &pt->lm_full_m) < 0) e = -1;
+            if (e < 0) {
+                fprintf(stderr, "towplan: --lumped: the lumped model failed at %g m/s (no steady shape)\n",
+                        (double)pt->tas_mps);
+                pt->lm_full_m = pt->lm_heavy_m = NAN;
+                rc = -1;
+                continue;
+            }
+            pt->lm_ok = true;
+        }
+    return rc;
 }
 
 static int write_vmin(const tow_plan_t *p, const char *path)
@@ -343,7 +384,7 @@ static void summary(const tow_plan_t *p)
 int main(int argc, char **argv)
 {
     enum { O_TAS = 256, O_ALT_M, O_ALT_FT, O_P, O_T, O_MARGIN, O_CABLE, O_VMIN, O_EXACT, O_CARD, O_UNITS,
-           O_SORTIE, O_DATE };
+           O_SORTIE, O_DATE, O_LUMPED };
     static const struct option opts[] = {
         {"config", required_argument, 0, 'c'},      {"tas", required_argument, 0, O_TAS},
         {"altitude-m", required_argument, 0, O_ALT_M}, {"altitude-ft", required_argument, 0, O_ALT_FT},
@@ -353,6 +394,7 @@ int main(int argc, char **argv)
         {"exact-out", required_argument, 0, O_EXACT}, {"plot", required_argument, 0, 'p'},
         {"card", required_argument, 0, O_CARD},     {"units", required_argument, 0, O_UNITS},
         {"sortie", required_argument, 0, O_SORTIE}, {"date", required_argument, 0, O_DATE},
+        {"lumped", no_argument, 0, O_LUMPED},
         {"help", no_argument, 0, 'h'},              {"version", no_argument, 0, 'V'},
         {0, 0, 0, 0}};
     tow_plan_t *p = &plan;
@@ -387,6 +429,7 @@ int main(int argc, char **argv)
         case O_UNITS: units = optarg; break;
         case O_SORTIE: p->sortie_path = optarg; break;
         case O_DATE: date = optarg; break;
+        case O_LUMPED: p->lumped = true; break;
         case 'h': usage(stdout); return TOW_EXIT_OK;
         case 'V': tow_cli_version(PROG); return TOW_EXIT_OK;
         case ':': fprintf(stderr, PROG ": option '%s' needs a value\n", argv[optind - 1]); ok = false; break;
@@ -500,6 +543,7 @@ int main(int argc, char **argv)
 
     if (tow_plan_run(p) != 0) return TOW_EXIT_USAGE; /* the sortie's scenario file */
     int rc = TOW_EXIT_OK;
+    if (p->lumped && lumped_points(p) != 0) rc = TOW_EXIT_RUNTIME;
     if (write_band(p, out) != 0) rc = TOW_EXIT_RUNTIME;
     if (vmin_out && write_vmin(p, vmin_out) != 0) rc = TOW_EXIT_RUNTIME;
     if (exact_out && write_exact(p, exact_out) != 0) rc = TOW_EXIT_RUNTIME;

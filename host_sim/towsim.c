@@ -260,7 +260,14 @@ static int lumped_limit(const tow_lm_t *m0, const lumped_opts_t *o)
     int lv = o->richardson ? (o->segments / 4 >= TOW_LM_SEGMENTS_MIN ? 0 : 1) : 2;
     for (int k = lv; k < 3; ++k) {
         m.segments = o->segments >> (2 - k);
-        if (tow_lm_limit(&m, o->scan, &v[k]) != 0) {
+        int e = tow_lm_limit(&m, o->scan, &v[k]);
+        if (e == 1) {
+            fprintf(stderr, "towsim: the wire (%g kg/m) is beyond the light-wire limit (light_wire_fraction %g) "
+                            "already at sigma 0.3 (%g m): no range to scan\n",
+                    m.wire_mass_per_m_kg, (double)m.cfg.light_wire_fraction, 0.3 * sc.c_m);
+            return TOW_EXIT_RUNTIME;
+        }
+        if (e != 0) {
             fprintf(stderr, "towsim: the lumped model failed (steady state or eigenvalues) at %d segments\n", m.segments);
             return TOW_EXIT_RUNTIME;
         }

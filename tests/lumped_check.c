@@ -228,6 +228,27 @@ static void proof_limit(int full, unsigned seed)
         CHECK(fabs(r - s39) * 100 < fabs(s44 - s39), "the limit tells (39) from (44): %.3g vs %.3g", fabs(r - s39),
               fabs(s44 - s39));
     }
+    /* a body whose limit (39) sets, far above (51)'s (mu m_w 2.9: the
+     * pendulum mode; sigma near 45): slower to converge, so to 640 segments */
+    {
+        tow_config_t c;
+        example_config(&c);
+        c.cd = 0.535541534f, c.czw = 4.46180058f, c.cma = -0.32550016f, c.cmq = -0.438542157f;
+        c.pitch_inertia_kgm2 = 57.3050652f, c.mass_kg = 30.6704617f;
+        const double v = 95.972;
+        double s39 = poly_limit(&c, v, 1.225, 0), s44 = poly_limit(&c, v, 1.225, 1), l[5];
+        ref_advice_t a;
+        CHECK(ref_advise(&c, 100.0, v, 1.225, &a) == 0 && a.s_min_exact_m > 2 * a.s_min51_m, "(39) binds");
+        printf("   a body (39) binds (mu m_w %.1f, V %g): s_min by (51) %.3f m, (39) %.9f m, (44) %.6f m\n",
+               a.ch.body.mu_mw, v, a.s_min51_m, s39, s44);
+        for (int k = 0, n = 40; n <= 640; n *= 2, ++k) {
+            l[k] = lm_limit(&c, v, 1.225, n, TOW_LM_QUASI_STATIC, 0.0, 0);
+            printf("     N %4d  %.9f  %+.3e\n", n, l[k], l[k] / s39 - 1);
+        }
+        double r = tow_lm_richardson(l[2], l[3], l[4]);
+        printf("     Richardson 160/320/640: %.9f (%.2e)\n", r, r / s39 - 1);
+        CHECK(fabs(r / s39 - 1) < 1e-6, "the (39)-bound body: extrapolated %.12g against %.12g", r, s39);
+    }
     /* random bodies */
     const int nb = full ? 40 : 5;
     int done = 0, tried = 0;
@@ -434,6 +455,9 @@ static void full_drag(int full)
         else
             printf("%8.3f", f);
         printf("  (%s binds; full drag %.0f ms)\n", a.s_min_exact_m > a.s_min51_m ? "(39)" : "(51)", 1e3 * dt);
+        if (full)
+            printf("       (cd %.9g czw %.9g cma %.9g cmq %.9g B %.9g m %.9g)\n", (double)c.cd, (double)c.czw, (double)c.cma,
+                   (double)c.cmq, (double)c.pitch_inertia_kgm2, (double)c.mass_kg);
         CHECK(isnan(f) || f <= q * (1 + 1e-9), "full drag never raises the limit here: %g vs %g", f, q);
     }
 }

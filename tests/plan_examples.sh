@@ -16,3 +16,6 @@ P=$B/bin/towplan
 "$P" --config examples/sortie.ini --altitude-ft 0,5000,10000 --tas 20:75:5 --units aviation \
     --date 2026-12-15 --card "$D/towplan-card.pdf" -o /dev/null 2>/dev/null
 pdftoppm -r 110 -png -singlefile "$D/towplan-card.pdf" "$D/towplan-card"
+# the lateral body with the lumped-mass model's limits beside the paper's (beyond the paper)
+"$P" --config examples/lateral.ini --altitude-m 0 --tas 20:150:5 --lumped \
+    --plot "$D/towplan-lumped.png" -o /dev/null 2>/dev/null

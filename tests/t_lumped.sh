@@ -1,0 +1,73 @@
+#!/bin/sh
+# The lumped-mass model of wire and body (issue 19), a short version of
+# `make lumped-report`:
+#  - tests/lumped_check: with quasi-static drag and a light wire, the
+#    eigenvalues converge to the roots of sextic (39) at order 2, and after
+#    Richardson extrapolation to 1e-6 or better; the limit converges to the
+#    exact path's s_min_exact (1e-6 after extrapolation) for the example
+#    body and 5 random bodies, and is told apart from (44); EA to infinity
+#    (1/EA), wire mass to zero, node mass to zero (full drag); a heavy wire
+#    raises the example body's limit; the wire's own velocity damps bowing;
+#  - towsim --lumped on its command line: --limit's one line (its value
+#    equal to the library's, the extrapolated one to the exact path's
+#    s_min_exact_m, towplan --exact-out, to 1e-6), --cable's named modes beside
+#    (39)'s roots, and the usage errors (exit 2) for a segment count below 4
+#    or above 1000, a drag word that is not one of the two, a negative wire
+#    mass;
+#  - towplan --lumped: its columns s_min_full_drag_m (empty: stable at every
+#    length) and s_min_heavy_wire_m equal towsim --lumped at the same point.
+B=${1:-build}
+t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
+"$B/tests/lumped_check" > "$t/check" 2>&1; rc=$?
+sed 's/^/  /' "$t/check" | grep -v '^   *cd ' | head -80
+[ $rc -eq 0 ] || { echo "lumped_check failed"; exit 1; }
+S="$B/bin/towsim"
+C=examples/sortie.ini
+# --limit: the format, and the extrapolated value against the exact path
+# (towplan --exact-out: ref_advise in double, at towplan's ISA density)
+"$B/bin/towplan" -c $C --tas 50:50:5 -o "$t/band.csv" --exact-out "$t/ex.csv" 2>/dev/null || exit 1
+rho=$(sed -n 2p "$t/band.csv" | cut -d, -f4)
+col=$(head -1 "$t/ex.csv" | tr ',' '\n' | grep -n '^s_min_exact_m$' | cut -d: -f1)
+sex=$(grep '^band,' "$t/ex.csv" | cut -d, -f"$col")
+line=$("$S" --lumped -c $C --tas 50 --rho "$rho" --limit --wire-mass-per-m 0 --segments 80 --richardson) || exit 1
+echo "  $line"
+printf '%s\n' "$line" | grep -Eq '^s_min_m=[0-9.]+ sigma=[0-9.]+ drag=quasi-static segments=80 richardson=20,40,80$' ||
+    { echo "towsim --limit: unexpected line"; exit 1; }
+lm=$(printf '%s\n' "$line" | sed 's/^s_min_m=\([^ ]*\) .*/\1/')
+awk -v a="$lm" -v b="$sex" 'BEGIN{ d = a / b - 1; if (d < 0) d = -d; printf "  lumped %s, the exact path (towplan --exact-out) %s: %.2e\n", a, b, d;
+    exit !(d < 1e-6) }' || { echo "the lumped limit is not the exact path's"; exit 1; }
+# the light wire by default is the config's wire: 0.02 kg/m raises the limit
+heavy=$("$S" --lumped -c $C --tas 50 --rho "$rho" --limit | sed 's/^s_min_m=\([^ ]*\) .*/\1/')
+awk -v h="$heavy" -v l="$lm" 'BEGIN{ printf "  the config heavy wire (0.02 kg/m): %s m against %s m\n", h, l; exit !(h > l * 1.01) }' ||
+    { echo "the config's heavy wire did not raise the limit"; exit 1; }
+# full drag: the example body is stable at every length
+"$S" --lumped -c $C --tas 50 --limit --drag full --wire-mass-per-m 0 --segments 20 > "$t/full" || exit 1
+grep -q '^s_min_m=none sigma=none drag=full segments=20$' "$t/full" || { echo "full drag:"; cat "$t/full"; exit 1; }
+# --cable: the three modes named, beside (39)'s roots, within 1e-3 at 40 segments
+"$S" --lumped -c $C --tas 50 --cable 60 --wire-mass-per-m 0 > "$t/modes" || exit 1
+sed 's/^/  /' "$t/modes"
+for m in pendulum bowing pitching; do
+    awk -v m="$m" '$1 == m { d = ($2 - $4)^2 + ($3 - $5)^2; r = $4^2 + $5^2; found = 1; exit !(d < 1e-6 * r) }
+                   END { if (!found) exit 1 }' "$t/modes" || { echo "mode $m: not named or not near (39)"; exit 1; }
+done
+"$S" --lumped -c $C --tas 50 --cable 60 --drag full --segments 10 --wire-mass-per-m 0 > "$t/modes" || exit 1
+grep -q '^wire  *9 modes' "$t/modes" || { echo "full drag, 10 segments: want 9 first-order wire modes"; cat "$t/modes"; exit 1; }
+# towplan --lumped: the two columns, each the lumped model's own value at the point's airspeed and density
+"$B/bin/towplan" -c $C --tas 30:60:10 --lumped -o "$t/lband.csv" 2>/dev/null || { echo "towplan --lumped failed"; exit 1; }
+head -1 "$t/lband.csv" | grep -q ',binding,s_min_full_drag_m,s_min_heavy_wire_m$' || { echo "towplan --lumped: columns"; exit 1; }
+n=0
+tail -n +2 "$t/lband.csv" | while IFS=, read alt p tk rho v smin smax s51 sex slat slatx bind full heavy; do
+    [ -z "$full" ] || { echo "towplan --lumped: the example body has a full-drag limit at $v m/s: $full"; exit 1; }
+    want=$("$S" --lumped -c $C --tas "$v" --rho "$rho" --limit | sed 's/^s_min_m=\([^ ]*\) .*/\1/')
+    awk -v a="$heavy" -v b="$want" -v v="$v" 'BEGIN{ d = a / b - 1; if (d < 0) d = -d; printf "  towplan --lumped at %s m/s: heavy wire %s, towsim %s\n", v, a, b;
+        exit !(d < 1e-7) }' || { echo "towplan's heavy-wire column is not towsim's"; exit 1; }
+done || exit 1
+# usage errors
+for a in "--segments 3" "--segments 1001" "--segments 12.5" "--drag viscous" "--wire-mass-per-m -0.01" "--cable 0"; do
+    "$S" --lumped -c $C --tas 50 $a --limit >/dev/null 2>"$t/e"; rc=$?
+    [ $rc -eq 2 ] || { echo "towsim --lumped $a: exit $rc, want 2"; exit 1; }
+    echo "  $a: exit 2, $(head -1 "$t/e")"
+done
+"$S" --lumped -c $C --tas 50 >/dev/null 2>&1; rc=$?
+[ $rc -eq 2 ] || { echo "towsim --lumped without --limit or --cable: exit $rc"; exit 1; }
+exit 0
