@@ -49,7 +49,7 @@ LOG_LIBS := -lz -llzma -lsqlite3 -lnettle
 LIBS     := $(HOST_LIB) $(FW_LIB) -lm $(LOG_LIBS)
 
 .PHONY: install man programs deb cross-arm64 all help run test check tables dbc bench bench-replay bench-formats fuzz lint asan coverage clean \
-        deps example-log plan-examples lumped-report bit-builds fuzz-bins mutate firmware target-check size stack screenshots
+        deps example-log plan-examples lumped-report lumped-plot bit-builds fuzz-bins mutate firmware target-check size stack screenshots
 .DEFAULT_GOAL := all
 
 all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen $(BUILD)/tests/lumped_check ## build the core, every program and every unit test
@@ -124,8 +124,11 @@ $(BUILD)/tests/lumped_check: $(call obj,tests/lumped_check.c $(LUMPED_SRC)) $(RE
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) $(LAPACK_LIBS) -o $@
 
-lumped-report: $(BUILD)/tests/lumped_check ## the lumped-mass model's full report (convergence, heavy wire, full drag; minutes)
+lumped-report: $(BUILD)/tests/lumped_check ## the lumped-mass model's full report (convergence, heavy wire, full drag)
 	$(BUILD)/tests/lumped_check --full
+
+lumped-plot: $(BUILD)/bin/towsim ## remake docs/lumped-full-drag.png (a test checks it is current)
+	sh tools/lumped_plot.sh $(BUILD) docs/lumped-full-drag.png
 
 bit-builds: $(BUILD)/bit/towreplay $(BUILD)/bit/towplan $(BUILD)/bit/towadvd
 
@@ -345,7 +348,7 @@ fuzz-bins: $(FUZZ_BINS)
 fuzz: $(FUZZ_BINS) ## each fuzzer for FUZZ_SECONDS (600)
 	sh tests/fuzz/run.sh $(BUILD) $(FUZZ_SECONDS)
 
-lint: ## clang-tidy and cppcheck on firmware/, hal/ and the INI loader
+lint: ## clang-tidy and cppcheck on firmware/, hal/, the INI loader, the log readers and the lumped model
 	sh tests/lint.sh
 
 asan: ## the host suite under AddressSanitizer + UndefinedBehaviorSanitizer

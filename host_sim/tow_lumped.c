@@ -295,10 +295,11 @@ static int pull_newton(const lm_ctx_t *c, double l0_m, const double kk[2], doubl
         if (!(fabs(det) > 0)) return -1;
         double dx = -(d * r[0] - b * r[1]) / det, dy = -(-cc * r[0] + a * r[1]) / det, lam = 1.0, rt = rn;
         double pt[2] = {p[0], p[1]};
-        for (int ls = 0; ls < 40; ++ls, lam *= 0.5) {
+        for (int ls = 0; ls < 40; ++ls) {
             pt[0] = p[0] + lam * dx, pt[1] = p[1] + lam * dy;
             rt = pull_residual(c, l0_m, kk, pt, NULL, r);
             if (rt < rn) break;
+            lam *= 0.5;
         }
         double step = lam * hypot(dx, dy), size = hypot(pt[0], pt[1]);
         if (!(rt < rn)) /* no lower residual along the step: converged to rounding, or stuck */
@@ -369,10 +370,10 @@ static int march(lm_ctx_t *c)
         double p[2];
         if (node_pull(c, c->l0_m[k], kk, dir, p) != 0) return -1;
         dir = atan2(p[1], p[0]);
-        c->pull_n[2 * k] = p[0], c->pull_n[2 * k + 1] = p[1];
+        c->pull_n[2 * (size_t)k] = p[0], c->pull_n[2 * (size_t)k + 1] = p[1];
         cplx pc[2] = {p[0], p[1]}, f[2], len;
         half_drag(c, c->l0_m[k], pc, f, &len);
-        c->q[2 * (k - 1)] = x, c->q[2 * (k - 1) + 1] = y;
+        c->q[2 * (size_t)(k - 1)] = x, c->q[2 * (size_t)(k - 1) + 1] = y;
         double t = hypot(p[0], p[1]);
         x -= creal(len) * p[0] / t;
         y -= creal(len) * p[1] / t;
@@ -380,10 +381,10 @@ static int march(lm_ctx_t *c)
         kk[1] = p[1] + creal(f[1]) - c->wn_kg[k - 1] * G0; /* wn_kg[0]: A's, unused */
     }
     for (int k = 1; k <= N; ++k) { /* node 0 is at (x, y): move it to A */
-        c->q[2 * (k - 1)] -= x;
+        c->q[2 * (size_t)(k - 1)] -= x;
         c->q[2 * (k - 1) + 1] -= y;
     }
-    c->q[2 * N] = 0.0; /* no moment at zero incidence */
+    c->q[2 * (size_t)N] = 0.0; /* no moment at zero incidence */
     return 0;
 }
 
@@ -397,7 +398,7 @@ int tow_lm_steady(const tow_lm_t *m, double cable_m, double *xy, double *tension
             xy[0] = xy[1] = 0.0;
             memcpy(xy + 2, c.q, 2 * (size_t)c.N * sizeof *xy);
         }
-        if (tension_body_n) *tension_body_n = hypot(c.pull_n[2 * c.N], c.pull_n[2 * c.N + 1]);
+        if (tension_body_n) *tension_body_n = hypot(c.pull_n[2 * (size_t)c.N], c.pull_n[2 * (size_t)c.N + 1]);
     }
     ctx_close(&c);
     return rc;
@@ -450,7 +451,7 @@ static int wire_stiffness(const lm_ctx_t *c, double kw[2][2])
     const int N = c->N;
     double pi[2][2] = {{1, 0}, {0, 1}}, sum[2][2] = {{0, 0}, {0, 0}}, jf[2][2], jl[2][2], af[2][2];
     double jf_next[2][2];
-    seg_jac(c, c->l0_m[N], &c->pull_n[2 * N], jf, jl);
+    seg_jac(c, c->l0_m[N], &c->pull_n[2 * (size_t)N], jf, jl);
     af[0][0] = jf[0][0] - 1, af[0][1] = jf[0][1], af[1][0] = jf[1][0], af[1][1] = jf[1][1] - 1;
     for (int k = N; k >= 1; --k) {
         double t[2][2];
@@ -458,7 +459,7 @@ static int wire_stiffness(const lm_ctx_t *c, double kw[2][2])
         for (int i = 0; i < 2; ++i)
             for (int j = 0; j < 2; ++j) sum[i][j] += t[i][j];
         if (k == 1) break;
-        seg_jac(c, c->l0_m[k - 1], &c->pull_n[2 * (k - 1)], jf_next, jl);
+        seg_jac(c, c->l0_m[k - 1], &c->pull_n[2 * (size_t)(k - 1)], jf_next, jl);
         double ip[2][2] = {{1 + jf[0][0], jf[0][1]}, {jf[1][0], 1 + jf[1][1]}};
         double im[2][2] = {{1 - jf_next[0][0], -jf_next[0][1]}, {-jf_next[1][0], 1 - jf_next[1][1]}};
         if (inv2(im, im) != 0) return -1;
@@ -529,10 +530,10 @@ static int eig_full(lm_ctx_t *c, double complex *lam, int cap, int *count)
         free(vi);
         return -1;
     }
-    for (int k = 1; k <= N; ++k) mass[2 * (k - 1)] = mass[2 * (k - 1) + 1] = c->wn_kg[k];
-    mass[2 * (N - 1)] += (double)c->m->cfg.mass_kg;
+    for (int k = 1; k <= N; ++k) mass[2 * (size_t)(k - 1)] = mass[2 * (size_t)(k - 1) + 1] = c->wn_kg[k];
+    mass[2 * (size_t)(N - 1)] += (double)c->m->cfg.mass_kg;
     mass[2 * (N - 1) + 1] += (double)c->m->cfg.mass_kg;
-    mass[2 * N] = (double)c->m->cfg.pitch_inertia_kgm2;
+    mass[2 * (size_t)N] = (double)c->m->cfg.pitch_inertia_kgm2;
     int nm = 0;
     for (int j = 0; j < n; ++j) vi[j] = mass[j] > 0 ? n + nm++ : -1;
     const int ns = n + nm;
@@ -686,7 +687,7 @@ int tow_lm_sextic_roots(const tow_lm_t *m, double cable_m, double complex roots[
     if (LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', 6, a6, 6, wr, wi, vl, 1, vr, 1) != 0) return -1;
     static const char *const nm[3] = {"pendulum", "bowing", "pitching"};
     const double om[3] = {sqrt(w.A), sqrt(w.B), sqrt(ch.body.mu_mw)};
-    int up[6], nu = 0;
+    int up[6] = {0}, nu = 0;
     for (int i = 0; i < 6; ++i) {
         roots[i] = wr[i] + wi[i] * I;
         names[i] = "real";

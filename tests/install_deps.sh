@@ -6,14 +6,15 @@ set -e
 if [ "${1:-}" = run ]; then
     pkgs="build-essential gnuplot-nox zlib1g-dev liblzma-dev libsqlite3-dev nettle-dev libsystemd-dev"
 else
-    pkgs="build-essential libcmocka-dev liblapacke-dev gnuplot-nox valgrind can-utils python3-can python3
+    pkgs="build-essential libcmocka-dev liblapacke-dev liblapack-dev libblas-dev gnuplot-nox valgrind can-utils python3-can python3
           qemu-system-x86 qemu-system-arm busybox-static kmod cpio iproute2 time
           gcc-arm-none-eabi libnewlib-arm-none-eabi clang clang-tidy cppcheck lcov python3-canmatrix
           libmicrohttpd-dev libjs-chart.js chromium chromium-driver python3-selenium curl
           nettle-dev poppler-utils fonts-dejavu-core zlib1g-dev liblzma-dev libsqlite3-dev sqlite3 xz-utils gzip
           parallel libsystemd-dev help2man man-db systemd debhelper lintian fakeroot dpkg-dev
           gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user-static zlib1g-dev:arm64 liblzma-dev:arm64
-          libsqlite3-dev:arm64 nettle-dev:arm64 libsystemd-dev:arm64 libmicrohttpd-dev:arm64"
+          libsqlite3-dev:arm64 nettle-dev:arm64 libsystemd-dev:arm64 libmicrohttpd-dev:arm64
+          liblapacke-dev:arm64 liblapack-dev:arm64 libblas-dev:arm64"
 fi
 missing=""
 for p in $pkgs; do

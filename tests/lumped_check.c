@@ -121,6 +121,7 @@ static double eig_err(const tow_lm_t *m, double s, const double complex r39[6], 
         double bd = INFINITY;
         for (int i = 0; i < n; ++i)
             if (!used[i] && cabs(lam[i] - r39[j]) < bd) bd = cabs(lam[i] - r39[j]), bi = i;
+        if (bi < 0) return INFINITY;
         used[bi] = 1;
         out[j] = lam[bi];
         worst = fmax(worst, bd / cabs(r39[j]));

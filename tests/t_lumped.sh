@@ -15,7 +15,8 @@
 #    or above 1000, a drag word that is not one of the two, a negative wire
 #    mass;
 #  - towplan --lumped: its columns s_min_full_drag_m (empty: stable at every
-#    length) and s_min_heavy_wire_m equal towsim --lumped at the same point.
+#    length) and s_min_heavy_wire_m equal towsim --lumped at the same point;
+#  - docs/lumped-full-drag.png regenerates byte for byte.
 B=${1:-build}
 t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
 "$B/tests/lumped_check" > "$t/check" 2>&1; rc=$?
@@ -62,6 +63,10 @@ tail -n +2 "$t/lband.csv" | while IFS=, read alt p tk rho v smin smax s51 sex sl
     awk -v a="$heavy" -v b="$want" -v v="$v" 'BEGIN{ d = a / b - 1; if (d < 0) d = -d; printf "  towplan --lumped at %s m/s: heavy wire %s, towsim %s\n", v, a, b;
         exit !(d < 1e-7) }' || { echo "towplan's heavy-wire column is not towsim's"; exit 1; }
 done || exit 1
+# the full-drag plot under docs/ is current (make lumped-plot)
+sh tools/lumped_plot.sh "$B" "$t/plot.png" || exit 1
+cmp -s "$t/plot.png" docs/lumped-full-drag.png || { echo "docs/lumped-full-drag.png is not what 'make lumped-plot' makes"; exit 1; }
+echo "  docs/lumped-full-drag.png: regenerates byte for byte"
 # usage errors
 for a in "--segments 3" "--segments 1001" "--segments 12.5" "--drag viscous" "--wire-mass-per-m -0.01" "--cable 0"; do
     "$S" --lumped -c $C --tas 50 $a --limit >/dev/null 2>"$t/e"; rc=$?
