@@ -22,6 +22,7 @@
 #include "example_config.h"
 #include "ref_advise.h"
 #include "ref_exact.h"
+#include "tow_ini.h"
 #include "tow_lumped.h"
 
 static int failures;
@@ -344,18 +345,27 @@ static void convergence(int full)
 
 static void heavy_wire(int full)
 {
-    printf("\n4. Heavy wire, quasi-static drag, 40 segments: s_min / s_min(light) - 1 against the wire's weight at\n"
+    printf("\n4. Heavy wire, quasi-static drag: s_min / s_min(light) - 1 against the wire's weight at\n"
            "   s_min over the body's (ratio = mass_per_m s_min / m)\n");
-    const int nb = full ? 6 : 1;
+    const int nb = full ? 7 : 1;
     unsigned seed = 77;
     for (int b = 0; b < nb; ++b) {
         tow_config_t c;
         double v = 50.0;
-        if (b == 0)
+        if (b == 0) {
             example_config(&c);
-        else
+        } else if (b == nb - 1) { /* the lateral demonstrator at 120 m/s: (39)'s pendulum limit binds */
+            char err[256];
+            if (tow_ini_load("examples/lateral.ini", &c, err, sizeof err) != 0) {
+                CHECK(0, "examples/lateral.ini: %s", err);
+                continue;
+            }
+            v = 120.0;
+        } else {
             random_body(&seed, &c, &v);
-        double light = lm_limit(&c, v, 1.225, 40, TOW_LM_QUASI_STATIC, 0.0, 0);
+        }
+        const int nseg = (b == nb - 1 && full) ? 160 : 40; /* sigma 14: 40 segments are 4 % off */
+        double light = lm_limit(&c, v, 1.225, nseg, TOW_LM_QUASI_STATIC, 0.0, 0);
         if (!isfinite(light) || light <= 0) {
             --b;
             continue;
@@ -363,19 +373,19 @@ static void heavy_wire(int full)
         printf("   body %d (mu m_w ", b);
         ref_chain_t ch;
         (void)ref_chain(&c, 1.0, v, 1.225, &ch);
-        printf("%.0f, V %.0f): light-wire s_min %.3f m\n", ch.body.mu_mw, v, light);
+        printf("%.0f, V %.0f, %d segments): light-wire s_min %.3f m\n", ch.body.mu_mw, v, nseg, light);
         double pr = 0, ps = 0;
         int found = 0;
         const double want[3] = {0.02, 0.05, 0.10};
-        for (double f = 0.0025; f <= 0.4 && found < 3; f *= 1.25) { /* f: the ratio asked for at the light limit */
-            double w = f * (double)c.mass_kg / light, s = lm_limit(&c, v, 1.225, 40, TOW_LM_QUASI_STATIC, w, 0);
+        for (double f = 0.0005; f <= 0.4 && found < 3; f *= 1.25) { /* f: the ratio asked for at the light limit */
+            double w = f * (double)c.mass_kg / light, s = lm_limit(&c, v, 1.225, nseg, TOW_LM_QUASI_STATIC, w, 0);
             if (!(s > 0) || !isfinite(s)) {
                 printf("     %.9g kg/m: no limit (%g)\n", w, s);
                 break;
             }
             double ratio = w * s / (double)c.mass_kg, shift = s / light - 1;
             if (full || b == 0) printf("     %.4f kg/m  ratio %.4f  s_min %.3f  shift %+.3f %%\n", w, ratio, s, 100 * shift);
-            if (b == 0 && f == 0.0025) CHECK(shift > 0, "a heavy wire raises the limit of the example body");
+            if (b == 0 && f == 0.0005) CHECK(shift > 0, "a heavy wire raises the limit of the example body");
             while (found < 3 && fabs(shift) >= want[found]) {
                 double r = pr + (ratio - pr) * (want[found] - fabs(ps)) / (fabs(shift) - fabs(ps));
                 printf("     -> a %.0f %% shift at ratio %.4f\n", 100 * want[found], r);
