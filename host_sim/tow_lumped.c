@@ -613,6 +613,95 @@ double tow_lm_growth(const tow_lm_t *m, double cable_m)
     return g;
 }
 
+/* ---- time domain ---- */
+
+/* q'' = M^-1 f(q, q') as a first-order system: d = (v, a) of z = (q, v) */
+static void rhs(const lm_ctx_t *c, const double *mass, const double *z, cplx *qq, cplx *ff, double *d)
+{
+    const int n = c->n;
+    for (int j = 0; j < n; ++j) qq[j] = z[j], qq[n + j] = z[n + j];
+    forces(c, qq, qq + n, ff);
+    for (int j = 0; j < n; ++j) {
+        d[j] = z[n + j];
+        d[n + j] = creal(ff[j]) / mass[j];
+    }
+}
+
+int tow_lm_integrate(const tow_lm_t *m, double cable_m, double tau_end, double amp_m, double *growth_tau,
+                     double *dt_tau)
+{
+    lm_ctx_t c;
+    *growth_tau = NAN;
+    if (m->drag != TOW_LM_FULL || !(m->wire_mass_per_m_kg > 0) || !(tau_end > 0) || !(amp_m > 0)) return -1;
+    if (ctx_open(m, cable_m, &c) != 0) return -1;
+    int rc = march(&c);
+    const int n = c.n, N = c.N;
+    double *mass = calloc((size_t)n, sizeof *mass), *z = calloc(2 * (size_t)n, sizeof *z);
+    double *k = calloc(8 * (size_t)n, sizeof *k), *q0 = calloc((size_t)n, sizeof *q0);
+    cplx *qq = calloc(3 * (size_t)n, sizeof *qq);
+    if (!mass || !z || !k || !q0 || !qq) rc = -1;
+    if (rc == 0) {
+        double l_min = INFINITY, m_min = INFINITY;
+        for (int j = 1; j <= N; ++j) {
+            mass[2 * (size_t)(j - 1)] = mass[2 * (size_t)(j - 1) + 1] = c.wn_kg[j];
+            l_min = fmin(l_min, c.l0_m[j]);
+            m_min = fmin(m_min, c.wn_kg[j]);
+        }
+        mass[2 * (size_t)(N - 1)] += (double)m->cfg.mass_kg;
+        mass[2 * (size_t)(N - 1) + 1] += (double)m->cfg.mass_kg;
+        mass[2 * (size_t)N] = (double)m->cfg.pitch_inertia_kgm2;
+        /* the fastest mode: a node between two axial springs EA / l */
+        const double w_max = 2.0 * sqrt(c.ea_n / l_min / m_min);
+        const double dt = 0.5 / w_max, t_end = tau_end * c.sc.tau0_s;
+        const long steps = (long)ceil(t_end / dt);
+        memcpy(q0, c.q, (size_t)n * sizeof *q0);
+        memcpy(z, c.q, (size_t)n * sizeof *z);
+        z[2 * (size_t)(N - 1) + 1] += amp_m; /* the body displaced upward, at rest */
+        /* ln of the distance from the steady state, sampled; fitted over
+         * the second half of the run, which ends at tau_end or when the
+         * distance has grown 1000 times (still linear: amp_m small) */
+        const long cap = steps / 8 + 2;
+        double *lx = calloc((size_t)cap, sizeof *lx), *ly = calloc((size_t)cap, sizeof *ly);
+        long ns = 0;
+        double n0 = -1.0;
+        if (!lx || !ly) rc = -1;
+        const size_t n2 = 2 * (size_t)n;
+        double *k1 = k, *k2 = k + n2, *k3 = k + 2 * n2, *k4 = k + 3 * n2;
+        double *zt = calloc(2 * (size_t)n, sizeof *zt);
+        if (!zt) rc = -1;
+        for (long i = 0; i < steps && rc == 0; ++i) {
+            rhs(&c, mass, z, qq, qq + n2, k1);
+            for (int j = 0; j < 2 * n; ++j) zt[j] = z[j] + 0.5 * dt * k1[j];
+            rhs(&c, mass, zt, qq, qq + n2, k2);
+            for (int j = 0; j < 2 * n; ++j) zt[j] = z[j] + 0.5 * dt * k2[j];
+            rhs(&c, mass, zt, qq, qq + n2, k3);
+            for (int j = 0; j < 2 * n; ++j) zt[j] = z[j] + dt * k3[j];
+            rhs(&c, mass, zt, qq, qq + n2, k4);
+            for (int j = 0; j < 2 * n; ++j) z[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+            /* the body's displacement: x, y and L_ref theta (the wire's own
+             * fast waves, which the kink of the start excites, left out) */
+            const size_t bx = 2 * (size_t)(N - 1);
+            const double ex = z[bx] - q0[bx], ey = z[bx + 1] - q0[bx + 1];
+            const double et = (double)m->cfg.ref_length_m * (z[2 * (size_t)N] - q0[2 * (size_t)N]);
+            const double nrm = ex * ex + ey * ey + et * et;
+            if (!isfinite(nrm)) rc = -1;
+            if (n0 < 0) n0 = nrm;
+            if (i % 8 == 0 && ns < cap) lx[ns] = (double)i * dt / c.sc.tau0_s, ly[ns++] = 0.5 * log(nrm);
+            if (nrm > 1e6 * n0) break; /* grown 1000 times */
+        }
+        free(zt);
+        double sx = 0, sy = 0, sxx = 0, sxy = 0;
+        long cnt = 0;
+        for (long i = ns / 2; i < ns; ++i, ++cnt) sx += lx[i], sy += ly[i], sxx += lx[i] * lx[i], sxy += lx[i] * ly[i];
+        if (rc == 0 && cnt > 2) *growth_tau = ((double)cnt * sxy - sx * sy) / ((double)cnt * sxx - sx * sx);
+        free(lx), free(ly);
+        if (dt_tau) *dt_tau = dt / c.sc.tau0_s;
+    }
+    free(mass), free(z), free(k), free(q0), free(qq);
+    ctx_close(&c);
+    return rc;
+}
+
 /* ---- the limit ---- */
 
 int tow_lm_limit(const tow_lm_t *m, int scan_points, double *s_min_m)

@@ -104,6 +104,19 @@ int tow_lm_eig(const tow_lm_t *m, double cable_m, double complex *lam, int cap, 
  * failure. */
 double tow_lm_growth(const tow_lm_t *m, double cable_m);
 
+/* A nonlinear time-domain run of the full-drag model with a heavy wire
+ * (node masses make it an ODE; a light wire's would be a DAE): RK4 on
+ * M q'' = f(q, q') from the steady state with the body raised by amp_m and
+ * at rest, for tau_end in tau units (step 0.5 / the fastest axial
+ * frequency, in *dt_tau), or until the body's displacement has grown 1000
+ * times. *growth_tau: the slope of ln of the body's displacement (x, y,
+ * L_ref theta) from its steady place over the second half, per unit tau,
+ * to set beside tow_lm_growth (a small amp_m: the linear regime). 0, or -1
+ * (quasi-static drag, a light wire, no steady state, a blow-up). Cost:
+ * steps x 4 force evaluations; keep EA / T small (1e3) for a short run. */
+int tow_lm_integrate(const tow_lm_t *m, double cable_m, double tau_end, double amp_m, double *growth_tau,
+                     double *dt_tau);
+
 /* The lower limit: the last crossing into stability as s grows over the
  * envelope sigma in [0.3, 300], as the advisory defines it; a heavy wire's
  * range ends at the advisory's own light-wire limit of s_max (the wire's

@@ -9,7 +9,8 @@
  * The payout rate frame is the slope of cable_m.
  *
  * --lumped: the first-principles lumped-mass model of wire and body
- * (tow_lumped.h): --limit prints the lower limit, --cable S the modes.
+ * (tow_lumped.h): --limit prints the lower limit, --cable S the modes,
+ * --cable S --integrate (full drag, a wire with mass) a nonlinear run.
  *
  * --integrate: RK4 in the paper's time unit tau of (37) with z_q = 0 in the
  * form of (39) (pitch scaled as zeta' = -mu zeta), or of (57) in the form of
@@ -287,6 +288,21 @@ static int lumped_limit(const tow_lm_t *m0, const lumped_opts_t *o)
     return TOW_EXIT_OK;
 }
 
+/* --cable S --integrate: the nonlinear model in time beside its eigenvalues */
+static int lumped_integrate(const tow_lm_t *m, double cable_m, double tau_end)
+{
+    double g = NAN, dt = NAN, e = tow_lm_growth(m, cable_m);
+    if (isnan(e) || tow_lm_integrate(m, cable_m, tau_end, 1e-3, &g, &dt) != 0) {
+        fprintf(stderr, "towsim: the lumped model failed (steady state, eigenvalues or a blow-up) at %g m\n", cable_m);
+        return TOW_EXIT_RUNTIME;
+    }
+    printf("lumped integrate drag=full segments=%d wire_mass_per_m_kg=%g ea_over_t=%g cable_m=%g tau_end=%g "
+           "dt_tau=%.3g growth_rate=%.6g eigen_growth=%.6g %s\n",
+           m->segments, m->wire_mass_per_m_kg, tow_lm_ea_over_t(m), cable_m, tau_end, dt, g, e,
+           g > 0 ? "GROWING" : "DECAYING");
+    return TOW_EXIT_OK;
+}
+
 /* --cable S: the modes, named, beside the roots of (39) */
 static int lumped_modes(const tow_lm_t *m, double cable_m)
 {
@@ -338,13 +354,16 @@ static void usage(FILE *f)
     fprintf(f,
             "Usage: towsim SCENARIO [--candump OUT.log] [--csv OUT.csv] [--config FILE]\n"
             "  or:  towsim --integrate --config FILE --tas V --cable S [--rho R] [--tau T] [--lateral]\n"
-            "  or:  towsim --lumped --config FILE --tas V (--limit | --cable S) [--drag WORD] [--segments N] ...\n"
+            "  or:  towsim --lumped --config FILE --tas V (--limit | --cable S [--integrate]) [--drag WORD] ...\n"
             "Makes flight logs from a scenario, integrates the linear equations of motion, or solves the\n"
             "lumped-mass model of wire and body.\n"
             "      --candump FILE  write the scenario's input frames as a candump log (default: none)\n"
             "      --csv FILE      write the scenario's inputs as a CSV log (default: none)\n"
             "  -c, --config FILE   body and wire (needed for tension frames and --integrate)\n"
-            "      --integrate     integrate (37) (or (57) with --lateral) from a small disturbance\n"
+            "      --integrate     integrate (37) (or (57) with --lateral) from a small disturbance; with\n"
+            "                      --lumped --cable S --drag full and a wire with mass, the nonlinear lumped\n"
+            "                      model (RK4, the body raised 1 mm) for --tau T (default 150), its growth rate\n"
+            "                      beside its eigenvalues'\n"
             "      --lateral       the lateral equations (57) instead of the longitudinal (37)\n"
             "      --tas V         airspeed, m/s (--integrate; required)\n"
             "      --cable S       cable length, m (--integrate; required)\n"
@@ -451,9 +470,11 @@ int main(int argc, char **argv)
         return 3;
     }
     if (lumped) {
-        if (!cfgp || !(tas > 0) || !(rho > 0) || limit == !isnan(cable) || (!limit && !(cable > 0)) || integ) {
-            fprintf(stderr, "Usage: towsim --lumped --config FILE --tas V (--limit | --cable S) [--rho R] [--drag WORD] "
-                            "[--segments N] [--wire-mass-per-m X] [--richardson] [--ea-over-t X] [--scan K]\n");
+        const bool one = limit ? (isnan(cable) && !integ) : (cable > 0);
+        if (!cfgp || !(tas > 0) || !(rho > 0) || !one) {
+            fprintf(stderr, "Usage: towsim --lumped --config FILE --tas V (--limit | --cable S [--integrate [--tau T]]) "
+                            "[--rho R] [--drag WORD] [--segments N] [--wire-mass-per-m X] [--richardson] "
+                            "[--ea-over-t X] [--scan K]\n");
             return TOW_EXIT_USAGE;
         }
         lo.segments = (int)segs;
@@ -462,6 +483,14 @@ int main(int argc, char **argv)
         tow_lm_from_config(&cfg, tas, rho, lo.segments, lo.drag, &m);
         if (!isnan(lo.wire_mass)) m.wire_mass_per_m_kg = lo.wire_mass;
         m.ea_over_t = lo.ea_over_t;
+        if (integ) {
+            if (m.drag != TOW_LM_FULL || !(m.wire_mass_per_m_kg > 0)) {
+                fprintf(stderr, "towsim: --lumped --integrate needs --drag full and a wire with mass: a light or "
+                                "quasi-static wire has no motion of its own to integrate\n");
+                return TOW_EXIT_USAGE;
+            }
+            return lumped_integrate(&m, cable, tau > 0 ? tau : 150.0);
+        }
         return limit ? lumped_limit(&m, &lo) : lumped_modes(&m, cable);
     }
     if (integ) {

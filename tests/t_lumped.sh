@@ -16,7 +16,9 @@
 #    mass;
 #  - towplan --lumped: its columns s_min_full_drag_m (empty: stable at every
 #    length) and s_min_heavy_wire_m equal towsim --lumped at the same point;
-#  - docs/lumped-full-drag.png regenerates byte for byte.
+#  - docs/lumped-full-drag.png regenerates byte for byte;
+#  - towsim --lumped --integrate (the nonlinear full-drag model in time)
+#    grows at its eigenvalues' rate where they say it grows.
 B=${1:-build}
 t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
 "$B/tests/lumped_check" > "$t/check" 2>&1; rc=$?
@@ -63,6 +65,23 @@ tail -n +2 "$t/lband.csv" | while IFS=, read alt p tk rho v smin smax s51 sex sl
     awk -v a="$heavy" -v b="$want" -v v="$v" 'BEGIN{ d = a / b - 1; if (d < 0) d = -d; printf "  towplan --lumped at %s m/s: heavy wire %s, towsim %s\n", v, a, b;
         exit !(d < 1e-7) }' || { echo "towplan's heavy-wire column is not towsim's"; exit 1; }
 done || exit 1
+# the nonlinear model in time (full drag, a wire with mass) against its own
+# eigenvalues: a body whose (39) pendulum limit binds (mu m_w 2.9), 10 m at
+# 95.972 m/s, where full drag still leaves the pendulum unstable: the body's
+# displacement grows at the eigenvalues' rate (within 3 %: the fit of an
+# oscillation's envelope; 0.9 % measured); at 40 m both decay
+sed -e 's/^mass_kg = .*/mass_kg = 30.6704617/' -e 's/^pitch_inertia_kgm2 = .*/pitch_inertia_kgm2 = 57.3050652/' \
+    -e 's/^cd = .*/cd = 0.535541534/' -e 's/^czw = .*/czw = 4.46180058/' -e 's/^cma = .*/cma = -0.32550016/' \
+    -e 's/^cmq = .*/cmq = -0.438542157/' $C > "$t/low.ini"
+for s in 10 40; do
+    line=$("$S" --lumped -c "$t/low.ini" --tas 95.972 --cable $s --drag full --segments 6 --ea-over-t 100 --integrate) || exit 1
+    echo "  $line"
+    g=$(printf '%s' "$line" | sed 's/.*growth_rate=\([^ ]*\).*/\1/'); e=$(printf '%s' "$line" | sed 's/.*eigen_growth=\([^ ]*\).*/\1/')
+    awk -v g="$g" -v e="$e" -v s=$s 'BEGIN{ if (s == 10) { d = g / e - 1; if (d < 0) d = -d; exit !(e > 0 && d < 0.03) }
+        exit !(g < 0 && e < 0) }' || { echo "the time-domain run disagrees with the eigenvalues at $s m"; exit 1; }
+done
+"$S" --lumped -c $C --tas 50 --cable 40 --integrate >/dev/null 2>&1; rc=$?
+[ $rc -eq 2 ] || { echo "towsim --lumped --integrate, quasi-static: exit $rc, want 2"; exit 1; }
 # the full-drag plot under docs/ is current (make lumped-plot)
 sh tools/lumped_plot.sh "$B" "$t/plot.png" || exit 1
 cmp -s "$t/plot.png" docs/lumped-full-drag.png || { echo "docs/lumped-full-drag.png is not what 'make lumped-plot' makes"; exit 1; }
