@@ -340,7 +340,13 @@ static int lumped_modes(const tow_lm_t *m, double cable_m)
     double wmax = -INFINITY;
     for (int i = 0; i < n; ++i)
         if (strcmp(nm[i], "wire") == 0) ++nw, wmax = fmax(wmax, creal(lam[i]));
-    if (nw > 0) printf("wire      %d modes of the wire's own, the largest real part %.6g\n", nw, wmax);
+    if (nw > 0) {
+        printf("wire      %d modes of the wire's own, the largest real part %.6g; each (upper root of a pair):\n", nw,
+               wmax);
+        for (int i = 0; i < n; ++i)
+            if (strcmp(nm[i], "wire") == 0 && cimag(lam[i]) >= 0)
+                printf("%-9s %15.9g %15.9g %15s %15s\n", "wire", creal(lam[i]), cimag(lam[i]), "-", "-");
+    }
     printf("growth %.9g %s\n", tow_lm_growth(m, cable_m), tow_lm_growth(m, cable_m) > 0 ? "UNSTABLE" : "STABLE");
     rc = TOW_EXIT_OK;
 out:

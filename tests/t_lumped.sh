@@ -54,7 +54,7 @@ for m in pendulum bowing pitching; do
                    END { if (!found) exit 1 }' "$t/modes" || { echo "mode $m: not named or not near (39)"; exit 1; }
 done
 "$S" --lumped -c $C --tas 50 --cable 60 --drag full --segments 10 --wire-mass-per-m 0 > "$t/modes" || exit 1
-grep -q '^wire  *9 modes' "$t/modes" || { echo "full drag, 10 segments: want 9 first-order wire modes"; cat "$t/modes"; exit 1; }
+grep -q '^wire  *9 modes' "$t/modes" && [ $(grep -c '^wire  *-' "$t/modes") -eq 9 ] || { echo "full drag, 10 segments: want 9 first-order wire modes"; cat "$t/modes"; exit 1; }
 # towplan --lumped: the two columns, each the lumped model's own value at the point's airspeed and density
 "$B/bin/towplan" -c $C --tas 30:60:10 --lumped -o "$t/lband.csv" 2>/dev/null || { echo "towplan --lumped failed"; exit 1; }
 head -1 "$t/lband.csv" | grep -q ',binding,s_min_full_drag_m,s_min_heavy_wire_m$' || { echo "towplan --lumped: columns"; exit 1; }
