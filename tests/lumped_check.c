@@ -142,6 +142,17 @@ static void random_body(unsigned *seed, tow_config_t *c, double *v)
     *v = urand(seed, 30, 100);
 }
 
+/* body b of a list: the example body at 50 m/s first, then random ones */
+static void pick_body(int b, unsigned *seed, tow_config_t *c, double *v)
+{
+    if (b == 0) {
+        example_config(c);
+        *v = 50.0;
+    } else {
+        random_body(seed, c, v);
+    }
+}
+
 /* ---- 1. the proof: eigenvalues converge to (39)'s roots ---- */
 
 static void proof_eigenvalues(void)
@@ -351,18 +362,15 @@ static void heavy_wire(int full)
     unsigned seed = 77;
     for (int b = 0; b < nb; ++b) {
         tow_config_t c;
-        double v = 50.0;
-        if (b == 0) {
-            example_config(&c);
-        } else if (b == nb - 1) { /* the lateral demonstrator at 120 m/s: (39)'s pendulum limit binds */
+        double v;
+        pick_body(b, &seed, &c, &v);
+        if (b == nb - 1 && b > 0) { /* the lateral demonstrator at 120 m/s: (39)'s pendulum limit binds */
             char err[256];
             if (tow_ini_load("examples/lateral.ini", &c, err, sizeof err) != 0) {
                 CHECK(0, "examples/lateral.ini: %s", err);
                 continue;
             }
             v = 120.0;
-        } else {
-            random_body(&seed, &c, &v);
         }
         const int nseg = (b == nb - 1 && full) ? 160 : 40; /* sigma 14: 40 segments are 4 % off */
         double light = lm_limit(&c, v, 1.225, nseg, TOW_LM_QUASI_STATIC, 0.0, 0);
@@ -443,13 +451,9 @@ static void full_drag(int full)
     unsigned seed = 99;
     for (int b = 0; b < nb; ++b) {
         tow_config_t c;
-        double vb = 50.0;
-        if (b == 0) {
-            example_config(&c);
-        } else {
-            random_body(&seed, &c, &vb);
-            if (b % 2) c.pitch_inertia_kgm2 *= 15.0f; /* low mu m_w: (39) binds */
-        }
+        double vb;
+        pick_body(b, &seed, &c, &vb);
+        if (b % 2) c.pitch_inertia_kgm2 *= 15.0f; /* low mu m_w: (39) may bind */
         ref_advice_t a;
         if (ref_advise(&c, 100.0, vb, 1.225, &a) != 0 || !isfinite(a.s_min_exact_m)) {
             --b;
