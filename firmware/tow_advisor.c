@@ -59,6 +59,19 @@ static bool recent(uint32_t t_ms, bool seen, uint32_t now_ms, uint32_t window_ms
     return seen && (uint32_t)(now_ms - t_ms) <= window_ms;
 }
 
+/* what follows from a configuration just copied into a->cfg (a->cfg_ok
+ * set): the box on or off, the V_min requirement to recompute, the
+ * built-in test's reference CRC and a fresh pass. Shared by init and
+ * reconfigure, which keep everything else apart. */
+static void take_config(tow_adv_t *a)
+{
+    a->box_on = a->cfg_ok && tow_config_has_tolerance(&a->cfg);
+    a->vmin_sigma_req = NAN;
+    a->bit.cfg_crc = tow_bit_config_crc(&a->cfg);
+    a->bit.pos = 0u;
+    a->bit.crc = 0u;
+}
+
 tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *err)
 {
     tow_status_t st = TOW_OK;
@@ -87,12 +100,10 @@ tow_status_t tow_adv_init(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_err_t *
         a->vmin_due = false;
         a->mon.low = a->mon.parted = a->mon.back = a->mon.dev = false;
         a->mon.low_t_ms = a->mon.back_t_ms = a->mon.dev_t_ms = 0u;
-        a->box_on = a->cfg_ok && tow_config_has_tolerance(&a->cfg);
-        a->vmin_sigma_req = NAN;
         a->foreign_t_ms = 0u;
         a->foreign_seen = false;
-        a->bit.cfg_crc = tow_bit_config_crc(&a->cfg);
-        a->bit.pos = a->bit.crc = a->bit.passes = 0u;
+        take_config(a);
+        a->bit.passes = 0u;
         a->bit.failed = false; /* the table is checked once a program, by tow_app_init */
     }
     if (err != NULL) *err = e;
@@ -110,11 +121,7 @@ tow_status_t tow_adv_reconfigure(tow_adv_t *a, const tow_config_t *cfg, tow_cfg_
             st = TOW_OK;
             a->cfg = *cfg;
             a->cfg_ok = true;
-            a->box_on = tow_config_has_tolerance(&a->cfg);
-            a->vmin_sigma_req = NAN;
-            a->bit.cfg_crc = tow_bit_config_crc(&a->cfg);
-            a->bit.pos = 0u;
-            a->bit.crc = 0u;
+            take_config(a);
         }
     }
     if (err != NULL) {
