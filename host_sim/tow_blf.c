@@ -109,21 +109,29 @@ static void object(tow_logrd_t *r, tow_rec_t *rec, const uint8_t *o, uint32_t sz
     }
 }
 
+/* where "LOBJ" starts in p[0 .. avail), after up to 7 bytes of padding;
+ * 8 when it is not there (or not all of it is in avail) */
+static size_t find_lobj(const uint8_t *p, size_t avail)
+{
+    size_t k = 0;
+    while (k < 8u && k + 4u <= avail && memcmp(p + k, "LOBJ", 4) != 0) ++k;
+    return (k < 8u && k + 4u <= avail) ? k : 8u;
+}
+
 /* the next object inside the unpacked container; false when the rest of
  * ubuf is the start of an object continued in the next container */
 static bool inner(tow_logrd_t *r, tow_rec_t *rec)
 {
     tow_blf_state_t *s = &r->st.blf;
-    uint32_t k;
-    for (k = 0; k < 8u && s->upos + k + 4u <= s->ulen && memcmp(s->ubuf + s->upos + k, "LOBJ", 4) != 0; ++k) {
-    }
-    if (s->upos + k + BASE_HDR > s->ulen) return false;
-    if (memcmp(s->ubuf + s->upos + k, "LOBJ", 4) != 0) {
+    const size_t avail = s->ulen - s->upos, k = find_lobj(s->ubuf + s->upos, avail);
+    /* too short for a whole header (after the padding): an object that runs on into the next container */
+    if (k + BASE_HDR > avail) return false;
+    if (k == 8u) {
         bad(r, rec, false, "no 'LOBJ' where the next object of a container should start; the container's rest skipped");
         s->upos = s->ulen = 0;
         return true;
     }
-    s->upos += k;
+    s->upos += (uint32_t)k;
     const uint8_t *o = s->ubuf + s->upos;
     const uint32_t sz = u32(o + 8);
     if (sz < BASE_HDR || sz > TOW_BLF_UBUF / 2u) {
@@ -221,9 +229,8 @@ static bool blf_next(tow_logrd_t *r, tow_rec_t *rec)
     if (s->ulen > s->upos && inner(r, rec)) return true;
     /* the next object of the file, up to 7 bytes of padding on */
     const uint8_t *o = (const uint8_t *)tow_lines_peek(&r->lines, BASE_HDR + 7u, &got);
-    for (k = 0; k < 7u && k + 4u <= got && memcmp(o + k, "LOBJ", 4) != 0; ++k) {
-    }
-    if (k + 4u <= got && memcmp(o + k, "LOBJ", 4) == 0) (void)tow_lines_take(&r->lines, k, &got);
+    k = find_lobj(o, got);
+    if (k != 8u) (void)tow_lines_take(&r->lines, k, &got);
     const long long at = r->lines.offset;
     o = (const uint8_t *)tow_lines_peek(&r->lines, BASE_HDR, &got);
     if (got == 0) {
