@@ -51,10 +51,12 @@ typedef struct {
     ref_advice_t ref;   /* the double path at the same p, T, V, s */
     bool ref_ok;
     /* --lumped (band points only): the lumped-mass model's lower limits
-     * (tow_lumped.h, 40 segments), to set beside s_min_exact_m: with the
-     * wire's own velocity in its drag (light wire), and with the config's
-     * heavy wire (quasi-static drag). NaN: stable at every length (or not
-     * computed: lm_ok false); INFINITY: unstable at the range's top. */
+     * (tow_lumped.h), to set beside s_min_exact_m: with the wire's own
+     * velocity in its drag (light wire, 40 segments), and with the
+     * config's heavy wire (quasi-static drag; extrapolated from 20, 40 and
+     * 80 segments, or the 80 segments' value when one level has none).
+     * NaN: stable at every length (or not computed: lm_ok false);
+     * INFINITY: unstable at the range's top. */
     double lm_full_m, lm_heavy_m;
     bool lm_ok;
 } tow_plan_pt_t;

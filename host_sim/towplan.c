@@ -231,8 +231,14 @@ static int lumped_points(tow_plan_t *p)
             pt->lm_ok = false;
             if (!pt->ok) continue;
             tow_lm_t m;
-            tow_lm_from_config(&p->cfg, pt->tas_mps, pt->a.rho_kgm3, 40, TOW_LM_QUASI_STATIC, &m);
-            int e = tow_lm_limit(&m, 60, &pt->lm_heavy_m); /* 1: a wire heavier than the body: empty */
+            double h[3] = {NAN, NAN, NAN};
+            int e = 0;
+            for (int k = 0; k < 3 && e == 0; ++k) { /* 20, 40, 80 segments, extrapolated (cheap: O(N)) */
+                tow_lm_from_config(&p->cfg, pt->tas_mps, pt->a.rho_kgm3, 20 << k, TOW_LM_QUASI_STATIC, &m);
+                e = tow_lm_limit(&m, 60, &h[k]); /* 1: beyond the light-wire limit from sigma 0.3: empty */
+            }
+            pt->lm_heavy_m = (isfinite(h[0]) && isfinite(h[1]) && isfinite(h[2])) ? tow_lm_richardson(h[0], h[1], h[2])
+                                                                                  : h[2];
             tow_lm_from_config(&p->cfg, pt->tas_mps, pt->a.rho_kgm3, 40, TOW_LM_FULL, &m);
             m.wire_mass_per_m_kg = 0.0;
             if (e >= 0 && tow_lm_limit(&m, 60, &pt->lm_full_m) < 0) e = -1;

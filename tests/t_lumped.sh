@@ -61,7 +61,7 @@ head -1 "$t/lband.csv" | grep -q ',binding,s_min_full_drag_m,s_min_heavy_wire_m$
 n=0
 tail -n +2 "$t/lband.csv" | while IFS=, read alt p tk rho v smin smax s51 sex slat slatx bind full heavy; do
     [ -z "$full" ] || { echo "towplan --lumped: the example body has a full-drag limit at $v m/s: $full"; exit 1; }
-    want=$("$S" --lumped -c $C --tas "$v" --rho "$rho" --limit | sed 's/^s_min_m=\([^ ]*\) .*/\1/')
+    want=$("$S" --lumped -c $C --tas "$v" --rho "$rho" --limit --segments 80 --richardson | sed 's/^s_min_m=\([^ ]*\) .*/\1/')
     awk -v a="$heavy" -v b="$want" -v v="$v" 'BEGIN{ d = a / b - 1; if (d < 0) d = -d; printf "  towplan --lumped at %s m/s: heavy wire %s, towsim %s\n", v, a, b;
         exit !(d < 1e-7) }' || { echo "towplan's heavy-wire column is not towsim's"; exit 1; }
 done || exit 1
