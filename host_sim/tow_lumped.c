@@ -24,6 +24,7 @@ typedef struct lm_ctx lm_ctx_t;
 static int ctx_open(const tow_lm_t *m, double cable_m, lm_ctx_t *c);
 static void ctx_close(lm_ctx_t *c);
 static void mesh(lm_ctx_t *c);
+static void half_normal_drag(const lm_ctx_t *c, cplx ux, cplx uy, cplx tx, cplx ty, cplx len, cplx out[2]);
 static void forces(const lm_ctx_t *c, const cplx *q, const cplx *v, cplx *f);
 static void body_forces(const lm_ctx_t *c, cplx th, cplx vx, cplx vy, cplx thd, cplx fb[3]);
 static void jac_band(const lm_ctx_t *c, const double *q, const double *v, int wrt_v, double *jb);
@@ -172,13 +173,13 @@ static void forces(const lm_ctx_t *c, const cplx *q, const cplx *v, cplx *f)
             ux -= 0.5 * (vax + v[b]);
             uy -= 0.5 * (vay + v[b + 1]);
         }
-        cplx ut = ux * tx + uy * ty, nx = ux - ut * tx, ny = uy - ut * ty;
-        cplx k = c->krdr * csqrt(nx * nx + ny * ny) * len * 0.5; /* half to each end */
-        f[b] += -ten * tx + k * nx;
-        f[b + 1] += -ten * ty + k * ny;
+        cplx fd[2]; /* half to each end */
+        half_normal_drag(c, ux, uy, tx, ty, len, fd);
+        f[b] += -ten * tx + fd[0];
+        f[b + 1] += -ten * ty + fd[1];
         if (i > 1) {
-            f[a] += ten * tx + k * nx;
-            f[a + 1] += ten * ty + k * ny;
+            f[a] += ten * tx + fd[0];
+            f[a + 1] += ten * ty + fd[1];
         }
     }
     for (int i = 1; i <= N; ++i) f[2 * (i - 1) + 1] -= c->wn_kg[i] * G0;
@@ -189,6 +190,17 @@ static void forces(const lm_ctx_t *c, const cplx *q, const cplx *v, cplx *f)
     f[bx] += fb[0];
     f[bx + 1] += fb[1];
     f[th] += fb[2];
+}
+
+/* The drag law, written once: half the normal drag k_R d rho |u_n| u_n
+ * len of a segment along (tx, ty) in the air (ux, uy) relative to it, into
+ * out; u_n's component of the air normal to the segment. */
+static void half_normal_drag(const lm_ctx_t *c, cplx ux, cplx uy, cplx tx, cplx ty, cplx len, cplx out[2])
+{
+    cplx ut = ux * tx + uy * ty, nx = ux - ut * tx, ny = uy - ut * ty;
+    cplx k = c->krdr * csqrt(nx * nx + ny * ny) * len * 0.5;
+    out[0] = k * nx;
+    out[1] = k * ny;
 }
 
 /* The body's own forces (aerodynamic and its weight) on x, y, theta at
@@ -258,15 +270,13 @@ static double band_at(const double *jb, int r, int j)
 /* the segment's drag (half of it: at one end) at pull p, quasi-static */
 static void half_drag(const lm_ctx_t *c, double l0_m, const cplx p[2], cplx out[2], cplx *len)
 {
-    cplx ten = csqrt(p[0] * p[0] + p[1] * p[1]), tx = p[0] / ten, ty = p[1] / ten;
-    cplx ux = -c->m->tas_mps, ut = ux * tx, nx = ux - ut * tx, ny = -ut * ty;
+    cplx ten = csqrt(p[0] * p[0] + p[1] * p[1]);
     *len = l0_m * (1.0 + ten / c->ea_n);
-    cplx k = c->krdr * csqrt(nx * nx + ny * ny) * *len * 0.5;
-    out[0] = k * nx;
-    out[1] = k * ny;
+    half_normal_drag(c, -c->m->tas_mps, 0.0, p[0] / ten, p[1] / ten, *len, out);
 }
 
-/* P = K + F(P) / 2 by Newton from P = K; 0, or -1 */
+/* the residual r = P - K - F(P)/2 at p and its norm; with jac, its 2 x 2
+ * Jacobian by the complex step */
 static double pull_residual(const lm_ctx_t *c, double l0_m, const double kk[2], const double p[2], cplx jac[2][2],
                             double r[2])
 {
@@ -514,6 +524,17 @@ static int eig_quasi_static(lm_ctx_t *c, double complex *lam, int cap, int *coun
     return 0;
 }
 
+/* The mass on each coordinate (n of them): the wire's lumped at each node,
+ * the body's added at node N, its pitch inertia on theta. */
+static void node_masses(const lm_ctx_t *c, double *mass)
+{
+    const int N = c->N;
+    for (int k = 1; k <= N; ++k) mass[2 * (size_t)(k - 1)] = mass[2 * (size_t)(k - 1) + 1] = c->wn_kg[k];
+    mass[2 * (size_t)(N - 1)] += (double)c->m->cfg.mass_kg;
+    mass[2 * (size_t)(N - 1) + 1] += (double)c->m->cfg.mass_kg;
+    mass[2 * (size_t)N] = (double)c->m->cfg.pitch_inertia_kgm2;
+}
+
 /* Full drag: every node keeps its coordinates, with its mass (if any) and
  * the drag of its velocity. State z = [q; v of the coordinates with mass];
  * E z' = A z with, for each coordinate with mass, q' = v, and for every
@@ -522,7 +543,7 @@ static int eig_quasi_static(lm_ctx_t *c, double complex *lam, int cap, int *coun
  * wire) are dropped. */
 static int eig_full(lm_ctx_t *c, double complex *lam, int cap, int *count)
 {
-    const int n = c->n, N = c->N;
+    const int n = c->n;
     double *mass = calloc((size_t)n, sizeof *mass);
     int *vi = malloc((size_t)n * sizeof *vi); /* index of v_j in z, or -1 */
     if (!mass || !vi) {
@@ -530,10 +551,7 @@ static int eig_full(lm_ctx_t *c, double complex *lam, int cap, int *count)
         free(vi);
         return -1;
     }
-    for (int k = 1; k <= N; ++k) mass[2 * (size_t)(k - 1)] = mass[2 * (size_t)(k - 1) + 1] = c->wn_kg[k];
-    mass[2 * (size_t)(N - 1)] += (double)c->m->cfg.mass_kg;
-    mass[2 * (N - 1) + 1] += (double)c->m->cfg.mass_kg;
-    mass[2 * (size_t)N] = (double)c->m->cfg.pitch_inertia_kgm2;
+    node_masses(c, mass);
     int nm = 0;
     for (int j = 0; j < n; ++j) vi[j] = mass[j] > 0 ? n + nm++ : -1;
     const int ns = n + nm;
@@ -595,20 +613,23 @@ int tow_lm_eig(const tow_lm_t *m, double cable_m, double complex *lam, int cap, 
     return rc;
 }
 
+double tow_lm_growth_of(tow_lm_drag_t drag, const double complex *lam, int n)
+{
+    double g = -INFINITY;
+    for (int i = 0; i < n; ++i) {
+        double re = creal(lam[i]);
+        if (drag == TOW_LM_FULL && fabs(re) <= NEUTRAL * cabs(lam[i])) continue;
+        g = fmax(g, re);
+    }
+    return g;
+}
+
 double tow_lm_growth(const tow_lm_t *m, double cable_m)
 {
     int cap = 2 * (2 * m->segments + 1) + 8, n = 0;
     double complex *lam = malloc((size_t)cap * sizeof *lam);
     if (!lam) return NAN;
-    double g = NAN;
-    if (tow_lm_eig(m, cable_m, lam, cap, &n) == 0) {
-        g = -INFINITY;
-        for (int i = 0; i < n; ++i) {
-            double re = creal(lam[i]);
-            if (m->drag == TOW_LM_FULL && fabs(re) <= NEUTRAL * cabs(lam[i])) continue;
-            g = fmax(g, re);
-        }
-    }
+    double g = (tow_lm_eig(m, cable_m, lam, cap, &n) == 0) ? tow_lm_growth_of(m->drag, lam, n) : NAN;
     free(lam);
     return g;
 }
@@ -643,13 +664,10 @@ int tow_lm_integrate(const tow_lm_t *m, double cable_m, double tau_end, double a
     if (rc == 0) {
         double l_min = INFINITY, m_min = INFINITY;
         for (int j = 1; j <= N; ++j) {
-            mass[2 * (size_t)(j - 1)] = mass[2 * (size_t)(j - 1) + 1] = c.wn_kg[j];
             l_min = fmin(l_min, c.l0_m[j]);
             m_min = fmin(m_min, c.wn_kg[j]);
         }
-        mass[2 * (size_t)(N - 1)] += (double)m->cfg.mass_kg;
-        mass[2 * (size_t)(N - 1) + 1] += (double)m->cfg.mass_kg;
-        mass[2 * (size_t)N] = (double)m->cfg.pitch_inertia_kgm2;
+        node_masses(&c, mass);
         /* the fastest mode: a node between two axial springs EA / l */
         const double w_max = 2.0 * sqrt(c.ea_n / l_min / m_min);
         const double dt = 0.5 / w_max, t_end = tau_end * c.sc.tau0_s;

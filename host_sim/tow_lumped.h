@@ -104,6 +104,10 @@ int tow_lm_eig(const tow_lm_t *m, double cable_m, double complex *lam, int cap, 
  * failure. */
 double tow_lm_growth(const tow_lm_t *m, double cable_m);
 
+/* The same of an eigenvalue list already at hand (tow_lm_eig's, for the
+ * drag law it was computed with). O(n). */
+double tow_lm_growth_of(tow_lm_drag_t drag, const double complex *lam, int n);
+
 /* A nonlinear time-domain run of the full-drag model with a heavy wire
  * (node masses make it an ODE; a light wire's would be a DAE): RK4 on
  * M q'' = f(q, q') from the steady state with the body raised by amp_m and

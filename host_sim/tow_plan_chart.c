@@ -252,7 +252,11 @@ static void band_panel(const gp_t *g, const tow_plan_t *p, bool small)
                 i == 0 ? "t 'x on s_max: no safe payout (s_min above s_max)' noenhanced" : "notitle");
     for (int i = 0; p->lumped && i < p->n_atm; ++i) {
         bool any_full = false, any_inf = false;
-        for (int j = 0; j < p->n_tas; ++j) any_inf = any_inf || (p->band[i][j].lm_ok && isinf(p->band[i][j].lm_heavy_m));
+        for (int j = 0; j < p->n_tas; ++j) {
+            const tow_plan_pt_t *pt = &p->band[i][j];
+            any_inf = any_inf || (pt->lm_ok && isinf(pt->lm_heavy_m));
+            any_full = any_full || (pt->lm_ok && isfinite(pt->lm_full_m));
+        }
         fprintf(f, "  '%s/band.dat' index %d u 1:9 w lines lw 1 lc rgb '#808080' %s, \\\n", g->dir, i,
                 i == 0 ? "t 's_min by (39) alone (the paper)' noenhanced"
                        : "notitle");
@@ -262,7 +266,6 @@ static void band_panel(const gp_t *g, const tow_plan_t *p, bool small)
                     g->dir, i, p->cfg.drum_length_m * lk(p) * 1.04,
                     i == 0 ? "t 'heavy wire unstable up to s_max (lumped) *' noenhanced"
                            : "notitle");
-        for (int j = 0; j < p->n_tas; ++j) any_full = any_full || (p->band[i][j].lm_ok && isfinite(p->band[i][j].lm_full_m));
         fprintf(f, "  '%s/band.dat' index %d u 1:6 w lines lw 1.5 dt 3 lc rgb '#b00000' %s, \\\n", g->dir, i,
                 i == 0 ? "t 's_min, heavy wire (lumped) *' noenhanced" : "notitle");
         if (any_full)

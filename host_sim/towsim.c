@@ -237,6 +237,15 @@ typedef struct {
     int segments, scan, richardson;
 } lumped_opts_t;
 
+/* tow_cli_number, and a whole number */
+static bool whole_number(const char *opt, const char *arg, double lo, double hi, double *out)
+{
+    if (!tow_cli_number("towsim", opt, arg, lo, hi, out)) return false;
+    if (*out == floor(*out)) return true;
+    fprintf(stderr, "towsim: %s: '%s' is not a whole number\n", opt, arg);
+    return false;
+}
+
 static const char *drag_word(tow_lm_drag_t d) { return d == TOW_LM_FULL ? "full" : "quasi-static"; }
 
 static void print_len(const char *key, double v, const char *fmt)
@@ -347,7 +356,8 @@ static int lumped_modes(const tow_lm_t *m, double cable_m)
             if (strcmp(nm[i], "wire") == 0 && cimag(lam[i]) >= 0)
                 printf("%-9s %15.9g %15.9g %15s %15s\n", "wire", creal(lam[i]), cimag(lam[i]), "-", "-");
     }
-    printf("growth %.9g %s\n", tow_lm_growth(m, cable_m), tow_lm_growth(m, cable_m) > 0 ? "UNSTABLE" : "STABLE");
+    const double g = tow_lm_growth_of(m->drag, lam, n);
+    printf("growth %.9g %s\n", g, g > 0 ? "UNSTABLE" : "STABLE");
     rc = TOW_EXIT_OK;
 out:
     free(lam);
@@ -437,23 +447,11 @@ int main(int argc, char **argv)
                 ok = false;
             }
             break;
-        case O_SEGMENTS:
-            ok = tow_cli_number("towsim", "--segments", optarg, TOW_LM_SEGMENTS_MIN, TOW_LM_SEGMENTS_MAX, &segs);
-            if (ok && segs != floor(segs)) {
-                fprintf(stderr, "towsim: --segments: '%s' is not a whole number\n", optarg);
-                ok = false;
-            }
-            break;
+        case O_SEGMENTS: ok = whole_number("--segments", optarg, TOW_LM_SEGMENTS_MIN, TOW_LM_SEGMENTS_MAX, &segs); break;
         case O_WIRE_MASS: ok = tow_cli_number("towsim", "--wire-mass-per-m", optarg, 0.0, 1.0e3, &lo.wire_mass); break;
         case O_RICHARDSON: lo.richardson = 1; break;
         case O_EA: ok = tow_cli_number("towsim", "--ea-over-t", optarg, 10.0, 1.0e14, &lo.ea_over_t); break;
-        case O_SCAN:
-            ok = tow_cli_number("towsim", "--scan", optarg, 2.0, 100000.0, &scan);
-            if (ok && scan != floor(scan)) {
-                fprintf(stderr, "towsim: --scan: '%s' is not a whole number\n", optarg);
-                ok = false;
-            }
-            break;
+        case O_SCAN: ok = whole_number("--scan", optarg, 2.0, 100000.0, &scan); break;
         case 'h': usage(stdout); return TOW_EXIT_OK;
         case 'V': tow_cli_version("towsim"); return TOW_EXIT_OK;
         case ':': fprintf(stderr, "towsim: option '%s' needs a value\n", argv[optind - 1]); ok = false; break;

@@ -360,6 +360,7 @@ static void heavy_wire(int full)
            "   s_min over the body's (ratio = mass_per_m s_min / m)\n");
     const int nb = full ? 7 : 1;
     unsigned seed = 77;
+    int redraws = 0;
     for (int b = 0; b < nb; ++b) {
         tow_config_t c;
         double v;
@@ -374,7 +375,9 @@ static void heavy_wire(int full)
         }
         const int nseg = (b == nb - 1 && full) ? 160 : 40; /* sigma 14: 40 segments are 4 % off */
         double light = lm_limit(&c, v, 1.225, nseg, TOW_LM_QUASI_STATIC, 0.0, 0);
-        if (!isfinite(light) || light <= 0) {
+        if (!isfinite(light) || light <= 0) { /* no limit in range: draw another (a bounded number of times) */
+            CHECK(++redraws < 50 && b > 0, "body %d of the heavy-wire list has no light-wire limit", b);
+            if (redraws >= 50 || b == 0) return;
             --b;
             continue;
         }
@@ -449,6 +452,7 @@ static void full_drag(int full)
     printf("   limits, m: the paper's (51) and (39), the lumped model quasi-static and full (40 segments)\n");
     const int nb = full ? 12 : 3;
     unsigned seed = 99;
+    int redraws = 0;
     for (int b = 0; b < nb; ++b) {
         tow_config_t c;
         double vb;
@@ -456,6 +460,8 @@ static void full_drag(int full)
         if (b % 2) c.pitch_inertia_kgm2 *= 15.0f; /* low mu m_w: (39) may bind */
         ref_advice_t a;
         if (ref_advise(&c, 100.0, vb, 1.225, &a) != 0 || !isfinite(a.s_min_exact_m)) {
+            CHECK(++redraws < 50 && b > 0, "body %d of the full-drag list has no exact limit", b);
+            if (redraws >= 50 || b == 0) return;
             --b;
             continue;
         }
