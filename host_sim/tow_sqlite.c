@@ -16,10 +16,13 @@
 
 #include "tow_logrd.h"
 
-/* the three flags as one column: a frame not ours either way (five column
- * reads a row, not seven) */
+/* data first: its read parses the whole record header at once, and the
+ * other columns then come from the cached offsets (1,130 instructions a
+ * row stepped, against 1,370 for the table's own order and 1,498 with the
+ * three flags ORed in SQL; callgrind, docs/measurements.md) */
 static const char QUERY[] =
-    "SELECT ts, arbitration_id, extended OR remote OR error, dlc, data FROM messages ORDER BY rowid";
+    "SELECT data, ts, arbitration_id, dlc, extended, remote, error FROM messages ORDER BY rowid";
+enum { COL_DATA, COL_TS, COL_ID, COL_DLC, COL_EXT, COL_RTR, COL_ERR };
 
 static bool sql_probe(const char *head, size_t n)
 {
@@ -67,17 +70,18 @@ static bool sql_next(tow_logrd_t *r, tow_rec_t *rec)
         return true;
     }
     sqlite3_stmt *q = r->st.sql.q;
-    const double ts = sqlite3_column_double(q, 0);
-    const sqlite3_int64 id = sqlite3_column_int64(q, 1), dlc = sqlite3_column_int64(q, 3);
-    const void *data = sqlite3_column_blob(q, 4);
-    const int nb = sqlite3_column_bytes(q, 4);
+    const void *data = sqlite3_column_blob(q, COL_DATA);
+    const int nb = sqlite3_column_bytes(q, COL_DATA);
+    const double ts = sqlite3_column_double(q, COL_TS);
+    const sqlite3_int64 id = sqlite3_column_int64(q, COL_ID), dlc = sqlite3_column_int64(q, COL_DLC);
     rec->kind = TOW_REC_BAD;
-    if (sqlite3_column_type(q, 0) == SQLITE_NULL || !isfinite(ts) || ts < 0.0 || ts > 1.8e10) {
+    /* a NULL ts reads as 0.0: only then is its type asked */
+    if ((ts == 0.0 && sqlite3_column_type(q, COL_TS) == SQLITE_NULL) || !isfinite(ts) || ts < 0.0 || ts > 1.8e10) {
         snprintf(r->why, sizeof r->why, "ts is not seconds since 1970");
         return true;
     }
     rec->t_us = (uint64_t)llround(ts * 1e6);
-    if (sqlite3_column_int(q, 2) != 0) {
+    if ((sqlite3_column_int(q, COL_EXT) | sqlite3_column_int(q, COL_RTR) | sqlite3_column_int(q, COL_ERR)) != 0) {
         rec->kind = TOW_REC_OTHER; /* 29-bit, remote or error frame */
         return true;
     }

@@ -11,7 +11,7 @@ else
           gcc-arm-none-eabi libnewlib-arm-none-eabi clang clang-tidy cppcheck lcov python3-canmatrix
           libmicrohttpd-dev libjs-chart.js chromium chromium-driver python3-selenium curl
           nettle-dev poppler-utils fonts-dejavu-core zlib1g-dev liblzma-dev libsqlite3-dev sqlite3 xz-utils gzip
-          parallel libsystemd-dev help2man man-db systemd debhelper lintian fakeroot dpkg-dev
+          parallel rsync openssh-server openssh-client libsystemd-dev help2man man-db systemd debhelper lintian fakeroot dpkg-dev
           gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user-static zlib1g-dev:arm64 liblzma-dev:arm64
           libsqlite3-dev:arm64 nettle-dev:arm64 libsystemd-dev:arm64 libmicrohttpd-dev:arm64
           liblapacke-dev:arm64 liblapack-dev:arm64 libblas-dev:arm64"

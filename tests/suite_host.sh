@@ -17,6 +17,7 @@ check rogue-node-sources sh tests/t_sources.sh "$B"
 check built-in-test-flipped-table sh tests/t_bit.sh "$B"
 check log-formats-independent-writers sh tests/t_logformats.sh "$B"
 check fleet-recipe-parallel-sqlite sh tests/t_fleet.sh "$B"
+check fleet-recipe-over-ssh sh tests/t_fleet_ssh.sh "$B"
 # deployment: the install tree, the package, the arm64 build (not again under ASan: SKIP_DEPLOY)
 if [ -z "${SKIP_DEPLOY:-}" ]; then
     check install-man-units sh tests/t_install.sh "$B"

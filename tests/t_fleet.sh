@@ -8,23 +8,7 @@ set -u
 B=${1:-build}
 t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-# sortie i: month 1 + i % 12 of 2026; every 7th (i % 7 == 3) reels in to
-# 20 m for a minute (outside the band); every 10th (i % 10 == 5) flies low
-# over high ground (no safe range, so outside too); odd ones with the
-# load-cell config, even ones with the example's
-: > "$t/manifest"; : > "$t/outside"
-for i in $(seq 0 199); do
-    m=$((i % 12)); start=$(date -u -d "2026-$(printf %02d $((m + 1)))-10 08:00:00" +%s)
-    cable="0 150 300 150"; alt="0 900 300 900"
-    [ $((i % 7)) -eq 3 ] && { cable="0 150 100 150 120 20 160 20 180 150"; echo "$t/s$i.log" >> "$t/outside"; }
-    # no safe range is outside the band too: no length is inside an empty one
-    [ $((i % 10)) -eq 5 ] && { alt="0 900 100 900 130 320 200 320 230 900"; echo "$t/s$i.log" >> "$t/outside"; }
-    printf 'duration_s 300\nframe_rate_hz 5\nstart_epoch_s %s\ntas_mps 0 45 300 45\ncable_m %s\naltitude_m %s\nterrain_m 0 100 100 100 130 250 200 250 230 100\n' \
-        "$start" "$cable" "$alt" > "$t/s$i.scn"
-    "$B/bin/towsim" "$t/s$i.scn" --config examples/sortie.ini --candump "$t/s$i.log" 2>/dev/null || fail "towsim $i"
-    cfg=examples/sortie.ini; [ $((i % 2)) -eq 1 ] && cfg=examples/loadcell.ini
-    echo "$t/s$i.log $cfg" >> "$t/manifest"
-done
+sh tests/fleet_sorties.sh "$B" "$t" 200 || exit 1
 # both cores: parallel's job log shows jobs running at the same time
 TOWREPLAY=$B/bin/towreplay sh tools/fleet.sh -j 2 -d "$t/fleet.db" -o "$t/sum" "$t/manifest" > "$t/out" 2>&1 || { cat "$t/out"; fail "fleet.sh"; }
 cat "$t/out"

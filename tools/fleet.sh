@@ -9,39 +9,78 @@
 #
 # MANIFEST: one sortie a line, "LOG CONFIG" (a log in any format towreplay
 # reads, the body's configuration); '#' comments. DB (default fleet.db)
-# gains or replaces a row per log; DIR (default fleet-summaries) keeps the
-# JSON summaries and parallel's job log (DIR/joblog: when each ran, where,
-# its exit code). A log towreplay cannot read is reported and has no row
-# (exit 1 after all are done); one with malformed records has its row
+# gains or replaces a row per log, keyed by the LOG the manifest gives;
+# DIR (default fleet-summaries) keeps the JSON summaries (N.json, N the
+# sortie's line among the manifest's sorties), towreplay's messages (N.err)
+# and parallel's job log (DIR/joblog: when each ran, on which host, its
+# exit code). A log towreplay cannot read is reported and has no row (exit
+# 1 after all are done); one with malformed records has its row
 # (malformed counts them).
-# Environment: TOWREPLAY (default build/bin/towreplay, else towreplay on PATH).
+# -S HOSTS: parallel's sshlogins ("2/user@host,host2"; ":" is this
+# machine). Each job runs in a work dir of its own on its host
+# (~/.parallel/tmp/..., removed after): the log and the config are copied
+# there by rsync, the summary and messages copied back. Each host needs
+# towreplay (the package) and rsync; the ssh command is $PARALLEL_SSH's
+# (parallel's own variable: a config file, keys).
+# Environment: TOWREPLAY (default build/bin/towreplay, else towreplay on
+# PATH; with -S, towreplay on each host's PATH unless this is set).
 set -eu
 jobs=0; hosts=""; db=fleet.db; dir=fleet-summaries
 while getopts j:S:d:o:h o; do
     case $o in
     j) jobs=$OPTARG ;; S) hosts=$OPTARG ;; d) db=$OPTARG ;; o) dir=$OPTARG ;;
-    h) sed -n '2,20p' "$0"; exit 0 ;;
+    h) awk 'NR > 1 && !/^#/ { exit } NR > 1 { sub(/^# ?/, ""); print }' "$0"; exit 0 ;;
     *) echo "usage: tools/fleet.sh [-j JOBS] [-S HOSTS] [-d DB] [-o DIR] MANIFEST" >&2; exit 2 ;;
     esac
 done
 shift $((OPTIND - 1))
 [ $# -eq 1 ] || { echo "usage: tools/fleet.sh [-j JOBS] [-S HOSTS] [-d DB] [-o DIR] MANIFEST" >&2; exit 2; }
 manifest=$1
-tr=${TOWREPLAY:-build/bin/towreplay}
-[ -x "$tr" ] || tr=$(command -v towreplay) || { echo "fleet.sh: no towreplay (make, or set TOWREPLAY)" >&2; exit 2; }
+[ "$dir" = / ] || dir=${dir%/}
+if [ -n "$hosts" ]; then
+    tr=${TOWREPLAY:-towreplay}
+else
+    tr=${TOWREPLAY:-build/bin/towreplay}
+    [ -x "$tr" ] || tr=$(command -v towreplay) || { echo "fleet.sh: no towreplay (make, or set TOWREPLAY)" >&2; exit 2; }
+fi
 command -v parallel >/dev/null || { echo "fleet.sh: GNU parallel is not installed (apt-get install parallel)" >&2; exit 2; }
 command -v sqlite3 >/dev/null || { echo "fleet.sh: sqlite3 is not installed (apt-get install sqlite3)" >&2; exit 2; }
+[ -z "$hosts" ] || command -v rsync >/dev/null || { echo "fleet.sh: -S needs rsync (apt-get install rsync)" >&2; exit 2; }
 mkdir -p "$dir"
-# one job a sortie: its summary as DIR/N.json (N the manifest's sortie number)
+# the manifest's sorties, numbered as parallel numbers its jobs ({#}); this
+# run's summaries replace any of the same numbers from an earlier run
+grep -v '^[[:space:]]*\(#\|$\)' "$manifest" > "$dir/manifest"
+n=0
+while read -r log cfg rest; do
+    n=$((n + 1))
+    rm -f "$dir/$n.json" "$dir/$n.err"
+    if [ -n "$hosts" ] && [ "$(basename -- "$log")" = "$(basename -- "$cfg")" ]; then
+        echo "fleet.sh: $manifest: sortie $n: with -S the log and the config need different file names" >&2; exit 2
+    fi
+done < "$dir/manifest"
+[ "$n" -gt 0 ] || { echo "fleet.sh: $manifest: no sorties" >&2; exit 2; }
 jflag=""; [ "$jobs" -gt 0 ] && jflag="-j $jobs"
-sflag=""; [ -n "$hosts" ] && sflag="-S $hosts --transferfile {1} --transferfile {2} --return $dir/{#}.json --cleanup"
 rc=0
-# shellcheck disable=SC2086
-grep -v '^[[:space:]]*\(#\|$\)' "$manifest" |
-    parallel --colsep '[[:space:]]+' $jflag $sflag --joblog "$dir/joblog" --halt never \
-        "$tr" --config {2} -o /dev/null --summary-json "$dir/{#}.json" {1} '2>' "$dir/{#}.err" || rc=1
+if [ -z "$hosts" ]; then
+    # shellcheck disable=SC2086
+    parallel --colsep '[[:space:]]+' $jflag --joblog "$dir/joblog" --halt never \
+        "$tr" --config '{2}' -o /dev/null --summary-json "$dir/{#}.json" '{1}' '2>' "$dir/{#}.err" < "$dir/manifest" || rc=1
+else
+    # each job in a work dir of its own (--wd ...): the log and the config
+    # go there by their file names (rsync's /./), the outputs come back to
+    # DIR/N.*; --cleanup removes the work dir
+    # shellcheck disable=SC2086
+    parallel --colsep '[[:space:]]+' $jflag -S "$hosts" --wd ... --cleanup \
+        --transferfile '{1//}/./{1/}' --transferfile '{2//}/./{2/}' \
+        --return "$dir/./{#}.json" --return "$dir/./{#}.err" --joblog "$dir/joblog" --halt never \
+        "$tr" --config '{2/}' -o /dev/null --summary-json '{#}.json' '{1/}' '2>' '{#}.err' < "$dir/manifest" || rc=1
+fi
 # every summary into the database, one row per log (the JSON keys: README)
+# the manifest as SQL rows (n, log, config); quotes doubled
+man_sql=$(awk '{ gsub(/\047/, "\047\047"); printf "(%d, \047%s\047, \047%s\047),", NR, $1, $2 }' "$dir/manifest" | sed 's/,$//')
 sqlite3 "$db" <<SQL
+CREATE TEMP TABLE manifest (n INTEGER PRIMARY KEY, log TEXT, config TEXT);
+INSERT INTO manifest VALUES $man_sql;
 CREATE TABLE IF NOT EXISTS sorties (
     log TEXT PRIMARY KEY, body TEXT, format TEXT, config TEXT, config_sha256 TEXT, exit_code INTEGER,
     first_time_s REAL, last_time_s REAL, month TEXT, duration_s REAL, evaluations INTEGER,
@@ -50,7 +89,7 @@ CREATE TABLE IF NOT EXISTS sorties (
     records INTEGER, malformed INTEGER, not_ours INTEGER, message_codes_lost INTEGER,
     foreign_nodes INTEGER, bit_failed INTEGER, summary TEXT);
 INSERT OR REPLACE INTO sorties
-SELECT j->>'log', j->>'body', j->>'format', j->>'config', j->>'config_sha256', j->>'exit_code',
+SELECT m.log, j->>'body', j->>'format', m.config, j->>'config_sha256', j->>'exit_code',
        j->>'first_time_s', j->>'last_time_s', strftime('%Y-%m', j->>'first_time_s', 'unixepoch'),
        j->>'duration_s', j->>'evaluations',
        j->>'\$.time_in_s.INVALID', j->>'\$.time_in_s.PAY_OUT', j->>'\$.time_in_s.HOLD',
@@ -59,10 +98,10 @@ SELECT j->>'log', j->>'body', j->>'format', j->>'config', j->>'config_sha256', j
        j->>'\$.counters.records', j->>'\$.counters.malformed', j->>'\$.counters.not_ours',
        j->>'\$.counters.message_codes_lost', json_array_length(j, '\$.foreign_nodes'),
        j->>'bit_failed', j
-FROM (SELECT CAST(data AS TEXT) AS j FROM fsdir('$dir') WHERE name GLOB '*.json' AND json_valid(data));
+FROM manifest m JOIN (SELECT CAST(data AS TEXT) AS j, name FROM fsdir('$dir') WHERE name GLOB '*.json' AND json_valid(data)) f
+     ON f.name = '$dir/' || m.n || '.json';
 SQL
-n=$(sqlite3 "$db" "SELECT count(*) FROM sorties")
 failed=$(awk 'NR > 1 && $7 != 0' "$dir/joblog" | wc -l)
-echo "fleet.sh: $(grep -vc '^[[:space:]]*\(#\|$\)' "$manifest") sorties, $failed failed; $n rows in $db"
+echo "fleet.sh: $n sorties, $failed failed; $(sqlite3 "$db" "SELECT count(*) FROM sorties") rows in $db"
 [ "$failed" -eq 0 ] || awk 'NR > 1 && $7 != 0 { print "  failed: " $0 }' "$dir/joblog" >&2
 exit $rc
