@@ -314,21 +314,22 @@ static uint32_t input_flags(const tow_adv_t *a, uint32_t now_ms)
 }
 
 /* the present length stable for the box: at each shape's own phi and
- * sigma, the sextic for its two bodies and the quartic at its eight
- * corners (tow_box.h; a shape off the table: not known stable) */
-static bool box_present_stable(const tow_adv_t *a)
+ * sigma, the sextic for both z_w ends over mu m_w's interval and the
+ * quartic at its eight corners (tow_box.h; a shape off the table: not
+ * known stable) */
+static bool box_present_stable(const tow_adv_t *a, const tow_wire_t *w_nom)
 {
     const tow_box_t *box = &a->box;
     bool ok = true;
     int32_t k;
-    for (k = 0; ok && k < box->n; ++k) {
+    for (k = 0; ok && k < box->n_test; ++k) {
         const tow_chain_t *c = &box->ch[k];
-        tow_wire_t w;
-        ok = tow_table_lookup(c->phi_rad, c->sigma, &w) == TOW_OK;
-        if (ok) {
+        tow_wire_t w = *w_nom; /* the nominal C_D's shape is the nominal one's */
+        if (k != TOW_BOX_NOMINAL) {
+            ok = tow_table_lookup(c->phi_rad, c->sigma, &w) == TOW_OK;
             w.beta = tow_beta_of_sigma(c->tan_phi, c->sigma);
-            ok = tow_box_long_stable(box, k, &w) && tow_box_lat_stable(box, k, w.beta);
         }
+        ok = ok && tow_box_long_stable(box, k, &w) && tow_box_lat_stable(box, k, w.beta);
     }
     return ok;
 }
@@ -348,7 +349,7 @@ TOW_NOINLINE static void present_checks(const tow_adv_t *a, const tow_chain_t *c
         o->margin = ch->body.mu_mw / rhs - 1.0f;
         w.beta = tow_beta_of_sigma(ch->tan_phi, ch->sigma);
         o->exact_stable = tow_long_stable(&w, &ch->body) && tow_lat_stable(w.beta, &ch->body);
-        if (a->box_on) o->exact_stable = o->exact_stable && box_present_stable(a);
+        if (a->box_on) o->exact_stable = o->exact_stable && box_present_stable(a, &w);
         if (!o->exact_stable) o->flags |= TOW_F_EXACT_UNSTABLE;
         if (ok51 != o->exact_stable) o->flags |= TOW_F_DISAGREE;
         tow_periods(&w, ch->cos_phi, ch->c_m, &per);

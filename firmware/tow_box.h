@@ -11,11 +11,22 @@
  * damping), one with the smallest z_w and one with the largest:
  *  - (51) is linear in w = (z_w - k_D) / k_D and needs most where mu m_w is
  *    smallest, so it holds over the box iff it holds for these two;
- *  - for the sextic (39) and the quartic (61) the same two bodies (and for
- *    the lateral band all eight corners) are taken as the worst; this is
- *    not a theorem: tests/test_box.c checks it against the exact path's
- *    dense sampling of the box (the 3^5 grid and random interior points)
- *    and docs/measurements.md gives how far above that the limits lie.
+ *  - the sextic (39) at one wire (the present length's test, HOLD's, and
+ *    V_min's) is judged for both z_w ends at the smallest m_q over mu m_w's
+ *    whole interval: its coefficients are affine in mu m_w, and along that
+ *    segment Delta5 is a polynomial of degree at most 4, positive on it by
+ *    its Bernstein coefficients (a proof, for those two bodies' segments);
+ *  - the sextic's lower limit is taken at the two bodies alone (mu m_w at
+ *    its smallest), and for the quartic (61) all eight corners: not
+ *    theorems. Dense sampling found the sextic's limit over mu m_w's
+ *    interval above both bodies' in 8 of 400 boxes; a scan of the table
+ *    with the segment test at every column finds it, but costs about 20
+ *    times a nominal update (docs/measurements.md), so the limit stays
+ *    the bodies', and the present length's segment test keeps HOLD away
+ *    where an inner mu m_w is unstable. tests/test_box.c checks the limits
+ *    and the present-length test against the exact path's dense sampling
+ *    of the box (the 3^5 grid and random interior points);
+ *    docs/measurements.md gives how far above that the limits lie.
  * Kharitonov's theorem on the box of the sextic's coefficients was tried
  * first: it is exact for independent coefficients, but these move together
  * with the body, and the coefficient box is so much larger that at +-15 %
@@ -31,10 +42,15 @@
 #include "tow_config.h"
 #include "tow_search.h"
 
-#define TOW_BOX_SHAPES 2
+/* shapes: C_D's two ends, and for the present length's test its nominal
+ * value too (dense sampling found the sextic at a length unstable for a
+ * body of nominal C_D where both ends were stable: tests/test_box.c) */
+#define TOW_BOX_SHAPES 3
+#define TOW_BOX_NOMINAL 2 /* the shape of the nominal C_D (when n_test is 3) */
 
 typedef struct {
-    int32_t n;                        /* shapes: 1 (no C_D tolerance) or 2 */
+    int32_t n;                        /* shapes of the limits: 1 (no C_D tolerance) or 2 */
+    int32_t n_test;                   /* shapes of the present-length tests: n, or 3 (the nominal C_D) */
     tow_chain_t ch[TOW_BOX_SHAPES];   /* the chain at each shape's C_D */
     float cd[TOW_BOX_SHAPES];         /* that C_D */
     tow_body_nd_t lo[TOW_BOX_SHAPES]; /* the lowest body of the box at each shape */
@@ -50,7 +66,7 @@ typedef struct {
  * The box for the measurements (the arguments of tow_chain_eval) and the
  * configuration's tolerances. TOW_OK; TOW_ERR_ARG for NULL; a chain's
  * error when one of the shapes is outside the model (then the box is
- * unusable). O(1): at most two chains. */
+ * unusable). O(1): at most three chains (C_D's ends and its nominal value). */
 TOW_CHECKRETURN tow_status_t tow_box_make(const tow_config_t *cfg, float cable_m, float tas_mps,
                                           float rho_kgm3, tow_box_t *box);
 
@@ -70,7 +86,9 @@ TOW_CHECKRETURN tow_status_t tow_box_lateral_band(const tow_box_t *box, int32_t 
                                                   float *beta_hi);
 
 /* tow_box_long_stable: the sextic (39) at wire w (a lookup at shape k's
- * phi and sigma) stable for the box's two bodies at shape k;
+ * phi and sigma, 0 <= k < n_test) stable for both z_w ends of shape k at its smallest m_q,
+ * each over mu m_w's whole interval (above; cost: ten sextics' Routh
+ * measures in lanes, about 1,200 instructions);
  * tow_box_lat_stable: the quartic (61) at beta stable at the eight
  * corners. (51) is not part of either (it is a limit). False on bad
  * arguments. */

@@ -13,7 +13,7 @@
  * (51) judged with mu51 for each of n51 bodies (1: the nominal body, mu51
  * its mu m_w; 2: the box's w_lo and w_hi bodies with its smallest mu m_w),
  * the worse of them; the sextic for body51[0], or, box not NULL, for the
- * box's two bodies at shape k (tow_box_long_stable). */
+ * box's two z_w ends at shape k over mu m_w's interval (tow_box_long_stable). */
 typedef struct {
     const tow_config_t *cfg;
     const tow_chain_t *ch;

@@ -5,7 +5,10 @@
  * a body of its own, its limits computed by ref_long_limits (dense scan,
  * bisection); the float advisor's limit over the box must never be below
  * their worst (beyond the float core's own accuracy for one body, 1e-3),
- * and how far above it is reported. Also: tolerance 0 gives the nominal
+ * and how far above it is reported. At three lengths a case (150 m, and
+ * just below and above the dense worst sextic limit) the box's test of
+ * the present length must fail wherever a sample body's sextic does (HOLD
+ * needs the length stable everywhere in the box). Also: tolerance 0 gives the nominal
  * advisory bit for bit; the box's flag 21 and s_min_nominal_m.
  * TOW_BOX_CASES, TOW_BOX_SEED: more cases offline. */
 #include <math.h>
@@ -21,6 +24,8 @@
 #include "example_config.h"
 #include "ref_advise.h"
 #include "tow_advisor.h"
+#include "tow_box.h"
+#include "tow_table.h"
 
 static tow_adv_t adv;
 
@@ -68,7 +73,7 @@ static void test_box_vs_dense(void **state)
     const unsigned seed0 = seed;
     static double r51[100000], rex[100000];
     static double rmin[100000];
-    int n51 = 0, nex = 0, nmin = 0, done = 0, worse = 0, ex_below = 0;
+    int n51 = 0, nex = 0, nmin = 0, done = 0, worse = 0, ex_below = 0, hold_checked = 0, hold_wrong = 0, hold_said = 0;
     double ex_gap = 0.0;
     for (int cs = 0; cs < ncases; ++cs) {
         tow_config_t c;
@@ -88,9 +93,10 @@ static void test_box_vs_dense(void **state)
         /* the dense sample: the grid, then random points inside */
         double w51 = 0.0, wex = 0.0, wmin = 0.0, arg[5] = {0, 0, 0, 0, 0};
         const double base[5] = {c.cd, c.czw, c.cma, c.cmq, c.pitch_inertia_kgm2};
+        static double fs[243 + 32][5]; /* the sample, kept for the present-length checks below */
         for (int p = 0; p < 243 + 32; ++p) {
             tow_config_t x = c;
-            double f[5];
+            double *f = fs[p];
             for (int k = 0, g = p; k < 5; ++k, g /= 3) {
                 const double u = (p < 243) ? (double)(g % 3 - 1) : urand(&seed, -1, 1);
                 f[k] = base[k] * (1.0 + u * (double)*tol[k]);
@@ -125,6 +131,49 @@ static void test_box_vs_dense(void **state)
                    "cmq %+.2f B %+.2f of their tolerances); (51) %.5g sets s_min above both\n",
                    cs, bex, wex, arg[0], arg[1], arg[2], arg[3], arg[4], b51);
         }
+        /* HOLD needs the present length stable everywhere in the box: at
+         * lengths just below and above the dense worst sextic limit (where
+         * the worst body is unstable, then stable) and at 150 m, the box's
+         * exact test must fail wherever a sample body's sextic does */
+        const double lens[3] = {150.0, wex * (1.0 - 2e-3), wex * (1.0 + 2e-3)};
+        for (int li = 0; li < 3; ++li) {
+            if (!(lens[li] > 1.0)) continue;
+            bool any_unstable = false;
+            int pu = -1;
+            for (int p = 0; p < 243 + 32 && !any_unstable; ++p) {
+                tow_config_t x = c;
+                ref_chain_t ch;
+                x.cd = (float)fs[p][0], x.czw = (float)fs[p][1], x.cma = (float)fs[p][2], x.cmq = (float)fs[p][3];
+                x.pitch_inertia_kgm2 = (float)fs[p][4];
+                if (ref_chain(&x, lens[li], tas, 1.225, &ch) == 0 && ch.sigma >= 0.3 && ch.sigma <= 300.0) {
+                    any_unstable = !ref_long_stable(ch.phi_rad, ch.sigma, &ch.body);
+                    pu = p;
+                }
+            }
+            if (any_unstable) {
+                tow_advisory_t ol;
+                advise(&c, tas, (float)lens[li], &ol);
+                ++hold_checked;
+                hold_said += ol.command == TOW_CMD_HOLD;
+                if (ol.exact_stable) {
+                    ++hold_wrong;
+                    double u[5];
+                    for (int k = 0; k < 5; ++k) u[k] = (fs[pu][k] / base[k] - 1.0) / ((*tol[k] > 0) ? (double)*tol[k] : 1.0);
+                    tow_config_t x = c;
+                    tow_advisory_t ox;
+                    x.cd = (float)fs[pu][0], x.czw = (float)fs[pu][1], x.cma = (float)fs[pu][2], x.cmq = (float)fs[pu][3];
+                    x.pitch_inertia_kgm2 = (float)fs[pu][4];
+                    x.tol_cd = x.tol_czw = x.tol_cma = x.tol_cmq = x.tol_inertia = 0.0f;
+                    advise(&x, tas, (float)lens[li], &ox);
+                    print_error("case %d: a sample body's sextic fails at %.6g m (cd %+.2f czw %+.2f cma %+.2f cmq %+.2f "
+                                "B %+.2f of their tolerances; dense worst limit %.6g m; that body alone in float: %s), "
+                                "the box's exact test passes (s_min %.6g m, command %d; tolerances %.3f %.3f %.3f %.3f %.3f)\n",
+                                cs, lens[li], u[0], u[1], u[2], u[3], u[4], wex, ox.exact_stable ? "stable" : "unstable",
+                                (double)ol.s_min_m, (int)ol.command, (double)c.tol_cd, (double)c.tol_czw, (double)c.tol_cma, (double)c.tol_cmq,
+                                (double)c.tol_inertia);
+                }
+            }
+        }
         if (wmin > 0) rmin[nmin++] = bmin / wmin;
         if (isfinite(b51) && isfinite(w51) && w51 > 0) r51[n51++] = b51 / w51;
         if (isfinite(bex) && isfinite(wex) && wex > 0) rex[nex++] = bex / wex;
@@ -145,7 +194,12 @@ static void test_box_vs_dense(void **state)
     report("s_min (max of the two)", rmin, nmin);
     printf("  %d of %d cases evaluated; (51) or s_min below the dense worst: %d; the exact limit alone below it: %d "
            "(by up to %.1f %%)\n", done, ncases, worse, ex_below, 100.0 * ex_gap);
+    printf("  present lengths where a sample body's sextic fails: %d; the box's exact test passed at %d of them, "
+           "HOLD at %d\n", hold_checked, hold_wrong, hold_said);
     assert_int_equal(worse, 0);
+    assert_int_equal(hold_wrong, 0);
+    assert_int_equal(hold_said, 0);
+    assert_true(hold_checked >= ncases / 2);
     assert_true(done >= ncases / 2);
 }
 
@@ -194,12 +248,54 @@ static void test_box_stricter(void **state)
     assert_true(holds_box > 0 && holds_box < holds_nom);
 }
 
+/* an inner mu m_w: a box (seed 777's case 7 of test_box_vs_dense) whose
+ * sextic at some lengths is unstable for a body with C_ma inside its
+ * tolerance while both of the box's bodies at the smallest mu m_w (what
+ * the present-length test judged before it took mu m_w's whole interval)
+ * are stable; there the box's exact test must fail */
+static void test_box_inner_mu(void **state)
+{
+    (void)state;
+    tow_config_t c;
+    example_config(&c);
+    c.cd = 0.774f, c.czw = 3.908f, c.cma = -0.436f, c.cmq = -0.610f, c.pitch_inertia_kgm2 = 3.136f;
+    c.tol_cd = 0.0f, c.tol_czw = 0.0f, c.tol_cma = 0.184f, c.tol_cmq = 0.137f, c.tol_inertia = 0.067f;
+    c.margin = 0.1f;
+    const float tas = 98.5f;
+    int inner = 0;
+    for (float s = 20.0f; s <= 45.0f; s += 0.25f) {
+        tow_advisory_t o;
+        advise(&c, tas, s, &o);
+        static tow_box_t b;
+        assert_int_equal(tow_box_make(&c, s, tas, 1.225f, &b), TOW_OK);
+        tow_wire_t w;
+        assert_int_equal(tow_table_lookup(b.ch[0].phi_rad, b.ch[0].sigma, &w), TOW_OK);
+        const bool corners = tow_long_stable(&w, &b.worst[0][0]) && tow_long_stable(&w, &b.worst[0][1]);
+        bool any = false; /* the 3^3 grid of C_ma, C_mq, B (the others have no tolerance) */
+        for (int p = 0; p < 27 && !any; ++p) {
+            tow_config_t x = c;
+            ref_chain_t ch;
+            x.cma = c.cma * (1.0f + (float)(p % 3 - 1) * c.tol_cma);
+            x.cmq = c.cmq * (1.0f + (float)(p / 3 % 3 - 1) * c.tol_cmq);
+            x.pitch_inertia_kgm2 = c.pitch_inertia_kgm2 * (1.0f + (float)(p / 9 - 1) * c.tol_inertia);
+            assert_int_equal(ref_chain(&x, s, tas, 1.225, &ch), 0);
+            any = !ref_long_stable(ch.phi_rad, ch.sigma, &ch.body);
+        }
+        if (any) assert_false(o.exact_stable);
+        inner += any && corners;
+    }
+    printf("  inner mu m_w: %d lengths where a grid body is unstable and both smallest-mu bodies stable; the box's test "
+           "failed at each\n", inner);
+    assert_true(inner > 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_box_vs_dense),
         cmocka_unit_test(test_zero_tolerance),
         cmocka_unit_test(test_box_stricter),
+        cmocka_unit_test(test_box_inner_mu),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
