@@ -17,9 +17,10 @@ check rogue-node-sources sh tests/t_sources.sh "$B"
 check built-in-test-flipped-table sh tests/t_bit.sh "$B"
 check log-formats-independent-writers sh tests/t_logformats.sh "$B"
 check fleet-recipe-parallel-sqlite sh tests/t_fleet.sh "$B"
-check fleet-recipe-over-ssh sh tests/t_fleet_ssh.sh "$B"
-# deployment: the install tree, the package, the arm64 build (not again under ASan: SKIP_DEPLOY)
+# deployment: the install tree, the package, the arm64 build, the fleet
+# recipe over ssh hosts (not again under ASan: SKIP_DEPLOY)
 if [ -z "${SKIP_DEPLOY:-}" ]; then
+    check fleet-recipe-over-ssh sh tests/t_fleet_ssh.sh "$B"
     check install-man-units sh tests/t_install.sh "$B"
     check debian-package-lintian sh tests/t_deb.sh "$B"
     check arm64-cross-bit-exact sh tests/t_arm64.sh "$B"
