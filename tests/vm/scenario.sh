@@ -145,7 +145,12 @@ sleep 3
 sed 's/^margin = .*/margin = banana/' "$DATA/test.ini" > /tmp/hup.ini
 cansend "$H" 7E9#00; kill -HUP $hp
 sleep 3
-"$BIN/notify_listen" --send /tmp/notify "MARK STOP"; kill -STOP $hp
+# the mark once the stop has landed (state T): a ping sent before it is
+# then received before the mark, whatever the emulated machine's delays
+kill -STOP $hp
+i=0
+while [ $i -lt 200 ] && ! grep -q '^[0-9]* ([^)]*) T' /proc/$hp/stat; do sleep 0.01; i=$((i + 1)); done
+"$BIN/notify_listen" --send /tmp/notify "MARK STOP"
 sleep 2.5
 "$BIN/notify_listen" --send /tmp/notify "MARK CONT"; kill -CONT $hp
 sleep 1.5
