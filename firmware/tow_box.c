@@ -6,8 +6,7 @@ static void body_box(const tow_config_t *cfg, const tow_body_nd_t *b, tow_body_n
                      tow_body_nd_t *hi);
 static void corner(const tow_box_t *box, int32_t k, int32_t c, tow_body_nd_t *b);
 static void mu_direction(const tow_wire_t *w, float k_d, float y[5]);
-static bool box_wire_stable(const tow_box_t *box, int32_t k, const tow_sextic_pre_t pre[2],
-                            const tow_wire_t *w);
+static bool box_wire_stable(const tow_box_t *box, int32_t k, const tow_wire_t *w);
 
 /* Delta5's samples along mu m_w's interval: its degree, 4, plus one */
 #define TOW_MU_SAMPLES 5
@@ -154,9 +153,8 @@ static void mu_direction(const tow_wire_t *w, float k_d, float y[5])
  * positive there. The samples are Delta5 / (c4 .. c1 at t = 1), d5n
  * times the ratios of the coefficients (c5 is the same): no overflow.
  * The ten sextics (two ends, five samples) are lanes of one branch-free
- * pass; pre: the two bodies' parts at mu_lo (tow_sextic_pre). */
-static bool box_wire_stable(const tow_box_t *box, int32_t k, const tow_sextic_pre_t pre[2],
-                            const tow_wire_t *w)
+ * pass. */
+static bool box_wire_stable(const tow_box_t *box, int32_t k, const tow_wire_t *w)
 {
     /* lanes 0-3: the low z_w end at t = 0, 1/4, 1/2, 3/4; lanes 4-7: the
      * high end there; lanes 8, 9: each end at t = 1 (10, 11 repeat them):
@@ -173,8 +171,11 @@ static bool box_wire_stable(const tow_box_t *box, int32_t k, const tow_sextic_pr
     static const int32_t at[2][TOW_MU_SAMPLES] = {{0, 1, 2, 3, 8}, {4, 5, 6, 7, 9}};
     const float dmu = box->hi[k].mu_mw - box->lo[k].mu_mw;
     float y[5], clo[2][5], c[5][TOW_MU_LANES], c5[TOW_MU_LANES], d3n[TOW_MU_LANES], v[TOW_MU_LANES];
+    tow_sextic_pre_t pre[2]; /* the two bodies' parts at mu_lo */
     bool ok = true;
     int32_t i, j, n;
+    tow_sextic_pre(&box->worst[k][0], &pre[0]);
+    tow_sextic_pre(&box->worst[k][1], &pre[1]);
     mu_direction(w, box->lo[k].k_d, y);
     tow_sextic_c04(&pre[0], w->a1, w->b2, w->P, clo[0], 1);
     tow_sextic_c04(&pre[1], w->a1, w->b2, w->P, clo[1], 1);
@@ -220,14 +221,7 @@ static bool box_wire_stable(const tow_box_t *box, int32_t k, const tow_sextic_pr
 
 bool tow_box_long_stable(const tow_box_t *box, int32_t k, const tow_wire_t *w)
 {
-    bool ok = box != NULL && w != NULL && k >= 0 && k < box->n_test;
-    if (ok) {
-        tow_sextic_pre_t pre[2];
-        tow_sextic_pre(&box->worst[k][0], &pre[0]);
-        tow_sextic_pre(&box->worst[k][1], &pre[1]);
-        ok = box_wire_stable(box, k, pre, w);
-    }
-    return ok;
+    return box != NULL && w != NULL && k >= 0 && k < box->n_test && box_wire_stable(box, k, w);
 }
 
 bool tow_box_lat_stable(const tow_box_t *box, int32_t k, float beta)
