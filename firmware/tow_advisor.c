@@ -324,8 +324,8 @@ static bool box_present_stable(const tow_adv_t *a, const tow_wire_t *w_nom)
     int32_t k;
     for (k = 0; ok && k < box->n_test; ++k) {
         const tow_chain_t *c = &box->ch[k];
-        tow_wire_t w = *w_nom; /* the nominal C_D's shape is the nominal one's */
-        if (k != TOW_BOX_NOMINAL) {
+        tow_wire_t w = *w_nom; /* shape k_nom's chain is the nominal one */
+        if (k != box->k_nom) {
             ok = tow_table_lookup(c->phi_rad, c->sigma, &w) == TOW_OK;
             w.beta = tow_beta_of_sigma(c->tan_phi, c->sigma);
         }
@@ -417,7 +417,7 @@ static bool box_limits(tow_adv_t *a, const tow_chain_t *ch, tow_advisory_t *o)
     tow_box_t *box = &a->box;
     tow_advisory_t *x = &a->box_o;
     int32_t k;
-    bool ok = tow_box_make(cfg, ch->cable_m, ch->tas_mps, ch->rho_kgm3, box) == TOW_OK;
+    bool ok = tow_box_make(cfg, ch, box) == TOW_OK;
     for (k = 0; ok && k < box->n; ++k) {
         float *lat = a->box_lat[k];
         ok = tow_box_long_limits(box, k, cfg->margin, &a->box_L) == TOW_OK &&

@@ -50,22 +50,26 @@ static void body_box(const tow_config_t *cfg, const tow_body_nd_t *b, tow_body_n
     hi->mu_mw = b->mu_mw * (1.0f + cfg->tol_cma) / bl;
 }
 
-tow_status_t tow_box_make(const tow_config_t *cfg, float cable_m, float tas_mps, float rho_kgm3,
-                          tow_box_t *box)
+tow_status_t tow_box_make(const tow_config_t *cfg, const tow_chain_t *nominal, tow_box_t *box)
 {
     tow_status_t st = TOW_OK;
-    if (cfg == NULL || box == NULL) {
+    if (cfg == NULL || nominal == NULL || box == NULL) {
         st = TOW_ERR_ARG;
     } else {
         box->cfg = *cfg;
         box->n = (cfg->tol_cd > 0.0f) ? 2 : 1;
         box->n_test = (box->n == 2) ? 3 : 1;
+        box->k_nom = box->n_test - 1; /* the last shape: 0 alone, or 2 after the two ends */
         box->cd[0] = cfg->cd * ((box->n == 2) ? 1.0f - cfg->tol_cd : 1.0f);
         box->cd[1] = cfg->cd * (1.0f + cfg->tol_cd);
         box->cd[2] = cfg->cd;
         for (int32_t k = 0; k < box->n_test && st == TOW_OK; ++k) {
             box->cfg.cd = box->cd[k];
-            st = tow_chain_eval(&box->cfg, cable_m, tas_mps, rho_kgm3, &box->ch[k]);
+            if (k == box->k_nom) {
+                box->ch[k] = *nominal;
+            } else {
+                st = tow_chain_eval(&box->cfg, nominal->cable_m, nominal->tas_mps, nominal->rho_kgm3, &box->ch[k]);
+            }
             if (st == TOW_OK) {
                 body_box(cfg, &box->ch[k].body, &box->lo[k], &box->hi[k]);
                 box->worst[k][0] = box->worst[k][1] = box->lo[k];

@@ -46,11 +46,11 @@
  * value too (dense sampling found the sextic at a length unstable for a
  * body of nominal C_D where both ends were stable: tests/test_box.c) */
 #define TOW_BOX_SHAPES 3
-#define TOW_BOX_NOMINAL 2 /* the shape of the nominal C_D (when n_test is 3) */
 
 typedef struct {
     int32_t n;                        /* shapes of the limits: 1 (no C_D tolerance) or 2 */
     int32_t n_test;                   /* shapes of the present-length tests: n, or 3 (the nominal C_D) */
+    int32_t k_nom;                    /* the shape at the nominal C_D: 0, or 2 (its chain the nominal's) */
     tow_chain_t ch[TOW_BOX_SHAPES];   /* the chain at each shape's C_D */
     float cd[TOW_BOX_SHAPES];         /* that C_D */
     tow_body_nd_t lo[TOW_BOX_SHAPES]; /* the lowest body of the box at each shape */
@@ -63,12 +63,14 @@ typedef struct {
 } tow_box_t;
 
 /* tow_box_make
- * The box for the measurements (the arguments of tow_chain_eval) and the
- * configuration's tolerances. TOW_OK; TOW_ERR_ARG for NULL; a chain's
- * error when one of the shapes is outside the model (then the box is
- * unusable). O(1): at most three chains (C_D's ends and its nominal value). */
-TOW_CHECKRETURN tow_status_t tow_box_make(const tow_config_t *cfg, float cable_m, float tas_mps,
-                                          float rho_kgm3, tow_box_t *box);
+ * The box for the measurements and the configuration's tolerances.
+ * nominal: the nominal body's chain at the measurements (tow_chain_eval
+ * with cfg, TOW_OK), which is shape k_nom's; the other shapes' chains are
+ * evaluated at its cable_m, tas_mps and rho_kgm3. TOW_OK; TOW_ERR_ARG for
+ * NULL; a chain's error when one of C_D's ends is outside the model (then
+ * the box is unusable). O(1): at most two chains. */
+TOW_CHECKRETURN tow_status_t tow_box_make(const tow_config_t *cfg, const tow_chain_t *nominal,
+                                          tow_box_t *box);
 
 /* tow_box_long_limits: the lower limits in sigma over the box at shape k
  * (0 .. n-1), the worse of the two bodies' (NaN, INFINITY as for

@@ -267,7 +267,9 @@ static void test_box_inner_mu(void **state)
         tow_advisory_t o;
         advise(&c, tas, s, &o);
         static tow_box_t b;
-        assert_int_equal(tow_box_make(&c, s, tas, 1.225f, &b), TOW_OK);
+        tow_chain_t nom;
+        assert_int_equal(tow_chain_eval(&c, s, tas, 1.225f, &nom), TOW_OK);
+        assert_int_equal(tow_box_make(&c, &nom, &b), TOW_OK);
         tow_wire_t w;
         assert_int_equal(tow_table_lookup(b.ch[0].phi_rad, b.ch[0].sigma, &w), TOW_OK);
         const bool corners = tow_long_stable(&w, &b.worst[0][0]) && tow_long_stable(&w, &b.worst[0][1]);
