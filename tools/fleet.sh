@@ -59,22 +59,21 @@ while read -r log cfg rest; do
     fi
 done < "$dir/manifest"
 [ "$n" -gt 0 ] || { echo "fleet.sh: $manifest: no sorties" >&2; exit 2; }
-jflag=""; [ "$jobs" -gt 0 ] && jflag="-j $jobs"
-rc=0
-if [ -z "$hosts" ]; then
-    # shellcheck disable=SC2086
-    parallel --colsep '[[:space:]]+' $jflag --joblog "$dir/joblog" --halt never \
-        "$tr" --config '{2}' -o /dev/null --summary-json "$dir/{#}.json" '{1}' '2>' "$dir/{#}.err" < "$dir/manifest" || rc=1
+# parallel's arguments; with -S each job runs in a work dir of its own
+# (--wd ...): the log and the config go there by their file names (rsync's
+# /./), the outputs come back to DIR/N.*, --cleanup removes the work dir
+set -- --colsep '[[:space:]]+' --joblog "$dir/joblog" --halt never
+[ "$jobs" -gt 0 ] && set -- "$@" -j "$jobs"
+if [ -n "$hosts" ]; then
+    set -- "$@" -S "$hosts" --wd ... --cleanup --transferfile '{1//}/./{1/}' --transferfile '{2//}/./{2/}' \
+        --return "$dir/./{#}.json" --return "$dir/./{#}.err"
+    out=; log_arg='{1/}'; cfg_arg='{2/}'
 else
-    # each job in a work dir of its own (--wd ...): the log and the config
-    # go there by their file names (rsync's /./), the outputs come back to
-    # DIR/N.*; --cleanup removes the work dir
-    # shellcheck disable=SC2086
-    parallel --colsep '[[:space:]]+' $jflag -S "$hosts" --wd ... --cleanup \
-        --transferfile '{1//}/./{1/}' --transferfile '{2//}/./{2/}' \
-        --return "$dir/./{#}.json" --return "$dir/./{#}.err" --joblog "$dir/joblog" --halt never \
-        "$tr" --config '{2/}' -o /dev/null --summary-json '{#}.json' '{1/}' '2>' '{#}.err' < "$dir/manifest" || rc=1
+    out=$dir/; log_arg='{1}'; cfg_arg='{2}'
 fi
+rc=0
+parallel "$@" "$tr" --config "$cfg_arg" -o /dev/null --summary-json "$out{#}.json" "$log_arg" '2>' "$out{#}.err" \
+    < "$dir/manifest" || rc=1
 # every summary into the database, one row per log (the JSON keys: README)
 # the manifest as SQL rows (n, log, config); quotes doubled
 man_sql=$(awk '{ gsub(/\047/, "\047\047"); printf "(%d, \047%s\047, \047%s\047),", NR, $1, $2 }' "$dir/manifest" | sed 's/,$//')
