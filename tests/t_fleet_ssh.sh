@@ -17,14 +17,14 @@ command -v /usr/sbin/sshd >/dev/null || { echo "FAIL: no sshd (tests/install_dep
 U=towfleet-test
 t=$(mktemp -d)
 chmod 755 "$t"
-ns1=towfleetA$$; ns2=towfleetB$$
+# host h: network namespace tfn$h$$, veth tfv$h$$ here and tfp$h$$ there
 cleanup() {
     for h in 1 2; do
         ssh -F "$t/ssh_config" -O exit "host$h" 2>/dev/null
         [ -f "$t/sshd$h.pid" ] && kill "$(cat "$t/sshd$h.pid")" 2>/dev/null
+        ip link del "tfv$h$$" 2>/dev/null
+        ip netns del "tfn$h$$" 2>/dev/null
     done
-    ip link del "tfv1$$" 2>/dev/null; ip link del "tfv2$$" 2>/dev/null
-    ip netns del "$ns1" 2>/dev/null; ip netns del "$ns2" 2>/dev/null
     pkill -u "$U" 2>/dev/null; sleep 0.2
     userdel -f "$U" 2>/dev/null
     rm -rf "$t"
@@ -42,7 +42,7 @@ ssh-keygen -q -t ed25519 -N '' -f "$t/hostkey" && ssh-keygen -q -t ed25519 -N ''
 cp "$t/id.pub" "$t/authorized_keys"; chmod 644 "$t/authorized_keys"
 : > "$t/ssh_config"
 for h in 1 2; do
-    ns=$(eval echo "\$ns$h")
+    ns=tfn$h$$
     ip netns add "$ns" && ip link add "tfv$h$$" type veth peer name "tfp$h$$" && ip link set "tfp$h$$" netns "$ns" &&
         ip addr add "10.77.$h.1/24" dev "tfv$h$$" && ip link set "tfv$h$$" up &&
         ip netns exec "$ns" ip addr add "10.77.$h.2/24" dev "tfp$h$$" && ip netns exec "$ns" ip link set "tfp$h$$" up ||
