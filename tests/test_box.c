@@ -44,6 +44,24 @@ static void advise(const tow_config_t *c, float tas, float cable, tow_advisory_t
     assert_int_equal(tow_adv_update(&adv, 1000u, o), TOW_OK);
 }
 
+/* c with a sample's five coefficients f: C_D, C_Zw, C_ma, C_mq, B */
+static tow_config_t sample_config(const tow_config_t *c, const double f[5])
+{
+    tow_config_t x = *c;
+    x.cd = (float)f[0], x.czw = (float)f[1], x.cma = (float)f[2], x.cmq = (float)f[3];
+    x.pitch_inertia_kgm2 = (float)f[4];
+    return x;
+}
+
+/* where a sample f lies in c's box, in fractions of each tolerance (the
+ * offset itself where a tolerance is 0) */
+static void box_fractions(const tow_config_t *c, const double f[5], double u[5])
+{
+    const double base[5] = {c->cd, c->czw, c->cma, c->cmq, c->pitch_inertia_kgm2};
+    const double tol[5] = {c->tol_cd, c->tol_czw, c->tol_cma, c->tol_cmq, c->tol_inertia};
+    for (int k = 0; k < 5; ++k) u[k] = (f[k] / base[k] - 1.0) / ((tol[k] > 0) ? tol[k] : 1.0);
+}
+
 /* a limit in metres as a number to compare: NaN (none) is 0 */
 static double as_len(double v)
 {
@@ -95,14 +113,12 @@ static void test_box_vs_dense(void **state)
         const double base[5] = {c.cd, c.czw, c.cma, c.cmq, c.pitch_inertia_kgm2};
         static double fs[243 + 32][5]; /* the sample, kept for the present-length checks below */
         for (int p = 0; p < 243 + 32; ++p) {
-            tow_config_t x = c;
             double *f = fs[p];
             for (int k = 0, g = p; k < 5; ++k, g /= 3) {
                 const double u = (p < 243) ? (double)(g % 3 - 1) : urand(&seed, -1, 1);
                 f[k] = base[k] * (1.0 + u * (double)*tol[k]);
             }
-            x.cd = (float)f[0], x.czw = (float)f[1], x.cma = (float)f[2], x.cmq = (float)f[3];
-            x.pitch_inertia_kgm2 = (float)f[4];
+            const tow_config_t x = sample_config(&c, f);
             ref_chain_t ch;
             double s51, sex;
             assert_int_equal(ref_chain(&x, 150.0, tas, 1.225, &ch), 0);
@@ -111,7 +127,7 @@ static void test_box_vs_dense(void **state)
             wmin = fmax(wmin, fmax(as_len(s51 * ch.c_m), as_len(sex * ch.c_m)));
             if (as_len(sex * ch.c_m) > wex) {
                 wex = as_len(sex * ch.c_m);
-                for (int k = 0; k < 5; ++k) arg[k] = (f[k] / base[k] - 1.0) / ((*tol[k] > 0) ? (double)*tol[k] : 1.0);
+                box_fractions(&c, f, arg);
             }
         }
         const double b51 = as_len(o.s_min51_m), bex = as_len(o.s_min_exact_m);
@@ -141,10 +157,8 @@ static void test_box_vs_dense(void **state)
             bool any_unstable = false;
             int pu = -1;
             for (int p = 0; p < 243 + 32 && !any_unstable; ++p) {
-                tow_config_t x = c;
+                const tow_config_t x = sample_config(&c, fs[p]);
                 ref_chain_t ch;
-                x.cd = (float)fs[p][0], x.czw = (float)fs[p][1], x.cma = (float)fs[p][2], x.cmq = (float)fs[p][3];
-                x.pitch_inertia_kgm2 = (float)fs[p][4];
                 if (ref_chain(&x, lens[li], tas, 1.225, &ch) == 0 && ch.sigma >= 0.3 && ch.sigma <= 300.0) {
                     any_unstable = !ref_long_stable(ch.phi_rad, ch.sigma, &ch.body);
                     pu = p;
@@ -158,11 +172,9 @@ static void test_box_vs_dense(void **state)
                 if (ol.exact_stable) {
                     ++hold_wrong;
                     double u[5];
-                    for (int k = 0; k < 5; ++k) u[k] = (fs[pu][k] / base[k] - 1.0) / ((*tol[k] > 0) ? (double)*tol[k] : 1.0);
-                    tow_config_t x = c;
+                    box_fractions(&c, fs[pu], u);
+                    tow_config_t x = sample_config(&c, fs[pu]);
                     tow_advisory_t ox;
-                    x.cd = (float)fs[pu][0], x.czw = (float)fs[pu][1], x.cma = (float)fs[pu][2], x.cmq = (float)fs[pu][3];
-                    x.pitch_inertia_kgm2 = (float)fs[pu][4];
                     x.tol_cd = x.tol_czw = x.tol_cma = x.tol_cmq = x.tol_inertia = 0.0f;
                     advise(&x, tas, (float)lens[li], &ox);
                     print_error("case %d: a sample body's sextic fails at %.6g m (cd %+.2f czw %+.2f cma %+.2f cmq %+.2f "
