@@ -1,23 +1,81 @@
 /* tow_box.c - the criteria over the tolerance box (see tow_box.h). */
 #include "tow_box.h"
 
-/* ---- table of contents ---- */
-static void body_box(const tow_config_t *cfg, const tow_body_nd_t *b, tow_body_nd_t *lo,
-                     tow_body_nd_t *hi);
-static void corner(const tow_box_t *box, int32_t k, int32_t c, tow_body_nd_t *b);
-static void mu_direction(const tow_wire_t *w, float k_d, float y[5]);
-static bool box_wire_stable(const tow_box_t *box, int32_t k, const tow_wire_t *w);
-
-/* Delta5's samples along mu m_w's interval: its degree, 4, plus one */
-#define TOW_MU_SAMPLES 5
 /* a Bernstein coefficient must exceed this fraction of the largest
  * sample: the samples' own rounding (the Routh form of Delta5 cancels near
  * the boundary) times the largest row sum of the matrix that makes the
- * coefficients, 15.2, with room */
+ * coefficients from the samples (15.2 for degree 4, along mu m_w), with
+ * room; along z_w (degree 5) the same allowance a sample times that
+ * matrix's largest row sum, 33.5 */
 #define TOW_MU_BERN_TOL 1.0e-4f
-/* box_wire_stable's lanes: two z_w ends, TOW_MU_SAMPLES samples each,
- * padded to whole vectors of four */
-#define TOW_MU_LANES 12
+#define TOW_ZW_BERN_TOL 2.2e-4f
+/* halvings of an edge's interval before its test gives up (pieces of
+ * 1/16): enough for the synthetic rectangle of tests/test_box.c, whose
+ * mu m_w edge has a coefficient of -0.0016 of the largest sample on the
+ * whole interval though the polynomial stays above 0.15 of it */
+#define TOW_BERN_DEPTH 4
+/* samples of an edge: degree 5 plus one */
+#define TOW_EDGE_SAMPLES 6
+/* box_edges' lanes: the rectangle's 18 sextics padded to whole vectors
+ * of four, in passes of TOW_PASS (the frame holds one pass's arrays: the
+ * stack budget of 1 KiB) */
+#define TOW_BOX_LANES 20
+#define TOW_PASS 4
+
+/* the rectangle's sextics (box_edges): Delta5 at each lane, relative to
+ * the (z_hi, mu_hi) corner's coefficients, and the edges' verdicts */
+typedef struct {
+    float v[TOW_BOX_LANES]; /* one a lane (box_edges' points) */
+    float thr[4];  /* the bound a Bernstein coefficient of edge e must exceed */
+    uint32_t split; /* bit e: edge e's coefficients on the whole edge do not all clear thr */
+} edges_t;
+
+/* ---- table of contents ---- */
+static void body_box(const tow_config_t *cfg, const tow_body_nd_t *b, tow_body_nd_t *lo,
+                     tow_body_nd_t *hi);
+static void mu_direction(const tow_wire_t *w, float k_d, float y[5]);
+TOW_NOINLINE static bool box_edges(const tow_box_t *box, int32_t k, const tow_wire_t *w, edges_t *ed);
+TOW_NOINLINE static bool bern_positive(const edges_t *ed, int32_t e);
+
+/* The inner Bernstein coefficients j = 1 .. 4 from the samples, an
+ * edge a lane: the inverse of the Bernstein basis of degree 4 (at
+ * t = i / 4; edges 0, 1) and 5 (at t = i / 5; edges 2, 3), exact
+ * fractions. Degree 4 has three inner coefficients: its j = 4 row is
+ * not tested (inner[] below). */
+static const float bern[4][TOW_EDGE_SAMPLES][4] = {
+    {{-13.0f / 12.0f, -13.0f / 12.0f, -77.0f / 60.0f, -77.0f / 60.0f},
+     {4.0f, 4.0f, 5.0f, 5.0f},
+     {-3.0f, -3.0f, -5.0f, -5.0f},
+     {4.0f / 3.0f, 4.0f / 3.0f, 10.0f / 3.0f, 10.0f / 3.0f},
+     {-0.25f, -0.25f, -1.25f, -1.25f},
+     {0.0f, 0.0f, 0.2f, 0.2f}},
+    {{13.0f / 18.0f, 13.0f / 18.0f, 269.0f / 240.0f, 269.0f / 240.0f},
+     {-32.0f / 9.0f, -32.0f / 9.0f, -145.0f / 24.0f, -145.0f / 24.0f},
+     {20.0f / 3.0f, 20.0f / 3.0f, 295.0f / 24.0f, 295.0f / 24.0f},
+     {-32.0f / 9.0f, -32.0f / 9.0f, -115.0f / 12.0f, -115.0f / 12.0f},
+     {13.0f / 18.0f, 13.0f / 18.0f, 185.0f / 48.0f, 185.0f / 48.0f},
+     {0.0f, 0.0f, -77.0f / 120.0f, -77.0f / 120.0f}},
+    {{-0.25f, -0.25f, -77.0f / 120.0f, -77.0f / 120.0f},
+     {4.0f / 3.0f, 4.0f / 3.0f, 185.0f / 48.0f, 185.0f / 48.0f},
+     {-3.0f, -3.0f, -115.0f / 12.0f, -115.0f / 12.0f},
+     {4.0f, 4.0f, 295.0f / 24.0f, 295.0f / 24.0f},
+     {-13.0f / 12.0f, -13.0f / 12.0f, -145.0f / 24.0f, -145.0f / 24.0f},
+     {0.0f, 0.0f, 269.0f / 240.0f, 269.0f / 240.0f}},
+    {{0.0f, 0.0f, 0.2f, 0.2f},
+     {0.0f, 0.0f, -1.25f, -1.25f},
+     {0.0f, 0.0f, 10.0f / 3.0f, 10.0f / 3.0f},
+     {0.0f, 0.0f, -5.0f, -5.0f},
+     {0.0f, 0.0f, 5.0f, 5.0f},
+     {0.0f, 0.0f, -77.0f / 60.0f, -77.0f / 60.0f}}};
+
+/* each edge's samples in order, as box_edges' lanes, an edge a column
+ * (edges 0, 1: the mu m_w edges at z_lo, z_hi; 2, 3: the z_w edges at
+ * mu_lo, mu_hi; a mu m_w edge's sixth repeats its fifth, with weight 0 in
+ * bern) */
+static const int32_t at[TOW_EDGE_SAMPLES][4] = {
+    {0, 4, 0, 8}, {1, 5, 10, 14}, {2, 6, 11, 15}, {3, 7, 12, 16}, {8, 9, 13, 17}, {8, 9, 4, 9}};
+/* edge e's bit in edges_t.split */
+static const uint32_t bit[4] = {1u, 2u, 4u, 8u};
 
 float tow_box_worst_lo(float a, float b)
 {
@@ -74,6 +132,8 @@ tow_status_t tow_box_make(const tow_config_t *cfg, const tow_chain_t *nominal, t
                 body_box(cfg, &box->ch[k].body, &box->lo[k], &box->hi[k]);
                 box->worst[k][0] = box->worst[k][1] = box->lo[k];
                 box->worst[k][1].z_w = box->hi[k].z_w;
+                tow_sextic_pre(&box->worst[k][0], &box->pre[k][0]);
+                tow_sextic_pre(&box->worst[k][1], &box->pre[k][1]);
             }
         }
     }
@@ -100,31 +160,51 @@ tow_status_t tow_box_long_limits(tow_box_t *box, int32_t k, float margin, tow_lo
     return st;
 }
 
-/* corner c (bits: z_w, m_q, mu m_w high) of the box at shape k */
-static void corner(const tow_box_t *box, int32_t k, int32_t c, tow_body_nd_t *b)
-{
-    *b = box->lo[k];
-    if ((c & 1) != 0) b->z_w = box->hi[k].z_w;
-    if ((c & 2) != 0) b->m_q = box->hi[k].m_q;
-    if ((c & 4) != 0) b->mu_mw = box->hi[k].mu_mw;
-}
-
+/* the eight corners' bands in lanes, branch-free: at each the formulas of
+ * tow_lateral_band (tow_criteria.c), term for term, so each corner's band
+ * is the same to the bit; a corner without a band is masked out */
 tow_status_t tow_box_lateral_band(const tow_box_t *box, int32_t k, float *beta_lo, float *beta_hi)
 {
     tow_status_t st = TOW_OK;
     if (beta_lo != NULL) *beta_lo = NAN;
     if (beta_hi != NULL) *beta_hi = NAN;
-    if (box == NULL || beta_lo == NULL || beta_hi == NULL || k < 0 || k >= box->n) {
+    /* a corner with a non-finite value: refused, as tow_lateral_band does */
+    if (box == NULL || beta_lo == NULL || beta_hi == NULL || k < 0 || k >= box->n ||
+        !tow_finite(box->lo[k].k_d) || !tow_finite(box->lo[k].z_w) || !tow_finite(box->lo[k].m_q) ||
+        !tow_finite(box->lo[k].mu_mw) || !tow_finite(box->hi[k].z_w) || !tow_finite(box->hi[k].m_q) ||
+        !tow_finite(box->hi[k].mu_mw)) {
         st = TOW_ERR_ARG;
     } else {
-        for (int32_t c = 0; c < 8 && st == TOW_OK; ++c) {
-            tow_body_nd_t b;
-            float lo, hi;
-            corner(box, k, c, &b);
-            st = tow_lateral_band(&b, &lo, &hi);
-            if (st == TOW_OK && lo == lo) { /* a band: the union's hull (conservative) */
-                *beta_lo = (*beta_lo == *beta_lo && *beta_lo < lo) ? *beta_lo : lo;
-                *beta_hi = (*beta_hi == *beta_hi && *beta_hi > hi) ? *beta_hi : hi;
+        const tow_body_nd_t *lo = &box->lo[k], *hi = &box->hi[k];
+        const float kd = lo->k_d;
+        float zw[8], mq[8], mu[8], blo[8], bhi[8];
+        bool has[8];
+        int32_t c;
+        for (c = 0; c < 8; ++c) {
+            zw[c] = ((c & 1) != 0) ? hi->z_w : lo->z_w;
+            mq[c] = ((c & 2) != 0) ? hi->m_q : lo->m_q;
+            mu[c] = ((c & 4) != 0) ? hi->mu_mw : lo->mu_mw;
+        }
+        for (c = 0; c < 8; ++c) {
+            /* (62) as A g^2 + Bc g + C with a = z_w + m_q */
+            const float a = zw[c] + mq[c];
+            const float qa = mq[c] * zw[c];
+            const float qb = a * ((mu[c] + zw[c] * mq[c]) * mq[c] + mu[c] * kd) - 2.0f * mq[c] * mu[c] * kd -
+                             mu[c] * a * a;
+            const float qc = a * (mu[c] + zw[c] * mq[c]) * mu[c] * kd - mu[c] * mu[c] * kd * kd;
+            const float disc = qb * qb - 4.0f * qa * qc;
+            const float sq = sqrtf((disc > 0.0f) ? disc : 0.0f);
+            const float qq = -0.5f * (qb + ((qb < 0.0f) ? -sq : sq));
+            const float r1 = qq / qa, r2 = qc / qq;
+            const float g1 = (r1 < r2) ? r1 : r2, g2 = (r1 < r2) ? r2 : r1;
+            has[c] = (qa > 0.0f) & (disc > 0.0f) & (g2 > 0.0f);
+            blo[c] = 1.0f / g2;
+            bhi[c] = (g1 > 0.0f) ? 1.0f / g1 : INFINITY;
+        }
+        for (c = 0; c < 8; ++c) {
+            if (has[c]) { /* a band: the union's hull (conservative) */
+                *beta_lo = (*beta_lo == *beta_lo && *beta_lo < blo[c]) ? *beta_lo : blo[c];
+                *beta_hi = (*beta_hi == *beta_hi && *beta_hi > bhi[c]) ? *beta_hi : bhi[c];
             }
         }
     }
@@ -146,78 +226,142 @@ static void mu_direction(const tow_wire_t *w, float k_d, float y[5])
     y[4] = 1.0f;
 }
 
-/* The sextic at wire w for both z_w ends of shape k (m_q low), each over
- * mu m_w's whole interval, mu = mu_lo + t (mu_hi - mu_lo), t in [0, 1]:
- * stable iff both ends are (Routh) and Delta5 > 0 between them, which is
- * what a root pair needs to cross the imaginary axis (c0 = P mu > 0
- * throughout). Delta5 is a polynomial of degree at most 4 in t (each term
- * of the 5 x 5 Hurwitz determinant takes c5 or c6 from its first column,
- * and neither moves), so its five samples at t = 0, 1/4 .. 1 give it
- * exactly, and its Bernstein coefficients on [0, 1] all positive prove it
- * positive there. The samples are Delta5 / (c4 .. c1 at t = 1), d5n
- * times the ratios of the coefficients (c5 is the same): no overflow.
- * The ten sextics (two ends, five samples) are lanes of one branch-free
- * pass. */
-static bool box_wire_stable(const tow_box_t *box, int32_t k, const tow_wire_t *w)
+/* The sextic at wire w over the rectangle of z_w and mu m_w at shape k
+ * (m_q at its smallest). At fixed m_q the coefficients c0 .. c5 are affine
+ * in (z_w, mu m_w) jointly (tow_criteria.h: every mu z_w product cancels),
+ * so the rectangle's polynomials are a polytope whose edges are the
+ * rectangle's four: its two mu m_w edges (the z_w ends) and its two z_w
+ * edges (mu m_w's ends). c6 = 1 throughout, so by the edge theorem
+ * (Bartlett, Hollot and Lin 1988) the whole rectangle is stable iff every
+ * edge is. Along an edge, from a stable end, a root pair can cross the
+ * imaginary axis only where Delta5 = 0 (c0 = P mu > 0 throughout), and
+ * Delta5 is a polynomial in the edge's parameter t in [0, 1]: of degree at
+ * most 4 along mu m_w (each term of the 5 x 5 Hurwitz determinant takes c5
+ * or c6 from its first column, and neither moves), at most 5 along z_w (c5
+ * moves). Its samples at t = i / degree give it exactly, and its
+ * Bernstein coefficients on [0, 1] all positive prove it positive there
+ * (where they do not, bern_positive halves the edge). The samples are
+ * Delta5 relative to the (z_hi, mu_hi) corner's coefficients: no overflow.
+ * The rectangle's 18 sextics (its four corners, three inner samples on
+ * each mu m_w edge, four on each z_w edge) are lanes of branch-free
+ * passes of TOW_PASS, small enough for the stack budget.
+ *
+ * box_edges: every edge's samples and the whole edges' verdicts into *ed;
+ * false when a sample fails (Routh) or is not finite. */
+TOW_NOINLINE static bool box_edges(const tow_box_t *box, int32_t k, const tow_wire_t *w, edges_t *ed)
 {
-    /* lanes 0-3: the low z_w end at t = 0, 1/4, 1/2, 3/4; lanes 4-7: the
-     * high end there; lanes 8, 9: each end at t = 1 (10, 11 repeat them):
-     * three vectors of four */
-    /* the inverse of the Bernstein basis of degree 4 at t = 0, 1/4, 1/2,
-     * 3/4, 1 (exact fractions): the coefficients from the five samples */
-    static const float bern4[TOW_MU_SAMPLES][TOW_MU_SAMPLES] = {
-        {1.0f, 0.0f, 0.0f, 0.0f, 0.0f},
-        {-13.0f / 12.0f, 4.0f, -3.0f, 4.0f / 3.0f, -0.25f},
-        {13.0f / 18.0f, -32.0f / 9.0f, 20.0f / 3.0f, -32.0f / 9.0f, 13.0f / 18.0f},
-        {-0.25f, 4.0f / 3.0f, -3.0f, 4.0f, -13.0f / 12.0f},
-        {0.0f, 0.0f, 0.0f, 0.0f, 1.0f}};
-    static const float t4[TOW_BLK] = {0.0f, 0.25f, 0.5f, 0.75f};
-    static const int32_t at[2][TOW_MU_SAMPLES] = {{0, 1, 2, 3, 8}, {4, 5, 6, 7, 9}};
+    /* the lanes as points of the rectangle: (z_w, mu m_w) fractions. 0-3:
+     * the low z_w end at mu's t = 0, 1/4, 1/2, 3/4; 4-7: the high end
+     * there; 8, 9: each end at t = 1; 10-13 and 14-17: the z_w edge at
+     * mu_lo and at mu_hi, t = 1/5 .. 4/5; 18, 19 repeat 8, 9 */
+    static const float pz[TOW_BOX_LANES] = {0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 1.0f, 1.0f, 1.0f, 0.0f, 1.0f,
+                                            0.2f, 0.4f, 0.6f, 0.8f, 0.2f, 0.4f, 0.6f, 0.8f, 0.0f, 1.0f};
+    static const float pt[TOW_BOX_LANES] = {0.0f,  0.25f, 0.5f, 0.75f, 0.0f, 0.25f, 0.5f, 0.75f, 1.0f, 1.0f,
+                                            0.0f,  0.0f,  0.0f, 0.0f,  1.0f, 1.0f,  1.0f, 1.0f,  1.0f, 1.0f};
+    /* degree 4 has three inner coefficients: its j = 4 row is not tested */
+    static const bool inner[4][4] = {
+        {true, true, true, true}, {true, true, true, true}, {true, true, true, true}, {false, false, true, true}};
+    static const float tol[4] = {TOW_MU_BERN_TOL, TOW_MU_BERN_TOL, TOW_ZW_BERN_TOL, TOW_ZW_BERN_TOL};
     const float dmu = box->hi[k].mu_mw - box->lo[k].mu_mw;
-    float y[5], clo[2][5], c[5][TOW_MU_LANES], c5[TOW_MU_LANES], d3n[TOW_MU_LANES], v[TOW_MU_LANES];
-    tow_sextic_pre_t pre[2]; /* the two bodies' parts at mu_lo */
-    bool ok = true;
-    int32_t i, j, n;
-    tow_sextic_pre(&box->worst[k][0], &pre[0]);
-    tow_sextic_pre(&box->worst[k][1], &pre[1]);
+    const tow_sextic_pre_t *pre = box->pre[k]; /* the two bodies' parts at mu_lo */
+    float y[5], clo[2][5], r[5];
+    int32_t base, j, n, fails = 0;
     mu_direction(w, box->lo[k].k_d, y);
     tow_sextic_c04(&pre[0], w->a1, w->b2, w->P, clo[0], 1);
     tow_sextic_c04(&pre[1], w->a1, w->b2, w->P, clo[1], 1);
-    for (j = 0; j < 5; ++j) {
-        for (n = 0; n < TOW_BLK; ++n) {
-            c[j][n] = clo[0][j] + (dmu * t4[n]) * y[j];
-            c[j][n + TOW_BLK] = clo[1][j] + (dmu * t4[n]) * y[j];
+    for (j = 0; j < 4; ++j) r[j] = 1.0f / (clo[1][j + 1] + dmu * y[j + 1]); /* the (z_hi, mu_hi) corner */
+    r[4] = 1.0f / pre[1].c5;
+    for (j = 0; j < 5; ++j) { /* c at (z, t) = clo[0] + z (clo[1] - clo[0]) + t dmu y */
+        y[j] *= dmu;
+        clo[1][j] -= clo[0][j];
+    }
+    for (base = 0; base < TOW_BOX_LANES; base += TOW_PASS) {
+        float c[5][TOW_PASS], c5[TOW_PASS], d3n[TOW_PASS], v[TOW_PASS];
+        for (j = 0; j < 5; ++j) {
+            for (n = 0; n < TOW_PASS; ++n) {
+                c[j][n] = clo[0][j] + pz[base + n] * clo[1][j] + pt[base + n] * y[j];
+            }
         }
-        c[j][8] = clo[0][j] + dmu * y[j];
-        c[j][9] = clo[1][j] + dmu * y[j];
-        c[j][10] = c[j][8];
-        c[j][11] = c[j][9];
-    }
-    for (n = 0; n < TOW_BLK; ++n) {
-        c5[n] = pre[0].c5;
-        c5[n + TOW_BLK] = pre[1].c5;
-    }
-    c5[8] = pre[0].c5;
-    c5[9] = pre[1].c5;
-    c5[10] = pre[0].c5;
-    c5[11] = pre[1].c5;
-    for (n = 0; n < TOW_MU_LANES; ++n) {
-        tow_routh6_core(c[0][n], c[1][n], c[2][n], c[3][n], c[4][n], c5[n], &d3n[n], &v[n]);
-    }
-    for (i = 0; i < 2 && ok; ++i) {
-        const int32_t top = at[i][TOW_MU_SAMPLES - 1];
-        const float s = 1.0f / (c[1][top] * c[2][top] * c[3][top] * c[4][top]);
-        float vi[TOW_MU_SAMPLES], vmax = 0.0f;
-        for (n = 0; n < TOW_MU_SAMPLES; ++n) {
-            const int32_t l = at[i][n];
-            vi[n] = v[l] * (c[1][l] * c[2][l] * c[3][l] * c[4][l]) * s;
-            ok = ok && (v[l] > 0.0f) && tow_finite(vi[n]);
-            vmax = (vi[n] > vmax) ? vi[n] : vmax;
+        for (n = 0; n < TOW_PASS; ++n) {
+            c5[n] = pre[0].c5 + pz[base + n] * (pre[1].c5 - pre[0].c5);
         }
-        for (j = 1; j < TOW_MU_SAMPLES - 1; ++j) { /* the end coefficients are the end samples */
-            float bj = 0.0f;
-            for (n = 0; n < TOW_MU_SAMPLES; ++n) bj += bern4[j][n] * vi[n];
-            ok = ok && (bj > TOW_MU_BERN_TOL * vmax);
+        for (n = 0; n < TOW_PASS; ++n) {
+            tow_routh6_core(c[0][n], c[1][n], c[2][n], c[3][n], c[4][n], c5[n], &d3n[n], &v[n]);
+        }
+        /* Delta5 = d5n c5 c4 c3 c2 c1, each coefficient relative to the
+         * corner's; a lane failing Routh (d5n = -1) fails the rectangle */
+        for (n = 0; n < TOW_PASS; ++n) {
+            fails |= (v[n] > 0.0f) ? 0 : 1;
+            ed->v[base + n] =
+                v[n] * ((c[1][n] * r[0]) * (c[2][n] * r[1]) * (c[3][n] * r[2]) * (c[4][n] * r[3]) * (c5[n] * r[4]));
+            fails |= tow_finite(ed->v[base + n]) ? 0 : 1;
+        }
+    }
+    {
+        float vi[TOW_EDGE_SAMPLES][4], vmax[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        uint32_t split = 0u;
+        int32_t e;
+        for (n = 0; n < TOW_EDGE_SAMPLES; ++n) {
+            for (e = 0; e < 4; ++e) {
+                vi[n][e] = ed->v[at[n][e]];
+                vmax[e] = (vi[n][e] > vmax[e]) ? vi[n][e] : vmax[e];
+            }
+        }
+        for (j = 0; j < 4; ++j) { /* the four edges' coefficient j at once */
+            float bj[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+            for (n = 0; n < TOW_EDGE_SAMPLES; ++n) {
+                for (e = 0; e < 4; ++e) bj[e] += bern[j][n][e] * vi[n][e];
+            }
+            for (e = 0; e < 4; ++e) split |= (!inner[j][e] || bj[e] > tol[e] * vmax[e]) ? 0u : bit[e];
+        }
+        for (e = 0; e < 4; ++e) ed->thr[e] = tol[e] * vmax[e];
+        ed->split = split;
+    }
+    return fails == 0;
+}
+
+/* Edge e's polynomial from its samples (ed->v at at[.][e]; degree 4 for e < 2, 5
+ * for the others), whose inner Bernstein coefficients on [0, 1] do not
+ * all exceed thr: halved (de Casteljau at 1/2) until every
+ * piece's coefficients exceed thr, which proves it above thr there, at
+ * most TOW_BERN_DEPTH times (pieces of 1 / 2^TOW_BERN_DEPTH); false when a
+ * piece at that depth still does not, or a value at a split is at or
+ * below thr. Depth first with an explicit stack (no recursion): each
+ * piece is taken once, at most 2^(TOW_BERN_DEPTH + 1) - 1 of them. */
+TOW_NOINLINE static bool bern_positive(const edges_t *ed, int32_t e)
+{
+    const float thr = ed->thr[e];
+    const int32_t d = (e < 2) ? 4 : 5;
+    float stk[TOW_BERN_DEPTH + 1][TOW_EDGE_SAMPLES];
+    int32_t dep[TOW_BERN_DEPTH + 1];
+    int32_t top = 0, i, j, n;
+    bool ok = true;
+    for (j = 0; j <= d; ++j) { /* the coefficients; the ends are the end samples */
+        stk[0][j] = (j == 0 || j == d) ? ed->v[at[j][e]] : 0.0f;
+        for (n = 0; n < TOW_EDGE_SAMPLES && j > 0 && j < d; ++n) stk[0][j] += bern[j - 1][n][e] * ed->v[at[n][e]];
+    }
+    dep[0] = 0;
+    while (top >= 0 && ok) {
+        float *p = stk[top];
+        bool pass = true;
+        for (j = 1; j < d; ++j) pass = pass && (p[j] > thr);
+        if (pass) {
+            --top;
+        } else if (dep[top] == TOW_BERN_DEPTH) {
+            ok = false;
+        } else {
+            /* de Casteljau at 1/2: the left half into stk[top + 1], the
+             * right half in place */
+            float *l = stk[top + 1];
+            l[0] = p[0];
+            for (i = 1; i <= d; ++i) {
+                for (j = 0; j <= d - i; ++j) p[j] = 0.5f * (p[j] + p[j + 1]);
+                l[i] = p[0];
+            }
+            ok = p[0] > thr; /* the value at the split */
+            dep[top + 1] = dep[top] + 1;
+            dep[top] = dep[top + 1];
+            ++top;
         }
     }
     return ok;
@@ -225,17 +369,41 @@ static bool box_wire_stable(const tow_box_t *box, int32_t k, const tow_wire_t *w
 
 bool tow_box_long_stable(const tow_box_t *box, int32_t k, const tow_wire_t *w)
 {
-    return box != NULL && w != NULL && k >= 0 && k < box->n_test && box_wire_stable(box, k, w);
+    /* the edges' samples live here, and bern_positive runs after
+     * box_edges has returned: the two frames are never stacked */
+    edges_t ed;
+    bool ok = box != NULL && w != NULL && k >= 0 && k < box->n_test && box_edges(box, k, w, &ed);
+    int32_t e;
+    for (e = 0; e < 4 && ok; ++e) {
+        if ((ed.split & bit[e]) != 0u) ok = bern_positive(&ed, e);
+    }
+    return ok;
 }
 
+/* the eight corners' quartics (61) in lanes, branch-free: the verdict of
+ * tow_lat_stable at each (the same formulas, tow_quartic61 with routh4's
+ * order of tests folded into one condition) */
 bool tow_box_lat_stable(const tow_box_t *box, int32_t k, float beta)
 {
-    bool ok = box != NULL && k >= 0 && k < box->n_test;
-    int32_t c;
-    for (c = 0; ok && c < 8; ++c) {
-        tow_body_nd_t b;
-        corner(box, k, c, &b);
-        ok = tow_lat_stable(beta, &b);
+    bool ok = box != NULL && k >= 0 && k < box->n_test && beta > 0.0f && tow_finite(beta);
+    if (ok) {
+        const tow_body_nd_t *lo = &box->lo[k], *hi = &box->hi[k];
+        const float g = 1.0f / beta, kd = lo->k_d;
+        float zw[8], mq[8], mu[8];
+        int32_t c, fails = 0;
+        for (c = 0; c < 8; ++c) {
+            zw[c] = ((c & 1) != 0) ? hi->z_w : lo->z_w;
+            mq[c] = ((c & 2) != 0) ? hi->m_q : lo->m_q;
+            mu[c] = ((c & 4) != 0) ? hi->mu_mw : lo->mu_mw;
+        }
+        for (c = 0; c < 8; ++c) {
+            const float c3 = zw[c] + mq[c], c2 = g + mu[c] + zw[c] * mq[c];
+            const float c1 = g * mq[c] + mu[c] * kd, c0 = g * mu[c];
+            const float r20 = c2 - c1 / c3, r30 = c1 - c3 * c0 / r20;
+            const bool cpos = (c0 > 0.0f) & (c1 > 0.0f) & (c2 > 0.0f) & (c3 > 0.0f);
+            fails |= (cpos & (r20 > 0.0f) & (r30 > 0.0f) & tow_finite(r30)) ? 0 : 1;
+        }
+        ok = fails == 0;
     }
     return ok;
 }

@@ -12,18 +12,23 @@
  *  - (51) is linear in w = (z_w - k_D) / k_D and needs most where mu m_w is
  *    smallest, so it holds over the box iff it holds for these two;
  *  - the sextic (39) at one wire (the present length's test, HOLD's, and
- *    V_min's) is judged for both z_w ends at the smallest m_q over mu m_w's
- *    whole interval: its coefficients are affine in mu m_w, and along that
- *    segment Delta5 is a polynomial of degree at most 4, positive on it by
- *    its Bernstein coefficients (a proof, for those two bodies' segments);
+ *    V_min's) is judged over the whole rectangle of z_w and mu m_w at the
+ *    smallest m_q: there its coefficients are affine in (z_w, mu m_w), so
+ *    by the edge theorem the rectangle is stable iff its four edges are,
+ *    and along each edge Delta5 is a polynomial (degree 4 along mu m_w, 5
+ *    along z_w), positive on it by its Bernstein coefficients, halved up
+ *    to four times where the whole edge's do not show it (a proof, for
+ *    that rectangle);
  *  - the sextic's lower limit is taken at the two bodies alone (mu m_w at
  *    its smallest), and for the quartic (61) all eight corners: not
- *    theorems. Dense sampling found the sextic's limit over mu m_w's
- *    interval above both bodies' in 8 of 400 boxes; a scan of the table
- *    with the segment test at every column finds it, but costs about 20
- *    times a nominal update (docs/measurements.md), so the limit stays
- *    the bodies', and the present length's segment test keeps HOLD away
- *    where an inner mu m_w is unstable. tests/test_box.c checks the limits
+ *    theorems. Dense sampling found the sextic's limit over the box above
+ *    both bodies' in 8-16 of 400 boxes, in half of them where the two
+ *    bodies have no limit at all (an unstable region at a larger mu m_w
+ *    or an inner C_D; (51) was higher in every one). A scan of the table
+ *    with the segment test at every column finds the mu m_w part, but
+ *    costs about 20 times a nominal update (docs/measurements.md), so the
+ *    limit stays the bodies', and the present length's test keeps HOLD
+ *    away where an inner body is unstable. tests/test_box.c checks the limits
  *    and the present-length test against the exact path's dense sampling
  *    of the box (the 3^5 grid and random interior points);
  *    docs/measurements.md gives how far above that the limits lie.
@@ -57,6 +62,7 @@ typedef struct {
     tow_body_nd_t hi[TOW_BOX_SHAPES]; /* the highest (k_D the same as lo's) */
     /* the two bodies judged at each shape (above): w_lo and w_hi */
     tow_body_nd_t worst[TOW_BOX_SHAPES][2];
+    tow_sextic_pre_t pre[TOW_BOX_SHAPES][2]; /* their sextic parts (tow_sextic_pre) */
     /* scratch of tow_box_long_limits */
     tow_long_limits_t L;
     tow_config_t cfg; /* the configuration with a shape's C_D */
@@ -88,9 +94,10 @@ TOW_CHECKRETURN tow_status_t tow_box_lateral_band(const tow_box_t *box, int32_t 
                                                   float *beta_hi);
 
 /* tow_box_long_stable: the sextic (39) at wire w (a lookup at shape k's
- * phi and sigma, 0 <= k < n_test) stable for both z_w ends of shape k at its smallest m_q,
- * each over mu m_w's whole interval (above; cost: ten sextics' Routh
- * measures in lanes, about 1,200 instructions);
+ * phi and sigma, 0 <= k < n_test) stable over shape k's whole rectangle
+ * of z_w and mu m_w at its smallest m_q (above; cost: eighteen sextics'
+ * Routh measures in lanes, about 1,100 instructions, and where an edge's
+ * Bernstein coefficients need halving at most 31 pieces of it more);
  * tow_box_lat_stable: the quartic (61) at beta stable at the eight
  * corners. (51) is not part of either (it is a limit). False on bad
  * arguments. */

@@ -82,6 +82,37 @@ static void report(const char *what, double *r, int n)
            r[n / 2], r[(9 * n) / 10], r[n - 1]);
 }
 
+/* whether the box's own intervals (tow_box_make: z_w, m_q and mu m_w
+ * each an interval at every shape, B's correlation between m_q and mu m_w
+ * dropped) hold a body unstable at cable_m: the exact path on the (z_w,
+ * mu m_w) rectangle at the smallest m_q (21 x 21) and the lateral quartic
+ * at the eight corners, at each shape. Tells a refusal of HOLD that the
+ * box's construction makes from one of its test's own making. */
+static int box_intervals_unstable(const tow_config_t *c, float tas, float cable_m)
+{
+    static tow_box_t b;
+    tow_chain_t nom;
+    assert_int_equal(tow_chain_eval(c, cable_m, tas, 1.225f, &nom), TOW_OK);
+    assert_int_equal(tow_box_make(c, &nom, &b), TOW_OK);
+    for (int k = 0; k < b.n_test; ++k) {
+        const tow_body_nd_t *lo = &b.lo[k], *hi = &b.hi[k];
+        const double phi = b.ch[k].phi_rad, sig = b.ch[k].sigma;
+        for (int i = 0; i <= 20; ++i) {
+            for (int m = 0; m <= 20; ++m) {
+                const ref_body_t rb = {lo->k_d, lo->z_w + (hi->z_w - lo->z_w) * i / 20.0, lo->m_q,
+                                       lo->mu_mw + (hi->mu_mw - lo->mu_mw) * m / 20.0};
+                if (!ref_long_stable(phi, sig, &rb)) return 1;
+            }
+        }
+        for (int q = 0; q < 8; ++q) {
+            const ref_body_t rb = {lo->k_d, (q & 1) ? hi->z_w : lo->z_w, (q & 2) ? hi->m_q : lo->m_q,
+                                   (q & 4) ? hi->mu_mw : lo->mu_mw};
+            if (!ref_lat_stable(phi, sig, &rb)) return 1;
+        }
+    }
+    return 0;
+}
+
 static void test_box_vs_dense(void **state)
 {
     (void)state;
@@ -92,6 +123,7 @@ static void test_box_vs_dense(void **state)
     static double r51[100000], rex[100000];
     static double rmin[100000];
     int n51 = 0, nex = 0, nmin = 0, done = 0, worse = 0, ex_below = 0, hold_checked = 0, hold_wrong = 0, hold_said = 0;
+    int all_stable = 0, box_refused = 0, box_wide = 0;
     double ex_gap = 0.0;
     for (int cs = 0; cs < ncases; ++cs) {
         tow_config_t c;
@@ -164,6 +196,13 @@ static void test_box_vs_dense(void **state)
                     pu = p;
                 }
             }
+            if (!any_unstable) { /* every sample stable: is the box's test? (how conservative it is) */
+                tow_advisory_t ol;
+                advise(&c, tas, (float)lens[li], &ol);
+                ++all_stable;
+                box_refused += !ol.exact_stable;
+                if (!ol.exact_stable) box_wide += box_intervals_unstable(&c, tas, (float)lens[li]);
+            }
             if (any_unstable) {
                 tow_advisory_t ol;
                 advise(&c, tas, (float)lens[li], &ol);
@@ -208,6 +247,9 @@ static void test_box_vs_dense(void **state)
            "(by up to %.1f %%)\n", done, ncases, worse, ex_below, 100.0 * ex_gap);
     printf("  present lengths where a sample body's sextic fails: %d; the box's exact test passed at %d of them, "
            "HOLD at %d\n", hold_checked, hold_wrong, hold_said);
+    printf("  present lengths where every sample body's sextic holds: %d; the box's exact test failed at %d of them, "
+           "%d where the box's own intervals (B's correlation dropped) hold an unstable body\n",
+           all_stable, box_refused, box_wide);
     assert_int_equal(worse, 0);
     assert_int_equal(hold_wrong, 0);
     assert_int_equal(hold_said, 0);
@@ -303,6 +345,65 @@ static void test_box_inner_mu(void **state)
     assert_true(inner > 0);
 }
 
+/* The rectangle of z_w and mu m_w (m_q fixed) at one wire: a synthetic
+ * one (wire and body values found by a random search of the sextic's
+ * coefficient formulas; no box of a physical body made from the SPEC's
+ * ranges showed this, in 56,615 lengths near the sextic's limit) with an
+ * unstable island inside that reaches the mu_hi edge at inner z_w, while
+ * both mu m_w edges (the z_w ends) are stable at every sample. The box's
+ * test must fail there (its z_w edges), and pass on the part of the
+ * rectangle below the island, which dense sampling finds stable. */
+static bool rect_dense_stable(const tow_wire_t *w, tow_body_nd_t b, float z_lo, float z_hi, float mu_lo, float mu_hi,
+                              bool ends_only)
+{
+    bool ok = true;
+    for (int i = 0; i <= 60 && ok; ++i) {
+        if (ends_only && i != 0 && i != 60) continue;
+        for (int m = 0; m <= 60 && ok; ++m) {
+            b.z_w = z_lo + (z_hi - z_lo) * (float)i / 60.0f;
+            b.mu_mw = mu_lo + (mu_hi - mu_lo) * (float)m / 60.0f;
+            ok = tow_long_stable(w, &b);
+        }
+    }
+    return ok;
+}
+
+static void make_rect(tow_box_t *b, const tow_body_nd_t *lo, float z_hi, float mu_hi)
+{
+    memset(b, 0, sizeof *b);
+    b->n = b->n_test = 1;
+    b->lo[0] = b->hi[0] = *lo;
+    b->hi[0].z_w = z_hi;
+    b->hi[0].mu_mw = mu_hi;
+    b->worst[0][0] = b->worst[0][1] = *lo;
+    b->worst[0][1].z_w = z_hi;
+    tow_sextic_pre(&b->worst[0][0], &b->pre[0][0]);
+    tow_sextic_pre(&b->worst[0][1], &b->pre[0][1]);
+}
+
+static void test_box_zw_edge(void **state)
+{
+    (void)state;
+    static tow_box_t b;
+    tow_wire_t w;
+    memset(&w, 0, sizeof w);
+    w.a1 = 9.506f, w.b2 = 4.283f, w.P = 1.014f;
+    const tow_body_nd_t lo = {.k_d = 0.243f, .z_w = 1.577f, .m_q = 1.066f, .mu_mw = 20.01f};
+    const float z_hi = 27.75f, mu_hi = 68.86f, z_below = 8.5f;
+    /* the island: both z_w ends stable over mu m_w, an inner z_w not */
+    assert_true(rect_dense_stable(&w, lo, lo.z_w, z_hi, lo.mu_mw, mu_hi, true));
+    assert_false(rect_dense_stable(&w, lo, lo.z_w, z_hi, lo.mu_mw, mu_hi, false));
+    tow_body_nd_t at = lo;
+    at.z_w = 15.0f, at.mu_mw = mu_hi; /* on the mu_hi edge */
+    assert_false(tow_long_stable(&w, &at));
+    make_rect(&b, &lo, z_hi, mu_hi);
+    assert_false(tow_box_long_stable(&b, 0, &w));
+    /* below the island the whole rectangle is stable, and so is the box */
+    assert_true(rect_dense_stable(&w, lo, lo.z_w, z_below, lo.mu_mw, mu_hi, false));
+    make_rect(&b, &lo, z_below, mu_hi);
+    assert_true(tow_box_long_stable(&b, 0, &w));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -310,6 +411,7 @@ int main(void)
         cmocka_unit_test(test_zero_tolerance),
         cmocka_unit_test(test_box_stricter),
         cmocka_unit_test(test_box_inner_mu),
+        cmocka_unit_test(test_box_zw_edge),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
