@@ -35,7 +35,7 @@ static void body_box(const tow_config_t *cfg, const tow_body_nd_t *b, tow_body_n
                      tow_body_nd_t *hi);
 static void mu_direction(const tow_wire_t *w, float k_d, float y[5]);
 TOW_NOINLINE static bool box_edges(const tow_box_t *box, int32_t k, const tow_wire_t *w, edges_t *ed);
-TOW_NOINLINE static bool bern_positive(const edges_t *ed, int32_t e);
+TOW_NOINLINE static bool bern_positive(const float *v, int32_t d, float thr);
 
 /* The inner Bernstein coefficients j = 1 .. 4 from the samples, an
  * edge a lane: the inverse of the Bernstein basis of degree 4 (at
@@ -320,25 +320,20 @@ TOW_NOINLINE static bool box_edges(const tow_box_t *box, int32_t k, const tow_wi
     return fails == 0;
 }
 
-/* Edge e's polynomial from its samples (ed->v at at[.][e]; degree 4 for e < 2, 5
- * for the others), whose inner Bernstein coefficients on [0, 1] do not
- * all exceed thr: halved (de Casteljau at 1/2) until every
- * piece's coefficients exceed thr, which proves it above thr there, at
- * most TOW_BERN_DEPTH times (pieces of 1 / 2^TOW_BERN_DEPTH); false when a
- * piece at that depth still does not, or a value at a split is at or
- * below thr. Depth first with an explicit stack (no recursion): each
- * piece is taken once, at most 2^(TOW_BERN_DEPTH + 1) - 1 of them. */
-TOW_NOINLINE static bool bern_positive(const edges_t *ed, int32_t e)
+/* tow_box_bern_positive's test (its contract in tow_box.h) once the
+ * arguments and the end samples are checked. Depth first with an explicit
+ * stack (no recursion): each piece is taken once, at most
+ * 2^(TOW_BERN_DEPTH + 1) - 1 of them. */
+TOW_NOINLINE static bool bern_positive(const float *v, int32_t d, float thr)
 {
-    const float thr = ed->thr[e];
-    const int32_t d = (e < 2) ? 4 : 5;
+    const int32_t e = (d == 4) ? 0 : 2; /* bern's lane of that degree */
     float stk[TOW_BERN_DEPTH + 1][TOW_EDGE_SAMPLES];
     int32_t dep[TOW_BERN_DEPTH + 1];
     int32_t top = 0, i, j, n;
     bool ok = true;
     for (j = 0; j <= d; ++j) { /* the coefficients; the ends are the end samples */
-        stk[0][j] = (j == 0 || j == d) ? ed->v[at[j][e]] : 0.0f;
-        for (n = 0; n < TOW_EDGE_SAMPLES && j > 0 && j < d; ++n) stk[0][j] += bern[j - 1][n][e] * ed->v[at[n][e]];
+        stk[0][j] = (j == 0 || j == d) ? v[j] : 0.0f;
+        for (n = 0; n <= d && j > 0 && j < d; ++n) stk[0][j] += bern[j - 1][n][e] * v[n];
     }
     dep[0] = 0;
     while (top >= 0 && ok) {
@@ -367,15 +362,26 @@ TOW_NOINLINE static bool bern_positive(const edges_t *ed, int32_t e)
     return ok;
 }
 
+bool tow_box_bern_positive(const float *v, int32_t degree, float thr)
+{
+    return v != NULL && (degree == 4 || degree == 5) && v[0] > 0.0f && v[degree] > 0.0f && tow_finite(thr) &&
+           bern_positive(v, degree, thr);
+}
+
 bool tow_box_long_stable(const tow_box_t *box, int32_t k, const tow_wire_t *w)
 {
     /* the edges' samples live here, and bern_positive runs after
      * box_edges has returned: the two frames are never stacked */
     edges_t ed;
     bool ok = box != NULL && w != NULL && k >= 0 && k < box->n_test && box_edges(box, k, w, &ed);
-    int32_t e;
+    int32_t e, n;
     for (e = 0; e < 4 && ok; ++e) {
-        if ((ed.split & bit[e]) != 0u) ok = bern_positive(&ed, e);
+        if ((ed.split & bit[e]) != 0u) {
+            const int32_t d = (e < 2) ? 4 : 5;
+            float v[TOW_EDGE_SAMPLES];
+            for (n = 0; n <= d; ++n) v[n] = ed.v[at[n][e]];
+            ok = bern_positive(v, d, ed.thr[e]);
+        }
     }
     return ok;
 }

@@ -104,6 +104,21 @@ TOW_CHECKRETURN tow_status_t tow_box_lateral_band(const tow_box_t *box, int32_t 
 bool tow_box_long_stable(const tow_box_t *box, int32_t k, const tow_wire_t *w);
 bool tow_box_lat_stable(const tow_box_t *box, int32_t k, float beta);
 
+/* tow_box_bern_positive: whether the polynomial of degree 4 or 5 whose
+ * samples at t = i / degree are v[0 .. degree] stays positive on [0, 1]:
+ * its end samples positive and its inner Bernstein coefficients (the
+ * inverse of the Bernstein basis at those points: exact fractions) above
+ * thr, on the whole interval or, where they are not, on its halves by de
+ * Casteljau's construction, at most four times (pieces of 1/16), each
+ * value at a split above thr too. True proves it (thr >= 0 covers the
+ * coefficients' rounding, which is the caller's: tow_box_long_stable
+ * takes 1e-4 of the largest sample along mu m_w, 2.2e-4 along z_w);
+ * false when a piece of 1/16 still does not clear thr, and for NULL, a
+ * degree other than 4 or 5, a non-finite thr or an end sample not above 0
+ * (NaN too). Cost: one matrix of the samples, and where it halves, at most
+ * 31 pieces of d^2 / 2 additions each. */
+bool tow_box_bern_positive(const float *v, int32_t degree, float thr);
+
 /* tow_box_worst_lo / _hi: the worse of two lower (upper) limits in the
  * NaN / INFINITY convention: INFINITY (none stable) wins, NaN (no limit)
  * loses; a lower limit's worst is the larger, an upper one's the smaller. */

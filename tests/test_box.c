@@ -404,6 +404,123 @@ static void test_box_zw_edge(void **state)
     assert_true(tow_box_long_stable(&b, 0, &w));
 }
 
+/* The rectangle's test against dense sampling on random synthetic
+ * rectangles (wire a1, b2, P and the body's values drawn over wide ranges,
+ * as the search that found test_box_zw_edge's): wherever the test says
+ * stable, every point of a 25 x 25 grid of the rectangle is (the sextic
+ * itself, tow_long_stable). Where it refuses a rectangle the grid finds
+ * stable, counted: under 1 %. The rectangles unstable inside with both z_w
+ * ends stable are the ones its z_w edges are for. */
+static void test_box_rect_random(void **state)
+{
+    (void)state;
+    static tow_box_t b;
+    unsigned seed = 7u;
+    int said = 0, refused_stable = 0, grid_stable = 0, inner_only = 0;
+    for (int it = 0; it < 40000; ++it) {
+        tow_wire_t w;
+        memset(&w, 0, sizeof w);
+        w.a1 = (float)exp(urand(&seed, -3, 5)), w.b2 = (float)exp(urand(&seed, -3, 5));
+        w.P = (float)exp(urand(&seed, -3, 6));
+        tow_body_nd_t lo = {.k_d = (float)exp(urand(&seed, -4, 1)), .z_w = (float)exp(urand(&seed, -3, 2)),
+                            .m_q = (float)exp(urand(&seed, -3, 2)), .mu_mw = (float)exp(urand(&seed, -2, 6))};
+        const float z_hi = lo.z_w * (float)exp(urand(&seed, 0.05, 3)), mu_hi = lo.mu_mw * (float)exp(urand(&seed, 0.05, 2));
+        make_rect(&b, &lo, z_hi, mu_hi);
+        const bool r = tow_box_long_stable(&b, 0, &w);
+        bool grid = true, ends = true;
+        for (int i = 0; i <= 24; ++i) {
+            for (int m = 0; m <= 24; ++m) {
+                tow_body_nd_t x = lo;
+                x.z_w = lo.z_w + (z_hi - lo.z_w) * (float)i / 24.0f;
+                x.mu_mw = lo.mu_mw + (mu_hi - lo.mu_mw) * (float)m / 24.0f;
+                const bool st = tow_long_stable(&w, &x);
+                grid = grid && st;
+                if (i == 0 || i == 24) ends = ends && st;
+            }
+        }
+        if (r) {
+            assert_true(grid);
+            ++said;
+        }
+        grid_stable += grid;
+        refused_stable += grid && !r;
+        inner_only += ends && !grid;
+    }
+    printf("  rectangle test on 40,000 random rectangles: %d stable on the 25 x 25 grid, %d said stable (never where "
+           "the grid is not), %d refused; %d unstable inside with both z_w ends stable\n",
+           grid_stable, said, refused_stable, inner_only);
+    assert_true(inner_only > 0 && said > 1000);
+    assert_true(100 * refused_stable < grid_stable); /* 42 of 16,039 when written */
+}
+
+/* the polynomial of degree d with Bernstein coefficients b at t (double,
+ * de Casteljau) */
+static double bern_poly(const double *b, int d, double t)
+{
+    double p[6];
+    memcpy(p, b, sizeof p);
+    for (int i = 1; i <= d; ++i) {
+        for (int j = 0; j <= d - i; ++j) p[j] = (1.0 - t) * p[j] + t * p[j + 1];
+    }
+    return p[0];
+}
+
+/* tow_box_bern_positive against the polynomial's least value on a grid
+ * of 2,001 points (double): random polynomials of degree 4 and 5 with
+ * positive ends. It must never say positive where the polynomial reaches
+ * 0, and must prove every one that stays above 2 % of its largest sample
+ * (the halving's job: the whole interval's coefficients leave some of
+ * those unproven). Bad arguments are refused. */
+static void test_bern_positive(void **state)
+{
+    (void)state;
+    unsigned seed = 99u;
+    int proven = 0, clear = 0, missed = 0, reaches0 = 0, whole_only = 0;
+    for (int it = 0; it < 10000; ++it) {
+        const int d = 4 + (it & 1);
+        double b[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+        float v[6];
+        double vmax = 0.0, pmin = INFINITY;
+        for (int j = 0; j <= d; ++j) b[j] = urand(&seed, -0.6, 1.0);
+        b[0] = urand(&seed, 0.01, 1.0);
+        b[d] = urand(&seed, 0.01, 1.0);
+        for (int i = 0; i <= d; ++i) {
+            v[i] = (float)bern_poly(b, d, (double)i / d);
+            vmax = fmax(vmax, v[i]);
+        }
+        for (int g = 0; g <= 2000; ++g) pmin = fmin(pmin, bern_poly(b, d, g / 2000.0));
+        bool all_b = true; /* the whole interval's coefficients alone */
+        for (int j = 1; j < d; ++j) all_b = all_b && b[j] > 1e-4 * vmax;
+        const bool r = tow_box_bern_positive(v, d, 1e-4f * (float)vmax);
+        if (r) {
+            assert_true(pmin > 0.0);
+            ++proven;
+        }
+        reaches0 += pmin <= 0.0;
+        if (pmin > 0.02 * vmax) {
+            ++clear;
+            missed += !r;
+            whole_only += all_b;
+        }
+    }
+    printf("  Bernstein test on 10,000 random polynomials: %d reach 0 (none said positive), %d stay above 2 %% of their "
+           "largest sample: %d proven (%d by the whole interval's coefficients alone)\n",
+           reaches0, clear, clear - missed, whole_only);
+    assert_int_equal(missed, 0);
+    assert_true(reaches0 > 1000 && clear > 1000 && whole_only < clear);
+    const float ok5[6] = {1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f};
+    float bad[6] = {1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f};
+    assert_true(tow_box_bern_positive(ok5, 5, 0.0f) && tow_box_bern_positive(ok5, 4, 0.0f));
+    assert_false(tow_box_bern_positive(NULL, 4, 0.0f));
+    assert_false(tow_box_bern_positive(ok5, 3, 0.0f));
+    assert_false(tow_box_bern_positive(ok5, 6, 0.0f));
+    assert_false(tow_box_bern_positive(ok5, 4, NAN));
+    bad[0] = 0.0f;
+    assert_false(tow_box_bern_positive(bad, 4, 0.0f));
+    bad[0] = 1.0f, bad[5] = NAN;
+    assert_false(tow_box_bern_positive(bad, 5, 0.0f));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -412,6 +529,8 @@ int main(void)
         cmocka_unit_test(test_box_stricter),
         cmocka_unit_test(test_box_inner_mu),
         cmocka_unit_test(test_box_zw_edge),
+        cmocka_unit_test(test_bern_positive),
+        cmocka_unit_test(test_box_rect_random),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
