@@ -37,12 +37,9 @@ static void mu_direction(const tow_wire_t *w, float k_d, float y[5]);
 TOW_NOINLINE static bool box_edges(const tow_box_t *box, int32_t k, const tow_wire_t *w, edges_t *ed);
 TOW_NOINLINE static bool bern_positive(const float *v, int32_t d, float thr);
 
-/* The inner Bernstein coefficients j = 1 .. 4 from the samples, an
- * edge a lane: the inverse of the Bernstein basis of degree 4 (at
- * t = i / 4; edges 0, 1) and 5 (at t = i / 5; edges 2, 3), exact
- * fractions. Degree 4 has three inner coefficients: its j = 4 row is
- * not tested (inner[] below). */
-static const float bern[4][TOW_EDGE_SAMPLES][4] = {
+/* tow_box.h's tow_box_bern; its j = 4 row of degree 4 is not tested
+ * (inner[] below) */
+const float tow_box_bern[4][6][4] = {
     {{-13.0f / 12.0f, -13.0f / 12.0f, -77.0f / 60.0f, -77.0f / 60.0f},
      {4.0f, 4.0f, 5.0f, 5.0f},
      {-3.0f, -3.0f, -5.0f, -5.0f},
@@ -71,7 +68,7 @@ static const float bern[4][TOW_EDGE_SAMPLES][4] = {
 /* each edge's samples in order, as box_edges' lanes, an edge a column
  * (edges 0, 1: the mu m_w edges at z_lo, z_hi; 2, 3: the z_w edges at
  * mu_lo, mu_hi; a mu m_w edge's sixth repeats its fifth, with weight 0 in
- * bern) */
+ * tow_box_bern) */
 static const int32_t at[TOW_EDGE_SAMPLES][4] = {
     {0, 4, 0, 8}, {1, 5, 10, 14}, {2, 6, 11, 15}, {3, 7, 12, 16}, {8, 9, 13, 17}, {8, 9, 4, 9}};
 /* edge e's bit in edges_t.split */
@@ -310,7 +307,7 @@ TOW_NOINLINE static bool box_edges(const tow_box_t *box, int32_t k, const tow_wi
         for (j = 0; j < 4; ++j) { /* the four edges' coefficient j at once */
             float bj[4] = {0.0f, 0.0f, 0.0f, 0.0f};
             for (n = 0; n < TOW_EDGE_SAMPLES; ++n) {
-                for (e = 0; e < 4; ++e) bj[e] += bern[j][n][e] * vi[n][e];
+                for (e = 0; e < 4; ++e) bj[e] += tow_box_bern[j][n][e] * vi[n][e];
             }
             for (e = 0; e < 4; ++e) split |= (!inner[j][e] || bj[e] > tol[e] * vmax[e]) ? 0u : bit[e];
         }
@@ -333,7 +330,7 @@ TOW_NOINLINE static bool bern_positive(const float *v, int32_t d, float thr)
     bool ok = true;
     for (j = 0; j <= d; ++j) { /* the coefficients; the ends are the end samples */
         stk[0][j] = (j == 0 || j == d) ? v[j] : 0.0f;
-        for (n = 0; n <= d && j > 0 && j < d; ++n) stk[0][j] += bern[j - 1][n][e] * v[n];
+        for (n = 0; n <= d && j > 0 && j < d; ++n) stk[0][j] += tow_box_bern[j - 1][n][e] * v[n];
     }
     dep[0] = 0;
     while (top >= 0 && ok) {

@@ -119,6 +119,14 @@ bool tow_box_lat_stable(const tow_box_t *box, int32_t k, float beta);
  * 31 pieces of d^2 / 2 additions each. */
 bool tow_box_bern_positive(const float *v, int32_t degree, float thr);
 
+/* The inner Bernstein coefficients j = 1 .. 4 of a polynomial from its
+ * samples n = 0 .. 5, a column for each edge of the rectangle (the lanes
+ * of tow_box_long_stable): the inverse of the Bernstein basis of degree 4
+ * at t = i / 4 (columns 0, 1; n = 5 and j = 4 are 0) and of degree 5 at
+ * t = i / 5 (columns 2, 3), exact fractions. Public so that
+ * tests/test_box.c checks it against the basis itself. */
+extern const float tow_box_bern[4][6][4];
+
 /* tow_box_worst_lo / _hi: the worse of two lower (upper) limits in the
  * NaN / INFINITY convention: INFINITY (none stable) wins, NaN (no limit)
  * loses; a lower limit's worst is the larger, an upper one's the smaller. */

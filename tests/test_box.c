@@ -465,6 +465,33 @@ static double bern_poly(const double *b, int d, double t)
     return p[0];
 }
 
+/* tow_box_bern, the matrix from samples to Bernstein coefficients, is
+ * the inverse of the Bernstein basis at the samples: its rows times the
+ * basis give the identity's, in every column (each edge's) */
+static void test_bern_matrix(void **state)
+{
+    (void)state;
+    for (int e = 0; e < 4; ++e) {
+        const int d = (e < 2) ? 4 : 5;
+        double basis[6][6] = {{0}}; /* basis[n][k]: B_k at t = n / d */
+        for (int n = 0; n <= d; ++n) {
+            for (int k = 0; k <= d; ++k) {
+                double c = 1.0;
+                for (int i = 0; i < k; ++i) c = c * (double)(d - i) / (double)(i + 1);
+                basis[n][k] = c * pow((double)n / d, k) * pow(1.0 - (double)n / d, d - k);
+            }
+        }
+        for (int j = 1; j <= 4; ++j) {
+            for (int k = 0; k <= d; ++k) {
+                double sum = 0.0;
+                for (int n = 0; n <= d; ++n) sum += (double)tow_box_bern[j - 1][n][e] * basis[n][k];
+                assert_true(fabs(sum - ((j == k && j < d) ? 1.0 : 0.0)) < 1e-6);
+            }
+            if (d == 4) assert_true(tow_box_bern[j - 1][5][e] == 0.0f); /* no sixth sample */
+        }
+    }
+}
+
 /* tow_box_bern_positive against the polynomial's least value on a grid
  * of 2,001 points (double): random polynomials of degree 4 and 5 with
  * positive ends. It must never say positive where the polynomial reaches
@@ -529,6 +556,7 @@ int main(void)
         cmocka_unit_test(test_box_stricter),
         cmocka_unit_test(test_box_inner_mu),
         cmocka_unit_test(test_box_zw_edge),
+        cmocka_unit_test(test_bern_matrix),
         cmocka_unit_test(test_bern_positive),
         cmocka_unit_test(test_box_rect_random),
     };
