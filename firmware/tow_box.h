@@ -96,7 +96,7 @@ TOW_CHECKRETURN tow_status_t tow_box_lateral_band(const tow_box_t *box, int32_t 
 /* tow_box_long_stable: the sextic (39) at wire w (a lookup at shape k's
  * phi and sigma, 0 <= k < n_test) stable over shape k's whole rectangle
  * of z_w and mu m_w at its smallest m_q (above; cost: eighteen sextics'
- * Routh measures in lanes, about 1,100 instructions, and where an edge's
+ * Routh measures in lanes, about 1,500 instructions, and where an edge's
  * Bernstein coefficients need halving at most 31 pieces of it more);
  * tow_box_lat_stable: the quartic (61) at beta stable at the eight
  * corners. (51) is not part of either (it is a limit). False on bad

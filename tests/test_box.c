@@ -465,6 +465,79 @@ static double bern_poly(const double *b, int d, double t)
     return p[0];
 }
 
+/* tow_box_make's intervals are the header's (z_w with C_Zw, m_q with
+ * C_mq / B, mu m_w with C_ma / B, at each shape's own body), and the band
+ * over the box, computed in lanes, is the hull of tow_lateral_band's at
+ * the eight corners, to the bit, and the present length's lateral test
+ * the corners' tow_lat_stable: random configurations and lengths */
+static void test_box_intervals_band(void **state)
+{
+    (void)state;
+    unsigned seed = 31u;
+    static tow_box_t b;
+    int bands = 0, lat_unstable = 0;
+    for (int it = 0; it < 300; ++it) {
+        tow_config_t c;
+        example_config(&c);
+        c.cd = (float)urand(&seed, 0.12, 0.8), c.czw = (float)urand(&seed, 1.5, 6.0);
+        c.cma = (float)urand(&seed, -1.5, -0.15), c.cmq = (float)urand(&seed, -1.5, -0.2);
+        c.pitch_inertia_kgm2 = (float)urand(&seed, 0.8, 4.0);
+        c.tol_cd = (float)urand(&seed, 0.0, 0.3), c.tol_czw = (float)urand(&seed, 0.0, 0.3);
+        c.tol_cma = (float)urand(&seed, 0.0, 0.3), c.tol_cmq = (float)urand(&seed, 0.0, 0.3);
+        c.tol_inertia = (float)urand(&seed, 0.0, 0.3);
+        tow_chain_t nom;
+        if (tow_chain_eval(&c, (float)urand(&seed, 20, 400), (float)urand(&seed, 30, 100), 1.225f, &nom) != TOW_OK) continue;
+        if (tow_box_make(&c, &nom, &b) != TOW_OK) continue;
+        for (int k = 0; k < b.n_test; ++k) {
+            const tow_body_nd_t *x = &b.ch[k].body;
+            const double bl = 1.0 - c.tol_inertia, bh = 1.0 + c.tol_inertia;
+            assert_float_equal(b.lo[k].z_w, x->z_w * (1.0 - c.tol_czw), 1e-6 * x->z_w);
+            assert_float_equal(b.hi[k].z_w, x->z_w * (1.0 + c.tol_czw), 1e-6 * x->z_w);
+            assert_float_equal(b.lo[k].m_q, x->m_q * (1.0 - c.tol_cmq) / bh, 1e-6 * x->m_q);
+            assert_float_equal(b.hi[k].m_q, x->m_q * (1.0 + c.tol_cmq) / bl, 1e-6 * x->m_q);
+            assert_float_equal(b.lo[k].mu_mw, x->mu_mw * (1.0 - c.tol_cma) / bh, 1e-6 * x->mu_mw);
+            assert_float_equal(b.hi[k].mu_mw, x->mu_mw * (1.0 + c.tol_cma) / bl, 1e-6 * x->mu_mw);
+            assert_true(b.lo[k].k_d == x->k_d && b.hi[k].k_d == x->k_d);
+        }
+        for (int k = 0; k < b.n; ++k) {
+            float lo, hi, hlo = NAN, hhi = NAN;
+            assert_int_equal(tow_box_lateral_band(&b, k, &lo, &hi), TOW_OK);
+            for (int q = 0; q < 8; ++q) {
+                tow_body_nd_t y = b.lo[k];
+                float l1, h1;
+                if (q & 1) y.z_w = b.hi[k].z_w;
+                if (q & 2) y.m_q = b.hi[k].m_q;
+                if (q & 4) y.mu_mw = b.hi[k].mu_mw;
+                assert_int_equal(tow_lateral_band(&y, &l1, &h1), TOW_OK);
+                if (l1 == l1) {
+                    hlo = (hlo == hlo && hlo < l1) ? hlo : l1;
+                    hhi = (hhi == hhi && hhi > h1) ? hhi : h1;
+                }
+            }
+            assert_true(memcmp(&lo, &hlo, sizeof lo) == 0 && memcmp(&hi, &hhi, sizeof hi) == 0);
+            bands += lo == lo;
+        }
+        for (int k = 0; k < b.n_test; ++k) { /* the corners' quartic in lanes: each corner's verdict */
+            for (int r = 0; r < 20; ++r) {
+                const float beta = (float)exp(urand(&seed, -4, 3));
+                bool all = true;
+                for (int q = 0; q < 8; ++q) {
+                    tow_body_nd_t y = b.lo[k];
+                    if (q & 1) y.z_w = b.hi[k].z_w;
+                    if (q & 2) y.m_q = b.hi[k].m_q;
+                    if (q & 4) y.mu_mw = b.hi[k].mu_mw;
+                    all = all && tow_lat_stable(beta, &y);
+                }
+                assert_true(tow_box_lat_stable(&b, k, beta) == all);
+                lat_unstable += !all;
+            }
+        }
+    }
+    printf("  box intervals and lateral band: 300 random boxes, %d bands (the hull of the corners' to the bit); "
+           "the corners' quartic at random beta: %d unstable somewhere, each as the corners say\n", bands, lat_unstable);
+    assert_true(bands > 20 && lat_unstable > 100);
+}
+
 /* tow_box_bern, the matrix from samples to Bernstein coefficients, is
  * the inverse of the Bernstein basis at the samples: its rows times the
  * basis give the identity's, in every column (each edge's) */
@@ -556,6 +629,7 @@ int main(void)
         cmocka_unit_test(test_box_stricter),
         cmocka_unit_test(test_box_inner_mu),
         cmocka_unit_test(test_box_zw_edge),
+        cmocka_unit_test(test_box_intervals_band),
         cmocka_unit_test(test_bern_matrix),
         cmocka_unit_test(test_bern_positive),
         cmocka_unit_test(test_box_rect_random),
