@@ -362,7 +362,7 @@ TOW_NOINLINE static bool bern_positive(const float *v, int32_t d, float thr)
 bool tow_box_bern_positive(const float *v, int32_t degree, float thr)
 {
     return v != NULL && (degree == 4 || degree == 5) && v[0] > 0.0f && v[degree] > 0.0f && tow_finite(thr) &&
-           bern_positive(v, degree, thr);
+           thr >= 0.0f && bern_positive(v, degree, thr);
 }
 
 bool tow_box_long_stable(const tow_box_t *box, int32_t k, const tow_wire_t *w)

@@ -114,8 +114,8 @@ bool tow_box_lat_stable(const tow_box_t *box, int32_t k, float beta);
  * coefficients' rounding, which is the caller's: tow_box_long_stable
  * takes 1e-4 of the largest sample along mu m_w, 2.2e-4 along z_w);
  * false when a piece of 1/16 still does not clear thr, and for NULL, a
- * degree other than 4 or 5, a non-finite thr or an end sample not above 0
- * (NaN too). Cost: one matrix of the samples, and where it halves, at most
+ * degree other than 4 or 5, a thr negative or not finite, or an end
+ * sample not above 0 (NaN too). Cost: one matrix of the samples, and where it halves, at most
  * 31 pieces of d^2 / 2 additions each. */
 bool tow_box_bern_positive(const float *v, int32_t degree, float thr);
 

@@ -615,6 +615,7 @@ static void test_bern_positive(void **state)
     assert_false(tow_box_bern_positive(ok5, 3, 0.0f));
     assert_false(tow_box_bern_positive(ok5, 6, 0.0f));
     assert_false(tow_box_bern_positive(ok5, 4, NAN));
+    assert_false(tow_box_bern_positive(ok5, 4, -1.0f)); /* would not prove positivity */
     bad[0] = 0.0f;
     assert_false(tow_box_bern_positive(bad, 4, 0.0f));
     bad[0] = 1.0f, bad[5] = NAN;
