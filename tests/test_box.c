@@ -465,6 +465,56 @@ static double bern_poly(const double *b, int d, double t)
     return p[0];
 }
 
+/* One edge on its own: a rectangle of zero width in mu m_w (a z_w edge)
+ * or in z_w (a mu m_w edge), both ends stable, on random synthetic wires
+ * and bodies; 199 inner points of the sextic (tow_long_stable) as the
+ * truth. Where an inner point is unstable the test must refuse: the
+ * segments that dip between the edge's samples, where a sample scaled
+ * wrongly (not Delta5 itself) would be believed. Refusals of segments
+ * stable at every point: under 1 %. */
+static void test_box_segments(void **state)
+{
+    (void)state;
+    static tow_box_t b;
+    unsigned seed = 5u;
+    int dips = 0, wrong = 0, stable = 0, refused = 0;
+    for (int it = 0; it < 300000; ++it) {
+        tow_wire_t w;
+        memset(&w, 0, sizeof w);
+        w.a1 = (float)exp(urand(&seed, -3, 5)), w.b2 = (float)exp(urand(&seed, -3, 5));
+        w.P = (float)exp(urand(&seed, -3, 6));
+        const tow_body_nd_t lo = {.k_d = (float)exp(urand(&seed, -4, 1)), .z_w = (float)exp(urand(&seed, -3, 2)),
+                                  .m_q = (float)exp(urand(&seed, -3, 2)), .mu_mw = (float)exp(urand(&seed, -2, 6))};
+        const bool zdir = (it & 1) != 0;
+        const float z_hi = zdir ? lo.z_w * (float)exp(urand(&seed, 0.05, 3)) : lo.z_w;
+        const float mu_hi = zdir ? lo.mu_mw : lo.mu_mw * (float)exp(urand(&seed, 0.05, 2));
+        tow_body_nd_t hi = lo;
+        hi.z_w = z_hi, hi.mu_mw = mu_hi;
+        if (!tow_long_stable(&w, &lo) || !tow_long_stable(&w, &hi)) continue;
+        bool inner_bad = false;
+        for (int i = 1; i < 200 && !inner_bad; ++i) {
+            tow_body_nd_t x = lo;
+            x.z_w = lo.z_w + (z_hi - lo.z_w) * (float)i / 200.0f;
+            x.mu_mw = lo.mu_mw + (mu_hi - lo.mu_mw) * (float)i / 200.0f;
+            inner_bad = !tow_long_stable(&w, &x);
+        }
+        make_rect(&b, &lo, z_hi, mu_hi);
+        const bool r = tow_box_long_stable(&b, 0, &w);
+        if (inner_bad) {
+            ++dips;
+            wrong += r;
+        } else {
+            ++stable;
+            refused += !r;
+        }
+    }
+    printf("  single edges with both ends stable: %d dip inside (the test refused every one), %d stable at every "
+           "point (%d refused)\n", dips, stable, refused);
+    assert_int_equal(wrong, 0);
+    assert_true(dips > 500);
+    assert_true(100 * refused < stable); /* 231 of 140,300 when written */
+}
+
 /* tow_box_make's intervals are the header's (z_w with C_Zw, m_q with
  * C_mq / B, mu m_w with C_ma / B, at each shape's own body), and the band
  * over the box, computed in lanes, is the hull of tow_lateral_band's at
@@ -630,6 +680,7 @@ int main(void)
         cmocka_unit_test(test_box_stricter),
         cmocka_unit_test(test_box_inner_mu),
         cmocka_unit_test(test_box_zw_edge),
+        cmocka_unit_test(test_box_segments),
         cmocka_unit_test(test_box_intervals_band),
         cmocka_unit_test(test_bern_matrix),
         cmocka_unit_test(test_bern_positive),
