@@ -33,6 +33,7 @@ typedef struct {
 /* ---- table of contents ---- */
 static void body_box(const tow_config_t *cfg, const tow_body_nd_t *b, tow_body_nd_t *lo,
                      tow_body_nd_t *hi);
+static inline void corners(const tow_box_t *box, int32_t k, float zw[8], float mq[8], float mu[8]);
 static void mu_direction(const tow_wire_t *w, float k_d, float y[5]);
 TOW_NOINLINE static bool box_edges(const tow_box_t *box, int32_t k, const tow_wire_t *w, edges_t *ed);
 TOW_NOINLINE static bool bern_positive(const float *v, int32_t d, float thr);
@@ -157,6 +158,19 @@ tow_status_t tow_box_long_limits(tow_box_t *box, int32_t k, float margin, tow_lo
     return st;
 }
 
+/* the eight corners of shape k's box (bit 0 of c: z_w high, bit 1: m_q,
+ * bit 2: mu m_w), as lanes */
+static inline void corners(const tow_box_t *box, int32_t k, float zw[8], float mq[8], float mu[8])
+{
+    const tow_body_nd_t *lo = &box->lo[k], *hi = &box->hi[k];
+    int32_t c;
+    for (c = 0; c < 8; ++c) {
+        zw[c] = ((c & 1) != 0) ? hi->z_w : lo->z_w;
+        mq[c] = ((c & 2) != 0) ? hi->m_q : lo->m_q;
+        mu[c] = ((c & 4) != 0) ? hi->mu_mw : lo->mu_mw;
+    }
+}
+
 /* the eight corners' bands in lanes, branch-free: at each the formulas of
  * tow_lateral_band (tow_criteria.c), term for term, so each corner's band
  * is the same to the bit; a corner without a band is masked out */
@@ -172,16 +186,11 @@ tow_status_t tow_box_lateral_band(const tow_box_t *box, int32_t k, float *beta_l
         !tow_finite(box->hi[k].mu_mw)) {
         st = TOW_ERR_ARG;
     } else {
-        const tow_body_nd_t *lo = &box->lo[k], *hi = &box->hi[k];
-        const float kd = lo->k_d;
+        const float kd = box->lo[k].k_d;
         float zw[8], mq[8], mu[8], blo[8], bhi[8];
         bool has[8];
         int32_t c;
-        for (c = 0; c < 8; ++c) {
-            zw[c] = ((c & 1) != 0) ? hi->z_w : lo->z_w;
-            mq[c] = ((c & 2) != 0) ? hi->m_q : lo->m_q;
-            mu[c] = ((c & 4) != 0) ? hi->mu_mw : lo->mu_mw;
-        }
+        corners(box, k, zw, mq, mu);
         for (c = 0; c < 8; ++c) {
             /* (62) as A g^2 + Bc g + C with a = z_w + m_q */
             const float a = zw[c] + mq[c];
@@ -390,15 +399,10 @@ bool tow_box_lat_stable(const tow_box_t *box, int32_t k, float beta)
 {
     bool ok = box != NULL && k >= 0 && k < box->n_test && beta > 0.0f && tow_finite(beta);
     if (ok) {
-        const tow_body_nd_t *lo = &box->lo[k], *hi = &box->hi[k];
-        const float g = 1.0f / beta, kd = lo->k_d;
+        const float g = 1.0f / beta, kd = box->lo[k].k_d;
         float zw[8], mq[8], mu[8];
         int32_t c, fails = 0;
-        for (c = 0; c < 8; ++c) {
-            zw[c] = ((c & 1) != 0) ? hi->z_w : lo->z_w;
-            mq[c] = ((c & 2) != 0) ? hi->m_q : lo->m_q;
-            mu[c] = ((c & 4) != 0) ? hi->mu_mw : lo->mu_mw;
-        }
+        corners(box, k, zw, mq, mu);
         for (c = 0; c < 8; ++c) {
             const float c3 = zw[c] + mq[c], c2 = g + mu[c] + zw[c] * mq[c];
             const float c1 = g * mq[c] + mu[c] * kd, c0 = g * mu[c];

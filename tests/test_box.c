@@ -82,6 +82,16 @@ static void report(const char *what, double *r, int n)
            r[n / 2], r[(9 * n) / 10], r[n - 1]);
 }
 
+/* corner q of shape k's box (bit 0: z_w high, bit 1: m_q, bit 2: mu m_w) */
+static tow_body_nd_t box_corner(const tow_box_t *b, int k, int q)
+{
+    tow_body_nd_t y = b->lo[k];
+    if (q & 1) y.z_w = b->hi[k].z_w;
+    if (q & 2) y.m_q = b->hi[k].m_q;
+    if (q & 4) y.mu_mw = b->hi[k].mu_mw;
+    return y;
+}
+
 /* whether the box's own intervals (tow_box_make: z_w, m_q and mu m_w
  * each an interval at every shape, B's correlation between m_q and mu m_w
  * dropped) hold a body unstable at cable_m: the exact path on the (z_w,
@@ -105,8 +115,8 @@ static int box_intervals_unstable(const tow_config_t *c, float tas, float cable_
             }
         }
         for (int q = 0; q < 8; ++q) {
-            const ref_body_t rb = {lo->k_d, (q & 1) ? hi->z_w : lo->z_w, (q & 2) ? hi->m_q : lo->m_q,
-                                   (q & 4) ? hi->mu_mw : lo->mu_mw};
+            const tow_body_nd_t y = box_corner(&b, k, q);
+            const ref_body_t rb = {y.k_d, y.z_w, y.m_q, y.mu_mw};
             if (!ref_lat_stable(phi, sig, &rb)) return 1;
         }
     }
@@ -404,6 +414,21 @@ static void test_box_zw_edge(void **state)
     assert_true(tow_box_long_stable(&b, 0, &w));
 }
 
+/* a random synthetic wire (a1, b2, P) and body (the rectangle's low
+ * corner), over the wide ranges of the search that found
+ * test_box_zw_edge's rectangle; drawn in this order */
+static void random_wire_body(unsigned *seed, tow_wire_t *w, tow_body_nd_t *lo)
+{
+    memset(w, 0, sizeof *w);
+    w->a1 = (float)exp(urand(seed, -3, 5));
+    w->b2 = (float)exp(urand(seed, -3, 5));
+    w->P = (float)exp(urand(seed, -3, 6));
+    lo->k_d = (float)exp(urand(seed, -4, 1));
+    lo->z_w = (float)exp(urand(seed, -3, 2));
+    lo->m_q = (float)exp(urand(seed, -3, 2));
+    lo->mu_mw = (float)exp(urand(seed, -2, 6));
+}
+
 /* The rectangle's test against dense sampling on random synthetic
  * rectangles (wire a1, b2, P and the body's values drawn over wide ranges,
  * as the search that found test_box_zw_edge's): wherever the test says
@@ -419,11 +444,8 @@ static void test_box_rect_random(void **state)
     int said = 0, refused_stable = 0, grid_stable = 0, inner_only = 0;
     for (int it = 0; it < 40000; ++it) {
         tow_wire_t w;
-        memset(&w, 0, sizeof w);
-        w.a1 = (float)exp(urand(&seed, -3, 5)), w.b2 = (float)exp(urand(&seed, -3, 5));
-        w.P = (float)exp(urand(&seed, -3, 6));
-        tow_body_nd_t lo = {.k_d = (float)exp(urand(&seed, -4, 1)), .z_w = (float)exp(urand(&seed, -3, 2)),
-                            .m_q = (float)exp(urand(&seed, -3, 2)), .mu_mw = (float)exp(urand(&seed, -2, 6))};
+        tow_body_nd_t lo;
+        random_wire_body(&seed, &w, &lo);
         const float z_hi = lo.z_w * (float)exp(urand(&seed, 0.05, 3)), mu_hi = lo.mu_mw * (float)exp(urand(&seed, 0.05, 2));
         make_rect(&b, &lo, z_hi, mu_hi);
         const bool r = tow_box_long_stable(&b, 0, &w);
@@ -480,11 +502,8 @@ static void test_box_segments(void **state)
     int dips = 0, wrong = 0, stable = 0, refused = 0;
     for (int it = 0; it < 300000; ++it) {
         tow_wire_t w;
-        memset(&w, 0, sizeof w);
-        w.a1 = (float)exp(urand(&seed, -3, 5)), w.b2 = (float)exp(urand(&seed, -3, 5));
-        w.P = (float)exp(urand(&seed, -3, 6));
-        const tow_body_nd_t lo = {.k_d = (float)exp(urand(&seed, -4, 1)), .z_w = (float)exp(urand(&seed, -3, 2)),
-                                  .m_q = (float)exp(urand(&seed, -3, 2)), .mu_mw = (float)exp(urand(&seed, -2, 6))};
+        tow_body_nd_t lo;
+        random_wire_body(&seed, &w, &lo);
         const bool zdir = (it & 1) != 0;
         const float z_hi = zdir ? lo.z_w * (float)exp(urand(&seed, 0.05, 3)) : lo.z_w;
         const float mu_hi = zdir ? lo.mu_mw : lo.mu_mw * (float)exp(urand(&seed, 0.05, 2));
@@ -553,11 +572,8 @@ static void test_box_intervals_band(void **state)
             float lo, hi, hlo = NAN, hhi = NAN;
             assert_int_equal(tow_box_lateral_band(&b, k, &lo, &hi), TOW_OK);
             for (int q = 0; q < 8; ++q) {
-                tow_body_nd_t y = b.lo[k];
+                const tow_body_nd_t y = box_corner(&b, k, q);
                 float l1, h1;
-                if (q & 1) y.z_w = b.hi[k].z_w;
-                if (q & 2) y.m_q = b.hi[k].m_q;
-                if (q & 4) y.mu_mw = b.hi[k].mu_mw;
                 assert_int_equal(tow_lateral_band(&y, &l1, &h1), TOW_OK);
                 if (l1 == l1) {
                     hlo = (hlo == hlo && hlo < l1) ? hlo : l1;
@@ -572,10 +588,7 @@ static void test_box_intervals_band(void **state)
                 const float beta = (float)exp(urand(&seed, -4, 3));
                 bool all = true;
                 for (int q = 0; q < 8; ++q) {
-                    tow_body_nd_t y = b.lo[k];
-                    if (q & 1) y.z_w = b.hi[k].z_w;
-                    if (q & 2) y.m_q = b.hi[k].m_q;
-                    if (q & 4) y.mu_mw = b.hi[k].mu_mw;
+                    const tow_body_nd_t y = box_corner(&b, k, q);
                     all = all && tow_lat_stable(beta, &y);
                 }
                 assert_true(tow_box_lat_stable(&b, k, beta) == all);
