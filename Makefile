@@ -351,9 +351,12 @@ fuzz: $(FUZZ_BINS) ## each fuzzer for FUZZ_SECONDS (600)
 lint: ## clang-tidy and cppcheck on firmware/, hal/, the INI loader, the log readers and the lumped model
 	sh tests/lint.sh
 
+# Under the sanitizers test_box_limits_dense takes 2 cases instead of 6
+# (its exact reference, ref_advise at 275 samples a case, is its time).
 asan: ## the host suite under AddressSanitizer + UndefinedBehaviorSanitizer
 	$(MAKE) BUILD=build-asan EXTRA_CFLAGS="$(SAN)" all
-	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 SKIP_PURITY=1 SKIP_DISPLAY=1 SKIP_DEPLOY=1 sh tests/run_all.sh build-asan
+	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 SKIP_PURITY=1 SKIP_DISPLAY=1 SKIP_DEPLOY=1 TOW_BOX_LIMIT_CASES=2 \
+	    sh tests/run_all.sh build-asan
 
 coverage: ## gcov line and branch coverage of firmware/ from the unit tests
 	rm -rf build-cov

@@ -82,6 +82,46 @@ static void report(const char *what, double *r, int n)
            r[n / 2], r[(9 * n) / 10], r[n - 1]);
 }
 
+/* A random body and box, test_box_vs_dense's ranges (lateral false), or
+ * around examples/lateral.ini's light, low-drag body with weak pitch
+ * stiffness, where the lateral band (62) sets s_min and the
+ * length often has no V_min; each tolerance 0 (one in five) or 2-30 %. */
+static void random_box(unsigned *seed, tow_config_t *c, int cs, bool lateral)
+{
+    example_config(c);
+    if (lateral) {
+        c->mass_kg = (float)urand(seed, 30, 60);
+        c->ref_area_m2 = 0.098f, c->ref_length_m = 0.7f;
+        c->cd = (float)urand(seed, 0.1, 0.2);
+        c->czw = (float)urand(seed, 4, 7);
+        c->cma = (float)urand(seed, -0.12, -0.04);
+        c->cmq = (float)urand(seed, -0.06, -0.02);
+        c->pitch_inertia_kgm2 = (float)urand(seed, 3, 8);
+        c->drum_length_m = 1500.0f, c->light_wire_fraction = 0.5f, c->margin = 0.1f;
+    } else {
+        c->cd = (float)urand(seed, 0.12, 0.8);
+        c->czw = (float)urand(seed, 1.5, 6.0);
+        c->cma = (float)urand(seed, -1.5, -0.15);
+        c->cmq = (float)urand(seed, -1.5, -0.2);
+        c->pitch_inertia_kgm2 = (float)urand(seed, 0.8, 4.0);
+        c->margin = (cs % 2) ? 0.1f : 0.0f;
+    }
+    float *tol[5] = {&c->tol_cd, &c->tol_czw, &c->tol_cma, &c->tol_cmq, &c->tol_inertia};
+    for (int k = 0; k < 5; ++k) *tol[k] = (urand(seed, 0, 1) < 0.2) ? 0.0f : (float)urand(seed, 0.02, 0.3);
+}
+
+/* point p of c's dense sample: p < 243 the 3^5 grid (each coefficient at
+ * -f, 0, +f), above it a random interior point; f = C_D, C_Zw, C_ma, C_mq, B */
+static void dense_sample(const tow_config_t *c, int p, unsigned *seed, double f[5])
+{
+    const double base[5] = {c->cd, c->czw, c->cma, c->cmq, c->pitch_inertia_kgm2};
+    const double tol[5] = {c->tol_cd, c->tol_czw, c->tol_cma, c->tol_cmq, c->tol_inertia};
+    for (int k = 0, g = p; k < 5; ++k, g /= 3) {
+        const double u = (p < 243) ? (double)(g % 3 - 1) : urand(seed, -1, 1);
+        f[k] = base[k] * (1.0 + u * tol[k]);
+    }
+}
+
 /* corner q of shape k's box (bit 0: z_w high, bit 1: m_q, bit 2: mu m_w) */
 static tow_body_nd_t box_corner(const tow_box_t *b, int k, int q)
 {
@@ -123,12 +163,20 @@ static int box_intervals_unstable(const tow_config_t *c, float tas, float cable_
     return 0;
 }
 
+/* the number of cases from the environment variable name (dflt without
+ * it) and the seed from TOW_BOX_SEED (4242 without it) */
+static int env_cases(const char *name, int dflt, unsigned *seed)
+{
+    const char *ec = getenv(name), *es = getenv("TOW_BOX_SEED");
+    *seed = es ? (unsigned)atoi(es) : 4242u;
+    return ec ? atoi(ec) : dflt;
+}
+
 static void test_box_vs_dense(void **state)
 {
     (void)state;
-    const char *ec = getenv("TOW_BOX_CASES"), *es = getenv("TOW_BOX_SEED");
-    const int ncases = ec ? atoi(ec) : 30;
-    unsigned seed = es ? (unsigned)atoi(es) : 4242u;
+    unsigned seed;
+    const int ncases = env_cases("TOW_BOX_CASES", 30, &seed);
     const unsigned seed0 = seed;
     static double r51[100000], rex[100000];
     static double rmin[100000];
@@ -138,28 +186,16 @@ static void test_box_vs_dense(void **state)
     for (int cs = 0; cs < ncases; ++cs) {
         tow_config_t c;
         tow_advisory_t o;
-        example_config(&c);
-        c.cd = (float)urand(&seed, 0.12, 0.8);
-        c.czw = (float)urand(&seed, 1.5, 6.0);
-        c.cma = (float)urand(&seed, -1.5, -0.15);
-        c.cmq = (float)urand(&seed, -1.5, -0.2);
-        c.pitch_inertia_kgm2 = (float)urand(&seed, 0.8, 4.0);
-        c.margin = (cs % 2) ? 0.1f : 0.0f;
-        float *tol[5] = {&c.tol_cd, &c.tol_czw, &c.tol_cma, &c.tol_cmq, &c.tol_inertia};
-        for (int k = 0; k < 5; ++k) *tol[k] = (urand(&seed, 0, 1) < 0.2) ? 0.0f : (float)urand(&seed, 0.02, 0.3);
+        random_box(&seed, &c, cs, false);
         const float tas = (float)urand(&seed, 30, 100);
         advise(&c, tas, 150.0f, &o);
         if (o.command == TOW_CMD_INVALID) continue; /* phi beyond the table at some shape */
         /* the dense sample: the grid, then random points inside */
         double w51 = 0.0, wex = 0.0, wmin = 0.0, arg[5] = {0, 0, 0, 0, 0};
-        const double base[5] = {c.cd, c.czw, c.cma, c.cmq, c.pitch_inertia_kgm2};
         static double fs[243 + 32][5]; /* the sample, kept for the present-length checks below */
         for (int p = 0; p < 243 + 32; ++p) {
             double *f = fs[p];
-            for (int k = 0, g = p; k < 5; ++k, g /= 3) {
-                const double u = (p < 243) ? (double)(g % 3 - 1) : urand(&seed, -1, 1);
-                f[k] = base[k] * (1.0 + u * (double)*tol[k]);
-            }
+            dense_sample(&c, p, &seed, f);
             const tow_config_t x = sample_config(&c, f);
             ref_chain_t ch;
             double s51, sex;
@@ -265,6 +301,95 @@ static void test_box_vs_dense(void **state)
     assert_int_equal(hold_said, 0);
     assert_true(hold_checked >= ncases / 2);
     assert_true(done >= ncases / 2);
+}
+
+/* The other limits over the box against the exact path's whole advisory
+ * (ref_advise: s_min with the lateral limit and min_length, s_max, V_min
+ * by a dense scan in airspeed) at every point of the dense sample, at a
+ * random length and radio height: s_min never below the samples' largest, s_max never
+ * above their smallest, V_min never below their highest, and none (NaN)
+ * wherever a sample has none (the length stable at no airspeed in
+ * tas_min..tas_max). Beyond the float core's accuracy for one body: 1e-3
+ * for the lengths (test_box_vs_dense), 1e-4 for V_min (test_advisor).
+ * Half the cases are around examples/lateral.ini's body, where the
+ * lateral band sets s_min. s_max's part that moves with the body is the
+ * ground-clearance limit (the sag depth beta c depends on C_D's shape),
+ * which the reference adds from ref_sigma_of_beta. TOW_BOX_LIMIT_CASES:
+ * more offline. */
+static void test_box_limits_dense(void **state)
+{
+    (void)state;
+    unsigned seed;
+    const int ncases = env_cases("TOW_BOX_LIMIT_CASES", 6, &seed);
+    const unsigned seed0 = seed;
+    static double rmin[100000], rmax[100000], rv[100000];
+    int nmin = 0, nmax = 0, nv = 0, done = 0, vnone = 0, vnone_box = 0, smin_lat = 0, smax_gnd = 0, bad = 0;
+    for (int cs = 0; cs < ncases; ++cs) {
+        tow_config_t c;
+        tow_advisory_t o;
+        random_box(&seed, &c, cs, (cs % 2) == 1);
+        const float tas = (float)urand(&seed, 30, (cs % 2) ? 130 : 100);
+        const float cable = (float)urand(&seed, 20, 400), radio_m = (float)urand(&seed, 80, 600);
+        memset(&o, 0, sizeof o);
+        assert_int_equal(tow_adv_init(&adv, &c, NULL), TOW_OK);
+        tow_adv_set_input(&adv, TOW_IN_TAS, tas, 1000u);
+        tow_adv_set_input(&adv, TOW_IN_CABLE, cable, 1000u);
+        tow_adv_set_input(&adv, TOW_IN_RADIO_HEIGHT, radio_m, 1000u);
+        assert_int_equal(tow_adv_update(&adv, 1000u, &o), TOW_OK);
+        if (o.command == TOW_CMD_INVALID) continue;
+        double wmin = 0.0, wmax = INFINITY, wv = 0.0;
+        bool none = false, lat_min = false, gnd_max = false;
+        for (int p = 0; p < 243 + 32; ++p) {
+            double f[5];
+            dense_sample(&c, p, &seed, f);
+            const tow_config_t x = sample_config(&c, f);
+            ref_advice_t a;
+            assert_int_equal(ref_advise(&x, cable, tas, 1.225, &a), 0);
+            if (a.s_min_m > wmin) wmin = a.s_min_m, lat_min = a.s_min_m == a.s_min_lateral_m;
+            /* the ground-clearance limit (ref_advise has none): depth beta c down to radio_m less the clearance */
+            const double ground = ref_sigma_of_beta(a.ch.phi_rad, (radio_m - c.ground_clearance_m) / a.ch.c_m) * a.ch.c_m;
+            if (ground < a.s_max_m) a.s_max_m = ground;
+            if (a.s_max_m < wmax) wmax = a.s_max_m, gnd_max = a.s_max_m == ground;
+            if (isnan(a.v_min_mps))
+                none = true;
+            else
+                wv = fmax(wv, a.v_min_mps);
+        }
+        ++done;
+        smin_lat += lat_min, smax_gnd += gnd_max;
+        const bool below = !(o.s_min_m >= wmin * (1.0 - 1e-3)) && !(isinf(o.s_min_m) && isinf(wmin));
+        const bool above = o.s_max_m > wmax * (1.0 + 1e-3);
+        bool vbad;
+        if (none) {
+            ++vnone;
+            vbad = !isnan(o.v_min_mps);
+        } else {
+            vnone_box += isnan(o.v_min_mps); /* none where the samples have one: the worst, allowed */
+            vbad = o.v_min_mps < wv * (1.0 - 1e-4);
+            if (!isnan(o.v_min_mps)) rv[nv++] = o.v_min_mps / wv;
+        }
+        if (below || above || vbad) {
+            ++bad;
+            print_error("case %d (%s, %.1f m/s, %.1f m): s_min %.6g against the dense worst %.6g, s_max %.6g against %.6g, "
+                        "V_min %.6g against %.6g%s\n",
+                        cs, (cs % 2) ? "lateral" : "wide", (double)tas, (double)cable, (double)o.s_min_m, wmin,
+                        (double)o.s_max_m, wmax, (double)o.v_min_mps, none ? NAN : wv, none ? " (a sample has none)" : "");
+        }
+        if (isfinite(wmin) && wmin > 0) rmin[nmin++] = o.s_min_m / wmin;
+        if (isfinite(wmax) && wmax > 0) rmax[nmax++] = o.s_max_m / wmax;
+    }
+    printf("  s_min, s_max and V_min over the box against the whole exact advisory (3^5 grid + 32 interior points "
+           "each), seed %u:\n", seed0);
+    report("s_min", rmin, nmin);
+    report("s_max", rmax, nmax);
+    report("V_min", rv, nv);
+    printf("  %d of %d cases; the dense worst s_min is the lateral limit in %d, s_max the ground-clearance limit in %d; "
+           "a sample has no V_min in %d (the box none in each); the box none where every sample has one: %d; out of "
+           "bounds: %d\n",
+           done, ncases, smin_lat, smax_gnd, vnone, vnone_box, bad);
+    assert_int_equal(bad, 0);
+    assert_true(done >= ncases / 2);
+    assert_true(ncases < 4 || (smin_lat > 0 && smax_gnd > 0 && nv > 0 && vnone > 0)); /* every kind is tried */
 }
 
 /* tolerance 0 is today's advisory bit for bit: the record of a config
@@ -689,6 +814,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_box_vs_dense),
+        cmocka_unit_test(test_box_limits_dense),
         cmocka_unit_test(test_zero_tolerance),
         cmocka_unit_test(test_box_stricter),
         cmocka_unit_test(test_box_inner_mu),
