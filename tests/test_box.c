@@ -392,6 +392,77 @@ static void test_box_limits_dense(void **state)
     assert_true(ncases < 4 || (smin_lat > 0 && smax_gnd > 0 && nv > 0 && vnone > 0)); /* every kind is tried */
 }
 
+/* Boxes around bodies whose sextic (39) limit sets s_min, above (51)'s
+ * (weak pitch stiffness, mu m_w about 2-12: the pendulum mode; the kind of
+ * body tests/lumped_check.c follows to 739 m). There the sextic's limit
+ * over the box is s_min itself, so the two bodies it is taken at
+ * (tow_box.h: mu m_w and m_q smallest, z_w at each end) must give the
+ * dense worst: checked against the 3^5 grid and 32 interior points.
+ * Tolerances 0 or 2-10 % (wider ones leave these bodies no stable length
+ * in the table). TOW_BOX_BIND_CASES: more offline. */
+static void test_box_exact_binds(void **state)
+{
+    (void)state;
+    unsigned seed;
+    const int ncases = env_cases("TOW_BOX_BIND_CASES", 10, &seed);
+    const unsigned seed0 = seed;
+    static double rex[100000];
+    int nex = 0, done = 0, tries = 0, below = 0, binds = 0;
+    while (done < ncases && tries < 1000 * ncases) {
+        ++tries;
+        tow_config_t c;
+        example_config(&c);
+        c.mass_kg = (float)urand(&seed, 8, 60);
+        c.cd = (float)urand(&seed, 0.1, 0.8);
+        c.czw = (float)urand(&seed, 1.5, 7);
+        c.cma = (float)-urand(&seed, 0.05, 1.5);
+        c.cmq = (float)-urand(&seed, 0.02, 1.5);
+        c.pitch_inertia_kgm2 = (float)urand(&seed, 0.5, 60);
+        c.drum_length_m = 3000.0f;
+        const double tas = urand(&seed, 30, 110);
+        ref_chain_t ch;
+        double s51, sex;
+        if (ref_chain(&c, 150.0, tas, 1.225, &ch) != 0) continue;
+        ref_long_limits(ch.phi_rad, &ch.body, c.margin, 600, &s51, &sex);
+        if (!(as_len(sex) > 1.05 * as_len(s51)) || !(sex * ch.c_m < 1500.0)) continue;
+        float *tol[5] = {&c.tol_cd, &c.tol_czw, &c.tol_cma, &c.tol_cmq, &c.tol_inertia};
+        for (int k = 0; k < 5; ++k) *tol[k] = (urand(&seed, 0, 1) < 0.2) ? 0.0f : (float)urand(&seed, 0.02, 0.1);
+        tow_advisory_t o;
+        advise(&c, (float)tas, 150.0f, &o);
+        if (o.command == TOW_CMD_INVALID) continue;
+        double wex = 0.0, wmin = 0.0;
+        bool ok = true;
+        for (int p = 0; p < 243 + 32 && ok; ++p) {
+            double f[5];
+            dense_sample(&c, p, &seed, f);
+            const tow_config_t x = sample_config(&c, f);
+            ok = ref_chain(&x, 150.0, tas, 1.225, &ch) == 0;
+            if (ok) {
+                ref_long_limits(ch.phi_rad, &ch.body, c.margin, 600, &s51, &sex);
+                wex = fmax(wex, as_len(sex * ch.c_m));
+                wmin = fmax(wmin, fmax(as_len(s51 * ch.c_m), wex));
+            }
+        }
+        if (!ok || isinf(wex)) continue; /* a sample with no stable length in the table */
+        ++done;
+        const double bex = as_len(o.s_min_exact_m), bmin = fmax(as_len(o.s_min51_m), bex);
+        binds += wex >= wmin;
+        if (bex < wex * (1.0 - 1e-3) || bmin < wmin * (1.0 - 1e-3)) {
+            ++below;
+            print_error("body %d (%.1f m/s): the box's exact limit %.6g, s_min %.6g; the dense worst %.6g, %.6g\n", done,
+                        tas, bex, bmin, wex, wmin);
+        }
+        if (wex > 0) rex[nex++] = bex / wex;
+    }
+    printf("  bodies whose sextic limit sets s_min, boxes of 2-10 %%, seed %u:\n", seed0);
+    report("exact lower limit", rex, nex);
+    printf("  %d boxes (%d bodies tried); the sextic limit is the dense worst s_min in %d; the box's below it: %d\n", done,
+           tries, binds, below);
+    assert_int_equal(below, 0);
+    assert_int_equal(done, ncases);
+    assert_true(binds >= ncases / 2);
+}
+
 /* tolerance 0 is today's advisory bit for bit: the record of a config
  * without [tolerance] and of one with explicit zeros are the same bits */
 static void test_zero_tolerance(void **state)
@@ -815,6 +886,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_box_vs_dense),
         cmocka_unit_test(test_box_limits_dense),
+        cmocka_unit_test(test_box_exact_binds),
         cmocka_unit_test(test_zero_tolerance),
         cmocka_unit_test(test_box_stricter),
         cmocka_unit_test(test_box_inner_mu),
