@@ -171,9 +171,9 @@ static inline void corners(const tow_box_t *box, int32_t k, float zw[8], float m
     }
 }
 
-/* the eight corners' bands in lanes, branch-free: at each the formulas of
- * tow_lateral_band (tow_criteria.c), term for term, so each corner's band
- * is the same to the bit; a corner without a band is masked out */
+/* the eight corners' bands in lanes, branch-free: at each tow_lat62, as
+ * tow_lateral_band, so each corner's band is the same to the bit; a
+ * corner without a band is masked out */
 tow_status_t tow_box_lateral_band(const tow_box_t *box, int32_t k, float *beta_lo, float *beta_hi)
 {
     tow_status_t st = TOW_OK;
@@ -192,20 +192,10 @@ tow_status_t tow_box_lateral_band(const tow_box_t *box, int32_t k, float *beta_l
         int32_t c;
         corners(box, k, zw, mq, mu);
         for (c = 0; c < 8; ++c) {
-            /* (62) as A g^2 + Bc g + C with a = z_w + m_q */
-            const float a = zw[c] + mq[c];
-            const float qa = mq[c] * zw[c];
-            const float qb = a * ((mu[c] + zw[c] * mq[c]) * mq[c] + mu[c] * kd) - 2.0f * mq[c] * mu[c] * kd -
-                             mu[c] * a * a;
-            const float qc = a * (mu[c] + zw[c] * mq[c]) * mu[c] * kd - mu[c] * mu[c] * kd * kd;
-            const float disc = qb * qb - 4.0f * qa * qc;
-            const float sq = sqrtf((disc > 0.0f) ? disc : 0.0f);
-            const float qq = -0.5f * (qb + ((qb < 0.0f) ? -sq : sq));
-            const float r1 = qq / qa, r2 = qc / qq;
-            const float g1 = (r1 < r2) ? r1 : r2, g2 = (r1 < r2) ? r2 : r1;
-            has[c] = (qa > 0.0f) & (disc > 0.0f) & (g2 > 0.0f);
-            blo[c] = 1.0f / g2;
-            bhi[c] = (g1 > 0.0f) ? 1.0f / g1 : INFINITY;
+            const tow_lat62_t q = tow_lat62(zw[c], mq[c], mu[c], kd);
+            has[c] = (q.qa > 0.0f) & (q.disc > 0.0f) & (q.g2 > 0.0f);
+            blo[c] = 1.0f / q.g2;
+            bhi[c] = (q.g1 > 0.0f) ? 1.0f / q.g1 : INFINITY;
         }
         for (c = 0; c < 8; ++c) {
             if (has[c]) { /* a band: the union's hull (conservative) */
@@ -393,8 +383,7 @@ bool tow_box_long_stable(const tow_box_t *box, int32_t k, const tow_wire_t *w)
 }
 
 /* the eight corners' quartics (61) in lanes, branch-free: the verdict of
- * tow_lat_stable at each (the same formulas, tow_quartic61 with routh4's
- * order of tests folded into one condition) */
+ * tow_lat_stable at each (tow_quartic61_c and tow_routh4_holds, as it) */
 bool tow_box_lat_stable(const tow_box_t *box, int32_t k, float beta)
 {
     bool ok = box != NULL && k >= 0 && k < box->n_test && beta > 0.0f && tow_finite(beta);
@@ -404,11 +393,9 @@ bool tow_box_lat_stable(const tow_box_t *box, int32_t k, float beta)
         int32_t c, fails = 0;
         corners(box, k, zw, mq, mu);
         for (c = 0; c < 8; ++c) {
-            const float c3 = zw[c] + mq[c], c2 = g + mu[c] + zw[c] * mq[c];
-            const float c1 = g * mq[c] + mu[c] * kd, c0 = g * mu[c];
-            const float r20 = c2 - c1 / c3, r30 = c1 - c3 * c0 / r20;
-            const bool cpos = (c0 > 0.0f) & (c1 > 0.0f) & (c2 > 0.0f) & (c3 > 0.0f);
-            fails |= (cpos & (r20 > 0.0f) & (r30 > 0.0f) & tow_finite(r30)) ? 0 : 1;
+            float q[5];
+            tow_quartic61_c(g, zw[c], mq[c], mu[c], kd, q);
+            fails |= tow_routh4_holds(q) ? 0 : 1;
         }
         ok = fails == 0;
     }

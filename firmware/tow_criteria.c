@@ -62,11 +62,7 @@ void tow_sextic39(float a1, float b2, float P, const tow_body_nd_t *b, float c[7
 
 void tow_quartic61(float gamma, const tow_body_nd_t *b, float c[5])
 {
-    c[4] = 1.0f;
-    c[3] = b->z_w + b->m_q;
-    c[2] = gamma + b->mu_mw + b->z_w * b->m_q;
-    c[1] = gamma * b->m_q + b->mu_mw * b->k_d;
-    c[0] = gamma * b->mu_mw;
+    tow_quartic61_c(gamma, b->z_w, b->m_q, b->mu_mw, b->k_d, c);
 }
 
 /* one sextic with c6 > 0 */
@@ -78,27 +74,13 @@ static bool routh6(const float *c)
     return (c[6] > 0.0f) && (d5n > 0.0f);
 }
 
-/* quartic: r20 = c2 - c4 c1 / c3, r30 = c1 - c3 c0 / r20 */
-static bool routh4(const float *c)
-{
-    bool ok = false;
-    if (c[0] > 0.0f && c[1] > 0.0f && c[2] > 0.0f && c[3] > 0.0f && c[4] > 0.0f) {
-        const float r20 = c[2] - c[4] * c[1] / c[3];
-        if (r20 > 0.0f) {
-            const float r30 = c[1] - c[3] * c[0] / r20;
-            ok = (r30 > 0.0f) && tow_finite(r30);
-        }
-    }
-    return ok;
-}
-
 bool tow_routh_stable(const float *c, int32_t n)
 {
     bool ok = false;
     if (c != NULL && n == 6) {
         ok = routh6(c);
     } else if (c != NULL && n == 4) {
-        ok = routh4(c);
+        ok = tow_routh4_holds(c);
     } else {
         /* none of the above */
     }
@@ -135,23 +117,11 @@ tow_status_t tow_lateral_band(const tow_body_nd_t *b, float *beta_lo, float *bet
         !tow_finite(b->z_w) || !tow_finite(b->m_q) || !tow_finite(b->mu_mw)) {
         st = TOW_ERR_ARG;
     } else {
-        /* (62) as A g^2 + Bc g + C with a = z_w + m_q, mu = mu m_w */
-        const float a = b->z_w + b->m_q, mu = b->mu_mw, kd = b->k_d, zw = b->z_w, mq = b->m_q;
-        const float qa = mq * zw;
-        const float qb = a * ((mu + zw * mq) * mq + mu * kd) - 2.0f * mq * mu * kd - mu * a * a;
-        const float qc = a * (mu + zw * mq) * mu * kd - mu * mu * kd * kd;
-        const float disc = qb * qb - 4.0f * qa * qc;
+        const tow_lat62_t q = tow_lat62(b->z_w, b->m_q, b->mu_mw, b->k_d);
         *beta_lo = *beta_hi = NAN;
-        if (qa > 0.0f && disc > 0.0f) {
-            /* stable root formula: no cancellation between -qb and sqrt(disc) */
-            const float sq = sqrtf(disc);
-            const float qq = -0.5f * (qb + ((qb < 0.0f) ? -sq : sq));
-            const float r1 = qq / qa, r2 = qc / qq;
-            const float g1 = (r1 < r2) ? r1 : r2, g2 = (r1 < r2) ? r2 : r1;
-            if (g2 > 0.0f) {
-                *beta_lo = 1.0f / g2;
-                *beta_hi = (g1 > 0.0f) ? 1.0f / g1 : INFINITY;
-            }
+        if (q.qa > 0.0f && q.disc > 0.0f && q.g2 > 0.0f) {
+            *beta_lo = 1.0f / q.g2;
+            *beta_hi = (q.g1 > 0.0f) ? 1.0f / q.g1 : INFINITY;
         }
     }
     return st;

@@ -157,7 +157,59 @@ static inline void tow_routh6_core(float c0, float c1, float c2, float c3, float
     *d5n_out = ok5 ? d5n : -1.0f;
 }
 
-/* ---- the lateral band and the periods ---- */
+/* ---- the lateral quartic (61), its band (62) and the periods ---- */
+
+/* The quartic (61)'s coefficients at gamma = 1/beta for one body, into
+ * c[0..4] (c4 = 1); written once here for tow_quartic61 and the tolerance
+ * box's eight corners (tow_box.c, in lanes). */
+static inline void tow_quartic61_c(float g, float zw, float mq, float mu, float kd, float c[5])
+{
+    c[4] = 1.0f;
+    c[3] = zw + mq;
+    c[2] = g + mu + zw * mq;
+    c[1] = g * mq + mu * kd;
+    c[0] = g * mu;
+}
+
+/* Routh's test of a quartic c[0..4]: every coefficient positive, then
+ * r20 = c2 - c4 c1 / c3 and r30 = c1 - c3 c0 / r20 positive (r30 finite).
+ * Without branches: every division is done and the masks decide, which is
+ * the same verdict as testing in order (a division by a non-positive entry
+ * only feeds a test that is already false). */
+static inline bool tow_routh4_holds(const float c[5])
+{
+    const bool cpos = (c[0] > 0.0f) & (c[1] > 0.0f) & (c[2] > 0.0f) & (c[3] > 0.0f) & (c[4] > 0.0f);
+    const float r20 = c[2] - c[4] * c[1] / c[3];
+    const float r30 = c[1] - c[3] * c[0] / r20;
+    return cpos & (r20 > 0.0f) & (r30 > 0.0f) & tow_finite(r30);
+}
+
+/* The lateral discriminant (62) for one body as the quadratic
+ * qa g^2 + qb g + qc in gamma = 1/beta (a = z_w + m_q), its discriminant
+ * and its roots g1 <= g2 by the stable formula (no cancellation between
+ * -qb and sqrt(disc)). Written once for tow_lateral_band and the box's
+ * corners. Without branches: the roots mean something only where qa > 0
+ * and disc > 0 (the square root is taken of max(disc, 0)). */
+typedef struct {
+    float qa, disc, g1, g2;
+} tow_lat62_t;
+static inline tow_lat62_t tow_lat62(float zw, float mq, float mu, float kd)
+{
+    tow_lat62_t r;
+    const float a = zw + mq;
+    const float qb = a * ((mu + zw * mq) * mq + mu * kd) - 2.0f * mq * mu * kd - mu * a * a;
+    const float qc = a * (mu + zw * mq) * mu * kd - mu * mu * kd * kd;
+    float sq, qq, r1, r2;
+    r.qa = mq * zw;
+    r.disc = qb * qb - 4.0f * r.qa * qc;
+    sq = sqrtf((r.disc > 0.0f) ? r.disc : 0.0f);
+    qq = -0.5f * (qb + ((qb < 0.0f) ? -sq : sq));
+    r1 = qq / r.qa;
+    r2 = qc / qq;
+    r.g1 = (r1 < r2) ? r1 : r2;
+    r.g2 = (r1 < r2) ? r2 : r1;
+    return r;
+}
 
 /* tow_lateral_band
  * The band of beta = b/c in which the lateral quartic (61) is unstable for
