@@ -351,7 +351,7 @@ fuzz: $(FUZZ_BINS) ## each fuzzer for FUZZ_SECONDS (600)
 lint: ## clang-tidy and cppcheck on firmware/, hal/, the INI loader, the log readers and the lumped model
 	sh tests/lint.sh
 
-# Under the sanitizers test_box_limits_dense takes 2 cases instead of 6
+# Under the sanitizers test_box_limits_dense takes 2 cases instead of 4
 # (its exact reference, ref_advise at 275 samples a case, is its time).
 asan: ## the host suite under AddressSanitizer + UndefinedBehaviorSanitizer
 	$(MAKE) BUILD=build-asan EXTRA_CFLAGS="$(SAN)" all

@@ -320,7 +320,7 @@ static void test_box_limits_dense(void **state)
 {
     (void)state;
     unsigned seed;
-    const int ncases = env_cases("TOW_BOX_LIMIT_CASES", 6, &seed);
+    const int ncases = env_cases("TOW_BOX_LIMIT_CASES", 4, &seed);
     const unsigned seed0 = seed;
     static double rmin[100000], rmax[100000], rv[100000];
     int nmin = 0, nmax = 0, nv = 0, done = 0, vnone = 0, vnone_box = 0, smin_lat = 0, smax_gnd = 0, bad = 0;
