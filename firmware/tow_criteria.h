@@ -172,16 +172,19 @@ static inline void tow_quartic61_c(float g, float zw, float mq, float mu, float 
 }
 
 /* Routh's test of a quartic c[0..4]: every coefficient positive, then
- * r20 = c2 - c4 c1 / c3 and r30 = c1 - c3 c0 / r20 positive (r30 finite).
- * Without branches: every division is done and the masks decide, which is
- * the same verdict as testing in order (a division by a non-positive entry
- * only feeds a test that is already false). */
+ * r20 = c2 - c4 c1 / c3 and r30 = c1 - c3 c0 / r20 positive and both
+ * finite. An infinite coefficient always makes one of them infinite or
+ * non-positive (c2 = +inf alone would leave r30 = c1: r20's finiteness
+ * refuses it), so every non-finite entry is refused. Without branches:
+ * every division is done and the masks decide, which is the same verdict
+ * as testing in order (a division by a non-positive entry only feeds a
+ * test that is already false). */
 static inline bool tow_routh4_holds(const float c[5])
 {
     const bool cpos = (c[0] > 0.0f) & (c[1] > 0.0f) & (c[2] > 0.0f) & (c[3] > 0.0f) & (c[4] > 0.0f);
     const float r20 = c[2] - c[4] * c[1] / c[3];
     const float r30 = c[1] - c[3] * c[0] / r20;
-    return cpos & (r20 > 0.0f) & (r30 > 0.0f) & tow_finite(r30);
+    return cpos & (r20 > 0.0f) & tow_finite(r20) & (r30 > 0.0f) & tow_finite(r30);
 }
 
 /* The lateral discriminant (62) for one body as the quadratic

@@ -232,8 +232,9 @@ static void test_stability_contracts(void **state)
     assert_true(isnan(L.sigma51));
 }
 
-/* Routh: a stable polynomial turned unstable by any one coefficient made
- * non-positive or NaN (every coefficient of a stable polynomial is > 0) */
+/* Routh: a stable polynomial refused when any one coefficient is made
+ * non-positive, NaN or infinite (every coefficient of a stable polynomial
+ * is > 0; the header refuses every non-finite entry) */
 static void test_routh_each_coefficient(void **state)
 {
     (void)state;
@@ -241,9 +242,9 @@ static void test_routh_each_coefficient(void **state)
     const float s6[7] = {1, 6, 15, 20, 15, 6, 1}, s4[5] = {1, 4, 6, 4, 1};
     assert_true(tow_routh_stable(s6, 6));
     assert_true(tow_routh_stable(s4, 4));
-    const float bad[3] = {0.0f, -1.0f, NAN};
+    const float bad[4] = {0.0f, -1.0f, NAN, INFINITY};
     for (int k = 0; k <= 6; ++k) {
-        for (int j = 0; j < 3; ++j) {
+        for (int j = 0; j < 4; ++j) {
             float c[7];
             memcpy(c, s6, sizeof c);
             c[k] = bad[j];
