@@ -193,9 +193,9 @@ tow_status_t tow_box_lateral_band(const tow_box_t *box, int32_t k, float *beta_l
         corners(box, k, zw, mq, mu);
         for (c = 0; c < 8; ++c) {
             const tow_lat62_t q = tow_lat62(zw[c], mq[c], mu[c], kd);
-            has[c] = (q.qa > 0.0f) & (q.disc > 0.0f) & (q.g2 > 0.0f);
-            blo[c] = 1.0f / q.g2;
-            bhi[c] = (q.g1 > 0.0f) ? 1.0f / q.g1 : INFINITY;
+            has[c] = q.band;
+            blo[c] = q.beta_lo;
+            bhi[c] = q.beta_hi;
         }
         for (c = 0; c < 8; ++c) {
             if (has[c]) { /* a band: the union's hull (conservative) */

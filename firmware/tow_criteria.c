@@ -118,11 +118,8 @@ tow_status_t tow_lateral_band(const tow_body_nd_t *b, float *beta_lo, float *bet
         st = TOW_ERR_ARG;
     } else {
         const tow_lat62_t q = tow_lat62(b->z_w, b->m_q, b->mu_mw, b->k_d);
-        *beta_lo = *beta_hi = NAN;
-        if (q.qa > 0.0f && q.disc > 0.0f && q.g2 > 0.0f) {
-            *beta_lo = 1.0f / q.g2;
-            *beta_hi = (q.g1 > 0.0f) ? 1.0f / q.g1 : INFINITY;
-        }
+        *beta_lo = q.band ? q.beta_lo : NAN;
+        *beta_hi = q.band ? q.beta_hi : NAN;
     }
     return st;
 }

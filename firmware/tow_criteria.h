@@ -187,30 +187,35 @@ static inline bool tow_routh4_holds(const float c[5])
     return cpos & (r20 > 0.0f) & tow_finite(r20) & (r30 > 0.0f) & tow_finite(r30);
 }
 
-/* The lateral discriminant (62) for one body as the quadratic
- * qa g^2 + qb g + qc in gamma = 1/beta (a = z_w + m_q), its discriminant
- * and its roots g1 <= g2 by the stable formula (no cancellation between
- * -qb and sqrt(disc)). Written once for tow_lateral_band and the box's
- * corners. Without branches: the roots mean something only where qa > 0
- * and disc > 0 (the square root is taken of max(disc, 0)). */
+/* The lateral band (62) for one body: the discriminant as the quadratic
+ * qa g^2 + qb g + qc in gamma = 1/beta (a = z_w + m_q), its roots g1 <= g2
+ * by the stable formula (no cancellation between -qb and sqrt(disc)), and
+ * the band beta_lo = 1/g2, beta_hi = 1/g1 (INFINITY when g1 <= 0), which
+ * exists (band) iff qa > 0, disc > 0 and g2 > 0. Written once for
+ * tow_lateral_band and the box's corners. Without branches: beta_lo and
+ * beta_hi mean something only where band is true (the square root is
+ * taken of max(disc, 0)). */
 typedef struct {
-    float qa, disc, g1, g2;
+    bool band;
+    float beta_lo, beta_hi;
 } tow_lat62_t;
 static inline tow_lat62_t tow_lat62(float zw, float mq, float mu, float kd)
 {
     tow_lat62_t r;
     const float a = zw + mq;
+    const float qa = mq * zw;
     const float qb = a * ((mu + zw * mq) * mq + mu * kd) - 2.0f * mq * mu * kd - mu * a * a;
     const float qc = a * (mu + zw * mq) * mu * kd - mu * mu * kd * kd;
-    float sq, qq, r1, r2;
-    r.qa = mq * zw;
-    r.disc = qb * qb - 4.0f * r.qa * qc;
-    sq = sqrtf((r.disc > 0.0f) ? r.disc : 0.0f);
-    qq = -0.5f * (qb + ((qb < 0.0f) ? -sq : sq));
-    r1 = qq / r.qa;
-    r2 = qc / qq;
-    r.g1 = (r1 < r2) ? r1 : r2;
-    r.g2 = (r1 < r2) ? r2 : r1;
+    const float disc = qb * qb - 4.0f * qa * qc;
+    const float sq = sqrtf((disc > 0.0f) ? disc : 0.0f);
+    const float qq = -0.5f * (qb + ((qb < 0.0f) ? -sq : sq));
+    const float r1 = qq / qa;
+    const float r2 = qc / qq;
+    const float g1 = (r1 < r2) ? r1 : r2;
+    const float g2 = (r1 < r2) ? r2 : r1;
+    r.band = (qa > 0.0f) & (disc > 0.0f) & (g2 > 0.0f);
+    r.beta_lo = 1.0f / g2;
+    r.beta_hi = (g1 > 0.0f) ? 1.0f / g1 : INFINITY;
     return r;
 }
 
