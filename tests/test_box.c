@@ -35,13 +35,21 @@ static double urand(unsigned *s, double lo, double hi)
     return lo + (hi - lo) * ((*s >> 8) & 0xFFFFFF) / 16777216.0;
 }
 
-static void advise(const tow_config_t *c, float tas, float cable, tow_advisory_t *o)
+/* one update of a fresh advisor at tas and cable, and radio_m when it is
+ * not NaN (without it: no radio height, no ground-clearance limit) */
+static void advise_radio(const tow_config_t *c, float tas, float cable, float radio_m, tow_advisory_t *o)
 {
     memset(o, 0, sizeof *o); /* padding too: records are compared as bytes */
     assert_int_equal(tow_adv_init(&adv, c, NULL), TOW_OK);
     tow_adv_set_input(&adv, TOW_IN_TAS, tas, 1000u);
     tow_adv_set_input(&adv, TOW_IN_CABLE, cable, 1000u);
+    if (!isnan(radio_m)) tow_adv_set_input(&adv, TOW_IN_RADIO_HEIGHT, radio_m, 1000u);
     assert_int_equal(tow_adv_update(&adv, 1000u, o), TOW_OK);
+}
+
+static void advise(const tow_config_t *c, float tas, float cable, tow_advisory_t *o)
+{
+    advise_radio(c, tas, cable, NAN, o);
 }
 
 /* c with a sample's five coefficients f: C_D, C_Zw, C_ma, C_mq, B */
@@ -82,6 +90,13 @@ static void report(const char *what, double *r, int n)
            r[n / 2], r[(9 * n) / 10], r[n - 1]);
 }
 
+/* c's five tolerances, each 0 (one in five) or 2 % to f_max */
+static void random_tolerances(unsigned *seed, tow_config_t *c, double f_max)
+{
+    float *tol[5] = {&c->tol_cd, &c->tol_czw, &c->tol_cma, &c->tol_cmq, &c->tol_inertia};
+    for (int k = 0; k < 5; ++k) *tol[k] = (urand(seed, 0, 1) < 0.2) ? 0.0f : (float)urand(seed, 0.02, f_max);
+}
+
 /* A random body and box, test_box_vs_dense's ranges (lateral false), or
  * around examples/lateral.ini's light, low-drag body with weak pitch
  * stiffness, where the lateral band (62) sets s_min and the
@@ -106,8 +121,7 @@ static void random_box(unsigned *seed, tow_config_t *c, int cs, bool lateral)
         c->pitch_inertia_kgm2 = (float)urand(seed, 0.8, 4.0);
         c->margin = (cs % 2) ? 0.1f : 0.0f;
     }
-    float *tol[5] = {&c->tol_cd, &c->tol_czw, &c->tol_cma, &c->tol_cmq, &c->tol_inertia};
-    for (int k = 0; k < 5; ++k) *tol[k] = (urand(seed, 0, 1) < 0.2) ? 0.0f : (float)urand(seed, 0.02, 0.3);
+    random_tolerances(seed, c, 0.3);
 }
 
 /* point p of c's dense sample: p < 243 the 3^5 grid (each coefficient at
@@ -330,12 +344,7 @@ static void test_box_limits_dense(void **state)
         random_box(&seed, &c, cs, (cs % 2) == 1);
         const float tas = (float)urand(&seed, 30, (cs % 2) ? 130 : 100);
         const float cable = (float)urand(&seed, 20, 400), radio_m = (float)urand(&seed, 80, 600);
-        memset(&o, 0, sizeof o);
-        assert_int_equal(tow_adv_init(&adv, &c, NULL), TOW_OK);
-        tow_adv_set_input(&adv, TOW_IN_TAS, tas, 1000u);
-        tow_adv_set_input(&adv, TOW_IN_CABLE, cable, 1000u);
-        tow_adv_set_input(&adv, TOW_IN_RADIO_HEIGHT, radio_m, 1000u);
-        assert_int_equal(tow_adv_update(&adv, 1000u, &o), TOW_OK);
+        advise_radio(&c, tas, cable, radio_m, &o);
         if (o.command == TOW_CMD_INVALID) continue;
         double wmin = 0.0, wmax = INFINITY, wv = 0.0;
         bool none = false, lat_min = false, gnd_max = false;
@@ -425,8 +434,7 @@ static void test_box_exact_binds(void **state)
         if (ref_chain(&c, 150.0, tas, 1.225, &ch) != 0) continue;
         ref_long_limits(ch.phi_rad, &ch.body, c.margin, 600, &s51, &sex);
         if (!(as_len(sex) > 1.05 * as_len(s51)) || !(sex * ch.c_m < 1500.0)) continue;
-        float *tol[5] = {&c.tol_cd, &c.tol_czw, &c.tol_cma, &c.tol_cmq, &c.tol_inertia};
-        for (int k = 0; k < 5; ++k) *tol[k] = (urand(&seed, 0, 1) < 0.2) ? 0.0f : (float)urand(&seed, 0.02, 0.1);
+        random_tolerances(&seed, &c, 0.1);
         tow_advisory_t o;
         advise(&c, (float)tas, 150.0f, &o);
         if (o.command == TOW_CMD_INVALID) continue;
