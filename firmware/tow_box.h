@@ -24,7 +24,9 @@
  *    theorems. Dense sampling found the sextic's limit over the box above
  *    both bodies' in 8-16 of 400 boxes, in half of them where the two
  *    bodies have no limit at all (an unstable region at a larger mu m_w
- *    or an inner C_D; (51) was higher in every one). A scan of the table
+ *    or an inner C_D; (51) was higher in every one). Where the sextic sets
+ *    s_min instead (weak pitch stiffness), the two bodies gave the dense
+ *    worst in all 410 boxes tried (test_box_exact_binds). A scan of the table
  *    with the segment test at every column finds the mu m_w part, but
  *    costs about 20 times a nominal update (docs/measurements.md), so the
  *    limit stays the bodies', and the present length's test keeps HOLD
