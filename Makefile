@@ -178,7 +178,7 @@ test: ## everything: packages, build, unit tests, host checks, target, vcan VM, 
 check: all ## the fast loop: build, unit tests and host checks (no installs, no VMs, no fuzzing)
 	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 SKIP_DISPLAY=1 sh tests/run_all.sh $(BUILD)
 
-screenshots: all ## refresh docs/towview-*.png (the display in chromium, 1024x600 and 1920x1080, light and dark)
+screenshots: all ## refresh docs/towview-*.png (the display in chromium: 1024x600 and 1920x1080 light and dark, 800x480, 1024x457)
 	/usr/bin/python3 tests/t_towview.py $(BUILD) docs
 
 bench: $(BUILD)/bench/bench_update ## instructions per advisory update (callgrind), table vs exact path

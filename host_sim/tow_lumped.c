@@ -15,6 +15,7 @@ typedef double complex cplx;
 #define BAND 3            /* a node's forces reach its neighbours' coordinates */
 #define NDIAG (2 * BAND + 1)
 #define CSTEP 1e-20       /* complex step; no difference error, any small size */
+#define LIMIT_BRACKET 0.22 /* ln 1.25: a finer level's limit sought first within 1.25 x the coarser one */
 #define NEUTRAL 1e-7 /* full drag: |Re| below this x |lambda| is a neutral root (the
                       * axial waves of an elastic heavy wire, near 1e6 / tau, whose
                       * real parts are the QZ's rounding: about 1e-8 |lambda|) */
@@ -31,7 +32,8 @@ static void jac_band(const lm_ctx_t *c, const double *q, const double *v, int wr
 static int march(lm_ctx_t *c);
 static int wire_stiffness(const lm_ctx_t *c, double kw[2][2]);
 static int eig_quasi_static(lm_ctx_t *c, double complex *lam, int cap, int *count);
-static int eig_full(lm_ctx_t *c, double complex *lam, int cap, int *count);
+static int eig_pencil(lm_ctx_t *c, double complex *lam, double *share, int cap, int *count);
+static double mode_share(const lm_ctx_t *c, const double *mass, double complex lam_s);
 
 /* Working state for one length. q: x1, y1, .., xN, yN, theta (n = 2N + 1);
  * node k's coordinates at 2 (k - 1). */
@@ -40,7 +42,8 @@ struct lm_ctx {
     int N, n;
     double s_m, ea_n, krdr; /* krdr = k_R d rho */
     double *l0_m;      /* N + 1: segment k's unstretched length at [k] */
-    double *wn_kg;     /* N + 1: the wire's mass lumped at node k (half of each segment it joins) */
+    double *wn_kg;     /* N + 2: the wire's weight lumped at node k (half of each segment it joins), in kg */
+    double *wi_kg;     /* N + 2: the wire's mass in the dynamics at node k (0: no inertia) */
     double *pull_n;    /* 2 (N + 1): P_k = T_k t_k of the steady state at [2k], [2k + 1] */
     double half_rho_s; /* 1/2 rho S_ref */
     tow_lm_scale_t sc;
@@ -62,6 +65,22 @@ void tow_lm_from_config(const tow_config_t *cfg, double tas_mps, double rho_kgm3
     o->ea_over_t = 0.0;
     o->segments = segments;
     o->drag = drag;
+    o->wire = TOW_LM_WIRE_BOTH;
+    o->body_share = 0.0;
+    o->pencil = false;
+}
+
+bool tow_lm_wire_inertia(const tow_lm_t *m) { return m->wire_mass_per_m_kg > 0 && m->wire != TOW_LM_WIRE_WEIGHT_ONLY; }
+
+bool tow_lm_wire_weight(const tow_lm_t *m) { return m->wire_mass_per_m_kg > 0 && m->wire != TOW_LM_WIRE_INERTIA_ONLY; }
+
+double tow_lm_body_share(const tow_lm_t *m) { return m->body_share > 0 ? m->body_share : TOW_LM_BODY_SHARE; }
+
+/* the Schur complement serves: no node but the body's has a mass or a
+ * velocity in its forces */
+static bool schur(const tow_lm_t *m)
+{
+    return m->drag == TOW_LM_QUASI_STATIC && !tow_lm_wire_inertia(m) && !m->pencil;
 }
 
 int tow_lm_check(const tow_lm_t *m)
@@ -69,15 +88,19 @@ int tow_lm_check(const tow_lm_t *m)
     if (!m || m->segments < TOW_LM_SEGMENTS_MIN || m->segments > TOW_LM_SEGMENTS_MAX) return -1;
     if (!(m->wire_mass_per_m_kg >= 0 && isfinite(m->wire_mass_per_m_kg))) return -1;
     if (!(m->tas_mps > 0 && isfinite(m->tas_mps) && m->rho_kgm3 > 0 && isfinite(m->rho_kgm3))) return -1;
-    if (!(m->ea_over_t >= 0) || (m->drag == TOW_LM_FULL && isinf(m->ea_over_t))) return -1;
     if (m->drag != TOW_LM_QUASI_STATIC && m->drag != TOW_LM_FULL) return -1;
+    if (m->wire != TOW_LM_WIRE_BOTH && m->wire != TOW_LM_WIRE_WEIGHT_ONLY && m->wire != TOW_LM_WIRE_INERTIA_ONLY)
+        return -1;
+    if (!(m->body_share >= 0 && m->body_share <= 1)) return -1;
+    if (!(m->ea_over_t >= 0) || (!schur(m) && isinf(m->ea_over_t))) return -1;
     return tow_config_validate(&m->cfg) == TOW_CFG_OK ? 0 : -1;
 }
 
 double tow_lm_ea_over_t(const tow_lm_t *m)
 {
     if (m->ea_over_t > 0) return m->ea_over_t;
-    return m->drag == TOW_LM_FULL ? TOW_LM_EA_OVER_T_FULL : INFINITY;
+    if (schur(m)) return INFINITY;
+    return m->drag == TOW_LM_FULL ? TOW_LM_EA_OVER_T_FULL : TOW_LM_EA_OVER_T_HEAVY;
 }
 
 void tow_lm_scale(const tow_lm_t *m, tow_lm_scale_t *o)
@@ -109,8 +132,9 @@ static int ctx_open(const tow_lm_t *m, double cable_m, lm_ctx_t *c)
     c->jv = calloc((size_t)c->n * NDIAG, sizeof *c->jv);
     c->l0_m = calloc((size_t)c->N + 1, sizeof *c->l0_m);
     c->wn_kg = calloc((size_t)c->N + 2, sizeof *c->wn_kg);
+    c->wi_kg = calloc((size_t)c->N + 2, sizeof *c->wi_kg);
     c->pull_n = calloc(2 * ((size_t)c->N + 1), sizeof *c->pull_n);
-    if (!c->q || !c->jb || !c->jv || !c->l0_m || !c->wn_kg || !c->pull_n) {
+    if (!c->q || !c->jb || !c->jv || !c->l0_m || !c->wn_kg || !c->wi_kg || !c->pull_n) {
         ctx_close(c);
         return -1;
     }
@@ -135,8 +159,13 @@ static void mesh(lm_ctx_t *c)
         c->l0_m[k] = (at - prev) * c->sc.c_m;
         prev = at;
     }
-    for (int k = 1; k <= N; ++k)
-        c->wn_kg[k] = 0.5 * c->m->wire_mass_per_m_kg * (c->l0_m[k] + (k < N ? c->l0_m[k + 1] : 0.0));
+    const double w = tow_lm_wire_weight(c->m) ? c->m->wire_mass_per_m_kg : 0.0;
+    const double mi = tow_lm_wire_inertia(c->m) ? c->m->wire_mass_per_m_kg : 0.0;
+    for (int k = 1; k <= N; ++k) {
+        const double half = 0.5 * (c->l0_m[k] + (k < N ? c->l0_m[k + 1] : 0.0));
+        c->wn_kg[k] = w * half;
+        c->wi_kg[k] = mi * half;
+    }
 }
 
 static void ctx_close(lm_ctx_t *c)
@@ -146,8 +175,9 @@ static void ctx_close(lm_ctx_t *c)
     free(c->jv);
     free(c->l0_m);
     free(c->wn_kg);
+    free(c->wi_kg);
     free(c->pull_n);
-    c->q = c->jb = c->jv = c->l0_m = c->wn_kg = c->pull_n = NULL;
+    c->q = c->jb = c->jv = c->l0_m = c->wn_kg = c->wi_kg = c->pull_n = NULL;
 }
 
 /* ---- forces ----
@@ -529,19 +559,21 @@ static int eig_quasi_static(lm_ctx_t *c, double complex *lam, int cap, int *coun
 static void node_masses(const lm_ctx_t *c, double *mass)
 {
     const int N = c->N;
-    for (int k = 1; k <= N; ++k) mass[2 * (size_t)(k - 1)] = mass[2 * (size_t)(k - 1) + 1] = c->wn_kg[k];
+    for (int k = 1; k <= N; ++k) mass[2 * (size_t)(k - 1)] = mass[2 * (size_t)(k - 1) + 1] = c->wi_kg[k];
     mass[2 * (size_t)(N - 1)] += (double)c->m->cfg.mass_kg;
     mass[2 * (size_t)(N - 1) + 1] += (double)c->m->cfg.mass_kg;
     mass[2 * (size_t)N] = (double)c->m->cfg.pitch_inertia_kgm2;
 }
 
-/* Full drag: every node keeps its coordinates, with its mass (if any) and
- * the drag of its velocity. State z = [q; v of the coordinates with mass];
- * E z' = A z with, for each coordinate with mass, q' = v, and for every
- * coordinate M v' + C_(massless) q' = -K q - C_(with mass) v. dggev; the
- * infinite eigenvalues (massless coordinates no drag acts on: along the
- * wire) are dropped. */
-static int eig_full(lm_ctx_t *c, double complex *lam, int cap, int *count)
+/* The pencil: every node keeps its coordinates (full drag, or a heavy wire
+ * with quasi-static drag), with its mass (if any) and the drag of its
+ * velocity (full drag; quasi-static drag has the body's only). State
+ * z = [q; v of the coordinates with mass]; E z' = A z with, for each
+ * coordinate with mass, q' = v, and for every coordinate
+ * M v' + C_(massless) q' = -K q - C_(with mass) v. dggev; the infinite
+ * eigenvalues (massless coordinates no drag acts on: along a light wire)
+ * are dropped. share (may be NULL): each mode's body share (mode_share). */
+static int eig_pencil(lm_ctx_t *c, double complex *lam, double *share, int cap, int *count)
 {
     const int n = c->n;
     double *mass = calloc((size_t)n, sizeof *mass);
@@ -594,7 +626,9 @@ static int eig_full(lm_ctx_t *c, double complex *lam, int cap, int *count)
         for (int i = 0; i < ns && k < cap; ++i) {
             double mag = hypot(ar[i], ai[i]);
             if (!(fabs(be[i]) > 1e-9 * mag)) continue;
-            lam[k++] = (ar[i] + ai[i] * I) / be[i] * c->sc.tau0_s;
+            const double complex ls = (ar[i] + ai[i] * I) / be[i]; /* 1/s */
+            if (share) share[k] = mode_share(c, mass, ls);
+            lam[k++] = ls * c->sc.tau0_s;
         }
     }
     *count = k;
@@ -602,25 +636,85 @@ static int eig_full(lm_ctx_t *c, double complex *lam, int cap, int *count)
     return rc;
 }
 
-int tow_lm_eig(const tow_lm_t *m, double cable_m, double complex *lam, int cap, int *count)
+/* The body's share of the kinetic energy of the mode of eigenvalue lam_s
+ * (1/s): its vector q from (lam^2 M - lam J_v - J_q) q = 0 by two steps of
+ * inverse iteration at a shift of 1e-9 |lam| (a banded complex LU, O(N)),
+ * then m (|q_x|^2 + |q_y|^2) + B |q_theta|^2 at the body over the sum of
+ * mass_j |q_j|^2 (the velocities are lam q: |lam|^2 cancels). c->jb and
+ * c->jv hold the Jacobians. NAN when the solve fails. */
+static double mode_share(const lm_ctx_t *c, const double *mass, double complex lam_s)
+{
+    const int n = c->n, N = c->N, ld = 3 * BAND + 1;
+    double complex *ab = malloc((size_t)n * ld * sizeof *ab), *x = malloc((size_t)n * sizeof *x);
+    lapack_int *ipiv = malloc((size_t)n * sizeof *ipiv);
+    double sh = NAN;
+    if (!ab || !x || !ipiv) goto out;
+    const double mag = cabs(lam_s) > 0 ? cabs(lam_s) : 1.0;
+    const double complex mu = lam_s + 1e-9 * mag * (0.6 + 0.8 * I);
+    for (int j = 0; j < n; ++j) x[j] = 1.0 + 0.1 * j / n;
+    for (int it = 0; it < 2; ++it) {
+        memset(ab, 0, (size_t)n * ld * sizeof *ab);
+        for (int j = 0; j < n; ++j)
+            for (int r = j - BAND; r <= j + BAND; ++r) {
+                if (r < 0 || r >= n) continue;
+                double complex q = -band_at(c->jb, r, j) - mu * band_at(c->jv, r, j);
+                if (r == j) q += mu * mu * mass[j];
+                ab[(size_t)j * ld + (2 * BAND + r - j)] = q;
+            }
+        if (LAPACKE_zgbsv(LAPACK_COL_MAJOR, n, BAND, BAND, 1, ab, ld, ipiv, x, n) != 0) goto out;
+        double nx = 0;
+        for (int j = 0; j < n; ++j) nx = fmax(nx, cabs(x[j]));
+        if (!(nx > 0 && isfinite(nx))) goto out;
+        for (int j = 0; j < n; ++j) x[j] /= nx;
+    }
+    double tot = 0;
+    for (int j = 0; j < n; ++j) tot += mass[j] * creal(x[j] * conj(x[j]));
+    const size_t bx = 2 * (size_t)(N - 1), th = 2 * (size_t)N;
+    const double body = (double)c->m->cfg.mass_kg * creal(x[bx] * conj(x[bx]) + x[bx + 1] * conj(x[bx + 1])) +
+                        (double)c->m->cfg.pitch_inertia_kgm2 * creal(x[th] * conj(x[th]));
+    sh = tot > 0 ? body / tot : 1.0;
+out:
+    free(ab), free(x), free(ipiv);
+    return sh;
+}
+
+int tow_lm_eig(const tow_lm_t *m, double cable_m, double complex *lam, double *share, int cap, int *count)
 {
     lm_ctx_t c;
     *count = 0;
     if (ctx_open(m, cable_m, &c) != 0) return -1;
     int rc = march(&c);
-    if (rc == 0) rc = (m->drag == TOW_LM_FULL) ? eig_full(&c, lam, cap, count) : eig_quasi_static(&c, lam, cap, count);
+    if (rc == 0) {
+        if (schur(m)) {
+            rc = eig_quasi_static(&c, lam, cap, count);
+            if (share)
+                for (int i = 0; i < *count; ++i) share[i] = 1.0; /* the wire has no mass: the body has it all */
+        } else {
+            rc = eig_pencil(&c, lam, share, cap, count);
+        }
+    }
     ctx_close(&c);
     return rc;
 }
 
-double tow_lm_growth_of(tow_lm_drag_t drag, const double complex *lam, int n)
+double tow_lm_growth_of(const tow_lm_t *m, const double complex *lam, const double *share, int n,
+                        double *wire_growth)
 {
-    double g = -INFINITY;
+    const double split = tow_lm_body_share(m);
+    double g = -INFINITY, gw = -INFINITY;
     for (int i = 0; i < n; ++i) {
         double re = creal(lam[i]);
-        if (drag == TOW_LM_FULL && fabs(re) <= NEUTRAL * cabs(lam[i])) continue;
-        g = fmax(g, re);
+        if (m->drag == TOW_LM_FULL) {
+            if (fabs(re) <= NEUTRAL * cabs(lam[i])) continue;
+            if (share && share[i] < split) gw = fmax(gw, re); /* reported, and judged: drag damps it */
+            g = fmax(g, re);
+        } else if (share && !(share[i] >= split)) {
+            if (fabs(re) > NEUTRAL * cabs(lam[i])) gw = fmax(gw, re); /* the axial waves' rounding left out */
+        } else {
+            g = fmax(g, re);
+        }
     }
+    if (wire_growth) *wire_growth = gw;
     return g;
 }
 
@@ -628,9 +722,16 @@ double tow_lm_growth(const tow_lm_t *m, double cable_m)
 {
     int cap = 2 * (2 * m->segments + 1) + 8, n = 0;
     double complex *lam = malloc((size_t)cap * sizeof *lam);
-    if (!lam) return NAN;
-    double g = (tow_lm_eig(m, cable_m, lam, cap, &n) == 0) ? tow_lm_growth_of(m->drag, lam, n) : NAN;
+    const bool split = m->drag == TOW_LM_QUASI_STATIC && tow_lm_wire_inertia(m);
+    double *share = split ? malloc((size_t)cap * sizeof *share) : NULL;
+    double g = NAN;
+    if (lam && (share || !split) && tow_lm_eig(m, cable_m, lam, share, cap, &n) == 0) {
+        g = tow_lm_growth_of(m, lam, share, n, NULL);
+        for (int i = 0; share && i < n; ++i)
+            if (isnan(share[i])) g = NAN; /* a mode that cannot be told: no verdict */
+    }
     free(lam);
+    free(share);
     return g;
 }
 
@@ -653,7 +754,7 @@ int tow_lm_integrate(const tow_lm_t *m, double cable_m, double tau_end, double a
 {
     lm_ctx_t c;
     *growth_tau = NAN;
-    if (m->drag != TOW_LM_FULL || !(m->wire_mass_per_m_kg > 0) || !(tau_end > 0) || !(amp_m > 0)) return -1;
+    if (!tow_lm_wire_inertia(m) || !(tau_end > 0) || !(amp_m > 0)) return -1;
     if (ctx_open(m, cable_m, &c) != 0) return -1;
     int rc = march(&c);
     const int n = c.n, N = c.N;
@@ -665,7 +766,7 @@ int tow_lm_integrate(const tow_lm_t *m, double cable_m, double tau_end, double a
         double l_min = INFINITY, m_min = INFINITY;
         for (int j = 1; j <= N; ++j) {
             l_min = fmin(l_min, c.l0_m[j]);
-            m_min = fmin(m_min, c.wn_kg[j]);
+            m_min = fmin(m_min, c.wi_kg[j]);
         }
         node_masses(&c, mass);
         /* the fastest mode: a node between two axial springs EA / l */
@@ -722,17 +823,12 @@ int tow_lm_integrate(const tow_lm_t *m, double cable_m, double tau_end, double a
 
 /* ---- the limit ---- */
 
-int tow_lm_limit(const tow_lm_t *m, int scan_points, double *s_min_m)
+/* The last crossing into stability as ln s falls from u_hi to u_lo, on
+ * scan_points, then Illinois on the growth to 1e-13 in ln s: into *s_min_m
+ * (NAN: stable at every point; INFINITY: unstable at u_hi). 0, or -1. */
+static int limit_scan(const tow_lm_t *m, double u_lo, double u_hi, int scan_points, double *s_min_m)
 {
-    tow_lm_scale_t sc;
     *s_min_m = NAN;
-    if (tow_lm_check(m) != 0 || scan_points < 2) return -1;
-    tow_lm_scale(m, &sc);
-    double top = 300.0 * sc.c_m; /* a heavy wire: up to the advisory's light-wire limit of s_max */
-    if (m->wire_mass_per_m_kg > 0)
-        top = fmin(top, (double)m->cfg.light_wire_fraction * (double)m->cfg.mass_kg / m->wire_mass_per_m_kg);
-    const double u_hi = log(top), u_lo = log(0.3 * sc.c_m);
-    if (!(u_hi > u_lo)) return 1; /* the wire is beyond that limit from sigma 0.3 on */
     double g_prev = tow_lm_growth(m, exp(u_hi));
     if (isnan(g_prev)) return -1;
     if (g_prev > 0) {
@@ -766,6 +862,52 @@ int tow_lm_limit(const tow_lm_t *m, int scan_points, double *s_min_m)
         }
         u_prev = u, g_prev = g;
     }
+    return 0;
+}
+
+/* the range of ln s the limit is sought in; 1 when it is empty */
+static int limit_range(const tow_lm_t *m, double *u_lo, double *u_hi)
+{
+    tow_lm_scale_t sc;
+    tow_lm_scale(m, &sc);
+    double top = 300.0 * sc.c_m; /* a heavy wire: up to the advisory's light-wire limit of s_max */
+    if (m->wire_mass_per_m_kg > 0)
+        top = fmin(top, (double)m->cfg.light_wire_fraction * (double)m->cfg.mass_kg / m->wire_mass_per_m_kg);
+    *u_hi = log(top), *u_lo = log(0.3 * sc.c_m);
+    return *u_hi > *u_lo ? 0 : 1; /* 1: the wire is beyond that limit from sigma 0.3 on */
+}
+
+int tow_lm_limit(const tow_lm_t *m, int scan_points, double *s_min_m)
+{
+    double u_lo, u_hi;
+    *s_min_m = NAN;
+    if (tow_lm_check(m) != 0 || scan_points < 2) return -1;
+    if (limit_range(m, &u_lo, &u_hi) != 0) return 1;
+    return limit_scan(m, u_lo, u_hi, scan_points, s_min_m);
+}
+
+int tow_lm_limit_richardson(const tow_lm_t *m, int scan_points, double lv[3], double *s_min_m)
+{
+    tow_lm_t k = *m;
+    double u_lo, u_hi;
+    lv[0] = lv[1] = lv[2] = *s_min_m = NAN;
+    if (tow_lm_check(m) != 0 || scan_points < 2) return -1;
+    if (limit_range(m, &u_lo, &u_hi) != 0) return 1;
+    const int first = (m->segments / 4 >= TOW_LM_SEGMENTS_MIN) ? 0 : 1;
+    for (int l = first; l < 3; ++l) {
+        k.segments = m->segments >> (2 - l);
+        int rc = -1;
+        if (l > first && isfinite(lv[l - 1])) { /* near the coarser limit first */
+            const double c = log(lv[l - 1]), lo = fmax(u_lo, c - LIMIT_BRACKET), hi = fmin(u_hi, c + LIMIT_BRACKET);
+            rc = limit_scan(&k, lo, hi, 8, &lv[l]);
+            if (rc == 0 && !(isfinite(lv[l]) && lv[l] < exp(hi))) rc = 1; /* no crossing inside: the whole range */
+        }
+        if (rc != 0) rc = limit_scan(&k, u_lo, u_hi, scan_points, &lv[l]);
+        if (rc != 0) return rc;
+    }
+    *s_min_m = lv[2];
+    if (isfinite(lv[1]) && isfinite(lv[2]) && (first == 1 || isfinite(lv[0])))
+        *s_min_m = tow_lm_richardson(lv[0], lv[1], lv[2]);
     return 0;
 }
 
@@ -818,11 +960,15 @@ int tow_lm_sextic_roots(const tow_lm_t *m, double cable_m, double complex roots[
     return 0;
 }
 
-void tow_lm_name_modes(const double complex *lam, int n, const double complex ref39[6], const char *const ref_names[6],
-                       const char **name)
+void tow_lm_name_modes(const tow_lm_t *m, const double complex *lam, const double *share, int n,
+                       const double complex ref39[6], const char *const ref_names[6], const char **name)
 {
+    const double split = tow_lm_body_share(m);
     int taken[6] = {0};
     for (int i = 0; i < n; ++i) name[i] = "wire";
+    if (share) /* the body's modes that no root of (39) names (a heavy wire's mixed modes) */
+        for (int i = 0; i < n; ++i)
+            if (share[i] >= split) name[i] = "body";
     /* greedy: the closest (eigenvalue, root) pair first, each used once;
      * only upper-half or real roots, conjugates named after */
     for (int round = 0; round < 6; ++round) {
@@ -831,7 +977,7 @@ void tow_lm_name_modes(const double complex *lam, int n, const double complex re
         for (int j = 0; j < 6; ++j) {
             if (taken[j] || cimag(ref39[j]) < 0) continue;
             for (int i = 0; i < n; ++i) {
-                if (strcmp(name[i], "wire") != 0 || cimag(lam[i]) < 0) continue;
+                if (strcmp(name[i], share ? "body" : "wire") != 0 || cimag(lam[i]) < 0) continue;
                 if ((cimag(ref39[j]) == 0) != (fabs(cimag(lam[i])) <= 1e-12 * cabs(lam[i]))) continue;
                 double d = cabs(lam[i] - ref39[j]);
                 if (d < best) best = d, bi = i, bj = j;
@@ -841,7 +987,7 @@ void tow_lm_name_modes(const double complex *lam, int n, const double complex re
         taken[bj] = 1;
         name[bi] = ref_names[bj];
         for (int i = 0; i < n; ++i)
-            if (i != bi && cimag(lam[bi]) != 0 && strcmp(name[i], "wire") == 0 &&
+            if (i != bi && cimag(lam[bi]) != 0 && strcmp(name[i], share ? "body" : "wire") == 0 &&
                 cabs(lam[i] - conj(lam[bi])) <= 1e-9 * cabs(lam[bi]))
                 name[i] = ref_names[bj];
     }

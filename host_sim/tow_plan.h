@@ -53,8 +53,9 @@ typedef struct {
     /* --lumped (band points only): the lumped-mass model's lower limits
      * (tow_lumped.h), to set beside s_min_exact_m: with the wire's own
      * velocity in its drag (light wire, 40 segments), and with the
-     * config's heavy wire (quasi-static drag; extrapolated from 20, 40 and
-     * 80 segments, or the 80 segments' value when one level has none).
+     * config's heavy wire, its weight and its inertia (quasi-static drag,
+     * the body's modes judged; tow_lm_limit_richardson from 20, 40 and 80
+     * segments, or the 80 segments' value when one level has none).
      * NaN: stable at every length (or not computed: lm_ok false);
      * INFINITY: unstable at the range's top. */
     double lm_full_m, lm_heavy_m;

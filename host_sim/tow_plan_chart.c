@@ -28,6 +28,7 @@ static int gp_open(gp_t *g);
 static int gp_run(gp_t *g);
 static void gp_str(FILE *f, const char *s);
 static void write_data(const gp_t *g, const tow_plan_t *p);
+static double length_top(const tow_plan_t *p);
 static void band_panel(const gp_t *g, const tow_plan_t *p, bool small);
 static void vmin_panel(const gp_t *g, const tow_plan_t *p);
 
@@ -192,11 +193,40 @@ static const char *const bind_key[TOW_BIND_COUNT] = {
     "s_min set by (51)", "s_min set by the exact limit (39)", "s_min set by the lateral limit (61)",
     "s_min set by min_length", "s_min set by the envelope", "s_min set by the tolerance box", ""};
 
-/* the band panel: x airspeed, y cable length */
+/* The top of what the band panel plots, m: the largest s_max, the safe
+ * bands' s_min, the planned sortie's lengths and, with --lumped, the
+ * finite lumped and (39) limits, each at most the drum (an s_min above
+ * s_max, or a limit beyond the drum, runs off the top). The drum when
+ * nothing is plotted. */
+static double length_top(const tow_plan_t *p)
+{
+    const double drum = p->cfg.drum_length_m;
+    double top = 0.0;
+    for (int i = 0; i < p->n_atm; ++i)
+        for (int j = 0; j < p->n_tas; ++j) {
+            const tow_plan_pt_t *pt = &p->band[i][j];
+            if (!pt->ok) continue;
+            if (isfinite(pt->a.s_max_m)) top = fmax(top, fmin(drum, pt->a.s_max_m));
+            if (!pt->no_safe && isfinite(pt->a.s_min_m)) top = fmax(top, fmin(drum, pt->a.s_min_m));
+            if (p->lumped && pt->lm_ok) {
+                const double lim[3] = {pt->lm_heavy_m, pt->lm_full_m, pt->a.s_min_exact_m};
+                for (int k = 0; k < 3; ++k)
+                    if (isfinite(lim[k])) top = fmax(top, fmin(drum, lim[k]));
+            }
+        }
+    for (int k = 0; p->sortie_path != NULL && k < p->n_sortie; ++k)
+        if (isfinite(p->sortie[k].p.cable_m)) top = fmax(top, fmin(drum, p->sortie[k].p.cable_m));
+    return top > 0 ? top : drum;
+}
+
+/* the band panel: x airspeed, y cable length from 0 to a little above
+ * what it plots (length_top), the drum drawn where it is in range and
+ * named in the key where it is above */
 static void band_panel(const gp_t *g, const tow_plan_t *p, bool small)
 {
     FILE *f = g->f;
-    double ymax = p->cfg.drum_length_m * lk(p) * 1.08, xmin = 1e30, xmax = -1e30;
+    const double top = length_top(p) * lk(p), drum = p->cfg.drum_length_m * lk(p);
+    double ymax = top * 1.08, xmin = 1e30, xmax = -1e30;
     for (int j = 0; j < p->n_tas; ++j) {
         xmin = fmin(xmin, p->tas[j] * vk(p));
         xmax = fmax(xmax, p->tas[j] * vk(p));
@@ -217,6 +247,16 @@ static void band_panel(const gp_t *g, const tow_plan_t *p, bool small)
             nosafe = nosafe || p->band[i][j].no_safe;
         }
     fprintf(f, "plot \\\n");
+    {
+        char t[96];
+        snprintf(t, sizeof t, "drum %.0f %s%s", drum, lu(p), drum <= ymax ? "" : ", above this chart");
+        if (drum <= ymax)
+            fprintf(f, "  %g w lines lw 1 dt 2 lc rgb '#707070' t ", drum);
+        else
+            fputs("  1/0 w lines lw 1 dt 2 lc rgb '#707070' t ", f);
+        gp_str(f, t);
+        fputs(" noenhanced, \\\n", f);
+    }
     /* light fills: where bands overlap the grey is darker */
     for (int i = 0; i < p->n_atm; ++i)
         fprintf(f, "  '%s/fill.dat' index %d u 1:2:3 w filledcurves fs transparent solid 0.14 noborder "
@@ -263,11 +303,11 @@ static void band_panel(const gp_t *g, const tow_plan_t *p, bool small)
         if (any_inf)
             fprintf(f, "  '%s/band.dat' index %d u 1:($8 > 0 ? %g : 1/0) w points pt 11 ps 0.8 lc rgb '#b00000' %s, "
                        "\\\n",
-                    g->dir, i, p->cfg.drum_length_m * lk(p) * 1.04,
-                    i == 0 ? "t 'heavy wire unstable up to s_max (lumped) *' noenhanced"
+                    g->dir, i, top * 1.04,
+                    i == 0 ? "t 'heavy wire (weight and inertia) unstable up to s_max (lumped) *' noenhanced"
                            : "notitle");
         fprintf(f, "  '%s/band.dat' index %d u 1:6 w lines lw 1.5 dt 3 lc rgb '#b00000' %s, \\\n", g->dir, i,
-                i == 0 ? "t 's_min, heavy wire (lumped) *' noenhanced" : "notitle");
+                i == 0 ? "t 's_min, heavy wire: weight and inertia (lumped) *' noenhanced" : "notitle");
         if (any_full)
             fprintf(f, "  '%s/band.dat' index %d u 1:7 w lines lw 1.5 dt 4 lc rgb '#0050b0' %s, \\\n", g->dir, i,
                     i == 0 ? "t 's_min, full wire drag (lumped) *' noenhanced" : "notitle");
@@ -318,12 +358,13 @@ int tow_plan_chart(const tow_plan_t *p, const char *path)
     char title[200];
     snprintf(title, sizeof title, "towplan: safe payout band for %s (margin %g)",
              p->text.body_name[0] ? p->text.body_name : p->cfg_path, (double)p->cfg.margin);
-    fputs("set title ", f);
+    /* at the image's left edge: a title centred on the plot ran off it when long */
+    fputs("set tmargin 2.5\nset label 1 at screen 0.01,0.985 left ", f);
     gp_str(f, title);
     fputs(" noenhanced\n", f);
     band_panel(&g, p, false);
     if (p->lumped) fputs("set key title ''\n", f);
-    fputs("unset title\nset origin 0,0\nset size 1,0.36\n", f);
+    fputs("unset label 1\nunset tmargin\nset origin 0,0\nset size 1,0.36\n", f);
     vmin_panel(&g, p);
     fputs("unset multiplot\n", f);
     return gp_run(&g);
@@ -489,7 +530,7 @@ int tow_plan_card(const tow_plan_t *p, const char *path)
         else
             snprintf(fv, sizeof fv, "none (stable at every length)");
         snprintf(line, sizeof line, "* BEYOND THE PAPER, NOT VALIDATED BY FLIGHT DATA (lumped model, %s): s_min heavy "
-                 "wire %s; full wire drag: %s", p->n_atm > 1 ? "first altitude" : "all airspeeds", hv, fv);
+                 "wire (weight and inertia) %s; full wire drag: %s", p->n_atm > 1 ? "first altitude" : "all airspeeds", hv, fv);
         fprintf(f, "set label %d at screen 0.05,%g ", lab++, y - 0.018);
         gp_str(f, line);
         fputs(" font 'DejaVu Sans,6.5' noenhanced\n", f);

@@ -67,8 +67,10 @@ static void usage(FILE *f)
             "                         outside the band listed (default: none)\n"
             "      --date TEXT        the date on the card (default: today, UTC)\n"
             "      --lumped           also the lumped-mass model's limits (beyond the paper, not validated\n"
-            "                         by flight data): columns s_min_full_drag_m, s_min_heavy_wire_m, and\n"
-            "                         on the chart and the card (about 0.1 s a point)\n"
+            "                         by flight data): columns s_min_full_drag_m (light wire, full drag)\n"
+            "                         and s_min_heavy_wire_m (the config's wire with its weight and its\n"
+            "                         inertia, quasi-static drag, judged on the body's modes), and on the\n"
+            "                         chart and the card (up to 2 s a point)\n"
             "  -h, --help             this text\n"
             "  -V, --version          the version and the wire table's CRC\n");
 }
@@ -231,14 +233,11 @@ static int lumped_points(tow_plan_t *p)
             pt->lm_ok = false;
             if (!pt->ok) continue;
             tow_lm_t m;
-            double h[3] = {NAN, NAN, NAN};
-            int e = 0;
-            for (int k = 0; k < 3 && e == 0; ++k) { /* 20, 40, 80 segments, extrapolated (cheap: O(N)) */
-                tow_lm_from_config(&p->cfg, pt->tas_mps, pt->a.rho_kgm3, 20 << k, TOW_LM_QUASI_STATIC, &m);
-                e = tow_lm_limit(&m, 60, &h[k]); /* 1: beyond the light-wire limit from sigma 0.3: empty */
-            }
-            pt->lm_heavy_m = (isfinite(h[0]) && isfinite(h[1]) && isfinite(h[2])) ? tow_lm_richardson(h[0], h[1], h[2])
-                                                                                  : h[2];
+            double h[3];
+            /* the config's heavy wire, weight and inertia: 20, 40, 80 segments, extrapolated
+             * (1: beyond the light-wire limit from sigma 0.3: empty) */
+            tow_lm_from_config(&p->cfg, pt->tas_mps, pt->a.rho_kgm3, 80, TOW_LM_QUASI_STATIC, &m);
+            int e = tow_lm_limit_richardson(&m, 60, h, &pt->lm_heavy_m);
             tow_lm_from_config(&p->cfg, pt->tas_mps, pt->a.rho_kgm3, 40, TOW_LM_FULL, &m);
             m.wire_mass_per_m_kg = 0.0;
             if (e >= 0 && tow_lm_limit(&m, 60, &pt->lm_full_m) < 0) e = -1;

@@ -233,7 +233,8 @@ static int integrate(const tow_config_t *cfg, double v, double s, double rho, in
 typedef struct {
     tow_lm_drag_t drag;
     double wire_mass; /* NAN: the config's */
-    double ea_over_t;
+    double ea_over_t, body_share;
+    tow_lm_wire_t wire;
     int segments, scan, richardson;
 } lumped_opts_t;
 
@@ -247,6 +248,15 @@ static bool whole_number(const char *opt, const char *arg, double lo, double hi,
 }
 
 static const char *drag_word(tow_lm_drag_t d) { return d == TOW_LM_FULL ? "full" : "quasi-static"; }
+
+/* --heavy-wire's words, in tow_lm_wire_t's order */
+static const char *const wire_words[] = {"both", "weight-only", "inertia-only"};
+
+/* the model's wire, as the first line of --cable and --integrate says it */
+static void print_wire(const tow_lm_t *m)
+{
+    printf("wire_mass_per_m_kg=%g heavy_wire=%s", m->wire_mass_per_m_kg, wire_words[m->wire]);
+}
 
 static void print_len(const char *key, double v, const char *fmt)
 {
@@ -266,29 +276,25 @@ static int lumped_limit(const tow_lm_t *m0, const lumped_opts_t *o)
     tow_lm_t m = *m0;
     tow_lm_scale_t sc;
     tow_lm_scale(&m, &sc);
-    double v[3] = {NAN, NAN, NAN};
-    int lv = o->richardson ? (o->segments / 4 >= TOW_LM_SEGMENTS_MIN ? 0 : 1) : 2;
-    for (int k = lv; k < 3; ++k) {
-        m.segments = o->segments >> (2 - k);
-        int e = tow_lm_limit(&m, o->scan, &v[k]);
-        if (e == 1) {
-            fprintf(stderr, "towsim: the wire (%g kg/m) is beyond the light-wire limit (light_wire_fraction %g) "
-                            "already at sigma 0.3 (%g m): no range to scan\n",
-                    m.wire_mass_per_m_kg, (double)m.cfg.light_wire_fraction, 0.3 * sc.c_m);
-            return TOW_EXIT_RUNTIME;
-        }
-        if (e != 0) {
-            fprintf(stderr, "towsim: the lumped model failed (steady state or eigenvalues) at %d segments\n", m.segments);
-            return TOW_EXIT_RUNTIME;
-        }
+    double v[3] = {NAN, NAN, NAN}, s = NAN;
+    const int lv = o->richardson ? (o->segments / 4 >= TOW_LM_SEGMENTS_MIN ? 0 : 1) : 2;
+    int e = o->richardson ? tow_lm_limit_richardson(&m, o->scan, v, &s) : tow_lm_limit(&m, o->scan, &s);
+    if (e == 1) {
+        fprintf(stderr, "towsim: the wire (%g kg/m) is beyond the light-wire limit (light_wire_fraction %g) "
+                        "already at sigma 0.3 (%g m): no range to scan\n",
+                m.wire_mass_per_m_kg, (double)m.cfg.light_wire_fraction, 0.3 * sc.c_m);
+        return TOW_EXIT_RUNTIME;
     }
-    double s = v[2];
-    if (o->richardson && isfinite(v[1]) && isfinite(v[2]) && (lv == 1 || isfinite(v[0])))
-        s = tow_lm_richardson(v[0], v[1], v[2]);
+    if (e != 0) {
+        fprintf(stderr, "towsim: the lumped model failed (steady state or eigenvalues) at %d segments or fewer\n",
+                m.segments);
+        return TOW_EXIT_RUNTIME;
+    }
     print_len("s_min_m", s, "%.9g");
     putchar(' ');
     print_len("sigma", s / sc.c_m, "%.9g");
     printf(" drag=%s segments=%d", drag_word(m0->drag), o->segments);
+    if (m0->wire_mass_per_m_kg > 0) printf(" heavy_wire=%s", wire_words[m0->wire]);
     if (o->richardson) {
         printf(" richardson=");
         for (int k = lv; k < 3; ++k) printf("%s%d", k > lv ? "," : "", o->segments >> (2 - k));
@@ -301,38 +307,43 @@ static int lumped_limit(const tow_lm_t *m0, const lumped_opts_t *o)
 static int lumped_integrate(const tow_lm_t *m, double cable_m, double tau_end)
 {
     double g = NAN, dt = NAN, e = tow_lm_growth(m, cable_m);
-    if (isnan(e) || tow_lm_integrate(m, cable_m, tau_end, 1e-3, &g, &dt) != 0) {
+    if (isnan(e) || tow_lm_integrate(m, cable_m, tau_end, 1e-5, &g, &dt) != 0) {
         fprintf(stderr, "towsim: the lumped model failed (steady state, eigenvalues or a blow-up) at %g m\n", cable_m);
         return TOW_EXIT_RUNTIME;
     }
-    printf("lumped integrate drag=full segments=%d wire_mass_per_m_kg=%g ea_over_t=%g cable_m=%g tau_end=%g "
-           "dt_tau=%.3g growth_rate=%.6g eigen_growth=%.6g %s\n",
-           m->segments, m->wire_mass_per_m_kg, tow_lm_ea_over_t(m), cable_m, tau_end, dt, g, e,
-           g > 0 ? "GROWING" : "DECAYING");
+    printf("lumped integrate drag=%s segments=%d ", drag_word(m->drag), m->segments);
+    print_wire(m);
+    printf(" ea_over_t=%g cable_m=%g tau_end=%g dt_tau=%.3g growth_rate=%.6g eigen_growth=%.6g %s\n",
+           tow_lm_ea_over_t(m), cable_m, tau_end, dt, g, e, g > 0 ? "GROWING" : "DECAYING");
     return TOW_EXIT_OK;
 }
 
-/* --cable S: the modes, named, beside the roots of (39) */
+/* --cable S: the modes, named, beside the roots of (39), each with the
+ * body's share of its kinetic energy */
 static int lumped_modes(const tow_lm_t *m, double cable_m)
 {
     tow_lm_scale_t sc;
     tow_lm_scale(m, &sc);
     int cap = 2 * (2 * m->segments + 1) + 8, n = 0;
     double complex *lam = malloc((size_t)cap * sizeof *lam), r39[6];
+    double *share = malloc((size_t)cap * sizeof *share);
     const char **nm = malloc((size_t)cap * sizeof *nm), *n39[6];
     int rc = TOW_EXIT_RUNTIME;
-    if (!lam || !nm) goto out;
-    if (tow_lm_eig(m, cable_m, lam, cap, &n) != 0 || tow_lm_sextic_roots(m, cable_m, r39, n39) != 0) {
+    if (!lam || !nm || !share) goto out;
+    if (tow_lm_eig(m, cable_m, lam, share, cap, &n) != 0 || tow_lm_sextic_roots(m, cable_m, r39, n39) != 0) {
         fprintf(stderr, "towsim: the lumped model failed (steady state or eigenvalues) at %g m\n", cable_m);
         goto out;
     }
-    tow_lm_name_modes(lam, n, r39, n39, nm);
-    printf("lumped drag=%s segments=%d wire_mass_per_m_kg=%g ea_over_t=%g tas_mps=%g rho=%g cable_m=%g sigma=%.6g "
-           "c_m=%.6g tau_s=%.6g\n",
-           drag_word(m->drag), m->segments, m->wire_mass_per_m_kg, tow_lm_ea_over_t(m), m->tas_mps, m->rho_kgm3,
-           cable_m, cable_m / sc.c_m, sc.c_m, sc.tau0_s);
-    printf("eigenvalues in the paper's time unit tau (t / tau_s); the upper root of each pair\n");
-    printf("%-9s %15s %15s %15s %15s\n", "mode", "lumped_re", "lumped_im", "sextic39_re", "sextic39_im");
+    const bool split = m->drag == TOW_LM_QUASI_STATIC;
+    tow_lm_name_modes(m, lam, split ? share : NULL, n, r39, n39, nm);
+    printf("lumped drag=%s segments=%d ", drag_word(m->drag), m->segments);
+    print_wire(m);
+    printf(" ea_over_t=%g tas_mps=%g rho=%g cable_m=%g sigma=%.6g c_m=%.6g tau_s=%.6g body_share=%g\n",
+           tow_lm_ea_over_t(m), m->tas_mps, m->rho_kgm3, cable_m, cable_m / sc.c_m, sc.c_m, sc.tau0_s,
+           tow_lm_body_share(m));
+    printf("eigenvalues in the paper's time unit tau (t / tau_s); the upper root of each pair; share: the body's\n"
+           "part of the mode's kinetic energy\n");
+    printf("%-9s %15s %15s %15s %15s %9s\n", "mode", "lumped_re", "lumped_im", "sextic39_re", "sextic39_im", "share");
     static const char *const order[] = {"pendulum", "bowing", "pitching", "real"};
     for (int o = 0; o < 4; ++o)
         for (int i = 0; i < n; ++i) {
@@ -342,25 +353,30 @@ static int lumped_modes(const tow_lm_t *m, double cable_m)
             for (int k = 0; k < 6; ++k) /* its (39) root: the closest of that name */
                 if (strcmp(n39[k], nm[i]) == 0 && cimag(r39[k]) >= 0 && cabs(r39[k] - lam[i]) < best)
                     best = cabs(r39[k] - lam[i]), j = k;
-            printf("%-9s %15.9g %15.9g %15.9g %15.9g\n", nm[i], creal(lam[i]), cimag(lam[i]), creal(r39[j]),
-                   cimag(r39[j]));
+            printf("%-9s %15.9g %15.9g %15.9g %15.9g %9.4f\n", nm[i], creal(lam[i]), cimag(lam[i]), creal(r39[j]),
+                   cimag(r39[j]), share[i]);
         }
+    for (int i = 0; i < n; ++i) /* the body's modes that (39) does not have (a heavy wire's mixed modes) */
+        if (strcmp(nm[i], "body") == 0 && cimag(lam[i]) >= 0)
+            printf("%-9s %15.9g %15.9g %15s %15s %9.4f\n", "body", creal(lam[i]), cimag(lam[i]), "-", "-", share[i]);
     int nw = 0;
-    double wmax = -INFINITY;
-    for (int i = 0; i < n; ++i)
-        if (strcmp(nm[i], "wire") == 0) ++nw, wmax = fmax(wmax, creal(lam[i]));
+    for (int i = 0; i < n; ++i) nw += strcmp(nm[i], "wire") == 0;
+    double gw = -INFINITY;
+    const double g = tow_lm_growth_of(m, lam, split ? share : NULL, n, &gw);
     if (nw > 0) {
-        printf("wire      %d modes of the wire's own, the largest real part %.6g; each (upper root of a pair):\n", nw,
-               wmax);
+        printf("wire      %d modes of the wire's own (upper root of a pair each):\n", nw);
         for (int i = 0; i < n; ++i)
             if (strcmp(nm[i], "wire") == 0 && cimag(lam[i]) >= 0)
-                printf("%-9s %15.9g %15.9g %15s %15s\n", "wire", creal(lam[i]), cimag(lam[i]), "-", "-");
+                printf("%-9s %15.9g %15.9g %15s %15s %9.4f\n", "wire", creal(lam[i]), cimag(lam[i]), "-", "-",
+                       share[i]);
     }
-    const double g = tow_lm_growth_of(m->drag, lam, n);
+    if (split && tow_lm_wire_inertia(m))
+        printf("wire_growth %.9g (the wire's modes: neutral with quasi-static drag, not judged)\n", gw);
     printf("growth %.9g %s\n", g, g > 0 ? "UNSTABLE" : "STABLE");
     rc = TOW_EXIT_OK;
 out:
     free(lam);
+    free(share);
     free(nm);
     return rc;
 }
@@ -377,8 +393,8 @@ static void usage(FILE *f)
             "      --csv FILE      write the scenario's inputs as a CSV log (default: none)\n"
             "  -c, --config FILE   body and wire (needed for tension frames, --integrate and --lumped)\n"
             "      --integrate     integrate (37) (or (57) with --lateral) from a small disturbance; with\n"
-            "                      --lumped --cable S --drag full and a wire with mass, the nonlinear lumped\n"
-            "                      model (RK4, the body raised 1 mm) for --tau T (default 150), its growth rate\n"
+            "                      --lumped --cable S and a wire with inertia, the nonlinear lumped model\n"
+            "                      (RK4, the body raised 0.01 mm) for --tau T (default 150), its growth rate\n"
             "                      beside its eigenvalues'\n"
             "      --lateral       the lateral equations (57) instead of the longitudinal (37)\n"
             "      --tas V         airspeed, m/s (required with --integrate and --lumped)\n"
@@ -395,11 +411,18 @@ static void usage(FILE *f)
             "      --segments N    with --lumped: wire segments, 4 .. 1000 (default 40)\n"
             "      --wire-mass-per-m X\n"
             "                      with --lumped: wire mass per metre, kg/m, >= 0 (default: the\n"
-            "                      config's; 0 is the light wire)\n"
+            "                      config's; 0 is the light wire). A heavy wire has its weight and its\n"
+            "                      inertia (node masses); with quasi-static drag its own modes are\n"
+            "                      neutral and only the body's (--body-share) are judged\n"
+            "      --heavy-wire WORD\n"
+            "                      with --lumped: both (default: weight and inertia), or, as a diagnostic\n"
+            "                      that takes them apart, weight-only or inertia-only\n"
+            "      --body-share F  with --lumped: a mode is the body's when the body holds at least F of\n"
+            "                      its kinetic energy, 0 < F <= 1 (default 0.5)\n"
             "      --richardson    with --lumped --limit: extrapolate the limits at N/4, N/2 and N to\n"
             "                      infinity\n"
             "      --ea-over-t X   with --lumped: the wire's EA over the tension at the body (default:\n"
-            "                      inextensible with quasi-static drag, 1e8 with full drag)\n"
+            "                      inextensible for a light wire with quasi-static drag, 1e8 otherwise)\n"
             "      --scan K        with --lumped --limit: scan points from sigma 300 down to 0.3\n"
             "                      (default 60)\n"
             "  -h, --help          this text\n"
@@ -409,7 +432,7 @@ static void usage(FILE *f)
 int main(int argc, char **argv)
 {
     enum { O_CANDUMP = 256, O_CSV, O_INTEGRATE, O_LATERAL, O_TAS, O_CABLE, O_RHO, O_TAU, O_LUMPED, O_LIMIT, O_DRAG,
-           O_SEGMENTS, O_WIRE_MASS, O_RICHARDSON, O_EA, O_SCAN };
+           O_SEGMENTS, O_WIRE_MASS, O_RICHARDSON, O_EA, O_SCAN, O_HEAVY, O_SHARE };
     static const struct option opts[] = {
         {"candump", required_argument, 0, O_CANDUMP}, {"csv", required_argument, 0, O_CSV},
         {"config", required_argument, 0, 'c'},        {"integrate", no_argument, 0, O_INTEGRATE},
@@ -419,13 +442,14 @@ int main(int argc, char **argv)
         {"limit", no_argument, 0, O_LIMIT},           {"drag", required_argument, 0, O_DRAG},
         {"segments", required_argument, 0, O_SEGMENTS}, {"wire-mass-per-m", required_argument, 0, O_WIRE_MASS},
         {"richardson", no_argument, 0, O_RICHARDSON}, {"ea-over-t", required_argument, 0, O_EA},
-        {"scan", required_argument, 0, O_SCAN},       {"help", no_argument, 0, 'h'},
+        {"scan", required_argument, 0, O_SCAN},       {"heavy-wire", required_argument, 0, O_HEAVY},
+        {"body-share", required_argument, 0, O_SHARE}, {"help", no_argument, 0, 'h'},
         {"version", no_argument, 0, 'V'},             {0, 0, 0, 0}};
     const char *scen = NULL, *cd = NULL, *csv = NULL, *cfgp = NULL;
     double tas = NAN, cable = NAN, rho = 1.225, tau = 0;
     int integ = 0, lateral = 0, lumped = 0, limit = 0, c;
     double segs = 40, scan = 60;
-    lumped_opts_t lo = {TOW_LM_QUASI_STATIC, NAN, 0.0, 40, 60, 0};
+    lumped_opts_t lo = {TOW_LM_QUASI_STATIC, NAN, 0.0, 0.0, TOW_LM_WIRE_BOTH, 40, 60, 0};
     bool ok = true;
     opterr = 0;
     while (ok && (c = getopt_long(argc, argv, ":c:hV", opts, NULL)) != -1) {
@@ -456,6 +480,24 @@ int main(int argc, char **argv)
         case O_RICHARDSON: lo.richardson = 1; break;
         case O_EA: ok = tow_cli_number("towsim", "--ea-over-t", optarg, 10.0, 1.0e14, &lo.ea_over_t); break;
         case O_SCAN: ok = whole_number("--scan", optarg, 2.0, 100000.0, &scan); break;
+        case O_HEAVY: {
+            size_t w = 0;
+            while (w < sizeof wire_words / sizeof wire_words[0] && strcmp(optarg, wire_words[w]) != 0) ++w;
+            if (w == sizeof wire_words / sizeof wire_words[0]) {
+                fprintf(stderr, "towsim: --heavy-wire: '%s' is not both, weight-only or inertia-only\n", optarg);
+                ok = false;
+            } else {
+                lo.wire = (tow_lm_wire_t)w;
+            }
+            break;
+        }
+        case O_SHARE:
+            ok = tow_cli_number("towsim", "--body-share", optarg, 0.0, 1.0, &lo.body_share);
+            if (ok && !(lo.body_share > 0)) {
+                fprintf(stderr, "towsim: --body-share: '%s' is not above 0\n", optarg);
+                ok = false;
+            }
+            break;
         case 'h': usage(stdout); return TOW_EXIT_OK;
         case 'V': tow_cli_version("towsim"); return TOW_EXIT_OK;
         case ':': fprintf(stderr, "towsim: option '%s' needs a value\n", argv[optind - 1]); ok = false; break;
@@ -482,7 +524,7 @@ int main(int argc, char **argv)
         if (!cfgp || !(tas > 0) || !(rho > 0) || !one) {
             fprintf(stderr, "Usage: towsim --lumped --config FILE --tas V (--limit | --cable S [--integrate [--tau T]]) "
                             "[--rho R] [--drag WORD] [--segments N] [--wire-mass-per-m X] [--richardson] "
-                            "[--ea-over-t X] [--scan K]\n");
+                            "[--heavy-wire WORD] [--body-share F] [--ea-over-t X] [--scan K]\n");
             return TOW_EXIT_USAGE;
         }
         lo.segments = (int)segs;
@@ -491,10 +533,12 @@ int main(int argc, char **argv)
         tow_lm_from_config(&cfg, tas, rho, lo.segments, lo.drag, &m);
         if (!isnan(lo.wire_mass)) m.wire_mass_per_m_kg = lo.wire_mass;
         m.ea_over_t = lo.ea_over_t;
+        m.wire = lo.wire;
+        m.body_share = lo.body_share;
         if (integ) {
-            if (m.drag != TOW_LM_FULL || !(m.wire_mass_per_m_kg > 0)) {
-                fprintf(stderr, "towsim: --lumped --integrate needs --drag full and a wire with mass: a light or "
-                                "quasi-static wire has no motion of its own to integrate\n");
+            if (!tow_lm_wire_inertia(&m)) {
+                fprintf(stderr, "towsim: --lumped --integrate needs a wire with inertia (mass per metre above 0, "
+                                "not --heavy-wire weight-only): a wire without it has no motion of its own\n");
                 return TOW_EXIT_USAGE;
             }
             return lumped_integrate(&m, cable, tau > 0 ? tau : 150.0);

@@ -102,6 +102,20 @@ static double lm_limit(const tow_config_t *cfg, double v, double rho, int n, tow
     return s;
 }
 
+/* the limit of cfg's body with a wire of w kg/m whose mass does what
+ * `wire` says, at body share `share` (0: the default) */
+static double heavy_limit(const tow_config_t *cfg, double v, int n, double w, tow_lm_wire_t wire, double share)
+{
+    tow_lm_t m;
+    double s;
+    tow_lm_from_config(cfg, v, 1.225, n, TOW_LM_QUASI_STATIC, &m);
+    m.wire_mass_per_m_kg = w;
+    m.wire = wire;
+    m.body_share = share;
+    int rc = tow_lm_limit(&m, 60, &s);
+    return rc == 0 ? s : (rc == 1 ? NAN : -1.0);
+}
+
 /* limits at n/4, n/2, n and their extrapolation */
 static double lm_limit_rich(const tow_config_t *cfg, double v, double rho, int n, double out[3])
 {
@@ -114,7 +128,7 @@ static double eig_err(const tow_lm_t *m, double s, const double complex r39[6], 
 {
     double complex lam[8];
     int n = 0;
-    if (tow_lm_eig(m, s, lam, 8, &n) != 0 || n != 6) return INFINITY;
+    if (tow_lm_eig(m, s, lam, NULL, 8, &n) != 0 || n != 6) return INFINITY;
     double worst = 0;
     int used[8] = {0};
     for (int j = 0; j < 6; ++j) {
@@ -312,13 +326,30 @@ static void convergence(int full)
         prev = s;
     }
     double light = lm_limit(&cfg, v, rho, 40, TOW_LM_QUASI_STATIC, 0.0, 0);
-    printf("   wire mass to zero (quasi-static): limit - light-wire limit %.9f\n", light);
+    printf("   the wire's weight to zero (quasi-static, weight only: the march's heavy steady shape, no\n"
+           "   inertia; section 4 has the physical wire's): limit - light-wire limit %.9f\n", light);
     prev = NAN;
     for (double w = 1e-1; w >= 1e-6; w /= 10) {
-        double s = lm_limit(&cfg, v, rho, 40, TOW_LM_QUASI_STATIC, w, 0);
+        double s = heavy_limit(&cfg, v, 40, w, TOW_LM_WIRE_WEIGHT_ONLY, 0);
         printf("     %8.0e kg/m  s_min %.9f  difference %+.3e\n", w, s, s - light);
         if (!isnan(prev) && w <= 1e-3) CHECK(fabs(prev - light) / fabs(s - light) > 7, "mass convergence at %g", w);
         prev = s;
+    }
+    printf("   the Schur complement against the whole pencil (massless nodes, EA / T 1e7), quasi-static:\n");
+    for (int k = 0; k < 2; ++k) {
+        tow_lm_t m;
+        double s_schur, s_pencil;
+        tow_lm_from_config(&cfg, v, rho, 40, TOW_LM_QUASI_STATIC, &m);
+        m.wire_mass_per_m_kg = k ? (double)cfg.wire_mass_per_m_kg : 0.0;
+        m.wire = TOW_LM_WIRE_WEIGHT_ONLY;
+        m.ea_over_t = 1e7;
+        CHECK(tow_lm_limit(&m, 60, &s_schur) == 0, "Schur limit");
+        m.pencil = true;
+        CHECK(tow_lm_limit(&m, 60, &s_pencil) == 0, "pencil limit");
+        printf("     %s: Schur %.9f  pencil %.9f  (%+.1e)\n", k ? "weight only, 0.02 kg/m" : "light wire", s_schur,
+               s_pencil, s_pencil / s_schur - 1);
+        CHECK(fabs(s_pencil / s_schur - 1) < 1e-7, "the pencil's limit %.12g against the Schur complement's %.12g",
+              s_pencil, s_schur);
     }
     printf("   node mass to zero (full drag): the body modes' distance from the light wire's, at s = 60 m\n");
     tow_lm_t m;
@@ -330,15 +361,15 @@ static void convergence(int full)
     static double complex lam[4096];
     static const char *nm[4096];
     int n = 0;
-    CHECK(tow_lm_eig(&m, 60.0, lam, 4096, &n) == 0, "light full-drag eigenvalues");
-    tow_lm_name_modes(lam, n, r39, n39, nm);
+    CHECK(tow_lm_eig(&m, 60.0, lam, NULL, 4096, &n) == 0, "light full-drag eigenvalues");
+    tow_lm_name_modes(&m, lam, NULL, n, r39, n39, nm);
     int nl = 0;
     for (int i = 0; i < n && nl < 6; ++i)
         if (strcmp(nm[i], "wire") != 0) lt[nl++] = lam[i];
     prev = NAN;
     for (double w = 1e-2; w >= 1e-6; w /= 10) {
         m.wire_mass_per_m_kg = w;
-        CHECK(tow_lm_eig(&m, 60.0, lam, 4096, &n) == 0, "full-drag eigenvalues at %g", w);
+        CHECK(tow_lm_eig(&m, 60.0, lam, NULL, 4096, &n) == 0, "full-drag eigenvalues at %g", w);
         double d = 0;
         for (int j = 0; j < nl; ++j) {
             double bd = INFINITY;
@@ -352,58 +383,150 @@ static void convergence(int full)
     }
 }
 
-/* ---- 4. heavy wire (quasi-static): how the limit moves ---- */
+/* ---- 4. heavy wire (quasi-static drag): weight, inertia, both ---- */
+
+static void print_shift(double s, double light)
+{
+    if (isinf(s))
+        printf(" %9s", "inf");
+    else if (isnan(s))
+        printf(" %9s", "none");
+    else
+        printf(" %+8.2f%%", 100 * (s / light - 1));
+}
+
+/* One body's table: at each wire mass (given as the wire's weight at the
+ * light-wire limit over the body's, f), the limit's shift with the weight
+ * only, the inertia only, both, and the two first ones' sum. Returns the
+ * example body's shifts at the config's own wire in out[3] (may be NULL). */
+static void heavy_table(const char *what, const tow_config_t *c, double v, int nseg, const double *fr, int nf,
+                        double light, double out[3])
+{
+    ref_chain_t ch;
+    (void)ref_chain(c, 1.0, v, 1.225, &ch);
+    printf("   %s (mu m_w %.1f, V %.0f m/s, %d segments): light-wire s_min %.3f m (sigma %.2f)\n", what, ch.body.mu_mw, v,
+           nseg, light, light / ch.c_m);
+    printf("     %9s %7s %10s %10s %10s %10s\n", "kg/m", "ratio", "weight", "inertia", "both", "w + i");
+    for (int k = 0; k < nf; ++k) {
+        const double w = fr[k] > 0 ? fr[k] * (double)c->mass_kg / light : (double)c->wire_mass_per_m_kg;
+        double sw = heavy_limit(c, v, nseg, w, TOW_LM_WIRE_WEIGHT_ONLY, 0);
+        double si = heavy_limit(c, v, nseg, w, TOW_LM_WIRE_INERTIA_ONLY, 0);
+        double sb = heavy_limit(c, v, nseg, w, TOW_LM_WIRE_BOTH, 0);
+        CHECK(sw != -1.0 && si != -1.0 && sb != -1.0, "%s: the heavy-wire limits at %g kg/m", what, w);
+        printf("     %9.5f %7.4f", w, w * light / (double)c->mass_kg);
+        print_shift(sw, light);
+        print_shift(si, light);
+        print_shift(sb, light);
+        if (isfinite(sw) && isfinite(si))
+            printf(" %+8.2f%%", 100 * (sw / light + si / light - 2));
+        printf("%s\n", fr[k] > 0 ? "" : "  (the config's wire)");
+        if (out && fr[k] <= 0) {
+            out[0] = sw / light - 1;
+            out[1] = si / light - 1;
+            out[2] = sb / light - 1;
+        }
+    }
+}
 
 static void heavy_wire(int full)
 {
-    printf("\n4. Heavy wire, quasi-static drag: s_min / s_min(light) - 1 against the wire's weight at\n"
-           "   s_min over the body's (ratio = mass_per_m s_min / m)\n");
-    const int nb = full ? 7 : 1;
+    printf("\n4. Heavy wire, quasi-static drag: the limit's shift from the light wire's with the wire's\n"
+           "   weight only, its inertia only, and both (the physical wire); ratio: the wire's weight at the\n"
+           "   light-wire limit over the body's. Weight-only and inertia-only are diagnostics.\n");
+    tow_config_t cfg;
+    example_config(&cfg); /* its wire: 0.02 kg/m */
+    const double v = 50.0;
+    const double fr[] = {0.01, 0.02, 0.05, 0.1, 0.0};
+    const double light = heavy_limit(&cfg, v, 40, 0.0, TOW_LM_WIRE_BOTH, 0);
+    double ex[3] = {NAN, NAN, NAN}, lo[3] = {NAN, NAN, NAN};
+    heavy_table("example body", &cfg, v, 40, fr, 1, light, NULL); /* ratio 0.01 */
+    {
+        const double w = fr[0] * (double)cfg.mass_kg / light;
+        for (int k = 0; k < 3; ++k) {
+            static const tow_lm_wire_t kinds[3] = {TOW_LM_WIRE_WEIGHT_ONLY, TOW_LM_WIRE_INERTIA_ONLY, TOW_LM_WIRE_BOTH};
+            lo[k] = heavy_limit(&cfg, v, 40, w, kinds[k], 0) / light - 1;
+        }
+    }
+    /* to first order in the mass the two effects add (a check of either: the steady shape's march
+     * carries the weight, the pencil's node masses the inertia); at the config's ratio 0.044 the
+     * second order is a third of the whole */
+    CHECK(fabs(lo[2] - (lo[0] + lo[1])) < 0.05 * (fabs(lo[0]) + fabs(lo[1])), "ratio 0.01: weight + inertia %+.5f, both %+.5f",
+          lo[0] + lo[1], lo[2]);
+    if (full) heavy_table("example body", &cfg, v, 40, fr + 1, 3, light, NULL);
+    heavy_table("example body", &cfg, v, 40, fr + 4, 1, light, ex);
+    /* the weight lengthens the limit, the inertia shortens it by more: the wire with both moves it shorter */
+    CHECK(ex[0] > 0.01 && ex[1] < -0.01 && ex[2] < 0 && ex[2] > ex[1], "example body: weight %+.4f inertia %+.4f both %+.4f",
+          ex[0], ex[1], ex[2]);
+
+    printf("   mass to zero (both): the limit - the light wire's, example body, 40 segments\n");
+    double prev = NAN;
+    for (double w = 1e-2; w >= 1e-6; w /= 10) {
+        double s = heavy_limit(&cfg, v, 40, w, TOW_LM_WIRE_BOTH, 0);
+        printf("     %8.0e kg/m  s_min %.9f  difference %+.3e\n", w, s, s - light);
+        /* linear in the mass down to the 1 / EA floor (EA / T 1e7: about 4e-5 m) */
+        if (!isnan(prev) && w >= 1e-4) CHECK(fabs(prev - light) / fabs(s - light) > 7, "mass convergence at %g", w);
+        prev = s;
+    }
+    CHECK(fabs(prev - light) < 1e-4 * light, "1e-6 kg/m: %.9f against the light wire's %.9f", prev, light);
+
+    printf("   convergence in N (both, the config's wire), and the split of body and wire modes\n");
+    double sn[4];
+    for (int k = 0; k < (full ? 4 : 3); ++k) {
+        sn[k] = heavy_limit(&cfg, v, 20 << k, (double)cfg.wire_mass_per_m_kg, TOW_LM_WIRE_BOTH, 0);
+        printf("     N %4d  s_min %.6f", 20 << k, sn[k]);
+        if (k >= 2) printf("  order %.2f", log2((sn[k - 2] - sn[k - 1]) / (sn[k - 1] - sn[k])));
+        printf("\n");
+    }
+    const double rich = tow_lm_richardson(sn[0], sn[1], sn[2]);
+    printf("     Richardson 20/40/80: %.6f (%+.2f%% from the light wire's)\n", rich, 100 * (rich / light - 1));
+    CHECK(fabs(log2((sn[0] - sn[1]) / (sn[1] - sn[2])) - 2) < 0.3, "order 2 in N with a heavy wire");
+    /* from 0.3 to 0.9 the split leaves the limit where it is, to the bit; at 0.2 a mixed mode (about a
+     * quarter of its energy in the body, near 5 / tau) counts and is weakly unstable at 100-470 m */
+    const double shares[] = {0.2, 0.3, 0.7, 0.9};
+    for (size_t k = 0; k < sizeof shares / sizeof shares[0]; ++k) {
+        double s = heavy_limit(&cfg, v, 40, (double)cfg.wire_mass_per_m_kg, TOW_LM_WIRE_BOTH, shares[k]);
+        printf("     body share %.1f: s_min %.9f (%+.1e)\n", shares[k], s, s / sn[1] - 1);
+        if (shares[k] >= 0.3) CHECK(s == sn[1], "example body: the split at %g moves the limit (%g vs %g)", shares[k], s, sn[1]);
+    }
+
+    /* the lateral demonstrator, whose (39) pendulum limit binds at 120 m/s */
+    tow_config_t lat;
+    char err[256];
+    if (tow_ini_load("examples/lateral.ini", &lat, err, sizeof err) != 0) {
+        CHECK(0, "examples/lateral.ini: %s", err);
+        return;
+    }
+    const int nl = full ? 80 : 40;
+    const double ll = heavy_limit(&lat, 120.0, nl, 0.0, TOW_LM_WIRE_BOTH, 0);
+    const double frl[] = {0.002, 0.005, 0.01, 0.0};
+    heavy_table("lateral demonstrator", &lat, 120.0, nl, frl + (full ? 0 : 3), full ? 4 : 1, ll, NULL);
+    printf("     its own wire (0.02 kg/m), both, by the body share:");
+    for (int k = 1; k <= 9; k += 2) {
+        double s = heavy_limit(&lat, 120.0, nl, (double)lat.wire_mass_per_m_kg, TOW_LM_WIRE_BOTH, 0.1 * k);
+        printf(" %.1f:", 0.1 * k);
+        if (isinf(s)) printf("inf");
+        else if (isnan(s)) printf("none");
+        else printf("%.1f", s);
+    }
+    printf(" m\n");
+
+    if (!full) return;
     unsigned seed = 77;
     int redraws = 0;
-    for (int b = 0; b < nb; ++b) {
+    for (int b = 1; b <= 6; ++b) {
         tow_config_t c;
-        double v;
-        pick_body(b, &seed, &c, &v);
-        if (b == nb - 1 && b > 0) { /* the lateral demonstrator at 120 m/s: (39)'s pendulum limit binds */
-            char err[256];
-            if (tow_ini_load("examples/lateral.ini", &c, err, sizeof err) != 0) {
-                CHECK(0, "examples/lateral.ini: %s", err);
-                continue;
-            }
-            v = 120.0;
-        }
-        const int nseg = (b == nb - 1 && full) ? 160 : 40; /* sigma 14: 40 segments are 4 % off */
-        double light = lm_limit(&c, v, 1.225, nseg, TOW_LM_QUASI_STATIC, 0.0, 0);
-        if (!isfinite(light) || light <= 0) { /* no limit in range: draw another (a bounded number of times) */
-            CHECK(++redraws < 50 && b > 0, "body %d of the heavy-wire list has no light-wire limit", b);
-            if (redraws >= 50 || b == 0) return;
+        double vb;
+        random_body(&seed, &c, &vb);
+        double lb = heavy_limit(&c, vb, 40, 0.0, TOW_LM_WIRE_BOTH, 0);
+        if (!isfinite(lb) || lb <= 0) { /* no limit in range: draw another (a bounded number of times) */
+            CHECK(++redraws < 50, "the heavy-wire list's random bodies have no light-wire limit");
+            if (redraws >= 50) return;
             --b;
             continue;
         }
-        printf("   body %d (mu m_w ", b);
-        ref_chain_t ch;
-        (void)ref_chain(&c, 1.0, v, 1.225, &ch);
-        printf("%.0f, V %.0f, %d segments): light-wire s_min %.3f m\n", ch.body.mu_mw, v, nseg, light);
-        double pr = 0, ps = 0;
-        int found = 0;
-        const double want[3] = {0.02, 0.05, 0.10};
-        for (double f = 0.0005; f <= 0.4 && found < 3; f *= 1.25) { /* f: the ratio asked for at the light limit */
-            double w = f * (double)c.mass_kg / light, s = lm_limit(&c, v, 1.225, nseg, TOW_LM_QUASI_STATIC, w, 0);
-            if (!(s > 0) || !isfinite(s)) {
-                printf("     %.9g kg/m: no limit (%g)\n", w, s);
-                break;
-            }
-            double ratio = w * s / (double)c.mass_kg, shift = s / light - 1;
-            if (full || b == 0) printf("     %.4f kg/m  ratio %.4f  s_min %.3f  shift %+.3f %%\n", w, ratio, s, 100 * shift);
-            if (b == 0 && f == 0.0005) CHECK(shift > 0, "a heavy wire raises the limit of the example body");
-            while (found < 3 && fabs(shift) >= want[found]) {
-                double r = pr + (ratio - pr) * (want[found] - fabs(ps)) / (fabs(shift) - fabs(ps));
-                printf("     -> a %.0f %% shift at ratio %.4f\n", 100 * want[found], r);
-                ++found;
-            }
-            pr = ratio, ps = shift;
-        }
+        char what[32];
+        snprintf(what, sizeof what, "random body %d", b);
+        heavy_table(what, &c, vb, 40, fr, 4, lb, NULL);
     }
 }
 
@@ -430,8 +553,8 @@ static void full_drag(int full)
             int n = 0;
             tow_lm_from_config(&cfg, v, rho, 40, d ? TOW_LM_FULL : TOW_LM_QUASI_STATIC, &m);
             m.wire_mass_per_m_kg = 0;
-            CHECK(tow_lm_sextic_roots(&m, s, r39, n39) == 0 && tow_lm_eig(&m, s, lam, 4096, &n) == 0, "eig");
-            tow_lm_name_modes(lam, n, r39, n39, nm);
+            CHECK(tow_lm_sextic_roots(&m, s, r39, n39) == 0 && tow_lm_eig(&m, s, lam, NULL, 4096, &n) == 0, "eig");
+            tow_lm_name_modes(&m, lam, NULL, n, r39, n39, nm);
             for (int i = 0; i < n; ++i)
                 if (strcmp(nm[i], "bowing") == 0 && cimag(lam[i]) > 0) {
                     if (d)

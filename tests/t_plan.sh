@@ -125,7 +125,8 @@ echo "bad input: 22 cases, each its message and exit code"
 # ---- the examples under docs/ are current ----
 mkdir "$t/docs"
 sh tests/plan_examples.sh "$B" "$t/docs" || fail "plan_examples.sh"
-for f in towplan-sortie.png towplan-lateral.png towplan-card.pdf towplan-card.png towplan-lumped.png; do
+for f in towplan-sortie.png towplan-lateral.png towplan-card.pdf towplan-card.png towplan-lumped.png \
+         towplan-longdrum.png towplan-longdrum-card.pdf towplan-longdrum-card.png; do
     cmp -s "$t/docs/$f" "docs/$f" || fail "docs/$f is not what 'make plan-examples' makes"
 done
 echo "docs/towplan-*: regenerate byte for byte"

@@ -6,10 +6,21 @@ chromium + chromium-driver through python3-selenium, headless):
     is /api/state's (same message code) and towreplay's for that log time;
  2. every command change reaches the DOM within 250 ms of its set's frame
     (the frame's time in the event, the render time in the page);
- 3. after the bus goes quiet the page is NO DATA within stale_ms + 250 ms;
+ 3. after the bus goes quiet the page is NO DATA within stale_ms + 250 ms of
+    the last set's time (the server's, t_frame_ms); and by the set's age as
+    the server knows it: a page opened after the bus went quiet is NO DATA
+    within 250 ms of its load and never LIVE; a page reloaded while the last
+    set is still fresh is LIVE and goes NO DATA at the set's time + stale_ms;
+    a page that stays open while towview is restarted with no set heard is
+    NO DATA within 250 ms of its reconnection;
  4. an alarm (data-flag) for each flag a scripted log (a parted cable)
     sets, and only those;
- 5. screenshots at 1024x600 and 1920x1080, light and dark (into SHOTS_DIR).
+ 5. the gauge's labels (the present length, the drum, max and min) inside
+    their panel from 800 x 480 to 1920 x 1080, with and without the
+    browser's bars, in SI and aviation units, each with the widest text it
+    can show; screenshots at 1024x600 and 1920x1080, light and dark, and at
+    800x480 and 1024x457 (a 1024 x 600 screen less the browser's bars)
+    (into SHOTS_DIR).
 Prints what it measured; exit 1 on any failure."""
 import csv
 import decimal
@@ -47,10 +58,10 @@ def free_port():
     return p
 
 
-def towview(log, speed, extra=()):
-    port = free_port()
+def towview(log, speed, extra=(), port=None, config=True):
+    port = port or free_port()
     p = subprocess.Popen([B + "/bin/towview", "--http", "127.0.0.1:%d" % port, "--log", log, "--speed", str(speed),
-                          "--config", "examples/sortie.ini", "--share", "web"] + list(extra),
+                          "--share", "web"] + (["--config", "examples/sortie.ini"] if config else []) + list(extra),
                          stderr=subprocess.PIPE, stdout=subprocess.DEVNULL)
     url = "http://127.0.0.1:%d" % port
     for _ in range(50):
@@ -97,6 +108,140 @@ def dom(d):
         "return {fields: o, last: window.__tv.last, state: document.body.dataset.state,"
         " command: document.body.dataset.command,"
         " flags: [...document.querySelectorAll('[data-flag]')].map(e => e.dataset.flag).sort()};")
+
+
+# the viewports: 800 x 480 up to full HD, each also less 143 px of a browser's bars
+VIEWPORTS = [(800, 480), (800, 337), (1024, 600), (1024, 457), (1280, 800), (1366, 768), (1920, 1080), (1920, 937)]
+# what each gauge label shows at its widest (a drum below 10 km: 8888.8 m, 88888 ft), then how far each lies
+# inside the panel (px: left, right, top, bottom; negative: cut)
+GAUGE_JS = """
+const wide = arguments[0] === 'si' ? '8888.8' : '88888', unit = arguments[0] === 'si' ? ' m' : ' ft';
+document.querySelectorAll('.gauge-box .marker span, .gauge-box .limits .v').forEach(e => { e.textContent = wide; });
+document.getElementById('g-top').textContent = wide + unit;
+const box = document.querySelector('.gauge-box').getBoundingClientRect();
+return [...document.querySelectorAll('.gauge-box .marker span, .gauge-box .tick, .gauge-box .limits > div')].map(e => {
+  const r = e.getBoundingClientRect();
+  return [e.textContent, r.left - box.left, box.right - r.right, r.top - box.top, box.bottom - r.bottom]; });
+"""
+
+
+def gauge_labels(url):
+    d = browser(1024, 600)
+    cut = []
+    try:
+        for units in ("si", "aviation"):
+            d.get(url + "/?units=" + units)
+            wait_state(d, "live", 10)
+            for (w, h) in VIEWPORTS:
+                d.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
+                                  {"width": w, "height": h, "deviceScaleFactor": 1, "mobile": False})
+                time.sleep(0.3)
+                for lab in d.execute_script(GAUGE_JS, units):
+                    if min(lab[1:]) < 0:
+                        cut.append("%dx%d %s '%s' %.0f px" % (w, h, units, lab[0], min(lab[1:])))
+    finally:
+        d.quit()
+    check(not cut, "the gauge's labels inside their panel at %d viewports (800x480 .. 1920x1080, with and without "
+          "bars), SI and aviation, at their widest%s" % (len(VIEWPORTS), ": " + "; ".join(cut[:6]) if cut else ""))
+
+
+def states(d):
+    """the page's state changes since its load: [(ms after the load event, state)]"""
+    return d.execute_script(
+        "const l = performance.getEntriesByType('navigation')[0].loadEventEnd;"
+        "return (window.__tv.states || []).map(s => [s.t - l, s.state]);")
+
+
+def api_state(url):
+    return json.loads(urllib.request.urlopen(url + "/api/state", timeout=2).read())
+
+
+def wait_state(d, want, seconds):
+    """polls the page every 20 ms until its state is want: the wall time (ms) it was seen, or None"""
+    end = time.time() + seconds
+    while time.time() < end:
+        if d.execute_script("return document.body.dataset.state") == want:
+            return time.time() * 1000
+        time.sleep(0.02)
+    return None
+
+
+def stale_checks(t, lines):
+    stale_ms = 5000
+    open(t + "/s10.log", "w").writelines(lines[:350])  # 10 s of the sortie
+    # b. opened 6 s after the last set
+    p, url = towview(t + "/s10.log", 4, ["--stale-ms", str(stale_ms)])
+    d = browser(1024, 600)
+    try:
+        for _ in range(200):
+            st = api_state(url)
+            if st["state"] == "stale" and st["age_ms"] >= 6000:
+                break
+            time.sleep(0.1)
+        d.get(url + "/")
+        seen = wait_state(d, "stale", 2)
+        ch = states(d)
+        first = next((x for x in ch if x[1] == "stale"), None)
+        text = d.execute_script("return document.getElementById('nodata').textContent")
+        check(st["state"] == "stale" and seen and first is not None and first[0] <= 250 and
+              not any(x[1] == "live" for x in ch) and "NO DATA" in text,
+              "opened %.1f s after the bus went quiet: the page says '%s' %s ms after its load, never LIVE "
+              "(changes %s)" % (st["age_ms"] / 1000, text.strip(), "%.0f" % first[0] if first else "-",
+                                 [(round(a), b) for a, b in ch]))
+    finally:
+        d.quit()
+        p.send_signal(signal.SIGTERM)
+        p.wait()
+    # c. reloaded 2 s after the last set, while it is still fresh: LIVE, then NO DATA at its time + stale_ms
+    p, url = towview(t + "/s10.log", 4, ["--stale-ms", str(stale_ms)])
+    d = browser(1024, 600)
+    try:
+        d.get(url + "/")
+        for _ in range(200):
+            st = api_state(url)
+            if st["state"] == "live" and st["age_ms"] >= 2000:
+                break
+            time.sleep(0.05)
+        d.refresh()
+        live = wait_state(d, "live", 1)
+        stale = wait_state(d, "stale", stale_ms / 1000 + 2)
+        staleAt = d.execute_script("return window.__tv.staleAt")
+        late = staleAt - st["t_frame_ms"] if staleAt else float("inf")
+        check(live is not None and stale is not None and stale_ms <= late <= stale_ms + 250,
+              "reloaded %.1f s after the last set: LIVE, then NO DATA %.0f ms after the set (stale_ms %d)" %
+              (st["age_ms"] / 1000, late, stale_ms))
+    finally:
+        d.quit()
+        p.send_signal(signal.SIGTERM)
+        p.wait()
+    # d. towview restarted while the page stays open, with no set heard since (a log of inputs only, no config:
+    # nothing to advise): the page must not keep its last set LIVE (stale_ms 30 s here, so only the server's
+    # word can make it NO DATA)
+    open(t + "/inputs.log", "w").writelines(l for l in lines[:200] if " 13C#" in l)  # airspeed frames only
+    port = free_port()
+    p, url = towview(t + "/s10.log", 4, ["--stale-ms", "30000"], port=port)
+    d = browser(1024, 600)
+    p2 = None
+    try:
+        d.get(url + "/")
+        live = wait_state(d, "live", 10)
+        p.send_signal(signal.SIGTERM)
+        p.wait()
+        time.sleep(1.0)
+        p2, _ = towview(t + "/inputs.log", 1, ["--stale-ms", "30000"], port=port, config=False)
+        up = time.time() * 1000
+        gone = wait_state(d, "nodata", 5)
+        text = d.execute_script("return document.getElementById('nodata').textContent")
+        # the page reconnects within EventSource's retry (500 ms, which the server sets) of the restart
+        check(live is not None and gone is not None and gone - up <= 500 + 250 and "NO DATA" in text,
+              "towview restarted with no set: the page says '%s' %s ms after the new towview is up (retry 500 ms)" %
+              (text.strip(), "%.0f" % (gone - up) if gone else "never"))
+    finally:
+        d.quit()
+        for q in (p, p2):
+            if q and q.poll() is None:
+                q.send_signal(signal.SIGTERM)
+                q.wait()
 
 
 def main():
@@ -171,15 +316,22 @@ def main():
         p.send_signal(signal.SIGTERM)
         p.wait()
 
-    # 5. screenshots of the live page, the sortie 400 s in (the trend full: 20x)
+    # 5. the gauge's labels; screenshots of the live page, the sortie 400 s in (the trend full: 20x)
+    p, url = towview("examples/sortie.log", 20)
+    try:
+        gauge_labels(url)
+    finally:
+        p.send_signal(signal.SIGTERM)
+        p.wait()
     if SHOTS:
         p, url = towview("examples/sortie.log", 20)
         d = browser(1024, 600)
         try:
             d.get(url + "/")
             time.sleep(22)
-            for (w, h) in ((1024, 600), (1920, 1080)):
-                for theme in ("light", "dark"):
+            for (w, h, themes) in ((1024, 600, ("light", "dark")), (1920, 1080, ("light", "dark")),
+                                   (800, 480, ("light",)), (1024, 457, ("dark",))):
+                for theme in themes:
                     d.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
                                       {"width": w, "height": h, "deviceScaleFactor": 1, "mobile": False})
                     d.execute_script("document.getElementById('theme').click()"
@@ -229,7 +381,8 @@ def main():
                 break
             time.sleep(0.05)
         stale_ms = json.loads(urllib.request.urlopen(url + "/api/config").read())["stale_ms"]
-        late = s[1] - s[2] if s[1] else float("inf")
+        t_set = d.execute_script("return window.__tv.last.t_frame_ms")
+        late = s[1] - t_set if s[1] else float("inf")
         text = d.execute_script("return document.getElementById('nodata').textContent")
         check(s[0] == "stale" and stale_ms <= late <= stale_ms + 250 and "NO DATA" in text,
               "bus quiet: the page says '%s' %d ms after the last set (stale_ms %d)" % (text.strip(), late, stale_ms))
@@ -237,6 +390,9 @@ def main():
         d.quit()
         p.send_signal(signal.SIGTERM)
         p.wait()
+
+    # 3b-d: staleness from the set's age as the server knows it (a 5 s stale_ms, as an operator's config)
+    stale_checks(t, lines)
 
     # 4: alarms for the flags a scripted log sets: a parted cable
     subprocess.run([B + "/bin/towsim", "examples/parted.scn", "--config", "examples/sortie.ini", "--candump",
@@ -262,7 +418,7 @@ def main():
     check(bad <= 1 and "tension_low" in seen_dom and seen_dom == seen_ev,
           "alarms: the page shows an alarm for each flag of the parted-cable log (%s), and only those (%d samples "
           "off, a set arriving between the two reads)" % (", ".join(sorted(seen_dom)), bad))
-    print("%d passed, %d failed" % (5 - len(fails), len(fails)))
+    print("%d passed, %d failed" % (9 - len(fails), len(fails)))
     return 1 if fails else 0
 
 

@@ -1,11 +1,14 @@
 // towview.js - the winch operator's page (SPEC 9). Every shown value sits in
 // an element with data-field="<api key>" whose text is the value in the
 // chosen units; <body data-state data-command>; each active alarm is an
-// element with data-flag="<flag name>". Data that stops coming looks dead.
+// element with data-flag="<flag name>". Data that stops coming looks dead:
+// a set's age is the server's (age_ms with each event, the page's clock only
+// counting on from its receipt), so a page opened or reloaded after the bus
+// went quiet, or reconnected to a restarted towview, is NO DATA at once.
 "use strict";
 (function () {
   const q = new URLSearchParams(location.search);
-  const tv = (window.__tv = { last: null, lastRx: 0, latencies: [], changes: [], staleAt: null, flagsSeen: {} });
+  const tv = (window.__tv = { last: null, lastRx: 0, setAt: 0, states: [], latencies: [], changes: [], staleAt: null, flagsSeen: {} });
   let cfg = { units: "si", stale_ms: 2000, drum_length_m: 1000, speed: 1 };
   let units = "si";
   let sound = false, audio = null;
@@ -129,9 +132,17 @@
     const e = JSON.parse(msg.data), now = Date.now();
     const prev = tv.last;
     tv.lastRx = now;
+    if (e.command === null) { // the server has heard no set (a restarted towview, a quiet bus)
+      tv.last = null;
+      show(e);
+      tick();
+      return;
+    }
+    // when the set was heard, on this page's clock: the server's age of it
+    tv.setAt = e.state === "live" && isFinite(e.age_ms) ? now - e.age_ms : -Infinity;
     tv.last = e;
     show(e);
-    addTrend(now, e);
+    if (e.state === "live") addTrend(tv.setAt, e);
     const rendered = Date.now();
     if (e.t_frame_ms) {
       tv.latencies.push(rendered - e.t_frame_ms);
@@ -142,10 +153,15 @@
   function tick() {
     const now = Date.now();
     let st = "nodata";
-    if (tv.last) st = now - tv.lastRx <= cfg.stale_ms ? "live" : "stale";
+    if (tv.last) st = now - tv.setAt <= cfg.stale_ms ? "live" : "stale";
     if (st !== "live" && document.body.dataset.state === "live") tv.staleAt = now;
+    if (st !== document.body.dataset.state) { // kept for the tests, the last 100 changes
+      tv.states.push({ t: performance.now(), state: st });
+      if (tv.states.length > 100) tv.states.shift();
+    }
     document.body.dataset.state = st;
-    const age = tv.last ? ((now - tv.lastRx) / 1000).toFixed(1) + " s" : "";
+    const ageMs = tv.last ? (isFinite(tv.setAt) ? now - tv.setAt : tv.last.age_ms) : null;
+    const age = ageMs !== null && isFinite(ageMs) ? (ageMs / 1000).toFixed(1) + " s" : "";
     $("#state-word").textContent = st === "live" ? "LIVE" : "NO DATA";
     $("#age").textContent = st === "live" ? "" : age;
     $("#nodata-age").textContent = age;
@@ -165,7 +181,8 @@
   async function start() {
     try { cfg = await (await fetch("/api/config")).json(); } catch (err) { /* defaults */ }
     setTheme(q.get("theme") || (matchMedia("(prefers-color-scheme: dark)").matches ? "dark" : "light"));
-    setUnits(q.get("units") || cfg.units);
+    // ?units= as the page's first units: si or aviation; anything else is the server's choice
+    setUnits(["si", "aviation"].includes(q.get("units")) ? q.get("units") : cfg.units);
     $("#units").onclick = () => setUnits(units === "si" ? "aviation" : "si");
     $("#theme").onclick = () => setTheme(document.body.dataset.theme === "dark" ? "light" : "dark");
     $("#sound").onclick = () => { sound = !sound; $("#sound").textContent = sound ? "SOUND ON" : "SOUND OFF"; if (sound) beep(); };

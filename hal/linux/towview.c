@@ -42,7 +42,6 @@
 #define CONN_TIMEOUT_S 10   /* idle connections (slowloris) are closed */
 #define CONN_MEM (16 * 1024) /* per-connection pool: a longer request line or header is refused */
 #define EV_RING 64          /* events kept for slow readers */
-#define EV_LEN 1024
 #define FILE_MAX (1 << 20)
 
 /* ---- table of contents ---- */
@@ -72,7 +71,13 @@ static struct {
     pthread_mutex_t mu;
     pthread_cond_t cv;
     tow_display_t disp;
-    char ev[EV_RING][EV_LEN];
+    /* the sets published, kept as sets: each event's JSON is made when it
+     * is sent, so its age and state are the set's at that moment (a page
+     * that connects late must see how old the last set is) */
+    struct ev {
+        tow_dset_t set;
+        double t_log_s; /* the log's time of the set (NaN: from the bus) */
+    } ev[EV_RING];
     uint64_t ev_seq;          /* events published; event n is ev[n % EV_RING] */
     volatile sig_atomic_t stop;
     /* served files */
@@ -80,7 +85,8 @@ static struct {
     /* SSE readers: a fixed pool */
     struct sse {
         bool used;
-        uint64_t seq; /* the last event this reader was sent */
+        uint64_t seq;  /* the next event this reader is to be sent */
+        bool greeted;  /* sent its first event: the state at the moment it connected */
     } sse[MAX_CONN];
 } G = {.speed = 1.0, .units = "si", .chartjs = "/usr/share/javascript/chart.js/chart.min.js"};
 
@@ -114,14 +120,32 @@ static uint64_t now_us(void)
     return (uint64_t)ts.tv_sec * 1000000u + (uint64_t)ts.tv_nsec / 1000u;
 }
 
-/* a set completed (under mu): its JSON into the event ring, readers woken */
+/* a set completed (under mu): into the event ring, readers woken */
 static void publish(uint64_t t_us, double t_log_s)
 {
-    char *e = G.ev[G.ev_seq % EV_RING];
-    int n = tow_display_json(&G.disp, &G.disp.last, t_us, G.stale_ms, e, EV_LEN - 32);
-    if (n > 0 && t_log_s == t_log_s) snprintf(e + n - 1, EV_LEN - (size_t)n, ",\"t_log_s\":%.3f}", t_log_s);
+    struct ev *e = &G.ev[G.ev_seq % EV_RING];
+    (void)t_us; /* the set's own time is in it */
+    e->set = G.disp.last;
+    e->t_log_s = t_log_s;
     G.ev_seq++;
     pthread_cond_broadcast(&G.cv);
+}
+
+/* the SSE message of event e at now (under mu): "data: {SPEC 9 object}\n\n"
+ * with the set's age and state as of now, and t_log_s where the set came
+ * from a log; e NULL: the display's state with no set (nodata). The length,
+ * or -1 when buf is too small. */
+static int render_event(const struct ev *e, uint64_t now, char *buf, size_t len)
+{
+    static const tow_dset_t none = {0, 0, 0, 0, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
+    const int head = snprintf(buf, len, "data: ");
+    if (head < 0 || (size_t)head >= len) return -1;
+    int n = tow_display_json(&G.disp, e ? &e->set : &none, now, G.stale_ms, buf + head, len - (size_t)head - 40);
+    if (n <= 0) return -1;
+    n += head;
+    if (e && e->t_log_s == e->t_log_s) n += snprintf(buf + n - 1, len - (size_t)n + 1, ",\"t_log_s\":%.3f}", e->t_log_s) - 1;
+    n += snprintf(buf + n, len - (size_t)n, "\n\n");
+    return n;
 }
 
 static void heard(const tow_can_frame_t *f, uint64_t t_us, double t_log_s)
@@ -272,9 +296,12 @@ static enum MHD_Result text(struct MHD_Connection *c, unsigned status, const cha
     return reply(c, status, "text/plain; charset=utf-8", msg, strlen(msg), MHD_RESPMEM_PERSISTENT);
 }
 
-/* an SSE reader's next bytes: the next event, or a keepalive comment after
- * a second without one; a reader behind by the whole ring skips to the
- * newest (dropped, never queued) */
+/* an SSE reader's next bytes: first the state at the moment it connected
+ * (the latest set with its age, or nodata when none has been heard: a page
+ * reconnecting to a restarted towview must not keep its old set), with a
+ * reconnection delay of 500 ms; then each new event, or a keepalive comment
+ * after a second without one; a reader behind by half the ring skips to
+ * the newest (dropped, never queued) */
 static ssize_t sse_read(void *cls, uint64_t pos, char *buf, size_t max)
 {
     struct sse *s = cls;
@@ -284,6 +311,14 @@ static ssize_t sse_read(void *cls, uint64_t pos, char *buf, size_t max)
     clock_gettime(CLOCK_REALTIME, &until);
     until.tv_sec += 1;
     pthread_mutex_lock(&G.mu);
+    if (!s->greeted) {
+        const int k = snprintf(buf, max, "retry: 500\n");
+        const int e = render_event(G.ev_seq ? &G.ev[(G.ev_seq - 1) % EV_RING] : NULL, now_us(), buf + k, max - (size_t)k);
+        s->greeted = true;
+        s->seq = G.ev_seq;
+        pthread_mutex_unlock(&G.mu);
+        return e > 0 ? (ssize_t)(k + e) : MHD_CONTENT_READER_END_WITH_ERROR;
+    }
     while (!G.stop && G.ev_seq == s->seq && pthread_cond_timedwait(&G.cv, &G.mu, &until) == 0) {
     }
     if (G.stop) {
@@ -292,9 +327,9 @@ static ssize_t sse_read(void *cls, uint64_t pos, char *buf, size_t max)
         n = snprintf(buf, max, ": keepalive\n\n");
     } else {
         if (G.ev_seq - s->seq > EV_RING / 2) s->seq = G.ev_seq - 1; /* behind: the newest only */
-        n = snprintf(buf, max, "data: %s\n\n", G.ev[s->seq % EV_RING]);
+        n = render_event(&G.ev[s->seq % EV_RING], now_us(), buf, max);
         s->seq++;
-        if ((size_t)n >= max) n = (ssize_t)max - 1;
+        if (n < 0) n = MHD_CONTENT_READER_END_WITH_ERROR;
     }
     pthread_mutex_unlock(&G.mu);
     return n;
@@ -318,7 +353,8 @@ static enum MHD_Result events(struct MHD_Connection *c)
         if (!G.sse[i].used) {
             s = &G.sse[i];
             s->used = true;
-            s->seq = G.ev_seq ? G.ev_seq - 1 : 0; /* the latest set at once */
+            s->greeted = false; /* the state at once (sse_read) */
+            s->seq = G.ev_seq;
         }
     }
     pthread_mutex_unlock(&G.mu);
@@ -521,7 +557,9 @@ int main(int argc, char **argv)
         handler, NULL, MHD_OPTION_SOCK_ADDR, (struct sockaddr *)&sa, MHD_OPTION_CONNECTION_LIMIT,
         (unsigned)MAX_CONN, MHD_OPTION_PER_IP_CONNECTION_LIMIT, (unsigned)MAX_PER_IP,
         MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)CONN_TIMEOUT_S,
-        MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)CONN_MEM, MHD_OPTION_END);
+        MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)CONN_MEM,
+        /* a restarted towview (systemd's Restart=) binds its port at once, TIME_WAIT or not */
+        MHD_OPTION_LISTENING_ADDRESS_REUSE, (unsigned)1, MHD_OPTION_END);
     if (d == NULL) {
         fprintf(stderr, "towview: cannot serve on %s:%ld\n", addr, port);
         return TOW_EXIT_RUNTIME;
