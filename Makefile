@@ -11,23 +11,53 @@ FW_STRICT := -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror
 EXTRA_CFLAGS ?=
 DEPFLAGS := -MMD -MP
 # TOW_ASSERT_HOOK: the core's invariants call tow_assert_failed (tow_port.h),
-# which each platform provides (host_sim/tow_assert.c, the self-test)
+# which each platform provides (host_sim/support/tow_assert.c, the self-test)
 FW_DEFS := -DTOW_ASSERT_HOOK
 CFLAGS_FW := $(FW_STRICT) -O2 -g -fno-math-errno -fno-trapping-math $(FW_DEFS) $(DEPFLAGS) $(EXTRA_CFLAGS)
 CFLAGS_HOST := -std=gnu11 -Wall -Wextra -Wshadow -Werror -O2 -g $(DEPFLAGS) $(EXTRA_CFLAGS)
 SAN     := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
-INC     := -Ifirmware -Ihost_sim -Ihal -Ihal/linux -Ihal/fake -Itests
+
+# ---- the floors: what each folder's sources may include ----
+# Each folder is compiled with its own -I list, so an include from a lower
+# floor to a higher one fails to build, and tests/check_layers.py names it
+# (make check). The core sees only itself; the platform layer the core;
+# host_sim's libraries the core (models the reference path, planning the
+# models and support); the programs everything but tests/; tests/ all.
+# docs/design.md draws them. `make -s floors` prints this table.
+HOST_LIBDIRS := host_sim/support host_sim/logfmt host_sim/ref host_sim/display host_sim/models host_sim/plan
+SEES_firmware          := firmware
+SEES_hal               := firmware hal
+SEES_hal/fake          := firmware hal hal/fake
+SEES_hal/linux         := firmware hal hal/linux
+SEES_hal/cortex_m      := firmware hal/cortex_m
+SEES_host_sim/support  := firmware host_sim/support
+SEES_host_sim/logfmt   := firmware host_sim/logfmt
+SEES_host_sim/ref      := firmware host_sim/ref
+SEES_host_sim/display  := firmware host_sim/display
+SEES_host_sim/models   := firmware host_sim/ref host_sim/models
+SEES_host_sim/plan     := firmware host_sim/support host_sim/ref host_sim/models host_sim/plan
+SEES_host_sim/programs := firmware hal hal/linux $(HOST_LIBDIRS) host_sim/programs
+SEES_tests             := firmware hal hal/linux hal/fake hal/cortex_m $(HOST_LIBDIRS) tests
+SEES_tests/fuzz        := $(SEES_tests) tests/fuzz
+SEES_tests/vm          := tests/vm
+FLOORS := firmware hal hal/fake hal/linux hal/cortex_m $(HOST_LIBDIRS) host_sim/programs tests tests/fuzz tests/vm
+# the -I list of the folder of source $(1)
+inc_of = $(addprefix -I,$(SEES_$(patsubst %/,%,$(dir $(1)))))
+# every folder (the fuzzers build the whole tree with one list)
+INC     := $(addprefix -I,$(SEES_tests/fuzz))
 
 # ---- the lists ----
 FW_SRC   := $(sort $(wildcard firmware/*.c))
-# the Linux programs' shared code: log formats, the INI loader, the CLI
-HOST_SRC := host_sim/tow_isa.c host_sim/tow_scn.c host_sim/tow_lines.c host_sim/tow_candump.c host_sim/tow_csvlog.c host_sim/tow_logrd.c \
-            host_sim/tow_zlog.c host_sim/tow_asc.c host_sim/tow_trc.c host_sim/tow_blf.c host_sim/tow_sqlite.c host_sim/tow_digest.c \
-            host_sim/tow_advcsv.c host_sim/tow_ini.c host_sim/tow_cli.c host_sim/tow_display.c
+# the Linux programs' shared code: log formats (the replay's feed among
+# them), the INI loader and the CLI, the display's data, the ISA and the
+# scenarios (libtowhost.a); the host's tow_assert_failed is linked apart
+HOST_SRC := $(sort $(wildcard host_sim/logfmt/*.c) $(filter-out %/tow_assert.c,$(wildcard host_sim/support/*.c)) \
+            $(wildcard host_sim/display/*.c) host_sim/models/tow_isa.c host_sim/models/tow_scn.c)
 # the double-precision reference path (the independent oracle of the core)
-REF_SRC  := host_sim/ref_exact.c host_sim/ref_advise.c
+REF_SRC  := host_sim/ref/ref_exact.c host_sim/ref/ref_advise.c
 # the lumped-mass model of wire and body (towsim --lumped, towplan --lumped)
-LUMPED_SRC := host_sim/tow_lumped.c
+LUMPED_SRC := host_sim/models/tow_lumped.c
+PLAN_SRC := host_sim/plan/tow_plan.c host_sim/plan/tow_plan_chart.c
 LAPACK_LIBS := -llapacke -llapack -lblas
 PROGRAMS := towgen towreplay towsim towadvd towdbc towview towplan
 # the unit tests (cmocka), handed to tests/run_all.sh
@@ -42,20 +72,21 @@ REF_OBJ  := $(call obj,$(REF_SRC))
 BINS     := $(PROGRAMS:%=$(BUILD)/bin/%)
 TEST_BINS := $(TEST_NAMES:%=$(BUILD)/tests/%)
 # the host's tow_assert_failed as an object: linked whatever the archives' order
-ASSERT_OBJ := $(BUILD)/host_sim/tow_assert.o
+ASSERT_OBJ := $(BUILD)/host_sim/support/tow_assert.o
 # the host code's Debian libraries: the log formats' zlib, liblzma and
 # libsqlite3, nettle's SHA-256
 LOG_LIBS := -lz -llzma -lsqlite3 -lnettle
 LIBS     := $(HOST_LIB) $(FW_LIB) -lm $(LOG_LIBS)
 
 .PHONY: install man programs deb cross-arm64 all help run test check tables dbc bench bench-replay bench-formats fuzz lint asan coverage clean \
-        deps example-log plan-examples lumped-report lumped-plot bit-builds fuzz-bins mutate firmware target-check size stack screenshots
+        deps example-log plan-examples lumped-report lumped-plot bit-builds fuzz-bins mutate firmware target-check size stack screenshots \
+        floors
 .DEFAULT_GOAL := all
 
 all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen $(BUILD)/tests/lumped_check ## build the core, every program and every unit test
 
 help: ## this list
-	@awk -F':.*## ' '/^[a-zA-Z_][a-zA-Z_ -]*:.*## /{printf "  make %-13s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
+	@awk -F':.*## ' '/^[a-zA-Z_][a-zA-Z0-9_ -]*:.*## /{printf "  make %-13s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
 
 # ---- compiling: the core strict C99, everything else gnu11 ----
 $(BUILD)/firmware/%.o: firmware/%.c
@@ -64,7 +95,10 @@ $(BUILD)/firmware/%.o: firmware/%.c
 
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(INC) -c $< -o $@
+	$(CC) $(CFLAGS_HOST) $(call inc_of,$<) -c $< -o $@
+
+floors: ## print each folder's include list (the floors; tests/check_layers.sh reads it)
+	@$(foreach d,$(FLOORS),echo "$(d): $(SEES_$(d))";)
 
 $(FW_LIB): $(call obj,$(FW_SRC))
 	ar rcs $@ $^
@@ -72,34 +106,31 @@ $(FW_LIB): $(call obj,$(FW_SRC))
 $(HOST_LIB): $(call obj,$(HOST_SRC))
 	ar rcs $@ $^
 
-# ---- programs ----
-$(BUILD)/bin/towreplay: $(call obj,host_sim/towreplay.c host_sim/tow_feed.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+.SECONDEXPANSION:
+# ---- programs: one file each in host_sim/programs/, named like its binary ----
+# PROG_DEPS_x: the objects program x links besides its own and the archives;
+# PROG_LIBS_x: its libraries besides the core's and the log formats'. One
+# link rule serves every program and the flipped-table builds.
+PROG_DEPS_towreplay :=
+PROG_LIBS_towreplay := -lpthread
+PROG_DEPS_towadvd   := $(call obj,hal/linux/hal_socketcan.c hal/tow_loop.c)
+PROG_LIBS_towadvd   := -lsystemd
+PROG_DEPS_towview   := $(call obj,hal/linux/hal_socketcan.c)
+PROG_LIBS_towview   := -lmicrohttpd -lpthread
+PROG_DEPS_towsim    := $(call obj,$(LUMPED_SRC)) $(REF_OBJ)
+PROG_LIBS_towsim    := $(LAPACK_LIBS)
+PROG_DEPS_towplan   := $(call obj,$(PLAN_SRC) $(LUMPED_SRC)) $(REF_OBJ)
+PROG_LIBS_towplan   := $(LAPACK_LIBS)
+PROG_DEPS_towgen    := $(call obj,host_sim/ref/ref_exact.c)
+PROG_DEPS_towdbc    :=
+# the link of program $(1) with the core archive $(2) (empty: the flipped-table
+# builds, whose core objects are among the prerequisites)
+define link_program
+$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) $(2) -lm $(LOG_LIBS) $(PROG_LIBS_$(1)) -o $@
+endef
+$(BINS): $(BUILD)/bin/%: $(BUILD)/host_sim/programs/%.o $$(PROG_DEPS_$$*) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lpthread -o $@
-
-$(BUILD)/bin/towadvd: $(call obj,hal/linux/towadvd.c hal/linux/hal_socketcan.c hal/tow_loop.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lsystemd -o $@
-
-$(BUILD)/bin/towview: $(call obj,hal/linux/towview.c hal/linux/hal_socketcan.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lmicrohttpd -lpthread -o $@
-
-$(BUILD)/bin/towsim: $(call obj,host_sim/towsim.c $(LUMPED_SRC)) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) $(LAPACK_LIBS) -o $@
-
-$(BUILD)/bin/towplan: $(call obj,host_sim/towplan.c host_sim/tow_plan.c host_sim/tow_plan_chart.c $(LUMPED_SRC)) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) $(LAPACK_LIBS) -o $@
-
-$(BUILD)/bin/towgen: $(call obj,host_sim/towgen.c host_sim/ref_exact.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
-
-$(BUILD)/bin/towdbc: $(call obj,host_sim/towdbc.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
+	$(call link_program,$*,$(FW_LIB))
 
 # ---- the built-in test's corrupted builds (tests/t_bit.sh): one bit of the
 # wire table flipped, linked in place of the table ----
@@ -109,12 +140,9 @@ $(BUILD)/bit/tow_wire_table_flip.c: firmware/tow_wire_table.c tests/flip_table.p
 	python3 tests/flip_table.py $< $@
 $(BUILD)/bit/tow_wire_table_flip.o: $(BUILD)/bit/tow_wire_table_flip.c
 	$(CC) $(CFLAGS_FW) -Ifirmware -c $< -o $@
-$(BUILD)/bit/towreplay: $(call obj,host_sim/towreplay.c host_sim/tow_feed.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm $(LOG_LIBS) -lpthread -o $@
-$(BUILD)/bit/towplan: $(call obj,host_sim/towplan.c host_sim/tow_plan.c host_sim/tow_plan_chart.c $(LUMPED_SRC)) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm $(LOG_LIBS) $(LAPACK_LIBS) -o $@
-$(BUILD)/bit/towadvd: $(call obj,hal/linux/towadvd.c hal/linux/hal_socketcan.c hal/tow_loop.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
-	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(HOST_LIB) -lm $(LOG_LIBS) -lsystemd -o $@
+BIT_BINS := $(BUILD)/bit/towreplay $(BUILD)/bit/towplan $(BUILD)/bit/towadvd
+$(BIT_BINS): $(BUILD)/bit/%: $(BUILD)/host_sim/programs/%.o $$(PROG_DEPS_$$*) $(ASSERT_OBJ) $(HOST_LIB) $(FW_NOTABLE) $(BUILD)/bit/tow_wire_table_flip.o
+	$(call link_program,$*,)
 $(BUILD)/tests/notify_listen: tests/vm/notify_listen.c
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $< -o $@
@@ -130,7 +158,7 @@ lumped-report: $(BUILD)/tests/lumped_check ## the lumped-mass model's full repor
 lumped-plot: $(BUILD)/bin/towsim ## remake docs/lumped-full-drag.png (a test checks it is current)
 	sh tools/lumped_plot.sh $(BUILD) docs/lumped-full-drag.png
 
-bit-builds: $(BUILD)/bit/towreplay $(BUILD)/bit/towplan $(BUILD)/bit/towadvd
+bit-builds: $(BIT_BINS)
 
 mutate: ## mutation testing of firmware/ against the unit tests (tests/mutate.py; slow, not in make test)
 	python3 tests/mutate.py --jobs 2 --out $(BUILD)/mutate.txt
@@ -170,13 +198,20 @@ deps: ## install the Debian packages the tests need (CI and a fresh machine call
 # the MCU's facts, for the scripts the test runner calls
 export MCU_CC MCU_ARCH MCU_LDSCRIPT MCU_QEMU MCU_NAME MCU_SIZE MCU_NM BUDGET_FLASH BUDGET_RAM BUDGET_STACK
 
+# T=NAME: only that test (a unit test binary's or a check's name, as the run prints it)
+T ?=
 test: ## everything: packages, build, unit tests, host checks, target, vcan VM, lint, fuzz, ASan (README's test command)
 	sh tests/install_deps.sh
 	$(MAKE) all firmware
-	sh tests/run_all.sh $(BUILD)
+	T=$(T) sh tests/run_all.sh $(BUILD)
 
-check: all ## the fast loop: build, unit tests and host checks (no installs, no VMs, no fuzzing)
-	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 SKIP_DISPLAY=1 sh tests/run_all.sh $(BUILD)
+# the fast loop leaves out what make test alone runs: the emulators, the VMs,
+# the browser, fuzzing and the sanitizers, the deployment (install tree,
+# package, arm64, ssh fleet) and the three slowest host checks (SKIP_SLOW);
+# with T=NAME it runs that one test whatever it is
+check: all ## the fast loop, about 50 s: unit tests and host checks (no installs, VMs, browser, package, cross build); T=NAME one test
+	$(if $(T),T=$(T),SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 SKIP_DISPLAY=1 SKIP_DEPLOY=1 SKIP_SLOW=1) \
+	    sh tests/run_all.sh $(BUILD)
 
 screenshots: all ## refresh docs/towview-*.png (the display in chromium: 1024x600 and 1920x1080 light and dark, 800x480, 1024x457)
 	/usr/bin/python3 tests/t_towview.py $(BUILD) docs
@@ -271,9 +306,9 @@ DATADIR ?= $(PREFIX)/share/towadvisor
 # /etc and /lib/systemd/system for the system's own prefix, else under PREFIX
 SYSCONFDIR ?= $(if $(filter /usr,$(PREFIX)),/etc,$(PREFIX)/etc)
 UNITDIR    ?= $(if $(filter /usr,$(PREFIX)),/lib/systemd/system,$(PREFIX)/lib/systemd/system)
-VERSION := $(shell sed -n 's/^\#define TOW_VERSION "\(.*\)"/\1/p' host_sim/tow_cli.h)
+VERSION := $(shell sed -n 's/^\#define TOW_VERSION "\(.*\)"/\1/p' host_sim/support/tow_cli.h)
 # the pages' date: the last commit's (a tree without git: the version file's)
-MAN_EPOCH := $(shell git log -1 --format=%ct 2>/dev/null || stat -c %Y host_sim/tow_cli.h)
+MAN_EPOCH := $(shell git log -1 --format=%ct 2>/dev/null || stat -c %Y host_sim/support/tow_cli.h)
 MAN1 := towreplay towsim towplan towgen towdbc towview
 MANS := $(MAN1:%=$(BUILD)/man/%.1) $(BUILD)/man/towadvd.8 $(BUILD)/man/towadvisor.ini.5
 UNITS := towadvd@.service towview.service
@@ -334,7 +369,7 @@ FUZZ_NAMES := frames candump csv ini asc trc blf sqlite zlog
 export FUZZ_NAMES
 FUZZ_BINS := $(FUZZ_NAMES:%=$(BUILD)/fuzz/fuzz_%)
 FUZZ_CFLAGS := -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(FW_DEFS) $(INC) $(DEPFLAGS)
-FUZZ_OBJ := $(patsubst %.c,$(BUILD)/fuzz/obj/%.o,$(FW_SRC) $(HOST_SRC) host_sim/tow_assert.c tests/ref_candump.c)
+FUZZ_OBJ := $(patsubst %.c,$(BUILD)/fuzz/obj/%.o,$(FW_SRC) $(HOST_SRC) host_sim/support/tow_assert.c tests/ref_candump.c)
 
 $(BUILD)/fuzz/obj/%.o: %.c
 	@mkdir -p $(dir $@)

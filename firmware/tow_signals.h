@@ -4,8 +4,8 @@
  * frames. Everything else is derived from these X-macro lists: the enums
  * (tow_advisor.h), the decoder's id table and the encoder (tow_frames.c),
  * the advisor's range and freshness checks (tow_advisor.c), towadvd's
- * receive filter, the CSV reader's columns (host_sim/tow_csvlog.c), towsim's
- * frames, the target self-test's inputs and the DBC (host_sim/towdbc.c,
+ * receive filter, the CSV reader's columns (host_sim/logfmt/tow_csvlog.c), towsim's
+ * frames, the target self-test's inputs and the DBC (host_sim/programs/towdbc.c,
  * `make dbc`).
  *
  * Adding an input is one line of TOW_INPUT_LIST (and its use in the

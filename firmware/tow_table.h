@@ -1,6 +1,6 @@
 /* tow_table.h - wire coefficient tables over (phi, sigma) and their lookup.
  *
- * The generated tables (tow_wire_table.c, made by host_sim/towgen) hold five
+ * The generated tables (tow_wire_table.c, made by towgen, host_sim/programs/towgen.c) hold five
  * functions of the wire coefficients of R&M 1312 on a grid that is uniform
  * in phi and in ln(sigma):
  *   TOW_Q_A1 ln a1, TOW_Q_B2 ln b2, TOW_Q_P ln P, TOW_Q_B ln B, and

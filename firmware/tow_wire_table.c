@@ -1,7 +1,7 @@
 /* tow_wire_table.c - GENERATED, do not edit. Regenerate with `make tables`.
  *
- * command:   host_sim/towgen > firmware/tow_wire_table.c
- * source:    R&M 1312 eqs (5), (8), (21)-(23) via host_sim/ref_exact.c
+ * command:   towgen > firmware/tow_wire_table.c (make tables; host_sim/programs/towgen.c)
+ * source:    R&M 1312 eqs (5), (8), (21)-(23) via host_sim/ref/ref_exact.c
  * precision: long double (64-bit mantissa), series in beta below 1 for
  *            Delta and the small differences of (22); each entry rounded
  *            once to float, printed with %.9g (exact round trip)

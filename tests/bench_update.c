@@ -1,5 +1,5 @@
 /* bench_update - one full advisory update, table path (firmware core) vs
- * the exact double path (host_sim/ref_advise.c, no tables).
+ * the exact double path (host_sim/ref/ref_advise.c, no tables).
  *
  *   bench_update table|exact N [case]   N updates over a fixed input set
  *   bench_update time                   median ns per update, both paths

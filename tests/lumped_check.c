@@ -7,7 +7,7 @@
  * (exit 1) when it does not hold. --full: more bodies, finer tables, the
  * heavy-wire sweep and the full-drag comparison for docs/measurements.md.
  *
- * The oracle of the proof is the exact path (host_sim/ref_exact.c,
+ * The oracle of the proof is the exact path (host_sim/ref/ref_exact.c,
  * ref_advise.c): sextic (39) with Glauert's closed-form wire coefficients,
  * its limit by a dense scan and bisection. The lumped model never sees
  * those coefficients.

@@ -7,10 +7,21 @@ passed=0
 failed=0
 failures=""
 
+# T=NAME (make check T=NAME, make test T=NAME): only the tests whose name
+# is NAME (a unit test binary or a check's name)
+want() { [ -z "${T:-}" ] || [ "$T" = "$1" ]; }
+
+# seconds since the epoch, to a millisecond
+now() { date +%s.%N | cut -c1-14; }
+took() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f s", b - a }'; }
+
 # a cmocka binary: count its [ PASSED ] / [ FAILED ] lines
 cmocka() {
     name=$1; shift
+    want "$name" || return 0
+    t0=$(now)
     out=$("$@" 2>&1); rc=$?
+    echo "[ TIME ] $name $(took "$t0")"
     printf '%s\n' "$out"
     p=$(printf '%s\n' "$out" | sed -n 's/^\[  PASSED  \] \([0-9]*\) test.*/\1/p' | tail -1)
     f=$(printf '%s\n' "$out" | sed -n 's/^\[  FAILED  \] \([0-9]*\) test.*/\1/p' | tail -1)
@@ -23,12 +34,14 @@ cmocka() {
 # a shell check: one test
 check() {
     name=$1; shift
+    want "$name" || return 0
+    t0=$(now)
     if out=$("$@" 2>&1); then
-        printf '[ CHECK OK ] %s\n' "$name"
+        printf '[ CHECK OK ] %s (%s)\n' "$name" "$(took "$t0")"
         [ -z "$out" ] || printf '%s\n' "$out" | sed 's/^/    /'
         passed=$((passed + 1))
     else
-        printf '[ CHECK FAILED ] %s\n' "$name"
+        printf '[ CHECK FAILED ] %s (%s)\n' "$name" "$(took "$t0")"
         printf '%s\n' "$out" | sed 's/^/    /'
         failed=$((failed + 1)); failures="$failures $name"
     fi
@@ -42,11 +55,16 @@ for t in $TEST_NAMES; do
 done
 check tables-regenerate sh tests/check_tables.sh "$B"
 [ -n "${SKIP_PURITY:-}" ] || check firmware-purity sh tests/check_purity.sh "$B"
+check include-floors python3 tests/check_layers.py
 for extra in tests/suite_*.sh; do
     [ -f "$extra" ] || continue
     . "$extra"
 done
 
+if [ -n "${T:-}" ] && [ $((passed + failed)) -eq 0 ]; then
+    echo "run_all.sh: no test named '$T' in this run"
+    exit 2
+fi
 [ -z "$failures" ] || echo "failed:$failures"
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -16,7 +16,7 @@ int main(void)
     return calls == 0 ? 0 : 7;
 }
 C
-cc -std=c99 -Ifirmware -DTOW_ASSERT_HOOK "$t/a.c" host_sim/tow_assert.c -o "$t/on" || exit 1
+cc -std=c99 -Ifirmware -DTOW_ASSERT_HOOK "$t/a.c" host_sim/support/tow_assert.c -o "$t/on" || exit 1
 cc -std=c99 -Ifirmware "$t/a.c" -o "$t/off" || exit 1
 "$t/on" 2> "$t/err"; rc=$?
 [ $rc -eq 134 ] || { echo "hook on: exit $rc, want 134 (abort)"; exit 1; }

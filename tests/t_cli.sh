@@ -16,12 +16,16 @@ assert len(vals) == 33 * 5 * 40, len(vals)
 print("%08x" % zlib.crc32(struct.pack("<%df" % len(vals), *vals)))
 PY
 ) || exit 1
-version=$(sed -n 's/^#define TOW_VERSION "\(.*\)"/\1/p' host_sim/tow_cli.h)
+version=$(sed -n 's/^#define TOW_VERSION "\(.*\)"/\1/p' host_sim/support/tow_cli.h)
 for p in towgen towreplay towsim towadvd towdbc towview towplan; do
     "$B/bin/$p" --help > "$t/help" || { echo "$p --help failed"; exit 1; }
     head -1 "$t/help" | grep -q "^Usage: $p" || { echo "$p --help: no usage line"; exit 1; }
-    # every long option in the source's option table has a line in --help
-    for o in $(grep -ho '{"[a-z-]*", [a-z_]*_argument' host_sim/$p.c hal/linux/$p.c 2>/dev/null | sed 's/{"\([a-z-]*\)".*/\1/'); do
+    # every long option in the source's option table has a line in --help (one file per program)
+    src=host_sim/programs/$p.c
+    [ -f "$src" ] || { echo "$p: no $src (a program is one file named like its binary)"; exit 1; }
+    # an option table, or only --help and --version (tow_cli_simple)
+    grep -q '{"[a-z-]*", [a-z_]*_argument\|tow_cli_simple(' "$src" || { echo "$src: no option table found"; exit 1; }
+    for o in $(grep -ho '{"[a-z-]*", [a-z_]*_argument' "$src" | sed 's/{"\([a-z-]*\)".*/\1/'); do
         grep -q -- "--$o\b" "$t/help" || { echo "$p --help does not describe --$o"; exit 1; }
     done
     v=$("$B/bin/$p" --version) || { echo "$p --version failed"; exit 1; }
@@ -44,8 +48,11 @@ printf '[body]\nmass_kg = -1\n' > "$t/bad.ini"
 [ $rc -eq 2 ] && grep -qF "towsim: --tas: '4O' is not a number" "$t/e" || { echo "towsim --tas 4O: exit $rc"; cat "$t/e"; exit 1; }
 "$B/bin/towreplay" --config examples/sortie.ini --format nosuch examples/sortie.log >/dev/null 2> "$t/e"; rc=$?
 [ $rc -eq 2 ] && grep -qF "unknown log format 'nosuch' (known: blf, sqlite, candump, asc, trc, csv)" "$t/e" || { echo "--format nosuch: exit $rc"; cat "$t/e"; exit 1; }
-# the README's list of targets is make help's
+# make help lists every phony target but the internal ones (a target without its `## ` line is
+# invisible to a new engineer)
 make -s help > "$t/help.txt"
-awk '/`make help` lists every target:/ { f = 1; next } f && /^```$/ { if (n++) exit; next } f && n' README.md > "$t/readme.txt"
-cmp -s "$t/help.txt" "$t/readme.txt" || { echo "README's target list is not make help's:"; diff "$t/readme.txt" "$t/help.txt"; exit 1; }
-echo "7 programs: --help describes every option, --version '$version' crc32 $want (= zlib over the table's source), exit 2 usage, 3 configuration; README lists make help's $(wc -l < "$t/help.txt") targets"
+for tg in $(sed -n 's/^\.PHONY: *//p; s/^        \(deps .*\)/\1/p' Makefile | tr -d '\\'); do
+    case $tg in programs|bit-builds|fuzz-bins|stack) continue ;; esac
+    grep -q "^  make $tg " "$t/help.txt" || { echo "make help does not list '$tg' (no ## comment beside it)"; exit 1; }
+done
+echo "7 programs: --help describes every option, --version '$version' crc32 $want (= zlib over the table's source), exit 2 usage, 3 configuration; make help lists all $(wc -l < "$t/help.txt") targets"

@@ -43,8 +43,8 @@ int main(int argc, char **argv)
     if (rc >= 0) return rc;
     printf("/* tow_wire_table.c - GENERATED, do not edit. Regenerate with `make tables`.\n"
            " *\n"
-           " * command:   host_sim/towgen > firmware/tow_wire_table.c\n"
-           " * source:    R&M 1312 eqs (5), (8), (21)-(23) via host_sim/ref_exact.c\n"
+           " * command:   towgen > firmware/tow_wire_table.c (make tables; host_sim/programs/towgen.c)\n"
+           " * source:    R&M 1312 eqs (5), (8), (21)-(23) via host_sim/ref/ref_exact.c\n"
            " * precision: long double (64-bit mantissa), series in beta below 1 for\n"
            " *            Delta and the small differences of (22); each entry rounded\n"
            " *            once to float, printed with %%.9g (exact round trip)\n"
