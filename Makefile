@@ -315,7 +315,7 @@ UNITS := towadvd@.service towview.service
 
 programs: $(BINS)
 
-man: $(MANS) ## the man pages (help2man from each program's --help, towadvisor.ini(5) from the README's table)
+man: $(MANS) ## the man pages (help2man from each program's --help, towadvisor.ini(5) from docs/configuration.md)
 
 $(BUILD)/man/%.1: $(BUILD)/bin/% docs/man/%.h2m
 	@mkdir -p $(dir $@)
@@ -325,9 +325,9 @@ $(BUILD)/man/towadvd.8: $(BUILD)/bin/towadvd docs/man/towadvd.h2m
 	@mkdir -p $(dir $@)
 	SOURCE_DATE_EPOCH=$(MAN_EPOCH) help2man --no-info --version-string=$(VERSION) -s 8 -i docs/man/towadvd.h2m $< > $@
 
-$(BUILD)/man/towadvisor.ini.5: README.md tools/mkman_ini.py
+$(BUILD)/man/towadvisor.ini.5: docs/configuration.md tools/mkman_ini.py
 	@mkdir -p $(dir $@)
-	python3 tools/mkman_ini.py README.md $(VERSION) "$$(LC_ALL=C date -u -d @$(MAN_EPOCH) '+%B %Y')" > $@
+	python3 tools/mkman_ini.py docs/configuration.md $(VERSION) "$$(LC_ALL=C date -u -d @$(MAN_EPOCH) '+%B %Y')" > $@
 
 SUBST = sed -e 's|@BINDIR@|$(BINDIR)|g' -e 's|@SBINDIR@|$(SBINDIR)|g' -e 's|@SYSCONFDIR@|$(SYSCONFDIR)|g' \
             -e 's|@DATADIR@|$(DATADIR)|g'

@@ -33,7 +33,7 @@ for l in open(sys.argv[1]):
     elif l.startswith("BRDA:"):
         ln, _, _, taken = l[5:].strip().split(",")
         if taken in ("-", "0") and "/firmware/" in cur and not cur.endswith(".h"): miss[cur].add(int(ln))
-print("lines with an untaken branch (reasons: README, Measurements):")
+print("lines with an untaken branch (reasons: docs/development.md, docs/measurements.md):")
 for f in sorted(miss):
     src = open(f).read().split("\n")
     for ln in sorted(miss[f]): print("  %s:%d  %s" % (f.split("/")[-1], ln, src[ln - 1].strip()[:90]))

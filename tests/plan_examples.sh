@@ -1,5 +1,5 @@
 #!/bin/sh
-# The towplan examples under docs/ (README "Planning"), made into DIR:
+# The towplan examples under docs/ (docs/planning.md), made into DIR:
 # `make plan-examples` writes them to docs/, tests/t_plan.sh to a scratch
 # directory and compares byte for byte (the card's date is fixed, and
 # towplan stamps the PDF with it).

@@ -59,7 +59,7 @@ for m in "$R"/man1/*.1 "$R"/man5/*.5 "$R"/man8/*.8; do
     fi
 done
 grep -q "^\.B mass_kg" "$R/man5/towadvisor.ini.5" && grep -q "tension\\\\_low\\\\_fraction\|tension_low_fraction" "$R/man5/towadvisor.ini.5" \
-    || fail "towadvisor.ini(5) lacks the README's keys"
+    || fail "towadvisor.ini(5) lacks docs/configuration.md's keys"
 echo "  man pages: 8, none with a warning, each with every option of its --help"
 # the units, every path absolute into the scratch tree: verify checks the programs and pages exist
 make -s install BUILD="$B" PREFIX="$t/v/usr" SYSCONFDIR="$t/v/etc" UNITDIR="$t/v/units" > "$t/log" 2>&1 || { cat "$t/log"; fail "install for verify"; }

@@ -1,5 +1,5 @@
 #!/bin/sh
-# fleet.sh - fleet analysis with existing tools (README: Fleet analysis):
+# fleet.sh - fleet analysis with existing tools (docs/fleet.md):
 # towreplay over many flight logs, run by GNU parallel (its -S spreads the
 # same run over several machines by ssh), every --summary-json loaded into
 # one SQLite database (one row per sortie) by the sqlite3 shell, then plain
@@ -74,7 +74,7 @@ fi
 rc=0
 parallel "$@" "$tr" --config "$cfg_arg" -o /dev/null --summary-json "$out{#}.json" "$log_arg" '2>' "$out{#}.err" \
     < "$dir/manifest" || rc=1
-# every summary into the database, one row per log (the JSON keys: README)
+# every summary into the database, one row per log (the JSON keys: docs/interface.md)
 # the manifest as SQL rows (n, log, config); quotes doubled
 man_sql=$(awk '{ gsub(/\047/, "\047\047"); printf "(%d, \047%s\047, \047%s\047),", NR, $1, $2 }' "$dir/manifest" | sed 's/,$//')
 sqlite3 "$db" <<SQL

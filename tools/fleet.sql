@@ -1,5 +1,5 @@
 -- fleet.sql - the chief pilot's questions, in plain SQL over the table
--- tools/fleet.sh fills (one row per sortie; columns: README, Fleet analysis).
+-- tools/fleet.sh fills (one row per sortie; columns: docs/fleet.md, the JSON keys docs/interface.md).
 --   sqlite3 -header -column fleet.db < tools/fleet.sql
 
 -- 1. Sorties with any time outside the advised band, longest first

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
-"""mkman_ini.py README.md VERSION DATE > towadvisor.ini.5 - the configuration
-file's man page, generated from its one source: the README's table under
+"""mkman_ini.py docs/configuration.md VERSION DATE > towadvisor.ini.5 - the configuration
+file's man page, generated from its one source: docs/configuration.md's table under
 "Configuration (INI, SI units)" (section, key, meaning, valid range), so the
-page and the README cannot disagree."""
+page and the documentation cannot disagree."""
 import re
 import sys
 
@@ -63,7 +63,7 @@ def main():
         ".SH FILES",
         ".TP",
         ".I /etc/towadvisor/sortie.ini",
-        "the example body of the specification (SPEC 5); copy it to",
+        "the typical body of R&M 1312 (Glauert, 1930); copy it to",
         ".I /etc/towadvisor/can0.ini",
         "for",
         ".BR towadvd@can0.service .",

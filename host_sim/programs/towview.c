@@ -131,7 +131,7 @@ static void publish(uint64_t t_us, double t_log_s)
     pthread_cond_broadcast(&G.cv);
 }
 
-/* the SSE message of event e at now (under mu): "data: {SPEC 9 object}\n\n"
+/* the SSE message of event e at now (under mu): "data: {the /api/state object}\n\n"
  * with the set's age and state as of now, and t_log_s where the set came
  * from a log; e NULL: the display's state with no set (nodata). The length,
  * or -1 when buf is too small. */
