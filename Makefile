@@ -80,7 +80,7 @@ LIBS     := $(HOST_LIB) $(FW_LIB) -lm $(LOG_LIBS)
 
 .PHONY: install man programs deb cross-arm64 all help run test check tables dbc bench bench-replay bench-formats fuzz lint asan coverage clean \
         deps example-log plan-examples lumped-report lumped-plot bit-builds fuzz-bins mutate firmware target-check size stack screenshots \
-        floors
+        floors config-doc
 .DEFAULT_GOAL := all
 
 all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen $(BUILD)/tests/lumped_check ## build the core, every program and every unit test
@@ -181,6 +181,9 @@ tables: $(BUILD)/bin/towgen ## regenerate firmware/tow_wire_table.c (a test chec
 
 dbc: $(BUILD)/bin/towdbc ## regenerate hal/towadvisor.dbc from firmware/tow_signals.h (checked like the tables)
 	$(BUILD)/bin/towdbc > hal/towadvisor.dbc
+
+config-doc: ## regenerate docs/configuration.md's key table from firmware/tow_config.h's list (checked like the DBC)
+	python3 tools/mkconfig_doc.py firmware/tow_config.h docs/configuration.md
 
 # ---- tests ----
 $(filter-out %/test_candump %/test_frames,$(TEST_BINS)): $(BUILD)/tests/%: $(BUILD)/tests/%.o $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)

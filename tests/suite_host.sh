@@ -3,6 +3,7 @@ check example-log-regenerates sh tests/t_example_log.sh "$B"
 check replay-candump-equals-csv sh tests/t_replay_equiv.sh "$B"
 check replay-bad-lines sh tests/t_replay_errors.sh "$B"
 check ini-errors sh tests/t_ini_errors.sh "$B"
+check config-keys-doc-current python3 tools/mkconfig_doc.py --check firmware/tow_config.h docs/configuration.md
 check integrate-confirms-limit sh tests/t_integrate.sh "$B"
 # SKIP_SLOW (make check): the three slowest host checks, about 50 s together
 [ -n "${SKIP_SLOW:-}" ] || check lumped-model-reproduces-39 sh tests/t_lumped.sh "$B"

@@ -19,7 +19,7 @@ def main():
     start = next(i for i, l in enumerate(lines) if l.startswith("## Configuration"))
     rows, intro, i = [], [], start + 1
     while not lines[i].startswith("| section"):
-        if lines[i].strip():
+        if lines[i].strip() and not lines[i].startswith("<!--"):
             intro.append(lines[i].strip())
         i += 1
     i += 2

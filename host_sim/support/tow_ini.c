@@ -18,96 +18,39 @@ typedef struct {
     size_t off;
     ktype_t type;
     int required;
+    tow_cfg_err_t err; /* the validation error the key fails with (TOW_CFG_OK: none) */
 } key_t_;
 
-#define OFF(f) offsetof(tow_config_t, f)
+/* ---- the keys: tow_config.h's TOW_CONFIG_LIST, row for row ---- */
+#define TOW_INI_TYPE_F K_FLOAT
+#define TOW_INI_TYPE_B K_BOOL
+#define TOW_INI_TYPE_T K_TEXT
+#define TOW_INI_TYPE_N K_NODE
+#define TOW_INI_OFF_F(field) offsetof(tow_config_t, field)
+#define TOW_INI_OFF_B(field) offsetof(tow_config_t, field)
+#define TOW_INI_OFF_N(field) offsetof(tow_config_t, field)
+#define TOW_INI_OFF_T(field) offsetof(tow_ini_text_t, field)
+#define TOW_INI_REQ_REQ 1
+#define TOW_INI_REQ_OPT 0
 static const key_t_ keys[] = {
-    {"body", "name", offsetof(tow_ini_text_t, body_name), K_TEXT, 0},
-    {"body", "mass_kg", OFF(mass_kg), K_FLOAT, 1},
-    {"body", "pitch_inertia_kgm2", OFF(pitch_inertia_kgm2), K_FLOAT, 1},
-    {"body", "ref_area_m2", OFF(ref_area_m2), K_FLOAT, 1},
-    {"body", "ref_length_m", OFF(ref_length_m), K_FLOAT, 1},
-    {"body", "cd", OFF(cd), K_FLOAT, 1},
-    {"body", "czw", OFF(czw), K_FLOAT, 1},
-    {"body", "cma", OFF(cma), K_FLOAT, 1},
-    {"body", "cmq", OFF(cmq), K_FLOAT, 1},
-    {"wire", "diameter_m", OFF(wire_diameter_m), K_FLOAT, 1},
-    {"wire", "cd_normal", OFF(wire_cd_normal), K_FLOAT, 1},
-    {"wire", "mass_per_m_kg", OFF(wire_mass_per_m_kg), K_FLOAT, 1},
-    {"wire", "working_load_n", OFF(wire_working_load_n), K_FLOAT, 1},
-    {"limits", "drum_length_m", OFF(drum_length_m), K_FLOAT, 1},
-    {"limits", "min_length_m", OFF(min_length_m), K_FLOAT, 1},
-    {"limits", "ground_clearance_m", OFF(ground_clearance_m), K_FLOAT, 1},
-    {"limits", "light_wire_fraction", OFF(light_wire_fraction), K_FLOAT, 1},
-    {"advisor", "margin", OFF(margin), K_FLOAT, 1},
-    {"advisor", "rate_hz", OFF(rate_hz), K_FLOAT, 1},
-    {"advisor", "stale_ms", OFF(stale_ms), K_FLOAT, 1},
-    {"advisor", "hysteresis_m", OFF(hysteresis_m), K_FLOAT, 1},
-    {"advisor", "allow_isa", OFF(allow_isa), K_BOOL, 0},
-    {"advisor", "tas_min_mps", OFF(tas_min_mps), K_FLOAT, 0},
-    {"advisor", "tas_max_mps", OFF(tas_max_mps), K_FLOAT, 0},
-    {"monitor", "tension_low_fraction", OFF(tension_low_fraction), K_FLOAT, 0},
-    {"monitor", "tension_low_ms", OFF(tension_low_ms), K_FLOAT, 0},
-    {"monitor", "tension_tolerance", OFF(tension_tolerance), K_FLOAT, 0},
-    {"monitor", "tension_persist_ms", OFF(tension_persist_ms), K_FLOAT, 0},
-    {"monitor", "tension_accuracy_n", OFF(tension_accuracy_n), K_FLOAT, 0},
-    {"tolerance", "cd", OFF(tol_cd), K_FLOAT, 0},
-    {"tolerance", "czw", OFF(tol_czw), K_FLOAT, 0},
-    {"tolerance", "cma", OFF(tol_cma), K_FLOAT, 0},
-    {"tolerance", "cmq", OFF(tol_cmq), K_FLOAT, 0},
-    {"tolerance", "pitch_inertia", OFF(tol_inertia), K_FLOAT, 0},
-    /* [can]: node_<input> in TOW_INPUT_LIST's order (the assert below) */
-    {"can", "node_tas", OFF(node_in[TOW_IN_TAS]), K_NODE, 0},
-    {"can", "node_p_static", OFF(node_in[TOW_IN_P_STATIC]), K_NODE, 0},
-    {"can", "node_sat", OFF(node_in[TOW_IN_SAT]), K_NODE, 0},
-    {"can", "node_radio_height", OFF(node_in[TOW_IN_RADIO_HEIGHT]), K_NODE, 0},
-    {"can", "node_cable", OFF(node_in[TOW_IN_CABLE]), K_NODE, 0},
-    {"can", "node_tension", OFF(node_in[TOW_IN_TENSION]), K_NODE, 0},
-    {"can", "node_payout_rate", OFF(node_in[TOW_IN_PAYOUT_RATE]), K_NODE, 0},
-    {"can", "node_id", OFF(node_id), K_NODE, 0},
+#define TOW_X_INI_KEY(sec, key, field, type, unit, need, deflt, check, lo, hi, err, first, text, meaning) \
+    {sec, key, TOW_INI_OFF_##type(field), TOW_INI_TYPE_##type, TOW_INI_REQ_##need, TOW_CFG_##err},
+    TOW_CONFIG_LIST(TOW_X_INI_KEY)
+#undef TOW_X_INI_KEY
 };
-/* one node key per input and node_id: a new input needs its key here */
+/* one node key per input and node_id: a new input needs its row in the list */
 _Static_assert((int)TOW_IN_COUNT == 7 && (int)TOW_CFG_INPUTS == (int)TOW_IN_COUNT, "a [can] node key per input");
 #define NKEYS (sizeof keys / sizeof keys[0])
 
-/* the key each validation error is about (by offset) */
-static const struct {
-    tow_cfg_err_t err;
-    size_t off;
-} err_key[] = {
-    {TOW_CFG_MASS, OFF(mass_kg)},
-    {TOW_CFG_INERTIA, OFF(pitch_inertia_kgm2)},
-    {TOW_CFG_REF_AREA, OFF(ref_area_m2)},
-    {TOW_CFG_REF_LENGTH, OFF(ref_length_m)},
-    {TOW_CFG_CD, OFF(cd)},
-    {TOW_CFG_CZW, OFF(czw)},
-    {TOW_CFG_CMA_UNSTABLE, OFF(cma)},
-    {TOW_CFG_CMQ, OFF(cmq)},
-    {TOW_CFG_DIAMETER, OFF(wire_diameter_m)},
-    {TOW_CFG_CD_NORMAL, OFF(wire_cd_normal)},
-    {TOW_CFG_WIRE_MASS, OFF(wire_mass_per_m_kg)},
-    {TOW_CFG_WORKING_LOAD, OFF(wire_working_load_n)},
-    {TOW_CFG_DRUM, OFF(drum_length_m)},
-    {TOW_CFG_MIN_LENGTH, OFF(min_length_m)},
-    {TOW_CFG_CLEARANCE, OFF(ground_clearance_m)},
-    {TOW_CFG_LIGHT_WIRE, OFF(light_wire_fraction)},
-    {TOW_CFG_MARGIN, OFF(margin)},
-    {TOW_CFG_RATE, OFF(rate_hz)},
-    {TOW_CFG_STALE, OFF(stale_ms)},
-    {TOW_CFG_HYSTERESIS, OFF(hysteresis_m)},
-    {TOW_CFG_TAS_RANGE, OFF(tas_max_mps)},
-    {TOW_CFG_TENSION_LOW_FRACTION, OFF(tension_low_fraction)},
-    {TOW_CFG_TENSION_LOW_MS, OFF(tension_low_ms)},
-    {TOW_CFG_TENSION_TOLERANCE, OFF(tension_tolerance)},
-    {TOW_CFG_TENSION_PERSIST_MS, OFF(tension_persist_ms)},
-    {TOW_CFG_TENSION_ACCURACY, OFF(tension_accuracy_n)},
-    {TOW_CFG_TOL_CD, OFF(tol_cd)},
-    {TOW_CFG_TOL_CZW, OFF(tol_czw)},
-    {TOW_CFG_TOL_CMA, OFF(tol_cma)},
-    {TOW_CFG_TOL_CMQ, OFF(tol_cmq)},
-    {TOW_CFG_TOL_INERTIA, OFF(tol_inertia)},
-    {TOW_CFG_NODE, OFF(node_id)}, /* the loader checks each node key itself (K_NODE) */
-};
+/* the key a validation error is reported against: the last row that fails
+ * with it (TAS_RANGE: tas_max_mps, the one that names the range) */
+static size_t err_row(tow_cfg_err_t e)
+{
+    size_t k = 0;
+    for (size_t i = 0; i < NKEYS; ++i)
+        if (keys[i].err == e && keys[i].type != K_TEXT) k = i;
+    return k;
+}
 
 static char *trim(char *s)
 {
@@ -319,12 +262,7 @@ static int parse_all(FILE *f, const char *name, tow_config_t *cfg, tow_ini_text_
     if (rc == 0) {
         tow_cfg_err_t e = tow_config_validate(cfg);
         if (e != TOW_CFG_OK) {
-            size_t k = 0;
-            for (size_t j = 0; j < sizeof err_key / sizeof err_key[0]; ++j) {
-                if (err_key[j].err != e) continue;
-                for (size_t i = 0; i < NKEYS; ++i)
-                    if (keys[i].type != K_TEXT && keys[i].off == err_key[j].off) k = i;
-            }
+            const size_t k = err_row(e);
             snprintf(err, errlen, "%s:%d: [%s] %s: %s", name, set_line[k], keys[k].section, keys[k].key,
                      tow_config_error_text(e));
             rc = -1;
