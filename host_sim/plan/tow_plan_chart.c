@@ -29,6 +29,7 @@ static int gp_run(gp_t *g);
 static void gp_str(FILE *f, const char *s);
 static void write_data(const gp_t *g, const tow_plan_t *p);
 static double length_top(const tow_plan_t *p);
+static void lumped_series(const gp_t *g, const tow_plan_t *p, double top);
 static void band_panel(const gp_t *g, const tow_plan_t *p, bool small);
 static void vmin_panel(const gp_t *g, const tow_plan_t *p);
 
@@ -219,6 +220,39 @@ static double length_top(const tow_plan_t *p)
     return top > 0 ? top : drum;
 }
 
+/* with --lumped: (39) alone and the lumped model's limits, per atmosphere,
+ * into the band panel's plot command (top: its length axis's top) */
+static void lumped_series(const gp_t *g, const tow_plan_t *p, double top)
+{
+    FILE *f = g->f;
+    for (int i = 0; i < p->n_atm; ++i) {
+        bool any_full = false, any_inf = false;
+        for (int j = 0; j < p->n_tas; ++j) {
+            const tow_plan_pt_t *pt = &p->band[i][j];
+            any_inf = any_inf || (pt->lm_ok && isinf(pt->lm_heavy_m));
+            any_full = any_full || (pt->lm_ok && isfinite(pt->lm_full_m));
+        }
+        fprintf(f, "  '%s/band.dat' index %d u 1:9 w lines lw 1 lc rgb '#808080' %s, \\\n", g->dir, i,
+                i == 0 ? "t 's_min by (39) alone (the paper)' noenhanced"
+                       : "notitle");
+        if (any_inf)
+            fprintf(f, "  '%s/band.dat' index %d u 1:($8 > 0 ? %g : 1/0) w points pt 11 ps 0.8 lc rgb '#b00000' %s, "
+                       "\\\n",
+                    g->dir, i, top * 1.04,
+                    i == 0 ? "t 'heavy wire (weight and inertia) unstable up to s_max (lumped) *' noenhanced"
+                           : "notitle");
+        fprintf(f, "  '%s/band.dat' index %d u 1:6 w lines lw 1.5 dt 3 lc rgb '#b00000' %s, \\\n", g->dir, i,
+                i == 0 ? "t 's_min, heavy wire: weight and inertia (lumped) *' noenhanced" : "notitle");
+        if (any_full)
+            fprintf(f, "  '%s/band.dat' index %d u 1:7 w lines lw 1.5 dt 4 lc rgb '#0050b0' %s, \\\n", g->dir, i,
+                    i == 0 ? "t 's_min, full wire drag (lumped) *' noenhanced" : "notitle");
+        else if (i == 0)
+            fputs("  1/0 w lines lw 1.5 dt 4 lc rgb '#0050b0' t 'full wire drag: stable at every length (lumped) *' "
+                  "noenhanced, \\\n",
+                  f);
+    }
+}
+
 /* the band panel: x airspeed, y cable length from 0 to a little above
  * what it plots (length_top), the drum drawn where it is in range and
  * named in the key where it is above */
@@ -290,32 +324,7 @@ static void band_panel(const gp_t *g, const tow_plan_t *p, bool small)
         fprintf(f, "  '%s/band.dat' index %d u 1:($5 > 0 ? $3 : 1/0) w points pt 2 ps %s lw 2 lc black %s, \\\n",
                 g->dir, i, small ? "0.8" : "1.3",
                 i == 0 ? "t 'x on s_max: no safe payout (s_min above s_max)' noenhanced" : "notitle");
-    for (int i = 0; p->lumped && i < p->n_atm; ++i) {
-        bool any_full = false, any_inf = false;
-        for (int j = 0; j < p->n_tas; ++j) {
-            const tow_plan_pt_t *pt = &p->band[i][j];
-            any_inf = any_inf || (pt->lm_ok && isinf(pt->lm_heavy_m));
-            any_full = any_full || (pt->lm_ok && isfinite(pt->lm_full_m));
-        }
-        fprintf(f, "  '%s/band.dat' index %d u 1:9 w lines lw 1 lc rgb '#808080' %s, \\\n", g->dir, i,
-                i == 0 ? "t 's_min by (39) alone (the paper)' noenhanced"
-                       : "notitle");
-        if (any_inf)
-            fprintf(f, "  '%s/band.dat' index %d u 1:($8 > 0 ? %g : 1/0) w points pt 11 ps 0.8 lc rgb '#b00000' %s, "
-                       "\\\n",
-                    g->dir, i, top * 1.04,
-                    i == 0 ? "t 'heavy wire (weight and inertia) unstable up to s_max (lumped) *' noenhanced"
-                           : "notitle");
-        fprintf(f, "  '%s/band.dat' index %d u 1:6 w lines lw 1.5 dt 3 lc rgb '#b00000' %s, \\\n", g->dir, i,
-                i == 0 ? "t 's_min, heavy wire: weight and inertia (lumped) *' noenhanced" : "notitle");
-        if (any_full)
-            fprintf(f, "  '%s/band.dat' index %d u 1:7 w lines lw 1.5 dt 4 lc rgb '#0050b0' %s, \\\n", g->dir, i,
-                    i == 0 ? "t 's_min, full wire drag (lumped) *' noenhanced" : "notitle");
-        else if (i == 0)
-            fputs("  1/0 w lines lw 1.5 dt 4 lc rgb '#0050b0' t 'full wire drag: stable at every length (lumped) *' "
-                  "noenhanced, \\\n",
-                  f);
-    }
+    if (p->lumped) lumped_series(g, p, top);
     if (p->sortie_path != NULL) {
         fprintf(f, "  '%s/sortie.dat' u 1:2 w lines lw 1 lc rgb '#404040' t 'planned sortie', \\\n", g->dir);
         fprintf(f, "  '' u 1:($3 > 0 ? $2 : 1/0) w points pt 3 ps 0.5 lc black t 'planned length outside its band (ground limit included)', \\\n");
@@ -411,60 +420,52 @@ static int stamp_pdf(const char *path, const char *date)
     return rc;
 }
 
-int tow_plan_card(const tow_plan_t *p, const char *path)
+/* one line of the card's text: label *lab at y, in font (NULL: the default) */
+static void card_label(FILE *f, int *lab, double y, const char *text, const char *font)
+{
+    fprintf(f, "set label %d at screen 0.05,%g ", (*lab)++, y);
+    gp_str(f, text);
+    if (font)
+        fprintf(f, " font '%s' noenhanced\n", font);
+    else
+        fputs(" noenhanced\n", f);
+}
+
+/* the card's heading and its six lines of facts, from *y down */
+static void card_heading(FILE *f, const tow_plan_t *p, int *lab, double *y)
 {
     const tow_config_t *c = &p->cfg;
-    gp_t g;
-    if (gp_open(&g) != 0) return -1;
-    write_data(&g, p);
-    FILE *f = g.f;
-    fputs("set terminal pdfcairo size 14.8cm,21cm font 'DejaVu Sans,7.5' linewidth 0.8\nset output ", f);
-    gp_str(f, path);
-    fputs("\nset datafile missing 'nan'\nset multiplot\n", f);
-    /* the text: labels in screen coordinates on an empty plot */
-    fputs("set origin 0,0\nset size 1,1\nunset border\nunset tics\nunset key\n", f);
     char line[256];
-    double y = 0.975;
     const char *name = p->text.body_name[0] ? p->text.body_name : "(unnamed body)";
     snprintf(line, sizeof line, "Payout card: %s", name);
-    fprintf(f, "set label 1 at screen 0.05,%g ", y);
-    gp_str(f, line);
-    fputs(" font 'DejaVu Sans Bold,12' noenhanced\n", f);
-    int lab = 2;
-    const char *lines[12];
-    char buf[12][200];
+    card_label(f, lab, *y, line, "DejaVu Sans Bold,12");
+    char buf[6][200];
     int nl = 0;
-    snprintf(buf[nl], sizeof buf[nl], "Configuration %s, date %s", p->cfg_path, p->date);
-    lines[nl] = buf[nl], ++nl;
-    snprintf(buf[nl], sizeof buf[nl], "SHA-256 %s", p->sha256);
-    lines[nl] = buf[nl], ++nl;
-    snprintf(buf[nl], sizeof buf[nl],
+    snprintf(buf[nl++], sizeof buf[0], "Configuration %s, date %s", p->cfg_path, p->date);
+    snprintf(buf[nl++], sizeof buf[0], "SHA-256 %s", p->sha256);
+    snprintf(buf[nl++], sizeof buf[0],
              "Body %.3g kg, C_D %.3g, C_Zw %.3g, C_ma %.3g, C_mq %.3g; wire %.4g mm, C_n %.3g, %.3g kg/m", (double)c->mass_kg,
              (double)c->cd, (double)c->czw, (double)c->cma, (double)c->cmq, (double)c->wire_diameter_m * 1000.0,
              (double)c->wire_cd_normal, (double)c->wire_mass_per_m_kg);
-    lines[nl] = buf[nl], ++nl;
     if (tow_config_has_tolerance(c)) {
-        snprintf(buf[nl], sizeof buf[nl],
+        snprintf(buf[nl++], sizeof buf[0],
                  "Margin %g on (51); tolerance: C_D %g, C_Zw %g, C_ma %g, C_mq %g, inertia %g", (double)c->margin,
                  (double)c->tol_cd, (double)c->tol_czw, (double)c->tol_cma, (double)c->tol_cmq, (double)c->tol_inertia);
     } else {
-        snprintf(buf[nl], sizeof buf[nl], "Margin %g on (51); tolerance: none (nominal coefficients)", (double)c->margin);
+        snprintf(buf[nl++], sizeof buf[0], "Margin %g on (51); tolerance: none (nominal coefficients)", (double)c->margin);
     }
-    lines[nl] = buf[nl], ++nl;
-    snprintf(buf[nl], sizeof buf[nl], "Drum %.0f m, min length %.0f m; ISA atmosphere (ICAO Doc 7488); no ground limit "
+    snprintf(buf[nl++], sizeof buf[0], "Drum %.0f m, min length %.0f m; ISA atmosphere (ICAO Doc 7488); no ground limit "
              "(radio height is live only)", (double)c->drum_length_m, (double)c->min_length_m);
-    lines[nl] = buf[nl], ++nl;
-    snprintf(buf[nl], sizeof buf[nl],
+    snprintf(buf[nl++], sizeof buf[0],
              "Float core vs double exact path: largest relative difference (51) %.1e, exact %.1e, lateral %.1e, "
              "V_min %.1e", p->diff.d51, p->diff.dexact, p->diff.dlat, p->diff.dvmin);
-    lines[nl] = buf[nl], ++nl;
-    y -= 0.03;
-    for (int i = 0; i < nl; ++i, y -= 0.02) {
-        fprintf(f, "set label %d at screen 0.05,%g ", lab++, y);
-        gp_str(f, lines[i]);
-        fputs(" noenhanced\n", f);
-    }
-    /* the table: round airspeeds (10 kt or 10 m/s), computed, not read off the chart */
+    *y -= 0.03;
+    for (int i = 0; i < nl; ++i, *y -= 0.02) card_label(f, lab, *y, buf[i], NULL);
+}
+
+/* the table: round airspeeds (10 kt or 10 m/s), computed, not read off the chart */
+static void card_table(FILE *f, const tow_plan_t *p, int *lab, double *y)
+{
     const double step = p->aviation ? 10.0 * KT_MPS : 10.0;
     double vlo = p->tas[0], vhi = p->tas[p->n_tas - 1];
     double first = ceil(vlo / step - 1e-9) * step;
@@ -475,7 +476,7 @@ int tow_plan_card(const tow_plan_t *p, const char *path)
         rows = (int)ceil(rows / stride);
     }
     const int ncol = p->n_atm < 4 ? p->n_atm : 4;
-    y -= 0.01;
+    *y -= 0.01;
     char hdr[256];
     int o = snprintf(hdr, sizeof hdr, "%4s %5s ", "kt", "m/s");
     for (int i = 0; i < ncol; ++i) {
@@ -488,11 +489,9 @@ int tow_plan_card(const tow_plan_t *p, const char *path)
         }
         o += snprintf(hdr + o, sizeof hdr - (size_t)o, "| %-14s", nm);
     }
-    fprintf(f, "set label %d at screen 0.05,%g ", lab++, y);
-    gp_str(f, hdr);
-    fputs(" font 'DejaVu Sans Mono Bold,7.5' noenhanced\n", f);
-    y -= 0.017;
-    for (int r = 0; r < rows; ++r, y -= 0.0165) {
+    card_label(f, lab, *y, hdr, "DejaVu Sans Mono Bold,7.5");
+    *y -= 0.017;
+    for (int r = 0; r < rows; ++r, *y -= 0.0165) {
         const float v = (float)(first + r * stride * step);
         char row[256];
         o = snprintf(row, sizeof row, "%4.0f %5.1f ", v / KT_MPS, (double)v);
@@ -503,42 +502,57 @@ int tow_plan_card(const tow_plan_t *p, const char *path)
             card_cell(&pt, p, cellb, sizeof cellb);
             o += snprintf(row + o, sizeof row - (size_t)o, "| %-14s", cellb);
         }
-        fprintf(f, "set label %d at screen 0.05,%g ", lab++, y);
-        gp_str(f, row);
-        fputs(" font 'DejaVu Sans Mono,7.5' noenhanced\n", f);
+        card_label(f, lab, *y, row, "DejaVu Sans Mono,7.5");
     }
-    fprintf(f, "set label %d at screen 0.05,%g ", lab++, y - 0.003);
+    char line[256];
     snprintf(line, sizeof line, "s_min-s_max in %s; s_min set by (51) unless marked E exact (39), L lateral (61), "
              "M min length, T tolerance box", lu(p));
-    gp_str(f, line);
-    fputs(" font 'DejaVu Sans,6.5' noenhanced\n", f);
-    if (p->lumped) { /* the lumped model's range of limits over the table's airspeeds, at the first atmosphere */
-        double h0 = INFINITY, h1 = -INFINITY, f0 = INFINITY, f1 = -INFINITY;
-        for (int j = 0; j < p->n_tas; ++j) {
-            const tow_plan_pt_t *pt = &p->band[0][j];
-            if (!pt->lm_ok) continue;
-            if (isfinite(pt->lm_heavy_m)) h0 = fmin(h0, pt->lm_heavy_m), h1 = fmax(h1, pt->lm_heavy_m);
-            if (isfinite(pt->lm_full_m)) f0 = fmin(f0, pt->lm_full_m), f1 = fmax(f1, pt->lm_full_m);
-        }
-        char hv[48], fv[64];
-        if (isfinite(h0))
-            snprintf(hv, sizeof hv, "%.0f-%.0f %s", h0 * lk(p), h1 * lk(p), lu(p));
-        else
-            snprintf(hv, sizeof hv, "none");
-        if (isfinite(f0))
-            snprintf(fv, sizeof fv, "%.0f-%.0f %s", f0 * lk(p), f1 * lk(p), lu(p));
-        else
-            snprintf(fv, sizeof fv, "none (stable at every length)");
-        snprintf(line, sizeof line, "* BEYOND THE PAPER, NOT VALIDATED BY FLIGHT DATA (lumped model, %s): s_min heavy "
-                 "wire (weight and inertia) %s; full wire drag: %s", p->n_atm > 1 ? "first altitude" : "all airspeeds", hv, fv);
-        fprintf(f, "set label %d at screen 0.05,%g ", lab++, y - 0.018);
-        gp_str(f, line);
-        fputs(" font 'DejaVu Sans,6.5' noenhanced\n", f);
-        y -= 0.015;
+    card_label(f, lab, *y - 0.003, line, "DejaVu Sans,6.5");
+}
+
+/* with --lumped: the lumped model's range of limits over the table's airspeeds, at the first atmosphere */
+static void card_lumped(FILE *f, const tow_plan_t *p, int *lab, double *y)
+{
+    double h0 = INFINITY, h1 = -INFINITY, f0 = INFINITY, f1 = -INFINITY;
+    for (int j = 0; j < p->n_tas; ++j) {
+        const tow_plan_pt_t *pt = &p->band[0][j];
+        if (!pt->lm_ok) continue;
+        if (isfinite(pt->lm_heavy_m)) h0 = fmin(h0, pt->lm_heavy_m), h1 = fmax(h1, pt->lm_heavy_m);
+        if (isfinite(pt->lm_full_m)) f0 = fmin(f0, pt->lm_full_m), f1 = fmax(f1, pt->lm_full_m);
     }
-    fprintf(f, "set label %d at screen 0.05,0.02 ", lab++);
-    gp_str(f, "Planning aid from the aircraft's own core (towplan). In flight, the live advisory governs.");
-    fputs(" font 'DejaVu Sans,6.5' noenhanced\n", f);
+    char hv[48], fv[64], line[256];
+    if (isfinite(h0))
+        snprintf(hv, sizeof hv, "%.0f-%.0f %s", h0 * lk(p), h1 * lk(p), lu(p));
+    else
+        snprintf(hv, sizeof hv, "none");
+    if (isfinite(f0))
+        snprintf(fv, sizeof fv, "%.0f-%.0f %s", f0 * lk(p), f1 * lk(p), lu(p));
+    else
+        snprintf(fv, sizeof fv, "none (stable at every length)");
+    snprintf(line, sizeof line, "* BEYOND THE PAPER, NOT VALIDATED BY FLIGHT DATA (lumped model, %s): s_min heavy "
+             "wire (weight and inertia) %s; full wire drag: %s", p->n_atm > 1 ? "first altitude" : "all airspeeds", hv, fv);
+    card_label(f, lab, *y - 0.018, line, "DejaVu Sans,6.5");
+    *y -= 0.015;
+}
+
+int tow_plan_card(const tow_plan_t *p, const char *path)
+{
+    gp_t g;
+    if (gp_open(&g) != 0) return -1;
+    write_data(&g, p);
+    FILE *f = g.f;
+    fputs("set terminal pdfcairo size 14.8cm,21cm font 'DejaVu Sans,7.5' linewidth 0.8\nset output ", f);
+    gp_str(f, path);
+    fputs("\nset datafile missing 'nan'\nset multiplot\n", f);
+    /* the text: labels in screen coordinates on an empty plot */
+    fputs("set origin 0,0\nset size 1,1\nunset border\nunset tics\nunset key\n", f);
+    double y = 0.975;
+    int lab = 1;
+    card_heading(f, p, &lab, &y);
+    card_table(f, p, &lab, &y);
+    if (p->lumped) card_lumped(f, p, &lab, &y);
+    card_label(f, &lab, 0.02, "Planning aid from the aircraft's own core (towplan). In flight, the live advisory governs.",
+               "DejaVu Sans,6.5");
     fputs("plot [0:1][0:1] 1/0 notitle\n", f);
     for (int i = 1; i < lab; ++i) fprintf(f, "unset label %d\n", i);
     /* the chart below the table */

@@ -386,7 +386,25 @@ static void summary(const tow_plan_t *p)
 
 /* ---- main ---- */
 
-int main(int argc, char **argv)
+/* ---- the command line ---- */
+
+typedef struct {
+    const char *out, *vmin_out, *exact_out, *plot, *card;
+    const char *tas_s, *cable_s, *alt_s, *units, *date;
+    double alt_scale, ph, tk, margin;
+} args_t;
+
+/* a file name that must end in one of the endings (NULL: none given) */
+static bool ends_in(const char *opt, const char *path, const char *e1, const char *e2)
+{
+    const char *dot = path ? strrchr(path, '.') : NULL;
+    if (path == NULL || (dot != NULL && (strcmp(dot, e1) == 0 || (e2 && strcmp(dot, e2) == 0)))) return true;
+    fprintf(stderr, PROG ": %s: '%s' does not end in %s%s%s\n", opt, path, e1, e2 ? " or " : "", e2 ? e2 : "");
+    return false;
+}
+
+/* the options into *a and the plan's own fields; false on a usage error (said) */
+static bool parse_args(int argc, char **argv, args_t *a, tow_plan_t *p, int *exit_now)
 {
     enum { O_TAS = 256, O_ALT_M, O_ALT_FT, O_P, O_T, O_MARGIN, O_CABLE, O_VMIN, O_EXACT, O_CARD, O_UNITS,
            O_SORTIE, O_DATE, O_LUMPED };
@@ -402,41 +420,40 @@ int main(int argc, char **argv)
         {"lumped", no_argument, 0, O_LUMPED},
         {"help", no_argument, 0, 'h'},              {"version", no_argument, 0, 'V'},
         {0, 0, 0, 0}};
-    tow_plan_t *p = &plan;
-    const char *out = NULL, *vmin_out = NULL, *exact_out = NULL, *plot = NULL, *card = NULL;
-    const char *tas_s = NULL, *cable_s = NULL, *alt_s = NULL, *units = "si", *date = NULL;
-    double alt_scale = 1.0, ph = NAN, tk = NAN, margin = NAN;
+    static const args_t none = {NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, "si", NULL, 1.0, NAN, NAN, NAN};
     bool ok = true;
     int c;
+    *a = none;
+    *exit_now = -1;
     opterr = 0;
     while (ok && (c = getopt_long(argc, argv, ":c:o:p:hV", opts, NULL)) != -1) {
         switch (c) {
         case 'c': p->cfg_path = optarg; break;
-        case O_TAS: tas_s = optarg; break;
+        case O_TAS: a->tas_s = optarg; break;
         case O_ALT_M:
         case O_ALT_FT:
-            if (alt_s != NULL) {
+            if (a->alt_s != NULL) {
                 fprintf(stderr, PROG ": give --altitude-m or --altitude-ft once\n");
                 ok = false;
             }
-            alt_s = optarg;
-            alt_scale = (c == O_ALT_FT) ? FT_M : 1.0;
+            a->alt_s = optarg;
+            a->alt_scale = (c == O_ALT_FT) ? FT_M : 1.0;
             break;
-        case O_P: ok = tow_cli_number(PROG, "--p-hpa", optarg, 50.0, 1200.0, &ph); break;
-        case O_T: ok = tow_cli_number(PROG, "--sat-k", optarg, 150.0, 350.0, &tk); break;
-        case O_MARGIN: ok = tow_cli_number(PROG, "--margin", optarg, 0.0, 10.0, &margin); break;
-        case O_CABLE: cable_s = optarg; break;
-        case 'o': out = optarg; break;
-        case O_VMIN: vmin_out = optarg; break;
-        case O_EXACT: exact_out = optarg; break;
-        case 'p': plot = optarg; break;
-        case O_CARD: card = optarg; break;
-        case O_UNITS: units = optarg; break;
+        case O_P: ok = tow_cli_number(PROG, "--p-hpa", optarg, 50.0, 1200.0, &a->ph); break;
+        case O_T: ok = tow_cli_number(PROG, "--sat-k", optarg, 150.0, 350.0, &a->tk); break;
+        case O_MARGIN: ok = tow_cli_number(PROG, "--margin", optarg, 0.0, 10.0, &a->margin); break;
+        case O_CABLE: a->cable_s = optarg; break;
+        case 'o': a->out = optarg; break;
+        case O_VMIN: a->vmin_out = optarg; break;
+        case O_EXACT: a->exact_out = optarg; break;
+        case 'p': a->plot = optarg; break;
+        case O_CARD: a->card = optarg; break;
+        case O_UNITS: a->units = optarg; break;
         case O_SORTIE: p->sortie_path = optarg; break;
-        case O_DATE: date = optarg; break;
+        case O_DATE: a->date = optarg; break;
         case O_LUMPED: p->lumped = true; break;
-        case 'h': usage(stdout); return TOW_EXIT_OK;
-        case 'V': tow_cli_version(PROG); return TOW_EXIT_OK;
+        case 'h': usage(stdout); *exit_now = TOW_EXIT_OK; return true;
+        case 'V': tow_cli_version(PROG); *exit_now = TOW_EXIT_OK; return true;
         case ':': fprintf(stderr, PROG ": option '%s' needs a value\n", argv[optind - 1]); ok = false; break;
         default: fprintf(stderr, PROG ": bad argument '%s'\n", argv[optind - 1]); ok = false; break;
         }
@@ -449,39 +466,27 @@ int main(int argc, char **argv)
         fprintf(stderr, PROG ": --config FILE is required\n");
         ok = false;
     }
-    if (ok && strcmp(units, "si") != 0 && strcmp(units, "aviation") != 0) {
-        fprintf(stderr, PROG ": --units: '%s' is not si or aviation\n", units);
+    if (ok && strcmp(a->units, "si") != 0 && strcmp(a->units, "aviation") != 0) {
+        fprintf(stderr, PROG ": --units: '%s' is not si or aviation\n", a->units);
         ok = false;
     }
-    if (ok && (isnan(ph) != isnan(tk))) {
+    if (ok && (isnan(a->ph) != isnan(a->tk))) {
         fprintf(stderr, PROG ": --p-hpa and --sat-k go together\n");
         ok = false;
     }
-    if (ok && !isnan(ph) && alt_s != NULL) {
+    if (ok && !isnan(a->ph) && a->alt_s != NULL) {
         fprintf(stderr, PROG ": give altitudes or --p-hpa/--sat-k, not both\n");
         ok = false;
     }
-    if (ok && plot != NULL) {
-        const char *dot = strrchr(plot, '.');
-        if (dot == NULL || (strcmp(dot, ".png") != 0 && strcmp(dot, ".svg") != 0)) {
-            fprintf(stderr, PROG ": --plot: '%s' does not end in .png or .svg\n", plot);
-            ok = false;
-        }
-    }
-    if (ok && card != NULL) {
-        const char *dot = strrchr(card, '.');
-        if (dot == NULL || strcmp(dot, ".pdf") != 0) {
-            fprintf(stderr, PROG ": --card: '%s' does not end in .pdf\n", card);
-            ok = false;
-        }
-    }
-    if (ok && alt_s != NULL)
-        ok = parse_list(alt_scale == 1.0 ? "--altitude-m" : "--altitude-ft", alt_s, alt_scale, p) == 0;
-    if (!ok) {
-        usage(stderr);
-        return TOW_EXIT_USAGE;
-    }
+    ok = ok && ends_in("--plot", a->plot, ".png", ".svg") && ends_in("--card", a->card, ".pdf", NULL);
+    if (ok && a->alt_s != NULL)
+        ok = parse_list(a->alt_scale == 1.0 ? "--altitude-m" : "--altitude-ft", a->alt_s, a->alt_scale, p) == 0;
+    return ok;
+}
 
+/* the built-in test, the configuration and its digest: TOW_EXIT_OK or the exit code */
+static int load(tow_plan_t *p, const args_t *a)
+{
     /* the built-in test at start (its advisors are made per point: tow_adv_init
      * leaves the table to the program) */
     if (tow_table_crc32() != tow_wire_tbl_crc32) {
@@ -497,24 +502,29 @@ int main(int argc, char **argv)
         fprintf(stderr, PROG ": %s: %s\n", p->cfg_path, strerror(errno));
         return TOW_EXIT_CONFIG;
     }
-    tow_config_t *cfg = &p->cfg;
-    if (!isnan(margin)) cfg->margin = (float)margin;
-    p->aviation = strcmp(units, "aviation") == 0;
+    if (!isnan(a->margin)) p->cfg.margin = (float)a->margin;
+    p->aviation = strcmp(a->units, "aviation") == 0;
+    return TOW_EXIT_OK;
+}
 
+/* the atmospheres, airspeeds, lengths and the date: TOW_EXIT_OK or TOW_EXIT_USAGE */
+static int grids(tow_plan_t *p, const args_t *a)
+{
+    const tow_config_t *cfg = &p->cfg;
     /* the atmospheres: ISA sea level by default */
-    if (!isnan(ph)) {
+    if (!isnan(a->ph)) {
         p->n_atm = 1;
         p->atm[0].alt_m = NAN;
-        p->atm[0].p_hpa = (float)ph;
-        p->atm[0].sat_k = (float)tk;
-    } else if (alt_s == NULL) {
+        p->atm[0].p_hpa = (float)a->ph;
+        p->atm[0].sat_k = (float)a->tk;
+    } else if (a->alt_s == NULL) {
         (void)parse_list("--altitude-m", "0", 1.0, p);
     }
     /* the airspeeds: within the configured plausible range (the core refuses others) */
     double r[3];
     const double vlo = cfg->tas_min_mps, vhi = cfg->tas_max_mps;
-    if (tas_s != NULL) {
-        if (parse_range("--tas", tas_s, vlo, vhi, r) != 0) return TOW_EXIT_USAGE;
+    if (a->tas_s != NULL) {
+        if (parse_range("--tas", a->tas_s, vlo, vhi, r) != 0) return TOW_EXIT_USAGE;
         if (!(r[0] > vlo)) {
             fprintf(stderr, PROG ": --tas: %g is not above the configured tas_min_mps %g\n", r[0], vlo);
             return TOW_EXIT_USAGE;
@@ -527,8 +537,8 @@ int main(int argc, char **argv)
     if ((p->n_tas = fill(p->tas, TOW_PLAN_MAX_TAS, r, "--tas")) < 0) return TOW_EXIT_USAGE;
     /* the V_min table's lengths; the band's points carry the midpoint of the drum */
     const double drum = cfg->drum_length_m;
-    if (cable_s != NULL) {
-        if (parse_range("--cable", cable_s, 0.0, drum, r) != 0) return TOW_EXIT_USAGE;
+    if (a->cable_s != NULL) {
+        if (parse_range("--cable", a->cable_s, 0.0, drum, r) != 0) return TOW_EXIT_USAGE;
     } else {
         r[2] = drum / 20.0;
         r[0] = fmax(r[2], (double)cfg->min_length_m);
@@ -537,23 +547,35 @@ int main(int argc, char **argv)
     if ((p->n_len = fill(p->len, TOW_PLAN_MAX_LEN, r, "--cable")) < 0) return TOW_EXIT_USAGE;
     p->cable_ref_m = (float)(0.5 * drum);
     p->vmin_ref_tas = p->tas[p->n_tas / 2];
-    if (date != NULL) {
-        snprintf(p->date, sizeof p->date, "%s", date);
+    if (a->date != NULL) {
+        snprintf(p->date, sizeof p->date, "%s", a->date);
     } else {
         const time_t now = time(NULL);
         struct tm tmv;
         gmtime_r(&now, &tmv);
         strftime(p->date, sizeof p->date, "%Y-%m-%d", &tmv);
     }
+    return TOW_EXIT_OK;
+}
 
+int main(int argc, char **argv)
+{
+    tow_plan_t *p = &plan;
+    args_t a;
+    int rc;
+    if (!parse_args(argc, argv, &a, p, &rc)) {
+        usage(stderr);
+        return TOW_EXIT_USAGE;
+    }
+    if (rc >= 0) return rc; /* --help, --version */
+    if ((rc = load(p, &a)) != TOW_EXIT_OK || (rc = grids(p, &a)) != TOW_EXIT_OK) return rc;
     if (tow_plan_run(p) != 0) return TOW_EXIT_USAGE; /* the sortie's scenario file */
-    int rc = TOW_EXIT_OK;
     if (p->lumped && lumped_points(p) != 0) rc = TOW_EXIT_RUNTIME;
-    if (write_band(p, out) != 0) rc = TOW_EXIT_RUNTIME;
-    if (vmin_out && write_vmin(p, vmin_out) != 0) rc = TOW_EXIT_RUNTIME;
-    if (exact_out && write_exact(p, exact_out) != 0) rc = TOW_EXIT_RUNTIME;
-    if (plot && tow_plan_chart(p, plot) != 0) rc = TOW_EXIT_RUNTIME;
-    if (card && tow_plan_card(p, card) != 0) rc = TOW_EXIT_RUNTIME;
+    if (write_band(p, a.out) != 0) rc = TOW_EXIT_RUNTIME;
+    if (a.vmin_out && write_vmin(p, a.vmin_out) != 0) rc = TOW_EXIT_RUNTIME;
+    if (a.exact_out && write_exact(p, a.exact_out) != 0) rc = TOW_EXIT_RUNTIME;
+    if (a.plot && tow_plan_chart(p, a.plot) != 0) rc = TOW_EXIT_RUNTIME;
+    if (a.card && tow_plan_card(p, a.card) != 0) rc = TOW_EXIT_RUNTIME;
     summary(p);
     return rc;
 }

@@ -481,11 +481,47 @@ static int replay(replay_t *r, const args_t *a, tow_logrd_t *rd, long total)
     return rc;
 }
 
+/* the advisory CSV (its header written), the frames and the plot's data
+ * file (its name made from plotdata): 0, or -1 (said) */
+static int open_sinks(sink_t *sk, const args_t *a, const tow_config_t *cfg, char *plotdata)
+{
+    static char outbuf[1 << 16];
+    sk->worst_margin = INFINITY;
+    sk->first_outside_t = NAN;
+    sk->out = a->out ? open_w(a->out) : stdout;
+    sk->dt = 1.0 / cfg->rate_hz;
+    if (sk->out == NULL || (a->frames && (sk->frames = open_w(a->frames)) == NULL)) return -1;
+    if (a->plot) {
+        int fd = mkstemp(plotdata);
+        if (fd < 0 || (sk->plot = fdopen(fd, "w")) == NULL) {
+            fprintf(stderr, "towreplay: cannot create plot data: %s\n", strerror(errno));
+            return -1;
+        }
+    }
+    setvbuf(sk->out, outbuf, _IOFBF, sizeof outbuf);
+    tow_advcsv_write_header(sk->out);
+    return 0;
+}
+
+/* the plot from its data file, which is removed: 0, or -1 (said) */
+static int close_plot(sink_t *sk, const args_t *a, const char *plotdata)
+{
+    int rc = 0;
+    fclose(sk->plot);
+    if (make_plot(a->plot, plotdata, sk, a->log) != 0) {
+        fprintf(stderr, "towreplay: gnuplot failed; no plot written\n");
+        rc = -1;
+    } else {
+        fprintf(stderr, "  plot: %s\n", a->plot);
+    }
+    unlink(plotdata);
+    return rc;
+}
+
 int main(int argc, char **argv)
 {
     static replay_t r;
     static tow_logrd_t rd;
-    static char outbuf[1 << 16];
     args_t a;
     bool done;
     tow_config_t cfg;
@@ -517,20 +553,7 @@ int main(int argc, char **argv)
     }
     const long total = (in != stdin && fstat(fileno(in), &stt) == 0) ? (long)stt.st_size : 0;
     sink_t *sk = &r.sk;
-    sk->worst_margin = INFINITY;
-    sk->first_outside_t = NAN;
-    sk->out = a.out ? open_w(a.out) : stdout;
-    sk->dt = 1.0 / cfg.rate_hz;
-    if (sk->out == NULL || (a.frames && (sk->frames = open_w(a.frames)) == NULL)) return TOW_EXIT_RUNTIME;
-    if (a.plot) {
-        int fd = mkstemp(plotdata);
-        if (fd < 0 || (sk->plot = fdopen(fd, "w")) == NULL) {
-            fprintf(stderr, "towreplay: cannot create plot data: %s\n", strerror(errno));
-            return TOW_EXIT_RUNTIME;
-        }
-    }
-    setvbuf(sk->out, outbuf, _IOFBF, sizeof outbuf);
-    tow_advcsv_write_header(sk->out);
+    if (open_sinks(sk, &a, &cfg, plotdata) != 0) return TOW_EXIT_RUNTIME;
 
     rc = replay(&r, &a, &rd, total);
     if (rc == TOW_EXIT_RUNTIME && r.records == 0 && r.bad == 0) return rc; /* an unreadable log: said */
@@ -551,15 +574,6 @@ int main(int argc, char **argv)
     if (a.json != NULL && write_json(a.json, &r, &a, &rd, rc) != TOW_EXIT_OK && rc == TOW_EXIT_OK) rc = TOW_EXIT_RUNTIME;
     tow_logrd_close(&rd);
     if (in != stdin) fclose(in);
-    if (a.plot) {
-        fclose(sk->plot);
-        if (make_plot(a.plot, plotdata, sk, a.log) != 0) {
-            fprintf(stderr, "towreplay: gnuplot failed; no plot written\n");
-            rc = rc ? rc : TOW_EXIT_RUNTIME;
-        } else {
-            fprintf(stderr, "  plot: %s\n", a.plot);
-        }
-        unlink(plotdata);
-    }
+    if (a.plot && close_plot(sk, &a, plotdata) != 0) rc = rc ? rc : TOW_EXIT_RUNTIME;
     return rc;
 }

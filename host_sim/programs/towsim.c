@@ -39,12 +39,56 @@
 #include "tow_lumped.h"
 #include "tow_scn.h"
 
+/* the load cell's tension at t (N): the body's weight and drag, with the
+ * scenario's icing, snag, parted cable and turbulence noise */
+static double scenario_tension(const tow_scn_t *s, const tow_config_t *cfg, double t, double tas, double rho)
+{
+    double cd_now = cfg->cd;
+    if (s->ice_t1 >= 0 && t > s->ice_t1) /* the drag the iced body really has */
+        cd_now *= 1.0 + (s->ice_f - 1.0) * fmin((t - s->ice_t1) / (s->ice_t2 - s->ice_t1), 1.0);
+    double W = cfg->mass_kg * 9.80665, D = cd_now * 0.5 * rho * tas * tas * cfg->ref_area_m2;
+    double tension = sqrt(W * W + D * D);
+    if (s->snag_t >= 0 && t >= s->snag_t) tension *= s->snag_f;
+    if (s->part_t >= 0 && t >= s->part_t) tension = s->part_f * W;
+    if (s->noise_a > 0) {
+        const double w = 2.0 * M_PI * s->noise_hz * t;
+        tension *= 1.0 + s->noise_a * (0.5 * sin(w + s->noise_ph[0]) + 0.3 * sin(1.7 * w + s->noise_ph[1]) +
+                                       0.2 * sin(2.9 * w + s->noise_ph[2]));
+    }
+    return tension;
+}
+
+/* each input's value at t and whether the scenario sends it, by tow_input_t
+ * (cfg NULL: no tension); *frozen_val carries the frozen length counter */
+static void scenario_inputs(const tow_scn_t *s, const tow_config_t *cfg, double t, double *frozen_val,
+                            double v[TOW_IN_COUNT], bool on[TOW_IN_COUNT])
+{
+    double tas = tow_scn_at(&s->tas, t, 0), cab = tow_scn_at(&s->cable, t, 0);
+    double dt = 0.5 / s->rate;
+    double rate = (tow_scn_at(&s->cable, t + dt, 0) - tow_scn_at(&s->cable, t - dt, 0)) / (2 * dt);
+    double h = tow_scn_at(&s->alt, t, 0), terr = tow_scn_at(&s->terrain, t, 0), p, tk;
+    (void)tow_isa(h, &p, &tk); /* h within the ISA range: tow_scn_read */
+    if (s->jump_t >= 0 && t >= s->jump_t) cab += s->jump_d;
+    if (s->frz1 >= 0 && t >= s->frz1 && t <= s->frz2) {
+        if (isnan(*frozen_val)) *frozen_val = cab;
+        cab = *frozen_val;
+    }
+    const double rho = s->no_air ? 1.225 : p * 100.0 / (287.053 * tk);
+    v[TOW_IN_TAS] = tas, on[TOW_IN_TAS] = !(s->drop1 >= 0 && t >= s->drop1 && t <= s->drop2);
+    v[TOW_IN_P_STATIC] = p, on[TOW_IN_P_STATIC] = !s->no_air;
+    v[TOW_IN_SAT] = tk, on[TOW_IN_SAT] = !s->no_air;
+    v[TOW_IN_RADIO_HEIGHT] = h - terr, on[TOW_IN_RADIO_HEIGHT] = !s->no_radio;
+    v[TOW_IN_CABLE] = cab, on[TOW_IN_CABLE] = true;
+    v[TOW_IN_TENSION] = cfg ? scenario_tension(s, cfg, t, tas, rho) : NAN, on[TOW_IN_TENSION] = cfg != NULL;
+    v[TOW_IN_PAYOUT_RATE] = rate, on[TOW_IN_PAYOUT_RATE] = true;
+}
+
 static int make_logs(const tow_scn_t *s, const char *cd, const char *csv, const tow_config_t *cfg)
 {
     FILE *fc = cd ? fopen(cd, "w") : NULL, *fv = csv ? fopen(csv, "w") : NULL;
     if ((cd && !fc) || (csv && !fv)) {
         fprintf(stderr, "towsim: cannot write output: %s\n", strerror(errno));
-        return 1;
+        return TOW_EXIT_RUNTIME;
     }
     static char b1[1 << 16], b2[1 << 16];
     if (fc) setvbuf(fc, b1, _IOFBF, sizeof b1);
@@ -58,51 +102,15 @@ static int make_logs(const tow_scn_t *s, const char *cd, const char *csv, const 
     long n = (long)floor(s->duration * s->rate + 1e-9);
     double frozen_val = NAN;
     for (long k = 0; k <= n; ++k) {
-        double t = k / s->rate;
-        double tas = tow_scn_at(&s->tas, t, 0), cab = tow_scn_at(&s->cable, t, 0);
-        double dt = 0.5 / s->rate;
-        double rate = (tow_scn_at(&s->cable, t + dt, 0) - tow_scn_at(&s->cable, t - dt, 0)) / (2 * dt);
-        double h = tow_scn_at(&s->alt, t, 0), terr = tow_scn_at(&s->terrain, t, 0), p, tk;
-        (void)tow_isa(h, &p, &tk); /* h within the ISA range: tow_scn_read */
-        if (s->jump_t >= 0 && t >= s->jump_t) cab += s->jump_d;
-        if (s->frz1 >= 0 && t >= s->frz1 && t <= s->frz2) {
-            if (isnan(frozen_val)) frozen_val = cab;
-            cab = frozen_val;
-        }
-        bool send_tas = !(s->drop1 >= 0 && t >= s->drop1 && t <= s->drop2);
-        double tension = NAN;
-        if (cfg) {
-            double rho = s->no_air ? 1.225 : p * 100.0 / (287.053 * tk);
-            double cd_now = cfg->cd;
-            if (s->ice_t1 >= 0 && t > s->ice_t1) /* the drag the iced body really has */
-                cd_now *= 1.0 + (s->ice_f - 1.0) * fmin((t - s->ice_t1) / (s->ice_t2 - s->ice_t1), 1.0);
-            double W = cfg->mass_kg * 9.80665, D = cd_now * 0.5 * rho * tas * tas * cfg->ref_area_m2;
-            tension = sqrt(W * W + D * D);
-            if (s->snag_t >= 0 && t >= s->snag_t) tension *= s->snag_f;
-            if (s->part_t >= 0 && t >= s->part_t) tension = s->part_f * W;
-            if (s->noise_a > 0) {
-                const double w = 2.0 * M_PI * s->noise_hz * t;
-                tension *= 1.0 + s->noise_a * (0.5 * sin(w + s->noise_ph[0]) + 0.3 * sin(1.7 * w + s->noise_ph[1]) +
-                                               0.2 * sin(2.9 * w + s->noise_ph[2]));
-            }
-        }
-        /* each input's value and whether the scenario sends it, by tow_input_t */
+        const double t = k / s->rate;
         double v[TOW_IN_COUNT];
         bool on[TOW_IN_COUNT];
-        v[TOW_IN_TAS] = tas, on[TOW_IN_TAS] = send_tas;
-        v[TOW_IN_P_STATIC] = p, on[TOW_IN_P_STATIC] = !s->no_air;
-        v[TOW_IN_SAT] = tk, on[TOW_IN_SAT] = !s->no_air;
-        v[TOW_IN_RADIO_HEIGHT] = h - terr, on[TOW_IN_RADIO_HEIGHT] = !s->no_radio;
-        v[TOW_IN_CABLE] = cab, on[TOW_IN_CABLE] = true;
-        v[TOW_IN_TENSION] = tension, on[TOW_IN_TENSION] = cfg != NULL;
-        v[TOW_IN_PAYOUT_RATE] = rate, on[TOW_IN_PAYOUT_RATE] = true;
-        if (fc) {
-            for (int i = 0; i < TOW_IN_COUNT; ++i) {
-                if (!on[i]) continue;
-                tow_can_frame_t fr;
-                tow_encode_float(&fr, tow_inputs[i].can_id, (uint8_t)s->node, code[i]++, (float)v[i]);
-                tow_candump_write(fc, (uint64_t)llround((s->epoch + t) * 1e6), s->iface, &fr);
-            }
+        scenario_inputs(s, cfg, t, &frozen_val, v, on);
+        for (int i = 0; fc && i < TOW_IN_COUNT; ++i) {
+            if (!on[i]) continue;
+            tow_can_frame_t fr;
+            tow_encode_float(&fr, tow_inputs[i].can_id, (uint8_t)s->node, code[i]++, (float)v[i]);
+            tow_candump_write(fc, (uint64_t)llround((s->epoch + t) * 1e6), s->iface, &fr);
         }
         if (fv) {
             fprintf(fv, "%.3f", t);
@@ -115,9 +123,9 @@ static int make_logs(const tow_scn_t *s, const char *cd, const char *csv, const 
             fputc('\n', fv);
         }
     }
-    int rc = 0;
-    if (fc && fclose(fc)) rc = 1;
-    if (fv && fclose(fv)) rc = 1;
+    int rc = TOW_EXIT_OK;
+    if (fc && fclose(fc)) rc = TOW_EXIT_RUNTIME;
+    if (fv && fclose(fv)) rc = TOW_EXIT_RUNTIME;
     return rc;
 }
 
@@ -429,10 +437,62 @@ static void usage(FILE *f)
             "  -V, --version       the version and the wire table's CRC\n");
 }
 
-int main(int argc, char **argv)
+/* ---- the command line ---- */
+
+enum { O_CANDUMP = 256, O_CSV, O_INTEGRATE, O_LATERAL, O_TAS, O_CABLE, O_RHO, O_TAU, O_LUMPED, O_LIMIT, O_DRAG,
+       O_SEGMENTS, O_WIRE_MASS, O_RICHARDSON, O_EA, O_SCAN, O_HEAVY, O_SHARE };
+
+typedef struct {
+    const char *scen, *cd, *csv, *cfgp;
+    double tas, cable, rho, tau, segs, scan;
+    int integ, lateral, lumped, limit;
+    lumped_opts_t lo;
+} args_t;
+
+/* one of the --lumped model's options (c, its value v) into *a: false on a bad value (said) */
+static bool lumped_option(int c, const char *v, args_t *a)
 {
-    enum { O_CANDUMP = 256, O_CSV, O_INTEGRATE, O_LATERAL, O_TAS, O_CABLE, O_RHO, O_TAU, O_LUMPED, O_LIMIT, O_DRAG,
-           O_SEGMENTS, O_WIRE_MASS, O_RICHARDSON, O_EA, O_SCAN, O_HEAVY, O_SHARE };
+    bool ok = true;
+    switch (c) {
+    case O_DRAG:
+        if (strcmp(v, "quasi-static") == 0) {
+            a->lo.drag = TOW_LM_QUASI_STATIC;
+        } else if (strcmp(v, "full") == 0) {
+            a->lo.drag = TOW_LM_FULL;
+        } else {
+            fprintf(stderr, "towsim: --drag: '%s' is not quasi-static or full\n", v);
+            ok = false;
+        }
+        break;
+    case O_SEGMENTS: ok = whole_number("--segments", v, TOW_LM_SEGMENTS_MIN, TOW_LM_SEGMENTS_MAX, &a->segs); break;
+    case O_WIRE_MASS: ok = tow_cli_number("towsim", "--wire-mass-per-m", v, 0.0, 1.0e3, &a->lo.wire_mass); break;
+    case O_EA: ok = tow_cli_number("towsim", "--ea-over-t", v, 10.0, 1.0e14, &a->lo.ea_over_t); break;
+    case O_SCAN: ok = whole_number("--scan", v, 2.0, 100000.0, &a->scan); break;
+    case O_HEAVY: {
+        size_t w = 0;
+        while (w < sizeof wire_words / sizeof wire_words[0] && strcmp(v, wire_words[w]) != 0) ++w;
+        if (w == sizeof wire_words / sizeof wire_words[0]) {
+            fprintf(stderr, "towsim: --heavy-wire: '%s' is not both, weight-only or inertia-only\n", v);
+            ok = false;
+        } else {
+            a->lo.wire = (tow_lm_wire_t)w;
+        }
+        break;
+    }
+    default: /* O_SHARE */
+        ok = tow_cli_number("towsim", "--body-share", v, 0.0, 1.0, &a->lo.body_share);
+        if (ok && !(a->lo.body_share > 0)) {
+            fprintf(stderr, "towsim: --body-share: '%s' is not above 0\n", v);
+            ok = false;
+        }
+        break;
+    }
+    return ok;
+}
+
+/* the options into *a: -1 to go on, else the exit code */
+static int parse_args(int argc, char **argv, args_t *a)
+{
     static const struct option opts[] = {
         {"candump", required_argument, 0, O_CANDUMP}, {"csv", required_argument, 0, O_CSV},
         {"config", required_argument, 0, 'c'},        {"integrate", no_argument, 0, O_INTEGRATE},
@@ -445,58 +505,28 @@ int main(int argc, char **argv)
         {"scan", required_argument, 0, O_SCAN},       {"heavy-wire", required_argument, 0, O_HEAVY},
         {"body-share", required_argument, 0, O_SHARE}, {"help", no_argument, 0, 'h'},
         {"version", no_argument, 0, 'V'},             {0, 0, 0, 0}};
-    const char *scen = NULL, *cd = NULL, *csv = NULL, *cfgp = NULL;
-    double tas = NAN, cable = NAN, rho = 1.225, tau = 0;
-    int integ = 0, lateral = 0, lumped = 0, limit = 0, c;
-    double segs = 40, scan = 60;
-    lumped_opts_t lo = {TOW_LM_QUASI_STATIC, NAN, 0.0, 0.0, TOW_LM_WIRE_BOTH, 40, 60, 0};
+    static const args_t none = {NULL, NULL, NULL, NULL, NAN, NAN, 1.225, 0, 40, 60, 0, 0, 0, 0,
+                                {TOW_LM_QUASI_STATIC, NAN, 0.0, 0.0, TOW_LM_WIRE_BOTH, 40, 60, 0}};
     bool ok = true;
+    int c;
+    *a = none;
     opterr = 0;
     while (ok && (c = getopt_long(argc, argv, ":c:hV", opts, NULL)) != -1) {
         switch (c) {
-        case O_CANDUMP: cd = optarg; break;
-        case O_CSV: csv = optarg; break;
-        case 'c': cfgp = optarg; break;
-        case O_INTEGRATE: integ = 1; break;
-        case O_LATERAL: lateral = 1; break;
-        case O_TAS: ok = tow_cli_number("towsim", "--tas", optarg, 0.0, 1000.0, &tas); break;
-        case O_CABLE: ok = tow_cli_number("towsim", "--cable", optarg, 0.0, 1.0e5, &cable); break;
-        case O_RHO: ok = tow_cli_number("towsim", "--rho", optarg, 0.0, 10.0, &rho); break;
-        case O_TAU: ok = tow_cli_number("towsim", "--tau", optarg, 0.0, 1.0e9, &tau); break;
-        case O_LUMPED: lumped = 1; break;
-        case O_LIMIT: limit = 1; break;
-        case O_DRAG:
-            if (strcmp(optarg, "quasi-static") == 0) {
-                lo.drag = TOW_LM_QUASI_STATIC;
-            } else if (strcmp(optarg, "full") == 0) {
-                lo.drag = TOW_LM_FULL;
-            } else {
-                fprintf(stderr, "towsim: --drag: '%s' is not quasi-static or full\n", optarg);
-                ok = false;
-            }
-            break;
-        case O_SEGMENTS: ok = whole_number("--segments", optarg, TOW_LM_SEGMENTS_MIN, TOW_LM_SEGMENTS_MAX, &segs); break;
-        case O_WIRE_MASS: ok = tow_cli_number("towsim", "--wire-mass-per-m", optarg, 0.0, 1.0e3, &lo.wire_mass); break;
-        case O_RICHARDSON: lo.richardson = 1; break;
-        case O_EA: ok = tow_cli_number("towsim", "--ea-over-t", optarg, 10.0, 1.0e14, &lo.ea_over_t); break;
-        case O_SCAN: ok = whole_number("--scan", optarg, 2.0, 100000.0, &scan); break;
-        case O_HEAVY: {
-            size_t w = 0;
-            while (w < sizeof wire_words / sizeof wire_words[0] && strcmp(optarg, wire_words[w]) != 0) ++w;
-            if (w == sizeof wire_words / sizeof wire_words[0]) {
-                fprintf(stderr, "towsim: --heavy-wire: '%s' is not both, weight-only or inertia-only\n", optarg);
-                ok = false;
-            } else {
-                lo.wire = (tow_lm_wire_t)w;
-            }
-            break;
-        }
-        case O_SHARE:
-            ok = tow_cli_number("towsim", "--body-share", optarg, 0.0, 1.0, &lo.body_share);
-            if (ok && !(lo.body_share > 0)) {
-                fprintf(stderr, "towsim: --body-share: '%s' is not above 0\n", optarg);
-                ok = false;
-            }
+        case O_CANDUMP: a->cd = optarg; break;
+        case O_CSV: a->csv = optarg; break;
+        case 'c': a->cfgp = optarg; break;
+        case O_INTEGRATE: a->integ = 1; break;
+        case O_LATERAL: a->lateral = 1; break;
+        case O_TAS: ok = tow_cli_number("towsim", "--tas", optarg, 0.0, 1000.0, &a->tas); break;
+        case O_CABLE: ok = tow_cli_number("towsim", "--cable", optarg, 0.0, 1.0e5, &a->cable); break;
+        case O_RHO: ok = tow_cli_number("towsim", "--rho", optarg, 0.0, 10.0, &a->rho); break;
+        case O_TAU: ok = tow_cli_number("towsim", "--tau", optarg, 0.0, 1.0e9, &a->tau); break;
+        case O_LUMPED: a->lumped = 1; break;
+        case O_LIMIT: a->limit = 1; break;
+        case O_RICHARDSON: a->lo.richardson = 1; break;
+        case O_DRAG: case O_SEGMENTS: case O_WIRE_MASS: case O_EA: case O_SCAN: case O_HEAVY: case O_SHARE:
+            ok = lumped_option(c, optarg, a);
             break;
         case 'h': usage(stdout); return TOW_EXIT_OK;
         case 'V': tow_cli_version("towsim"); return TOW_EXIT_OK;
@@ -504,7 +534,7 @@ int main(int argc, char **argv)
         default: fprintf(stderr, "towsim: bad argument '%s'\n", argv[optind - 1]); ok = false; break;
         }
     }
-    if (ok && optind < argc) scen = argv[optind++];
+    if (ok && optind < argc) a->scen = argv[optind++];
     if (ok && optind < argc) {
         fprintf(stderr, "towsim: bad argument '%s'\n", argv[optind]);
         ok = false;
@@ -513,50 +543,63 @@ int main(int argc, char **argv)
         usage(stderr);
         return TOW_EXIT_USAGE;
     }
-    tow_config_t cfg;
-    char err[512];
-    if (cfgp && tow_ini_load(cfgp, &cfg, err, sizeof err) != 0) {
-        fprintf(stderr, "towsim: %s\n", err);
-        return 3;
+    return -1;
+}
+
+/* --lumped: the model of the configuration at --tas, --rho */
+static int run_lumped(args_t *a, const tow_config_t *cfg)
+{
+    const bool one = a->limit ? (isnan(a->cable) && !a->integ) : (a->cable > 0);
+    if (!a->cfgp || !(a->tas > 0) || !(a->rho > 0) || !one) {
+        fprintf(stderr, "Usage: towsim --lumped --config FILE --tas V (--limit | --cable S [--integrate [--tau T]]) "
+                        "[--rho R] [--drag WORD] [--segments N] [--wire-mass-per-m X] [--richardson] "
+                        "[--heavy-wire WORD] [--body-share F] [--ea-over-t X] [--scan K]\n");
+        return TOW_EXIT_USAGE;
     }
-    if (lumped) {
-        const bool one = limit ? (isnan(cable) && !integ) : (cable > 0);
-        if (!cfgp || !(tas > 0) || !(rho > 0) || !one) {
-            fprintf(stderr, "Usage: towsim --lumped --config FILE --tas V (--limit | --cable S [--integrate [--tau T]]) "
-                            "[--rho R] [--drag WORD] [--segments N] [--wire-mass-per-m X] [--richardson] "
-                            "[--heavy-wire WORD] [--body-share F] [--ea-over-t X] [--scan K]\n");
+    lumped_opts_t *lo = &a->lo;
+    lo->segments = (int)a->segs;
+    lo->scan = (int)a->scan;
+    tow_lm_t m;
+    tow_lm_from_config(cfg, a->tas, a->rho, lo->segments, lo->drag, &m);
+    if (!isnan(lo->wire_mass)) m.wire_mass_per_m_kg = lo->wire_mass;
+    m.ea_over_t = lo->ea_over_t;
+    m.wire = lo->wire;
+    m.body_share = lo->body_share;
+    if (a->integ) {
+        if (!tow_lm_wire_inertia(&m)) {
+            fprintf(stderr, "towsim: --lumped --integrate needs a wire with inertia (mass per metre above 0, "
+                            "not --heavy-wire weight-only): a wire without it has no motion of its own\n");
             return TOW_EXIT_USAGE;
         }
-        lo.segments = (int)segs;
-        lo.scan = (int)scan;
-        tow_lm_t m;
-        tow_lm_from_config(&cfg, tas, rho, lo.segments, lo.drag, &m);
-        if (!isnan(lo.wire_mass)) m.wire_mass_per_m_kg = lo.wire_mass;
-        m.ea_over_t = lo.ea_over_t;
-        m.wire = lo.wire;
-        m.body_share = lo.body_share;
-        if (integ) {
-            if (!tow_lm_wire_inertia(&m)) {
-                fprintf(stderr, "towsim: --lumped --integrate needs a wire with inertia (mass per metre above 0, "
-                                "not --heavy-wire weight-only): a wire without it has no motion of its own\n");
-                return TOW_EXIT_USAGE;
-            }
-            return lumped_integrate(&m, cable, tau > 0 ? tau : 150.0);
-        }
-        return limit ? lumped_limit(&m, &lo) : lumped_modes(&m, cable);
+        return lumped_integrate(&m, a->cable, a->tau > 0 ? a->tau : 150.0);
     }
-    if (integ) {
-        if (!cfgp || !(tas > 0) || !(cable > 0) || !(rho > 0)) {
+    return a->limit ? lumped_limit(&m, lo) : lumped_modes(&m, a->cable);
+}
+
+int main(int argc, char **argv)
+{
+    args_t a;
+    int rc = parse_args(argc, argv, &a);
+    if (rc >= 0) return rc;
+    tow_config_t cfg;
+    char err[512];
+    if (a.cfgp && tow_ini_load(a.cfgp, &cfg, err, sizeof err) != 0) {
+        fprintf(stderr, "towsim: %s\n", err);
+        return TOW_EXIT_CONFIG;
+    }
+    if (a.lumped) return run_lumped(&a, &cfg);
+    if (a.integ) {
+        if (!a.cfgp || !(a.tas > 0) || !(a.cable > 0) || !(a.rho > 0)) {
             fprintf(stderr, "Usage: towsim --integrate --config FILE --tas V --cable S [--rho R] [--lateral]\n");
-            return 2;
+            return TOW_EXIT_USAGE;
         }
-        return integrate(&cfg, tas, cable, rho, lateral, tau);
+        return integrate(&cfg, a.tas, a.cable, a.rho, a.lateral, a.tau);
     }
-    if (!scen || (!cd && !csv)) {
+    if (!a.scen || (!a.cd && !a.csv)) {
         fprintf(stderr, "Usage: towsim SCENARIO [--candump OUT.log] [--csv OUT.csv] [--config FILE]\n");
-        return 2;
+        return TOW_EXIT_USAGE;
     }
     tow_scn_t s;
-    if (tow_scn_read("towsim", scen, &s) != 0) return 1;
-    return make_logs(&s, cd, csv, cfgp ? &cfg : NULL);
+    if (tow_scn_read("towsim", a.scen, &s) != 0) return TOW_EXIT_RUNTIME;
+    return make_logs(&s, a.cd, a.csv, a.cfgp ? &cfg : NULL);
 }

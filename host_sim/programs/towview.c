@@ -440,7 +440,11 @@ static void on_signal(int s)
     G.stop = 1;
 }
 
-int main(int argc, char **argv)
+/* ---- start-up ---- */
+
+/* the options into G and *http, *stale (NAN: the config's): -1 to go on,
+ * else the exit code */
+static int parse_args(int argc, char **argv, const char **http, double *stale)
 {
     enum { O_HTTP = 256, O_LOG, O_SPEED, O_LOOP, O_UNITS, O_STALE, O_SHARE, O_CHARTJS };
     static const struct option opts[] = {
@@ -451,14 +455,15 @@ int main(int argc, char **argv)
         {"share", required_argument, 0, O_SHARE}, {"chartjs", required_argument, 0, O_CHARTJS},
         {"help", no_argument, 0, 'h'},            {"version", no_argument, 0, 'V'},
         {0, 0, 0, 0}};
-    const char *http = NULL;
-    double stale = NAN, v;
+    double v;
     int c;
+    *http = NULL;
+    *stale = NAN;
     G.share = "web";
     opterr = 0;
     while ((c = getopt_long(argc, argv, ":i:c:hV", opts, NULL)) != -1) {
         switch (c) {
-        case O_HTTP: http = optarg; break;
+        case O_HTTP: *http = optarg; break;
         case 'i': G.iface = optarg; break;
         case O_LOG: G.log = optarg; break;
         case O_SPEED:
@@ -469,7 +474,7 @@ int main(int argc, char **argv)
         case O_UNITS: G.units = optarg; break;
         case O_STALE:
             if (!tow_cli_number("towview", "--stale-ms", optarg, 1.0, 600000.0, &v)) return TOW_EXIT_USAGE;
-            stale = v;
+            *stale = v;
             break;
         case O_SHARE: G.share = optarg; break;
         case O_CHARTJS: G.chartjs = optarg; break;
@@ -481,31 +486,43 @@ int main(int argc, char **argv)
             return TOW_EXIT_USAGE;
         }
     }
-    if (http == NULL || (G.iface == NULL) == (G.log == NULL) || optind < argc ||
+    if (*http == NULL || (G.iface == NULL) == (G.log == NULL) || optind < argc ||
         (strcmp(G.units, "si") != 0 && strcmp(G.units, "aviation") != 0)) {
         usage(stderr);
         return TOW_EXIT_USAGE;
     }
-    char addr[64] = "127.0.0.1";
+    return -1;
+}
+
+/* --http ADDR:PORT (an empty ADDR: 127.0.0.1) into *sa and addr: 0, or -1 (said) */
+static int parse_http(const char *http, struct sockaddr_in *sa, char addr[64], long *port)
+{
     const char *colon = strrchr(http, ':');
     char *pe;
-    long port = colon ? strtol(colon + 1, &pe, 10) : -1;
-    if (colon == NULL || *pe != '\0' || port <= 0 || port > 65535 || (size_t)(colon - http) >= sizeof addr) {
+    snprintf(addr, 64, "127.0.0.1");
+    *port = colon ? strtol(colon + 1, &pe, 10) : -1;
+    if (colon == NULL || *pe != '\0' || *port <= 0 || *port > 65535 || (size_t)(colon - http) >= 64) {
         fprintf(stderr, "towview: --http wants ADDR:PORT\n");
-        return TOW_EXIT_USAGE;
+        return -1;
     }
     if (colon > http) {
         memcpy(addr, http, (size_t)(colon - http));
         addr[colon - http] = '\0';
     }
-    struct sockaddr_in sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sin_family = AF_INET;
-    sa.sin_port = htons((uint16_t)port);
-    if (inet_pton(AF_INET, addr, &sa.sin_addr) != 1) {
+    memset(sa, 0, sizeof *sa);
+    sa->sin_family = AF_INET;
+    sa->sin_port = htons((uint16_t)*port);
+    if (inet_pton(AF_INET, addr, &sa->sin_addr) != 1) {
         fprintf(stderr, "towview: %s: not an IPv4 address\n", addr);
-        return TOW_EXIT_USAGE;
+        return -1;
     }
+    return 0;
+}
+
+/* the configuration (if any), the page's settings and the files served:
+ * -1 to go on, else the exit code */
+static int load(double stale)
+{
     if (G.cfg_path) {
         char err[512];
         if (tow_ini_load(G.cfg_path, &G.cfg, err, sizeof err) != 0) {
@@ -528,13 +545,12 @@ int main(int argc, char **argv)
         if (load_file(&G.files[i], web[i].url, p, web[i].type) != 0) return TOW_EXIT_RUNTIME;
     }
     if (load_file(&G.files[3], "/js/chart.js", G.chartjs, "text/javascript") != 0) return TOW_EXIT_RUNTIME;
-    tow_display_init(&G.disp);
-    pthread_mutex_init(&G.mu, NULL);
-    pthread_cond_init(&G.cv, NULL);
+    return -1;
+}
 
-    static hal_socketcan_t sc;
-    static bool sets_in_log;
-    pthread_t th;
+/* the bus (a socket with the inputs' and the advisory's ids) or the log: 0, or -1 (said) */
+static int open_source(hal_socketcan_t *sc, bool *sets_in_log)
+{
     if (G.iface) {
         uint32_t ids[TOW_IN_COUNT + TOW_OUT_FRAMES];
         char err[256];
@@ -543,21 +559,39 @@ int main(int argc, char **argv)
 #define TOW_X_OUT(name, id, ...) ids[n++] = id;
         TOW_OUTPUT_LIST(TOW_X_OUT)
 #undef TOW_X_OUT
-        if (hal_socketcan_open(&sc, G.iface, ids, (size_t)n, err, sizeof err) != 0) {
+        if (hal_socketcan_open(sc, G.iface, ids, (size_t)n, err, sizeof err) != 0) {
             fprintf(stderr, "towview: %s\n", err);
-            return TOW_EXIT_RUNTIME;
+            return -1;
         }
-    } else if (log_has_sets(G.log, &sets_in_log) != 0) {
+    } else if (log_has_sets(G.log, sets_in_log) != 0) {
         fprintf(stderr, "towview: %s: not a candump log that can be read\n", G.log);
-        return TOW_EXIT_RUNTIME;
+        return -1;
     }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    static hal_socketcan_t sc;
+    static bool sets_in_log;
+    const char *http;
+    double stale;
+    char addr[64];
+    long port;
+    struct sockaddr_in sa;
+    int rc = parse_args(argc, argv, &http, &stale);
+    if (rc >= 0) return rc;
+    if (parse_http(http, &sa, addr, &port) != 0) return TOW_EXIT_USAGE;
+    if ((rc = load(stale)) >= 0) return rc;
+    tow_display_init(&G.disp);
+    pthread_mutex_init(&G.mu, NULL);
+    pthread_cond_init(&G.cv, NULL);
+    if (open_source(&sc, &sets_in_log) != 0) return TOW_EXIT_RUNTIME;
     struct MHD_Daemon *d = MHD_start_daemon(
         MHD_USE_THREAD_PER_CONNECTION | MHD_USE_INTERNAL_POLLING_THREAD | MHD_USE_ITC | MHD_USE_ERROR_LOG, 0, NULL,
-        NULL,
-        handler, NULL, MHD_OPTION_SOCK_ADDR, (struct sockaddr *)&sa, MHD_OPTION_CONNECTION_LIMIT,
-        (unsigned)MAX_CONN, MHD_OPTION_PER_IP_CONNECTION_LIMIT, (unsigned)MAX_PER_IP,
-        MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)CONN_TIMEOUT_S,
-        MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)CONN_MEM,
+        NULL, handler, NULL, MHD_OPTION_SOCK_ADDR, (struct sockaddr *)&sa, MHD_OPTION_CONNECTION_LIMIT,
+        (unsigned)MAX_CONN, MHD_OPTION_PER_IP_CONNECTION_LIMIT, (unsigned)MAX_PER_IP, MHD_OPTION_CONNECTION_TIMEOUT,
+        (unsigned)CONN_TIMEOUT_S, MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)CONN_MEM,
         /* a restarted towview (systemd's Restart=) binds its port at once, TIME_WAIT or not */
         MHD_OPTION_LISTENING_ADDRESS_REUSE, (unsigned)1, MHD_OPTION_END);
     if (d == NULL) {
@@ -572,6 +606,7 @@ int main(int argc, char **argv)
     signal(SIGPIPE, SIG_IGN);
     fprintf(stderr, "towview: serving http://%s:%ld/ from %s%s\n", addr, port, G.iface ? G.iface : G.log,
             (G.log && !sets_in_log && G.have_cfg) ? " (advising: the log holds no advisory frames)" : "");
+    pthread_t th;
     pthread_create(&th, NULL, G.iface ? bus_thread : log_thread, G.iface ? (void *)&sc : (void *)&sets_in_log);
     while (!G.stop) pause();
     pthread_mutex_lock(&G.mu);
@@ -579,7 +614,6 @@ int main(int argc, char **argv)
     pthread_mutex_unlock(&G.mu);
     pthread_join(th, NULL);
     MHD_stop_daemon(d);
-    fprintf(stderr, "towview: %llu sets shown, %u incomplete\n", (unsigned long long)G.disp.sets,
-            G.disp.incomplete);
+    fprintf(stderr, "towview: %llu sets shown, %u incomplete\n", (unsigned long long)G.disp.sets, G.disp.incomplete);
     return TOW_EXIT_OK;
 }

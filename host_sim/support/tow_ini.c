@@ -126,148 +126,162 @@ static int parse_text(const char *v, char *out)
     return 0;
 }
 
+/* ---- the file, line by line ----
+ * Each step below returns 0, or -1 with its message in p->msg (the caller
+ * puts "NAME:LINE: " before it: one error exit). */
+typedef struct {
+    tow_config_t *cfg;
+    tow_ini_text_t *text;  /* may be NULL */
+    char section[32];      /* the [section] in force; "" before the first */
+    int set_line[NKEYS];   /* the line that set each key; 0: not set */
+    char msg[TOW_INI_LINE_MAX + 128]; /* room for a whole line quoted */
+} parser_t;
+
+/* a [section] header line s (its '[' at s[0]) */
+static int section_line(parser_t *p, char *s)
+{
+    char *close = strchr(s, ']');
+    if (close == NULL || *trim(close + 1) != '\0') {
+        snprintf(p->msg, sizeof p->msg, "malformed section header '%s'", s);
+        return -1;
+    }
+    *close = '\0';
+    char *sec = trim(s + 1);
+    int known = 0;
+    for (size_t i = 0; i < NKEYS; ++i) known |= !strcmp(keys[i].section, sec);
+    if (!known || strlen(sec) >= sizeof p->section) {
+        snprintf(p->msg, sizeof p->msg, "[%.31s]: unknown section (body, wire, limits, advisor, monitor, tolerance, can)",
+                 sec);
+        return -1;
+    }
+    memcpy(p->section, sec, strlen(sec) + 1); /* length checked above */
+    return 0;
+}
+
+/* the value val of key k, by its type, into the configuration or the text */
+static int key_value(parser_t *p, size_t k, const char *val)
+{
+    const char *sec = keys[k].section, *key = keys[k].key;
+    if (keys[k].type == K_TEXT) {
+        char buf[TOW_INI_NAME_MAX];
+        int pr = parse_text(val, buf);
+        if (pr == -1) {
+            snprintf(p->msg, sizeof p->msg, "[%s] %s: longer than %d characters", sec, key, TOW_INI_NAME_MAX - 1);
+        } else if (pr != 0) {
+            snprintf(p->msg, sizeof p->msg, "[%s] %s: not printable ASCII", sec, key);
+        } else if (p->text != NULL) {
+            memcpy((char *)p->text + keys[k].off, buf, sizeof buf);
+        }
+        return pr == 0 ? 0 : -1;
+    }
+    if (keys[k].type == K_BOOL) {
+        bool b;
+        if (parse_bool(val, &b) != 0) {
+            snprintf(p->msg, sizeof p->msg, "[%s] %s: '%.40s' is not true or false", sec, key, val);
+            return -1;
+        }
+        memcpy((char *)p->cfg + keys[k].off, &b, sizeof b);
+        return 0;
+    }
+    float v;
+    int pr = parse_float(val, &v);
+    if (keys[k].type == K_NODE && (pr != 0 || !(v >= 1.0f && v <= 255.0f && v == (float)(int)v))) {
+        snprintf(p->msg, sizeof p->msg, "[%s] %s: '%.40s' is not a node-ID (a whole number 1 .. 255)", sec, key, val);
+        return -1;
+    }
+    if (pr != 0) {
+        snprintf(p->msg, sizeof p->msg, "[%s] %s: '%.40s' is not a %s", sec, key, val,
+                 pr == -1 ? "number" : "finite number in float range");
+        return -1;
+    }
+    memcpy((char *)p->cfg + keys[k].off, &v, sizeof v);
+    return 0;
+}
+
+/* a "key = value" line s at line number lineno */
+static int key_line(parser_t *p, char *s, int lineno)
+{
+    char *eq = strchr(s, '=');
+    if (eq == NULL) {
+        snprintf(p->msg, sizeof p->msg, "expected 'key = value', got '%.60s'", s);
+        return -1;
+    }
+    *eq = '\0';
+    char *key = trim(s), *val = trim(eq + 1);
+    if (p->section[0] == '\0') {
+        snprintf(p->msg, sizeof p->msg, "%.60s: key outside any [section]", key);
+        return -1;
+    }
+    size_t k = NKEYS;
+    for (size_t i = 0; i < NKEYS; ++i)
+        if (!strcmp(keys[i].section, p->section) && !strcmp(keys[i].key, key)) k = i;
+    if (k == NKEYS) {
+        snprintf(p->msg, sizeof p->msg, "[%s] %.60s: unknown key", p->section, key);
+        return -1;
+    }
+    if (p->set_line[k]) {
+        snprintf(p->msg, sizeof p->msg, "[%s] %s: given twice (first on line %d)", p->section, key, p->set_line[k]);
+        return -1;
+    }
+    if (*val == '\0') {
+        snprintf(p->msg, sizeof p->msg, "[%s] %s: no value", p->section, key);
+        return -1;
+    }
+    if (key_value(p, k, val) != 0) return -1;
+    p->set_line[k] = lineno;
+    return 0;
+}
+
+/* after the last line: every required key given, then the whole
+ * configuration valid; *lineno: the line to report against */
+static int finish(parser_t *p, int *lineno)
+{
+    for (size_t i = 0; i < NKEYS; ++i) {
+        if (keys[i].required && !p->set_line[i]) {
+            snprintf(p->msg, sizeof p->msg, "[%s] %s: missing", keys[i].section, keys[i].key);
+            *lineno = 0;
+            return -1;
+        }
+    }
+    tow_cfg_err_t e = tow_config_validate(p->cfg);
+    if (e == TOW_CFG_OK) return 0;
+    const size_t k = err_row(e);
+    snprintf(p->msg, sizeof p->msg, "[%s] %s: %s", keys[k].section, keys[k].key, tow_config_error_text(e));
+    *lineno = p->set_line[k];
+    return -1;
+}
+
 static int parse_all(FILE *f, const char *name, tow_config_t *cfg, tow_ini_text_t *text, char *err,
                      size_t errlen)
 {
+    static parser_t zero;
+    parser_t p = zero;
     char line[TOW_INI_LINE_MAX + 2];
-    char section[32] = "";
-    int lineno = 0, set_line[NKEYS];
-    int rc = 0;
+    int lineno = 0, rc = 0, got;
+    p.cfg = cfg;
+    p.text = text;
     tow_config_defaults(cfg);
-    for (size_t i = 0; i < NKEYS; ++i) set_line[i] = 0;
     err[0] = '\0';
-    int got;
     while (rc == 0 && (got = read_line(f, line, TOW_INI_LINE_MAX + 1)) != 0) {
         ++lineno;
         if (got == -1) {
-            snprintf(err, errlen, "%s:%d: line longer than %d characters", name, lineno, TOW_INI_LINE_MAX);
+            snprintf(p.msg, sizeof p.msg, "line longer than %d characters", TOW_INI_LINE_MAX);
             rc = -1;
-            break;
-        }
-        if (got == -2) {
-            snprintf(err, errlen, "%s:%d: NUL byte in line", name, lineno);
+        } else if (got == -2) {
+            snprintf(p.msg, sizeof p.msg, "NUL byte in line");
             rc = -1;
-            break;
-        }
-        cut_comment(line);
-        char *s = trim(line);
-        if (*s == '\0') continue;
-        if (*s == '[') {
-            char *close = strchr(s, ']');
-            if (close == NULL || *trim(close + 1) != '\0') {
-                snprintf(err, errlen, "%s:%d: malformed section header '%s'", name, lineno, s);
-                rc = -1;
-                break;
-            }
-            *close = '\0';
-            char *sec = trim(s + 1);
-            int known = 0;
-            for (size_t i = 0; i < NKEYS; ++i) known |= !strcmp(keys[i].section, sec);
-            if (!known || strlen(sec) >= sizeof section) {
-                snprintf(err, errlen, "%s:%d: [%.31s]: unknown section (body, wire, limits, advisor, monitor, tolerance, can)", name,
-                         lineno, sec);
-                rc = -1;
-                break;
-            }
-            memcpy(section, sec, strlen(sec) + 1); /* length checked above */
-            continue;
-        }
-        char *eq = strchr(s, '=');
-        if (eq == NULL) {
-            snprintf(err, errlen, "%s:%d: expected 'key = value', got '%.60s'", name, lineno, s);
-            rc = -1;
-            break;
-        }
-        *eq = '\0';
-        char *key = trim(s), *val = trim(eq + 1);
-        if (section[0] == '\0') {
-            snprintf(err, errlen, "%s:%d: %.60s: key outside any [section]", name, lineno, key);
-            rc = -1;
-            break;
-        }
-        size_t k = NKEYS;
-        for (size_t i = 0; i < NKEYS; ++i)
-            if (!strcmp(keys[i].section, section) && !strcmp(keys[i].key, key)) k = i;
-        if (k == NKEYS) {
-            snprintf(err, errlen, "%s:%d: [%s] %.60s: unknown key", name, lineno, section, key);
-            rc = -1;
-            break;
-        }
-        if (set_line[k]) {
-            snprintf(err, errlen, "%s:%d: [%s] %s: given twice (first on line %d)", name, lineno, section,
-                     key, set_line[k]);
-            rc = -1;
-            break;
-        }
-        if (*val == '\0') {
-            snprintf(err, errlen, "%s:%d: [%s] %s: no value", name, lineno, section, key);
-            rc = -1;
-            break;
-        }
-        if (keys[k].type == K_TEXT) {
-            char buf[TOW_INI_NAME_MAX];
-            int pr = parse_text(val, buf);
-            if (pr != 0) {
-                if (pr == -1) {
-                    snprintf(err, errlen, "%s:%d: [%s] %s: longer than %d characters", name, lineno,
-                             section, key, TOW_INI_NAME_MAX - 1);
-                } else {
-                    snprintf(err, errlen, "%s:%d: [%s] %s: not printable ASCII", name, lineno, section, key);
-                }
-                rc = -1;
-                break;
-            }
-            if (text != NULL) memcpy((char *)text + keys[k].off, buf, sizeof buf);
-        } else if (keys[k].type == K_NODE) {
-            float v;
-            if (parse_float(val, &v) != 0 || !(v >= 1.0f && v <= 255.0f && v == (float)(int)v)) {
-                snprintf(err, errlen, "%s:%d: [%s] %s: '%.40s' is not a node-ID (a whole number 1 .. 255)", name,
-                         lineno, section, key, val);
-                rc = -1;
-                break;
-            }
-            memcpy((char *)cfg + keys[k].off, &v, sizeof v);
-        } else if (keys[k].type == K_BOOL) {
-            bool b;
-            if (parse_bool(val, &b) != 0) {
-                snprintf(err, errlen, "%s:%d: [%s] %s: '%.40s' is not true or false", name, lineno, section,
-                         key, val);
-                rc = -1;
-                break;
-            }
-            memcpy((char *)cfg + keys[k].off, &b, sizeof b);
         } else {
-            float v;
-            int pr = parse_float(val, &v);
-            if (pr != 0) {
-                snprintf(err, errlen, "%s:%d: [%s] %s: '%.40s' is not a %s", name, lineno, section, key, val,
-                         pr == -1 ? "number" : "finite number in float range");
-                rc = -1;
-                break;
-            }
-            memcpy((char *)cfg + keys[k].off, &v, sizeof v);
+            cut_comment(line);
+            char *s = trim(line);
+            if (*s != '\0') rc = (*s == '[') ? section_line(&p, s) : key_line(&p, s, lineno);
         }
-        set_line[k] = lineno;
     }
     if (rc == 0 && ferror(f)) {
-        snprintf(err, errlen, "%s:%d: read error", name, lineno);
+        snprintf(p.msg, sizeof p.msg, "read error");
         rc = -1;
     }
-    for (size_t i = 0; rc == 0 && i < NKEYS; ++i) {
-        if (keys[i].required && !set_line[i]) {
-            snprintf(err, errlen, "%s:0: [%s] %s: missing", name, keys[i].section, keys[i].key);
-            rc = -1;
-        }
-    }
-    if (rc == 0) {
-        tow_cfg_err_t e = tow_config_validate(cfg);
-        if (e != TOW_CFG_OK) {
-            const size_t k = err_row(e);
-            snprintf(err, errlen, "%s:%d: [%s] %s: %s", name, set_line[k], keys[k].section, keys[k].key,
-                     tow_config_error_text(e));
-            rc = -1;
-        }
-    }
+    if (rc == 0) rc = finish(&p, &lineno);
+    if (rc != 0) snprintf(err, errlen, "%s:%d: %s", name, lineno, p.msg);
     return rc;
 }
 
