@@ -148,7 +148,7 @@ static void watch_length(tow_adv_t *a, float len_m, uint32_t t_ms)
     }
 }
 
-/* ---- the tension monitor (SPEC 2 "Tension and uncertainty") ---- */
+/* ---- the tension monitor (the paper, docs/design.md "Tension and uncertainty") ---- */
 
 /* One tension sample: is it too low for a body on the wire (with more
  * than min_length_m out)? The low and back timers start at the sample
@@ -212,7 +212,7 @@ static void monitor_model(tow_adv_t *a, const tow_chain_t *ch, uint32_t now_ms, 
 }
 
 /* a reading of `which` refused at t_ms: counted, flag 4 for stale_ms, and
- * the input fails until its next good reading (SPEC 4) */
+ * the input fails until its next good reading (docs/interface.md) */
 static void refuse(tow_adv_t *a, tow_input_t which, uint32_t t_ms)
 {
     a->rejected[which]++;

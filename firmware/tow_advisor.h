@@ -1,5 +1,5 @@
 /* tow_advisor.h - inputs, freshness, plausibility, payout limits, command
- * with hysteresis, status flags (SPEC 2 "Advisory").
+ * with hysteresis, status flags (docs/design.md).
  *
  * Time is an input (milliseconds of any monotonic clock, wrapping at 2^32):
  * the advisor never reads a clock, so the daemon, the replay and the target
@@ -60,7 +60,7 @@ typedef enum {
 
 /* One input's facts, from TOW_INPUT_LIST: tow_inputs[TOW_IN_<NAME>]. */
 typedef struct {
-    const char *csv;     /* CSV column (SPEC 5) */
+    const char *csv;     /* CSV column (docs/interface.md) */
     const char *unit;
     uint32_t can_id;
     float lo, hi;        /* plausible: lo S <= v <= hi S, S by scale */
@@ -72,16 +72,16 @@ typedef struct {
 extern const tow_input_desc_t tow_inputs[TOW_IN_COUNT];
 
 /* cd_implied is given only where the load cell determines it this well:
- * dC_D / C_D = T dT / D^2 <= this (SPEC 2: ill-conditioned for small phi) */
+ * dC_D / C_D = T dT / D^2 <= this (the paper, docs/design.md: ill-conditioned for small phi) */
 #define TOW_CD_IMPLIED_REL 0.2f
 
-/* Limits for the length-counter checks (SPEC leaves them to us; see README). */
+/* Limits for the length-counter checks (the paper says nothing of them: docs/design.md). */
 #define TOW_LEN_RATE_MAX_MPS 20.0f   /* faster than any winch: a jump */
 #define TOW_LEN_FROZEN_RATE_MPS 0.5f /* winch reports at least this ... */
 #define TOW_LEN_FROZEN_MS 2000u      /* ... for this long with no change in length */
 
 /* One evaluation. Lengths m, speeds m/s, periods s; NaN where a value does
- * not exist (see the SPEC 5 CSV: empty), +INFINITY for "no stable length". */
+ * not exist (see the advisory CSV (docs/interface.md): empty), +INFINITY for "no stable length". */
 typedef struct {
     uint32_t t_ms;
     tow_cmd_t command;
@@ -182,7 +182,7 @@ TOW_CHECKRETURN tow_status_t tow_adv_reconfigure(tow_adv_t *a, const tow_config_
 /* tow_adv_set_input
  * Records a measurement taken at t_ms. A NaN, Inf or out-of-range value is
  * refused: the input fails at once (its last good value is not used until
- * a good one arrives: SPEC 4), rejected[] is counted, TOW_F_IMPLAUSIBLE
+ * a good one arrives: docs/interface.md), rejected[] is counted, TOW_F_IMPLAUSIBLE
  * shows for stale_ms, and TOW_ERR_RANGE (finite but out of range) or
  * TOW_ERR_ARG (NaN/Inf, bad input id, NULL) returns. */
 tow_status_t tow_adv_set_input(tow_adv_t *a, tow_input_t which, float value, uint32_t t_ms);
@@ -197,7 +197,7 @@ tow_status_t tow_adv_fail_input(tow_adv_t *a, tow_input_t which, uint32_t t_ms);
 
 /* tow_adv_foreign
  * A frame of input `which` at t_ms came from a node that is not its source
- * (tow_rx_apply decides, SPEC 4 "Sources"): TOW_F_FOREIGN_SOURCE shows for
+ * (tow_rx_apply decides, docs/interface.md, Sources): TOW_F_FOREIGN_SOURCE shows for
  * stale_ms. fail: two nodes are sending it (a conflict): the input also
  * fails at once, its last good value not used until a good reading of its
  * source arrives. TOW_ERR_ARG for NULL or a bad input id, else TOW_OK. O(1). */

@@ -8,7 +8,7 @@
  * those, an input frame that changes a value, makes a stale input fresh
  * again, or is refused makes the next
  * tick evaluate (at most every TOW_APP_MIN_GAP_MS, half a period at 10 Hz)
- * and send only if the command changed: SPEC 4's "and whenever inputs change
+ * and send only if the command changed: docs/interface.md's "and whenever inputs change
  * the command". The same value again changes nothing, so steady inputs at
  * 50 Hz cost no evaluation beyond the schedule.
  */

@@ -1,4 +1,4 @@
-/* tow_bit.h - the built-in test (SPEC 4 flag 20): the wire table against
+/* tow_bit.h - the built-in test (flag 20, docs/interface.md): the wire table against
  * the CRC-32 towgen recorded with it, and the advisor's copy of the
  * configuration against the CRC taken when it was validated.
  *

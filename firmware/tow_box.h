@@ -1,5 +1,5 @@
-/* tow_box.h - the stability criteria over the tolerance box (SPEC 2
- * "Tension and uncertainty"): each of C_D, C_Zw, C_ma, C_mq and B anywhere
+/* tow_box.h - the stability criteria over the tolerance box
+ * (docs/configuration.md, [tolerance]): each of C_D, C_Zw, C_ma, C_mq and B anywhere
  * within +-f of its value ([tolerance] in the configuration).
  *
  * C_D moves the wire's shape (phi, c, sigma through D) and k_D, so it is
@@ -21,24 +21,17 @@
  *    that rectangle);
  *  - the sextic's lower limit is taken at the two bodies alone (mu m_w at
  *    its smallest), and for the quartic (61) all eight corners: not
- *    theorems. Dense sampling found the sextic's limit over the box above
- *    both bodies' in 8-16 of 400 boxes, in half of them where the two
- *    bodies have no limit at all (an unstable region at a larger mu m_w
- *    or an inner C_D; (51) was higher in every one). Where the sextic sets
- *    s_min instead (weak pitch stiffness), the two bodies gave the dense
- *    worst in all 410 boxes tried (test_box_exact_binds). A scan of the table
- *    with the segment test at every column finds the mu m_w part, but
- *    costs about 20 times a nominal update (docs/measurements.md), so the
- *    limit stays the bodies', and the present length's test keeps HOLD
- *    away where an inner body is unstable. tests/test_box.c checks the limits
- *    and the present-length test against the exact path's dense sampling
- *    of the box (the 3^5 grid and random interior points);
- *    docs/measurements.md gives how far above that the limits lie.
- * Kharitonov's theorem on the box of the sextic's coefficients was tried
- * first: it is exact for independent coefficients, but these move together
- * with the body, and the coefficient box is so much larger that at +-15 %
- * a vertex sextic fails even at the table's top (every length unstable).
- *
+ *    theorems. An unstable region at a larger mu m_w or an inner C_D can
+ *    lie beyond both bodies' limits; where it does, (51), which is exact
+ *    over the box, has been the higher limit (docs/measurements.md,
+ *    Tolerance box, has how often and by how much). A rigorous limit over
+ *    mu m_w's interval (the segment test at every column) costs about 20
+ *    nominal updates, beyond the box's budget of 5; the present length's
+ *    test keeps HOLD away where an inner body is unstable. Why cheaper
+ *    certificates (Kharitonov's on the coefficient box) do not hold:
+ *    docs/design.md, Tolerance box. tests/test_box.c checks the limits and
+ *    the present-length test against the exact path's dense sampling of
+ *    the box (the 3^5 grid and random interior points).
  * Memory: one tow_box_t, the caller's (the scans' inputs live here, not on
  * the stack, whose budget is 1 KiB). No heap.
  */
@@ -50,8 +43,8 @@
 #include "tow_search.h"
 
 /* shapes: C_D's two ends, and for the present length's test its nominal
- * value too (dense sampling found the sextic at a length unstable for a
- * body of nominal C_D where both ends were stable: tests/test_box.c) */
+ * value too (the sextic can be unstable at a length for a body of nominal
+ * C_D where both ends are stable: tests/test_box.c has one) */
 #define TOW_BOX_SHAPES 3
 
 typedef struct {

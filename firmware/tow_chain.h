@@ -1,5 +1,5 @@
 /* tow_chain.h - from measured cable length, airspeed and density to the
- * wire shape parameters and the non-dimensional body coefficients (SPEC 2,
+ * wire shape parameters and the non-dimensional body coefficients (the paper, docs/design.md,
  * paper eqs (1), (3), (7), (24), (36)).
  */
 #ifndef TOW_CHAIN_H

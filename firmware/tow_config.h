@@ -48,7 +48,7 @@ typedef struct {
     bool allow_isa;      /* use rho = 1.225 when static p / T are absent (default true) */
     float tas_min_mps;   /* plausible airspeed range (defaults 0 .. 200); */
     float tas_max_mps;   /*  V_min is searched in [tas_min, tas_max] */
-    /* [monitor], optional (SPEC 5): the tension monitor, flags 17 and 18 */
+    /* [monitor], optional (docs/configuration.md): the tension monitor, flags 17 and 18 */
     float tension_low_fraction; /* flag 17 below this x W, (0, 1); default 0.5 */
     float tension_low_ms;       /* ... held this long while more than min_length_m
                                    is out, [0, 60000]; default 1000 */
@@ -60,7 +60,7 @@ typedef struct {
     /* [tolerance], optional: each coefficient anywhere within +-f of its
      * value, f in [0, 0.5); default 0 (the nominal body, today's advisory) */
     float tol_cd, tol_czw, tol_cma, tol_cmq, tol_inertia;
-    /* [can], optional (SPEC 4 "Sources"): the CANaerospace node-ID each input
+    /* [can], optional (docs/interface.md, Sources): the CANaerospace node-ID each input
      * must come from, in TOW_INPUT_LIST's order (node_tas ... node_payout_rate),
      * 1 .. 255; 0 (the default): unbound, the first node heard is taken.
      * node_id: our own frames' node-ID, 1 .. 255; 0 (the default): the

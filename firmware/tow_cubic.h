@@ -1,8 +1,9 @@
 /* tow_cubic.h - the interpolating cubics of the limit search
  * (tow_search.c, its only user): through four measures at stencil
  * positions 0..3, over the centre cell [1, 2]. Static functions in a
- * header included by one file, so the search's code is what it was when
- * they stood in its file (the block loop vectorises cubic_lower_bounds).
+ * header included by one file, so that they are inlined into the search
+ * as if they stood in its file (the block loop vectorises
+ * cubic_lower_bounds).
  */
 #ifndef TOW_CUBIC_H
 #define TOW_CUBIC_H

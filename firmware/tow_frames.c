@@ -159,7 +159,7 @@ tow_rx_t tow_rx_apply(tow_rx_state_t *rx, tow_adv_t *a, const tow_rx_dec_t *d, u
             }
         } else if ((r = d->r) != TOW_RX_OK) {
             /* refused by its own bytes (DLC, type, service code): the input
-             * fails at once (SPEC 4) */
+             * fails at once (docs/interface.md) */
             (void)tow_adv_fail_input(a, which, t_ms);
         } else if (rx->seen[which] && d->code == rx->last_code[which]) {
             r = TOW_RX_REPEAT;

@@ -1,4 +1,4 @@
-/* tow_frames.h - CANaerospace v1.7 encode/decode of the SPEC 4 frames.
+/* tow_frames.h - CANaerospace v1.7 encode/decode of the docs/interface.md frames.
  *
  * Every frame: 11-bit id, DLC 8: [0] node-ID, [1] data type, [2] service
  * code (normal operation data: 0 = value OK), [3] message code (+1 per
@@ -54,7 +54,7 @@ typedef enum {
 /* Foreign (input, node) pairs remembered with their frame counts. */
 #define TOW_RX_FOREIGN_MAX 8
 
-/* One unbound input's source (SPEC 4 "Sources"): the first node heard is
+/* One unbound input's source (docs/interface.md, Sources): the first node heard is
  * taken; another node within stale_ms of it is a conflict, which lasts
  * until one of them has been alone for stale_ms. */
 typedef struct {
@@ -109,7 +109,7 @@ tow_rx_t tow_rx_decode(const tow_can_frame_t *f, tow_rx_dec_t *d);
 
 /* tow_rx_apply
  * A decoded frame's result against the sources and the sequence state.
- * Sources first (SPEC 4; a's configuration binds inputs to nodes): a frame
+ * Sources first (docs/interface.md; a's configuration binds inputs to nodes): a frame
  * from a node other than the bound one is TOW_RX_FOREIGN, ignored, flag 19
  * (tow_adv_foreign); unbound, a second node within stale_ms of the taken
  * one is TOW_RX_CONFLICT, and so is the taken one's while the other has

@@ -1,9 +1,9 @@
 /* tow_math.h - the elementary functions of the core, from IEEE single
  * +, -, *, /, sqrt and integer bit operations only: no libm.
  *
- * Why: libm implementations round differently (glibc on the host, newlib on
- * the target differ by up to 22 ulp on the self-test's vectors, measured),
- * and those differences move the scan's decisions. These functions run the
+ * Why: libm implementations round differently (glibc on the host and
+ * newlib on the target disagree on the self-test's vectors), and those
+ * differences move the scan's decisions. These functions run the
  * same sequence of correctly rounded operations everywhere (FLT_EVAL_METHOD
  * 0, no FMA contraction in ISO C mode), so the host build and the
  * Cortex-M4F build agree bit for bit. They also cost less than glibc's in
@@ -55,8 +55,8 @@ static inline float tow_exp_core(float x)
  * the result is tow_exp(x) bit for bit; anything else (NaN, Inf, a finite
  * x outside) gives NaN, which every caller treats as a failed check (they
  * pass interpolated table logarithms, which tests/test_table.c checks lie
- * within +-40). groups <= 0 does nothing. Inline: the scan's
- * loops save the call (measured 140 instructions an update). */
+ * within +-40). groups <= 0 does nothing. Inline: the scan's loops save
+ * the call. */
 static inline void tow_exp_lanes(float *v, int32_t groups)
 {
     int32_t i, k;

@@ -99,7 +99,7 @@
     X(P_B, 205u, FLOAT, p_b_s, "ADV_P_BOWING", "p_bowing", "s", 0, 100, "bowing period P_B")              \
     X(P_A, 206u, FLOAT, p_a_s, "ADV_P_PENDULUM", "p_pendulum", "s", 0, 1000, "pendulum period P_A")
 
-/* ---- the advisory CSV (SPEC 5), after t_s: X(column, field, kind) ----
+/* ---- the advisory CSV (docs/interface.md), after t_s: X(column, field, kind) ----
  * kind: G7 a float as %.7g (empty for NaN), CMD the command's name, FLAGS
  * 0x-hex, BOOL 0/1 */
 #define TOW_CSV_LIST(X)                                                                            \

@@ -50,9 +50,9 @@ typedef char tow_q_logs_first[(TOW_Q_A1 == 0 && TOW_Q_B2 == 1 && TOW_Q_P == 2 &&
  * TOW_BLK neighbouring columns of one quantity are one contiguous run: the
  * scans and lookups work on blocks of four columns, which the host
  * compiler turns into packed SIMD and the Cortex-M4F runs as plain loads.
- * (A copy of raw values for the column scans was tried and dropped: cubic
- * interpolation of raw values along phi is off by 8e-4 near phi 60 deg,
- * short wires, where ln values stay within 3e-5.) */
+ * The scans read these smooth scaled values, not raw ones: raw values
+ * interpolate far worse along phi near 60 deg on short wires
+ * (docs/design.md, The core). */
 #define TOW_BLK 4
 extern const float tow_wire_tbl[TOW_TBL_NP][TOW_TBL_NQ][TOW_TBL_NU];
 typedef char tow_nu_blocks[(TOW_TBL_NU % TOW_BLK == 0) ? 1 : -1];

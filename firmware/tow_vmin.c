@@ -22,7 +22,7 @@ static bool stable_at_tas(const tow_vmin_member_t *m, float v, float *g51);
 static float bisect_tas(const tow_vmin_member_t *m, float lo, float hi);
 
 /* The wire's shape at airspeed v for the present length and density, and
- * its rates with v. The body coefficients do not depend on V (SPEC 2: they
+ * its rates with v. The body coefficients do not depend on V (the paper, docs/design.md: they
  * scale with sqrt(rho) only), so only the shape moves. With D and R both
  * proportional to V^2 and W fixed: tan phi = D / W gives
  * dphi/dV = 2 sin phi cos phi / V, and sigma = s R / sqrt(W^2 + D^2) gives

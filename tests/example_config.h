@@ -1,4 +1,4 @@
-/* example_config.h - the SPEC 5 example body (paper's typical coefficients)
+/* example_config.h - the docs/interface.md example body (paper's typical coefficients)
  * as a tow_config_t, shared by the tests. */
 #ifndef EXAMPLE_CONFIG_H
 #define EXAMPLE_CONFIG_H

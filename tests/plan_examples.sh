@@ -6,13 +6,13 @@
 B=${1:-build}; D=${2:-docs}
 set -e
 P=$B/bin/towplan
-# the SPEC 5 body over the example sortie, in SI units
+# the example body over the example sortie, in SI units
 "$P" --config examples/sortie.ini --altitude-m 0,1500,3000 --tas 20:75:5 --sortie examples/sortie.scn \
     --plot "$D/towplan-sortie.png" -o /dev/null 2>/dev/null
 # the body whose exact and lateral limits bind, with no safe payout below 60 m/s
 "$P" --config examples/lateral.ini --altitude-m 0,1500,3000 --tas 20:150:5 \
     --plot "$D/towplan-lateral.png" -o /dev/null 2>/dev/null
-# the crew's card for the SPEC 5 body, aviation units, and its picture
+# the crew's card for the example body, aviation units, and its picture
 "$P" --config examples/sortie.ini --altitude-ft 0,5000,10000 --tas 20:75:5 --units aviation \
     --date 2026-12-15 --card "$D/towplan-card.pdf" -o /dev/null 2>/dev/null
 pdftoppm -r 110 -png -singlefile "$D/towplan-card.pdf" "$D/towplan-card"

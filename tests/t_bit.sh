@@ -1,5 +1,5 @@
 #!/bin/sh
-# The built-in test (issue 15, SPEC 4 flag 20) on the host: programs built
+# The built-in test (issue 15, flag 20, docs/interface.md) on the host: programs built
 # with one bit of the wire table flipped (tests/flip_table.py, `make
 # bit-builds`) refuse to advise. towreplay finishes the log with every
 # advisory INVALID and flag 20, says why, and exits 4; towplan exits 4 at

@@ -1,5 +1,5 @@
 #!/bin/sh
-# The tension monitor (SPEC 2, flags 17 and 18), on towsim logs of the
+# The tension monitor (the paper, docs/design.md, flags 17 and 18), on towsim logs of the
 # examples/ scenarios replayed through the daemon's schedule:
 #  - parted cable at 60 s: flag 17 and INVALID from within tension_low_ms
 #    (1 s) plus one period (0.1 s), never before, to the end of the log;

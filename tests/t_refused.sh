@@ -1,5 +1,5 @@
 #!/bin/sh
-# A refused reading fails its input at once (SPEC 4): a log where the air
+# A refused reading fails its input at once (docs/interface.md): a log where the air
 # data computer sends one airspeed of -60 m/s (and, later, one frame with
 # service code 5) among good ones, replayed with stale_ms = 5000: INVALID
 # with flags 0 and 4 from the evaluation after the bad frame until the

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Who may speak for an input (issue 15, SPEC 4 "Sources"): a rogue node
+# Who may speak for an input (issue 15, docs/interface.md, Sources): a rogue node
 # 0x0B sends 30 m/s airspeed, with its own message codes, beside the air
 # data computer's (node 10) 60 m/s from 60 s to 90 s.
 #  - no [can] binding: the second node is a conflict: INVALID with flags 0

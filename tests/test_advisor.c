@@ -1,4 +1,4 @@
-/* test_advisor.c - the advisory: SPEC 5 example values, the safety property
+/* test_advisor.c - the advisory: docs/interface.md example values, the safety property
  * against the exact double path over random bodies, bad input, staleness,
  * hysteresis, limits, V_min, sensor checks. */
 #include "tcheck.h"
@@ -23,7 +23,7 @@ static void run_at(const tow_config_t *c, float tas, float cable, uint32_t t)
     assert_int_equal(tow_adv_update(&adv, t, &out), TOW_OK);
 }
 
-/* SPEC 5: k_D 0.0496, z_w 0.496, m_q 1.49, mu m_w 100.0 at sea level;
+/* docs/interface.md: k_D 0.0496, z_w 0.496, m_q 1.49, mu m_w 100.0 at sea level;
  * s_min by (51) 69.7 m at 40 m/s and 31.8 m at 60 m/s. */
 static void test_spec_example(void **state)
 {
@@ -274,7 +274,7 @@ static void test_bad_input(void **state)
         assert_true(out.flags & (rows[i].in == TOW_IN_TAS ? TOW_F_STALE_TAS : TOW_F_STALE_CABLE));
         assert_true(isnan(out.s_min_m) && isnan(out.s_max_m) && isnan(out.margin) && isnan(out.v_min_mps));
     }
-    /* a bad value after a good one fails the input at once (SPEC 4): the
+    /* a bad value after a good one fails the input at once (docs/interface.md): the
      * last good value is not used after it, until the next good one */
     assert_int_equal(tow_adv_init(&adv, &c, NULL), TOW_OK);
     tow_adv_set_input(&adv, TOW_IN_TAS, 50.0f, 1000u);
@@ -573,7 +573,7 @@ static void test_underflowing_airspeed(void **state)
     assert_int_not_equal(out.command, TOW_CMD_INVALID);
 }
 
-/* The tension monitor at its boundaries (SPEC 2, flags 17 and 18): the
+/* The tension monitor at its boundaries (the paper, docs/design.md, flags 17 and 18): the
  * low run is judged from its first sample; 17 latches until the tension
  * has been back as long; with min_length_m or less out it does not count;
  * without fresh tension the monitor is off. */

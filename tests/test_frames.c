@@ -119,7 +119,7 @@ static tow_can_frame_t node_frame(uint32_t id, uint8_t node, uint8_t code, float
     return f;
 }
 
-/* sources (SPEC 4): a bound input ignores other nodes; an unbound one takes
+/* sources (docs/interface.md): a bound input ignores other nodes; an unbound one takes
  * the first node, and a second one within stale_ms is a conflict that fails
  * it until one node has been alone for stale_ms */
 static void test_sources(void **state)

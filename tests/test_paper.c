@@ -49,7 +49,7 @@ static void t3_exact(int row, double v[10])
 }
 
 /* Table 3 cells outside the rule. exact: an independent value where one is
- * published (SPEC 2's reproductions), else NAN (then only the deviation is
+ * published (the configuration's reproductions), else NAN (then only the deviation is
  * asserted, from this file's exact path). */
 typedef struct {
     int row, col;
@@ -58,15 +58,15 @@ typedef struct {
 } slip_t;
 
 static const slip_t t3_slips[] = {
-    {3, 4, 3.363, -3.0, -2.6, "phi 0, b/c 1.25, a1 printed 3.27: misprint (SPEC 2: exact 3.363)"},
-    {20, 5, 1.49, 890.0, 910.0, "phi 10, b/c 2.00, b1 printed 14.9: misprint (SPEC 2: exact 1.49)"},
-    {8, 9, 49.92, 6.6, 6.9, "phi 5, b/c 0.75, P printed 53.3: slip (SPEC 2: exact 49.92)"},
+    {3, 4, 3.363, -3.0, -2.6, "phi 0, b/c 1.25, a1 printed 3.27: misprint (the paper, docs/design.md: exact 3.363)"},
+    {20, 5, 1.49, 890.0, 910.0, "phi 10, b/c 2.00, b1 printed 14.9: misprint (the paper, docs/design.md: exact 1.49)"},
+    {8, 9, 49.92, 6.6, 6.9, "phi 5, b/c 0.75, P printed 53.3: slip (the paper, docs/design.md: exact 49.92)"},
     {7, 9, NAN, -1.9, -1.6, "phi 5, b/c 0.50, P printed 217.6: slip in a small difference (SPEC: 'mostly P')"},
     {9, 9, NAN, 2.1, 2.4, "phi 5, b/c 1.00, P printed 18.9: slip"},
     {15, 9, NAN, 1.7, 2.0, "phi 10, b/c 0.75, P printed 53.5: slip"},
 };
 #define N_T3_SLIPS (sizeof t3_slips / sizeof t3_slips[0])
-/* SPEC 2 counts "seven more cells 1-7 % off" at phi 5 and 10 deg; beside the
+/* the paper, docs/design.md counts "seven more cells 1-7 % off" at phi 5 and 10 deg; beside the
  * four above, the exact path finds phi 5 b/c 0.75 a1 (0.99 %) and phi 5
  * b/c 1.50 P (0.98 %) at the 1 % line: they pass the rule and are not listed. */
 
@@ -174,7 +174,7 @@ static const struct {
     {8, 3, "phi 5, b/c 0.75, p_A printed 5.2: follows the Table 3 P slip (53.3)"},
     {8, 4, "phi 5, b/c 0.75, p_B printed 1.04: follows the Table 3 P slip (53.3)"},
     {15, 3, "phi 10, b/c 0.75, p_A printed 5.1: follows the Table 3 P slip (53.5)"},
-    {19, 1, "phi 10, s/c printed 3.13: misprint of 3.18 (SPEC 2; Table 3 has 3.180)"},
+    {19, 1, "phi 10, s/c printed 3.13: misprint of 3.18 (the paper, docs/design.md; Table 3 has 3.180)"},
 };
 
 static void test_table4(void **state)
@@ -186,7 +186,7 @@ static void test_table4(void **state)
         ref_wire_t w;
         assert_int_equal(ref_wire_from_beta(phi, beta, &w), 0);
         /* (29) is 2 pi sqrt(cos phi / A); the paper multiplied by cos phi
-         * instead of sqrt(cos phi) (SPEC 2): compare the print with its own
+         * instead of sqrt(cos phi) (the paper, docs/design.md): compare the print with its own
          * formula, and check what the correct one differs by */
         double correct_a = 2 * M_PI * sqrt(cp / w.A), correct_b = 2 * M_PI * sqrt(cp / w.B);
         double v[5] = {0, w.sigma, 2 * M_PI * sqrt(w.beta), 2 * M_PI * cp / sqrt(w.A),
@@ -236,7 +236,7 @@ static void test_table1(void **state)
             double p = atof(paper_t1[r][c]);
             double tol = rule_tol(paper_t1[r][c]);
             if (r == 0 && c == 2) {
-                /* misprint: 935 (SPEC 2: exact 939.8). At 0.51 % it lies inside
+                /* misprint: 935 (the paper, docs/design.md: exact 939.8). At 0.51 % it lies inside
                  * the 1 % rule, so the rule alone would not have caught it: the
                  * test holds the exact value to SPEC's published 939.8. */
                 CHECK_NEAR(bo, 939.8, 0.05, "Table 1 bowing at 0.52");
@@ -266,7 +266,7 @@ static void test_table2(void **state)
         assert_int_equal(ref_table2(1.0 / bc, &b, &lo, &hi), 2);
         CHECK_NEAR(lo, atof(paper_t2[r][1]), rule_tol(paper_t2[r][1]), "Table 2 b/c %g lo", bc);
         if (r == 2) {
-            /* misprint: 26.3 (SPEC 2: exact 36.4) */
+            /* misprint: 26.3 (the paper, docs/design.md: exact 36.4) */
             CHECK_NEAR(hi, 36.4, 0.05, "Table 2 b/c 0.25 upper");
             assert_true(fabs(hi - 26.3) > 1.0);
         } else {
@@ -276,7 +276,7 @@ static void test_table2(void **state)
 }
 
 /* (63): critical gammas 0.005 and 1.27; b/c < 0.79. The "b/c > 200" branch
- * is spurious (SPEC 2): below the small gamma both mu-roots of (62) are
+ * is spurious (the paper, docs/design.md): below the small gamma both mu-roots of (62) are
  * negative, so no positive mu m_w is unstable. */
 static void test_gamma63(void **state)
 {
@@ -299,7 +299,7 @@ static void test_gamma63(void **state)
 }
 
 /* The exact range at s/c = 1.18 (b/c = 1.0): 15.9 - 110.9 by (44),
- * 16.2 - 109.5 by (39) (SPEC 2), not the paper's "15 to 122". */
+ * 16.2 - 109.5 by (39) (the paper, docs/design.md), not the paper's "15 to 122". */
 static void test_exact_range_118(void **state)
 {
     (void)state;
@@ -348,7 +348,7 @@ static void test_float_table1_bowing(void **state)
         assert_int_equal(tow_table_lookup(0.0f, (float)x.sigma, &w), TOW_OK);
         ref_body_t bd = {0.05, 0.5, 1.5, 0.0};
         CHECK_REL(tow_rhs51(&w, &b), ref_rhs51(&x, &bd), 1e-4, "float bowing row %d", r);
-        if (r == 0) CHECK_NEAR(tow_rhs51(&w, &b), 939.8, 0.06, "bowing at 0.52 (SPEC 2: 939.8)");
+        if (r == 0) CHECK_NEAR(tow_rhs51(&w, &b), 939.8, 0.06, "bowing at 0.52 (the paper, docs/design.md: 939.8)");
     }
 }
 

@@ -3,7 +3,7 @@
 # and its bowing root against s/c, with the
 # paper's quasi-static drag (these are (39)'s roots, to 1e-4 at 40
 # segments) and with the wire's own velocity in its drag (full), for the
-# SPEC 5 body (examples/sortie.ini) on a light wire at 50 m/s: the damping
+# example body (examples/sortie.ini) on a light wire at 50 m/s: the damping
 # the wire's motion adds (docs/design.md, "Beyond the paper").
 #   sh tools/lumped_plot.sh BUILD OUT.png
 # `make lumped-plot` writes docs/lumped-full-drag.png; tests/t_lumped.sh
@@ -26,7 +26,7 @@ done
 gnuplot <<GP
 set terminal pngcairo size 1100,640 font 'DejaVu Sans,12' background rgb 'white'
 set output '$OUT'
-set title 'Lumped-mass model, SPEC 5 body, light wire, 50 m/s, 40 segments: real parts of the roots, per unit tau' noenhanced
+set title 'Lumped-mass model, example body, light wire, 50 m/s, 40 segments: real parts of the roots, per unit tau' noenhanced
 set xlabel 's/c'
 set ylabel 'real part of the root (1/tau; > 0 grows)'
 set logscale x

@@ -1,4 +1,4 @@
-// towview.js - the winch operator's page (SPEC 9). Every shown value sits in
+// towview.js - the winch operator's page (docs/interface.md). Every shown value sits in
 // an element with data-field="<api key>" whose text is the value in the
 // chosen units; <body data-state data-command>; each active alarm is an
 // element with data-flag="<flag name>". Data that stops coming looks dead:

@@ -1,5 +1,5 @@
-/* flight.c - the whole application on the target over a recorded flight
- * (issue 15): the example sortie's frames, read from the host through
+/* flight.c - the whole application on the target over a recorded flight:
+ * the example sortie's frames, read from the host through
  * semihosting, fed to tow_app on the daemon's schedule (tow_app_feed, the
  * code towreplay runs), every advisory set written back. tests/flight_io.py
  * turns the sets into candump lines, which must equal towreplay

@@ -1,4 +1,4 @@
-/* tow_display.h - what the operator display (towview, SPEC 9) knows: the
+/* tow_display.h - what the operator display (towview, docs/interface.md) knows: the
  * advisory sets heard on the bus, assembled from frames 200-206 of one
  * message code, the inputs it also shows, and a fixed trend ring; and the
  * JSON it serves. No I/O, no threads, no allocation: the caller owns one
@@ -52,7 +52,7 @@ bool tow_display_frame(tow_display_t *d, const tow_can_frame_t *f, uint64_t t_us
 /* live within stale_ms of the last set, stale after, nodata before any */
 const char *tow_display_state(const tow_display_t *d, uint64_t now_us, uint32_t stale_ms);
 
-/* tow_display_json: the SPEC 9 object of set s (d->last for /api/state and
+/* tow_display_json: the /api/state object (docs/interface.md) of set s (d->last for /api/state and
  * each event) at now_us into buf: state, age_ms, message_code, command,
  * flags (names), flags_hex, the SI values (null for NaN), and t_frame_ms
  * (s's time in ms since the epoch: the page measures its latency by it).

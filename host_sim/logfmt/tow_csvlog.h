@@ -1,4 +1,4 @@
-/* tow_csvlog.h - the input CSV log (SPEC 5): a header naming columns, t_s
+/* tow_csvlog.h - the input CSV log (docs/interface.md): a header naming columns, t_s
  * and the inputs' csv names (TOW_INPUT_LIST: tas_mps and cable_m required,
  * p_static_hpa, sat_k, radio_height_m, tension_n, payout_rate_mps
  * optional), then one row per time; an empty cell means "no new value";

@@ -1,5 +1,5 @@
 /* tow_lumped.h - a first-principles lumped-mass model of wire and body
- * (host only, double; issue 19, SPEC 2 "Beyond the paper").
+ * (host only, double; docs/lumped.md).
  *
  * Built from the physics, not from the paper's algebra: nothing here uses
  * a1, b1, a2, b2, (8) or (39) except as a starting guess for the steady
@@ -22,7 +22,7 @@
  *   - the body rigid at node N, with pitch theta: X = -1/2 rho S C_D u^2,
  *     Z = -1/2 rho S C_Zw u w, M = 1/2 rho S L (C_ma u w + C_mq L u q) in
  *     body axes (u, w the body's velocity through the air in its own axes,
- *     q = theta'), so that its derivatives are SPEC 2's; weight m g.
+ *     q = theta'), so that its derivatives are the configuration's; weight m g.
  *
  * What "quasi-static" means for the wire's own motion: its drag is the
  * steady flow's (the segment taken at rest in the air: the paper's "effects
@@ -30,7 +30,7 @@
  * either, so its nodes are algebraic and are eliminated exactly (a Schur
  * complement of the stiffness): 3 degrees of freedom, 6 eigenvalues, the
  * counterpart of sextic (39). A heavy wire has its weight and its inertia
- * together (SPEC 2: weight without mass is no physical wire): every node
+ * together (the paper, docs/design.md: weight without mass is no physical wire): every node
  * keeps its coordinates and its mass, the same generalized eigenproblem as
  * full drag (below) with the drag still the steady flow's. Nothing then
  * damps the wire's own transverse modes: they are neutral, up to the

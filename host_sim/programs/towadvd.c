@@ -1,8 +1,8 @@
-/* towadvd - the flight-computer daemon (SPEC 5).
+/* towadvd - the flight-computer daemon (docs/programs.md).
  *
  *   towadvd --iface IFACE --config FILE [--node-id N] [--quiet]
  *
- * Reads the SPEC 4 input frames from a SocketCAN interface (raw socket,
+ * Reads the docs/interface.md input frames from a SocketCAN interface (raw socket,
  * receive filter on the input ids, error frames on, kernel time stamps),
  * runs the firmware core (tow_app) and sends the advisory set at the
  * configured rate and on a change of command. Logs to stderr. Survives the

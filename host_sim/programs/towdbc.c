@@ -1,4 +1,4 @@
-/* towdbc - writes the DBC of the CAN interface (SPEC 4) from the signal
+/* towdbc - writes the DBC of the CAN interface (docs/interface.md) from the signal
  * lists in firmware/tow_signals.h: `make dbc` regenerates
  * hal/towadvisor.dbc, and tests/t_dbc.sh checks the committed file is
  * this program's output byte for byte.

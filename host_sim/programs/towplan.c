@@ -1,4 +1,4 @@
-/* towplan - pre-flight planning (SPEC 5): the safe payout band against
+/* towplan - pre-flight planning (docs/programs.md): the safe payout band against
  * airspeed at each planned altitude, V_min against cable length, a chart
  * and a one-page card for the crew, all from the float core the aircraft
  * runs, cross-checked against the double-precision exact path.

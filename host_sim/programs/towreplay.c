@@ -1,4 +1,4 @@
-/* towreplay - replay a flight log through the firmware core (SPEC 5).
+/* towreplay - replay a flight log through the firmware core (docs/programs.md).
  *
  *   towreplay --config FILE [-o OUT.csv] [--plot FILE.png] [--candump-out F]
  *             [--summary-json F] [--format NAME] [--strict] LOG
@@ -6,7 +6,7 @@
  * LOG is read by the log format its first bytes show (tow_logrd.h; --format
  * overrides): a candump log (as `candump -l` writes and canplayer reads),
  * Vector ASC or BLF, PEAK TRC 1.1 or 2.1, python-can's SQLite, or a CSV
- * with a header (t_s and the inputs' columns, SPEC 5); any of the streams
+ * with a header (t_s and the inputs' columns, docs/programs.md); any of the streams
  * compressed with gzip or xz. Frames go
  * through tow_app, the code the daemon runs, which evaluates at the
  * configured rate in the log's own time (and on a change of command);
@@ -14,7 +14,7 @@
  * is one evaluation, after the row's values are set. The log is read,
  * parsed and its frames decoded on a second thread (tow_feed.h), in
  * order; this thread applies them (tow_app_rx_decoded).
- * Output: the SPEC 5 CSV on stdout (or -o), a summary on stderr. t_s is
+ * Output: the advisory CSV (docs/interface.md) on stdout (or -o), a summary on stderr. t_s is
  * seconds since the log's first record. --candump-out writes the advisory
  * sets as the daemon would have sent them (frames 200-206, candump -l format).
  * --summary-json writes the summary as one JSON object (write_json).

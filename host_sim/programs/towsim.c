@@ -1,5 +1,5 @@
 /* towsim - flight logs from a scenario, and time-domain runs of the linear
- * equations of motion (SPEC 5).
+ * equations of motion (docs/programs.md).
  *
  *   towsim SCENARIO [--candump OUT.log] [--csv OUT.csv] [--config FILE]
  *   towsim --integrate --config FILE --tas V --cable S [--rho R] [--lateral] [--tau T]

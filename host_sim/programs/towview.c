@@ -1,4 +1,4 @@
-/* towview - the operator display (SPEC 9): reads the bus like any display
+/* towview - the operator display (docs/interface.md): reads the bus like any display
  * unit (the advisory sets 200-206 and the inputs it shows), or plays a
  * candump log as if it were the bus, and serves a live web page.
  *

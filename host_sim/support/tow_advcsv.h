@@ -1,4 +1,4 @@
-/* tow_advcsv.h - the advisory CSV (SPEC 5) the replay writes: its
+/* tow_advcsv.h - the advisory CSV (docs/interface.md) the replay writes: its
  * columns are TOW_CSV_LIST (tow_signals.h), after t_s.
  */
 #ifndef TOW_ADVCSV_H
@@ -13,7 +13,7 @@
 int tow_fmt_g7(char *buf, double v);
 int tow_fmt_f3(char *buf, double v);
 
-/* The advisory CSV (SPEC 5): header and one row. */
+/* The advisory CSV (docs/interface.md): header and one row. */
 void tow_advcsv_write_header(FILE *out);
 void tow_advcsv_write_row(FILE *out, double t_s, const tow_advisory_t *a);
 

@@ -13,7 +13,7 @@
 /* One version for the project (every program prints it). */
 #define TOW_VERSION "0.2.0"
 
-/* Exit codes of every program (SPEC 5). */
+/* Exit codes of every program (docs/programs.md). */
 enum {
     TOW_EXIT_OK = 0,
     TOW_EXIT_RUNTIME = 1, /* I/O error, malformed input under --strict, ... */

@@ -1,8 +1,8 @@
-/* tow_ini.h - the INI configuration file (SPEC 5) into a tow_config_t.
+/* tow_ini.h - the INI configuration file (docs/configuration.md) into a tow_config_t.
  *
  * Format: [section] headers; "key = value" lines; ';' or '#' start a
  * comment (a whole line, or after the value); blank lines ignored; SI
- * units. Every key of SPEC 5 is required; optional keys have the defaults
+ * units. Every key not optional in TOW_CONFIG_LIST is required; optional keys have the defaults
  * of tow_config_defaults. Errors are refused, never guessed: unknown
  * section or key, a key given twice, a value that is not a finite number
  * (or not true/false for a flag), a line over TOW_INI_LINE_MAX, a key
@@ -22,7 +22,7 @@
 #define TOW_INI_LINE_MAX 256
 
 /* What the file says beyond the core's configuration (text the core has
- * no use for): [body] name, for cards and displays (SPEC 5). */
+ * no use for): [body] name, for cards and displays (docs/configuration.md). */
 #define TOW_INI_NAME_MAX 64
 typedef struct {
     char body_name[TOW_INI_NAME_MAX]; /* "" when not given; printable ASCII */
