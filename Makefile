@@ -19,7 +19,7 @@ SAN     := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-re
 
 # ---- the floors: what each folder's sources may include ----
 # Each folder is compiled with its own -I list, so an include from a lower
-# floor to a higher one fails to build, and tests/check_layers.py names it
+# floor to a higher one fails to build, and tests/host/test_layers.py names it
 # (make check). The core sees only itself; the platform layer the core;
 # host_sim's libraries the core (models the reference path, planning the
 # models and support); the programs everything but tests/; tests/ all.
@@ -37,10 +37,15 @@ SEES_host_sim/display  := firmware host_sim/display
 SEES_host_sim/models   := firmware host_sim/ref host_sim/models
 SEES_host_sim/plan     := firmware host_sim/support host_sim/ref host_sim/models host_sim/plan
 SEES_host_sim/programs := firmware hal hal/linux $(HOST_LIBDIRS) host_sim/programs
-SEES_tests             := firmware hal hal/linux hal/fake hal/cortex_m $(HOST_LIBDIRS) tests
-SEES_tests/fuzz        := $(SEES_tests) tests/fuzz
+TEST_SEES              := firmware hal hal/linux hal/fake hal/cortex_m $(HOST_LIBDIRS) tests/unit
+SEES_tests/unit        := $(TEST_SEES)
+SEES_tests/host        := $(TEST_SEES) tests/host
+SEES_tests/target      := $(TEST_SEES) tests/target
+SEES_tests/bench       := $(TEST_SEES) tests/bench
+SEES_tests/fuzz        := $(TEST_SEES) tests/fuzz
 SEES_tests/vm          := tests/vm
-FLOORS := firmware hal hal/fake hal/linux hal/cortex_m $(HOST_LIBDIRS) host_sim/programs tests tests/fuzz tests/vm
+FLOORS := firmware hal hal/fake hal/linux hal/cortex_m $(HOST_LIBDIRS) host_sim/programs tests/unit tests/host \
+          tests/target tests/bench tests/fuzz tests/vm
 # the -I list of the folder of source $(1)
 inc_of = $(addprefix -I,$(SEES_$(patsubst %/,%,$(dir $(1)))))
 # every folder (the fuzzers build the whole tree with one list)
@@ -62,7 +67,7 @@ LAPACK_LIBS := -llapacke -llapack -lblas
 PROGRAMS := towgen towreplay towsim towadvd towdbc towview towplan
 # the unit tests (cmocka), handed to tests/run_all.sh
 TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt \
-              test_candump test_box test_gaps
+              test_candump test_box test_advisor_edges test_criteria_edges
 export TEST_NAMES
 
 obj = $(patsubst %.c,$(BUILD)/%.o,$(1))
@@ -97,7 +102,7 @@ $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(call inc_of,$<) -c $< -o $@
 
-floors: ## print each folder's include list (the floors; tests/check_layers.sh reads it)
+floors: ## print each folder's include list (the floors; tests/host/test_layers.py reads it)
 	@$(foreach d,$(FLOORS),echo "$(d): $(SEES_$(d))";)
 
 $(FW_LIB): $(call obj,$(FW_SRC))
@@ -132,12 +137,12 @@ $(BINS): $(BUILD)/bin/%: $(BUILD)/host_sim/programs/%.o $$(PROG_DEPS_$$*) $(ASSE
 	@mkdir -p $(dir $@)
 	$(call link_program,$*,$(FW_LIB))
 
-# ---- the built-in test's corrupted builds (tests/t_bit.sh): one bit of the
+# ---- the built-in test's corrupted builds (tests/host/test_bit.sh): one bit of the
 # wire table flipped, linked in place of the table ----
 FW_NOTABLE := $(filter-out $(BUILD)/firmware/tow_wire_table.o,$(call obj,$(FW_SRC)))
-$(BUILD)/bit/tow_wire_table_flip.c: firmware/tow_wire_table.c tests/flip_table.py
+$(BUILD)/bit/tow_wire_table_flip.c: firmware/tow_wire_table.c tests/host/flip_table.py
 	@mkdir -p $(dir $@)
-	python3 tests/flip_table.py $< $@
+	python3 tests/host/flip_table.py $< $@
 $(BUILD)/bit/tow_wire_table_flip.o: $(BUILD)/bit/tow_wire_table_flip.c
 	$(CC) $(CFLAGS_FW) -Ifirmware -c $< -o $@
 BIT_BINS := $(BUILD)/bit/towreplay $(BUILD)/bit/towplan $(BUILD)/bit/towadvd
@@ -148,7 +153,7 @@ $(BUILD)/tests/notify_listen: tests/vm/notify_listen.c
 	$(CC) $(CFLAGS_HOST) $< -o $@
 
 # the lumped-mass model against the exact path (issue 19; --full: the report)
-$(BUILD)/tests/lumped_check: $(call obj,tests/lumped_check.c $(LUMPED_SRC)) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+$(BUILD)/tests/lumped_check: $(call obj,tests/host/lumped_check.c $(LUMPED_SRC)) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) $(LAPACK_LIBS) -o $@
 
@@ -160,18 +165,18 @@ lumped-plot: $(BUILD)/bin/towsim ## remake docs/lumped-full-drag.png (a test che
 
 bit-builds: $(BIT_BINS)
 
-mutate: ## mutation testing of firmware/ against the unit tests (tests/mutate.py; slow, not in make test)
-	python3 tests/mutate.py --jobs 2 --out $(BUILD)/mutate.txt
+mutate: ## mutation testing of firmware/ against the unit tests (tests/bench/mutate.py; slow, not in make test)
+	python3 tests/bench/mutate.py --jobs 2 --out $(BUILD)/mutate.txt
 
 run: ## replay the bundled sortie: summary on the terminal, CSV and plot in build/
-	sh tests/install_deps.sh run
+	sh tools/install_deps.sh run
 	$(MAKE) $(BUILD)/bin/towreplay
 	$(BUILD)/bin/towreplay --config examples/sortie.ini -o $(BUILD)/sortie_advisory.csv \
 	    --plot $(BUILD)/sortie.png examples/sortie.log
 	@echo "advisory CSV: $(BUILD)/sortie_advisory.csv   plot: $(BUILD)/sortie.png"
 
 plan-examples: $(BUILD)/bin/towplan ## remake docs/towplan-*.png and the example card (a test checks they are current)
-	sh tests/plan_examples.sh $(BUILD) docs
+	sh tools/plan_examples.sh $(BUILD) docs
 
 example-log: $(BUILD)/bin/towsim ## remake examples/sortie.log from its scenario (a test checks it is current)
 	$(BUILD)/bin/towsim examples/sortie.scn --config examples/sortie.ini --candump examples/sortie.log
@@ -186,17 +191,17 @@ config-doc: ## regenerate docs/configuration.md's key table from firmware/tow_co
 	python3 tools/mkconfig_doc.py firmware/tow_config.h docs/configuration.md
 
 # ---- tests ----
-$(filter-out %/test_candump %/test_frames,$(TEST_BINS)): $(BUILD)/tests/%: $(BUILD)/tests/%.o $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+$(filter-out %/test_candump %/test_frames,$(TEST_BINS)): $(BUILD)/tests/%: $(BUILD)/tests/unit/%.o $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	$(CC) $(CFLAGS_HOST) $< $(REF_OBJ) $(ASSERT_OBJ) $(LIBS) -lcmocka -o $@
 
-$(BUILD)/tests/test_candump: $(call obj,tests/test_candump.c tests/ref_candump.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+$(BUILD)/tests/test_candump: $(call obj,tests/unit/test_candump.c tests/unit/ref_candump.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lcmocka -o $@
 
-$(BUILD)/tests/test_frames: $(call obj,tests/test_frames.c hal/fake/hal_fake.c hal/tow_loop.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+$(BUILD)/tests/test_frames: $(call obj,tests/unit/test_frames.c hal/fake/hal_fake.c hal/tow_loop.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lcmocka -o $@
 
 deps: ## install the Debian packages the tests need (CI and a fresh machine call it)
-	sh tests/install_deps.sh
+	sh tools/install_deps.sh
 
 # the MCU's facts, for the scripts the test runner calls
 export MCU_CC MCU_ARCH MCU_LDSCRIPT MCU_QEMU MCU_NAME MCU_SIZE MCU_NM BUDGET_FLASH BUDGET_RAM BUDGET_STACK
@@ -204,7 +209,7 @@ export MCU_CC MCU_ARCH MCU_LDSCRIPT MCU_QEMU MCU_NAME MCU_SIZE MCU_NM BUDGET_FLA
 # T=NAME: only that test (a unit test binary's or a check's name, as the run prints it)
 T ?=
 test: ## everything: packages, build, unit tests, host checks, target, vcan VM, lint, fuzz, ASan (README's test command)
-	sh tests/install_deps.sh
+	sh tools/install_deps.sh
 	$(MAKE) all firmware
 	T=$(T) sh tests/run_all.sh $(BUILD)
 
@@ -217,22 +222,22 @@ check: all ## the fast loop, about 50 s: unit tests and host checks (no installs
 	    sh tests/run_all.sh $(BUILD)
 
 screenshots: all ## refresh docs/towview-*.png (the display in chromium: 1024x600 and 1920x1080 light and dark, 800x480, 1024x457)
-	/usr/bin/python3 tests/t_towview.py $(BUILD) docs
+	/usr/bin/python3 tests/host/test_towview.py $(BUILD) docs
 
 bench: $(BUILD)/bench/bench_update ## instructions per advisory update (callgrind), table vs exact path
-	sh tests/bench.sh $(BUILD)
+	sh tests/bench/bench.sh $(BUILD)
 
 bench-replay: $(BUILD)/bin/towreplay $(BUILD)/bin/towsim ## replay speed against python-can, and peak memory
-	sh tests/bench_replay.sh $(BUILD)
+	sh tests/bench/bench_replay.sh $(BUILD)
 
 bench-formats: $(BUILD)/bin/towreplay $(BUILD)/bin/towsim $(BUILD)/bench/bench_logrd ## frames a second per log format against python-can's reader
-	sh tests/bench_formats.sh $(BUILD)
+	sh tests/bench/bench_formats.sh $(BUILD)
 
-$(BUILD)/bench/bench_logrd: $(call obj,tests/bench_logrd.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+$(BUILD)/bench/bench_logrd: $(call obj,tests/bench/bench_logrd.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -o $@
 
-$(BUILD)/bench/bench_update: $(call obj,tests/bench_update.c) $(REF_OBJ) $(ASSERT_OBJ) $(FW_LIB)
+$(BUILD)/bench/bench_update: $(call obj,tests/bench/bench_update.c) $(REF_OBJ) $(ASSERT_OBJ) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(FW_LIB) -lm -o $@
 
@@ -256,7 +261,7 @@ $(TGT)/hal/%.o: hal/cortex_m/%.c
 	@mkdir -p $(dir $@)
 	$(MCU_CC) $(MCU_CFLAGS) -fno-tree-loop-distribute-patterns -Ifirmware -Ihal/cortex_m -c $< -o $@
 
-$(BUILD)/bin/gen_vectors: $(call obj,tests/gen_vectors.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+$(BUILD)/bin/gen_vectors: $(call obj,tests/target/gen_vectors.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $^ -lm -o $@
 
@@ -270,7 +275,7 @@ $(TGT)/st_vectors.o: $(TGT)/st_vectors.c
 $(TGT)/selftest.elf: $(MCU_FW_OBJ) $(MCU_HAL_OBJ) $(MCU_LDSCRIPT)
 	$(MCU_CC) $(MCU_LDFLAGS) $(MCU_FW_OBJ) $(MCU_HAL_OBJ) -lgcc -o $@
 
-# the whole application over the example sortie (tests/t_flight_target.sh)
+# the whole application over the example sortie (tests/target/test_flight.sh)
 $(TGT)/flight_cfg.c: $(BUILD)/bin/gen_vectors examples/sortie.ini
 	@mkdir -p $(dir $@)
 	$(BUILD)/bin/gen_vectors --config examples/sortie.ini > $@
@@ -290,15 +295,15 @@ $(TGT)/selftest_flip.elf: $(filter-out $(TGT)/fw/tow_wire_table.o,$(MCU_FW_OBJ))
 # ASSERT, core RAM and worst-case stack by the report's --check
 firmware: $(TGT)/selftest.elf $(TGT)/selftest_flip.elf $(TGT)/flight.elf ## the MCU images (self-test, flipped-table self-test, flight), failing when a budget is exceeded
 	$(MCU_SIZE) $<
-	python3 tests/size_report.py $(TGT) --check > $(TGT)/size.txt || { cat $(TGT)/size.txt; exit 1; }
+	python3 tests/target/size_report.py $(TGT) --check > $(TGT)/size.txt || { cat $(TGT)/size.txt; exit 1; }
 
 target-check: firmware ## the MCU self-test under its emulator (bit-exact against the host), budgets, stray malloc
-	sh tests/check_target.sh $(BUILD)
+	sh tests/target/test_selftest.sh $(BUILD)
 
 size stack: $(TGT)/selftest.elf ## the MCU memory report (flash, RAM, stack per entry point), recorded in docs/measurements.md
-	python3 tests/size_report.py $(TGT) > $(TGT)/size_report.txt || { cat $(TGT)/size_report.txt; exit 1; }
+	python3 tests/target/size_report.py $(TGT) > $(TGT)/size_report.txt || { cat $(TGT)/size_report.txt; exit 1; }
 	cat $(TGT)/size_report.txt
-	sh tests/record.sh size $(TGT)/size_report.txt
+	sh tests/bench/record.sh size $(TGT)/size_report.txt
 
 # ---- installing (GNU conventions: PREFIX, DESTDIR) ----
 PREFIX  ?= /usr/local
@@ -372,7 +377,7 @@ FUZZ_NAMES := frames candump csv ini asc trc blf sqlite zlog
 export FUZZ_NAMES
 FUZZ_BINS := $(FUZZ_NAMES:%=$(BUILD)/fuzz/fuzz_%)
 FUZZ_CFLAGS := -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(FW_DEFS) $(INC) $(DEPFLAGS)
-FUZZ_OBJ := $(patsubst %.c,$(BUILD)/fuzz/obj/%.o,$(FW_SRC) $(HOST_SRC) host_sim/support/tow_assert.c tests/ref_candump.c)
+FUZZ_OBJ := $(patsubst %.c,$(BUILD)/fuzz/obj/%.o,$(FW_SRC) $(HOST_SRC) host_sim/support/tow_assert.c tests/unit/ref_candump.c)
 
 $(BUILD)/fuzz/obj/%.o: %.c
 	@mkdir -p $(dir $@)
@@ -384,10 +389,10 @@ $(BUILD)/fuzz/fuzz_%: $(BUILD)/fuzz/obj/tests/fuzz/fuzz_%.o $(FUZZ_OBJ)
 fuzz-bins: $(FUZZ_BINS)
 
 fuzz: $(FUZZ_BINS) ## each fuzzer for FUZZ_SECONDS (600)
-	sh tests/fuzz/run.sh $(BUILD) $(FUZZ_SECONDS)
+	sh tests/fuzz/test_fuzz.sh $(BUILD) $(FUZZ_SECONDS)
 
 lint: ## clang-tidy and cppcheck on firmware/, hal/, the INI loader, the log readers and the lumped model
-	sh tests/lint.sh
+	sh tests/host/test_lint.sh
 
 # Under the sanitizers test_box_limits_dense takes 2 cases instead of 4
 # (its exact reference, ref_advise at 275 samples a case, is its time).
@@ -399,7 +404,7 @@ asan: ## the host suite under AddressSanitizer + UndefinedBehaviorSanitizer
 coverage: ## gcov line and branch coverage of firmware/ from the unit tests
 	rm -rf build-cov
 	$(MAKE) BUILD=build-cov EXTRA_CFLAGS="--coverage -O0" all
-	sh tests/coverage.sh build-cov
+	sh tests/bench/coverage.sh build-cov
 
 clean: ## remove every build directory
 	rm -rf $(BUILD) build-asan build-cov build-arm64 build-deb

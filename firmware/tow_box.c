@@ -10,7 +10,7 @@
 #define TOW_MU_BERN_TOL 1.0e-4f
 #define TOW_ZW_BERN_TOL 2.2e-4f
 /* halvings of an edge's interval before its test gives up (pieces of
- * 1/16): enough for the synthetic rectangle of tests/test_box.c, whose
+ * 1/16): enough for the synthetic rectangle of tests/unit/test_box.c, whose
  * mu m_w edge has a coefficient of -0.0016 of the largest sample on the
  * whole interval though the polynomial stays above 0.15 of it */
 #define TOW_BERN_DEPTH 4

@@ -29,7 +29,7 @@
  *    nominal updates, beyond the box's budget of 5; the present length's
  *    test keeps HOLD away where an inner body is unstable. Why cheaper
  *    certificates (Kharitonov's on the coefficient box) do not hold:
- *    docs/design.md, Tolerance box. tests/test_box.c checks the limits and
+ *    docs/design.md, Tolerance box. tests/unit/test_box.c checks the limits and
  *    the present-length test against the exact path's dense sampling of
  *    the box (the 3^5 grid and random interior points).
  * Memory: one tow_box_t, the caller's (the scans' inputs live here, not on
@@ -44,7 +44,7 @@
 
 /* shapes: C_D's two ends, and for the present length's test its nominal
  * value too (the sextic can be unstable at a length for a body of nominal
- * C_D where both ends are stable: tests/test_box.c has one) */
+ * C_D where both ends are stable: tests/unit/test_box.c has one) */
 #define TOW_BOX_SHAPES 3
 
 typedef struct {
@@ -83,7 +83,7 @@ TOW_CHECKRETURN tow_status_t tow_box_long_limits(tow_box_t *box, int32_t k, floa
 /* tow_box_lateral_band: the band of beta in which the lateral quartic
  * (61) is unstable for some body of the box at shape k: the union of the
  * bands at the eight corners of (z_w, m_q, mu m_w) (the band's ends move
- * monotonically between them on the bodies measured; tests/test_box.c
+ * monotonically between them on the bodies measured; tests/unit/test_box.c
  * checks against dense sampling). NaN, NaN when no corner has a band. */
 TOW_CHECKRETURN tow_status_t tow_box_lateral_band(const tow_box_t *box, int32_t k, float *beta_lo,
                                                   float *beta_hi);
@@ -119,7 +119,7 @@ bool tow_box_bern_positive(const float *v, int32_t degree, float thr);
  * of tow_box_long_stable): the inverse of the Bernstein basis of degree 4
  * at t = i / 4 (columns 0, 1; n = 5 and j = 4 are 0) and of degree 5 at
  * t = i / 5 (columns 2, 3), exact fractions. Public so that
- * tests/test_box.c checks it against the basis itself. */
+ * tests/unit/test_box.c checks it against the basis itself. */
 extern const float tow_box_bern[4][6][4];
 
 /* tow_box_worst_lo / _hi: the worse of two lower (upper) limits in the

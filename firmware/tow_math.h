@@ -8,7 +8,7 @@
  * 0, no FMA contraction in ISO C mode), so the host build and the
  * Cortex-M4F build agree bit for bit. They also cost less than glibc's in
  * the hot loops, and their stack use is visible to -fstack-usage.
- * Accuracy (measured in tests/test_table.c against double libm): relative
+ * Accuracy (measured in tests/unit/test_table.c against double libm): relative
  * error below 2e-7 for each (about 3 ulp); the tables themselves carry 5e-5.
  */
 #ifndef TOW_MATH_H
@@ -54,7 +54,7 @@ static inline float tow_exp_core(float x)
  * compiler packs each group of four into SIMD. For x in [-87.3, 88.3]
  * the result is tow_exp(x) bit for bit; anything else (NaN, Inf, a finite
  * x outside) gives NaN, which every caller treats as a failed check (they
- * pass interpolated table logarithms, which tests/test_table.c checks lie
+ * pass interpolated table logarithms, which tests/unit/test_table.c checks lie
  * within +-40). groups <= 0 does nothing. Inline: the scan's loops save
  * the call. */
 static inline void tow_exp_lanes(float *v, int32_t groups)

@@ -44,7 +44,7 @@
 #define TOW_CERT_WIDEN 2.0e-4f
 /* certify51: B at the range's lower column padded by the interpolation's
  * 5e-5 (twice), and t's largest value padded for the interpolation
- * between the points where tests/test_table.c checks t's shape */
+ * between the points where tests/unit/test_table.c checks t's shape */
 #define TOW_CERT51_B_PAD 1.0e-4f
 #define TOW_CERT51_T_PAD 1.0e-3f
 
@@ -348,7 +348,7 @@ TOW_NOINLINE static float crossing_direct(scan_t *sc, int32_t j, tow_crit_t cr, 
  * no band at all there, without evaluating the columns between. elo,
  * ehi: a1, b2, P, B (TOW_Q_A1 .. TOW_Q_B, not their logarithms) at the
  * range's lower and upper column; tlo, thi: t there. a1, b2, P and B fall
- * strictly with sigma at every phi (tests/test_table.c checks the
+ * strictly with sigma at every phi (tests/unit/test_table.c checks the
  * interpolated table on a dense grid).
  * (51), certify51: RHS = B F(t) with B at most its value at the lower
  * column and F bounded over the range as below.
@@ -361,7 +361,7 @@ TOW_NOINLINE static float crossing_direct(scan_t *sc, int32_t j, tow_crit_t cr, 
 static bool certify51(const scan_t *sc, const float *elo, float tlo, float thi)
 {
     /* t along sigma falls or falls and then rises (no inner maximum:
-     * tests/test_table.c), so its largest value is at an end (plus
+     * tests/unit/test_table.c), so its largest value is at an end (plus
      * TOW_CERT51_T_PAD); tow_f51_max bounds F from there */
     const float tm = ((tlo > thi) ? tlo : thi) + TOW_CERT51_T_PAD;
     return 1.0f - sc->k51 * (elo[TOW_Q_B] * (1.0f + TOW_CERT51_B_PAD)) * tow_f51_max(sc->w51, tm) >= 0.0f;

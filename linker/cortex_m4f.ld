@@ -3,7 +3,7 @@
  *
  * No heap: nothing defines `end`, `_end` or an sbrk, and the image links
  * with -nostdlib (libm and libgcc only), so any call of malloc is an
- * undefined reference and the link fails (tests/check_target.sh proves it).
+ * undefined reference and the link fails (tests/target/test_selftest.sh proves it).
  * The flash budget is asserted below: the link fails when it is exceeded.
  */
 MEMORY

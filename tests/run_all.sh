@@ -53,9 +53,9 @@ check() {
 for t in $TEST_NAMES; do
     cmocka "$t" "$B/tests/$t"
 done
-check tables-regenerate sh tests/check_tables.sh "$B"
-[ -n "${SKIP_PURITY:-}" ] || check firmware-purity sh tests/check_purity.sh "$B"
-check include-floors python3 tests/check_layers.py
+check tables-regenerate sh tests/host/test_tables.sh "$B"
+[ -n "${SKIP_PURITY:-}" ] || check firmware-purity sh tests/host/test_purity.sh "$B"
+check include-floors python3 tests/host/test_layers.py
 for extra in tests/suite_*.sh; do
     [ -f "$extra" ] || continue
     . "$extra"

@@ -6,7 +6,7 @@
 # example body (examples/sortie.ini) on a light wire at 50 m/s: the damping
 # the wire's motion adds (docs/design.md, "Beyond the paper").
 #   sh tools/lumped_plot.sh BUILD OUT.png
-# `make lumped-plot` writes docs/lumped-full-drag.png; tests/t_lumped.sh
+# `make lumped-plot` writes docs/lumped-full-drag.png; tests/host/test_lumped.sh
 # remakes it in a scratch directory and compares byte for byte.
 B=${1:-build}; OUT=${2:-docs/lumped-full-drag.png}
 set -e

@@ -1,7 +1,7 @@
 /* flight.c - the whole application on the target over a recorded flight:
  * the example sortie's frames, read from the host through
  * semihosting, fed to tow_app on the daemon's schedule (tow_app_feed, the
- * code towreplay runs), every advisory set written back. tests/flight_io.py
+ * code towreplay runs), every advisory set written back. tests/target/flight_io.py
  * turns the sets into candump lines, which must equal towreplay
  * --candump-out byte for byte.
  *

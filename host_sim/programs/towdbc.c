@@ -1,6 +1,6 @@
 /* towdbc - writes the DBC of the CAN interface (docs/interface.md) from the signal
  * lists in firmware/tow_signals.h: `make dbc` regenerates
- * hal/towadvisor.dbc, and tests/t_dbc.sh checks the committed file is
+ * hal/towadvisor.dbc, and tests/host/test_dbc.sh checks the committed file is
  * this program's output byte for byte.
  *
  * Layout: every frame is CANaerospace (bytes 0-3 node-ID, data type,

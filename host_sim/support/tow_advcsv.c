@@ -22,7 +22,7 @@ void tow_advcsv_write_header(FILE *out)
  * exact power of ten in double, where a float times 10^k is off by at most
  * 2^-53 relative, so the integer it rounds to is certain unless the
  * fraction lies within 1e-6 of one half: those cases, and magnitudes the
- * exact powers do not reach, go to snprintf. tests/test_logfmt.c compares
+ * exact powers do not reach, go to snprintf. tests/unit/test_logfmt.c compares
  * both on millions of values. */
 
 static const double p10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,

@@ -1,5 +1,5 @@
 /* fuzz_candump - one candump log line into the parser, and into the
- * previous parser (tests/ref_candump.c): both must give the same. */
+ * previous parser (tests/unit/ref_candump.c): both must give the same. */
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>

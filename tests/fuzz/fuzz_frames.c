@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../example_config.h"
+#include "example_config.h"
 #include "tow_app.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n)

@@ -2,8 +2,8 @@
 # make_seeds.sh - the seed corpora of the log readers' fuzz harnesses
 # (tests/fuzz/corpus/{asc,trc,blf,sqlite,zlog}), from the first 40 frames of
 # examples/sortie.log and one of each frame that is not ours, written by the
-# same independent writers as tests/t_logformats.sh: log2asc, python-can
-# 4.1, tests/logfmt_write.py (TRC 1.1), gzip -n and xz. Re-run after a
+# same independent writers as tests/host/test_logformats.sh: log2asc, python-can
+# 4.1, tests/host/logfmt_write.py (TRC 1.1), gzip -n and xz. Re-run after a
 # change of format; the files regenerate byte for byte (python-can's TRC
 # header lines that carry its path and the clock are dropped).
 set -eu
@@ -15,10 +15,10 @@ mkdir -p "$C/asc" "$C/trc" "$C/blf" "$C/sqlite" "$C/zlog" "$t/w"
 log2asc -I "$t/s.log" -O "$C/asc/log2asc.asc" can0
 log2asc -4 -n -I "$t/s.log" -O "$C/asc/log2asc-4-crlf.asc" can0
 sed 's/^base hex  timestamps absolute/base dec  timestamps relative/' "$C/asc/log2asc.asc" | head -12 > "$C/asc/relative-dec-header.asc"
-/usr/bin/python3 tests/logfmt_write.py "$t/s.log" "$t/w" >/dev/null
+/usr/bin/python3 tests/host/logfmt_write.py "$t/s.log" "$t/w" >/dev/null
 grep -v '^;$STARTTIME\|^;   /\|^;   Start time' "$t/w/trc21.trc" > "$C/trc/trc21.trc"
 head -40 examples/sortie.log > "$t/ms.log"
-/usr/bin/python3 tests/logfmt_write.py "$t/ms.log" "$t/w" >/dev/null
+/usr/bin/python3 tests/host/logfmt_write.py "$t/ms.log" "$t/w" >/dev/null
 cp "$t/w/trc11.trc" "$C/trc/trc11.trc"
 cp "$t/w/blf-default.blf" "$C/blf/default.blf"
 cp "$t/w/blf-level0.blf" "$C/blf/level0.blf"

@@ -1,0 +1,32 @@
+#!/bin/sh
+# make bench: instructions per advisory update by callgrind (deterministic:
+# the difference of two run lengths removes start-up), and median ns.
+B=${1:-build}
+X=$B/bench/bench_update
+set -e
+instr() { # mode n [case] -> total instructions; a failing run stops the bench
+    log=$(mktemp)
+    if ! valgrind --tool=callgrind --error-exitcode=3 --callgrind-out-file=/dev/null "$X" "$@" >"$log" 2>&1; then
+        echo "bench run '$*' failed:" >&2; cat "$log" >&2; rm -f "$log"; exit 1
+    fi
+    sed -n 's/.*Collected : *\([0-9]*\).*/\1/p' "$log"; rm -f "$log"
+}
+per() { # mode n1 n2 [case]
+    a=$(instr "$1" "$2" $4) || exit 1; b=$(instr "$1" "$3" $4) || exit 1
+    echo $(( (b - a) / ($3 - $2) ))
+}
+out=$B/bench/bench.txt
+t=$(per table 200 1200) || exit 1
+tf=$(per table 200 1200 full) || exit 1
+tb=$(per table 200 1200 box) || exit 1
+e=$(per exact 2 6) || exit 1
+{
+echo "instructions per full advisory update (x86-64, gcc -O2, callgrind):"
+echo "  table path, sortie mix:        $t"
+echo "  table path, a body stable over the whole table (the scan runs to the bottom): $tf"
+echo "  table path, sortie mix with a tolerance box of +-15 % on every coefficient: $tb ($(awk -v a="$tb" -v b="$t" 'BEGIN { printf "%.2f", a / b }')x the nominal)"
+echo "  exact double path:             $e"
+echo "  ratio exact / table:           $((e / t)) (worst case $((e / tf)))"
+"$X" time
+} | tee "$out"
+sh tests/bench/record.sh bench "$out"

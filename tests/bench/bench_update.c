@@ -1,0 +1,124 @@
+/* bench_update - one full advisory update, table path (firmware core) vs
+ * the exact double path (host_sim/ref/ref_advise.c, no tables).
+ *
+ *   bench_update table|exact N [case]   N updates over a fixed input set
+ *   bench_update time                   median ns per update, both paths
+ *
+ * Input set: the example body, airspeed 30..80 m/s, cable 20..200 m moving
+ * slowly, as a sortie would. case "full" instead takes a body so stable
+ * that no column of the table is unstable (the scan runs to the bottom of
+ * the table: the most work the table path does).
+ */
+#define _GNU_SOURCE
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "example_config.h"
+#include "tow_advisor.h"
+#include "ref_advise.h"
+
+static tow_config_t cfg;
+static volatile float sink;
+
+/* triangle waves: airspeed 30..80..30 m/s in 0.5 m/s steps, cable
+ * 20..200..20 m in 0.5 m steps (5 m/s at 10 Hz: no length jump) */
+static float tri(int i, int half, float lo, float step)
+{
+    int k = i % (2 * half);
+    return lo + step * (float)(k < half ? k : 2 * half - k);
+}
+
+static void inputs(int i, float *v, float *s)
+{
+    *v = tri(i, 100, 30.0f, 0.5f);
+    *s = tri(i, 360, 20.0f, 0.5f);
+}
+
+static void run_table(int n)
+{
+    tow_adv_t a;
+    tow_advisory_t o;
+    if (tow_adv_init(&a, &cfg, NULL) != TOW_OK) {
+        fprintf(stderr, "bench_update: configuration refused\n");
+        exit(1);
+    }
+    for (int i = 0; i < n; ++i) {
+        float v, s;
+        uint32_t t = 1000u + (uint32_t)i * 100u;
+        inputs(i, &v, &s);
+        tow_adv_set_input(&a, TOW_IN_TAS, v, t);
+        tow_adv_set_input(&a, TOW_IN_CABLE, s, t);
+        tow_adv_update(&a, t, &o);
+        if (o.command == TOW_CMD_INVALID) {
+            fprintf(stderr, "bench input %d gave INVALID (flags 0x%x)\n", i, (unsigned)o.flags);
+            exit(1);
+        }
+        sink += o.s_min_m;
+    }
+}
+
+static void run_exact(int n)
+{
+    for (int i = 0; i < n; ++i) {
+        float v, s;
+        ref_advice_t x;
+        inputs(i, &v, &s);
+        ref_advise(&cfg, s, v, 1.225, &x);
+        sink += (float)x.s_min_m;
+    }
+}
+
+static double now_ns(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1e9 + ts.tv_nsec;
+}
+
+static int cmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median_ns(void (*f)(int), int reps, int per)
+{
+    double *t = malloc(sizeof(double) * (size_t)reps);
+    for (int r = 0; r < reps; ++r) {
+        double t0 = now_ns();
+        f(per);
+        t[r] = (now_ns() - t0) / per;
+    }
+    qsort(t, (size_t)reps, sizeof t[0], cmp);
+    double m = t[reps / 2];
+    free(t);
+    return m;
+}
+
+int main(int argc, char **argv)
+{
+    example_config(&cfg);
+    cfg.margin = 0.1f;
+    cfg.drum_length_m = 2000.0f;
+    if (argc > 3 && strcmp(argv[3], "full") == 0) {
+        cfg.cma = -5.0f; /* mu m_w ~ 900: every column stable, the scan runs to the bottom */
+        cfg.czw = 1.0f;
+    }
+    if (argc > 3 && strcmp(argv[3], "box") == 0) { /* the sortie mix with +-15 % on every coefficient */
+        cfg.tol_cd = cfg.tol_czw = cfg.tol_cma = cfg.tol_cmq = cfg.tol_inertia = 0.15f;
+    }
+    if (argc >= 3 && strcmp(argv[1], "table") == 0) {
+        run_table(atoi(argv[2]));
+    } else if (argc >= 3 && strcmp(argv[1], "exact") == 0) {
+        run_exact(atoi(argv[2]));
+    } else if (argc >= 2 && strcmp(argv[1], "time") == 0) {
+        double tt = median_ns(run_table, 41, 200), te = median_ns(run_exact, 9, 4);
+        printf("median ns per update: table %.0f, exact %.0f, ratio %.0f\n", tt, te, te / tt);
+    } else {
+        fprintf(stderr, "usage: bench_update table|exact N [full|box] | time\n");
+        return 2;
+    }
+    return 0;
+}

@@ -1,0 +1,109 @@
+#!/bin/sh
+# test_fleet_ssh.sh BUILD - fleet.sh -S: the same fleet run spread by GNU
+# parallel over two hosts reached by ssh gives the database a local run
+# gives. The two hosts are real sshd servers (Debian's openssh-server),
+# each in a network namespace of its own behind a veth pair (10.77.1.2 and
+# 10.77.2.2), logged into by key as a user of their own (towfleet-test,
+# created here and removed after, home in the test's folder: no login
+# scripts, and towreplay "installed" in its bin/). Checked: one row per
+# readable sortie and the same rows as the local run's (the summaries equal
+# but for the file names the hosts saw), jobs on both hosts (parallel's job
+# log and each sshd's own log), the unreadable log failed on its host and
+# reported, the hosts' work dirs removed. Needs root (ip netns, useradd).
+set -u
+B=${1:-build}
+[ "$(id -u)" -eq 0 ] || exec sudo -n sh "$0" "$@"
+command -v /usr/sbin/sshd >/dev/null || { echo "FAIL: no sshd (tools/install_deps.sh installs openssh-server)"; exit 1; }
+U=towfleet-test
+t=$(mktemp -d)
+chmod 755 "$t"
+# host h: network namespace tfn$h$$, veth tfv$h$$ here and tfp$h$$ there
+cleanup() {
+    for h in 1 2; do
+        ssh -F "$t/ssh_config" -O exit "host$h" 2>/dev/null
+        [ -f "$t/sshd$h.pid" ] && kill "$(cat "$t/sshd$h.pid")" 2>/dev/null
+        ip link del "tfv$h$$" 2>/dev/null
+        ip netns del "tfn$h$$" 2>/dev/null
+    done
+    pkill -u "$U" 2>/dev/null; sleep 0.2
+    userdel -f "$U" 2>/dev/null
+    rm -rf "$t"
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# ---- the remote user and the two hosts ----
+pkill -u "$U" 2>/dev/null; userdel -f "$U" 2>/dev/null
+useradd -d "$t/home" -m -s /bin/sh -p '*' "$U" || fail "useradd"
+mkdir -p "$t/home/bin" /run/sshd
+cp "$B/bin/towreplay" "$t/home/bin/towreplay"
+chown -R "$U" "$t/home"
+ssh-keygen -q -t ed25519 -N '' -f "$t/hostkey" && ssh-keygen -q -t ed25519 -N '' -f "$t/id" || fail "ssh-keygen"
+cp "$t/id.pub" "$t/authorized_keys"; chmod 644 "$t/authorized_keys"
+: > "$t/ssh_config"
+for h in 1 2; do
+    ns=tfn$h$$
+    ip netns add "$ns" && ip link add "tfv$h$$" type veth peer name "tfp$h$$" && ip link set "tfp$h$$" netns "$ns" &&
+        ip addr add "10.77.$h.1/24" dev "tfv$h$$" && ip link set "tfv$h$$" up &&
+        ip netns exec "$ns" ip addr add "10.77.$h.2/24" dev "tfp$h$$" && ip netns exec "$ns" ip link set "tfp$h$$" up ||
+        fail "network namespace $ns"
+    printf 'Port 2222\nListenAddress 10.77.%s.2\nHostKey %s/hostkey\nAuthorizedKeysFile %s/authorized_keys\nPermitRootLogin no\nStrictModes no\nPasswordAuthentication no\nKbdInteractiveAuthentication no\nUsePAM no\nPidFile %s/sshd%s.pid\nAllowUsers %s\n' \
+        "$h" "$t" "$t" "$t" "$h" "$U" > "$t/sshd$h.conf"
+    ip netns exec "$ns" /usr/sbin/sshd -f "$t/sshd$h.conf" -E "$t/sshd$h.log" || fail "sshd on host $h"
+    printf 'Host host%s\n  HostName 10.77.%s.2\n  Port 2222\n  User %s\n  IdentityFile %s/id\n  IdentitiesOnly yes\n  StrictHostKeyChecking no\n  UserKnownHostsFile /dev/null\n  LogLevel ERROR\n  BatchMode yes\n  ControlMaster auto\n  ControlPath %s/cm-%%h\n  ControlPersist 60\n' \
+        "$h" "$h" "$U" "$t" "$t" >> "$t/ssh_config"
+done
+for h in 1 2; do
+    ok=
+    for i in 1 2 3 4 5 6 7 8 9 10; do
+        [ "$(ssh -F "$t/ssh_config" "host$h" 'echo "$SSH_CONNECTION"' 2>/dev/null | awk '{ print $3 }')" = "10.77.$h.2" ] && { ok=1; break; }
+        sleep 0.3
+    done
+    [ -n "$ok" ] || { cat "$t/sshd$h.log"; fail "no ssh login to host $h"; }
+done
+echo "  two sshd hosts up (10.77.1.2, 10.77.2.2), login by key as $U"
+
+# ---- the sorties: twelve of test_fleet.sh's, and a log that is not there ----
+mkdir -p "$t/logs"
+sh tests/host/fleet_sorties.sh "$B" "$t/logs" 12 || exit 1
+echo "$t/logs/not-there.log examples/sortie.ini" >> "$t/logs/manifest"
+mv "$t/logs/manifest" "$t/manifest"
+
+# ---- the same run here and over ssh ----
+TOWREPLAY=$B/bin/towreplay sh tools/fleet.sh -j 2 -d "$t/local.db" -o "$t/local" "$t/manifest" > "$t/local.out" 2>&1
+[ $? -eq 1 ] || { cat "$t/local.out"; fail "the local run's exit is not 1 (one log unreadable)"; }
+PARALLEL_SSH="ssh -F $t/ssh_config" TOWREPLAY=$t/home/bin/towreplay \
+    sh tools/fleet.sh -S 1/host1,1/host2 -d "$t/ssh.db" -o "$t/ssh" "$t/manifest" > "$t/ssh.out" 2>&1
+rc=$?
+sed 's/^/  | /' "$t/ssh.out"
+[ $rc -eq 1 ] || fail "the ssh run's exit is $rc, not 1 (one log unreadable)"
+grep -q "fleet.sh: 13 sorties, 1 failed; 12 rows" "$t/ssh.out" || fail "the ssh run's count line"
+grep -q "failed: 13	host[12]	.*not-there.log" "$t/ssh.out" || fail "the unreadable log is not reported with its host"
+grep -q "not-there.log: No such file" "$t/ssh/13.err" || fail "towreplay's message did not come back from its host"
+# the rows: every column but the whole JSON the same; the JSON the same but
+# for the file names the host saw (its work dir's)
+q="SELECT log, body, format, config, config_sha256, exit_code, first_time_s, last_time_s, month, duration_s,
+   evaluations, invalid_s, pay_out_s, hold_s, reel_in_s, no_safe_range_s, worst_margin, worst_margin_t_s,
+   time_outside_s, first_outside_t_s, records, malformed, not_ours, message_codes_lost, foreign_nodes, bit_failed,
+   json_remove(summary, '\$.log', '\$.config') FROM sorties ORDER BY log"
+sqlite3 "$t/local.db" "$q" > "$t/local.rows"; sqlite3 "$t/ssh.db" "$q" > "$t/ssh.rows"
+[ "$(wc -l < "$t/ssh.rows")" -eq 12 ] || fail "$(wc -l < "$t/ssh.rows") rows over ssh, not 12"
+cmp -s "$t/local.rows" "$t/ssh.rows" || { diff "$t/local.rows" "$t/ssh.rows" | head; fail "the ssh run's rows differ from the local run's"; }
+[ "$(sqlite3 "$t/ssh.db" "SELECT summary->>'log' FROM sorties WHERE log LIKE '%/s3.log'")" = s3.log ] ||
+    fail "the host's towreplay did not read its own copy of the log"
+sqlite3 "$t/ssh.db" "SELECT log FROM sorties WHERE time_outside_s > 0 ORDER BY log" > "$t/got"
+sort -u "$t/logs/outside" > "$t/want"
+cmp -s "$t/got" "$t/want" || { diff "$t/want" "$t/got"; fail "query 1 over ssh is not the scenarios' outside sorties"; }
+outside=$(wc -l < "$t/got")
+echo "  12 rows, the same as the local run's ($outside outside the band); the unreadable log failed on its host"
+# both hosts ran jobs: parallel's job log, and each sshd's log of the logins
+n1=$(awk -F'\t' 'NR > 1 && $2 == "host1"' "$t/ssh/joblog" | wc -l)
+n2=$(awk -F'\t' 'NR > 1 && $2 == "host2"' "$t/ssh/joblog" | wc -l)
+[ "$n1" -gt 0 ] && [ "$n2" -gt 0 ] && [ $((n1 + n2)) -eq 13 ] || fail "jobs per host: $n1 and $n2"
+for h in 1 2; do
+    grep -q "Accepted publickey for $U from 10.77.$h.1" "$t/sshd$h.log" || fail "host $h's sshd logged no login"
+done
+echo "  jobs: $n1 on host1, $n2 on host2 (parallel's job log; both sshd logs show the logins)"
+left=$(find "$t/home/.parallel/tmp" -mindepth 1 2>/dev/null | wc -l)
+[ "$left" -eq 0 ] || { find "$t/home/.parallel/tmp" | head; fail "$left files left in the hosts' work dirs"; }
+echo "  the hosts' work dirs removed (--cleanup)"

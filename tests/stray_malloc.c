@@ -1,9 +1,0 @@
-/* stray_malloc.c - a translation unit that allocates. Linking it into the
- * target image must fail: there is no heap (tests/check_target.sh). */
-#include <stdlib.h>
-
-int main(void)
-{
-    char *p = malloc(16);
-    return p != NULL;
-}
