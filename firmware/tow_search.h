@@ -24,12 +24,12 @@
  * 3.8e-4 relative in sigma, then the guard. */
 #define TOW_SECT_51 2
 #define TOW_SECT_EXACT 3
-/* A band of instability can lie wholly between two columns (measured: an
- * 11 % wide band at mu m_w 40, phi 23.5 deg, between columns 21 % apart).
+/* A band of instability can lie wholly between two columns (narrower
+ * than their spacing: docs/measurements.md, "Why the search's constants").
  * The scan interpolates continuous measures through four columns and tests
  * a cell's inside when their cubic dips below this value: the (51) margin
- * fraction, and the normalised Hurwitz determinants D3, D5 of the sextic
- * (cubic interpolation error measured below 1.2e-4 for both). */
+ * fraction, and the normalised Hurwitz determinants D3, D5 of the sextic,
+ * whose cubic interpolation errors lie well below it (the same page). */
 #define TOW_DIP 1.0e-3f
 /* The scan first certifies what it can from the envelope's top (300)
  * down: sigma from column 25 (30) up at once, then columns 21-25 and
@@ -38,8 +38,9 @@
  * fails; it then scans only the cells below the lowest certified column.
  * Why these columns: docs/measurements.md ("The certificate chain"). */
 /* The exact lower limit is the stable end of its bracket times (1 + guard):
- * the guard covers the table's interpolation error (coefficients within
- * 5e-5, measured) so the limit never falls below the true one. */
+ * the guard covers the table's interpolation error (well under 1e-4 in the
+ * coefficients, tow_table.h: 1e-5 relative) so the limit never falls below
+ * the true one. */
 #define TOW_EXACT_GUARD 1.0e-3f
 
 /* Longitudinal lower limits at one phi (sigma; see the NaN / INF rule). */
