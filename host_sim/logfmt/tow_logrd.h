@@ -107,10 +107,10 @@ struct tow_logrd {
             uint64_t last_us; /* the last event's time since the start */
         } asc;
         struct {
-            int version;      /* 11 or 21 (1.1, 2.1); 0 before $FILEVERSION */
+            int version;      /* 10, 11, 12, 13, 20 or 21 (1.0 .. 2.1); 0 before the first line that says */
             uint64_t start_us; /* $STARTTIME, microseconds (UTC); 0 without */
             int ncol;
-            char col[12];     /* 2.1: the $COLUMNS letters in order */
+            char col[12];     /* 2.0, 2.1: the $COLUMNS letters in order */
         } trc;
         tow_blf_state_t blf;
         struct {

@@ -1,20 +1,30 @@
-/* tow_trc.c - PEAK's TRC log (PCAN-View, PCAN-Basic, python-can's
- * TRCWriter), versions 1.1 and 2.1, as a log format (tow_logrd.h).
+/* tow_trc.c - PEAK's TRC log (PCAN-View, PCAN-Explorer, PCAN-Trace,
+ * PCAN-Basic, python-can's TRCWriter), every version PEAK's "TRC file
+ * format" document defines, as a log format (tow_logrd.h).
  *
- * The grammar read (PEAK's "PCAN-Trace file format" 1.1 and 2.1):
- *   ;$FILEVERSION=1.1|2.1   before the first message (required)
- *   ;$STARTTIME=DAYS.FRACTION  days since 1899-12-30 (the log's clock)
- *   ;$COLUMNS=N,O,T,B,I,d,R,L,D  2.1: the order of the columns (required)
- *   ; anything else          a comment
- * 1.1:  N) OFFSET TYPE ID DLC B0 .. B(DLC-1) | N) OFFSET TYPE ID DLC RTR
- *       TYPE Rx or Tx a frame; Warng, Error and others not ours
- * 2.1:  the columns in $COLUMNS order: N number, O offset, T type, B bus,
- *       I id, d Rx/Tx, R reserved, L DLC, l data length, D the data
- *       bytes (last); T "DT" a data frame, "RR" remote, FD/FB/FE/BI CAN FD,
- *       ST/EC/ER/EV events: all but DT not ours
- * OFFSET: milliseconds since the start, up to the microsecond. ID: hex, 4
- * digits or fewer an 11-bit one (PEAK writes 4; python-can 4.1 writes 4),
- * more a 29-bit one (PEAK 8, python-can 7): not ours.
+ * The header, ";"-lines before the first message:
+ *   ;$FILEVERSION=V      1.1, 1.2, 1.3, 2.0, 2.1; absent: 1.0
+ *   ;$STARTTIME=DAYS     days since 1899-12-30 (the log's clock; 1.1 on; a
+ *                        trailing ';' as 1.2's example writes it)
+ *   ;$COLUMNS=...        2.0, 2.1: the order of the columns (required)
+ *   ; anything else      a comment
+ * The messages (OFFSET: milliseconds since the start; 1.0 whole, 1.1 one
+ * decimal, the rest to the microsecond; times are relative to
+ * $STARTTIME, or to 0 in 1.0, which has none):
+ *   1.0  N) OFFSET ID DLC DATA       DATA the bytes, "RTR" (remote) or
+ *                                    "ERROR b0 .." (an error frame); ID
+ *                                    FFFFFFFF a bus event (BUSLIGHT ...)
+ *   1.1  N) OFFSET TYPE ID DLC DATA  TYPE Rx, Tx (frames), Warng, Error
+ *   1.2  N) OFFSET BUS TYPE ID DLC DATA   BUS 1 .. 16
+ *   1.3  N) OFFSET BUS TYPE ID - DLC DATA ("-" reserved)
+ *   2.x  the columns in $COLUMNS order: N number, O offset, T type, B bus,
+ *        I id, d Rx/Tx, R reserved, L DLC, l data length (2.0), D the data
+ *        bytes (last); T DT a data frame, RR remote, FD/FB/FE/BI CAN FD,
+ *        ST/EC/ER/EV status, error counters, error frames, events (which
+ *        may leave the id out)
+ * A data frame with an id of 4 hex digits or fewer is 11-bit (PEAK writes
+ * 4, python-can 4.1 4), more is 29-bit (PEAK 8, python-can 7): not ours,
+ * and neither are remote, error, CAN FD frames and events.
  * python-can 4.1 writes $STARTTIME as "now + the first time stamp", a date
  * decades ahead, with the milliseconds of the day where the day's fraction
  * belongs: a start after the reading's own time is not a clock (taken 0).
@@ -41,19 +51,24 @@ static const char COLUMNS[] = "NOTBIdRLlD";
 static const char *directive(tow_logrd_t *r, char *line)
 {
     if (strncmp(line, ";$FILEVERSION=", 14) == 0) {
+        static const struct {
+            const char *name;
+            int code;
+        } versions[] = {{"1.1", 11}, {"1.2", 12}, {"1.3", 13}, {"2.0", 20}, {"2.1", 21}};
         const char *v = line + 14;
-        if (strcmp(v, "1.1") == 0) {
-            r->st.trc.version = 11;
-        } else if (strcmp(v, "2.1") == 0) {
-            r->st.trc.version = 21;
-        } else {
-            snprintf(r->why, sizeof r->why, "TRC version '%.20s' is not read (1.1 and 2.1 are)", v);
+        r->st.trc.version = 0;
+        for (size_t i = 0; i < sizeof versions / sizeof versions[0]; ++i)
+            if (strcmp(v, versions[i].name) == 0) r->st.trc.version = versions[i].code;
+        if (r->st.trc.version == 0) {
+            snprintf(r->why, sizeof r->why, "TRC version '%.20s' is not one PEAK defines (1.1, 1.2, 1.3, 2.0, 2.1; "
+                                            "none: 1.0)", v);
             return r->why;
         }
     } else if (strncmp(line, ";$STARTTIME=", 12) == 0) {
         char *end;
         const double days = strtod(line + 12, &end);
         const double s = (days - 25569.0) * 86400.0; /* 25569: 1899-12-30 to 1970-01-01 */
+        if (*end == ';') ++end; /* 1.2's example ends the value with ';' */
         if (end == line + 12 || *end != '\0' || !(days >= 0.0)) {
             snprintf(r->why, sizeof r->why, "$STARTTIME is not days since 1899-12-30: '%.40s'", line + 12);
             return r->why;
@@ -70,12 +85,12 @@ static const char *directive(tow_logrd_t *r, char *line)
             r->st.trc.col[r->st.trc.ncol++] = *p++;
             if (*p == ',') ++p;
         }
-        if (memchr(r->st.trc.col, 'O', (size_t)r->st.trc.ncol) == NULL ||
-            memchr(r->st.trc.col, 'T', (size_t)r->st.trc.ncol) == NULL ||
-            memchr(r->st.trc.col, 'I', (size_t)r->st.trc.ncol) == NULL ||
-            memchr(r->st.trc.col, 'L', (size_t)r->st.trc.ncol) == NULL ||
-            r->st.trc.col[r->st.trc.ncol - 1] != 'D') {
-            snprintf(r->why, sizeof r->why, "$COLUMNS needs O, T, I, L and D last");
+        const size_t nc = (size_t)r->st.trc.ncol;
+        if (nc == 0 || memchr(r->st.trc.col, 'O', nc) == NULL || memchr(r->st.trc.col, 'T', nc) == NULL ||
+            memchr(r->st.trc.col, 'I', nc) == NULL ||
+            (memchr(r->st.trc.col, 'L', nc) == NULL && memchr(r->st.trc.col, 'l', nc) == NULL) ||
+            r->st.trc.col[nc - 1] != 'D') {
+            snprintf(r->why, sizeof r->why, "$COLUMNS needs O, T, I, L (or l) and D last");
             return r->why;
         }
     }
@@ -89,10 +104,12 @@ static const char *frame(tow_rec_t *rec, const char *idw, const char *dlcw, char
     uint8_t bytes[8];
     const size_t idl = strlen(idw);
     rec->kind = TOW_REC_OTHER;
+    if (strcmp(idw, "FFFFFFFF") == 0) return NULL; /* 1.x's bus events (BUSLIGHT, BUSHEAVY, ...) */
     if (idl > 4) return tow_parse_uint(idw, 16, 0x1FFFFFFFu, &id) ? NULL : "29-bit identifier not hexadecimal";
     if (!tow_parse_uint(idw, 16, 0x7FFu, &id)) return "identifier not an 11-bit hex number";
     if (!tow_parse_uint(dlcw, 10, 8u, &dlc)) return "DLC not 0 to 8";
-    if (ndata >= 1 && strcmp(data[0], "RTR") == 0) return NULL; /* 1.1's remote frame */
+    if (ndata >= 1 && strcmp(data[0], "RTR") == 0) return NULL;   /* 1.x's remote frame */
+    if (ndata >= 1 && strcmp(data[0], "ERROR") == 0) return NULL; /* 1.0's error frame */
     if (ndata < (int)dlc) return "fewer data bytes than the DLC says";
     if (ndata > (int)dlc) return "more data bytes than the DLC says";
     for (int i = 0; i < (int)dlc; ++i) {
@@ -103,32 +120,51 @@ static const char *frame(tow_rec_t *rec, const char *idw, const char *dlcw, char
     return NULL;
 }
 
-/* a message line of the log's version; NULL or why it is malformed */
-static const char *message(tow_logrd_t *r, tow_rec_t *rec, char *line)
+/* a bus number column of 1.2 and 1.3: 1 .. 16 */
+static bool bus_ok(const char *w)
 {
-    char *tok[MAXTOK];
-    const int n = tow_split(line, tok, MAXTOK);
+    uint32_t b;
+    return tow_parse_uint(w, 10, 16u, &b) && b >= 1u;
+}
+
+/* a 1.x message: "N) OFFSET [BUS] [TYPE] ID [-] DLC DATA" by the version */
+static const char *message_v1(tow_logrd_t *r, tow_rec_t *rec, char **tok, int n)
+{
+    const int v = r->st.trc.version;
+    const int bus = (v >= 12) ? 2 : -1, type = (v == 10) ? -1 : (v >= 12 ? 3 : 2);
+    const int id = (v == 10) ? 2 : type + 1, dlc = id + (v == 13 ? 2 : 1);
+    const size_t l0 = strlen(tok[0]);
     uint64_t t;
-    if (n > MAXTOK) return "more words than a message has";
-    if (r->st.trc.version == 11) {
-        const size_t l0 = strlen(tok[0]);
-        if (n < 3 || l0 < 2 || tok[0][l0 - 1] != ')') return "expected 'N) OFFSET TYPE ...'";
-        if (!tow_parse_fixed(tok[1], 3, &t)) return "time offset is not milliseconds";
-        rec->t_us = r->st.trc.start_us + t;
-        rec->kind = TOW_REC_OTHER;
-        if (strcmp(tok[2], "Rx") != 0 && strcmp(tok[2], "Tx") != 0) return NULL; /* Warng, Error, ... */
-        if (n < 5) return "a frame without its id and DLC";
-        return frame(rec, tok[3], tok[4], tok + 5, n - 5);
+    if (n < 3 || l0 < 2 || tok[0][l0 - 1] != ')') return "expected 'N) OFFSET ...'";
+    if (!tow_parse_fixed(tok[1], 3, &t)) return "time offset is not milliseconds";
+    rec->t_us = r->st.trc.start_us + t;
+    rec->kind = TOW_REC_OTHER;
+    if (bus > 0 && !bus_ok(tok[bus])) return "bus is not a number 1 to 16";
+    if (type > 0 && n > type && strcmp(tok[type], "Rx") != 0 && strcmp(tok[type], "Tx") != 0) {
+        static const char *const others[] = {"Warng", "Error"}; /* a bus warning, an error frame */
+        for (size_t k = 0; k < sizeof others / sizeof others[0]; ++k)
+            if (strcmp(tok[type], others[k]) == 0) return NULL;
+        return "unknown message type (Rx, Tx, Warng, Error are)";
     }
-    /* 2.1: by the columns */
-    const char *idw = NULL, *dlcw = NULL, *type = NULL, *off = NULL;
+    if (n <= dlc) return "a frame without its id and DLC";
+    if (v == 13 && strcmp(tok[id + 1], "-") != 0) return "the reserved column is not '-'";
+    return frame(rec, tok[id], tok[dlc], tok + dlc + 1, n - dlc - 1);
+}
+
+/* a 2.x message, by the columns */
+static const char *message_v2(tow_logrd_t *r, tow_rec_t *rec, char **tok, int n)
+{
+    const char *idw = NULL, *dlcw = NULL, *lenw = NULL, *type = NULL, *off = NULL, *dir = NULL;
     int k, d = -1;
+    uint64_t t;
     for (k = 0; k < r->st.trc.ncol && k < n; ++k) {
         switch (r->st.trc.col[k]) {
         case 'O': off = tok[k]; break;
         case 'T': type = tok[k]; break;
         case 'I': idw = tok[k]; break;
+        case 'd': dir = tok[k]; break;
         case 'L': dlcw = tok[k]; break;
+        case 'l': lenw = tok[k]; break;
         case 'D': d = k; break;
         default: break;
         }
@@ -143,9 +179,20 @@ static const char *message(tow_logrd_t *r, tow_rec_t *rec, char *line)
             if (strcmp(type, others[k]) == 0) return NULL;
         return "unknown message type (DT, RR, FD, FB, FE, BI, ST, EC, ER, EV are)";
     }
+    if (dlcw == NULL) dlcw = lenw; /* 2.0: the data length, the DLC up to 8 */
     if (idw == NULL || dlcw == NULL) return "a data frame without its id and DLC";
+    if (dir != NULL && strcmp(dir, "Rx") != 0 && strcmp(dir, "Tx") != 0) return "direction is not Rx or Tx";
     if (d < 0) d = n; /* no data bytes at all (DLC 0) */
     return frame(rec, idw, dlcw, tok + d, n - d);
+}
+
+/* a message line of the log's version; NULL or why it is malformed */
+static const char *message(tow_logrd_t *r, tow_rec_t *rec, char *line)
+{
+    char *tok[MAXTOK];
+    const int n = tow_split(line, tok, MAXTOK);
+    if (n > MAXTOK) return "more words than a message has";
+    return (r->st.trc.version < 20) ? message_v1(r, rec, tok, n) : message_v2(r, rec, tok, n);
 }
 
 static bool trc_next(tow_logrd_t *r, tow_rec_t *rec)
@@ -163,11 +210,9 @@ static bool trc_next(tow_logrd_t *r, tow_rec_t *rec)
         }
         return true;
     }
-    if (r->st.trc.version == 0) {
-        why = "a message before ;$FILEVERSION (TRC 1.1 or 2.1)";
-        rec->fatal = true;
-    } else if (r->st.trc.version == 21 && r->st.trc.ncol == 0) {
-        why = "a TRC 2.1 message before ;$COLUMNS";
+    if (r->st.trc.version == 0) r->st.trc.version = 10; /* no $FILEVERSION before the first message: 1.0 */
+    if (r->st.trc.version >= 20 && r->st.trc.ncol == 0) {
+        why = "a TRC 2.x message before ;$COLUMNS";
         rec->fatal = true;
     } else {
         why = message(r, rec, line);

@@ -3,7 +3,8 @@
 # (tests/fuzz/corpus/{asc,trc,blf,sqlite,zlog}), from the first 40 frames of
 # examples/sortie.log and one of each frame that is not ours, written by the
 # same independent writers as tests/host/test_logformats.sh: log2asc, python-can
-# 4.1, tests/host/logfmt_write.py (TRC 1.1), gzip -n and xz. Re-run after a
+# 4.1, tests/host/logfmt_write.py (TRC 1.1), tests/host/trc_write.py (every TRC
+# version PEAK defines), gzip -n and xz. Re-run after a
 # change of format; the files regenerate byte for byte (python-can's TRC
 # header lines that carry its path and the clock are dropped).
 set -eu
@@ -20,6 +21,11 @@ grep -v '^;$STARTTIME\|^;   /\|^;   Start time' "$t/w/trc21.trc" > "$C/trc/trc21
 head -40 examples/sortie.log > "$t/ms.log"
 /usr/bin/python3 tests/host/logfmt_write.py "$t/ms.log" "$t/w" >/dev/null
 cp "$t/w/trc11.trc" "$C/trc/trc11.trc"
+# every TRC version PEAK defines (tests/host/trc_write.py), its layouts with the lines not ours
+mkdir "$t/v"
+/usr/bin/python3 tests/host/trc_write.py "$t/ms.log" "$t/v" >/dev/null
+for v in 10 12 13 20; do cp "$t/v/trc$v.trc" "$C/trc/peak$v.trc"; done
+cp "$t/v/trc11.trc" "$C/trc/peak11.trc"; cp "$t/v/trc21.trc" "$C/trc/peak21.trc"
 cp "$t/w/blf-default.blf" "$C/blf/default.blf"
 cp "$t/w/blf-level0.blf" "$C/blf/level0.blf"
 cp "$t/w/blf-small-containers.blf" "$C/blf/small-containers.blf"

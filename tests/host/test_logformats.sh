@@ -4,7 +4,9 @@
 # four compression levels and with small containers, SQLite, candump with
 # its " R" suffix), by can-utils' log2asc (ASC), by gzip and xz, TRC 1.1
 # and relative ASC time stamps from tests/host/logfmt_write.py and a conversion
-# here; each replays to exactly the candump replay's CSV. Then bad input
+# here, and every PEAK TRC version from tests/host/trc_write.py (python-can
+# 4.1 the second reader of 1.0, 1.1 and 2.1); each replays to exactly the
+# candump replay's CSV. Then bad input
 # for each reader: a clear FILE:LINE / FILE@OFFSET message, skipped and
 # counted or (a broken header) exit 1, never a crash; --summary-json.
 set -u
@@ -68,6 +70,30 @@ for f in "$t"/w/* "$t"/p/*; do
         no "$(basename "$f"): $(head -3 "$t/o.err")"
     fi
 done
+# PEAK TRC, every version its document defines (tests/host/trc_write.py): each
+# replays to exactly the candump replay of the same frames at the times the
+# version encodes, with nothing malformed and every line that is not ours
+# (a remote, a 29-bit, an error frame and the version's bus events; 2.x
+# also CAN FD, error counters, 2.1 a user event) counted as such; python-can
+# 4.1 reads 1.0, 1.1 and 2.1, and its reading replays the same
+mkdir "$t/trc"
+/usr/bin/python3 tests/host/trc_write.py examples/sortie.log "$t/trc" >/dev/null || exit 1
+for v in 10 11 12 13 20 21; do
+    case $v in 1?) per=4 ;; 20) per=6 ;; *) per=7 ;; esac
+    "$R" -c "$CFG" -o "$t/trc/r$v.csv" "$t/trc/ref$v.log" 2>/dev/null || exit 1
+    "$R" -c "$CFG" -o "$t/trc/o$v.csv" "$t/trc/trc$v.trc" 2>"$t/trc/e$v" || { no "TRC $v: $(head -3 "$t/trc/e$v")"; continue; }
+    inserts=$(grep -c '' "$t/trc/ref$v.log" | awk '{ print int(($1 - 18 + 39) / 40) }')
+    if cmp -s "$t/trc/o$v.csv" "$t/trc/r$v.csv" && grep -q "malformed and skipped 0, not ours (29-bit/RTR/FD/error) $((inserts * per))" "$t/trc/e$v"; then
+        ok; echo "  TRC $(echo $v | sed 's/./&./'): CSV identical to its frames' candump replay, $((inserts * per)) lines not ours"
+    else
+        no "TRC $v: $(sed -n 2p "$t/trc/e$v")"
+    fi
+done
+for v in 10 11 21; do
+    "$R" -c "$CFG" -o "$t/trc/p$v.csv" "$t/trc/pc$v.trc" 2>/dev/null && "$R" -c "$CFG" -o "$t/trc/q$v.csv" "$t/trc/pc$v.log" 2>/dev/null &&
+        cmp -s "$t/trc/p$v.csv" "$t/trc/q$v.csv" && cmp -s "$t/trc/p$v.csv" "$t/trc/r$v.csv" &&
+        { ok; echo "  TRC $(echo $v | sed 's/./&./'): python-can 4.1's reading replays the same"; } || no "TRC $v against python-can"
+done
 # a pipe: the compressed stream on stdin
 if gzip -c "$t/mixed.log" | "$R" -c "$CFG" -o "$t/o.csv" - 2>/dev/null && cmp -s "$t/o.csv" "$t/mixed.csv"; then ok; else no "gzip on stdin"; fi
 # --format overrides the detection; a wrong one is refused for what it is
@@ -118,7 +144,23 @@ expect "BLF wrong magic, --format blf" 1 "magic.blf@0: not a BLF file header" --
 sed 's/^;\$COLUMNS=N,O,T,B,I,d,R,L,D/;$COLUMNS=N,O,T,B,Q,I,d,R,L,D/' "$W/trc21.trc" > "$t/cols.trc"
 expect "TRC unknown column" 1 "cols.trc:3: unknown column 'Q' in \$COLUMNS" -- "$t/cols.trc"
 sed 's/^;\$FILEVERSION=2.1/;$FILEVERSION=3.0/' "$W/trc21.trc" > "$t/ver.trc"
-expect "TRC unknown version" 1 "ver.trc:1: TRC version '3.0' is not read" -- "$t/ver.trc"
+expect "TRC unknown version" 1 "ver.trc:1: TRC version '3.0' is not one PEAK defines" -- "$t/ver.trc"
+# each version's own refusals
+T=$t/trc
+sed '20s/^\(  *[0-9]*)  *[0-9.]*\)  *[0-9]*  /\1  17  /' "$T/trc12.trc" > "$t/bus.trc"
+expect "TRC 1.2 bus out of range" 0 "bus.trc:20: bus is not a number 1 to 16 (skipped)" -- "$t/bus.trc"
+sed '20s/  -  /  x  /' "$T/trc13.trc" > "$t/res.trc"
+expect "TRC 1.3 reserved column" 0 "res.trc:20: the reserved column is not '-' (skipped)" -- "$t/res.trc"
+sed '20s/  Rx   /  Rq   /; 20s/  Tx   /  Rq   /' "$T/trc11.trc" > "$t/type11.trc"
+expect "TRC 1.1 unknown type" 0 "type11.trc:20: unknown message type (Rx, Tx, Warng, Error are) (skipped)" -- "$t/type11.trc"
+sed '20s/ Rx / Rq /; 20s/ Tx / Rq /' "$T/trc20.trc" > "$t/dir20.trc"
+expect "TRC 2.0 direction" 0 "dir20.trc:20: direction is not Rx or Tx (skipped)" -- "$t/dir20.trc"
+sed 's/^;\$COLUMNS=N,O,T,I,d,l,D/;$COLUMNS=N,O,T,I,d,D/' "$T/trc20.trc" > "$t/nolen.trc"
+expect "TRC 2.0 columns without a length" 1 "nolen.trc:3: \$COLUMNS needs O, T, I, L (or l) and D last" -- "$t/nolen.trc"
+sed '/^;\$COLUMNS/d' "$T/trc20.trc" > "$t/nocols.trc"
+expect "TRC 2.0 without its columns" 1 "nocols.trc:[0-9]*: a TRC 2.x message before ;\$COLUMNS" -- "$t/nocols.trc"
+sed '12s/^\(  *[0-9]*)\)  *[0-9]*/\1  12x4/' "$T/trc10.trc" > "$t/off10.trc"
+expect "TRC 1.0 offset" 0 "off10.trc:12: time offset is not milliseconds (skipped)" -- "$t/off10.trc"
 head -c 1000000 "$W/trc21.trc" > "$t/trunc.trc"
 expect "TRC truncated" 0 "trunc.trc:[0-9]*: fewer data bytes than the DLC says (skipped)" -- "$t/trunc.trc"
 head -c 1000000 "$W/log2asc.asc" > "$t/trunc.asc"
