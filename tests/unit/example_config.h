@@ -1,4 +1,4 @@
-/* example_config.h - the docs/interface.md example body (paper's typical coefficients)
+/* example_config.h - the example body (R&M 1312's typical coefficients, README)
  * as a tow_config_t, shared by the tests. */
 #ifndef EXAMPLE_CONFIG_H
 #define EXAMPLE_CONFIG_H

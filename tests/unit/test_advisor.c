@@ -1,4 +1,4 @@
-/* test_advisor.c - the advisory: docs/interface.md example values, the safety property
+/* test_advisor.c - the advisory: the example body's values (README), the safety property
  * against the exact double path over random bodies, bad input, staleness,
  * hysteresis, limits, V_min, sensor checks. */
 #include "tcheck.h"
