@@ -138,8 +138,10 @@
       tick();
       return;
     }
-    // when the set was heard, on this page's clock: the server's age of it
-    tv.setAt = e.state === "live" && isFinite(e.age_ms) ? now - e.age_ms : -Infinity;
+    // when the set was heard, on this page's clock: the server's age of it (a set the server
+    // already calls stale stays stale here whatever the rounding, its age counting on)
+    tv.setAt = isFinite(e.age_ms) ? now - e.age_ms : -Infinity;
+    if (e.state !== "live") tv.setAt = Math.min(tv.setAt, now - cfg.stale_ms - 1);
     tv.last = e;
     show(e);
     if (e.state === "live") addTrend(tv.setAt, e);
@@ -160,7 +162,7 @@
       if (tv.states.length > 100) tv.states.shift();
     }
     document.body.dataset.state = st;
-    const ageMs = tv.last ? (isFinite(tv.setAt) ? now - tv.setAt : tv.last.age_ms) : null;
+    const ageMs = tv.last && isFinite(tv.setAt) ? now - tv.setAt : null;
     const age = ageMs !== null && isFinite(ageMs) ? (ageMs / 1000).toFixed(1) + " s" : "";
     $("#state-word").textContent = st === "live" ? "LIVE" : "NO DATA";
     $("#age").textContent = st === "live" ? "" : age;
