@@ -150,8 +150,14 @@ static int section_line(parser_t *p, char *s)
     int known = 0;
     for (size_t i = 0; i < NKEYS; ++i) known |= !strcmp(keys[i].section, sec);
     if (!known || strlen(sec) >= sizeof p->section) {
-        snprintf(p->msg, sizeof p->msg, "[%.31s]: unknown section (body, wire, limits, advisor, monitor, tolerance, can)",
-                 sec);
+        int n = snprintf(p->msg, sizeof p->msg, "[%.31s]: unknown section (", sec);
+        for (size_t i = 0; i < NKEYS; ++i) { /* the list's sections, each once, in its order */
+            size_t first = 0;
+            while (strcmp(keys[first].section, keys[i].section) != 0) ++first;
+            if (first == i)
+                n += snprintf(p->msg + n, sizeof p->msg - (size_t)n, "%s%s", i ? ", " : "", keys[i].section);
+        }
+        snprintf(p->msg + n, sizeof p->msg - (size_t)n, ")");
         return -1;
     }
     memcpy(p->section, sec, strlen(sec) + 1); /* length checked above */
