@@ -893,7 +893,7 @@ int tow_lm_limit_richardson(const tow_lm_t *m, int scan_points, double lv[3], do
     lv[0] = lv[1] = lv[2] = *s_min_m = NAN;
     if (tow_lm_check(m) != 0 || scan_points < 2) return -1;
     if (limit_range(m, &u_lo, &u_hi) != 0) return 1;
-    const int first = (m->segments / 4 >= TOW_LM_SEGMENTS_MIN) ? 0 : 1;
+    const int first = tow_lm_richardson_first(m->segments);
     for (int l = first; l < 3; ++l) {
         k.segments = m->segments >> (2 - l);
         int rc = -1;
@@ -910,6 +910,8 @@ int tow_lm_limit_richardson(const tow_lm_t *m, int scan_points, double lv[3], do
         *s_min_m = tow_lm_richardson(lv[0], lv[1], lv[2]);
     return 0;
 }
+
+int tow_lm_richardson_first(int segments) { return segments / 4 >= TOW_LM_SEGMENTS_MIN ? 0 : 1; }
 
 double tow_lm_richardson(double v4, double v2, double v1)
 {

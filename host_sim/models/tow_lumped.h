@@ -201,6 +201,10 @@ int tow_lm_limit(const tow_lm_t *m, int scan_points, double *s_min_m);
  * the coarsest level's scan and about 20 eigenvalue solves at each finer. */
 int tow_lm_limit_richardson(const tow_lm_t *m, int scan_points, double lv[3], double *s_min_m);
 
+/* The first level tow_lm_limit_richardson solves at N segments: 0 (N/4,
+ * N/2 and N), or 1 when N/4 is below TOW_LM_SEGMENTS_MIN (N/2 and N). */
+int tow_lm_richardson_first(int segments);
+
 /* Richardson extrapolation in N of values at N/4, N/2, N (error ~ N^-2
  * and N^-4): the value at infinity. v4 may be NAN (two levels). */
 double tow_lm_richardson(double v_quarter, double v_half, double v_full);

@@ -285,7 +285,7 @@ static int lumped_limit(const tow_lm_t *m0, const lumped_opts_t *o)
     tow_lm_scale_t sc;
     tow_lm_scale(&m, &sc);
     double v[3] = {NAN, NAN, NAN}, s = NAN;
-    const int lv = o->richardson ? (o->segments / 4 >= TOW_LM_SEGMENTS_MIN ? 0 : 1) : 2;
+    const int lv = o->richardson ? tow_lm_richardson_first(o->segments) : 2;
     int e = o->richardson ? tow_lm_limit_richardson(&m, o->scan, v, &s) : tow_lm_limit(&m, o->scan, &s);
     if (e == 1) {
         fprintf(stderr, "towsim: the wire (%g kg/m) is beyond the light-wire limit (light_wire_fraction %g) "
