@@ -16,7 +16,6 @@ COLS = ["section", "key", "field", "type", "unit", "need", "deflt", "check", "lo
 
 def rows(header):
     text = open(header).read()
-    m = re.search(r"#define TOW_CONFIG_LIST\(X\)(.*?)\n(?![^\n]*\\$)[^\n]*\n", text, re.S)
     start = text.index("#define TOW_CONFIG_LIST(X)")
     body, i = [], text.index("\n", start) + 1
     while True:  # the macro's lines: each ends in a backslash but the last
