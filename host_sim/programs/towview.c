@@ -47,7 +47,7 @@
 /* ---- table of contents ---- */
 static void usage(FILE *f);
 static uint64_t now_us(void);
-static void publish(uint64_t t_us, double t_log_s);
+static void publish(double t_log_s);
 static void *bus_thread(void *arg);
 static void *log_thread(void *arg);
 static enum MHD_Result handler(void *cls, struct MHD_Connection *c, const char *url, const char *method,
@@ -121,10 +121,9 @@ static uint64_t now_us(void)
 }
 
 /* a set completed (under mu): into the event ring, readers woken */
-static void publish(uint64_t t_us, double t_log_s)
+static void publish(double t_log_s)
 {
     struct ev *e = &G.ev[G.ev_seq % EV_RING];
-    (void)t_us; /* the set's own time is in it */
     e->set = G.disp.last;
     e->t_log_s = t_log_s;
     G.ev_seq++;
@@ -151,7 +150,7 @@ static int render_event(const struct ev *e, uint64_t now, char *buf, size_t len)
 static void heard(const tow_can_frame_t *f, uint64_t t_us, double t_log_s)
 {
     pthread_mutex_lock(&G.mu);
-    if (tow_display_frame(&G.disp, f, t_us)) publish(t_us, t_log_s);
+    if (tow_display_frame(&G.disp, f, t_us)) publish(t_log_s);
     pthread_mutex_unlock(&G.mu);
 }
 
@@ -216,7 +215,7 @@ static bool tick_at(uint32_t g)
         const uint64_t t = now_us();
         pthread_mutex_lock(&G.mu);
         for (int k = 0; k < TOW_OUT_FRAMES; ++k) {
-            if (tow_display_frame(&G.disp, &out[k], t)) publish(t, (double)g / 1000.0);
+            if (tow_display_frame(&G.disp, &out[k], t)) publish((double)g / 1000.0);
         }
         pthread_mutex_unlock(&G.mu);
     }
