@@ -78,11 +78,13 @@ for f in "$D/big.log" "$D"/w/log2asc.asc "$D"/w/trc21.trc "$D"/trc/pc10.trc "$D"
         return (k % 2) ? a[(k + 1) / 2] : (a[k / 2] + a[k / 2 + 1]) / 2
     }
     { rd[NR] = $1; tr[NR] = $2; n = $3; tp[NR] = $4; qa[NR] = $4 / $1; qb[NR] = $4 / $2 }
-    END { if (tp[1] == 0) { brd = rd[1]; btr = tr[1]; for (i = 2; i <= NR; ++i) { if (rd[i] < brd) brd = rd[i]; if (tr[i] < btr) btr = tr[i] }
-          printf "%-22s %8d %12s %12.0f %12.0f %16s %16s\n", name, recs, "-", recs / brd, recs / btr, "-", "-"; exit } }
     END {
         brd = rd[1]; btr = tr[1]; btp = tp[1]
         for (i = 2; i <= NR; ++i) { if (rd[i] < brd) brd = rd[i]; if (tr[i] < btr) btr = tr[i]; if (tp[i] < btp) btp = tp[i] }
+        if (tp[1] == 0) { # a file python-can does not read: our columns only
+            printf "%-22s %8d %12s %12.0f %12.0f %16s %16s\n", name, recs, "-", recs / brd, recs / btr, "-", "-"
+            exit
+        }
         ma = med(qa, NR); mb = med(qb, NR)
         printf "%-22s %8d %12.0f %12.0f %12.0f %5.1fx %4.1f-%4.1f %5.1fx %4.1f-%4.1f%s\n", name, recs, n / btp, recs / brd,
             recs / btr, ma, qa[1], qa[NR], mb, qb[1], qb[NR], (n == recs) ? "" : sprintf(" (python-can read %d)", n)
