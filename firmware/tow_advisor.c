@@ -13,6 +13,13 @@ const tow_input_desc_t tow_inputs[TOW_IN_COUNT] = {
     TOW_INPUT_LIST(TOW_X_IN)
 #undef TOW_X_IN
 };
+/* no input the advisory skips (TOW_IN_ADVISORY_COUNT on) is required or
+ * has a stale flag */
+#define TOW_X_IN(name, id, csv, msg, sig, sender, unit, lo, hi, scale, lo_open, stale, req, dmin, \
+                 dmax, cyc)                                                                      \
+    +(((int32_t)TOW_IN_##name >= TOW_IN_ADVISORY_COUNT) ? ((req) != 0 || (stale) != 0u) : 0)
+typedef char tow_imu_inputs_unread[(0 TOW_INPUT_LIST(TOW_X_IN)) == 0 ? 1 : -1];
+#undef TOW_X_IN
 
 const char *tow_cmd_name(tow_cmd_t c)
 {
@@ -298,7 +305,7 @@ static uint32_t input_flags(const tow_adv_t *a, uint32_t now_ms)
     uint32_t f = 0u;
     const uint32_t stale = (uint32_t)a->cfg.stale_ms;
     int32_t i;
-    for (i = 0; i < TOW_IN_COUNT; ++i) {
+    for (i = 0; i < TOW_IN_ADVISORY_COUNT; ++i) {
         if (!fresh(a, (tow_input_t)i, now_ms)) f |= tow_inputs[i].stale_flag;
         if (recent(a->in[i].bad_t_ms, a->in[i].bad_seen, now_ms, stale)) f |= TOW_F_IMPLAUSIBLE;
     }

@@ -50,6 +50,12 @@ typedef enum {
     TOW_IN_COUNT
 } tow_input_t;
 
+/* The advisory reads the inputs before the body IMU's (TOW_INPUT_LIST puts
+ * those last): only these set its stale and implausible flags. A refused
+ * IMU value is counted in rejected[] and fails its input like any other,
+ * but leaves the advisory's flags alone. */
+#define TOW_IN_ADVISORY_COUNT ((int32_t)TOW_IN_BODY_AZ)
+
 /* What an input's plausible range scales with (TOW_INPUT_LIST's scale). */
 typedef enum {
     TOW_SCALE_ONE = 0,      /* constant */

@@ -61,7 +61,7 @@ typedef struct {
      * value, f in [0, 0.5); default 0 (the nominal body, today's advisory) */
     float tol_cd, tol_czw, tol_cma, tol_cmq, tol_inertia;
     /* [can], optional (docs/interface.md, Sources): the CANaerospace node-ID each input
-     * must come from, in TOW_INPUT_LIST's order (node_tas ... node_payout_rate),
+     * must come from, in TOW_INPUT_LIST's order (node_tas ... node_body_r),
      * 1 .. 255; 0 (the default): unbound, the first node heard is taken.
      * node_id: our own frames' node-ID, 1 .. 255; 0 (the default): the
      * program's (towadvd --node-id, default 1). Whole numbers. */
@@ -174,6 +174,14 @@ typedef struct {
       "the node-ID the tension must come from")                                                                  \
     X("can", "node_payout_rate", node_in[TOW_CFG_IN_PAYOUT_RATE], N, "-", OPT, 0, NODE, 0, 0, NODE, N, "",      \
       "the node-ID the payout rate must come from")                                                              \
+    X("can", "node_body_az", node_in[TOW_CFG_IN_BODY_AZ], N, "-", OPT, 0, NODE, 0, 0, NODE, N, "",               \
+      "the node-ID the body IMU's normal acceleration must come from")                                           \
+    X("can", "node_body_q", node_in[TOW_CFG_IN_BODY_Q], N, "-", OPT, 0, NODE, 0, 0, NODE, N, "",                 \
+      "the node-ID the body IMU's pitch rate must come from")                                                    \
+    X("can", "node_body_ay", node_in[TOW_CFG_IN_BODY_AY], N, "-", OPT, 0, NODE, 0, 0, NODE, N, "",               \
+      "the node-ID the body IMU's lateral acceleration must come from")                                          \
+    X("can", "node_body_r", node_in[TOW_CFG_IN_BODY_R], N, "-", OPT, 0, NODE, 0, 0, NODE, N, "",                 \
+      "the node-ID the body IMU's yaw rate must come from")                                                      \
     X("can", "node_id", node_id, N, "-", OPT, 0, NODE, 0, 0, NODE, N, "",                                       \
       "our frames' node-ID (towadvd's --node-id overrides; 0: the program's, 0x50)")
 

@@ -24,7 +24,12 @@
  * missing or older than stale_ms (0: none of its own). required: the
  * advisory is INVALID without it. dbc_min / dbc_max: the display range the
  * DBC declares (not a check). cycle_ms: the period the example logs send
- * it at (the DBC's GenMsgCycleTime). The list's order is the enum's. */
+ * it at (the DBC's GenMsgCycleTime). The list's order is the enum's.
+ * The body IMU's four (1803-1806: body z acceleration positive down with
+ * gravity, pitch rate nose up, y acceleration positive starboard, yaw rate
+ * nose right; ranges the full scale of a 16 g, 2000 deg/s MEMS unit) are
+ * never required and set no stale flag: the advisory does not read them;
+ * towid and the damping watch do. */
 #define TOW_INPUT_LIST(X)                                                                          \
     X(TAS, 316u, "tas_mps", "TRUE_AIRSPEED", "tas", "AIRDATA", "m/s", 0.0f, 1.0f,                  \
       TOW_SCALE_TAS_MAX, 1, TOW_F_STALE_TAS, 1, 0, 200, 200)                                       \
@@ -39,7 +44,15 @@
     X(TENSION, 1801u, "tension_n", "CABLE_TENSION", "cable_tension", "WINCH", "N", -0.1f, 10.0f,   \
       TOW_SCALE_WORKING_LOAD, 0, TOW_F_STALE_TENSION, 0, -1000, 100000, 200)                       \
     X(PAYOUT_RATE, 1802u, "payout_rate_mps", "WINCH_PAYOUT_RATE", "payout_rate", "WINCH", "m/s",   \
-      -20.0f, 20.0f, TOW_SCALE_ONE, 0, 0u, 0, -20, 20, 200)
+      -20.0f, 20.0f, TOW_SCALE_ONE, 0, 0u, 0, -20, 20, 200)                                        \
+    X(BODY_AZ, 1803u, "body_az_mps2", "BODY_NORMAL_ACCEL", "body_az", "BODY_IMU", "m/s2", -160.0f, \
+      160.0f, TOW_SCALE_ONE, 0, 0u, 0, -160, 160, 20)                                              \
+    X(BODY_Q, 1804u, "body_q_radps", "BODY_PITCH_RATE", "body_q", "BODY_IMU", "rad/s", -35.0f,     \
+      35.0f, TOW_SCALE_ONE, 0, 0u, 0, -35, 35, 20)                                                 \
+    X(BODY_AY, 1805u, "body_ay_mps2", "BODY_LATERAL_ACCEL", "body_ay", "BODY_IMU", "m/s2", -160.0f,\
+      160.0f, TOW_SCALE_ONE, 0, 0u, 0, -160, 160, 20)                                              \
+    X(BODY_R, 1806u, "body_r_radps", "BODY_YAW_RATE", "body_r", "BODY_IMU", "rad/s", -35.0f,       \
+      35.0f, TOW_SCALE_ONE, 0, 0u, 0, -35, 35, 20)
 
 /* ---- status flags (24 bits; frame 203 carries command | flags << 8) ----
  * X(NAME, bit, dbc_signal, meaning) */

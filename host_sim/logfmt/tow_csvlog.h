@@ -1,7 +1,7 @@
 /* tow_csvlog.h - the input CSV log (docs/interface.md): a header naming columns, t_s
- * and the inputs' csv names (TOW_INPUT_LIST: tas_mps and cable_m required,
- * p_static_hpa, sat_k, radio_height_m, tension_n, payout_rate_mps
- * optional), then one row per time; an empty cell means "no new value";
+ * and the inputs' csv names (TOW_INPUT_LIST: those it marks required must
+ * be present, tas_mps and cable_m; the others optional), then one row per
+ * time; an empty cell means "no new value";
  * unknown columns are an error.
  */
 #ifndef TOW_CSVLOG_H

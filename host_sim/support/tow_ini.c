@@ -39,7 +39,7 @@ static const key_t_ keys[] = {
 #undef TOW_X_INI_KEY
 };
 /* one node key per input and node_id: a new input needs its row in the list */
-_Static_assert((int)TOW_IN_COUNT == 7 && (int)TOW_CFG_INPUTS == (int)TOW_IN_COUNT, "a [can] node key per input");
+_Static_assert((int)TOW_IN_COUNT == 11 && (int)TOW_CFG_INPUTS == (int)TOW_IN_COUNT, "a [can] node key per input");
 #define NKEYS (sizeof keys / sizeof keys[0])
 
 /* the key a validation error is reported against: the last row that fails
