@@ -24,7 +24,8 @@ SAN     := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-re
 # host_sim's libraries the core (models the reference path, planning the
 # models and support); the programs everything but tests/; tests/ all.
 # docs/design.md draws them. `make -s floors` prints this table.
-HOST_LIBDIRS := host_sim/support host_sim/logfmt host_sim/ref host_sim/display host_sim/models host_sim/plan
+HOST_LIBDIRS := host_sim/support host_sim/logfmt host_sim/ref host_sim/display host_sim/models host_sim/plan \
+                host_sim/ident
 SEES_firmware          := firmware
 SEES_hal               := firmware hal
 SEES_hal/fake          := firmware hal hal/fake
@@ -36,6 +37,7 @@ SEES_host_sim/ref      := firmware host_sim/ref
 SEES_host_sim/display  := firmware host_sim/display
 SEES_host_sim/models   := firmware host_sim/ref host_sim/models
 SEES_host_sim/plan     := firmware host_sim/support host_sim/ref host_sim/models host_sim/plan
+SEES_host_sim/ident    := host_sim/ident
 SEES_host_sim/programs := firmware hal hal/linux $(HOST_LIBDIRS) host_sim/programs
 TEST_SEES              := firmware hal hal/linux hal/fake hal/cortex_m $(HOST_LIBDIRS) tests/unit
 SEES_tests/unit        := $(TEST_SEES)
@@ -63,11 +65,13 @@ REF_SRC  := host_sim/ref/ref_exact.c host_sim/ref/ref_advise.c
 # the lumped-mass model of wire and body (towsim --lumped, towplan --lumped)
 LUMPED_SRC := host_sim/models/tow_lumped.c
 PLAN_SRC := host_sim/plan/tow_plan.c host_sim/plan/tow_plan_chart.c
+# flight-test identification: SSI-cov, signal conditioning, synthetic records (towid)
+IDENT_SRC := $(sort $(wildcard host_sim/ident/*.c))
 LAPACK_LIBS := -llapacke -llapack -lblas
 PROGRAMS := towgen towreplay towsim towadvd towdbc towview towplan
 # the unit tests (cmocka), handed to tests/run_all.sh
 TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt \
-              test_candump test_box test_advisor_edges test_criteria_edges
+              test_candump test_box test_advisor_edges test_criteria_edges test_ident
 export TEST_NAMES
 
 obj = $(patsubst %.c,$(BUILD)/%.o,$(1))
@@ -85,10 +89,10 @@ LIBS     := $(HOST_LIB) $(FW_LIB) -lm $(LOG_LIBS)
 
 .PHONY: install man programs deb cross-arm64 all help run test check tables dbc bench bench-replay bench-formats fuzz lint asan coverage clean \
         deps example-log plan-examples lumped-report lumped-plot bit-builds fuzz-bins mutate firmware target-check size stack screenshots \
-        floors config-doc
+        floors config-doc ident-accuracy
 .DEFAULT_GOAL := all
 
-all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen $(BUILD)/tests/lumped_check ## build the core, every program and every unit test
+all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen $(BUILD)/tests/lumped_check $(BUILD)/tests/ident_accuracy ## build the core, every program and every unit test
 
 help: ## this list
 	@awk -F':.*## ' '/^[a-zA-Z_][a-zA-Z0-9_ -]*:.*## /{printf "  make %-13s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -157,6 +161,12 @@ $(BUILD)/tests/lumped_check: $(call obj,tests/host/lumped_check.c $(LUMPED_SRC))
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) $(LAPACK_LIBS) -o $@
 
+$(BUILD)/tests/ident_accuracy: $(call obj,tests/host/ident_accuracy.c $(IDENT_SRC))
+	$(CC) $(CFLAGS_HOST) $^ -lm $(LAPACK_LIBS) -o $@
+
+ident-accuracy: $(BUILD)/tests/ident_accuracy ## the identification's accuracy on synthetic records of known modes (make test runs it)
+	$(BUILD)/tests/ident_accuracy
+
 lumped-report: $(BUILD)/tests/lumped_check ## the lumped-mass model's full report (convergence, heavy wire, full drag)
 	$(BUILD)/tests/lumped_check --full
 
@@ -191,8 +201,10 @@ config-doc: ## regenerate docs/configuration.md's key table from firmware/tow_co
 	python3 tools/mkconfig_doc.py firmware/tow_config.h docs/configuration.md
 
 # ---- tests ----
-$(filter-out %/test_candump %/test_frames,$(TEST_BINS)): $(BUILD)/tests/%: $(BUILD)/tests/unit/%.o $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+$(filter-out %/test_candump %/test_frames %/test_ident,$(TEST_BINS)): $(BUILD)/tests/%: $(BUILD)/tests/unit/%.o $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	$(CC) $(CFLAGS_HOST) $< $(REF_OBJ) $(ASSERT_OBJ) $(LIBS) -lcmocka -o $@
+$(BUILD)/tests/test_ident: $(call obj,tests/unit/test_ident.c $(IDENT_SRC))
+	$(CC) $(CFLAGS_HOST) $^ -lm $(LAPACK_LIBS) -lcmocka -o $@
 
 $(BUILD)/tests/test_candump: $(call obj,tests/unit/test_candump.c tests/unit/ref_candump.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lcmocka -o $@
@@ -215,7 +227,7 @@ test: ## everything: packages, build, unit tests, host checks, target, vcan VM, 
 
 # the fast loop leaves out what make test alone runs: the emulators, the VMs,
 # the browser, fuzzing and the sanitizers, the deployment (install tree,
-# package, arm64, ssh fleet) and the three slowest host checks (SKIP_SLOW);
+# package, arm64, ssh fleet) and the four slowest host checks (SKIP_SLOW);
 # with T=NAME it runs that one test whatever it is
 check: all ## the fast loop, about 50 s: unit tests and host checks (no installs, VMs, browser, package, cross build); T=NAME one test
 	$(if $(T),T=$(T),SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 SKIP_DISPLAY=1 SKIP_DEPLOY=1 SKIP_SLOW=1) \

@@ -1,0 +1,412 @@
+/* tow_ssi.c - SSI-cov, its stabilisation diagram, pole selection and the
+ * block bootstrap (the references and the contract: tow_ssi.h). */
+#include "tow_ssi.h"
+
+#include <complex.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "tow_rng.h"
+
+/* ---- contents ---- */
+typedef struct {
+    int ch, rows, lags; /* lags 0 .. lags-1 */
+    int blocks;
+    double *sum;        /* [block][lag][ch][ch]: sum of z[k+lag] z[k]^T over k in the block */
+    double *cnt;        /* [block][lag]: terms in that sum */
+} lagged_t;
+typedef struct {
+    double f_hz, zeta;
+    double complex shape[TOW_SSI_MAX_CH];
+} pole_t;
+static int lagged_make(const double *z, size_t n, int ch, int lags, int blocks, lagged_t *L);
+static void lagged_cov(const lagged_t *L, const int *pick, double *R);
+static int toeplitz_svd(const double *R, int ch, int rows, double *U, double *s);
+static int poles_at(const double *U, const double *s, int ch, int rows, int order, double dt_s,
+                    const tow_ssi_opt_t *o, pole_t *out);
+static double mac(const pole_t *a, const pole_t *b, int ch);
+static int select_modes(const tow_ssi_opt_t *o, const tow_ssi_pole_t *dg, const pole_t *dp, int np,
+                        int n_orders, tow_ssi_result_t *r, pole_t *rep);
+static int bootstrap(const lagged_t *L, double dt_s, const tow_ssi_opt_t *o, const pole_t *rep,
+                     tow_ssi_result_t *r);
+
+void tow_ssi_defaults(tow_ssi_opt_t *o, double f_min_hz, double f_max_hz, int block_rows)
+{
+    memset(o, 0, sizeof *o);
+    o->block_rows = block_rows;
+    o->order_max = 2 * ((block_rows - 1) / 2 < 10 ? (block_rows - 1) / 2 : 10); /* <= (rows - 1) x one channel */
+    o->f_min_hz = f_min_hz;
+    o->f_max_hz = f_max_hz;
+    o->zeta_max = 0.6;
+    o->stab_df = 0.02;
+    o->stab_dzeta = 0.15;
+    o->stab_mac = 0.95;
+    o->min_stable = 0.3;
+    o->boot_n = 200;
+    o->boot_blocks = 20;
+    o->seed = 0x5eed5eedULL;
+}
+
+double tow_ssi_au_cov(double zeta, double cycles)
+{
+    return (zeta > 0 && cycles > 0) ? 1.0 / sqrt(2.0 * M_PI * zeta * cycles) : INFINITY;
+}
+
+void tow_ssi_free(tow_ssi_result_t *r)
+{
+    free(r->poles);
+    r->poles = NULL;
+    r->n_poles = 0;
+}
+
+// ---- covariances ----
+
+/* the lagged products of z (mean removed, n x ch), summed per block of
+ * consecutive k: R_lag = sum over blocks / count (lagged_cov) */
+static int lagged_make(const double *z, size_t n, int ch, int lags, int blocks, lagged_t *L)
+{
+    L->ch = ch, L->lags = lags, L->blocks = blocks;
+    L->sum = calloc((size_t)blocks * (size_t)lags * (size_t)(ch * ch), sizeof(double));
+    L->cnt = calloc((size_t)blocks * (size_t)lags, sizeof(double));
+    if (!L->sum || !L->cnt) return -1;
+    for (int b = 0; b < blocks; ++b) {
+        const size_t k0 = n * (size_t)b / (size_t)blocks, k1 = n * (size_t)(b + 1) / (size_t)blocks;
+        for (int lag = 0; lag < lags; ++lag) {
+            double *S = L->sum + ((size_t)b * (size_t)lags + (size_t)lag) * (size_t)(ch * ch);
+            size_t kend = k1;
+            if (kend + (size_t)lag > n) kend = n > (size_t)lag ? n - (size_t)lag : 0;
+            for (size_t k = k0; k < kend; ++k) {
+                const double *a = z + (k + (size_t)lag) * (size_t)ch, *c = z + k * (size_t)ch;
+                for (int i = 0; i < ch; ++i)
+                    for (int j = 0; j < ch; ++j) S[i * ch + j] += a[i] * c[j];
+            }
+            L->cnt[(size_t)b * (size_t)lags + (size_t)lag] = kend > k0 ? (double)(kend - k0) : 0.0;
+        }
+    }
+    return 0;
+}
+
+/* R[lag][ch][ch] from the blocks pick[0 .. blocks-1] (NULL: every block once) */
+static void lagged_cov(const lagged_t *L, const int *pick, double *R)
+{
+    const int m = L->ch * L->ch;
+    for (int lag = 0; lag < L->lags; ++lag) {
+        double c = 0.0, *Rl = R + (size_t)lag * (size_t)m;
+        for (int e = 0; e < m; ++e) Rl[e] = 0.0;
+        for (int j = 0; j < L->blocks; ++j) {
+            const int b = pick ? pick[j] : j;
+            const double *S = L->sum + ((size_t)b * (size_t)L->lags + (size_t)lag) * (size_t)m;
+            for (int e = 0; e < m; ++e) Rl[e] += S[e];
+            c += L->cnt[(size_t)b * (size_t)L->lags + (size_t)lag];
+        }
+        for (int e = 0; e < m; ++e) Rl[e] = c > 0 ? Rl[e] / c : 0.0;
+    }
+}
+
+// ---- the subspace step ----
+
+/* T (rows ch square, column-major): block (r, c) is R_{rows + r - c}; its
+ * left singular vectors U (column-major, m x m) and values s */
+static int toeplitz_svd(const double *R, int ch, int rows, double *U, double *s)
+{
+    const int m = rows * ch;
+    double *T = malloc((size_t)m * (size_t)m * sizeof(double)), *sup = malloc((size_t)m * sizeof(double));
+    int rc = -1;
+    if (T && sup) {
+        for (int br = 0; br < rows; ++br)
+            for (int bc = 0; bc < rows; ++bc) {
+                const double *Rl = R + (size_t)(rows + br - bc) * (size_t)(ch * ch);
+                for (int i = 0; i < ch; ++i)
+                    for (int j = 0; j < ch; ++j)
+                        T[(size_t)(bc * ch + j) * (size_t)m + (size_t)(br * ch + i)] = Rl[i * ch + j];
+            }
+        double vt;
+        rc = LAPACKE_dgesvd(LAPACK_COL_MAJOR, 'S', 'N', m, m, T, m, s, U, m, &vt, 1, sup) == 0 ? 0 : -1;
+    }
+    free(T);
+    free(sup);
+    return rc;
+}
+
+/* the physical poles of the model of this order: O = U_n S_n^(1/2), A from
+ * O's shift (least squares), C O's first block row; one pole per complex
+ * pair inside the band and below zeta_max. Returns how many, -1 on a
+ * LAPACK failure. */
+static int poles_at(const double *U, const double *s, int ch, int rows, int order, double dt_s,
+                    const tow_ssi_opt_t *o, pole_t *out)
+{
+    const int m = rows * ch, mu = (rows - 1) * ch, n = order;
+    double *Ou = malloc((size_t)mu * (size_t)n * sizeof(double)), *Od = malloc((size_t)mu * (size_t)n * sizeof(double));
+    double *A = malloc((size_t)n * (size_t)n * sizeof(double)), *vr = malloc((size_t)n * (size_t)n * sizeof(double));
+    double wr[TOW_SSI_MAX_ORDER], wi[TOW_SSI_MAX_ORDER], vl;
+    int np = -1;
+    if (!Ou || !Od || !A || !vr) goto out;
+    for (int c = 0; c < n; ++c) {
+        const double g = sqrt(s[c]);
+        for (int r = 0; r < mu; ++r) {
+            Ou[(size_t)c * (size_t)mu + (size_t)r] = U[(size_t)c * (size_t)m + (size_t)r] * g;
+            Od[(size_t)c * (size_t)mu + (size_t)r] = U[(size_t)c * (size_t)m + (size_t)(r + ch)] * g;
+        }
+    }
+    if (LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', mu, n, n, Ou, mu, Od, mu) != 0) goto out;
+    for (int c = 0; c < n; ++c)
+        for (int r = 0; r < n; ++r) A[(size_t)c * (size_t)n + (size_t)r] = Od[(size_t)c * (size_t)mu + (size_t)r];
+    if (LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'V', n, A, n, wr, wi, &vl, 1, vr, n) != 0) goto out;
+    np = 0;
+    for (int j = 0; j < n; ++j) {
+        if (!(wi[j] > 0)) continue; /* real poles and the conjugate of each pair */
+        const double complex lam = clog(wr[j] + I * wi[j]) / dt_s;
+        const double w = cabs(lam), f = w / (2 * M_PI), z = -creal(lam) / w;
+        if (!(f >= o->f_min_hz && f <= o->f_max_hz && z > 0 && z < o->zeta_max)) continue;
+        pole_t *p = &out[np++];
+        p->f_hz = f, p->zeta = z;
+        for (int i = 0; i < ch; ++i) {
+            double complex v = 0;
+            for (int k = 0; k < n; ++k) {
+                const double g = sqrt(s[k]) * U[(size_t)k * (size_t)m + (size_t)i];
+                v += g * (vr[(size_t)j * (size_t)n + (size_t)k] + I * vr[(size_t)(j + 1) * (size_t)n + (size_t)k]);
+            }
+            p->shape[i] = v;
+        }
+    }
+out:
+    free(Ou), free(Od), free(A), free(vr);
+    return np;
+}
+
+static double mac(const pole_t *a, const pole_t *b, int ch)
+{
+    double complex ab = 0;
+    double aa = 0, bb = 0;
+    for (int i = 0; i < ch; ++i) {
+        ab += a->shape[i] * conj(b->shape[i]);
+        aa += creal(a->shape[i] * conj(a->shape[i]));
+        bb += creal(b->shape[i] * conj(b->shape[i]));
+    }
+    return (aa > 0 && bb > 0) ? creal(ab * conj(ab)) / (aa * bb) : 0.0;
+}
+
+// ---- selection ----
+
+static int cmp_double(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+typedef struct {
+    double f_hz;
+    int k;
+} fk_t;
+static int cmp_fk(const void *a, const void *b)
+{
+    const double x = ((const fk_t *)a)->f_hz, y = ((const fk_t *)b)->f_hz;
+    return (x > y) - (x < y);
+}
+
+/* clusters of stable poles (single linkage in frequency, gap 2 stab_df),
+ * kept when stable at min_stable of the orders; each mode's estimate is the
+ * member nearest the cluster's median frequency and damping (its order is
+ * the one the bootstrap repeats); rep[] gets that member's pole */
+static int select_modes(const tow_ssi_opt_t *o, const tow_ssi_pole_t *dg, const pole_t *dp, int np,
+                        int n_orders, tow_ssi_result_t *r, pole_t *rep)
+{
+    const size_t cap = (size_t)(np > 0 ? np : 1);
+    int *idx = malloc(cap * sizeof(int)), ns = 0;
+    fk_t *fk = malloc(cap * sizeof(fk_t));
+    double *tf = malloc(cap * sizeof(double)), *tz = malloc(cap * sizeof(double));
+    if (!idx || !fk || !tf || !tz) {
+        free(idx), free(fk), free(tf), free(tz);
+        return -1;
+    }
+    for (int k = 0; k < np; ++k)
+        if (dg[k].stable) fk[ns].f_hz = dg[k].f_hz, fk[ns++].k = k;
+    qsort(fk, (size_t)ns, sizeof(fk_t), cmp_fk);
+    for (int k = 0; k < ns; ++k) idx[k] = fk[k].k;
+    free(fk);
+    r->n_modes = 0;
+    for (int a = 0; a < ns && r->n_modes < TOW_SSI_MAX_MODES;) {
+        int b = a + 1;
+        while (b < ns && dg[idx[b]].f_hz <= dg[idx[b - 1]].f_hz * (1 + 2 * o->stab_df)) ++b;
+        /* distinct orders in [a, b) */
+        int orders = 0;
+        for (int k = a; k < b; ++k) { /* sorted by f, not by order */
+            int seen = 0;
+            for (int q = a; q < k; ++q) seen |= dg[idx[q]].order == dg[idx[k]].order;
+            orders += !seen;
+        }
+        if (orders >= (int)ceil(o->min_stable * n_orders)) {
+            for (int k = a; k < b; ++k) tf[k - a] = dg[idx[k]].f_hz, tz[k - a] = dg[idx[k]].zeta;
+            qsort(tf, (size_t)(b - a), sizeof(double), cmp_double);
+            qsort(tz, (size_t)(b - a), sizeof(double), cmp_double);
+            const double fm = tf[(b - a) / 2], zm = tz[(b - a) / 2];
+            int best = idx[a];
+            double bd = INFINITY;
+            for (int k = a; k < b; ++k) {
+                const tow_ssi_pole_t *p = &dg[idx[k]];
+                const double d = fabs(log(p->f_hz / fm)) / o->stab_df + fabs(log(p->zeta / zm)) / o->stab_dzeta;
+                if (d < bd) bd = d, best = idx[k];
+            }
+            tow_ssi_mode_t *md = &r->mode[r->n_modes];
+            memset(md, 0, sizeof *md);
+            md->f_hz = dg[best].f_hz, md->zeta = dg[best].zeta, md->order = dg[best].order;
+            md->n_stable = orders;
+            rep[r->n_modes++] = dp[best];
+        }
+        a = b;
+    }
+    free(idx), free(tf), free(tz);
+    return 0;
+}
+
+// ---- the bootstrap ----
+
+/* replicates of the covariances from blocks drawn with replacement; each
+ * mode is sought at its own order as the pole nearest its estimate (within
+ * 30 % in frequency, MAC 0.8); the 5 and 95 % points of what was found */
+static int bootstrap(const lagged_t *L, double dt_s, const tow_ssi_opt_t *o, const pole_t *rep,
+                     tow_ssi_result_t *r)
+{
+    const int ch = L->ch, rows = (L->lags) / 2, m = rows * ch, nb = o->boot_n;
+    double *R = malloc((size_t)L->lags * (size_t)(ch * ch) * sizeof(double));
+    double *U = malloc((size_t)m * (size_t)m * sizeof(double)), *s = malloc((size_t)m * sizeof(double));
+    double *bf = malloc((size_t)(nb * TOW_SSI_MAX_MODES) * sizeof(double)), *bz = malloc((size_t)(nb * TOW_SSI_MAX_MODES) * sizeof(double));
+    int *pick = malloc((size_t)L->blocks * sizeof(int)), found[TOW_SSI_MAX_MODES] = {0}, rc = -1;
+    pole_t *pp = malloc((size_t)TOW_SSI_MAX_ORDER * sizeof(pole_t));
+    tow_rng_t rng;
+    tow_rng_seed(&rng, o->seed);
+    if (!R || !U || !s || !bf || !bz || !pick || !pp) goto out;
+    for (int b = 0; b < nb; ++b) {
+        for (int j = 0; j < L->blocks; ++j) pick[j] = (int)tow_rng_below(&rng, (uint32_t)L->blocks);
+        lagged_cov(L, pick, R);
+        if (toeplitz_svd(R, ch, rows, U, s) != 0) continue;
+        for (int md = 0; md < r->n_modes; ++md) {
+            const int np = poles_at(U, s, ch, rows, r->mode[md].order, dt_s, o, pp);
+            int best = -1;
+            double bd = INFINITY;
+            for (int k = 0; k < np; ++k) {
+                const double d = fabs(log(pp[k].f_hz / rep[md].f_hz));
+                if (d < log(1.3) && mac(&pp[k], &rep[md], ch) >= 0.8 && d < bd) bd = d, best = k;
+            }
+            if (best < 0) continue;
+            bf[md * nb + found[md]] = pp[best].f_hz;
+            bz[md * nb + found[md]] = pp[best].zeta;
+            ++found[md];
+        }
+    }
+    for (int md = 0; md < r->n_modes; ++md) {
+        tow_ssi_mode_t *x = &r->mode[md];
+        const int k = found[md];
+        x->boot_found = k;
+        if (k < 2) {
+            x->f_lo_hz = x->f_hi_hz = x->zeta_lo = x->zeta_hi = NAN;
+            continue;
+        }
+        qsort(bf + (size_t)md * (size_t)nb, (size_t)k, sizeof(double), cmp_double);
+        qsort(bz + (size_t)md * (size_t)nb, (size_t)k, sizeof(double), cmp_double);
+        const int lo = (int)floor(0.05 * (k - 1) + 0.5), hi = (int)floor(0.95 * (k - 1) + 0.5);
+        x->f_lo_hz = bf[md * nb + lo], x->f_hi_hz = bf[md * nb + hi];
+        x->zeta_lo = bz[md * nb + lo], x->zeta_hi = bz[md * nb + hi];
+    }
+    rc = 0;
+out:
+    free(R), free(U), free(s), free(bf), free(bz), free(pick), free(pp);
+    return rc;
+}
+
+// ---- the whole ----
+
+int tow_ssi_identify(const double *y, size_t n, int ch, double dt_s, const tow_ssi_opt_t *o,
+                     tow_ssi_result_t *r, char *why, size_t whylen)
+{
+    memset(r, 0, sizeof *r);
+    const int rows = o->block_rows, lags = 2 * rows;
+    if (ch < 1 || ch > TOW_SSI_MAX_CH || !(dt_s > 0) || rows < 2 || rows > 400 || rows * ch > 1600 ||
+        o->order_max < 2 || o->order_max % 2 || o->order_max > TOW_SSI_MAX_ORDER || o->order_max > (rows - 1) * ch ||
+        !(o->f_max_hz > o->f_min_hz) || o->boot_n < 0 || o->boot_blocks < 2) {
+        snprintf(why, whylen, "identification options out of range");
+        return -1;
+    }
+    if (n < 4 * (size_t)lags || n < 2 * (size_t)o->boot_blocks) {
+        snprintf(why, whylen, "%zu samples are too few for %d lags", n, lags);
+        return -1;
+    }
+    double *z = malloc(n * (size_t)ch * sizeof(double));
+    if (!z) {
+        snprintf(why, whylen, "out of memory");
+        return -1;
+    }
+    for (size_t k = 0; k < n * (size_t)ch; ++k) {
+        if (!isfinite(y[k])) {
+            free(z);
+            snprintf(why, whylen, "sample %zu is not finite", k / (size_t)ch);
+            return -1;
+        }
+    }
+    for (int c = 0; c < ch; ++c) {
+        double mean = 0;
+        for (size_t k = 0; k < n; ++k) mean += y[k * (size_t)ch + (size_t)c];
+        mean /= (double)n;
+        for (size_t k = 0; k < n; ++k) z[k * (size_t)ch + (size_t)c] = y[k * (size_t)ch + (size_t)c] - mean;
+    }
+    lagged_t L = {0};
+    const int m = rows * ch, n_orders = o->order_max / 2;
+    double *R = malloc((size_t)lags * (size_t)(ch * ch) * sizeof(double));
+    double *U = malloc((size_t)m * (size_t)m * sizeof(double)), *s = malloc((size_t)m * sizeof(double));
+    pole_t *dp = malloc((size_t)(n_orders * TOW_SSI_MAX_ORDER / 2 + 1) * sizeof(pole_t));
+    r->poles = malloc((size_t)(n_orders * TOW_SSI_MAX_ORDER / 2 + 1) * sizeof(tow_ssi_pole_t));
+    pole_t rep[TOW_SSI_MAX_MODES];
+    int rc = -1, prev0 = 0, prevn = 0;
+    L.rows = rows;
+    if (!R || !U || !s || !dp || !r->poles || lagged_make(z, n, ch, lags, o->boot_blocks, &L) != 0) {
+        snprintf(why, whylen, "out of memory");
+        goto out;
+    }
+    lagged_cov(&L, NULL, R);
+    if (toeplitz_svd(R, ch, rows, U, s) != 0) {
+        snprintf(why, whylen, "the SVD failed");
+        goto out;
+    }
+    for (int ord = 2; ord <= o->order_max; ord += 2) {
+        const int first = r->n_poles, np = poles_at(U, s, ch, rows, ord, dt_s, o, dp + first);
+        if (np < 0) {
+            snprintf(why, whylen, "the eigenvalues failed at order %d", ord);
+            goto out;
+        }
+        for (int k = first; k < first + np; ++k) {
+            tow_ssi_pole_t *p = &r->poles[k];
+            p->order = ord, p->f_hz = dp[k].f_hz, p->zeta = dp[k].zeta, p->stable = 0;
+            for (int q = prev0; q < prev0 + prevn && ord > 2; ++q) {
+                if (fabs(dp[q].f_hz - p->f_hz) <= o->stab_df * p->f_hz &&
+                    fabs(dp[q].zeta - p->zeta) <= o->stab_dzeta * p->zeta && mac(&dp[q], &dp[k], ch) >= o->stab_mac)
+                    p->stable = 1;
+            }
+        }
+        prev0 = first, prevn = np;
+        r->n_poles += np;
+    }
+    r->n_orders = n_orders;
+    if (select_modes(o, r->poles, dp, r->n_poles, n_orders, r, rep) != 0 ||
+        (o->boot_n > 0 && r->n_modes > 0 && bootstrap(&L, dt_s, o, rep, r) != 0)) {
+        snprintf(why, whylen, "out of memory");
+        goto out;
+    }
+    for (int md = 0; md < r->n_modes; ++md) {
+        tow_ssi_mode_t *x = &r->mode[md];
+        x->cycles = (double)n * dt_s * x->f_hz;
+        x->zeta_floor_cov = tow_ssi_au_cov(x->zeta, x->cycles);
+        x->zeta_cov = (x->zeta_hi - x->zeta_lo) / (2 * 1.645 * x->zeta);
+        if (o->boot_n > 0 && (x->boot_found < (9 * o->boot_n) / 10 || !isfinite(x->zeta_cov)))
+            x->status = TOW_SSI_SHORT;
+        else if (o->boot_n > 0 && x->zeta_cov < x->zeta_floor_cov)
+            x->status = TOW_SSI_NARROW;
+    }
+    rc = 0;
+out:
+    free(z), free(R), free(U), free(s), free(dp), free(L.sum), free(L.cnt);
+    if (rc != 0) tow_ssi_free(r);
+    return rc;
+}

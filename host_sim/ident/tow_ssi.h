@@ -1,0 +1,105 @@
+/* tow_ssi.h - output-only modal identification of a multichannel record:
+ * covariance-driven stochastic subspace identification (SSI-cov), its
+ * stabilisation diagram, automatic selection of the stable poles, and a
+ * moving-block bootstrap for each mode's 90 % intervals, with the floor
+ * that the record's length allows beside them (Au's uncertainty law).
+ *
+ * References (the equations, not code, are taken from them):
+ * - B. Peeters, G. De Roeck, "Reference-based stochastic subspace
+ *   identification for output-only modal analysis", Mechanical Systems and
+ *   Signal Processing 13(6), 1999: the output covariances R_k, their block
+ *   Toeplitz matrix T = O Gamma, O from its SVD, A from O's shift
+ *   invariance, the poles from A's eigenvalues;
+ * - S.-K. Au, "Uncertainty law in ambient modal identification", Mechanical
+ *   Systems and Signal Processing 48, 2014: c.o.v. of zeta about
+ *   1 / sqrt(2 pi zeta N_c) for N_c cycles at high signal-to-noise ratio;
+ * - H. R. Kuensch, "The jackknife and the bootstrap for general stationary
+ *   observations", Annals of Statistics 17(3), 1989: the moving-block
+ *   bootstrap (blocks of lagged products resampled with replacement).
+ *
+ * The stability criteria's defaults (2 % in frequency, 15 % in damping) are
+ * wider than the customary 1 % and 5 %: on records of 9/zeta cycles a
+ * mode's damping moves from order to order by a good part of its Au-law
+ * c.o.v. (13 %), and the customary ones lost it in up to half the records
+ * (tests/host/ident_accuracy.c, docs/measurements.md).
+ *
+ * Host code: double, allocates, not for the core. LAPACKE does the SVD,
+ * the least squares and the eigenvalues. Cost: O(n_samples * lags * ch^2)
+ * for the covariances, then per bootstrap replicate one SVD of the
+ * (rows ch) x (rows ch) Toeplitz and one eigenproblem of the chosen order.
+ */
+#ifndef TOW_SSI_H
+#define TOW_SSI_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#define TOW_SSI_MAX_CH 8     /* channels */
+#define TOW_SSI_MAX_ORDER 80 /* model order (states) */
+#define TOW_SSI_MAX_MODES 8  /* modes reported */
+
+typedef struct {
+    int block_rows;       /* i: the Toeplitz has i x i blocks (lags 1 .. 2i-1); 2 .. 400 */
+    int order_max;        /* even, 2 .. min(TOW_SSI_MAX_ORDER, i * channels) */
+    double f_min_hz;      /* poles outside [f_min_hz, f_max_hz] are not modes */
+    double f_max_hz;
+    double zeta_max;      /* poles damped more than this are not modes (0.6) */
+    double stab_df;       /* stable: frequency within this fraction of the lower order's (0.02) */
+    double stab_dzeta;    /* and damping within this fraction (0.15) */
+    double stab_mac;      /* and shape MAC at least this (0.95; one channel: always 1) */
+    double min_stable;    /* a mode: stable at this fraction of the orders at least (0.3) */
+    int boot_n;           /* bootstrap replicates (200); 0: no intervals */
+    int boot_blocks;      /* blocks the record is cut into for the bootstrap (20) */
+    uint64_t seed;        /* the bootstrap's random stream (fixed: same record, same interval) */
+} tow_ssi_opt_t;
+
+/* the defaults above, for a band and block_rows */
+void tow_ssi_defaults(tow_ssi_opt_t *o, double f_min_hz, double f_max_hz, int block_rows);
+
+/* one pole of the stabilisation diagram */
+typedef struct {
+    int order;
+    double f_hz, zeta;
+    int stable; /* 1: within stab_df, stab_dzeta and stab_mac of a pole at order - 2 */
+} tow_ssi_pole_t;
+
+typedef enum {
+    TOW_SSI_OK = 0,
+    TOW_SSI_NARROW,  /* the interval is narrower than the Au-law floor: flagged, kept */
+    TOW_SSI_SHORT    /* not enough data: the bootstrap lost the mode or the record is too short */
+} tow_ssi_status_t;
+
+typedef struct {
+    double f_hz, f_lo_hz, f_hi_hz;     /* estimate and 90 % interval */
+    double zeta, zeta_lo, zeta_hi;
+    double zeta_floor_cov; /* Au's law at the estimate: 1 / sqrt(2 pi zeta N_c) */
+    double zeta_cov;       /* the interval's c.o.v.: (hi - lo) / (2 * 1.645 * zeta) */
+    double cycles;         /* N_c: the record's duration in cycles of this mode */
+    int order;             /* the model order the estimate and the replicates use */
+    int n_stable;          /* orders at which it is stable */
+    int boot_found;        /* replicates in which it was found */
+    tow_ssi_status_t status;
+} tow_ssi_mode_t;
+
+typedef struct {
+    tow_ssi_mode_t mode[TOW_SSI_MAX_MODES]; /* by frequency, lowest first */
+    int n_modes;
+    tow_ssi_pole_t *poles; /* the stabilisation diagram (caller frees with tow_ssi_free) */
+    int n_poles;
+    int n_orders;          /* orders in the diagram: 2, 4, ... order_max */
+} tow_ssi_result_t;
+
+/* tow_ssi_identify: y holds n samples of ch channels, sample k channel c
+ * at y[k * ch + c], every dt_s seconds; detrended already (the mean is
+ * removed here). Returns 0 with the modes found (possibly none), or -1
+ * with why for bad arguments (ch outside 1..TOW_SSI_MAX_CH, n too short
+ * for the lags, a non-finite sample, options out of range) or a LAPACK
+ * failure. r->poles is allocated; tow_ssi_free releases it. */
+int tow_ssi_identify(const double *y, size_t n, int ch, double dt_s, const tow_ssi_opt_t *o,
+                     tow_ssi_result_t *r, char *why, size_t whylen);
+void tow_ssi_free(tow_ssi_result_t *r);
+
+/* Au's uncertainty law: the c.o.v. of zeta a record of cycles N_c allows */
+double tow_ssi_au_cov(double zeta, double cycles);
+
+#endif

@@ -1,0 +1,170 @@
+/* test_ident.c - the identification's parts against references that do
+ * not come from them: linear interpolation and least squares on lines,
+ * the Butterworth magnitude |H|^2 = 1 / (1 + (f/fc)^8) after the forward
+ * and backward passes, the stationary variance of a white-forced
+ * oscillator 1 / (4 zeta w^3) (unit intensity), known modes identified
+ * from a long record, Au's law's value, and every refusal. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "tcheck.h"
+#include "tow_sig.h"
+#include "tow_ssi.h"
+#include "tow_synth.h"
+
+static void test_resample_line_and_gap(void **st)
+{
+    (void)st;
+    const double t[6] = {0.0, 0.013, 0.02, 0.041, 0.06, 0.5}, v[6] = {1.0, 1.026, 1.04, 1.082, 1.12, 2.0};
+    double out[8];
+    /* v = 1 + 2 t on the first five: the grid 0.01 .. 0.05 exact; from 0.06 on
+     * (a hair past the sample at 0.06 in binary) the 0.44 s gap */
+    const size_t nan = tow_sig_resample(t, v, 6, 0.01, 0.01, 0.05, out, 8);
+    for (int j = 0; j < 5; ++j) CHECK_NEAR(out[j], 1 + 2 * (0.01 + 0.01 * j), 1e-12, "grid point %d", j);
+    for (int j = 5; j < 8; ++j) assert_true(isnan(out[j]));
+    assert_int_equal(nan, 3);
+    /* before the first sample: NaN */
+    assert_int_equal(tow_sig_resample(t, v, 6, -0.01, 0.01, 0.05, out, 1), 1);
+}
+
+static void test_detrend_removes_a_line(void **st)
+{
+    (void)st;
+    /* a line plus +-0.5 in the pattern + - - +, which is orthogonal to 1 and
+     * to k over whole groups of four: the fit takes the line exactly */
+    static const double pat[4] = {0.5, -0.5, -0.5, 0.5};
+    double x[2 * 48];
+    for (int k = 0; k < 48; ++k) x[2 * k] = 3.0 - 0.25 * k + pat[k % 4], x[2 * k + 1] = 7.0;
+    tow_sig_detrend(x, 48, 2);
+    for (int k = 0; k < 48; ++k) CHECK_NEAR(x[2 * k], pat[k % 4], 1e-12, "sample %d", k);
+    assert_float_equal(x[1], 7.0, 0.0); /* the other channel untouched */
+}
+
+/* the zero-phase filter's gain at f/fc: 1 / (1 + (f/fc)^8), measured on a
+ * long sinusoid's middle (the ends carry the start-up) */
+static void test_lowpass_gain(void **st)
+{
+    (void)st;
+    const double dt = 0.02, fc = 2.0, ratios[4] = {0.1, 0.5, 1.0, 2.0};
+    enum { N = 20000 };
+    double *x = malloc(N * sizeof(double));
+    assert_non_null(x);
+    for (int r = 0; r < 4; ++r) {
+        const double f = ratios[r] * fc;
+        for (int k = 0; k < N; ++k) x[k] = sin(2 * M_PI * f * k * dt);
+        assert_int_equal(tow_sig_lowpass(x, N, 1, dt, fc), 0);
+        double ss = 0;
+        for (int k = N / 4; k < 3 * N / 4; ++k) ss += x[k] * x[k];
+        const double gain = sqrt(ss / (N / 2) * 2), want = 1 / (1 + pow(ratios[r], 8));
+        /* the bilinear transform warps frequency: tan(pi f dt) / tan(pi fc dt) is the true ratio */
+        const double warped = tan(M_PI * f * dt) / tan(M_PI * fc * dt), want_w = 1 / (1 + pow(warped, 8));
+        CHECK_NEAR(gain, want_w, 2e-3, "gain at %.1f fc (unwarped %.4f)", ratios[r], want);
+    }
+    assert_int_equal(tow_sig_lowpass(x, N, 1, dt, 25.0), -1); /* at Nyquist */
+    free(x);
+}
+
+/* x'' + 2 zeta w x' + w^2 x = unit white noise: var x = 1 / (4 zeta w^3) */
+static void test_synth_variance(void **st)
+{
+    (void)st;
+    tow_synth_t s = {0};
+    s.n_modes = 1, s.ch = 1, s.dt_s = 0.1, s.f_hz[0] = 0.2, s.zeta[0] = 0.1, s.shape[0][0] = 1, s.seed = 42;
+    const size_t n = 400000; /* 8,000 cycles, 5,000 correlation times */
+    double *y = malloc(n * sizeof(double));
+    assert_non_null(y);
+    assert_int_equal(tow_synth_make(&s, n, y, NULL), 0);
+    double ss = 0;
+    for (size_t k = 0; k < n; ++k) ss += y[k] * y[k];
+    const double w = 2 * M_PI * 0.2;
+    CHECK_REL(ss / (double)n, 1 / (4 * 0.1 * w * w * w), 0.05, "stationary variance");
+    /* bad arguments refused */
+    s.zeta[0] = 0;
+    assert_int_equal(tow_synth_make(&s, n, y, NULL), -1);
+    s.zeta[0] = 0.1, s.f_hz[0] = 3.0; /* above a quarter of 10 Hz */
+    assert_int_equal(tow_synth_make(&s, n, y, NULL), -1);
+    free(y);
+}
+
+/* two modes, two channels, 4,000 cycles of the slower: both found, close,
+ * and their intervals cover the truth */
+static void test_ssi_two_modes(void **st)
+{
+    (void)st;
+    tow_synth_t s = {0};
+    s.n_modes = 2, s.ch = 2, s.dt_s = 0.25, s.seed = 7, s.noise_frac = 0.1;
+    s.f_hz[0] = 0.1, s.zeta[0] = 0.03, s.f_hz[1] = 0.3, s.zeta[1] = 0.08;
+    s.shape[0][0] = 1, s.shape[0][1] = 0.6, s.shape[1][0] = 0.5, s.shape[1][1] = -1;
+    const size_t n = 160000;
+    double *y = malloc(n * 2 * sizeof(double));
+    assert_non_null(y);
+    assert_int_equal(tow_synth_make(&s, n, y, NULL), 0);
+    tow_ssi_opt_t o;
+    tow_ssi_defaults(&o, 0.02, 1.0, 20);
+    o.order_max = 12;
+    tow_ssi_result_t r;
+    char why[128];
+    assert_int_equal(tow_ssi_identify(y, n, 2, 0.25, &o, &r, why, sizeof why), 0);
+    assert_int_equal(r.n_modes, 2);
+    for (int m = 0; m < 2; ++m) {
+        CHECK_REL(r.mode[m].f_hz, s.f_hz[m], 0.005, "mode %d frequency", m);
+        CHECK_REL(r.mode[m].zeta, s.zeta[m], 0.10, "mode %d damping", m);
+        /* one record: its interval need not cover (ident_accuracy counts how
+         * often it does); it must be as wide as the record allows, at most 2.5
+         * times the Au-law floor, and hold its own estimate */
+        const double floor_ = tow_ssi_au_cov(s.zeta[m], n * 0.25 * s.f_hz[m]);
+        printf("mode %d: f %.5f [%.5f, %.5f], zeta %.4f [%.4f, %.4f], c.o.v. %.3f, floor %.3f\n", m, r.mode[m].f_hz,
+               r.mode[m].f_lo_hz, r.mode[m].f_hi_hz, r.mode[m].zeta, r.mode[m].zeta_lo, r.mode[m].zeta_hi,
+               r.mode[m].zeta_cov, floor_);
+        assert_true(r.mode[m].zeta_lo <= r.mode[m].zeta && r.mode[m].zeta <= r.mode[m].zeta_hi);
+        assert_true(r.mode[m].zeta_cov >= 0.5 * floor_ && r.mode[m].zeta_cov <= 2.5 * floor_);
+        assert_int_equal(r.mode[m].status == TOW_SSI_SHORT, 0);
+        CHECK_REL(r.mode[m].cycles, n * 0.25 * r.mode[m].f_hz, 1e-12, "cycles");
+    }
+    assert_true(r.n_poles > 0 && r.n_orders == 6);
+    tow_ssi_free(&r);
+    free(y);
+}
+
+static void test_au_law(void **st)
+{
+    (void)st;
+    CHECK_REL(tow_ssi_au_cov(0.05, 100), 1 / sqrt(2 * M_PI * 5), 1e-12, "Au's law");
+    assert_true(isinf(tow_ssi_au_cov(0, 100)));
+}
+
+static void test_ssi_refusals(void **st)
+{
+    (void)st;
+    enum { N = 4000 };
+    double *y = calloc(N, sizeof(double));
+    assert_non_null(y);
+    for (int k = 0; k < N; ++k) y[k] = sin(0.3 * k);
+    tow_ssi_opt_t o;
+    tow_ssi_result_t r;
+    char why[128];
+    tow_ssi_defaults(&o, 0.01, 0.2, 20);
+    assert_int_equal(tow_ssi_identify(y, N, 0, 1.0, &o, &r, why, sizeof why), -1);
+    assert_non_null(strstr(why, "options"));
+    assert_int_equal(tow_ssi_identify(y, 100, 1, 1.0, &o, &r, why, sizeof why), -1);
+    assert_non_null(strstr(why, "too few"));
+    y[1234] = NAN;
+    assert_int_equal(tow_ssi_identify(y, N, 1, 1.0, &o, &r, why, sizeof why), -1);
+    assert_string_equal(why, "sample 1234 is not finite");
+    y[1234] = 0;
+    o.order_max = 7; /* odd */
+    assert_int_equal(tow_ssi_identify(y, N, 1, 1.0, &o, &r, why, sizeof why), -1);
+    assert_null(r.poles);
+    free(y);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_resample_line_and_gap), cmocka_unit_test(test_detrend_removes_a_line),
+        cmocka_unit_test(test_lowpass_gain),          cmocka_unit_test(test_synth_variance),
+        cmocka_unit_test(test_ssi_two_modes),         cmocka_unit_test(test_au_law),
+        cmocka_unit_test(test_ssi_refusals),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
