@@ -68,7 +68,7 @@ PLAN_SRC := host_sim/plan/tow_plan.c host_sim/plan/tow_plan_chart.c
 # flight-test identification: SSI-cov, signal conditioning, synthetic records (towid)
 IDENT_SRC := $(sort $(wildcard host_sim/ident/*.c))
 LAPACK_LIBS := -llapacke -llapack -lblas
-PROGRAMS := towgen towreplay towsim towadvd towdbc towview towplan
+PROGRAMS := towgen towreplay towsim towadvd towdbc towview towplan towid
 # the unit tests (cmocka), handed to tests/run_all.sh
 TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt \
               test_candump test_box test_advisor_edges test_criteria_edges test_ident
@@ -89,10 +89,10 @@ LIBS     := $(HOST_LIB) $(FW_LIB) -lm $(LOG_LIBS)
 
 .PHONY: install man programs deb cross-arm64 all help run test check tables dbc bench bench-replay bench-formats fuzz lint asan coverage clean \
         deps example-log plan-examples lumped-report lumped-plot bit-builds fuzz-bins mutate firmware target-check size stack screenshots \
-        floors config-doc ident-accuracy
+        floors config-doc ident-accuracy towid-example
 .DEFAULT_GOAL := all
 
-all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen $(BUILD)/tests/lumped_check $(BUILD)/tests/ident_accuracy ## build the core, every program and every unit test
+all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen $(BUILD)/tests/lumped_check $(BUILD)/tests/ident_accuracy $(BUILD)/tests/imu_log ## build the core, every program and every unit test
 
 help: ## this list
 	@awk -F':.*## ' '/^[a-zA-Z_][a-zA-Z0-9_ -]*:.*## /{printf "  make %-13s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -132,6 +132,8 @@ PROG_DEPS_towplan   := $(call obj,$(PLAN_SRC) $(LUMPED_SRC)) $(REF_OBJ)
 PROG_LIBS_towplan   := $(LAPACK_LIBS)
 PROG_DEPS_towgen    := $(call obj,host_sim/ref/ref_exact.c)
 PROG_DEPS_towdbc    :=
+PROG_DEPS_towid     := $(call obj,$(IDENT_SRC) $(LUMPED_SRC) host_sim/models/tow_modes.c) $(REF_OBJ)
+PROG_LIBS_towid     := $(LAPACK_LIBS)
 # the link of program $(1) with the core archive $(2) (empty: the flipped-table
 # builds, whose core objects are among the prerequisites)
 define link_program
@@ -163,6 +165,17 @@ $(BUILD)/tests/lumped_check: $(call obj,tests/host/lumped_check.c $(LUMPED_SRC))
 
 $(BUILD)/tests/ident_accuracy: $(call obj,tests/host/ident_accuracy.c $(IDENT_SRC))
 	$(CC) $(CFLAGS_HOST) $^ -lm $(LAPACK_LIBS) -o $@
+
+$(BUILD)/tests/imu_log: $(call obj,tests/host/imu_log.c $(IDENT_SRC) $(LUMPED_SRC) host_sim/models/tow_modes.c) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) $(LAPACK_LIBS) -o $@
+
+towid-example: $(BUILD)/bin/towid $(BUILD)/tests/imu_log ## a 40-minute log of the quasi-static model's modes, identified: CSV, JSON, plot, diagrams in BUILD/towid/
+	@mkdir -p $(BUILD)/towid/stab
+	$(BUILD)/tests/imu_log --config examples/sortie.ini --model paper --seed 1 --out $(BUILD)/towid/example.log \
+	    --truth $(BUILD)/towid/example.truth 150:50:600 300:50:600 500:50:600 300:70:600
+	$(BUILD)/bin/towid --config examples/sortie.ini --json $(BUILD)/towid/example.json --plot $(BUILD)/towid/example.png \
+	    --stab-dir $(BUILD)/towid/stab $(BUILD)/towid/example.log > $(BUILD)/towid/example.csv
+	@echo "towid: $(BUILD)/towid/example.csv, .json, .png, stab/ (the true modes: $(BUILD)/towid/example.truth)"
 
 ident-accuracy: $(BUILD)/tests/ident_accuracy ## the identification's accuracy on synthetic records of known modes (make test runs it)
 	$(BUILD)/tests/ident_accuracy
@@ -227,7 +240,7 @@ test: ## everything: packages, build, unit tests, host checks, target, vcan VM, 
 
 # the fast loop leaves out what make test alone runs: the emulators, the VMs,
 # the browser, fuzzing and the sanitizers, the deployment (install tree,
-# package, arm64, ssh fleet) and the four slowest host checks (SKIP_SLOW);
+# package, arm64, ssh fleet) and the five slowest host checks (SKIP_SLOW);
 # with T=NAME it runs that one test whatever it is
 check: all ## the fast loop, about 50 s: unit tests and host checks (no installs, VMs, browser, package, cross build); T=NAME one test
 	$(if $(T),T=$(T),SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 SKIP_DISPLAY=1 SKIP_DEPLOY=1 SKIP_SLOW=1) \
@@ -329,7 +342,7 @@ UNITDIR    ?= $(if $(filter /usr,$(PREFIX)),/lib/systemd/system,$(PREFIX)/lib/sy
 VERSION := $(shell sed -n 's/^\#define TOW_VERSION "\(.*\)"/\1/p' host_sim/support/tow_cli.h)
 # the pages' date: the last commit's (a tree without git: the version file's)
 MAN_EPOCH := $(shell git log -1 --format=%ct 2>/dev/null || stat -c %Y host_sim/support/tow_cli.h)
-MAN1 := towreplay towsim towplan towgen towdbc towview
+MAN1 := towreplay towsim towplan towgen towdbc towview towid
 MANS := $(MAN1:%=$(BUILD)/man/%.1) $(BUILD)/man/towadvd.8 $(BUILD)/man/towadvisor.ini.5
 UNITS := towadvd@.service towview.service
 
@@ -411,6 +424,7 @@ lint: ## clang-tidy and cppcheck on firmware/, hal/, the INI loader, the log rea
 asan: ## the host suite under AddressSanitizer + UndefinedBehaviorSanitizer
 	$(MAKE) BUILD=build-asan EXTRA_CFLAGS="$(SAN)" all
 	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 SKIP_PURITY=1 SKIP_DISPLAY=1 SKIP_DEPLOY=1 TOW_BOX_LIMIT_CASES=2 \
+	    TOW_IDENT_QUICK=1 TOW_TOWID_SEEDS=2 \
 	    sh tests/run_all.sh build-asan
 
 coverage: ## gcov line and branch coverage of firmware/ from the unit tests

@@ -14,11 +14,12 @@ const tow_input_desc_t tow_inputs[TOW_IN_COUNT] = {
 #undef TOW_X_IN
 };
 /* no input the advisory skips (TOW_IN_ADVISORY_COUNT on) is required or
- * has a stale flag */
+ * has a stale flag: one compile-time check per input */
 #define TOW_X_IN(name, id, csv, msg, sig, sender, unit, lo, hi, scale, lo_open, stale, req, dmin, \
                  dmax, cyc)                                                                      \
-    +(((int32_t)TOW_IN_##name >= TOW_IN_ADVISORY_COUNT) ? ((req) != 0 || (stale) != 0u) : 0)
-typedef char tow_imu_inputs_unread[(0 TOW_INPUT_LIST(TOW_X_IN)) == 0 ? 1 : -1];
+    typedef char tow_unread_ok_##name[(((int32_t)TOW_IN_##name < TOW_IN_ADVISORY_COUNT) ||         \
+                                       ((req) == 0 && (stale) == 0u)) ? 1 : -1];
+TOW_INPUT_LIST(TOW_X_IN)
 #undef TOW_X_IN
 
 const char *tow_cmd_name(tow_cmd_t c)

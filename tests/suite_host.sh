@@ -5,7 +5,7 @@ check replay-bad-lines sh tests/host/test_replay_errors.sh "$B"
 check ini-errors sh tests/host/test_ini_errors.sh "$B"
 check config-keys-doc-current python3 tools/mkconfig_doc.py --check firmware/tow_config.h docs/configuration.md
 check integrate-confirms-limit sh tests/host/test_integrate.sh "$B"
-# SKIP_SLOW (make check): the four slowest host checks, about 2 min together
+# SKIP_SLOW (make check): the five slowest host checks, about 4 min together
 [ -n "${SKIP_SLOW:-}" ] || check lumped-model-reproduces-39 sh tests/host/test_lumped.sh "$B"
 check plot-written sh tests/host/test_plot.sh "$B"
 check dbc-generated-canmatrix-decodes sh tests/host/test_dbc.sh "$B"
@@ -20,8 +20,10 @@ check rogue-node-sources sh tests/host/test_sources.sh "$B"
 check built-in-test-flipped-table sh tests/host/test_bit.sh "$B"
 [ -n "${SKIP_SLOW:-}" ] || check log-formats-independent-writers sh tests/host/test_logformats.sh "$B"
 [ -n "${SKIP_SLOW:-}" ] || check fleet-recipe-parallel-sqlite sh tests/host/test_fleet.sh "$B"
-# the identification on 100 synthetic records per case (tests/host/ident_accuracy.c's targets)
-[ -n "${SKIP_SLOW:-}" ] || check ident-accuracy-synthetic "$B/tests/ident_accuracy"
+# the identification on 100 synthetic records per case (tests/host/ident_accuracy.c's targets);
+# TOW_IDENT_QUICK (make asan): 5 records a case, the chain run without judging its statistics
+[ -n "${SKIP_SLOW:-}" ] || check ident-accuracy-synthetic "$B/tests/ident_accuracy" ${TOW_IDENT_QUICK:+--records 5 --no-targets}
+[ -n "${SKIP_SLOW:-}" ] || check towid-verdict-and-bad-input sh tests/host/test_towid.sh "$B"
 # deployment: the install tree, the package, the arm64 build, the fleet
 # recipe over ssh hosts (not again under ASan: SKIP_DEPLOY)
 if [ -z "${SKIP_DEPLOY:-}" ]; then

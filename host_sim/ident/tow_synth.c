@@ -25,7 +25,7 @@ static void mat_mul(int d, const double *a, const double *b, double *c)
  * scaling: |M| / 2^s <= 0.25, the truncation below 1e-30) */
 static void expm(int d, const double *m, double *e)
 {
-    double norm = 0, a[64], t[64], p[64];
+    double norm = 0, a[64] = {0}, t[64] = {0}, p[64] = {0};
     for (int i = 0; i < d; ++i) {
         double r = 0;
         for (int j = 0; j < d; ++j) r += fabs(m[i * d + j]);

@@ -7,38 +7,24 @@
 #define _GNU_SOURCE
 #include <errno.h>
 #include <math.h>
-#include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
+#include "tow_gnuplot.h"
 #include "tow_plan.h"
 
 #define KT_MPS 0.514444
 #define FT_M 0.3048
 #define MAX_CARD_ROWS 14
 
-extern char **environ;
-
 /* ---- table of contents ---- */
-typedef struct gp gp_t;
-static int gp_open(gp_t *g);
-static int gp_run(gp_t *g);
-static void gp_str(FILE *f, const char *s);
+typedef tow_gp_t gp_t;
 static void write_data(const gp_t *g, const tow_plan_t *p);
 static double length_top(const tow_plan_t *p);
 static void lumped_series(const gp_t *g, const tow_plan_t *p, double top);
 static void band_panel(const gp_t *g, const tow_plan_t *p, bool small);
 static void vmin_panel(const gp_t *g, const tow_plan_t *p);
-
-/* the gnuplot run: a directory with the data files and the script */
-struct gp {
-    char dir[64];
-    char path[128];
-    FILE *f; /* the script */
-};
 
 /* display units */
 static double vk(const tow_plan_t *p)
@@ -71,72 +57,13 @@ static void atm_name(const tow_plan_t *p, int i, char *buf, size_t n)
     }
 }
 
-static int gp_open(gp_t *g)
-{
-    snprintf(g->dir, sizeof g->dir, "%s", "/tmp/towplan-XXXXXX");
-    if (mkdtemp(g->dir) == NULL) {
-        fprintf(stderr, "towplan: cannot make a temporary directory: %s\n", strerror(errno));
-        return -1;
-    }
-    snprintf(g->path, sizeof g->path, "%s/plot.gp", g->dir);
-    g->f = fopen(g->path, "w");
-    if (g->f == NULL) {
-        fprintf(stderr, "towplan: %s: %s\n", g->path, strerror(errno));
-        rmdir(g->dir);
-        return -1;
-    }
-    return 0;
-}
-
-/* gnuplot on the script (no shell: the names may hold anything), then the
- * directory removed */
-static int gp_run(gp_t *g)
-{
-    int rc = -1, status = 0;
-    pid_t pid;
-    char *argv[] = {(char *)"gnuplot", g->path, NULL};
-    if (fclose(g->f) == 0 && posix_spawnp(&pid, "gnuplot", NULL, NULL, argv, environ) == 0 &&
-        waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0) {
-        rc = 0;
-    } else {
-        fprintf(stderr, "towplan: gnuplot failed (script kept: %s)\n", g->path);
-        return -1;
-    }
-    char cmd[160];
-    static const char *const files[] = {"plot.gp", "band.dat", "fill.dat", "vmin.dat", "sortie.dat"};
-    for (size_t i = 0; i < sizeof files / sizeof files[0]; ++i) {
-        snprintf(cmd, sizeof cmd, "%s/%s", g->dir, files[i]);
-        unlink(cmd);
-    }
-    rmdir(g->dir);
-    return rc;
-}
-
-/* a gnuplot string literal: single quotes, a quote doubled */
-static void gp_str(FILE *f, const char *s)
-{
-    fputc('\'', f);
-    for (; *s; ++s) {
-        if (*s == '\'') fputc('\'', f);
-        fputc(*s, f);
-    }
-    fputc('\'', f);
-}
-
-static FILE *data_file(const gp_t *g, const char *name)
-{
-    char path[160];
-    snprintf(path, sizeof path, "%s/%s", g->dir, name);
-    return fopen(path, "w");
-}
-
 /* band.dat: one block per altitude (index i): x s_min s_max bind no_safe,
  * a blank line where the core gives no limits; s_min +Inf as 1e9 (off the
  * top). fill.dat: per altitude, its safe runs (blank lines between, two
  * blank lines between altitudes). vmin.dat, sortie.dat likewise. */
 static void write_data(const gp_t *g, const tow_plan_t *p)
 {
-    FILE *b = data_file(g, "band.dat"), *fl = data_file(g, "fill.dat"), *v = data_file(g, "vmin.dat");
+    FILE *b = tow_gp_data(g, "band.dat"), *fl = tow_gp_data(g, "fill.dat"), *v = tow_gp_data(g, "vmin.dat");
     for (int i = 0; i < p->n_atm; ++i) {
         bool in_run = false;
         for (int j = 0; j < p->n_tas; ++j) {
@@ -179,7 +106,7 @@ static void write_data(const gp_t *g, const tow_plan_t *p)
     fclose(fl);
     fclose(v);
     if (p->sortie_path != NULL) {
-        FILE *s = data_file(g, "sortie.dat");
+        FILE *s = tow_gp_data(g, "sortie.dat");
         for (int k = 0; k < p->n_sortie; ++k) {
             const tow_plan_pt_t *pt = &p->sortie[k].p;
             fprintf(s, "%.6g %.6g %d\n", pt->tas_mps * vk(p), pt->cable_m * lk(p), p->sortie[k].outside);
@@ -288,7 +215,7 @@ static void band_panel(const gp_t *g, const tow_plan_t *p, bool small)
             fprintf(f, "  %g w lines lw 1 dt 2 lc rgb '#707070' t ", drum);
         else
             fputs("  1/0 w lines lw 1 dt 2 lc rgb '#707070' t ", f);
-        gp_str(f, t);
+        tow_gp_str(f, t);
         fputs(" noenhanced, \\\n", f);
     }
     /* light fills: where bands overlap the grey is darker */
@@ -301,7 +228,7 @@ static void band_panel(const gp_t *g, const tow_plan_t *p, bool small)
         atm_name(p, i, name, sizeof name);
         snprintf(t, sizeof t, "band at %s", name);
         fprintf(f, "  '%s/band.dat' index %d u 1:2 w lines lw 2 dt %d lc black t ", g->dir, i, 1 + i % 5);
-        gp_str(f, t);
+        tow_gp_str(f, t);
         fprintf(f, " noenhanced, \\\n  '' index %d u 1:3 w lines lw 2 dt %d lc black notitle, \\\n", i,
                 1 + i % 5);
     }
@@ -312,7 +239,7 @@ static void band_panel(const gp_t *g, const tow_plan_t *p, bool small)
                     i, k, bind_pt[k], small ? "0.6" : "1.0");
             if (i == 0) {
                 fputs("t ", f);
-                gp_str(f, bind_key[k]);
+                tow_gp_str(f, bind_key[k]);
                 fputs(" noenhanced", f);
             } else {
                 fputs("notitle", f);
@@ -346,7 +273,7 @@ static void vmin_panel(const gp_t *g, const tow_plan_t *p)
                 1 + i % 5);
         char t[96];
         snprintf(t, sizeof t, "V_min at %s", name);
-        gp_str(f, t);
+        tow_gp_str(f, t);
         fputs(" noenhanced, \\\n", f);
     }
     fputs("  1/0 notitle\n", f);
@@ -355,13 +282,13 @@ static void vmin_panel(const gp_t *g, const tow_plan_t *p)
 int tow_plan_chart(const tow_plan_t *p, const char *path)
 {
     gp_t g;
-    if (gp_open(&g) != 0) return -1;
+    if (tow_gp_open(&g, "towplan") != 0) return -1;
     write_data(&g, p);
     FILE *f = g.f;
     const bool svg = strlen(path) > 4 && strcmp(path + strlen(path) - 4, ".svg") == 0;
     fprintf(f, "set terminal %s size 1280,960 font 'DejaVu Sans,12'%s\nset output ",
             svg ? "svg" : "pngcairo", svg ? " dynamic background rgb 'white'" : " background rgb 'white'");
-    gp_str(f, path);
+    tow_gp_str(f, path);
     fputs("\nset datafile missing 'nan'\nset multiplot\n", f);
     fputs("set origin 0,0.36\nset size 1,0.64\n", f);
     char title[200];
@@ -369,14 +296,14 @@ int tow_plan_chart(const tow_plan_t *p, const char *path)
              p->text.body_name[0] ? p->text.body_name : p->cfg_path, (double)p->cfg.margin);
     /* at the image's left edge: a title centred on the plot ran off it when long */
     fputs("set tmargin 2.5\nset label 1 at screen 0.01,0.985 left ", f);
-    gp_str(f, title);
+    tow_gp_str(f, title);
     fputs(" noenhanced\n", f);
     band_panel(&g, p, false);
     if (p->lumped) fputs("set key title ''\n", f);
     fputs("unset label 1\nunset tmargin\nset origin 0,0\nset size 1,0.36\n", f);
     vmin_panel(&g, p);
     fputs("unset multiplot\n", f);
-    return gp_run(&g);
+    return tow_gp_run(&g);
 }
 
 /* ---- the card ---- */
@@ -424,7 +351,7 @@ static int stamp_pdf(const char *path, const char *date)
 static void card_label(FILE *f, int *lab, double y, const char *text, const char *font)
 {
     fprintf(f, "set label %d at screen 0.05,%g ", (*lab)++, y);
-    gp_str(f, text);
+    tow_gp_str(f, text);
     if (font)
         fprintf(f, " font '%s' noenhanced\n", font);
     else
@@ -538,11 +465,11 @@ static void card_lumped(FILE *f, const tow_plan_t *p, int *lab, double *y)
 int tow_plan_card(const tow_plan_t *p, const char *path)
 {
     gp_t g;
-    if (gp_open(&g) != 0) return -1;
+    if (tow_gp_open(&g, "towplan") != 0) return -1;
     write_data(&g, p);
     FILE *f = g.f;
     fputs("set terminal pdfcairo size 14.8cm,21cm font 'DejaVu Sans,7.5' linewidth 0.8\nset output ", f);
-    gp_str(f, path);
+    tow_gp_str(f, path);
     fputs("\nset datafile missing 'nan'\nset multiplot\n", f);
     /* the text: labels in screen coordinates on an empty plot */
     fputs("set origin 0,0\nset size 1,1\nunset border\nunset tics\nunset key\n", f);
@@ -560,7 +487,7 @@ int tow_plan_card(const tow_plan_t *p, const char *path)
     fprintf(f, "set origin 0,0.035\nset size 1,%g\n", y - 0.05 > 0.3 ? y - 0.05 : 0.3);
     band_panel(&g, p, true);
     fputs("unset multiplot\n", f);
-    int rc = gp_run(&g);
+    int rc = tow_gp_run(&g);
     if (rc == 0 && stamp_pdf(path, p->date) != 0) {
         fprintf(stderr, "towplan: %s: %s\n", path, strerror(errno));
         rc = -1;

@@ -38,6 +38,7 @@
 #include "tow_digest.h"
 #include "tow_feed.h"
 #include "tow_ini.h"
+#include "tow_json.h"
 #include "tow_logrd.h"
 
 #define MAX_SHOWN 10 /* malformed lines printed; the rest only counted */
@@ -350,33 +351,13 @@ static const char *where(const args_t *a, const tow_logrd_t *rd, long long pos)
 
 /* ---- the summary as JSON (--summary-json): one object, a fleet's row ---- */
 
-static void json_str(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (; *s != '\0'; ++s) {
-        const unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\') {
-            fprintf(f, "\\%c", c);
-        } else if (c < 0x20u) {
-            fprintf(f, "\\u%04x", c);
-        } else {
-            fputc(c, f);
-        }
-    }
-    fputc('"', f);
-}
-
 /* a number (seconds to the microsecond; other values to 9 digits, a
  * float's every bit), or null when it is not one */
 static void json_num(FILE *f, const char *key, double v, bool more)
 {
     const size_t n = strlen(key);
     fprintf(f, "  \"%s\": ", key);
-    if (isfinite(v)) {
-        fprintf(f, n > 2 && strcmp(key + n - 2, "_s") == 0 ? "%.6f" : "%.9g", v);
-    } else {
-        fputs("null", f);
-    }
+    tow_json_num(f, n > 2 && strcmp(key + n - 2, "_s") == 0 ? "%.6f" : "%.9g", v);
     fputs(more ? ",\n" : "\n", f);
 }
 
@@ -393,15 +374,15 @@ static int write_json(const char *path, const replay_t *r, const args_t *a, cons
     }
     if (tow_sha256_file(a->cfg, sha) != 0) sha[0] = '\0';
     fputs("{\n  \"log\": ", f);
-    json_str(f, a->log);
+    tow_json_str(f, a->log);
     fputs(",\n  \"format\": ", f);
-    json_str(f, tow_logrd_label(rd, label, sizeof label));
+    tow_json_str(f, tow_logrd_label(rd, label, sizeof label));
     fputs(",\n  \"body\": ", f);
-    json_str(f, r->text.body_name);
+    tow_json_str(f, r->text.body_name);
     fputs(",\n  \"config\": ", f);
-    json_str(f, a->cfg);
+    tow_json_str(f, a->cfg);
     fputs(",\n  \"config_sha256\": ", f);
-    json_str(f, sha);
+    tow_json_str(f, sha);
     fprintf(f, ",\n  \"exit_code\": %d,\n", rc);
     json_num(f, "first_time_s", r->records > 0 ? (double)sk->t0_us / 1e6 : NAN, true);
     json_num(f, "last_time_s", r->records > 0 ? (double)r->t_last_us / 1e6 : NAN, true);

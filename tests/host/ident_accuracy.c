@@ -12,8 +12,10 @@
  *   2.5 x the floor;
  *   short records: coverage 80-97 % among the estimates given, or
  *   "not enough data".
- * ident_accuracy [--records N] [--case K] [--quiet]: exit 0 when every
- * case meets them, 1 when one does not (its row says which), 2 on usage. */
+ * ident_accuracy [--records N] [--case K] [--quiet] [--no-targets]: exit 0
+ * when every case meets them, 1 when one does not (its row says which), 2
+ * on usage. --no-targets runs the chain without judging the statistics
+ * (make asan: the sanitizers' pass over the code, on a few records). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -59,7 +61,7 @@ static double median(double *v, int n)
 }
 
 /* one case over nrec records; returns 0 when it meets the targets */
-static int run_case(const case_t *c, int nrec, int quiet)
+static int run_case(const case_t *c, int nrec, int quiet, int judge)
 {
     const double dt = 0.02; /* the IMU's 50 Hz */
     double dur = 0, pmin = 1e9, pmax = 0;
@@ -153,12 +155,12 @@ static int run_case(const case_t *c, int nrec, int quiet)
         int ok = cov >= 0.80 && (gap || cov <= 0.97);
         if (full && !gap) ok = ok && k >= (9 * nrec) / 10 && fabs(mz) <= 0.05 && fabs(mf) <= 0.01 && mw <= 2.5;
         if (!full && k == 0) ok = shortn[m] > 0;
-        fail |= !ok;
-        if (!quiet || !ok)
+        fail |= judge && !ok;
+        if (!quiet || (judge && !ok))
             printf("%-44s mode %d (P %4.1f s, zeta %.2f): estimates %3d/%d, not enough data %3d, median dzeta %+5.1f %%, "
                    "df %+5.2f %%, coverage %5.1f %%, width/floor %4.2f%s\n",
                    c->name, m + 1, c->period_s[m], c->zeta[m], k, nrec, shortn[m], 100 * mz, 100 * mf, 100 * cov, mw,
-                   !ok ? "  <- outside the targets" : gap ? "  (known gap: held to coverage >= 80 % only)" : "");
+                   !judge ? "  (not judged: --no-targets)" : !ok ? "  <- outside the targets" : gap ? "  (known gap: held to coverage >= 80 % only)" : "");
     }
     free(y), free(t), free(u), free(col), free(res), free(ez), free(ef), free(wr);
     return fail;
@@ -166,7 +168,7 @@ static int run_case(const case_t *c, int nrec, int quiet)
 
 int main(int argc, char **argv)
 {
-    int nrec = 100, only = -1, quiet = 0;
+    int nrec = 100, only = -1, quiet = 0, judge = 1;
     for (int i = 1; i < argc; ++i) {
         if (!strcmp(argv[i], "--records") && i + 1 < argc)
             nrec = atoi(argv[++i]);
@@ -174,14 +176,16 @@ int main(int argc, char **argv)
             only = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--quiet"))
             quiet = 1;
+        else if (!strcmp(argv[i], "--no-targets"))
+            judge = 0;
         else {
-            fprintf(stderr, "usage: ident_accuracy [--records N] [--case K] [--quiet]\n");
+            fprintf(stderr, "usage: ident_accuracy [--records N] [--case K] [--quiet] [--no-targets]\n");
             return 2;
         }
     }
     if (nrec < 1) return 2;
     int fail = 0;
     for (int k = 0; k < N_CASES; ++k)
-        if (only < 0 || only == k) fail |= run_case(&cases[k], nrec, quiet);
+        if (only < 0 || only == k) fail |= run_case(&cases[k], nrec, quiet, judge);
     return fail;
 }

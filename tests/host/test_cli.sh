@@ -17,7 +17,7 @@ print("%08x" % zlib.crc32(struct.pack("<%df" % len(vals), *vals)))
 PY
 ) || exit 1
 version=$(sed -n 's/^#define TOW_VERSION "\(.*\)"/\1/p' host_sim/support/tow_cli.h)
-for p in towgen towreplay towsim towadvd towdbc towview towplan; do
+for p in $(sed -n "s/^PROGRAMS := //p" Makefile); do  # the Makefile's list
     "$B/bin/$p" --help > "$t/help" || { echo "$p --help failed"; exit 1; }
     head -1 "$t/help" | grep -q "^Usage: $p" || { echo "$p --help: no usage line"; exit 1; }
     # every long option in the source's option table has a line in --help (one file per program)
@@ -40,6 +40,8 @@ printf '[body]\nmass_kg = -1\n' > "$t/bad.ini"
 [ $rc -eq 3 ] || { echo "towadvd: bad config exited $rc, want 3"; exit 1; }
 "$B/bin/towview" --http 127.0.0.1:1 --log examples/sortie.log --config "$t/bad.ini" >/dev/null 2>&1; rc=$?
 [ $rc -eq 3 ] || { echo "towview: bad config exited $rc, want 3"; exit 1; }
+"$B/bin/towid" --config "$t/bad.ini" examples/sortie.log >/dev/null 2>&1; rc=$?
+[ $rc -eq 3 ] || { echo "towid: bad config exited $rc, want 3"; exit 1; }
 "$B/bin/towplan" --config "$t/bad.ini" >/dev/null 2>&1; rc=$?
 [ $rc -eq 3 ] || { echo "towplan: bad config exited $rc, want 3"; exit 1; }
 "$B/bin/towsim" --integrate --config "$t/bad.ini" --tas 40 --cable 80 >/dev/null 2>&1; rc=$?
@@ -55,4 +57,4 @@ for tg in $(sed -n 's/^\.PHONY: *//p; s/^        \(deps .*\)/\1/p' Makefile | tr
     case $tg in programs|bit-builds|fuzz-bins|stack) continue ;; esac
     grep -q "^  make $tg " "$t/help.txt" || { echo "make help does not list '$tg' (no ## comment beside it)"; exit 1; }
 done
-echo "7 programs: --help describes every option, --version '$version' crc32 $want (= zlib over the table's source), exit 2 usage, 3 configuration; make help lists all $(wc -l < "$t/help.txt") targets"
+echo "$(sed -n "s/^PROGRAMS := //p" Makefile | wc -w) programs: --help describes every option, --version '$version' crc32 $want (= zlib over the table's source), exit 2 usage, 3 configuration; make help lists all $(wc -l < "$t/help.txt") targets"

@@ -10,6 +10,11 @@ READERS="host_sim/logfmt/tow_lines.c host_sim/logfmt/tow_logrd.c host_sim/logfmt
          host_sim/logfmt/tow_asc.c host_sim/logfmt/tow_trc.c host_sim/logfmt/tow_blf.c host_sim/logfmt/tow_sqlite.c
          host_sim/logfmt/tow_zlog.c"
 READERS="$READERS host_sim/models/tow_lumped.c"
+# the identification and towid: their numbers are set beside the models'
+IDENT="host_sim/ident/tow_ssi.c host_sim/ident/tow_sig.c host_sim/ident/tow_synth.c host_sim/ident/tow_segment.c
+       host_sim/ident/tow_verdict.c host_sim/models/tow_modes.c host_sim/programs/towid.c host_sim/support/tow_gnuplot.c
+       host_sim/support/tow_json.c"
+READERS="$READERS $IDENT"
 # the daemon and the display: they read the bus, as the readers read files
 PROGRAMS="host_sim/programs/towadvd.c host_sim/programs/towview.c"
 SRC="firmware/*.c hal/*.c hal/linux/*.c hal/fake/*.c host_sim/support/tow_ini.c $READERS $PROGRAMS"

@@ -1,0 +1,53 @@
+/* tow_verdict.c - the chi-square per model and the verdict (tow_verdict.h). */
+#include "tow_verdict.h"
+
+#include <math.h>
+
+double tow_vd_distance(const tow_vd_obs_t *o, double pred)
+{
+    const double half = pred >= o->zeta ? o->zeta_hi - o->zeta : o->zeta - o->zeta_lo;
+    return half > 0 ? (pred - o->zeta) / (half / 1.645) : NAN;
+}
+
+double tow_vd_chi2_99(int k)
+{
+    const double z = 2.3263478740408408, a = 2.0 / (9.0 * k); /* the normal's 99 % point */
+    const double c = 1 - a + z * sqrt(a);
+    return k * c * c * c;
+}
+
+void tow_vd_decide(const tow_vd_obs_t *obs, int n, const char *const keys[TOW_VD_MODELS],
+                   const int family[TOW_VD_MODELS], tow_vd_t *v)
+{
+    int most = 0;
+    for (int m = 0; m < TOW_VD_MODELS; ++m) {
+        v->chi2[m] = 0, v->dof[m] = 0;
+        for (int i = 0; i < n && keys[m]; ++i) {
+            const double d = tow_vd_distance(&obs[i], obs[i].pred[m]);
+            if (!isfinite(d)) continue;
+            v->chi2[m] += d * d;
+            ++v->dof[m];
+        }
+        v->limit99[m] = v->dof[m] > 0 ? tow_vd_chi2_99(v->dof[m]) : NAN;
+        if (v->dof[m] > most) most = v->dof[m];
+    }
+    v->best = -1;
+    for (int m = 0; m < TOW_VD_MODELS; ++m)
+        if (keys[m] && v->dof[m] == most && most > 0 && (v->best < 0 || v->chi2[m] < v->chi2[v->best])) v->best = m;
+    if (v->best < 0) {
+        v->verdict = "not enough data";
+        return;
+    }
+    if (v->chi2[v->best] > v->limit99[v->best]) {
+        v->verdict = "neither";
+        return;
+    }
+    for (int m = 0; m < TOW_VD_MODELS; ++m) {
+        if (m == v->best || !keys[m] || v->dof[m] != most || family[m] == family[v->best]) continue;
+        if (v->chi2[m] - v->chi2[v->best] < TOW_VD_SEPARATE) {
+            v->verdict = "not enough data";
+            return;
+        }
+    }
+    v->verdict = keys[v->best];
+}

@@ -1,0 +1,47 @@
+/* tow_verdict.h - which model the measured damping favours: per measured
+ * mode and model the distance of the measured damping from the prediction
+ * in units of its interval (the 90 % interval's half on the prediction's
+ * side, / 1.645: one standard deviation), and over every mode of every
+ * segment a chi-square per model. The verdict:
+ * - "not enough data" when no mode has an interval, or when the best model
+ *   and another of a different family (family[]: towid's are the drag
+ *   laws, so the paper, the lumped quasi-static light wire and the heavy
+ *   wire share one, full drag has its own) are closer than
+ *   TOW_VD_SEPARATE; within a family the best is named, and the
+ *   chi-squares say how far the others are;
+ * - "neither" when the best model's chi-square is above the 99 % point for
+ *   its degrees of freedom (Wilson and Hilferty's approximation);
+ * - else the best model's key.
+ * Models with no prediction for a mode leave that mode out of their sum;
+ * a model compared on fewer modes than the best is not taken. */
+#ifndef TOW_VERDICT_H
+#define TOW_VERDICT_H
+
+#define TOW_VD_MODELS 4
+#define TOW_VD_SEPARATE 6.63 /* chi-square difference, one degree of freedom at 99 % */
+
+typedef struct {
+    double zeta, zeta_lo, zeta_hi;    /* the measurement and its 90 % interval */
+    double pred[TOW_VD_MODELS];       /* each model's damping (NaN: none) */
+} tow_vd_obs_t;
+
+typedef struct {
+    double chi2[TOW_VD_MODELS];
+    int dof[TOW_VD_MODELS];           /* modes compared */
+    double limit99[TOW_VD_MODELS];    /* the 99 % point for that many */
+    int best;                         /* -1: none */
+    const char *verdict;              /* a key, "neither" or "not enough data" */
+} tow_vd_t;
+
+/* the distance of one measurement from one prediction, in standard deviations */
+double tow_vd_distance(const tow_vd_obs_t *o, double pred);
+
+/* the chi-square 99 % point for k degrees of freedom (k >= 1) */
+double tow_vd_chi2_99(int k);
+
+/* tow_vd_decide: over obs[0 .. n-1]; keys[m] names model m (a model with
+ * keys[m] NULL is not compared), family[m] its family. Sets *v. */
+void tow_vd_decide(const tow_vd_obs_t *obs, int n, const char *const keys[TOW_VD_MODELS],
+                   const int family[TOW_VD_MODELS], tow_vd_t *v);
+
+#endif

@@ -1,0 +1,63 @@
+/* tow_modes.c - each model's predicted modes at a condition (tow_modes.h). */
+#include "tow_modes.h"
+
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "tow_lumped.h"
+
+const char *const tow_md_key[TOW_MD_COUNT] = {"paper", "lumped_quasi_static", "lumped_full_drag", "heavy_wire"};
+
+/* one upper root of a pair, in tau units, as a mode in seconds */
+static void add(tow_md_pred_t out[TOW_MD_MAX], int *n, const char *name, double complex lam, double tau0_s)
+{
+    if (*n >= TOW_MD_MAX || !(cimag(lam) > 0)) return;
+    const double w = cabs(lam) / tau0_s;
+    out[*n].name = name, out[*n].f_hz = w / (2 * M_PI), out[*n].zeta = -creal(lam) / cabs(lam);
+    ++*n;
+}
+
+static int is_body_mode(const char *nm)
+{
+    return !strcmp(nm, "pendulum") || !strcmp(nm, "bowing") || !strcmp(nm, "pitching") || !strcmp(nm, "body");
+}
+
+int tow_md_predict(const tow_config_t *cfg, tow_md_model_t model, double cable_m, double tas_mps, double rho_kgm3,
+                   int segments, tow_md_pred_t out[TOW_MD_MAX], int *n)
+{
+    *n = 0;
+    tow_lm_t m;
+    const tow_lm_drag_t drag = model == TOW_MD_LUMPED_FULL ? TOW_LM_FULL : TOW_LM_QUASI_STATIC;
+    tow_lm_from_config(cfg, tas_mps, rho_kgm3, segments, drag, &m);
+    if (model == TOW_MD_HEAVY) {
+        if (!(cfg->wire_mass_per_m_kg > 0)) return 1;
+    } else {
+        m.wire_mass_per_m_kg = 0.0;
+    }
+    if (tow_lm_check(&m) != 0) return -1;
+    tow_lm_scale_t sc;
+    tow_lm_scale(&m, &sc);
+    double complex r39[6];
+    const char *n39[6];
+    if (tow_lm_sextic_roots(&m, cable_m, r39, n39) != 0) return -1;
+    if (model == TOW_MD_PAPER) {
+        for (int k = 0; k < 6; ++k)
+            if (is_body_mode(n39[k])) add(out, n, n39[k], r39[k], sc.tau0_s);
+        return 0;
+    }
+    const int cap = 2 * (2 * segments + 1) + 8;
+    double complex *lam = malloc((size_t)cap * sizeof *lam);
+    double *share = malloc((size_t)cap * sizeof *share);
+    const char **nm = malloc((size_t)cap * sizeof *nm);
+    int cnt = 0, rc = -1;
+    if (lam && share && nm && tow_lm_eig(&m, cable_m, lam, share, cap, &cnt) == 0) {
+        tow_lm_name_modes(&m, lam, drag == TOW_LM_QUASI_STATIC ? share : NULL, cnt, r39, n39, nm);
+        for (int k = 0; k < cnt; ++k)
+            if (is_body_mode(nm[k])) add(out, n, nm[k], lam[k], sc.tau0_s);
+        rc = 0;
+    }
+    free(lam), free(share), free(nm);
+    return rc;
+}

@@ -1,0 +1,828 @@
+/* towid - flight-test identification: the body's modes measured from a
+ * flight log, set beside what each model predicts, and which model the
+ * measured damping favours (docs/identification.md).
+ *
+ *   towid --config FILE [--csv FILE] [--json FILE] [options] LOG...
+ *
+ * Any log towreplay reads. Per log: the inputs' series (frames decoded as
+ * the advisory decodes them; a refused value is counted and leaves a
+ * gap); the conditions (cable length, airspeed, density) on a 1 s grid;
+ * the steady segments (tow_segment.h); in each, the channels (the body
+ * IMU's 1803-1806 and the tension, whichever the log has) resampled to
+ * 50 Hz, detrended, scaled to unit RMS and decimated to 8 samples a period
+ * of the fastest predicted mode; SSI-cov with its bootstrap (tow_ssi.h);
+ * each mode named after the nearest predicted one (tow_modes.h); the
+ * verdict over every segment (tow_verdict.h).
+ * Output: CSV (stdout or --csv), JSON (--json, SPEC's shape), a summary on
+ * stderr. Exit codes as every program's (tow_cli.h): a log with nothing to
+ * identify is "not enough data", not an error.
+ */
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "tow_advisor.h"
+#include "tow_cli.h"
+#include "tow_gnuplot.h"
+#include "tow_ini.h"
+#include "tow_json.h"
+#include "tow_logrd.h"
+#include "tow_modes.h"
+#include "tow_segment.h"
+#include "tow_sig.h"
+#include "tow_ssi.h"
+#include "tow_verdict.h"
+
+#define PROG "towid"
+#define MAX_SEG 256
+#define IMU_DT_S 0.02 /* the grid the channels are resampled to: the IMU's 50 Hz */
+
+/* the channels identification reads, in this order */
+static const tow_input_t channels[] = {TOW_IN_BODY_AZ, TOW_IN_BODY_Q, TOW_IN_BODY_AY, TOW_IN_BODY_R, TOW_IN_TENSION};
+#define N_CH (int)(sizeof channels / sizeof channels[0])
+
+// ---- contents ----
+typedef struct {
+    double *t, *v;
+    size_t n, cap;
+    double gap_s; /* the longest interval that is not a gap (series_gap, once the log is read) */
+} series_t;
+typedef struct {
+    series_t in[TOW_IN_COUNT];
+    unsigned long long refused[TOW_IN_COUNT]; /* NaN, out of range, a bad type or service code */
+    unsigned long long records, bad;
+} flight_t;
+typedef struct {
+    const char *name; /* a predicted mode's name, or "unmatched" */
+    tow_ssi_mode_t m;
+    const tow_md_pred_t *pred[TOW_MD_COUNT]; /* each model's mode of that name, or NULL */
+} idmode_t;
+typedef struct {
+    tow_segment_t s;
+    const char *status;          /* "ok", "not enough data", ... */
+    tow_ssi_pole_t *poles;       /* the stabilisation diagram (owned) */
+    tow_md_pred_t pred[TOW_MD_COUNT][TOW_MD_MAX];
+    idmode_t mode[TOW_SSI_MAX_MODES];
+    int n_pred[TOW_MD_COUNT], pred_rc[TOW_MD_COUNT];
+    int used[N_CH], n_used;
+    int isa_rho;                 /* no air data: the ISA sea-level density */
+    int n_modes, n_poles;
+} seg_t;
+typedef struct {
+    const char *cfg_path, *csv, *json, *format, *plot, *stab_dir;
+    tow_segment_opt_t seg;
+    int segments, boot;
+} args_t;
+static int series_add(series_t *s, double t, double v);
+static int read_log(const char *path, const char *format, flight_t *fl, char *why, size_t len);
+static double series_gap(const series_t *s);
+static void conditions(const flight_t *fl, double t0, size_t n, double *cab, double *tas, double *rho,
+                       unsigned char *ok, int *isa);
+static void identify(const flight_t *fl, const tow_config_t *cfg, const args_t *a, seg_t *g);
+static void write_csv(FILE *f, const char *log, const seg_t *g, int ng);
+static void write_json(FILE *f, const char *log, const char *cfg, const seg_t *g, int ng, const tow_vd_t *v);
+
+// ---- the log ----
+
+static int series_add(series_t *s, double t, double v)
+{
+    if (s->n == s->cap) {
+        const size_t cap = s->cap ? 2 * s->cap : 4096;
+        double *nt = realloc(s->t, cap * sizeof(double)), *nv;
+        if (!nt) return -1;
+        s->t = nt;
+        nv = realloc(s->v, cap * sizeof(double));
+        if (!nv) return -1;
+        s->v = nv, s->cap = cap;
+    }
+    if (s->n > 0 && t <= s->t[s->n - 1]) return 0; /* out of order or repeated: not a new sample */
+    s->t[s->n] = t, s->v[s->n++] = v;
+    return 0;
+}
+
+/* a value as the advisory would take it: finite and in its plausible range
+ * (the scaled ranges need the configuration; these channels have none) */
+static int plausible(tow_input_t i, double v)
+{
+    const tow_input_desc_t *d = &tow_inputs[i];
+    if (!isfinite(v)) return 0;
+    if (d->scale != TOW_SCALE_ONE) return 1;
+    return d->lo_open ? (v > d->lo && v <= d->hi) : (v >= d->lo && v <= d->hi);
+}
+
+static int read_log(const char *path, const char *format, flight_t *fl, char *why, size_t len)
+{
+    FILE *in = fopen(path, "r");
+    if (!in) {
+        snprintf(why, len, "%s", strerror(errno));
+        return -1;
+    }
+    static tow_logrd_t rd; /* large (a BLF's buffer): one at a time */
+    if (tow_logrd_open(&rd, in, path, format, why, len) != 0) {
+        fclose(in);
+        return -1;
+    }
+    tow_rec_t rec;
+    int rc = 0;
+    while (rc == 0 && tow_logrd_next(&rd, &rec)) {
+        const double t = (double)rec.t_us * 1e-6;
+        ++fl->records;
+        if (rec.kind == TOW_REC_BAD) {
+            ++fl->bad;
+        } else if (rec.kind == TOW_REC_FRAME && rec.u.dec.r != TOW_RX_UNKNOWN_ID) {
+            const tow_input_t w = rec.u.dec.which;
+            if ((unsigned)w >= (unsigned)TOW_IN_COUNT) continue;
+            if (rec.u.dec.r == TOW_RX_OK && plausible(w, rec.u.dec.value))
+                rc = series_add(&fl->in[w], t, rec.u.dec.value);
+            else
+                ++fl->refused[w];
+        } else if (rec.kind == TOW_REC_ROW) {
+            for (int i = 0; i < TOW_IN_COUNT && rc == 0; ++i) {
+                if (isnan(rec.u.in[i])) continue;
+                if (plausible((tow_input_t)i, rec.u.in[i]))
+                    rc = series_add(&fl->in[i], rec.t_s, rec.u.in[i]);
+                else
+                    ++fl->refused[i];
+            }
+        }
+    }
+    for (int i = 0; i < TOW_IN_COUNT; ++i) fl->in[i].gap_s = series_gap(&fl->in[i]);
+    if (rc != 0) snprintf(why, len, "out of memory");
+    if (rc == 0 && ferror(rd.f)) {
+        snprintf(why, len, "%s", tow_logrd_read_error(&rd));
+        rc = -1;
+    }
+    tow_logrd_close(&rd);
+    fclose(in);
+    return rc;
+}
+
+// ---- conditions and segments ----
+
+static int cmp_double(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* the longest interval that is still not a gap: 2.5 times the median one */
+static double series_gap(const series_t *s)
+{
+    if (s->n < 3) return 0;
+    double *d = malloc((s->n - 1) * sizeof(double));
+    if (!d) return 0;
+    for (size_t k = 0; k + 1 < s->n; ++k) d[k] = s->t[k + 1] - s->t[k];
+    qsort(d, s->n - 1, sizeof(double), cmp_double);
+    const double g = 2.5 * d[(s->n - 1) / 2];
+    free(d);
+    return g;
+}
+
+/* one series at the grid t0 + k (1 s), NaN where it has a gap */
+static void on_grid(const series_t *s, double t0, size_t n, double gap, double *out)
+{
+    if (s->n < 2) {
+        for (size_t k = 0; k < n; ++k) out[k] = NAN;
+        return;
+    }
+    (void)tow_sig_resample(s->t, s->v, s->n, t0, 1.0, gap, out, n);
+}
+
+static void conditions(const flight_t *fl, double t0, size_t n, double *cab, double *tas, double *rho,
+                       unsigned char *ok, int *isa)
+{
+    const series_t *c = &fl->in[TOW_IN_CABLE], *v = &fl->in[TOW_IN_TAS];
+    const series_t *p = &fl->in[TOW_IN_P_STATIC], *tk = &fl->in[TOW_IN_SAT];
+    on_grid(c, t0, n, fmax(c->gap_s, 1.0), cab);
+    on_grid(v, t0, n, fmax(v->gap_s, 1.0), tas);
+    *isa = p->n < 2 || tk->n < 2;
+    double *pg = malloc(n * sizeof(double)), *tg = malloc(n * sizeof(double));
+    if (!pg || !tg) *isa = 1;
+    if (!*isa) {
+        on_grid(p, t0, n, fmax(p->gap_s, 1.0), pg);
+        on_grid(tk, t0, n, fmax(tk->gap_s, 1.0), tg);
+    }
+    for (size_t k = 0; k < n; ++k) rho[k] = *isa ? 1.225 : pg[k] * 100.0 / (287.053 * tg[k]);
+    free(pg), free(tg);
+    /* every channel the log has must be there without a gap */
+    memset(ok, 1, n);
+    for (int ch = 0; ch < N_CH; ++ch) {
+        const series_t *s = &fl->in[channels[ch]];
+        if (s->n < 2) continue;
+        const double gap = s->gap_s;
+        for (size_t k = 0; k < n; ++k) {
+            const double t = t0 + (double)k;
+            if (t - 0.5 < s->t[0] || t + 0.5 > s->t[s->n - 1]) ok[k] = 0;
+        }
+        for (size_t j = 0; j + 1 < s->n; ++j) {
+            if (s->t[j + 1] - s->t[j] <= gap) continue;
+            const double a = ceil(s->t[j] - t0 - 0.5), b = s->t[j + 1] - t0 + 0.5;
+            for (long k = a > 0 ? (long)a : 0; (double)k <= b && k < (long)n; ++k) ok[k] = 0;
+        }
+    }
+}
+
+// ---- one segment ----
+
+/* the mode predicted under name, by model */
+static const tow_md_pred_t *pred_of(const seg_t *g, int model, const char *name)
+{
+    for (int k = 0; k < g->n_pred[model]; ++k)
+        if (!strcmp(g->pred[model][k].name, name)) return &g->pred[model][k];
+    return NULL;
+}
+
+static void name_modes(seg_t *g)
+{
+    for (int i = 0; i < g->n_modes; ++i) {
+        idmode_t *x = &g->mode[i];
+        double best = log(1.5);
+        x->name = "unmatched";
+        for (int md = 0; md < TOW_MD_COUNT; ++md)
+            for (int k = 0; k < g->n_pred[md]; ++k) {
+                const double d = fabs(log(x->m.f_hz / g->pred[md][k].f_hz));
+                if (d < best) best = d, x->name = g->pred[md][k].name;
+            }
+    }
+    /* a name once: the closest in frequency keeps it */
+    for (int i = 0; i < g->n_modes; ++i)
+        for (int j = 0; j < g->n_modes; ++j) {
+            if (i == j || strcmp(g->mode[i].name, g->mode[j].name) != 0 || !strcmp(g->mode[i].name, "unmatched"))
+                continue;
+            const tow_md_pred_t *p = pred_of(g, TOW_MD_PAPER, g->mode[i].name);
+            const double fi = g->mode[i].m.f_hz, fj = g->mode[j].m.f_hz, fp = p ? p->f_hz : sqrt(fi * fj);
+            if (fabs(log(fj / fp)) > fabs(log(fi / fp))) g->mode[j].name = "unmatched";
+        }
+    for (int i = 0; i < g->n_modes; ++i)
+        for (int md = 0; md < TOW_MD_COUNT; ++md)
+            g->mode[i].pred[md] = strcmp(g->mode[i].name, "unmatched") ? pred_of(g, md, g->mode[i].name) : NULL;
+}
+
+static void identify(const flight_t *fl, const tow_config_t *cfg, const args_t *a, seg_t *g)
+{
+    double f_lo = INFINITY, f_hi = 0;
+    for (int md = 0; md < TOW_MD_COUNT; ++md) {
+        g->pred_rc[md] = tow_md_predict(cfg, (tow_md_model_t)md, g->s.cable_m, g->s.tas_mps, g->s.rho_kgm3,
+                                        a->segments, g->pred[md], &g->n_pred[md]);
+        for (int k = 0; k < g->n_pred[md]; ++k) {
+            f_lo = fmin(f_lo, g->pred[md][k].f_hz);
+            f_hi = fmax(f_hi, g->pred[md][k].f_hz);
+        }
+    }
+    g->status = "ok";
+    if (!(f_hi > 0)) {
+        g->status = "no mode predicted at these conditions";
+        return;
+    }
+    const size_t n = (size_t)floor((g->s.t1_s - g->s.t0_s) / IMU_DT_S);
+    int factor = (int)floor(1.0 / (8 * f_hi) / IMU_DT_S);
+    if (factor < 1) factor = 1;
+    const double dtd = IMU_DT_S * factor;
+    g->n_used = 0;
+    for (int ch = 0; ch < N_CH; ++ch) g->used[ch] = fl->in[channels[ch]].n >= 2;
+    for (int ch = 0; ch < N_CH; ++ch) g->n_used += g->used[ch];
+    double *y = malloc(n * (size_t)(g->n_used ? g->n_used : 1) * sizeof(double)), *col = malloc(n * sizeof(double));
+    if (!y || !col) {
+        g->status = "out of memory";
+        free(y), free(col);
+        return;
+    }
+    int c = 0;
+    for (int ch = 0; ch < N_CH; ++ch) {
+        if (!g->used[ch]) continue;
+        const series_t *s = &fl->in[channels[ch]];
+        if (tow_sig_resample(s->t, s->v, s->n, g->s.t0_s, IMU_DT_S, s->gap_s, col, n) != 0) {
+            g->status = "a channel has a gap";
+            goto out;
+        }
+        tow_sig_detrend(col, n, 1);
+        double ss = 0;
+        for (size_t k = 0; k < n; ++k) ss += col[k] * col[k];
+        const double sd = sqrt(ss / (double)n);
+        if (!(sd > 0)) { /* a frozen channel carries nothing */
+            g->used[ch] = 0;
+            continue;
+        }
+        for (size_t k = 0; k < n; ++k) y[k * (size_t)g->n_used + (size_t)c] = col[k] / sd;
+        ++c;
+    }
+    if (c == 0) {
+        g->status = "not enough data";
+        goto out;
+    }
+    if (c < g->n_used) { /* a frozen channel dropped: pack the rest */
+        for (size_t k = 0; k < n; ++k)
+            for (int j = 0; j < c; ++j) y[k * (size_t)c + (size_t)j] = y[k * (size_t)g->n_used + (size_t)j];
+        g->n_used = c;
+    }
+    const size_t nd = tow_sig_decimate(y, n, c, IMU_DT_S, factor);
+    int rows = (int)ceil(1.0 / f_lo / dtd / c);
+    if (rows < 8) rows = 8;
+    if (rows * c > 400) rows = 400 / c;
+    tow_ssi_opt_t o;
+    tow_ssi_defaults(&o, 0.5 * f_lo, fmin(1.5 * f_hi, 0.45 / dtd), rows);
+    o.order_max = 2 * (TOW_MD_MAX / 2 + 6);
+    if (o.order_max > (rows - 1) * c) o.order_max = ((rows - 1) * c) & ~1;
+    if (o.order_max > TOW_SSI_MAX_ORDER) o.order_max = TOW_SSI_MAX_ORDER;
+    o.boot_n = a->boot;
+    o.zeta_max = 0.8; /* full drag predicts bowing and pendulum damping of 0.3-0.6: their replicates must count */
+    tow_ssi_result_t r;
+    char why[160];
+    if (nd == 0 || tow_ssi_identify(y, nd, c, dtd, &o, &r, why, sizeof why) != 0) {
+        g->status = "not enough data";
+        goto out;
+    }
+    g->n_modes = r.n_modes;
+    for (int k = 0; k < r.n_modes; ++k) g->mode[k].m = r.mode[k];
+    g->poles = r.poles, g->n_poles = r.n_poles; /* kept for --stab-dir */
+    r.poles = NULL;
+    name_modes(g);
+    int any = 0;
+    for (int k = 0; k < g->n_modes; ++k) any |= g->mode[k].m.status != TOW_SSI_SHORT;
+    if (!any) g->status = "not enough data";
+out:
+    free(y), free(col);
+}
+
+// ---- output ----
+
+static const char *mode_status(const tow_ssi_mode_t *m)
+{
+    return m->status == TOW_SSI_SHORT ? "not enough data" : m->status == TOW_SSI_NARROW ? "narrower than the floor" : "ok";
+}
+
+static void csv_num(FILE *f, double v)
+{
+    if (isfinite(v))
+        fprintf(f, ",%.6g", v);
+    else
+        fputc(',', f);
+}
+
+static void write_csv(FILE *f, const char *log, const seg_t *g, int ng)
+{
+    for (int i = 0; i < ng; ++i) {
+        const seg_t *s = &g[i];
+        for (int k = 0; k < (s->n_modes ? s->n_modes : 1); ++k) {
+            const idmode_t *x = s->n_modes ? &s->mode[k] : NULL;
+            fprintf(f, "%s,%d,%.3f,%.3f,ambient", log, i + 1, s->s.t0_s, s->s.t1_s);
+            csv_num(f, s->s.cable_m), csv_num(f, s->s.tas_mps), csv_num(f, s->s.rho_kgm3);
+            fprintf(f, ",%s,%s", s->status, x ? x->name : "");
+            if (x) {
+                const double v[8] = {x->m.f_hz, x->m.f_lo_hz, x->m.f_hi_hz, x->m.zeta, x->m.zeta_lo, x->m.zeta_hi,
+                                     x->m.zeta_floor_cov, x->m.cycles};
+                for (int j = 0; j < 8; ++j) csv_num(f, v[j]);
+                fprintf(f, ",%s", mode_status(&x->m));
+            } else {
+                fputs(",,,,,,,,,", f);
+            }
+            for (int md = 0; md < TOW_MD_COUNT; ++md) {
+                const tow_md_pred_t *p = x ? x->pred[md] : NULL;
+                csv_num(f, p ? p->f_hz : NAN), csv_num(f, p ? p->zeta : NAN);
+            }
+            fputc('\n', f);
+        }
+    }
+}
+
+static void write_csv_header(FILE *f)
+{
+    fputs("log,segment,t0_s,t1_s,kind,cable_m,tas_mps,rho_kgm3,status,mode,f_hz,f_lo_hz,f_hi_hz,zeta,zeta_lo,"
+          "zeta_hi,zeta_floor_cov,cycles,mode_status",
+          f);
+    for (int md = 0; md < TOW_MD_COUNT; ++md) fprintf(f, ",%s_f_hz,%s_zeta", tow_md_key[md], tow_md_key[md]);
+    fputc('\n', f);
+}
+
+static void json_kv(FILE *f, const char *key, double v, const char *fmt, const char *sep)
+{
+    fprintf(f, "\"%s\": ", key);
+    tow_json_num(f, fmt, v);
+    fputs(sep, f);
+}
+
+static void write_json(FILE *f, const char *log, const char *cfg, const seg_t *g, int ng, const tow_vd_t *v)
+{
+    static const char *const chname[N_CH] = {"body_az_mps2", "body_q_radps", "body_ay_mps2", "body_r_radps", "tension_n"};
+    fputs("{\"log\": ", f), tow_json_str(f, log), fputs(", \"config\": ", f), tow_json_str(f, cfg);
+    fputs(", \"segments\": [", f);
+    for (int i = 0; i < ng; ++i) {
+        const seg_t *s = &g[i];
+        fprintf(f, "%s\n  {", i ? "," : "");
+        json_kv(f, "t0_s", s->s.t0_s, "%.3f", ", "), json_kv(f, "t1_s", s->s.t1_s, "%.3f", ", ");
+        fputs("\"kind\": \"ambient\", ", f);
+        json_kv(f, "cable_m", s->s.cable_m, "%.6g", ", "), json_kv(f, "tas_mps", s->s.tas_mps, "%.6g", ", ");
+        json_kv(f, "rho_kgm3", s->s.rho_kgm3, "%.6g", ", ");
+        fprintf(f, "\"isa_density\": %s, \"channels\": [", s->isa_rho ? "true" : "false");
+        for (int ch = 0, first = 1; ch < N_CH; ++ch)
+            if (s->used[ch]) fprintf(f, "%s\"%s\"", first ? "" : ", ", chname[ch]), first = 0;
+        fputs("], \"status\": ", f), tow_json_str(f, s->status), fputs(", \"modes\": [", f);
+        for (int k = 0; k < s->n_modes; ++k) {
+            const idmode_t *x = &s->mode[k];
+            fprintf(f, "%s\n    {\"name\": \"%s\", ", k ? "," : "", x->name);
+            json_kv(f, "f_hz", x->m.f_hz, "%.6g", ", "), json_kv(f, "f_lo_hz", x->m.f_lo_hz, "%.6g", ", ");
+            json_kv(f, "f_hi_hz", x->m.f_hi_hz, "%.6g", ", "), json_kv(f, "zeta", x->m.zeta, "%.6g", ", ");
+            json_kv(f, "zeta_lo", x->m.zeta_lo, "%.6g", ", "), json_kv(f, "zeta_hi", x->m.zeta_hi, "%.6g", ", ");
+            json_kv(f, "zeta_floor_cov", x->m.zeta_floor_cov, "%.6g", ", ");
+            json_kv(f, "cycles", x->m.cycles, "%.6g", ", ");
+            fprintf(f, "\"status\": \"%s\", \"predicted\": {", mode_status(&x->m));
+            for (int md = 0; md < TOW_MD_COUNT; ++md) {
+                fprintf(f, "%s\"%s\": ", md ? ", " : "", tow_md_key[md]);
+                if (x->pred[md]) {
+                    fputc('{', f);
+                    json_kv(f, "f_hz", x->pred[md]->f_hz, "%.6g", ", ");
+                    json_kv(f, "zeta", x->pred[md]->zeta, "%.6g", "}");
+                } else {
+                    fputs("null", f);
+                }
+            }
+            fputs("}}", f);
+        }
+        fputs("]}", f);
+    }
+    fputs("],\n \"verdict\": {\"model\": ", f);
+    tow_json_str(f, v->verdict);
+    fputs(", \"chi2\": {", f);
+    for (int md = 0; md < TOW_MD_COUNT; ++md) {
+        fprintf(f, "%s\"%s\": ", md ? ", " : "", tow_md_key[md]);
+        if (v->dof[md] > 0)
+            fprintf(f, "{\"chi2\": %.6g, \"modes\": %d, \"limit99\": %.6g}", v->chi2[md], v->dof[md], v->limit99[md]);
+        else
+            fputs("null", f);
+    }
+    fputs("}}}\n", f);
+}
+
+// ---- plots ----
+
+/* a measured mode for --plot */
+typedef struct {
+    const char *name;
+    double cable_m, tas_mps, rho_kgm3, zeta, lo, hi;
+} point_t;
+static point_t *g_pts;
+static int g_npts;
+
+static const char *const plot_modes[] = {"pendulum", "bowing", "pitching"};
+#define N_PLOT_MODES 3
+static const char *const model_colour[TOW_MD_COUNT] = {"#000000", "#808080", "#c00000", "#0050c0"};
+static const char *const model_label[TOW_MD_COUNT] = {"paper (39)", "lumped, quasi-static", "lumped, full drag",
+                                                      "lumped, heavy wire"};
+
+static int plot_point_add(const seg_t *g, const idmode_t *x)
+{
+    point_t *np = realloc(g_pts, (size_t)(g_npts + 1) * sizeof *np);
+    if (!np) return -1;
+    g_pts = np;
+    g_pts[g_npts++] = (point_t){x->name, g->s.cable_m, g->s.tas_mps, g->s.rho_kgm3, x->m.zeta, x->m.zeta_lo, x->m.zeta_hi};
+    return 0;
+}
+
+/* the airspeed groups: the points' airspeeds within 5 % of a group's first */
+static int tas_groups(double *grp, int cap)
+{
+    int n = 0;
+    for (int i = 0; i < g_npts; ++i) {
+        int k = 0;
+        while (k < n && fabs(g_pts[i].tas_mps / grp[k] - 1) > 0.05) ++k;
+        if (k == n && n < cap) grp[n++] = g_pts[i].tas_mps;
+    }
+    return n;
+}
+
+static int tas_group_of(const double *grp, int n, double tas)
+{
+    for (int k = 0; k < n; ++k)
+        if (fabs(tas / grp[k] - 1) <= 0.05) return k;
+    return -1;
+}
+
+/* --plot: rows the airspeed groups, columns the modes; each model's curve
+ * at the group's airspeed and mean density over the segments' lengths,
+ * the measured points with their 90 % intervals */
+static int write_plot(const char *png, const tow_config_t *cfg, int segments)
+{
+    double grp[4], lmin = INFINITY, lmax = 0;
+    const int ng = tas_groups(grp, 4);
+    for (int i = 0; i < g_npts; ++i) lmin = fmin(lmin, g_pts[i].cable_m), lmax = fmax(lmax, g_pts[i].cable_m);
+    tow_gp_t gp;
+    if (ng == 0) {
+        fprintf(stderr, "%s: --plot: no measured mode to plot\n", PROG);
+        return -1;
+    }
+    if (tow_gp_open(&gp, PROG) != 0) return -1;
+    FILE *f = gp.f;
+    fputs("set terminal pngcairo size 1500,", f);
+    fprintf(f, "%d font 'DejaVu Sans,11' background rgb 'white'\nset output ", 420 * ng + 60);
+    tow_gp_str(f, png);
+    fprintf(f, "\nset datafile missing '?'\nset multiplot layout %d,3 title 'damping ratio against cable length: "
+               "measured (90 %% intervals) and predicted'\nset grid\n"
+               "set xlabel 'cable length (m)'\nset ylabel 'damping ratio'\nset yrange [0:*]\n",
+            ng);
+    for (int k = 0; k < ng; ++k) {
+        double rho = 0;
+        int nr = 0;
+        for (int i = 0; i < g_npts; ++i)
+            if (tas_group_of(grp, ng, g_pts[i].tas_mps) == k) rho += g_pts[i].rho_kgm3, ++nr;
+        rho /= nr;
+        char name[32];
+        snprintf(name, sizeof name, "curves%d.dat", k);
+        FILE *c = tow_gp_data(&gp, name);
+        if (!c) break;
+        for (int j = 0; j <= 24; ++j) {
+            const double L = 0.8 * lmin * pow(1.5 * lmax / (0.8 * lmin), j / 24.0);
+            fprintf(c, "%.6g", L);
+            for (int md = 0; md < TOW_MD_COUNT; ++md) {
+                tow_md_pred_t p[TOW_MD_MAX];
+                int np = 0;
+                (void)tow_md_predict(cfg, (tow_md_model_t)md, L, grp[k], rho, segments, p, &np);
+                for (int m = 0; m < N_PLOT_MODES; ++m) {
+                    double z = NAN;
+                    for (int q = 0; q < np; ++q)
+                        if (!strcmp(p[q].name, plot_modes[m])) z = p[q].zeta;
+                    isfinite(z) ? fprintf(c, " %.6g", z) : fputs(" ?", c);
+                }
+            }
+            fputc('\n', c);
+        }
+        fclose(c);
+        for (int m = 0; m < N_PLOT_MODES; ++m) {
+            snprintf(name, sizeof name, "pts%d_%d.dat", k, m);
+            FILE *d = tow_gp_data(&gp, name);
+            int any = 0;
+            for (int i = 0; d && i < g_npts; ++i)
+                if (tas_group_of(grp, ng, g_pts[i].tas_mps) == k && !strcmp(g_pts[i].name, plot_modes[m]))
+                    fprintf(d, "%.6g %.6g %.6g %.6g\n", g_pts[i].cable_m, g_pts[i].zeta, g_pts[i].lo, g_pts[i].hi), any = 1;
+            if (d) fclose(d);
+            fprintf(f, "set title '%s, %.0f m/s'\nset logscale x\n%s\nplot ", plot_modes[m], grp[k],
+                    k == 0 && m == 0 ? "set key top left font ',9' opaque" : "unset key");
+            for (int q = 1; q <= TOW_MD_COUNT; ++q) { /* the paper last, dashed over its lumped twin */
+                const int md = q % TOW_MD_COUNT;
+                fprintf(f, "'%s/curves%d.dat' u 1:%d w lines lw 2 %s lc rgb '%s' t '%s', ", gp.dir, k,
+                        2 + md * N_PLOT_MODES + m, md == TOW_MD_PAPER ? "dt 2" : "", model_colour[md], model_label[md]);
+            }
+            if (any) /* gnuplot warns of an empty file: a panel without points has only the curves */
+                fprintf(f, "'%s/pts%d_%d.dat' u 1:2:3:4 w yerrorbars pt 7 ps 1.2 lc rgb '#00a000' t 'measured'\n", gp.dir,
+                        k, m);
+            else
+                fputs("1/0 w points pt 7 ps 1.2 lc rgb '#00a000' t 'measured'\n", f);
+        }
+    }
+    fputs("unset multiplot\n", f);
+    return tow_gp_run(&gp);
+}
+
+/* --stab-dir: the segment's stabilisation diagram; the identified modes as
+ * vertical lines, the paper's predictions as dashed ones */
+static int write_stab(const char *dir, const char *log, int idx, const seg_t *g)
+{
+    const char *base = strrchr(log, '/') ? strrchr(log, '/') + 1 : log;
+    char png[512];
+    snprintf(png, sizeof png, "%s/%s-seg%d.png", dir, base, idx);
+    tow_gp_t gp;
+    if (tow_gp_open(&gp, PROG) != 0) return -1;
+    FILE *d = tow_gp_data(&gp, "poles.dat"), *f = gp.f;
+    if (!d) return -1;
+    for (int st = 0; st < 2; ++st) { /* index 0 the unstable poles, 1 the stable */
+        int any = 0;
+        for (int k = 0; k < g->n_poles; ++k)
+            if (g->poles[k].stable == st) fprintf(d, "%.6g %d %.4g\n", g->poles[k].f_hz, g->poles[k].order, g->poles[k].zeta), any = 1;
+        if (!any) fputs("? ? ?\n", d);
+        fputs("\n\n", d);
+    }
+    fclose(d);
+    fputs("set terminal pngcairo size 1000,640 font 'DejaVu Sans,11' background rgb 'white'\nset output ", f);
+    tow_gp_str(f, png);
+    fprintf(f, "\nset datafile missing '?'\nset logscale x\nset grid\nset xlabel 'frequency (Hz)'\n"
+               "set ylabel 'model order'\nset key outside bottom center horizontal\nset title ");
+    char title[400];
+    snprintf(title, sizeof title, "%s segment %d: %.0f-%.0f s, %.0f m, %.1f m/s", base, idx, g->s.t0_s, g->s.t1_s,
+             g->s.cable_m, g->s.tas_mps);
+    tow_gp_str(f, title);
+    fputc('\n', f);
+    for (int k = 0; k < g->n_modes; ++k)
+        fprintf(f, "set arrow from %.6g, graph 0 to %.6g, graph 1 nohead lw 2 lc rgb '#00a000'\n"
+                   "set label %d '%s' at %.6g, graph 0.97 left offset 0.3,0 font ',9'\n",
+                g->mode[k].m.f_hz, g->mode[k].m.f_hz, k + 1, g->mode[k].name, g->mode[k].m.f_hz);
+    for (int k = 0; k < g->n_pred[TOW_MD_PAPER]; ++k)
+        fprintf(f, "set arrow from %.6g, graph 0 to %.6g, graph 1 nohead dt 2 lc rgb '#000000'\n",
+                g->pred[TOW_MD_PAPER][k].f_hz, g->pred[TOW_MD_PAPER][k].f_hz);
+    fprintf(f, "plot '%s/poles.dat' index 0 u 1:2 w points pt 6 ps 0.8 lc rgb '#a0a0a0' t 'pole', "
+               "'%s/poles.dat' index 1 u 1:2 w points pt 7 ps 0.9 lc rgb '#000000' t 'stable pole', "
+               "1/0 w lines lw 2 lc rgb '#00a000' t 'identified', 1/0 w lines dt 2 lc rgb '#000000' t 'paper (39)'\n",
+            gp.dir, gp.dir);
+    return tow_gp_run(&gp);
+}
+
+// ---- the program ----
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "Usage: towid --config FILE [options] LOG...\n"
+            "the body's modes measured from flight logs (any format towreplay reads), set beside each model's\n"
+            "prediction, and the model the measured damping favours (docs/identification.md)\n"
+            "  -c, --config FILE     the body and wire (towadvisor.ini(5)); required\n"
+            "      --csv FILE        one row per segment and mode (default: stdout)\n"
+            "      --json FILE       the segments, modes, predictions and verdict as JSON\n"
+            "      --plot FILE.png   damping against cable length by mode and airspeed: measured (90 %% intervals)\n"
+            "                        and each model's curve (one log: its segments; several: all of them)\n"
+            "      --stab-dir DIR    one stabilisation diagram per segment, DIR/LOGNAME-segN.png\n"
+            "      --format NAME     the log format (default: detected from the content)\n"
+            "      --min-segment S   shortest steady segment, s (default 120)\n"
+            "      --band-cable F    a segment's cable length within max - min <= F x mean (default 0.02)\n"
+            "      --band-tas F      the same for the airspeed (default 0.03)\n"
+            "      --band-rho F      the same for the density (default 0.02)\n"
+            "      --segments N      the lumped model's wire segments (default 40)\n"
+            "      --bootstrap N     bootstrap replicates for the intervals (default 100; 0: none)\n"
+            "  -h, --help            this help\n"
+            "  -V, --version         the version\n"
+            "exit: 0 done (\"not enough data\" included), 1 a log unreadable or an output unwritable, 2 usage,\n"
+            "3 configuration\n");
+}
+
+static int parse_args(int argc, char **argv, args_t *a, int *done)
+{
+    enum { O_CSV = 256, O_JSON, O_FORMAT, O_MINSEG, O_BC, O_BT, O_BR, O_SEGS, O_BOOT, O_PLOT, O_STAB };
+    static const struct option opts[] = {
+        {"config", required_argument, NULL, 'c'},  {"csv", required_argument, NULL, O_CSV},
+        {"json", required_argument, NULL, O_JSON}, {"format", required_argument, NULL, O_FORMAT},
+        {"min-segment", required_argument, NULL, O_MINSEG}, {"band-cable", required_argument, NULL, O_BC},
+        {"band-tas", required_argument, NULL, O_BT}, {"band-rho", required_argument, NULL, O_BR},
+        {"segments", required_argument, NULL, O_SEGS}, {"bootstrap", required_argument, NULL, O_BOOT},
+        {"plot", required_argument, NULL, O_PLOT}, {"stab-dir", required_argument, NULL, O_STAB},
+        {"help", no_argument, NULL, 'h'}, {"version", no_argument, NULL, 'V'}, {NULL, 0, NULL, 0}};
+    memset(a, 0, sizeof *a);
+    a->seg = (tow_segment_opt_t){0.02, 0.03, 0.02, 120.0};
+    a->segments = 40, a->boot = 100;
+    *done = 0;
+    int c;
+    double v;
+    while ((c = getopt_long(argc, argv, "c:hV", opts, NULL)) != -1) {
+        bool ok = true;
+        switch (c) {
+        case 'c': a->cfg_path = optarg; break;
+        case O_CSV: a->csv = optarg; break;
+        case O_JSON: a->json = optarg; break;
+        case O_FORMAT: a->format = optarg; break;
+        case O_PLOT: a->plot = optarg; break;
+        case O_STAB: a->stab_dir = optarg; break;
+        case O_MINSEG: ok = tow_cli_number(PROG, "--min-segment", optarg, 10, 1e6, &a->seg.min_s); break;
+        case O_BC: ok = tow_cli_number(PROG, "--band-cable", optarg, 1e-4, 1, &a->seg.band_cable); break;
+        case O_BT: ok = tow_cli_number(PROG, "--band-tas", optarg, 1e-4, 1, &a->seg.band_tas); break;
+        case O_BR: ok = tow_cli_number(PROG, "--band-rho", optarg, 1e-4, 1, &a->seg.band_rho); break;
+        case O_SEGS:
+            ok = tow_cli_number(PROG, "--segments", optarg, 8, 200, &v) && v == floor(v);
+            a->segments = (int)v;
+            break;
+        case O_BOOT:
+            ok = tow_cli_number(PROG, "--bootstrap", optarg, 0, 10000, &v) && v == floor(v);
+            a->boot = (int)v;
+            break;
+        case 'h': usage(stdout); *done = 1; return TOW_EXIT_OK;
+        case 'V': tow_cli_version(PROG); *done = 1; return TOW_EXIT_OK;
+        default: ok = false; break;
+        }
+        if (!ok) {
+            usage(stderr);
+            return TOW_EXIT_USAGE;
+        }
+    }
+    if (!a->cfg_path || optind >= argc) {
+        fprintf(stderr, "%s: %s\n", PROG, !a->cfg_path ? "--config FILE is required" : "no LOG given");
+        usage(stderr);
+        return TOW_EXIT_USAGE;
+    }
+    return TOW_EXIT_OK;
+}
+
+/* one log: read, segment, identify; its segments appended to the verdict's observations */
+static int one_log(const char *log, const args_t *a, const tow_config_t *cfg, FILE *csv, FILE *json,
+                   tow_vd_obs_t **obs, int *nobs)
+{
+    static flight_t fl;
+    static seg_t g[MAX_SEG];
+    char why[256];
+    for (int i = 0; i < TOW_IN_COUNT; ++i) free(fl.in[i].t), free(fl.in[i].v);
+    memset(&fl, 0, sizeof fl);
+    for (int i = 0; i < MAX_SEG; ++i) free(g[i].poles), g[i].poles = NULL;
+    if (read_log(log, a->format, &fl, why, sizeof why) != 0) {
+        fprintf(stderr, "%s: %s: %s\n", PROG, log, why);
+        return TOW_EXIT_RUNTIME;
+    }
+    int have = 0;
+    for (int ch = 0; ch < N_CH; ++ch) have |= fl.in[channels[ch]].n >= 2;
+    int ng = 0;
+    if (!have) {
+        fprintf(stderr, "%s: %s: no body IMU channel (1803-1806) and no tension: not enough data\n", PROG, log);
+    } else if (fl.in[TOW_IN_CABLE].n < 2 || fl.in[TOW_IN_TAS].n < 2) {
+        fprintf(stderr, "%s: %s: no cable length or airspeed: no condition to segment by: not enough data\n", PROG,
+                log);
+    } else {
+        double t0 = INFINITY, t1 = -INFINITY;
+        for (int ch = 0; ch < N_CH; ++ch) {
+            const series_t *s = &fl.in[channels[ch]];
+            if (s->n >= 2) t0 = fmin(t0, s->t[0]), t1 = fmax(t1, s->t[s->n - 1]);
+        }
+        t0 = ceil(t0);
+        const size_t n = t1 > t0 ? (size_t)floor(t1 - t0) + 1 : 0;
+        double *cab = malloc(n * sizeof(double)), *tas = malloc(n * sizeof(double)), *rho = malloc(n * sizeof(double));
+        unsigned char *ok = malloc(n ? n : 1);
+        static tow_segment_t sg[MAX_SEG];
+        int isa = 0;
+        if (n > 0 && cab && tas && rho && ok) {
+            conditions(&fl, t0, n, cab, tas, rho, ok, &isa);
+            ng = tow_segments(cab, tas, rho, ok, n, t0, 1.0, &a->seg, sg, MAX_SEG);
+        }
+        free(cab), free(tas), free(rho), free(ok);
+        for (int i = 0; i < ng; ++i) {
+            memset(&g[i], 0, sizeof g[i]);
+            g[i].s = sg[i], g[i].isa_rho = isa;
+            identify(&fl, cfg, a, &g[i]);
+        }
+        if (ng == 0)
+            fprintf(stderr, "%s: %s: no steady segment of %.0f s or more: not enough data\n", PROG, log, a->seg.min_s);
+    }
+    write_csv(csv, log, g, ng);
+    const int first = *nobs;
+    for (int i = 0; i < ng; ++i)
+        for (int k = 0; k < g[i].n_modes; ++k) {
+            const idmode_t *x = &g[i].mode[k];
+            if (x->m.status == TOW_SSI_SHORT || !isfinite(x->m.zeta_lo) || !strcmp(x->name, "unmatched")) continue;
+            if (a->plot && plot_point_add(&g[i], x) != 0) return TOW_EXIT_RUNTIME;
+            tow_vd_obs_t *no = realloc(*obs, (size_t)(*nobs + 1) * sizeof **obs);
+            if (!no) return TOW_EXIT_RUNTIME;
+            *obs = no;
+            tow_vd_obs_t *o = &(*obs)[(*nobs)++];
+            o->zeta = x->m.zeta, o->zeta_lo = x->m.zeta_lo, o->zeta_hi = x->m.zeta_hi;
+            for (int md = 0; md < TOW_VD_MODELS; ++md) o->pred[md] = x->pred[md] ? x->pred[md]->zeta : NAN;
+        }
+    if (json) {
+        /* the verdict of this log alone */
+        static const int family[TOW_VD_MODELS] = {0, 0, 1, 0}; /* by drag law */
+        tow_vd_t v;
+        tow_vd_decide(*obs ? *obs + first : NULL, *nobs - first, tow_md_key, family, &v);
+        write_json(json, log, a->cfg_path, g, ng, &v);
+    }
+    int stab_rc = TOW_EXIT_OK;
+    for (int i = 0; a->stab_dir && i < ng; ++i)
+        if (g[i].n_poles > 0 && write_stab(a->stab_dir, log, i + 1, &g[i]) != 0) stab_rc = TOW_EXIT_RUNTIME;
+    unsigned long long refused = 0;
+    for (int i = 0; i < TOW_IN_COUNT; ++i) refused += fl.refused[i];
+    fprintf(stderr, "%s: %s: %llu records (%llu malformed, %llu values refused: NaN, out of range, a bad type or "
+            "service code), %d steady segments\n", PROG, log, fl.records, fl.bad, refused, ng);
+    return stab_rc;
+}
+
+int main(int argc, char **argv)
+{
+    args_t a;
+    int done;
+    int rc = parse_args(argc, argv, &a, &done);
+    if (rc != TOW_EXIT_OK || done) return rc;
+    tow_config_t cfg;
+    char err[512];
+    if (tow_ini_load_text(a.cfg_path, &cfg, NULL, err, sizeof err) != 0) {
+        fprintf(stderr, "%s: %s\n", PROG, err);
+        return TOW_EXIT_CONFIG;
+    }
+    const tow_cfg_err_t ce = tow_config_validate(&cfg);
+    if (ce != TOW_CFG_OK) {
+        fprintf(stderr, "%s: %s: %s\n", PROG, a.cfg_path, tow_config_error_text(ce));
+        return TOW_EXIT_CONFIG;
+    }
+    FILE *csv = a.csv ? fopen(a.csv, "w") : stdout, *json = a.json ? fopen(a.json, "w") : NULL;
+    if (!csv || (a.json && !json)) {
+        fprintf(stderr, "%s: %s: %s\n", PROG, !csv ? a.csv : a.json, strerror(errno));
+        return TOW_EXIT_RUNTIME;
+    }
+    write_csv_header(csv);
+    tow_vd_obs_t *obs = NULL;
+    int nobs = 0;
+    if (json && argc - optind > 1) fputs("[\n", json);
+    for (int i = optind; i < argc; ++i) {
+        const int r1 = one_log(argv[i], &a, &cfg, csv, json, &obs, &nobs);
+        if (r1 != TOW_EXIT_OK) rc = r1;
+        if (json && argc - optind > 1 && i + 1 < argc) fputs(",\n", json);
+    }
+    if (json && argc - optind > 1) fputs("]\n", json);
+    static const int family[TOW_VD_MODELS] = {0, 0, 1, 0}; /* by drag law */
+    tow_vd_t v;
+    tow_vd_decide(obs, nobs, tow_md_key, family, &v);
+    fprintf(stderr, "%s: verdict over %d measured modes: %s", PROG, nobs, v.verdict);
+    for (int md = 0; md < TOW_MD_COUNT; ++md)
+        if (v.dof[md] > 0) fprintf(stderr, "; %s chi2 %.3g on %d (99 %%: %.3g)", tow_md_key[md], v.chi2[md], v.dof[md], v.limit99[md]);
+    fputc('\n', stderr);
+    free(obs);
+    if (a.plot && write_plot(a.plot, &cfg, a.segments) != 0) rc = TOW_EXIT_RUNTIME;
+    free(g_pts);
+    const int csv_err = a.csv ? fclose(csv) : fflush(stdout), json_err = json ? fclose(json) : 0;
+    if (csv_err != 0 || json_err != 0) {
+        fprintf(stderr, "%s: writing output: %s\n", PROG, strerror(errno));
+        rc = TOW_EXIT_RUNTIME;
+    }
+    return rc;
+}

@@ -1,0 +1,44 @@
+#!/usr/bin/python3
+"""towid_check.py TRUTH JSON... - towid's answers against the truth of
+imu_log's logs: per log the verdict, and per segment whether each
+identified named mode's 90 % interval holds the true damping of that mode.
+Prints one line per log ("verdict KEY bowing HIT/N ...") and, last, the
+totals: "logs N verdicts {key: count} bowing covered H of N segments"."""
+import json
+import sys
+
+
+def main():
+    pairs = sys.argv[1:]
+    if len(pairs) % 2:
+        sys.exit("usage: towid_check.py TRUTH JSON [TRUTH JSON ...]")
+    verdicts, hit, seen, found, segs = {}, {}, {}, {}, {}
+    for k in range(0, len(pairs), 2):
+        truth = {}
+        for line in open(pairs[k]):
+            t0, t1, name, f, z = line.split()
+            truth.setdefault((float(t0), float(t1)), {})[name] = (float(f), float(z))
+        doc = json.load(open(pairs[k + 1]))
+        v = doc["verdict"]["model"]
+        verdicts[v] = verdicts.get(v, 0) + 1
+        for seg in doc["segments"]:
+            # the truth segment this one lies in
+            span = [key for key in truth if key[0] - 1 <= seg["t0_s"] and seg["t1_s"] <= key[1] + 1]
+            if not span:
+                continue
+            modes = truth[span[0]]
+            for name in modes:
+                segs[name] = segs.get(name, 0) + 1
+            for m in seg["modes"]:
+                if m["name"] not in modes or m["status"] == "not enough data" or m["zeta_lo"] is None:
+                    continue
+                z = modes[m["name"]][1]
+                found[m["name"]] = found.get(m["name"], 0) + 1
+                hit[m["name"]] = hit.get(m["name"], 0) + (m["zeta_lo"] <= z <= m["zeta_hi"])
+        print("%s: verdict %s" % (pairs[k + 1], v))
+    names = sorted(segs)
+    print("logs %d verdicts %s %s" % (len(pairs) // 2, json.dumps(verdicts, sort_keys=True),
+          " ".join("%s found %d of %d covered %d" % (n, found.get(n, 0), segs[n], hit.get(n, 0)) for n in names)))
+
+
+main()
