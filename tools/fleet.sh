@@ -3,7 +3,8 @@
 # towreplay over many flight logs, run by GNU parallel (its -S spreads the
 # same run over several machines by ssh), every --summary-json loaded into
 # one SQLite database (one row per sortie) by the sqlite3 shell, then plain
-# SQL (tools/fleet.sql holds the chief pilot's questions).
+# SQL (tools/fleet.sql holds the chief pilot's questions, tools/fleet_id.sql the
+# pooled identification).
 #
 #   tools/fleet.sh [-j JOBS] [-S HOSTS] [-d DB] [-o DIR] MANIFEST
 #
@@ -22,26 +23,36 @@
 # there by rsync, the summary and messages copied back. Each host needs
 # towreplay (the package) and rsync; the ssh command is $PARALLEL_SSH's
 # (parallel's own variable: a config file, keys).
+# Each sortie is also identified by towid (docs/identification.md): its
+# JSON is DIR/N.id.json, its messages DIR/N.id.err, and the database gains
+# table identified (one row per sortie: the verdict) and table modes (one
+# row per measured mode); tools/fleet_id.sql pools them per body and
+# airspeed band. -n: no identification.
 # Environment: TOWREPLAY (default build/bin/towreplay, else towreplay on
-# PATH; with -S, towreplay on each host's PATH unless this is set).
+# PATH; with -S, towreplay on each host's PATH unless this is set); TOWID
+# the same for towid.
 set -eu
-jobs=0; hosts=""; db=fleet.db; dir=fleet-summaries
-while getopts j:S:d:o:h o; do
+jobs=0; hosts=""; db=fleet.db; dir=fleet-summaries; ident=1
+usage="usage: tools/fleet.sh [-j JOBS] [-S HOSTS] [-d DB] [-o DIR] [-n] MANIFEST"
+while getopts j:S:d:o:nh o; do
     case $o in
-    j) jobs=$OPTARG ;; S) hosts=$OPTARG ;; d) db=$OPTARG ;; o) dir=$OPTARG ;;
+    j) jobs=$OPTARG ;; S) hosts=$OPTARG ;; d) db=$OPTARG ;; o) dir=$OPTARG ;; n) ident= ;;
     h) awk 'NR > 1 && !/^#/ { exit } NR > 1 { sub(/^# ?/, ""); print }' "$0"; exit 0 ;;
-    *) echo "usage: tools/fleet.sh [-j JOBS] [-S HOSTS] [-d DB] [-o DIR] MANIFEST" >&2; exit 2 ;;
+    *) echo "$usage" >&2; exit 2 ;;
     esac
 done
 shift $((OPTIND - 1))
-[ $# -eq 1 ] || { echo "usage: tools/fleet.sh [-j JOBS] [-S HOSTS] [-d DB] [-o DIR] MANIFEST" >&2; exit 2; }
+[ $# -eq 1 ] || { echo "$usage" >&2; exit 2; }
 manifest=$1
 [ "$dir" = / ] || dir=${dir%/}
 if [ -n "$hosts" ]; then
-    tr=${TOWREPLAY:-towreplay}
+    tr=${TOWREPLAY:-towreplay}; ti=${TOWID:-towid}
 else
     tr=${TOWREPLAY:-build/bin/towreplay}
     [ -x "$tr" ] || tr=$(command -v towreplay) || { echo "fleet.sh: no towreplay (make, or set TOWREPLAY)" >&2; exit 2; }
+    ti=${TOWID:-build/bin/towid}
+    [ -z "$ident" ] || [ -x "$ti" ] || ti=$(command -v towid) ||
+        { echo "fleet.sh: no towid (make, or set TOWID; -n: no identification)" >&2; exit 2; }
 fi
 command -v parallel >/dev/null || { echo "fleet.sh: GNU parallel is not installed (apt-get install parallel)" >&2; exit 2; }
 command -v sqlite3 >/dev/null || { echo "fleet.sh: sqlite3 is not installed (apt-get install sqlite3)" >&2; exit 2; }
@@ -53,7 +64,7 @@ grep -v '^[[:space:]]*\(#\|$\)' "$manifest" > "$dir/manifest"
 n=0
 while read -r log cfg rest; do
     n=$((n + 1))
-    rm -f "$dir/$n.json" "$dir/$n.err"
+    rm -f "$dir/$n.json" "$dir/$n.err" "$dir/$n.id.json" "$dir/$n.id.err"
     if [ -n "$hosts" ] && [ "$(basename -- "$log")" = "$(basename -- "$cfg")" ]; then
         echo "fleet.sh: $manifest: sortie $n: with -S the log and the config need different file names" >&2; exit 2
     fi
@@ -67,13 +78,22 @@ set -- --colsep '[[:space:]]+' --joblog "$dir/joblog" --halt never
 if [ -n "$hosts" ]; then
     set -- "$@" -S "$hosts" --wd ... --cleanup --transferfile '{1//}/./{1/}' --transferfile '{2//}/./{2/}' \
         --return "$dir/./{#}.json" --return "$dir/./{#}.err"
+    [ -z "$ident" ] || set -- "$@" --return "$dir/./{#}.id.json" --return "$dir/./{#}.id.err"
     out=; log_arg='{1/}'; cfg_arg='{2/}'
 else
     out=$dir/; log_arg='{1}'; cfg_arg='{2}'
 fi
 rc=0
-parallel "$@" "$tr" --config "$cfg_arg" -o /dev/null --summary-json "$out{#}.json" "$log_arg" '2>' "$out{#}.err" \
-    < "$dir/manifest" || rc=1
+# one job a sortie: towreplay, then towid; the job fails when either does,
+# and leaves every file -S returns (an empty N.id.json is not loaded)
+if [ -n "$ident" ]; then
+    set -- "$@" "$tr" --config "$cfg_arg" -o /dev/null --summary-json "$out{#}.json" "$log_arg" '2>' "$out{#}.err" \
+        ';' 'r=$?;' "$ti" --config "$cfg_arg" --json "$out{#}.id.json" "$log_arg" '>' /dev/null '2>' "$out{#}.id.err" \
+        '||' 'r=1;' '[' -f "$out{#}.id.json" ']' '||' ':' '>' "$out{#}.id.json;" 'exit' '$r'
+else
+    set -- "$@" "$tr" --config "$cfg_arg" -o /dev/null --summary-json "$out{#}.json" "$log_arg" '2>' "$out{#}.err"
+fi
+parallel "$@" < "$dir/manifest" || rc=1
 # every summary into the database, one row per log (the JSON keys: docs/interface.md)
 # the manifest as SQL rows (n, log, config); quotes doubled
 man_sql=$(awk '{ gsub(/\047/, "\047\047"); printf "(%d, \047%s\047, \047%s\047),", NR, $1, $2 }' "$dir/manifest" | sed 's/,$//')
@@ -99,6 +119,32 @@ SELECT m.log, j->>'body', j->>'format', m.config, j->>'config_sha256', j->>'exit
        j->>'bit_failed', j
 FROM manifest m JOIN (SELECT CAST(data AS TEXT) AS j, name FROM fsdir('$dir') WHERE name GLOB '*.json' AND json_valid(data)) f
      ON f.name = '$dir/' || m.n || '.json';
+SQL
+# the identifications: a row per sortie (the verdict) and a row per measured mode (docs/fleet.md)
+[ -z "$ident" ] || sqlite3 "$db" <<SQL
+CREATE TEMP TABLE manifest (n INTEGER PRIMARY KEY, log TEXT, config TEXT);
+INSERT INTO manifest VALUES $man_sql;
+CREATE TEMP TABLE f AS SELECT m.log AS log, CAST(data AS TEXT) AS j FROM manifest m
+    JOIN fsdir('$dir') ON name = '$dir/' || m.n || '.id.json' WHERE json_valid(data);
+CREATE TABLE IF NOT EXISTS identified (log TEXT PRIMARY KEY, verdict TEXT, segments INTEGER, modes INTEGER,
+    chi2 TEXT, result TEXT);
+CREATE TABLE IF NOT EXISTS modes (log TEXT, segment INTEGER, t0_s REAL, t1_s REAL, kind TEXT, cable_m REAL,
+    tas_mps REAL, rho_kgm3 REAL, segment_status TEXT, name TEXT, f_hz REAL, f_lo_hz REAL, f_hi_hz REAL, zeta REAL,
+    zeta_lo REAL, zeta_hi REAL, zeta_floor_cov REAL, cycles REAL, status TEXT, paper_zeta REAL,
+    lumped_quasi_static_zeta REAL, lumped_full_drag_zeta REAL, heavy_wire_zeta REAL);
+DELETE FROM modes WHERE log IN (SELECT log FROM f);
+INSERT OR REPLACE INTO identified
+SELECT log, j->>'\$.verdict.model', json_array_length(j, '\$.segments'),
+       (SELECT count(*) FROM json_each(j, '\$.segments') s, json_each(s.value, '\$.modes')), j->'\$.verdict.chi2', j
+FROM f;
+INSERT INTO modes
+SELECT f.log, s.key + 1, s.value->>'t0_s', s.value->>'t1_s', s.value->>'kind', s.value->>'cable_m',
+       s.value->>'tas_mps', s.value->>'rho_kgm3', s.value->>'status', md.value->>'name', md.value->>'f_hz',
+       md.value->>'f_lo_hz', md.value->>'f_hi_hz', md.value->>'zeta', md.value->>'zeta_lo', md.value->>'zeta_hi',
+       md.value->>'zeta_floor_cov', md.value->>'cycles', md.value->>'status',
+       md.value->>'\$.predicted.paper.zeta', md.value->>'\$.predicted.lumped_quasi_static.zeta',
+       md.value->>'\$.predicted.lumped_full_drag.zeta', md.value->>'\$.predicted.heavy_wire.zeta'
+FROM f, json_each(f.j, '\$.segments') s, json_each(s.value, '\$.modes') md;
 SQL
 failed=$(awk 'NR > 1 && $7 != 0' "$dir/joblog" | wc -l)
 echo "fleet.sh: $n sorties, $failed failed; $(sqlite3 "$db" "SELECT count(*) FROM sorties") rows in $db"

@@ -36,7 +36,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 pkill -u "$U" 2>/dev/null; userdel -f "$U" 2>/dev/null
 useradd -d "$t/home" -m -s /bin/sh -p '*' "$U" || fail "useradd"
 mkdir -p "$t/home/bin" /run/sshd
-cp "$B/bin/towreplay" "$t/home/bin/towreplay"
+cp "$B/bin/towreplay" "$B/bin/towid" "$t/home/bin/"
 chown -R "$U" "$t/home"
 ssh-keygen -q -t ed25519 -N '' -f "$t/hostkey" && ssh-keygen -q -t ed25519 -N '' -f "$t/id" || fail "ssh-keygen"
 cp "$t/id.pub" "$t/authorized_keys"; chmod 644 "$t/authorized_keys"
@@ -72,7 +72,7 @@ mv "$t/logs/manifest" "$t/manifest"
 # ---- the same run here and over ssh ----
 TOWREPLAY=$B/bin/towreplay sh tools/fleet.sh -j 2 -d "$t/local.db" -o "$t/local" "$t/manifest" > "$t/local.out" 2>&1
 [ $? -eq 1 ] || { cat "$t/local.out"; fail "the local run's exit is not 1 (one log unreadable)"; }
-PARALLEL_SSH="ssh -F $t/ssh_config" TOWREPLAY=$t/home/bin/towreplay \
+PARALLEL_SSH="ssh -F $t/ssh_config" TOWREPLAY=$t/home/bin/towreplay TOWID=$t/home/bin/towid \
     sh tools/fleet.sh -S 1/host1,1/host2 -d "$t/ssh.db" -o "$t/ssh" "$t/manifest" > "$t/ssh.out" 2>&1
 rc=$?
 sed 's/^/  | /' "$t/ssh.out"
@@ -107,3 +107,43 @@ echo "  jobs: $n1 on host1, $n2 on host2 (parallel's job log; both sshd logs sho
 left=$(find "$t/home/.parallel/tmp" -mindepth 1 2>/dev/null | wc -l)
 [ "$left" -eq 0 ] || { find "$t/home/.parallel/tmp" | head; fail "$left files left in the hosts' work dirs"; }
 echo "  the hosts' work dirs removed (--cleanup)"
+
+# ---- towid on each sortie over the hosts: 20 sorties with the body IMU, ten
+# a body (the quasi-static model's modes; a body flown as full drag), 30
+# minutes each (tests/host/imu_log.c), the modes into the database and the
+# pooled verdict per body and airspeed band (tools/fleet_id.sql) ----
+mkdir -p "$t/imu"
+sed 's/^name = .*/name = full-drag body/' examples/sortie.ini > "$t/imu/full.ini"
+: > "$t/imu/manifest"
+for i in $(seq 1 10); do
+    "$B/tests/imu_log" --config examples/sortie.ini --model paper --seed "$i" --out "$t/imu/q$i.log" \
+        150:50:450 300:50:450 500:50:450 300:70:450 || fail "imu_log"
+    "$B/tests/imu_log" --config examples/sortie.ini --model lumped_full_drag --seed "$i" --out "$t/imu/f$i.log" \
+        150:50:450 300:50:450 500:50:450 300:70:450 || fail "imu_log"
+    printf '%s examples/sortie.ini\n%s %s\n' "$t/imu/q$i.log" "$t/imu/f$i.log" "$t/imu/full.ini" >> "$t/imu/manifest"
+done
+PARALLEL_SSH="ssh -F $t/ssh_config" TOWREPLAY=$t/home/bin/towreplay TOWID=$t/home/bin/towid \
+    sh tools/fleet.sh -S 1/host1,1/host2 -d "$t/imu.db" -o "$t/imusum" "$t/imu/manifest" > "$t/imu.out" 2>&1 ||
+    { cat "$t/imu.out"; fail "fleet.sh over ssh on the IMU sorties"; }
+grep -q "fleet.sh: 20 sorties, 0 failed; 20 rows" "$t/imu.out" || { cat "$t/imu.out"; fail "the IMU run's count line"; }
+[ "$(sqlite3 "$t/imu.db" "SELECT count(*) FROM identified")" -eq 20 ] || fail "not 20 identifications"
+nm=$(sqlite3 "$t/imu.db" "SELECT count(*) FROM modes")
+ni=$(sqlite3 "$t/imu.db" "SELECT sum(modes) FROM identified")
+[ "$nm" -gt 100 ] && [ "$nm" -eq "$ni" ] || fail "$nm mode rows, the identifications count $ni"
+# the rows came from the hosts: each id.json names the host's copy of the log
+[ "$(sqlite3 "$t/imu.db" "SELECT result->>'log' FROM identified WHERE log LIKE '%/q3.log'")" = q3.log ] ||
+    fail "the host's towid did not read its own copy of the log"
+n1=$(awk -F'\t' 'NR > 1 && $2 == "host1"' "$t/imusum/joblog" | wc -l)
+n2=$(awk -F'\t' 'NR > 1 && $2 == "host2"' "$t/imusum/joblog" | wc -l)
+[ "$n1" -gt 0 ] && [ "$n2" -gt 0 ] || fail "identification jobs per host: $n1 and $n2"
+sqlite3 -separator ' | ' "$t/imu.db" < tools/fleet_id.sql > "$t/pooled" || fail "fleet_id.sql"
+sed 's/^/  | /' "$t/pooled" | head -4
+for band in 50 70; do
+    grep -q "^R&M 1312 typical body (SPEC 5 example) | $band | [0-9]* | [a-z_]* | .* | \(paper\|lumped_quasi_static\|heavy_wire\)$" "$t/pooled" ||
+        fail "the quasi-static body's pooled verdict at $band m/s"
+    grep -q "^full-drag body | $band | [0-9]* | [a-z_]* | .* | lumped_full_drag$" "$t/pooled" ||
+        fail "the full-drag body's pooled verdict at $band m/s"
+done
+echo "  towid on 20 IMU sorties over both hosts ($n1 and $n2 jobs): $nm modes in the database; the pooled verdict"
+echo "  names the quasi-static drag law for the one body and full drag for the other, at 50 and 70 m/s"
+
