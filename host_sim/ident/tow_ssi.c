@@ -320,32 +320,87 @@ out:
 
 // ---- the whole ----
 
-int tow_ssi_identify(const double *y, size_t n, int ch, double dt_s, const tow_ssi_opt_t *o,
-                     tow_ssi_result_t *r, char *why, size_t whylen)
+/* the options' ranges and every sample finite; 0, or -1 with why */
+static int check_args(const double *y, size_t n, int ch, double dt_s, const tow_ssi_opt_t *o, char *why, size_t whylen)
 {
-    memset(r, 0, sizeof *r);
-    const int rows = o->block_rows, lags = 2 * rows;
+    const int rows = o->block_rows;
     if (ch < 1 || ch > TOW_SSI_MAX_CH || !(dt_s > 0) || rows < 2 || rows > 400 || rows * ch > 1600 ||
         o->order_max < 2 || o->order_max % 2 || o->order_max > TOW_SSI_MAX_ORDER || o->order_max > (rows - 1) * ch ||
         !(o->f_max_hz > o->f_min_hz) || o->boot_n < 0 || o->boot_blocks < 2) {
         snprintf(why, whylen, "identification options out of range");
         return -1;
     }
-    if (n < 4 * (size_t)lags || n < 2 * (size_t)o->boot_blocks) {
-        snprintf(why, whylen, "%zu samples are too few for %d lags", n, lags);
-        return -1;
-    }
-    double *z = calloc(n * (size_t)ch, sizeof(double));
-    if (!z) {
-        snprintf(why, whylen, "out of memory");
-        return -1;
-    }
     for (size_t k = 0; k < n * (size_t)ch; ++k) {
         if (!isfinite(y[k])) {
-            free(z);
             snprintf(why, whylen, "sample %zu is not finite", k / (size_t)ch);
             return -1;
         }
+    }
+    return 0;
+}
+
+/* the stabilisation diagram: the poles of every order 2 .. order_max into
+ * r->poles (and their shapes into dp, at the same places), each marked
+ * stable against the order below; 0, or the order whose eigenvalues failed */
+static int diagram(const double *U, const double *s, int ch, int rows, double dt_s, const tow_ssi_opt_t *o,
+                   pole_t *dp, tow_ssi_result_t *r)
+{
+    int prev0 = 0, prevn = 0;
+    for (int ord = 2; ord <= o->order_max; ord += 2) {
+        const int first = r->n_poles, np = poles_at(U, s, ch, rows, ord, dt_s, o, dp + first);
+        if (np < 0) return ord;
+        for (int k = first; k < first + np; ++k) {
+            tow_ssi_pole_t *p = &r->poles[k];
+            p->order = ord, p->f_hz = dp[k].f_hz, p->zeta = dp[k].zeta, p->stable = 0;
+            for (int q = prev0; q < prev0 + prevn && ord > 2; ++q) {
+                if (fabs(dp[q].f_hz - p->f_hz) <= o->stab_df * p->f_hz &&
+                    fabs(dp[q].zeta - p->zeta) <= o->stab_dzeta * p->zeta && mac(&dp[q], &dp[k], ch) >= o->stab_mac)
+                    p->stable = 1;
+            }
+        }
+        prev0 = first, prevn = np;
+        r->n_poles += np;
+    }
+    r->n_orders = o->order_max / 2;
+    return 0;
+}
+
+/* each mode's cycles, its Au floor, its interval's c.o.v. and its status */
+static void judge_modes(const tow_ssi_opt_t *o, size_t n, double dt_s, tow_ssi_result_t *r)
+{
+    for (int md = 0; md < r->n_modes; ++md) {
+        tow_ssi_mode_t *x = &r->mode[md];
+        x->cycles = (double)n * dt_s * x->f_hz;
+        x->zeta_floor_cov = tow_ssi_au_cov(x->zeta, x->cycles);
+        if (o->boot_n == 0) { /* no intervals asked for */
+            x->f_lo_hz = x->f_hi_hz = x->zeta_lo = x->zeta_hi = x->zeta_cov = NAN;
+            continue;
+        }
+        x->zeta_cov = (x->zeta_hi - x->zeta_lo) / (2 * 1.645 * x->zeta);
+        if (x->boot_found < (9 * o->boot_n) / 10 || !isfinite(x->zeta_cov))
+            x->status = TOW_SSI_SHORT;
+        else if (x->zeta_cov < x->zeta_floor_cov)
+            x->status = TOW_SSI_NARROW;
+    }
+}
+
+int tow_ssi_identify(const double *y, size_t n, int ch, double dt_s, const tow_ssi_opt_t *o,
+                     tow_ssi_result_t *r, char *why, size_t whylen)
+{
+    memset(r, 0, sizeof *r);
+    const int rows = o->block_rows, lags = 2 * rows;
+    if (rows >= 2 && rows <= 400 && o->boot_blocks >= 2 && (n < 4 * (size_t)lags || n < 2 * (size_t)o->boot_blocks)) {
+        snprintf(why, whylen, "%zu samples are too few for %d lags", n, lags);
+        return -1;
+    }
+    if (n == 0 || ch < 1 || check_args(y, n, ch, dt_s, o, why, whylen) != 0) {
+        if (n == 0 || ch < 1) snprintf(why, whylen, n == 0 ? "no samples" : "identification options out of range");
+        return -1;
+    }
+    double *z = calloc(n, (size_t)ch * sizeof(double)); /* calloc checks the product */
+    if (!z) {
+        snprintf(why, whylen, "out of memory");
+        return -1;
     }
     for (int c = 0; c < ch; ++c) {
         double mean = 0;
@@ -361,7 +416,7 @@ int tow_ssi_identify(const double *y, size_t n, int ch, double dt_s, const tow_s
     pole_t *dp = calloc(cap, sizeof(pole_t));
     r->poles = calloc(cap, sizeof(tow_ssi_pole_t));
     pole_t rep[TOW_SSI_MAX_MODES];
-    int rc = -1, prev0 = 0, prevn = 0;
+    int rc = -1, bad;
     L.rows = rows;
     if (!R || !U || !s || !dp || !r->poles || lagged_make(z, n, ch, lags, o->boot_blocks, &L) != 0) {
         snprintf(why, whylen, "out of memory");
@@ -372,40 +427,16 @@ int tow_ssi_identify(const double *y, size_t n, int ch, double dt_s, const tow_s
         snprintf(why, whylen, "the SVD failed");
         goto out;
     }
-    for (int ord = 2; ord <= o->order_max; ord += 2) {
-        const int first = r->n_poles, np = poles_at(U, s, ch, rows, ord, dt_s, o, dp + first);
-        if (np < 0) {
-            snprintf(why, whylen, "the eigenvalues failed at order %d", ord);
-            goto out;
-        }
-        for (int k = first; k < first + np; ++k) {
-            tow_ssi_pole_t *p = &r->poles[k];
-            p->order = ord, p->f_hz = dp[k].f_hz, p->zeta = dp[k].zeta, p->stable = 0;
-            for (int q = prev0; q < prev0 + prevn && ord > 2; ++q) {
-                if (fabs(dp[q].f_hz - p->f_hz) <= o->stab_df * p->f_hz &&
-                    fabs(dp[q].zeta - p->zeta) <= o->stab_dzeta * p->zeta && mac(&dp[q], &dp[k], ch) >= o->stab_mac)
-                    p->stable = 1;
-            }
-        }
-        prev0 = first, prevn = np;
-        r->n_poles += np;
+    if ((bad = diagram(U, s, ch, rows, dt_s, o, dp, r)) != 0) {
+        snprintf(why, whylen, "the eigenvalues failed at order %d", bad);
+        goto out;
     }
-    r->n_orders = n_orders;
     if (select_modes(o, r->poles, dp, r->n_poles, n_orders, r, rep) != 0 ||
         (o->boot_n > 0 && r->n_modes > 0 && bootstrap(&L, dt_s, o, rep, r) != 0)) {
         snprintf(why, whylen, "out of memory");
         goto out;
     }
-    for (int md = 0; md < r->n_modes; ++md) {
-        tow_ssi_mode_t *x = &r->mode[md];
-        x->cycles = (double)n * dt_s * x->f_hz;
-        x->zeta_floor_cov = tow_ssi_au_cov(x->zeta, x->cycles);
-        x->zeta_cov = (x->zeta_hi - x->zeta_lo) / (2 * 1.645 * x->zeta);
-        if (o->boot_n > 0 && (x->boot_found < (9 * o->boot_n) / 10 || !isfinite(x->zeta_cov)))
-            x->status = TOW_SSI_SHORT;
-        else if (o->boot_n > 0 && x->zeta_cov < x->zeta_floor_cov)
-            x->status = TOW_SSI_NARROW;
-    }
+    judge_modes(o, n, dt_s, r);
     rc = 0;
 out:
     free(z), free(R), free(U), free(s), free(dp), free(L.sum), free(L.cnt);

@@ -70,7 +70,7 @@ typedef enum {
 } tow_ssi_status_t;
 
 typedef struct {
-    double f_hz, f_lo_hz, f_hi_hz;     /* estimate and 90 % interval */
+    double f_hz, f_lo_hz, f_hi_hz;     /* estimate and 90 % interval (NaN: boot_n 0, or lost) */
     double zeta, zeta_lo, zeta_hi;
     double zeta_floor_cov; /* Au's law at the estimate: 1 / sqrt(2 pi zeta N_c) */
     double zeta_cov;       /* the interval's c.o.v.: (hi - lo) / (2 * 1.645 * zeta) */

@@ -261,42 +261,32 @@ static void name_modes(seg_t *g)
             g->mode[i].pred[md] = strcmp(g->mode[i].name, "unmatched") ? pred_of(g, md, g->mode[i].name) : NULL;
 }
 
-static void identify(const flight_t *fl, const tow_config_t *cfg, const args_t *a, seg_t *g)
+/* every model's modes at the segment's conditions; their frequency span */
+static void predict_all(const tow_config_t *cfg, int segments, seg_t *g, double *f_lo, double *f_hi)
 {
-    double f_lo = INFINITY, f_hi = 0;
+    *f_lo = INFINITY, *f_hi = 0;
     for (int md = 0; md < TOW_MD_COUNT; ++md) {
-        g->pred_rc[md] = tow_md_predict(cfg, (tow_md_model_t)md, g->s.cable_m, g->s.tas_mps, g->s.rho_kgm3,
-                                        a->segments, g->pred[md], &g->n_pred[md]);
+        g->pred_rc[md] = tow_md_predict(cfg, (tow_md_model_t)md, g->s.cable_m, g->s.tas_mps, g->s.rho_kgm3, segments,
+                                        g->pred[md], &g->n_pred[md]);
         for (int k = 0; k < g->n_pred[md]; ++k) {
-            f_lo = fmin(f_lo, g->pred[md][k].f_hz);
-            f_hi = fmax(f_hi, g->pred[md][k].f_hz);
+            *f_lo = fmin(*f_lo, g->pred[md][k].f_hz);
+            *f_hi = fmax(*f_hi, g->pred[md][k].f_hz);
         }
     }
-    g->status = "ok";
-    if (!(f_hi > 0)) {
-        g->status = "no mode predicted at these conditions";
-        return;
-    }
-    const size_t n = (size_t)floor((g->s.t1_s - g->s.t0_s) / IMU_DT_S);
-    int factor = (int)floor(1.0 / (8 * f_hi) / IMU_DT_S);
-    if (factor < 1) factor = 1;
-    const double dtd = IMU_DT_S * factor;
-    g->n_used = 0;
-    for (int ch = 0; ch < N_CH; ++ch) g->used[ch] = fl->in[channels[ch]].n >= 2;
-    for (int ch = 0; ch < N_CH; ++ch) g->n_used += g->used[ch];
-    double *y = malloc(n * (size_t)(g->n_used ? g->n_used : 1) * sizeof(double)), *col = malloc(n * sizeof(double));
-    if (!y || !col) {
-        g->status = "out of memory";
-        free(y), free(col);
-        return;
-    }
+}
+
+/* the segment's record: each channel the log has resampled to 50 Hz,
+ * detrended and scaled to unit RMS, into y (n x used, row-major); a frozen
+ * channel dropped. Returns the channels kept, or -1 (a gap: g->status) */
+static int build_record(const flight_t *fl, seg_t *g, size_t n, double *y, double *col)
+{
     int c = 0;
     for (int ch = 0; ch < N_CH; ++ch) {
         if (!g->used[ch]) continue;
         const series_t *s = &fl->in[channels[ch]];
         if (tow_sig_resample(s->t, s->v, s->n, g->s.t0_s, IMU_DT_S, s->gap_s, col, n) != 0) {
             g->status = "a channel has a gap";
-            goto out;
+            return -1;
         }
         tow_sig_detrend(col, n, 1);
         double ss = 0;
@@ -309,41 +299,59 @@ static void identify(const flight_t *fl, const tow_config_t *cfg, const args_t *
         for (size_t k = 0; k < n; ++k) y[k * (size_t)g->n_used + (size_t)c] = col[k] / sd;
         ++c;
     }
-    if (c == 0) {
-        g->status = "not enough data";
-        goto out;
-    }
-    if (c < g->n_used) { /* a frozen channel dropped: pack the rest */
+    if (c > 0 && c < g->n_used) /* a frozen channel dropped: pack the rest */
         for (size_t k = 0; k < n; ++k)
             for (int j = 0; j < c; ++j) y[k * (size_t)c + (size_t)j] = y[k * (size_t)g->n_used + (size_t)j];
-        g->n_used = c;
+    g->n_used = c;
+    return c;
+}
+
+static void identify(const flight_t *fl, const tow_config_t *cfg, const args_t *a, seg_t *g)
+{
+    double f_lo, f_hi;
+    predict_all(cfg, a->segments, g, &f_lo, &f_hi);
+    g->status = "ok";
+    if (!(f_hi > 0)) {
+        g->status = "no mode predicted at these conditions";
+        return;
     }
-    const size_t nd = tow_sig_decimate(y, n, c, IMU_DT_S, factor);
-    int rows = (int)ceil(1.0 / f_lo / dtd / c);
-    if (rows < 8) rows = 8;
-    if (rows * c > 400) rows = 400 / c;
-    tow_ssi_opt_t o;
-    tow_ssi_defaults(&o, 0.5 * f_lo, fmin(1.5 * f_hi, 0.45 / dtd), rows);
-    o.order_max = 2 * (TOW_MD_MAX / 2 + 6);
-    if (o.order_max > (rows - 1) * c) o.order_max = ((rows - 1) * c) & ~1;
-    if (o.order_max > TOW_SSI_MAX_ORDER) o.order_max = TOW_SSI_MAX_ORDER;
-    o.boot_n = a->boot;
-    o.zeta_max = 0.8; /* full drag predicts bowing and pendulum damping of 0.3-0.6: their replicates must count */
-    tow_ssi_result_t r;
-    char why[160];
-    if (nd == 0 || tow_ssi_identify(y, nd, c, dtd, &o, &r, why, sizeof why) != 0) {
-        g->status = "not enough data";
-        goto out;
+    const size_t n = (size_t)floor((g->s.t1_s - g->s.t0_s) / IMU_DT_S);
+    int factor = (int)floor(1.0 / (8 * f_hi) / IMU_DT_S); /* 8 samples a period of the fastest */
+    if (factor < 1) factor = 1;
+    const double dtd = IMU_DT_S * factor;
+    g->n_used = 0;
+    for (int ch = 0; ch < N_CH; ++ch) g->used[ch] = fl->in[channels[ch]].n >= 2;
+    for (int ch = 0; ch < N_CH; ++ch) g->n_used += g->used[ch];
+    double *y = malloc(n * (size_t)(g->n_used ? g->n_used : 1) * sizeof(double)), *col = malloc(n * sizeof(double));
+    const int c = y && col ? build_record(fl, g, n, y, col) : -1;
+    if (!y || !col) g->status = "out of memory";
+    if (c == 0) g->status = "not enough data";
+    const size_t nd = c > 0 ? tow_sig_decimate(y, n, c, IMU_DT_S, factor) : 0;
+    if (nd > 0) {
+        int rows = (int)ceil(1.0 / f_lo / dtd / c); /* the block rows span the slowest period */
+        if (rows < 8) rows = 8;
+        if (rows * c > 400) rows = 400 / c;
+        tow_ssi_opt_t o;
+        tow_ssi_defaults(&o, 0.5 * f_lo, fmin(1.5 * f_hi, 0.45 / dtd), rows);
+        o.order_max = 2 * (TOW_MD_MAX / 2 + 6);
+        if (o.order_max > (rows - 1) * c) o.order_max = ((rows - 1) * c) & ~1;
+        if (o.order_max > TOW_SSI_MAX_ORDER) o.order_max = TOW_SSI_MAX_ORDER;
+        o.boot_n = a->boot;
+        o.zeta_max = 0.8; /* full drag predicts bowing and pendulum damping of 0.3-0.6: their replicates must count */
+        tow_ssi_result_t r;
+        char why[160];
+        if (tow_ssi_identify(y, nd, c, dtd, &o, &r, why, sizeof why) != 0) {
+            g->status = "not enough data";
+        } else {
+            g->n_modes = r.n_modes;
+            for (int k = 0; k < r.n_modes; ++k) g->mode[k].m = r.mode[k];
+            g->poles = r.poles, g->n_poles = r.n_poles; /* kept for --stab-dir */
+            name_modes(g);
+            int any = 0;
+            for (int k = 0; k < g->n_modes; ++k) any |= g->mode[k].m.status != TOW_SSI_SHORT;
+            if (!any) g->status = "not enough data";
+        }
     }
-    g->n_modes = r.n_modes;
-    for (int k = 0; k < r.n_modes; ++k) g->mode[k].m = r.mode[k];
-    g->poles = r.poles, g->n_poles = r.n_poles; /* kept for --stab-dir */
-    r.poles = NULL;
-    name_modes(g);
-    int any = 0;
-    for (int k = 0; k < g->n_modes; ++k) any |= g->mode[k].m.status != TOW_SSI_SHORT;
-    if (!any) g->status = "not enough data";
-out:
     free(y), free(col);
 }
 

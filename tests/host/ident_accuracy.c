@@ -60,6 +60,60 @@ static double median(double *v, int n)
     return n ? (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2])) : NAN;
 }
 
+/* record r of case c through the chain (jittered samples resampled to the
+ * 50 Hz grid, detrended, decimated, SSI-cov with its bootstrap) into *out.
+ * 0, or 1 (said). */
+typedef struct {
+    size_t n;           /* samples at 50 Hz */
+    double dt;          /* 0.02 */
+    int factor, rows;   /* the decimation and the block rows */
+    double pmin, pmax;  /* the fastest and the slowest mode's periods */
+    double *y, *t, *u, *col, *res; /* scratch: n x ch, n, n x ch, n, n */
+} chain_t;
+
+static int one_record(const case_t *c, int r, const chain_t *k_, tow_ssi_result_t *out)
+{
+    const size_t n = k_->n;
+    const double dt = k_->dt;
+    const int factor = k_->factor, rows = k_->rows;
+    const double pmin = k_->pmin, pmax = k_->pmax;
+    double *y = k_->y, *t = k_->t, *u = k_->u, *col = k_->col, *res = k_->res;
+    tow_synth_t s = {0};
+    s.n_modes = c->n_modes, s.ch = c->ch, s.dt_s = dt, s.dryden_tau_s = c->dryden_tau_s;
+    s.noise_frac = c->noise_frac, s.jitter_s = 0.002, s.seed = 1000u + (uint64_t)r;
+    for (int m = 0; m < c->n_modes; ++m) {
+        s.f_hz[m] = 1.0 / c->period_s[m], s.zeta[m] = c->zeta[m];
+        for (int ch = 0; ch < c->ch; ++ch) s.shape[m][ch] = cos(M_PI * (m + 1) * (ch + 0.5) / (c->ch + 0.5));
+    }
+    if (tow_synth_make(&s, n, y, t) != 0) {
+        fprintf(stderr, "%s: the synthetic record's arguments are refused\n", c->name);
+        return 1;
+    }
+    for (int ch = 0; ch < c->ch; ++ch) {
+        for (size_t k = 0; k < n; ++k) col[k] = y[k * (size_t)c->ch + (size_t)ch];
+        /* the grid from the second nominal time: the first sample may arrive late */
+        if (tow_sig_resample(t, col, n, dt, dt, 0.1, res, n - 2) != 0) {
+            fprintf(stderr, "%s: the resampled record has gaps\n", c->name);
+            return 1;
+        }
+        for (size_t k = 0; k + 2 < n; ++k) u[k * (size_t)c->ch + (size_t)ch] = res[k];
+        tow_sig_detrend(u + ch, n - 2, (size_t)c->ch);
+    }
+    const size_t nd = tow_sig_decimate(u, n - 2, c->ch, dt, factor);
+    tow_ssi_opt_t o;
+    tow_ssi_defaults(&o, 0.5 / pmax, 2.0 / pmin, rows);
+    o.order_max = 2 * (c->n_modes + 6);
+    if (o.order_max > (rows - 1) * c->ch) o.order_max = ((rows - 1) * c->ch) & ~1;
+    o.boot_n = 100;
+    o.seed = 77u + (uint64_t)r;
+    char why[128];
+    if (tow_ssi_identify(u, nd, c->ch, dt * factor, &o, out, why, sizeof why) != 0) {
+        fprintf(stderr, "%s: record %d: %s\n", c->name, r, why);
+        return 1;
+    }
+    return 0;
+}
+
 /* one case over nrec records; returns 0 when it meets the targets */
 static int run_case(const case_t *c, int nrec, int quiet, int judge)
 {
@@ -87,41 +141,9 @@ static int run_case(const case_t *c, int nrec, int quiet, int judge)
     int found[3] = {0}, covered[3] = {0}, shortn[3] = {0}, fail = 0;
     if (!y || !t || !u || !col || !res || !ez || !ef || !wr) return 1;
     for (int r = 0; r < nrec; ++r) {
-        tow_synth_t s = {0};
-        s.n_modes = c->n_modes, s.ch = c->ch, s.dt_s = dt, s.dryden_tau_s = c->dryden_tau_s;
-        s.noise_frac = c->noise_frac, s.jitter_s = 0.002, s.seed = 1000u + (uint64_t)r;
-        for (int m = 0; m < c->n_modes; ++m) {
-            s.f_hz[m] = 1.0 / c->period_s[m], s.zeta[m] = c->zeta[m];
-            for (int ch = 0; ch < c->ch; ++ch) s.shape[m][ch] = cos(M_PI * (m + 1) * (ch + 0.5) / (c->ch + 0.5));
-        }
-        if (tow_synth_make(&s, n, y, t) != 0) {
-            fprintf(stderr, "%s: the synthetic record's arguments are refused\n", c->name);
-            return 1;
-        }
-        /* the chain: each channel resampled to the 50 Hz grid, detrended */
-        for (int ch = 0; ch < c->ch; ++ch) {
-            for (size_t k = 0; k < n; ++k) col[k] = y[k * (size_t)c->ch + (size_t)ch];
-            /* the grid from the second nominal time: the first sample may arrive late */
-            if (tow_sig_resample(t, col, n, dt, dt, 0.1, res, n - 2) != 0) {
-                fprintf(stderr, "%s: the resampled record has gaps\n", c->name);
-                return 1;
-            }
-            for (size_t k = 0; k + 2 < n; ++k) u[k * (size_t)c->ch + (size_t)ch] = res[k];
-            tow_sig_detrend(u + ch, n - 2, (size_t)c->ch);
-        }
-        const size_t nd = tow_sig_decimate(u, n - 2, c->ch, dt, factor);
-        tow_ssi_opt_t o;
-        tow_ssi_defaults(&o, 0.5 / pmax, 2.0 / pmin, rows);
-        o.order_max = 2 * (c->n_modes + 6);
-        if (o.order_max > (rows - 1) * c->ch) o.order_max = ((rows - 1) * c->ch) & ~1;
-        o.boot_n = 100;
-        o.seed = 77u + (uint64_t)r;
         tow_ssi_result_t res_;
-        char why[128];
-        if (tow_ssi_identify(u, nd, c->ch, dtd, &o, &res_, why, sizeof why) != 0) {
-            fprintf(stderr, "%s: record %d: %s\n", c->name, r, why);
-            return 1;
-        }
+        const chain_t ch = {n, dt, factor, rows, pmin, pmax, y, t, u, col, res};
+        if (one_record(c, r, &ch, &res_) != 0) return 1;
         for (int m = 0; m < c->n_modes; ++m) {
             const double f0 = 1.0 / c->period_s[m], z0 = c->zeta[m];
             int best = -1;
@@ -137,7 +159,7 @@ static int run_case(const case_t *c, int nrec, int quiet, int judge)
             }
             ez[m * nrec + found[m]] = x->zeta / z0 - 1;
             ef[m * nrec + found[m]] = x->f_hz / f0 - 1;
-            wr[m * nrec + found[m]] = x->zeta_cov / tow_ssi_au_cov(z0, (double)nd * dtd * f0);
+            wr[m * nrec + found[m]] = x->zeta_cov / tow_ssi_au_cov(z0, (double)((n - 2) / (size_t)factor) * dtd * f0);
             covered[m] += x->zeta_lo <= z0 && z0 <= x->zeta_hi;
             ++found[m];
         }

@@ -32,6 +32,56 @@ static void frame(FILE *f, double t, tow_input_t in, uint8_t *code, double v)
     tow_candump_write(f, (uint64_t)llround((EPOCH_S + t) * 1e6), "can0", &fr);
 }
 
+/* one steady segment from t: the model's modes at (cable, tas) synthesised
+ * on the IMU channels, the winch and air data beside them; 0, or 1 (said) */
+static int write_segment(FILE *f, FILE *ft, const tow_config_t *cfg, int md, unsigned long seed, int s, double cable,
+                         double tas, double dur, double t, uint8_t *code)
+{
+    static const double shape[3][4] = {{1.0, 0.3, 0.2, 0.1}, {0.4, 1.0, 0.1, 0.3}, {0.2, -0.6, 0.5, 1.0}};
+    tow_md_pred_t p[TOW_MD_MAX];
+    int np = 0;
+    if (tow_md_predict(cfg, (tow_md_model_t)md, cable, tas, 1.225, 40, p, &np) != 0 || np == 0) {
+        fprintf(stderr, "imu_log: the model predicts no mode at %g m, %g m/s\n", cable, tas);
+        return 1;
+    }
+    tow_synth_t sy = {0};
+    sy.ch = 4, sy.dt_s = 0.02, sy.noise_frac = 0.2, sy.jitter_s = 0.002, sy.seed = seed * 1000u + (unsigned)s;
+    for (int k = 0; k < np && sy.n_modes < TOW_SYNTH_MAX_MODES; ++k) {
+        if (!(p[k].zeta < 0.95) || p[k].f_hz >= 0.25 / sy.dt_s) continue; /* beyond the synthesiser */
+        const int m = sy.n_modes++;
+        sy.f_hz[m] = p[k].f_hz, sy.zeta[m] = p[k].zeta;
+        for (int c = 0; c < 4; ++c) sy.shape[m][c] = shape[m][c];
+        if (ft) fprintf(ft, "%.3f %.3f %s %.6g %.6g\n", EPOCH_S + t, EPOCH_S + t + dur, p[k].name, p[k].f_hz, p[k].zeta);
+    }
+    const size_t n = (size_t)(dur / sy.dt_s);
+    double *y = malloc(n * 4 * sizeof(double)), *ts = malloc(n * sizeof(double));
+    if (!y || !ts || tow_synth_make(&sy, n, y, ts) != 0) return 1;
+    /* each channel to a body's RMS in moderate turbulence (the synthesiser's
+     * unit forcing gives tens of m/s^2): 0.5 m/s^2, 0.02 rad/s, 0.3 m/s^2, 0.01 rad/s */
+    static const double rms[4] = {0.5, 0.02, 0.3, 0.01};
+    for (int c = 0; c < 4; ++c) {
+        double ss = 0;
+        for (size_t k = 0; k < n; ++k) ss += y[k * 4 + (size_t)c] * y[k * 4 + (size_t)c];
+        const double g = rms[c] / sqrt(ss / (double)n);
+        for (size_t k = 0; k < n; ++k) y[k * 4 + (size_t)c] *= g;
+    }
+    for (size_t k = 0; k < n; ++k) {
+        const double tk = t + ts[k] + sy.dt_s;
+        if (k % 10 == 0) { /* 5 Hz: winch and air data, the ISA sea level */
+            frame(f, t + (double)k * sy.dt_s, TOW_IN_TAS, code, tas);
+            frame(f, t + (double)k * sy.dt_s, TOW_IN_P_STATIC, code, 1013.25);
+            frame(f, t + (double)k * sy.dt_s, TOW_IN_SAT, code, 288.15);
+            frame(f, t + (double)k * sy.dt_s, TOW_IN_CABLE, code, cable);
+        }
+        frame(f, tk, TOW_IN_BODY_AZ, code, 9.80665 + y[k * 4 + 0]);
+        frame(f, tk, TOW_IN_BODY_Q, code, y[k * 4 + 1]);
+        frame(f, tk, TOW_IN_BODY_AY, code, y[k * 4 + 2]);
+        frame(f, tk, TOW_IN_BODY_R, code, y[k * 4 + 3]);
+    }
+    free(y), free(ts);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     const char *cfgp = NULL, *model = NULL, *out = NULL, *truth = NULL;
@@ -62,54 +112,13 @@ int main(int argc, char **argv)
     if (!f || (truth && !ft)) return 1;
     uint8_t code[TOW_IN_COUNT] = {0};
     double t = 0.0;
-    static const double shape[3][4] = {{1.0, 0.3, 0.2, 0.1}, {0.4, 1.0, 0.1, 0.3}, {0.2, -0.6, 0.5, 1.0}};
     for (int s = 0; i < argc; ++i, ++s) {
         double cable, tas, dur;
         if (sscanf(argv[i], "%lf:%lf:%lf", &cable, &tas, &dur) != 3 || !(dur > 10)) {
             fprintf(stderr, "imu_log: '%s' is not CABLE:TAS:SECONDS\n", argv[i]);
             return 2;
         }
-        tow_md_pred_t p[TOW_MD_MAX];
-        int np = 0;
-        if (tow_md_predict(&cfg, (tow_md_model_t)md, cable, tas, 1.225, 40, p, &np) != 0 || np == 0) {
-            fprintf(stderr, "imu_log: the model predicts no mode at %g m, %g m/s\n", cable, tas);
-            return 1;
-        }
-        tow_synth_t sy = {0};
-        sy.ch = 4, sy.dt_s = 0.02, sy.noise_frac = 0.2, sy.jitter_s = 0.002, sy.seed = seed * 1000u + (unsigned)s;
-        for (int k = 0; k < np && sy.n_modes < TOW_SYNTH_MAX_MODES; ++k) {
-            if (!(p[k].zeta < 0.95) || p[k].f_hz >= 0.25 / sy.dt_s) continue; /* beyond the synthesiser */
-            const int m = sy.n_modes++;
-            sy.f_hz[m] = p[k].f_hz, sy.zeta[m] = p[k].zeta;
-            for (int c = 0; c < 4; ++c) sy.shape[m][c] = shape[m][c];
-            if (ft) fprintf(ft, "%.3f %.3f %s %.6g %.6g\n", EPOCH_S + t, EPOCH_S + t + dur, p[k].name, p[k].f_hz, p[k].zeta);
-        }
-        const size_t n = (size_t)(dur / sy.dt_s);
-        double *y = malloc(n * 4 * sizeof(double)), *ts = malloc(n * sizeof(double));
-        if (!y || !ts || tow_synth_make(&sy, n, y, ts) != 0) return 1;
-        /* each channel to a body's RMS in moderate turbulence (the synthesiser's
-         * unit forcing gives tens of m/s^2): 0.5 m/s^2, 0.02 rad/s, 0.3 m/s^2, 0.01 rad/s */
-        static const double rms[4] = {0.5, 0.02, 0.3, 0.01};
-        for (int c = 0; c < 4; ++c) {
-            double ss = 0;
-            for (size_t k = 0; k < n; ++k) ss += y[k * 4 + (size_t)c] * y[k * 4 + (size_t)c];
-            const double g = rms[c] / sqrt(ss / (double)n);
-            for (size_t k = 0; k < n; ++k) y[k * 4 + (size_t)c] *= g;
-        }
-        for (size_t k = 0; k < n; ++k) {
-            const double tk = t + ts[k] + sy.dt_s;
-            if (k % 10 == 0) { /* 5 Hz: winch and air data, the ISA sea level */
-                frame(f, t + (double)k * sy.dt_s, TOW_IN_TAS, code, tas);
-                frame(f, t + (double)k * sy.dt_s, TOW_IN_P_STATIC, code, 1013.25);
-                frame(f, t + (double)k * sy.dt_s, TOW_IN_SAT, code, 288.15);
-                frame(f, t + (double)k * sy.dt_s, TOW_IN_CABLE, code, cable);
-            }
-            frame(f, tk, TOW_IN_BODY_AZ, code, 9.80665 + y[k * 4 + 0]);
-            frame(f, tk, TOW_IN_BODY_Q, code, y[k * 4 + 1]);
-            frame(f, tk, TOW_IN_BODY_AY, code, y[k * 4 + 2]);
-            frame(f, tk, TOW_IN_BODY_R, code, y[k * 4 + 3]);
-        }
-        free(y), free(ts);
+        if (write_segment(f, ft, &cfg, md, seed, s, cable, tas, dur, t, code) != 0) return 1;
         t += dur;
     }
     if (fclose(f) != 0 || (ft && fclose(ft) != 0)) return 1;
