@@ -22,7 +22,9 @@ check built-in-test-flipped-table sh tests/host/test_bit.sh "$B"
 [ -n "${SKIP_SLOW:-}" ] || check fleet-recipe-parallel-sqlite sh tests/host/test_fleet.sh "$B"
 # the identification on 100 synthetic records per case (tests/host/ident_accuracy.c's targets);
 # TOW_IDENT_QUICK (make asan): 5 records a case, the chain run without judging its statistics
-[ -n "${SKIP_SLOW:-}" ] || check ident-accuracy-synthetic "$B/tests/ident_accuracy" ${TOW_IDENT_QUICK:+--records 5 --no-targets}
+# on both cores: two shards of the cases at once
+[ -n "${SKIP_SLOW:-}" ] || check ident-accuracy-synthetic sh -c "$B/tests/ident_accuracy --shard 0/2 ${TOW_IDENT_QUICK:+--records 5 --no-targets} & p=\$!;
+    $B/tests/ident_accuracy --shard 1/2 ${TOW_IDENT_QUICK:+--records 5 --no-targets} || r=1; wait \$p || r=1; exit \${r:-0}"
 [ -n "${SKIP_SLOW:-}" ] || check towid-verdict-and-bad-input sh tests/host/test_towid.sh "$B"
 # deployment: the install tree, the package, the arm64 build, the fleet
 # recipe over ssh hosts (not again under ASan: SKIP_DEPLOY)

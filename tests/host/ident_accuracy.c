@@ -12,10 +12,11 @@
  *   2.5 x the floor;
  *   short records: coverage 80-97 % among the estimates given, or
  *   "not enough data".
- * ident_accuracy [--records N] [--case K] [--quiet] [--no-targets]: exit 0
+ * ident_accuracy [--records N] [--case K | --shard I/N] [--quiet] [--no-targets]: exit 0
  * when every case meets them, 1 when one does not (its row says which), 2
  * on usage. --no-targets runs the chain without judging the statistics
- * (make asan: the sanitizers' pass over the code, on a few records). */
+ * (make asan: the sanitizers' pass over the code, on a few records);
+ * --shard I/N the cases K with K % N == I (make test runs two shards at once). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -190,7 +191,7 @@ static int run_case(const case_t *c, int nrec, int quiet, int judge)
 
 int main(int argc, char **argv)
 {
-    int nrec = 100, only = -1, quiet = 0, judge = 1;
+    int nrec = 100, only = -1, quiet = 0, judge = 1, shard = 0, shards = 1;
     for (int i = 1; i < argc; ++i) {
         if (!strcmp(argv[i], "--records") && i + 1 < argc)
             nrec = atoi(argv[++i]);
@@ -200,14 +201,17 @@ int main(int argc, char **argv)
             quiet = 1;
         else if (!strcmp(argv[i], "--no-targets"))
             judge = 0;
+        else if (!strcmp(argv[i], "--shard") && i + 1 < argc && sscanf(argv[i + 1], "%d/%d", &shard, &shards) == 2 &&
+                 shards >= 1 && shard >= 0 && shard < shards)
+            ++i;
         else {
-            fprintf(stderr, "usage: ident_accuracy [--records N] [--case K] [--quiet] [--no-targets]\n");
+            fprintf(stderr, "usage: ident_accuracy [--records N] [--case K | --shard I/N] [--quiet] [--no-targets]\n");
             return 2;
         }
     }
     if (nrec < 1) return 2;
     int fail = 0;
     for (int k = 0; k < N_CASES; ++k)
-        if (only < 0 || only == k) fail |= run_case(&cases[k], nrec, quiet, judge);
+        if ((only < 0 || only == k) && k % shards == shard) fail |= run_case(&cases[k], nrec, quiet, judge);
     return fail;
 }

@@ -50,6 +50,28 @@ print("%s: bowing identified in %d of %d segments, its interval holding the true
 PY
 done
 
+# ---- the JSON's keys are docs/interface.md's ----
+python3 - "$t/paper-1.json" docs/interface.md <<'PY' || exit 1
+import json, re, sys
+doc = open(sys.argv[2]).read()
+block = re.search(r"## towid's JSON.*?```(.*?)```", doc, re.S).group(1)
+documented = set(re.findall(r'"([a-z_0-9]+)"', block))
+keys = set()
+def walk(o):
+    if isinstance(o, dict):
+        for k, v in o.items():
+            keys.add(k)
+            walk(v)
+    elif isinstance(o, list):
+        for v in o:
+            walk(v)
+walk(json.load(open(sys.argv[1])))
+missing = sorted(keys - documented)
+if missing:
+    sys.exit("towid's JSON has keys docs/interface.md does not give: %s" % missing)
+print("towid's JSON: its %d keys are docs/interface.md's" % len(keys))
+PY
+
 # ---- bad input ----
 # a log with neither the IMU nor the tension: not enough data, exit 0
 grep -v ' 709#' examples/sortie.log > "$t/none.log"
