@@ -443,3 +443,68 @@ out:
     if (rc != 0) tow_ssi_free(r);
     return rc;
 }
+
+// ---- free decays: ERA ----
+
+int tow_era_identify(const double *const *y, const size_t *n, int n_dec, int ch, double dt_s, const tow_ssi_opt_t *o,
+                     tow_ssi_result_t *r, char *why, size_t whylen)
+{
+    memset(r, 0, sizeof *r);
+    const int rows = o->block_rows;
+    size_t cols = 0;
+    for (int d = 0; d < n_dec; ++d) {
+        if (n[d] < 2 * (size_t)rows) {
+            snprintf(why, whylen, "decay %d: %zu samples are too few for %d block rows", d + 1, n[d], rows);
+            return -1;
+        }
+        cols += n[d] - (size_t)rows + 1;
+    }
+    if (n_dec < 1 || ch < 1 || check_args(y[0], n[0], ch, dt_s, o, why, whylen) != 0) {
+        if (n_dec < 1 || ch < 1) snprintf(why, whylen, "identification options out of range");
+        return -1;
+    }
+    for (int d = 1; d < n_dec; ++d)
+        if (check_args(y[d], n[d], ch, dt_s, o, why, whylen) != 0) return -1;
+    const int m = rows * ch, n_orders = o->order_max / 2;
+    /* the block Hankel matrix of the decays, side by side: block (i, j) of
+     * decay d is y_d at sample i + j (Juang and Pappa 1985); column-major */
+    double *H = malloc((size_t)m * cols * sizeof(double)), *U = malloc((size_t)m * (size_t)m * sizeof(double));
+    double *s = malloc((size_t)m * sizeof(double)), *sup = malloc((size_t)m * sizeof(double)), vt = 0;
+    const size_t cap = (size_t)n_orders * (TOW_SSI_MAX_ORDER / 2) + 1;
+    pole_t *dp = calloc(cap, sizeof(pole_t)), rep[TOW_SSI_MAX_MODES];
+    r->poles = calloc(cap, sizeof(tow_ssi_pole_t));
+    int rc = -1, bad;
+    if (!H || !U || !s || !sup || !dp || !r->poles) {
+        snprintf(why, whylen, "out of memory");
+        goto out;
+    }
+    size_t col = 0;
+    for (int d = 0; d < n_dec; ++d)
+        for (size_t j = 0; j + (size_t)rows <= n[d]; ++j, ++col)
+            for (int i = 0; i < rows; ++i)
+                for (int c = 0; c < ch; ++c)
+                    H[col * (size_t)m + (size_t)(i * ch + c)] = y[d][(j + (size_t)i) * (size_t)ch + (size_t)c];
+    if (cols < (size_t)m || LAPACKE_dgesvd(LAPACK_COL_MAJOR, 'S', 'N', m, (int)cols, H, m, s, U, m, &vt, 1, sup) != 0) {
+        snprintf(why, whylen, cols < (size_t)m ? "the decays are too short for the block rows" : "the SVD failed");
+        goto out;
+    }
+    if ((bad = diagram(U, s, ch, rows, dt_s, o, dp, r)) != 0) {
+        snprintf(why, whylen, "the eigenvalues failed at order %d", bad);
+        goto out;
+    }
+    tow_ssi_opt_t o2 = *o;
+    o2.boot_n = 0; /* a few decays give no bootstrap: no intervals */
+    if (select_modes(&o2, r->poles, dp, r->n_poles, n_orders, r, rep) != 0) {
+        snprintf(why, whylen, "out of memory");
+        goto out;
+    }
+    size_t total = 0;
+    for (int d = 0; d < n_dec; ++d) total += n[d];
+    judge_modes(&o2, total, dt_s, r);
+    rc = 0;
+out:
+    free(H), free(U), free(s), free(sup), free(dp);
+    if (rc != 0) tow_ssi_free(r);
+    return rc;
+}
+

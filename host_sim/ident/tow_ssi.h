@@ -99,6 +99,20 @@ int tow_ssi_identify(const double *y, size_t n, int ch, double dt_s, const tow_s
                      tow_ssi_result_t *r, char *why, size_t whylen);
 void tow_ssi_free(tow_ssi_result_t *r);
 
+/* tow_era_identify: the same diagram and selection from free decays
+ * (after a payout pulse) by the eigensystem realisation algorithm (J.-N.
+ * Juang and R. S. Pappa, "An eigensystem realization algorithm for modal
+ * parameter identification and model reduction", J. Guidance, Control and
+ * Dynamics 8(5), 1985): the block Hankel matrix of the n_dec decays side by
+ * side (block rows o->block_rows), its SVD, and A from the observability
+ * matrix's shift, as SSI-cov. y[d] holds n[d] samples of ch channels from
+ * the decay's start, the steady value removed. No intervals (a few decays
+ * give no bootstrap): _lo and _hi are NaN and the status OK. Returns as
+ * tow_ssi_identify; -1 also when a decay is shorter than twice the block
+ * rows or all together give fewer Hankel columns than rows. */
+int tow_era_identify(const double *const *y, const size_t *n, int n_dec, int ch, double dt_s, const tow_ssi_opt_t *o,
+                     tow_ssi_result_t *r, char *why, size_t whylen);
+
 /* Au's uncertainty law: the c.o.v. of zeta a record of cycles N_c allows */
 double tow_ssi_au_cov(double zeta, double cycles);
 

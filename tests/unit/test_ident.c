@@ -126,6 +126,79 @@ static void test_ssi_two_modes(void **st)
     free(y);
 }
 
+/* three free decays (a payout pulse each, different amplitude and phase),
+ * two channels, noise of 3 % of the first peak: ERA's damping within 10 %
+ * and frequency within 2 % for zeta 0.05, 0.1 and 0.3, and for two modes */
+static int decays(int n_modes, const double *P_s, const double *zeta, double dt, double noise, double *buf[3],
+                  size_t len[3], unsigned long long seed)
+{
+    unsigned long long rng = seed;
+    double zmin = 1;
+    for (int m = 0; m < n_modes; ++m) zmin = fmin(zmin, zeta[m] * 2 * M_PI / P_s[m]);
+    const size_t n = (size_t)(4.0 / zmin / dt); /* down to e^-4 of the slowest decay */
+    for (int d = 0; d < 3; ++d) {
+        buf[d] = malloc(n * 2 * sizeof(double));
+        if (!buf[d]) return -1;
+        len[d] = n;
+        for (size_t k = 0; k < n; ++k)
+            for (int c = 0; c < 2; ++c) {
+                double v = 0;
+                for (int m = 0; m < n_modes; ++m) {
+                    const double w = 2 * M_PI / P_s[m], wd = w * sqrt(1 - zeta[m] * zeta[m]), t = (double)k * dt;
+                    const double amp = (1.0 + 0.4 * d) * (m ? 0.7 : 1.0) * (c ? (m ? -0.8 : 0.5) : 1.0);
+                    v += amp * exp(-zeta[m] * w * t) * cos(wd * t + 0.7 * d + m);
+                }
+                /* uniform noise of the same RMS as a normal's of sd noise */
+                const double u = (double)tc_xorshift(&rng) / 4294967296.0 - 0.5;
+                buf[d][k * 2 + (size_t)c] = v + noise * u * sqrt(12.0);
+            }
+    }
+    return 0;
+}
+
+static void test_era_decays(void **st)
+{
+    (void)st;
+    static const double one_z[3] = {0.05, 0.1, 0.3};
+    for (int cse = 0; cse < 4; ++cse) {
+        const int nm = cse < 3 ? 1 : 2;
+        const double P[2] = {5.0, 12.0}, z[2] = {cse < 3 ? one_z[cse] : 0.05, 0.1};
+        double *buf[3];
+        size_t len[3];
+        assert_int_equal(decays(nm, P, z, 0.25, 0.03, buf, len, 99u + (unsigned)cse), 0);
+        tow_ssi_opt_t o;
+        tow_ssi_defaults(&o, 0.03, 1.0, nm == 1 ? 12 : 26);
+        o.order_max = 12;
+        tow_ssi_result_t r;
+        char why[128];
+        const double *yy[3] = {buf[0], buf[1], buf[2]};
+        assert_int_equal(tow_era_identify(yy, len, 3, 2, 0.25, &o, &r, why, sizeof why), 0);
+        for (int m = 0; m < nm; ++m) {
+            int best = -1;
+            for (int k = 0; k < r.n_modes; ++k)
+                if (best < 0 || fabs(r.mode[k].f_hz * P[m] - 1) < fabs(r.mode[best].f_hz * P[m] - 1)) best = k;
+            assert_true(best >= 0);
+            printf("ERA case %d mode %d: f %.5f (true %.5f), zeta %.4f (true %.3f)\n", cse, m, r.mode[best].f_hz,
+                   1 / P[m], r.mode[best].zeta, z[m]);
+            CHECK_REL(r.mode[best].f_hz, 1 / P[m], 0.02, "case %d mode %d frequency", cse, m);
+            CHECK_REL(r.mode[best].zeta, z[m], 0.10, "case %d mode %d damping", cse, m);
+            assert_true(isnan(r.mode[best].zeta_lo));
+        }
+        tow_ssi_free(&r);
+        for (int d = 0; d < 3; ++d) free(buf[d]);
+    }
+    /* a decay too short for the block rows */
+    double y1[20] = {0};
+    const double *yy[1] = {y1};
+    size_t n1[1] = {10};
+    tow_ssi_opt_t o;
+    tow_ssi_result_t r;
+    char why[128];
+    tow_ssi_defaults(&o, 0.03, 1.0, 12);
+    assert_int_equal(tow_era_identify(yy, n1, 1, 2, 0.25, &o, &r, why, sizeof why), -1);
+    assert_non_null(strstr(why, "too few"));
+}
+
 static void test_au_law(void **st)
 {
     (void)st;
@@ -163,7 +236,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_resample_line_and_gap), cmocka_unit_test(test_detrend_removes_a_line),
         cmocka_unit_test(test_lowpass_gain),          cmocka_unit_test(test_synth_variance),
-        cmocka_unit_test(test_ssi_two_modes),         cmocka_unit_test(test_au_law),
+        cmocka_unit_test(test_ssi_two_modes),         cmocka_unit_test(test_era_decays),
+        cmocka_unit_test(test_au_law),
         cmocka_unit_test(test_ssi_refusals),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
