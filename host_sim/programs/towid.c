@@ -7,10 +7,12 @@
  * Any log towreplay reads. Per log: the inputs' series (frames decoded as
  * the advisory decodes them; a refused value is counted and leaves a
  * gap); the conditions (cable length, airspeed, density) on a 1 s grid;
- * the steady segments (tow_segment.h); in each, the channels (the body
+ * the steady segments (tow_segment.h) and the free decays after payout
+ * pulses; in each, the channels (the body
  * IMU's 1803-1806 and the tension, whichever the log has) resampled to
  * 50 Hz, detrended, scaled to unit RMS and decimated to 8 samples a period
- * of the fastest predicted mode; SSI-cov with its bootstrap (tow_ssi.h);
+ * of the fastest predicted mode; SSI-cov with its bootstrap, or ERA on a
+ * decay (tow_ssi.h);
  * each mode named after the nearest predicted one (tow_modes.h); the
  * verdict over every segment (tow_verdict.h).
  * Output: CSV (stdout or --csv), JSON (--json, SPEC's shape), a summary on
@@ -69,6 +71,7 @@ typedef struct {
     int n_pred[TOW_MD_COUNT], pred_rc[TOW_MD_COUNT];
     int used[N_CH], n_used;
     int isa_rho;                 /* no air data: the ISA sea-level density */
+    int decay;                   /* 1: a free decay after a payout pulse (ERA); 0: ambient (SSI-cov) */
     int n_modes, n_poles;
 } seg_t;
 typedef struct {
@@ -81,6 +84,7 @@ static int read_log(const char *path, const char *format, flight_t *fl, char *wh
 static double series_gap(const series_t *s);
 static void conditions(const flight_t *fl, double t0, size_t n, double *cab, double *tas, double *rho,
                        unsigned char *ok, int *isa);
+static int segments_of(const flight_t *fl, const args_t *a, seg_t *g, int cap);
 static void identify(const flight_t *fl, const tow_config_t *cfg, const args_t *a, seg_t *g);
 static void write_csv(FILE *f, const char *log, const seg_t *g, int ng);
 static void write_json(FILE *f, const char *log, const char *cfg, const seg_t *g, int ng, const tow_vd_t *v);
@@ -225,6 +229,82 @@ static void conditions(const flight_t *fl, double t0, size_t n, double *cab, dou
     }
 }
 
+// ---- segments: steady stretches and free decays ----
+
+#define PULSE_RATE_MPS 0.2 /* |payout rate| from this: the winch is moving */
+#define PULSE_MAX_S 30.0   /* a pulse moves the winch for at most this long */
+#define DECAY_MAX_S 90.0   /* a decay: from the pulse's end for at most this long, or to the next movement */
+#define DECAY_MIN_S 20.0   /* and at least this long */
+
+/* the free decays: after each pulse of the payout rate, the stretch until
+ * the winch moves again (at most DECAY_MAX_S) where the conditions stay in
+ * their bands and every channel has data, if DECAY_MIN_S or longer */
+static int find_decays(const flight_t *fl, const double *cab, const double *tas, const double *rho,
+                       const unsigned char *ok, size_t n, double t0, const tow_segment_opt_t *so, seg_t *g, int cap)
+{
+    const series_t *r = &fl->in[TOW_IN_PAYOUT_RATE];
+    int count = 0;
+    tow_segment_opt_t o = *so;
+    o.min_s = DECAY_MIN_S;
+    for (size_t k = 0; k < r->n && count < cap;) {
+        if (!(fabs(r->v[k]) >= PULSE_RATE_MPS)) {
+            ++k;
+            continue;
+        }
+        const double ts = r->t[k];
+        while (k < r->n && fabs(r->v[k]) >= PULSE_RATE_MPS) ++k;
+        if (k >= r->n) break;
+        const double te = r->t[k]; /* the first sample at rest */
+        size_t j = k;
+        while (j < r->n && !(fabs(r->v[j]) >= PULSE_RATE_MPS) && r->t[j] < te + DECAY_MAX_S) ++j;
+        const double t1 = j < r->n ? r->t[j] : r->t[r->n - 1];
+        if (te - ts > PULSE_MAX_S) continue;
+        /* the grid's seconds inside [te, t1] */
+        const double a = ceil(te - t0), b = floor(t1 - t0);
+        if (a < 0 || b >= (double)n || b - a < DECAY_MIN_S) continue;
+        tow_segment_t sg;
+        const size_t i0 = (size_t)a, len = (size_t)(b - a) + 1;
+        if (tow_segments(cab + i0, tas + i0, rho + i0, ok + i0, len, t0 + a, 1.0, &o, &sg, 1) == 1 && sg.t0_s == t0 + a) {
+            memset(&g[count], 0, sizeof g[count]);
+            g[count].s = sg, g[count].s.t0_s = te, g[count].decay = 1;
+            ++count;
+        }
+    }
+    return count;
+}
+
+/* the log's steady segments and its free decays into g (each its
+ * conditions, isa_rho, decay), by their start; how many */
+static int segments_of(const flight_t *fl, const args_t *a, seg_t *g, int cap)
+{
+    double t0 = INFINITY, t1 = -INFINITY;
+    for (int ch = 0; ch < N_CH; ++ch) {
+        const series_t *s = &fl->in[channels[ch]];
+        if (s->n >= 2) t0 = fmin(t0, s->t[0]), t1 = fmax(t1, s->t[s->n - 1]);
+    }
+    t0 = ceil(t0);
+    const size_t n = t1 > t0 ? (size_t)floor(t1 - t0) + 1 : 0;
+    double *cab = malloc(n * sizeof(double)), *tas = malloc(n * sizeof(double)), *rho = malloc(n * sizeof(double));
+    unsigned char *ok = malloc(n ? n : 1);
+    static tow_segment_t sg[MAX_SEG];
+    int isa = 0, ng = 0;
+    if (n > 0 && cab && tas && rho && ok) {
+        conditions(fl, t0, n, cab, tas, rho, ok, &isa);
+        ng = tow_segments(cab, tas, rho, ok, n, t0, 1.0, &a->seg, sg, cap);
+        for (int i = 0; i < ng; ++i) memset(&g[i], 0, sizeof g[i]), g[i].s = sg[i];
+        ng += find_decays(fl, cab, tas, rho, ok, n, t0, &a->seg, g + ng, cap - ng);
+    }
+    for (int i = 0; i < ng; ++i) g[i].isa_rho = isa;
+    free(cab), free(tas), free(rho), free(ok);
+    /* by their start (insertion: a few hundred at most) */
+    for (int i = 1; i < ng; ++i)
+        for (int j = i; j > 0 && g[j].s.t0_s < g[j - 1].s.t0_s; --j) {
+            const seg_t tmp = g[j];
+            g[j] = g[j - 1], g[j - 1] = tmp;
+        }
+    return ng;
+}
+
 // ---- one segment ----
 
 /* the mode predicted under name, by model */
@@ -340,7 +420,12 @@ static void identify(const flight_t *fl, const tow_config_t *cfg, const args_t *
         o.zeta_max = 0.8; /* full drag predicts bowing and pendulum damping of 0.3-0.6: their replicates must count */
         tow_ssi_result_t r;
         char why[160];
-        if (tow_ssi_identify(y, nd, c, dtd, &o, &r, why, sizeof why) != 0) {
+        const double *yy[1] = {y};
+        if (g->decay && rows > (int)(nd / 3)) o.block_rows = rows = (int)(nd / 3); /* a short record */
+        if (g->decay && o.order_max > (rows - 1) * c) o.order_max = ((rows - 1) * c) & ~1;
+        const int idr = g->decay ? (rows >= 2 && o.order_max >= 2 ? tow_era_identify(yy, &nd, 1, c, dtd, &o, &r, why, sizeof why) : -1)
+                                 : tow_ssi_identify(y, nd, c, dtd, &o, &r, why, sizeof why);
+        if (idr != 0) {
             g->status = "not enough data";
         } else {
             g->n_modes = r.n_modes;
@@ -376,7 +461,7 @@ static void write_csv(FILE *f, const char *log, const seg_t *g, int ng)
         const seg_t *s = &g[i];
         for (int k = 0; k < (s->n_modes ? s->n_modes : 1); ++k) {
             const idmode_t *x = s->n_modes ? &s->mode[k] : NULL;
-            fprintf(f, "%s,%d,%.3f,%.3f,ambient", log, i + 1, s->s.t0_s, s->s.t1_s);
+            fprintf(f, "%s,%d,%.3f,%.3f,%s", log, i + 1, s->s.t0_s, s->s.t1_s, s->decay ? "decay" : "ambient");
             csv_num(f, s->s.cable_m), csv_num(f, s->s.tas_mps), csv_num(f, s->s.rho_kgm3);
             fprintf(f, ",%s,%s", s->status, x ? x->name : "");
             if (x) {
@@ -421,7 +506,7 @@ static void write_json(FILE *f, const char *log, const char *cfg, const seg_t *g
         const seg_t *s = &g[i];
         fprintf(f, "%s\n  {", i ? "," : "");
         json_kv(f, "t0_s", s->s.t0_s, "%.3f", ", "), json_kv(f, "t1_s", s->s.t1_s, "%.3f", ", ");
-        fputs("\"kind\": \"ambient\", ", f);
+        fprintf(f, "\"kind\": \"%s\", ", s->decay ? "decay" : "ambient");
         json_kv(f, "cable_m", s->s.cable_m, "%.6g", ", "), json_kv(f, "tas_mps", s->s.tas_mps, "%.6g", ", ");
         json_kv(f, "rho_kgm3", s->s.rho_kgm3, "%.6g", ", ");
         fprintf(f, "\"isa_density\": %s, \"channels\": [", s->isa_rho ? "true" : "false");
@@ -730,27 +815,8 @@ static int one_log(const char *log, const args_t *a, const tow_config_t *cfg, FI
         fprintf(stderr, "%s: %s: no cable length or airspeed: no condition to segment by: not enough data\n", PROG,
                 log);
     } else {
-        double t0 = INFINITY, t1 = -INFINITY;
-        for (int ch = 0; ch < N_CH; ++ch) {
-            const series_t *s = &fl.in[channels[ch]];
-            if (s->n >= 2) t0 = fmin(t0, s->t[0]), t1 = fmax(t1, s->t[s->n - 1]);
-        }
-        t0 = ceil(t0);
-        const size_t n = t1 > t0 ? (size_t)floor(t1 - t0) + 1 : 0;
-        double *cab = malloc(n * sizeof(double)), *tas = malloc(n * sizeof(double)), *rho = malloc(n * sizeof(double));
-        unsigned char *ok = malloc(n ? n : 1);
-        static tow_segment_t sg[MAX_SEG];
-        int isa = 0;
-        if (n > 0 && cab && tas && rho && ok) {
-            conditions(&fl, t0, n, cab, tas, rho, ok, &isa);
-            ng = tow_segments(cab, tas, rho, ok, n, t0, 1.0, &a->seg, sg, MAX_SEG);
-        }
-        free(cab), free(tas), free(rho), free(ok);
-        for (int i = 0; i < ng; ++i) {
-            memset(&g[i], 0, sizeof g[i]);
-            g[i].s = sg[i], g[i].isa_rho = isa;
-            identify(&fl, cfg, a, &g[i]);
-        }
+        ng = segments_of(&fl, a, g, MAX_SEG);
+        for (int i = 0; i < ng; ++i) identify(&fl, cfg, a, &g[i]);
         if (ng == 0)
             fprintf(stderr, "%s: %s: no steady segment of %.0f s or more: not enough data\n", PROG, log, a->seg.min_s);
     }

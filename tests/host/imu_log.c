@@ -8,7 +8,11 @@
  * verdict on a log whose truth is known exactly.
  *
  *   imu_log --config FILE --model paper|lumped_full_drag|... --seed N
- *           --out LOG [--truth FILE] CABLE:TAS:SECONDS...
+ *           --out LOG [--truth FILE] CABLE:TAS:SECONDS[:PULSES]...
+ * CABLE:TAS:SECONDS:PULSES: PULSES payout pulses in the segment (3 s at
+ * 0.5 m/s, paying out and reeling in by turns, 120 s apart from 60 s in),
+ * each followed by a free decay of every mode from an amplitude of 5 times
+ * the ambient RMS on top of the ambient response.
  * --truth: one line per segment and true mode (t0, t1, name, f_hz, zeta).
  * Exit 0, 1 on a failure, 2 on usage. */
 #include <math.h>
@@ -34,8 +38,14 @@ static void frame(FILE *f, double t, tow_input_t in, uint8_t *code, double v)
 
 /* one steady segment from t: the model's modes at (cable, tas) synthesised
  * on the IMU channels, the winch and air data beside them; 0, or 1 (said) */
+#define PULSE_S 3.0
+#define PULSE_MPS 0.5
+
+/* the pulse j of a segment: its start, s from the segment's start */
+static double pulse_start(int j) { return 60.0 + 120.0 * j; }
+
 static int write_segment(FILE *f, FILE *ft, const tow_config_t *cfg, int md, unsigned long seed, int s, double cable,
-                         double tas, double dur, double t, uint8_t *code)
+                         double tas, double dur, double t, uint8_t *code, int pulses)
 {
     static const double shape[3][4] = {{1.0, 0.3, 0.2, 0.1}, {0.4, 1.0, 0.1, 0.3}, {0.2, -0.6, 0.5, 1.0}};
     tow_md_pred_t p[TOW_MD_MAX];
@@ -65,13 +75,32 @@ static int write_segment(FILE *f, FILE *ft, const tow_config_t *cfg, int md, uns
         const double g = rms[c] / sqrt(ss / (double)n);
         for (size_t k = 0; k < n; ++k) y[k * 4 + (size_t)c] *= g;
     }
+    /* the free decays after each pulse: every mode from 5 x the ambient RMS */
+    double len = cable;
     for (size_t k = 0; k < n; ++k) {
-        const double tk = t + ts[k] + sy.dt_s;
+        const double tr = (double)k * sy.dt_s; /* from the segment's start */
+        for (int j = 0; j < pulses; ++j) {
+            const double te = tr - (pulse_start(j) + PULSE_S);
+            if (te < 0 || (j + 1 < pulses && tr >= pulse_start(j + 1))) continue;
+            for (int m = 0; m < sy.n_modes; ++m) {
+                const double w = 2 * M_PI * sy.f_hz[m], z = sy.zeta[m], wd = w * sqrt(1 - z * z);
+                const double e = 5.0 * exp(-z * w * te) * cos(wd * te + 0.9 * m + 0.4 * j);
+                for (int c = 0; c < 4; ++c) y[k * 4 + (size_t)c] += e * rms[c] * sy.shape[m][c] / sqrt((double)sy.n_modes);
+            }
+        }
+    }
+    for (size_t k = 0; k < n; ++k) {
+        const double tk = t + ts[k] + sy.dt_s, tr = (double)k * sy.dt_s;
+        double rate = 0;
+        for (int j = 0; j < pulses; ++j)
+            if (tr >= pulse_start(j) && tr < pulse_start(j) + PULSE_S) rate = j % 2 ? -PULSE_MPS : PULSE_MPS;
+        len += rate * sy.dt_s;
         if (k % 10 == 0) { /* 5 Hz: winch and air data, the ISA sea level */
-            frame(f, t + (double)k * sy.dt_s, TOW_IN_TAS, code, tas);
-            frame(f, t + (double)k * sy.dt_s, TOW_IN_P_STATIC, code, 1013.25);
-            frame(f, t + (double)k * sy.dt_s, TOW_IN_SAT, code, 288.15);
-            frame(f, t + (double)k * sy.dt_s, TOW_IN_CABLE, code, cable);
+            frame(f, t + tr, TOW_IN_TAS, code, tas);
+            frame(f, t + tr, TOW_IN_P_STATIC, code, 1013.25);
+            frame(f, t + tr, TOW_IN_SAT, code, 288.15);
+            frame(f, t + tr, TOW_IN_CABLE, code, len);
+            if (pulses > 0) frame(f, t + tr, TOW_IN_PAYOUT_RATE, code, rate);
         }
         frame(f, tk, TOW_IN_BODY_AZ, code, 9.80665 + y[k * 4 + 0]);
         frame(f, tk, TOW_IN_BODY_Q, code, y[k * 4 + 1]);
@@ -114,11 +143,13 @@ int main(int argc, char **argv)
     double t = 0.0;
     for (int s = 0; i < argc; ++i, ++s) {
         double cable, tas, dur;
-        if (sscanf(argv[i], "%lf:%lf:%lf", &cable, &tas, &dur) != 3 || !(dur > 10)) {
-            fprintf(stderr, "imu_log: '%s' is not CABLE:TAS:SECONDS\n", argv[i]);
+        int pulses = 0;
+        const int got = sscanf(argv[i], "%lf:%lf:%lf:%d", &cable, &tas, &dur, &pulses);
+        if (got < 3 || !(dur > 10) || pulses < 0 || (pulses > 0 && pulse_start(pulses - 1) + PULSE_S + 30 > dur)) {
+            fprintf(stderr, "imu_log: '%s' is not CABLE:TAS:SECONDS[:PULSES] (pulses 120 s apart from 60 s)\n", argv[i]);
             return 2;
         }
-        if (write_segment(f, ft, &cfg, md, seed, s, cable, tas, dur, t, code) != 0) return 1;
+        if (write_segment(f, ft, &cfg, md, seed, s, cable, tas, dur, t, code, pulses) != 0) return 1;
         t += dur;
     }
     if (fclose(f) != 0 || (ft && fclose(ft) != 0)) return 1;

@@ -3,8 +3,9 @@
 # model predicts, synthesised on the body IMU): over 20 seeds per drag law
 # the verdict names the drag law that made the log, and the identified
 # bowing damping's 90 % interval holds the true one in at least 80 % of the
-# segments; then bad input: no channel, segments too short, NaN and missing
-# IMU frames, an unreadable log, a bad configuration, a bad command line.
+# segments; free decays after payout pulses found and identified (ERA);
+# then bad input: no channel, segments too short, NaN and missing IMU
+# frames, an unreadable log, a bad configuration, a bad command line.
 B=${1:-build}
 t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
 ID="$B/bin/towid"
@@ -49,6 +50,40 @@ if covered < 0.8 * found:
 print("%s: bowing identified in %d of %d segments, its interval holding the true damping in %d" % (model, found, segs, covered))
 PY
 done
+
+# ---- free decays: four payout pulses in each of two segments; each decay found where
+# its pulse ends, identified by ERA, the median of its bowing damping within 10 % ----
+"$B/tests/imu_log" --config $CFG --model paper --seed 1 --out "$t/pulse.log" --truth "$t/pulse.truth" \
+    300:50:600:4 150:50:600:4 || fail "imu_log with pulses"
+"$ID" --config $CFG --json "$t/pulse.json" "$t/pulse.log" > /dev/null 2> "$t/pulse.err" || fail "towid on pulses: exit $?"
+python3 - "$t/pulse.json" "$t/pulse.truth" <<'PY' || exit 1
+import json, statistics, sys
+doc = json.load(open(sys.argv[1]))
+truth = {}
+for line in open(sys.argv[2]):
+    t0, t1, name, f, z = line.split()
+    truth.setdefault(name, []).append((float(t0), float(t1), float(z)))
+decays = [s for s in doc["segments"] if s["kind"] == "decay"]
+# the pulses end 63, 183, 303, 423 s into each 600 s segment
+ends = [1766000000 + 600 * k + 60 + 120 * j + 3 for k in range(2) for j in range(4)]
+got = [s["t0_s"] for s in decays]
+if len(got) != 8 or any(abs(a - b) > 0.3 for a, b in zip(got, ends)):
+    sys.exit("decays at %s, the pulses end at %s" % (got, ends))
+err = []
+for s in decays:
+    for m in s["modes"]:
+        if m["name"] != "bowing":
+            continue
+        z = [tz for t0, t1, tz in truth["bowing"] if t0 <= s["t0_s"] < t1][0]
+        err.append(m["zeta"] / z - 1)
+        if m["zeta_lo"] is not None:
+            sys.exit("a decay's mode has an interval")
+med = statistics.median(abs(e) for e in err)
+print("decays: 8 found at the pulses' ends; bowing in %d, damping errors %s, median |error| %.1f %%"
+      % (len(err), " ".join("%+.0f%%" % (100 * e) for e in err), 100 * med))
+if len(err) < 6 or med > 0.10:
+    sys.exit("the decays' bowing damping: median |error| %.1f %% in %d decays, want <= 10 %% in 6 or more" % (100 * med, len(err)))
+PY
 
 # ---- the JSON's keys are docs/interface.md's ----
 python3 - "$t/paper-1.json" docs/interface.md <<'PY' || exit 1
