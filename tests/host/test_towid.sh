@@ -85,6 +85,31 @@ if len(err) < 6 or med > 0.10:
     sys.exit("the decays' bowing damping: median |error| %.1f %% in %d decays, want <= 10 %% in 6 or more" % (100 * med, len(err)))
 PY
 
+# ---- the body IMU's frames as the DBC declares them: python3-canmatrix decodes the
+# first 4,000 frames of a log to the IEEE singles in their bytes 4-7 ----
+head -4000 "$t/pulse.log" > "$t/head.log"
+/usr/bin/python3 -W ignore - "$t/head.log" hal/towadvisor.dbc <<'PY' || exit 1
+import logging, struct, sys
+logging.disable(logging.WARNING)  # canmatrix's notes on formats it lacks (odx)
+import canmatrix, canmatrix.formats
+db = canmatrix.formats.loadp_flat(sys.argv[2])
+names = {1803: "body_az", 1804: "body_q", 1805: "body_ay", 1806: "body_r"}
+seen = {k: 0 for k in names}
+for line in open(sys.argv[1]):
+    cid, data = line.split()[2].split("#")
+    cid, data = int(cid, 16), bytes.fromhex(data)
+    if cid not in names:
+        continue
+    got = db.frame_by_id(canmatrix.ArbitrationId(cid)).decode(data)[names[cid]].raw_value
+    want = struct.unpack(">f", data[4:8])[0]
+    if got != want:
+        sys.exit("frame %d: canmatrix decodes %r, the bytes hold %r" % (cid, got, want))
+    seen[cid] += 1
+if min(seen.values()) < 100:
+    sys.exit("too few IMU frames: %s" % seen)
+print("canmatrix decodes the IMU frames 1803-1806 (%s) as their bytes hold them" % ", ".join(str(v) for v in seen.values()))
+PY
+
 # ---- the JSON's keys are docs/interface.md's ----
 python3 - "$t/paper-1.json" docs/interface.md <<'PY' || exit 1
 import json, re, sys
