@@ -110,6 +110,42 @@ if min(seen.values()) < 100:
 print("canmatrix decodes the IMU frames 1803-1806 (%s) as their bytes hold them" % ", ".join(str(v) for v in seen.values()))
 PY
 
+# ---- the CSV reader's IMU columns: the pulse log as a CSV (a row a frame, its
+# column the input's, docs/interface.md) gives towid the same segments and modes ----
+python3 - "$t/pulse.log" "$t/pulse.csv" <<'PY' || exit 1
+import struct, sys
+cols = {316: "tas_mps", 326: "p_static_hpa", 324: "sat_k", 1800: "cable_m", 1802: "payout_rate_mps",
+        1803: "body_az_mps2", 1804: "body_q_radps", 1805: "body_ay_mps2", 1806: "body_r_radps"}
+order = list(cols.values())
+with open(sys.argv[2], "w") as out:
+    out.write("t_s," + ",".join(order) + "\n")
+    for line in open(sys.argv[1]):
+        ts, _, fr = line.split()
+        cid, data = fr.split("#")
+        cells = [""] * len(order)
+        cells[order.index(cols[int(cid, 16)])] = "%.9g" % struct.unpack(">f", bytes.fromhex(data)[4:8])[0]
+        out.write(ts[1:-1] + "," + ",".join(cells) + "\n")
+PY
+"$ID" --config $CFG --json "$t/pulse-csv.json" "$t/pulse.csv" > /dev/null 2> "$t/pulse-csv.err" || fail "towid on the CSV: exit $?"
+python3 - "$t/pulse.json" "$t/pulse-csv.json" <<'PY' || exit 1
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+# the same but for rounding: candump's whole microseconds against the CSV's
+# decimal seconds move a result in its sixth digit
+def close(x, y):
+    if isinstance(x, dict):
+        return isinstance(y, dict) and x.keys() == y.keys() and all(close(x[k], y[k]) for k in x)
+    if isinstance(x, list):
+        return isinstance(y, list) and len(x) == len(y) and all(map(close, x, y))
+    if isinstance(x, float) and isinstance(y, float):
+        return abs(x - y) <= 1e-4 * max(abs(x), abs(y), 1e-12)
+    return x == y
+if not close(a["segments"], b["segments"]) or a["verdict"]["model"] != b["verdict"]["model"]:
+    sys.exit("towid on the CSV differs from towid on the candump log")
+print("the CSV's IMU columns: %d segments, their modes and the verdict as from the candump log (to 1e-4)"
+      % len(a["segments"]))
+PY
+
 # ---- the JSON's keys are docs/interface.md's ----
 python3 - "$t/paper-1.json" docs/interface.md <<'PY' || exit 1
 import json, re, sys
