@@ -20,6 +20,7 @@ cat > "$t/want" <<'TREE'
 ./lib/systemd/system/towview.service
 ./usr/bin/towdbc
 ./usr/bin/towgen
+./usr/bin/towid
 ./usr/bin/towplan
 ./usr/bin/towreplay
 ./usr/bin/towsim
@@ -27,6 +28,7 @@ cat > "$t/want" <<'TREE'
 ./usr/sbin/towadvd
 ./usr/share/man/man1/towdbc.1
 ./usr/share/man/man1/towgen.1
+./usr/share/man/man1/towid.1
 ./usr/share/man/man1/towplan.1
 ./usr/share/man/man1/towreplay.1
 ./usr/share/man/man1/towsim.1
