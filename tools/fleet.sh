@@ -97,6 +97,33 @@ parallel "$@" < "$dir/manifest" || rc=1
 # every summary into the database, one row per log (the JSON keys: docs/interface.md)
 # the manifest as SQL rows (n, log, config); quotes doubled
 man_sql=$(awk '{ gsub(/\047/, "\047\047"); printf "(%d, \047%s\047, \047%s\047),", NR, $1, $2 }' "$dir/manifest" | sed 's/,$//')
+# the identifications (unless -n), loaded in the same sqlite3 run: a row per
+# sortie (the verdict) and a row per measured mode (docs/fleet.md)
+id_sql=
+[ -z "$ident" ] || id_sql=$(cat <<SQL
+CREATE TEMP TABLE f AS SELECT m.log AS log, CAST(data AS TEXT) AS j FROM manifest m
+    JOIN fsdir('$dir') ON name = '$dir/' || m.n || '.id.json' WHERE json_valid(data);
+CREATE TABLE IF NOT EXISTS identified (log TEXT PRIMARY KEY, verdict TEXT, segments INTEGER, modes INTEGER,
+    chi2 TEXT, result TEXT);
+CREATE TABLE IF NOT EXISTS modes (log TEXT, segment INTEGER, t0_s REAL, t1_s REAL, kind TEXT, cable_m REAL,
+    tas_mps REAL, rho_kgm3 REAL, segment_status TEXT, name TEXT, f_hz REAL, f_lo_hz REAL, f_hi_hz REAL, zeta REAL,
+    zeta_lo REAL, zeta_hi REAL, zeta_floor_cov REAL, cycles REAL, status TEXT, paper_zeta REAL,
+    lumped_quasi_static_zeta REAL, lumped_full_drag_zeta REAL, heavy_wire_zeta REAL);
+DELETE FROM modes WHERE log IN (SELECT log FROM f);
+INSERT OR REPLACE INTO identified
+SELECT log, j->>'\$.verdict.model', json_array_length(j, '\$.segments'),
+       (SELECT count(*) FROM json_each(j, '\$.segments') s, json_each(s.value, '\$.modes')), j->'\$.verdict.chi2', j
+FROM f;
+INSERT INTO modes
+SELECT f.log, s.key + 1, s.value->>'t0_s', s.value->>'t1_s', s.value->>'kind', s.value->>'cable_m',
+       s.value->>'tas_mps', s.value->>'rho_kgm3', s.value->>'status', md.value->>'name', md.value->>'f_hz',
+       md.value->>'f_lo_hz', md.value->>'f_hi_hz', md.value->>'zeta', md.value->>'zeta_lo', md.value->>'zeta_hi',
+       md.value->>'zeta_floor_cov', md.value->>'cycles', md.value->>'status',
+       md.value->>'\$.predicted.paper.zeta', md.value->>'\$.predicted.lumped_quasi_static.zeta',
+       md.value->>'\$.predicted.lumped_full_drag.zeta', md.value->>'\$.predicted.heavy_wire.zeta'
+FROM f, json_each(f.j, '\$.segments') s, json_each(s.value, '\$.modes') md;
+SQL
+)
 sqlite3 "$db" <<SQL
 CREATE TEMP TABLE manifest (n INTEGER PRIMARY KEY, log TEXT, config TEXT);
 INSERT INTO manifest VALUES $man_sql;
@@ -119,32 +146,7 @@ SELECT m.log, j->>'body', j->>'format', m.config, j->>'config_sha256', j->>'exit
        j->>'bit_failed', j
 FROM manifest m JOIN (SELECT CAST(data AS TEXT) AS j, name FROM fsdir('$dir') WHERE name GLOB '*.json' AND json_valid(data)) f
      ON f.name = '$dir/' || m.n || '.json';
-SQL
-# the identifications: a row per sortie (the verdict) and a row per measured mode (docs/fleet.md)
-[ -z "$ident" ] || sqlite3 "$db" <<SQL
-CREATE TEMP TABLE manifest (n INTEGER PRIMARY KEY, log TEXT, config TEXT);
-INSERT INTO manifest VALUES $man_sql;
-CREATE TEMP TABLE f AS SELECT m.log AS log, CAST(data AS TEXT) AS j FROM manifest m
-    JOIN fsdir('$dir') ON name = '$dir/' || m.n || '.id.json' WHERE json_valid(data);
-CREATE TABLE IF NOT EXISTS identified (log TEXT PRIMARY KEY, verdict TEXT, segments INTEGER, modes INTEGER,
-    chi2 TEXT, result TEXT);
-CREATE TABLE IF NOT EXISTS modes (log TEXT, segment INTEGER, t0_s REAL, t1_s REAL, kind TEXT, cable_m REAL,
-    tas_mps REAL, rho_kgm3 REAL, segment_status TEXT, name TEXT, f_hz REAL, f_lo_hz REAL, f_hi_hz REAL, zeta REAL,
-    zeta_lo REAL, zeta_hi REAL, zeta_floor_cov REAL, cycles REAL, status TEXT, paper_zeta REAL,
-    lumped_quasi_static_zeta REAL, lumped_full_drag_zeta REAL, heavy_wire_zeta REAL);
-DELETE FROM modes WHERE log IN (SELECT log FROM f);
-INSERT OR REPLACE INTO identified
-SELECT log, j->>'\$.verdict.model', json_array_length(j, '\$.segments'),
-       (SELECT count(*) FROM json_each(j, '\$.segments') s, json_each(s.value, '\$.modes')), j->'\$.verdict.chi2', j
-FROM f;
-INSERT INTO modes
-SELECT f.log, s.key + 1, s.value->>'t0_s', s.value->>'t1_s', s.value->>'kind', s.value->>'cable_m',
-       s.value->>'tas_mps', s.value->>'rho_kgm3', s.value->>'status', md.value->>'name', md.value->>'f_hz',
-       md.value->>'f_lo_hz', md.value->>'f_hi_hz', md.value->>'zeta', md.value->>'zeta_lo', md.value->>'zeta_hi',
-       md.value->>'zeta_floor_cov', md.value->>'cycles', md.value->>'status',
-       md.value->>'\$.predicted.paper.zeta', md.value->>'\$.predicted.lumped_quasi_static.zeta',
-       md.value->>'\$.predicted.lumped_full_drag.zeta', md.value->>'\$.predicted.heavy_wire.zeta'
-FROM f, json_each(f.j, '\$.segments') s, json_each(s.value, '\$.modes') md;
+$id_sql
 SQL
 failed=$(awk 'NR > 1 && $7 != 0' "$dir/joblog" | wc -l)
 echo "fleet.sh: $n sorties, $failed failed; $(sqlite3 "$db" "SELECT count(*) FROM sorties") rows in $db"

@@ -78,3 +78,21 @@ size_t tow_sig_decimate(double *x, size_t n, int ch, double dt_s, int factor)
         for (int c = 0; c < ch; ++c) x[j * (size_t)ch + (size_t)c] = x[j * (size_t)factor * (size_t)ch + (size_t)c];
     return m;
 }
+
+static int cmp_double(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+void tow_sig_sort(double *v, size_t n)
+{
+    if (n > 1) qsort(v, n, sizeof(double), cmp_double);
+}
+
+double tow_sig_median(double *v, size_t n)
+{
+    tow_sig_sort(v, n);
+    return n ? (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2])) : NAN;
+}
+

@@ -32,4 +32,9 @@ int tow_sig_lowpass(double *x, size_t n, size_t stride, double dt_s, double fc_h
  * n / factor rows, in place. Returns the new length, 0 on a bad argument. */
 size_t tow_sig_decimate(double *x, size_t n, int ch, double dt_s, int factor);
 
+/* tow_sig_sort: v[0 .. n-1] in increasing order (NaN not allowed) */
+void tow_sig_sort(double *v, size_t n);
+/* tow_sig_median: the median of v[0 .. n-1], which it sorts; NaN when n is 0 */
+double tow_sig_median(double *v, size_t n);
+
 #endif

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "tow_rng.h"
+#include "tow_sig.h"
 
 /* ---- contents ---- */
 typedef struct {
@@ -192,12 +193,6 @@ static double mac(const pole_t *a, const pole_t *b, int ch)
 
 // ---- selection ----
 
-static int cmp_double(const void *a, const void *b)
-{
-    const double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
 typedef struct {
     double f_hz;
     int k;
@@ -241,8 +236,8 @@ static int select_modes(const tow_ssi_opt_t *o, const tow_ssi_pole_t *dg, const 
         }
         if (orders >= (int)ceil(o->min_stable * n_orders)) {
             for (int k = a; k < b; ++k) tf[k - a] = dg[idx[k]].f_hz, tz[k - a] = dg[idx[k]].zeta;
-            qsort(tf, (size_t)(b - a), sizeof(double), cmp_double);
-            qsort(tz, (size_t)(b - a), sizeof(double), cmp_double);
+            tow_sig_sort(tf, (size_t)(b - a));
+            tow_sig_sort(tz, (size_t)(b - a));
             const double fm = tf[(b - a) / 2], zm = tz[(b - a) / 2];
             int best = idx[a];
             double bd = INFINITY;
@@ -306,8 +301,8 @@ static int bootstrap(const lagged_t *L, double dt_s, const tow_ssi_opt_t *o, con
             x->f_lo_hz = x->f_hi_hz = x->zeta_lo = x->zeta_hi = NAN;
             continue;
         }
-        qsort(bf + (size_t)md * (size_t)nb, (size_t)k, sizeof(double), cmp_double);
-        qsort(bz + (size_t)md * (size_t)nb, (size_t)k, sizeof(double), cmp_double);
+        tow_sig_sort(bf + (size_t)md * (size_t)nb, (size_t)k);
+        tow_sig_sort(bz + (size_t)md * (size_t)nb, (size_t)k);
         const int lo = (int)floor(0.05 * (k - 1) + 0.5), hi = (int)floor(0.95 * (k - 1) + 0.5);
         x->f_lo_hz = bf[md * nb + lo], x->f_hi_hz = bf[md * nb + hi];
         x->zeta_lo = bz[md * nb + lo], x->zeta_hi = bz[md * nb + hi];

@@ -68,7 +68,7 @@ typedef struct {
     tow_ssi_pole_t *poles;       /* the stabilisation diagram (owned) */
     tow_md_pred_t pred[TOW_MD_COUNT][TOW_MD_MAX];
     idmode_t mode[TOW_SSI_MAX_MODES];
-    int n_pred[TOW_MD_COUNT], pred_rc[TOW_MD_COUNT];
+    int n_pred[TOW_MD_COUNT];
     int used[N_CH], n_used;
     int isa_rho;                 /* no air data: the ISA sea-level density */
     int decay;                   /* 1: a free decay after a payout pulse (ERA); 0: ambient (SSI-cov) */
@@ -166,12 +166,6 @@ static int read_log(const char *path, const char *format, flight_t *fl, char *wh
 
 // ---- conditions and segments ----
 
-static int cmp_double(const void *a, const void *b)
-{
-    const double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
 /* the longest interval that is still not a gap: 2.5 times the median one */
 static double series_gap(const series_t *s)
 {
@@ -179,7 +173,7 @@ static double series_gap(const series_t *s)
     double *d = malloc((s->n - 1) * sizeof(double));
     if (!d) return 0;
     for (size_t k = 0; k + 1 < s->n; ++k) d[k] = s->t[k + 1] - s->t[k];
-    qsort(d, s->n - 1, sizeof(double), cmp_double);
+    tow_sig_sort(d, s->n - 1);
     const double g = 2.5 * d[(s->n - 1) / 2];
     free(d);
     return g;
@@ -209,6 +203,8 @@ static void conditions(const flight_t *fl, double t0, size_t n, double *cab, dou
         on_grid(p, t0, n, fmax(p->gap_s, 1.0), pg);
         on_grid(tk, t0, n, fmax(tk->gap_s, 1.0), tg);
     }
+    /* R as towsim's 287.053: the float TOW_R_AIR is 287.05301, and full drag's
+     * roots move 1e4 times as much as the density */
     for (size_t k = 0; k < n; ++k) rho[k] = *isa ? 1.225 : pg[k] * 100.0 / (287.053 * tg[k]);
     free(pg), free(tg);
     /* every channel the log has must be there without a gap */
@@ -346,8 +342,9 @@ static void predict_all(const tow_config_t *cfg, int segments, seg_t *g, double 
 {
     *f_lo = INFINITY, *f_hi = 0;
     for (int md = 0; md < TOW_MD_COUNT; ++md) {
-        g->pred_rc[md] = tow_md_predict(cfg, (tow_md_model_t)md, g->s.cable_m, g->s.tas_mps, g->s.rho_kgm3, segments,
-                                        g->pred[md], &g->n_pred[md]);
+        /* a model that fails here, or does not apply, predicts nothing (*n 0) */
+        (void)tow_md_predict(cfg, (tow_md_model_t)md, g->s.cable_m, g->s.tas_mps, g->s.rho_kgm3, segments,
+                             g->pred[md], &g->n_pred[md]);
         for (int k = 0; k < g->n_pred[md]; ++k) {
             *f_lo = fmin(*f_lo, g->pred[md][k].f_hz);
             *f_hi = fmax(*f_hi, g->pred[md][k].f_hz);

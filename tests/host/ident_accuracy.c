@@ -49,18 +49,6 @@ static const case_t cases[] = {
 };
 #define N_CASES (int)(sizeof cases / sizeof cases[0])
 
-static int cmpd(const void *a, const void *b)
-{
-    const double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof(double), cmpd);
-    return n ? (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2])) : NAN;
-}
-
 /* record r of case c through the chain (jittered samples resampled to the
  * 50 Hz grid, detrended, decimated, SSI-cov with its bootstrap) into *out.
  * 0, or 1 (said). */
@@ -170,7 +158,8 @@ static int run_case(const case_t *c, int nrec, int quiet, int judge)
     for (int m = 0; m < c->n_modes; ++m) {
         const int k = found[m];
         const double cov = k ? (double)covered[m] / k : NAN;
-        const double mz = median(ez + m * nrec, k), mf = median(ef + m * nrec, k), mw = median(wr + m * nrec, k);
+        const double mz = tow_sig_median(ez + m * nrec, (size_t)k), mf = tow_sig_median(ef + m * nrec, (size_t)k),
+                     mw = tow_sig_median(wr + m * nrec, (size_t)k);
         const int gap = (c->gaps >> m) & 1u;
         /* a known gap is held to the safe side only: its intervals cover at
          * least 80 % (no confident wrong number); wider than they need be, or
