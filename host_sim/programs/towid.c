@@ -3,6 +3,7 @@
  * measured damping favours (docs/identification.md).
  *
  *   towid --config FILE [--csv FILE] [--json FILE] [options] LOG...
+ *   towid --config FILE --plot FILE.png --plot-modes CSV
  *
  * Any log towreplay reads. Per log: the inputs' series (frames decoded as
  * the advisory decodes them; a refused value is counted and leaves a
@@ -27,6 +28,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "tow_advisor.h"
 #include "tow_cli.h"
@@ -78,7 +80,7 @@ typedef struct {
     int n_modes, n_poles;
 } seg_t;
 typedef struct {
-    const char *cfg_path, *csv, *json, *format, *plot, *stab_dir;
+    const char *cfg_path, *csv, *json, *format, *plot, *stab_dir, *plot_modes;
     tow_segment_opt_t seg;
     int segments, boot;
 } args_t;
@@ -92,6 +94,7 @@ static int segments_of(const flight_t *fl, const args_t *a, seg_t *g, int cap);
 static void identify(const flight_t *fl, const tow_config_t *cfg, const args_t *a, seg_t *g);
 static void write_csv(FILE *f, const char *log, const seg_t *g, int ng);
 static void write_json(FILE *f, const char *log, const char *cfg, const seg_t *g, int ng, const tow_vd_t *v);
+static int read_plot_modes(const char *path);
 
 // ---- the log ----
 
@@ -651,6 +654,100 @@ static int plot_point_add(const seg_t *g, const idmode_t *x)
     return 0;
 }
 
+/* csv_split: one CSV line split in place into at most cap fields (RFC
+ * 4180: a quoted field may hold commas, a doubled quote is one); the
+ * count, or -1 for an unterminated quote or more than cap fields */
+static int csv_split(char *line, char **field, int cap)
+{
+    int n = 0;
+    char *r = line, *w = line;
+    for (;;) {
+        if (n == cap) return -1;
+        field[n++] = w;
+        if (*r == '"') {
+            for (++r;; ++r) {
+                if (*r == '\0') return -1;
+                if (*r == '"' && r[1] != '"') break;
+                if (*r == '"') ++r;
+                *w++ = *r;
+            }
+            ++r;
+        }
+        while (*r != ',' && *r != '\0') *w++ = *r++;
+        const char end = *r;
+        *w++ = '\0', ++r;
+        if (end == '\0') return n;
+    }
+}
+
+/* --plot-modes: the measured modes to plot from a CSV with towid's own
+ * column names (its --csv, or tools/fleet_plot.sh's pooled table):
+ * mode, cable_m, tas_mps, rho_kgm3, zeta, zeta_lo, zeta_hi, and
+ * mode_status if present. A row is a point as a log's mode is: a mode
+ * --plot draws, with its interval, not "not enough data"; other rows are
+ * skipped. 0, or -1 said (a missing column, a cell that is not a number) */
+static int read_plot_modes(const char *path)
+{
+    static const char *const need[] = {"mode", "cable_m", "tas_mps", "rho_kgm3", "zeta", "zeta_lo", "zeta_hi",
+                                       "mode_status"};
+    enum { NEED = 8, MAXF = 64 };
+    FILE *f = fopen(path, "r");
+    if (!f) {
+        fprintf(stderr, "%s: %s: %s\n", PROG, path, strerror(errno));
+        return -1;
+    }
+    char line[4096], *fld[MAXF];
+    int col[NEED], rc = 0, nf = 0;
+    unsigned long lno = 1;
+    if (!fgets(line, sizeof line, f) || (line[strcspn(line, "\r\n")] = '\0', nf = csv_split(line, fld, MAXF)) < 0) {
+        fprintf(stderr, "%s: %s: no header line\n", PROG, path);
+        fclose(f);
+        return -1;
+    }
+    for (int k = 0; k < NEED; ++k) {
+        col[k] = -1;
+        for (int j = 0; j < nf; ++j)
+            if (!strcmp(fld[j], need[k])) col[k] = j;
+        if (k < NEED - 1 && col[k] < 0) {
+            fprintf(stderr, "%s: %s: no column %s (towid --csv's names)\n", PROG, path, need[k]);
+            rc = -1;
+        }
+    }
+    while (rc == 0 && fgets(line, sizeof line, f)) {
+        ++lno;
+        line[strcspn(line, "\r\n")] = '\0';
+        const int n = csv_split(line, fld, MAXF);
+        if (n != nf) {
+            fprintf(stderr, "%s: %s:%lu: %d fields, the header has %d\n", PROG, path, lno, n, nf);
+            rc = -1;
+            break;
+        }
+        int m = 0;
+        while (m < N_PLOT_MODES && strcmp(fld[col[0]], plot_modes[m]) != 0) ++m;
+        if (m == N_PLOT_MODES || (col[7] >= 0 && !strcmp(fld[col[7]], "not enough data")) || !*fld[col[5]]) continue;
+        double v[6];
+        for (int k = 0; k < 6 && rc == 0; ++k) {
+            char *end;
+            v[k] = strtod(fld[col[k + 1]], &end);
+            if (end == fld[col[k + 1]] || *end || !isfinite(v[k])) {
+                fprintf(stderr, "%s: %s:%lu: %s: not a number: '%s'\n", PROG, path, lno, need[k + 1], fld[col[k + 1]]);
+                rc = -1;
+            }
+        }
+        if (rc != 0) break;
+        point_t *np = realloc(g_pts, (size_t)(g_npts + 1) * sizeof *np);
+        if (!np) {
+            rc = -1;
+            break;
+        }
+        g_pts = np;
+        g_pts[g_npts++] = (point_t){plot_modes[m], v[0], v[1], v[2], v[3], v[4], v[5]};
+    }
+    if (ferror(f)) fprintf(stderr, "%s: %s: %s\n", PROG, path, strerror(errno)), rc = -1;
+    fclose(f);
+    return rc;
+}
+
 /* the airspeed groups: the points' airspeeds within 5 % of a group's first */
 static int tas_groups(double *grp, int cap)
 {
@@ -673,7 +770,7 @@ static int tas_group_of(const double *grp, int n, double tas)
 /* --plot: rows the airspeed groups, columns the modes; each model's curve
  * at the group's airspeed and mean density over the segments' lengths,
  * the measured points with their 90 % intervals */
-static int write_plot(const char *png, const tow_config_t *cfg, int segments)
+static int write_plot(const char *png, const tow_config_t *cfg, const char *body, int segments)
 {
     double grp[4], lmin = INFINITY, lmax = 0;
     const int ng = tas_groups(grp, 4);
@@ -688,10 +785,12 @@ static int write_plot(const char *png, const tow_config_t *cfg, int segments)
     fputs("set terminal pngcairo size 1500,", f);
     fprintf(f, "%d font 'DejaVu Sans,11' background rgb 'white'\nset output ", 420 * ng + 60);
     tow_gp_str(f, png);
-    fprintf(f, "\nset datafile missing '?'\nset multiplot layout %d,3 title 'damping ratio against cable length: "
-               "measured (90 %% intervals) and predicted'\nset grid\n"
-               "set xlabel 'cable length (m)'\nset ylabel 'damping ratio'\nset yrange [0:*]\n",
-            ng);
+    fprintf(f, "\nset datafile missing '?'\nset multiplot layout %d,3 title ", ng);
+    char title[160];
+    snprintf(title, sizeof title, "%s%sdamping ratio against cable length: measured (90 %% intervals) and predicted",
+             body, *body ? ": " : "");
+    tow_gp_str(f, title);
+    fputs(" noenhanced\nset grid\nset xlabel 'cable length (m)'\nset ylabel 'damping ratio'\nset yrange [0:*]\n", f);
     for (int k = 0; k < ng; ++k) {
         double rho = 0;
         int nr = 0;
@@ -742,7 +841,9 @@ static int write_plot(const char *png, const tow_config_t *cfg, int segments)
         }
     }
     fputs("unset multiplot\n", f);
-    return tow_gp_run(&gp);
+    if (tow_gp_run(&gp) != 0) return -1;
+    fprintf(stderr, "%s: %s: %d measured modes, %d airspeed%s\n", PROG, png, g_npts, ng, ng > 1 ? "s" : "");
+    return 0;
 }
 
 /* --stab-dir: the segment's stabilisation diagram; the identified modes as
@@ -793,6 +894,7 @@ static void usage(FILE *f)
 {
     fprintf(f,
             "Usage: towid --config FILE [options] LOG...\n"
+            "  or:  towid --config FILE --plot FILE.png --plot-modes CSV\n"
             "the body's modes measured from flight logs (any format towreplay reads), set beside each model's\n"
             "prediction, and the model the measured damping favours (docs/identification.md)\n"
             "  -c, --config FILE     the body and wire (towadvisor.ini(5)); required\n"
@@ -800,7 +902,9 @@ static void usage(FILE *f)
             "      --json FILE       the segments, modes, predictions and verdict as JSON\n"
             "      --plot FILE.png   damping against cable length by mode and airspeed: measured (90 %% intervals)\n"
             "                        and each model's curve (one log: its segments; several: all of them)\n"
-            "      --stab-dir DIR    one stabilisation diagram per segment, DIR/LOGNAME-segN.png\n"
+            "      --plot-modes CSV  measured modes for --plot from a CSV of towid --csv's columns (no LOG\n"
+            "                        needed), e.g. a fleet's pooled table (tools/fleet_plot.sh)\n"
+            "      --stab-dir DIR    one stabilisation diagram per segment, DIR/LOGNAME-segN.png (DIR made if missing)\n"
             "      --format NAME     the log format (default: detected from the content)\n"
             "      --min-segment S   shortest steady segment, s (default 120)\n"
             "      --band-cable F    a segment's cable length within max - min <= F x mean (default 0.02)\n"
@@ -816,7 +920,7 @@ static void usage(FILE *f)
 
 static int parse_args(int argc, char **argv, args_t *a, int *done)
 {
-    enum { O_CSV = 256, O_JSON, O_FORMAT, O_MINSEG, O_BC, O_BT, O_BR, O_SEGS, O_BOOT, O_PLOT, O_STAB };
+    enum { O_CSV = 256, O_JSON, O_FORMAT, O_MINSEG, O_BC, O_BT, O_BR, O_SEGS, O_BOOT, O_PLOT, O_STAB, O_PMODES };
     static const struct option opts[] = {
         {"config", required_argument, NULL, 'c'},  {"csv", required_argument, NULL, O_CSV},
         {"json", required_argument, NULL, O_JSON}, {"format", required_argument, NULL, O_FORMAT},
@@ -824,6 +928,7 @@ static int parse_args(int argc, char **argv, args_t *a, int *done)
         {"band-tas", required_argument, NULL, O_BT}, {"band-rho", required_argument, NULL, O_BR},
         {"segments", required_argument, NULL, O_SEGS}, {"bootstrap", required_argument, NULL, O_BOOT},
         {"plot", required_argument, NULL, O_PLOT}, {"stab-dir", required_argument, NULL, O_STAB},
+        {"plot-modes", required_argument, NULL, O_PMODES},
         {"help", no_argument, NULL, 'h'}, {"version", no_argument, NULL, 'V'}, {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
     a->seg = (tow_segment_opt_t){0.02, 0.03, 0.02, 120.0};
@@ -840,6 +945,7 @@ static int parse_args(int argc, char **argv, args_t *a, int *done)
         case O_FORMAT: a->format = optarg; break;
         case O_PLOT: a->plot = optarg; break;
         case O_STAB: a->stab_dir = optarg; break;
+        case O_PMODES: a->plot_modes = optarg; break;
         case O_MINSEG: ok = tow_cli_number(PROG, "--min-segment", optarg, 10, 1e6, &a->seg.min_s); break;
         case O_BC: ok = tow_cli_number(PROG, "--band-cable", optarg, 1e-4, 1, &a->seg.band_cable); break;
         case O_BT: ok = tow_cli_number(PROG, "--band-tas", optarg, 1e-4, 1, &a->seg.band_tas); break;
@@ -861,8 +967,9 @@ static int parse_args(int argc, char **argv, args_t *a, int *done)
             return TOW_EXIT_USAGE;
         }
     }
-    if (!a->cfg_path || optind >= argc) {
-        fprintf(stderr, "%s: %s\n", PROG, !a->cfg_path ? "--config FILE is required" : "no LOG given");
+    if (!a->cfg_path || (optind >= argc && !a->plot_modes) || (a->plot_modes && !a->plot)) {
+        fprintf(stderr, "%s: %s\n", PROG,
+                !a->cfg_path ? "--config FILE is required" : a->plot_modes ? "--plot-modes needs --plot" : "no LOG given");
         usage(stderr);
         return TOW_EXIT_USAGE;
     }
@@ -928,38 +1035,26 @@ static int one_log(const char *log, const args_t *a, const tow_config_t *cfg, FI
     return stab_rc;
 }
 
-int main(int argc, char **argv)
+/* every log: the CSV (stdout or --csv), the JSON, the verdict over all of them on stderr */
+static int all_logs(char **logs, int n, const args_t *a, const tow_config_t *cfg)
 {
-    args_t a;
-    int done;
-    int rc = parse_args(argc, argv, &a, &done);
-    if (rc != TOW_EXIT_OK || done) return rc;
-    tow_config_t cfg;
-    char err[512];
-    if (tow_ini_load_text(a.cfg_path, &cfg, NULL, err, sizeof err) != 0) {
-        fprintf(stderr, "%s: %s\n", PROG, err);
-        return TOW_EXIT_CONFIG;
-    }
-    const tow_cfg_err_t ce = tow_config_validate(&cfg);
-    if (ce != TOW_CFG_OK) {
-        fprintf(stderr, "%s: %s: %s\n", PROG, a.cfg_path, tow_config_error_text(ce));
-        return TOW_EXIT_CONFIG;
-    }
-    FILE *csv = a.csv ? fopen(a.csv, "w") : stdout, *json = a.json ? fopen(a.json, "w") : NULL;
-    if (!csv || (a.json && !json)) {
-        fprintf(stderr, "%s: %s: %s\n", PROG, !csv ? a.csv : a.json, strerror(errno));
+    int rc = TOW_EXIT_OK;
+    FILE *csv = a->csv ? fopen(a->csv, "w") : stdout, *json = a->json ? fopen(a->json, "w") : NULL;
+    if (!csv || (a->json && !json)) {
+        fprintf(stderr, "%s: %s: %s\n", PROG, !csv ? a->csv : a->json, strerror(errno));
+        if (csv && a->csv) fclose(csv);
         return TOW_EXIT_RUNTIME;
     }
     write_csv_header(csv);
     tow_vd_obs_t *obs = NULL;
     int nobs = 0;
-    if (json && argc - optind > 1) fputs("[\n", json);
-    for (int i = optind; i < argc; ++i) {
-        const int r1 = one_log(argv[i], &a, &cfg, csv, json, &obs, &nobs);
+    if (json && n > 1) fputs("[\n", json);
+    for (int i = 0; i < n; ++i) {
+        const int r1 = one_log(logs[i], a, cfg, csv, json, &obs, &nobs);
         if (r1 != TOW_EXIT_OK) rc = r1;
-        if (json && argc - optind > 1 && i + 1 < argc) fputs(",\n", json);
+        if (json && n > 1 && i + 1 < n) fputs(",\n", json);
     }
-    if (json && argc - optind > 1) fputs("]\n", json);
+    if (json && n > 1) fputs("]\n", json);
     static const int family[TOW_VD_MODELS] = {0, 0, 1, 0}; /* by drag law */
     tow_vd_t v;
     tow_vd_decide(obs, nobs, tow_md_key, family, &v);
@@ -968,12 +1063,42 @@ int main(int argc, char **argv)
         if (v.dof[md] > 0) fprintf(stderr, "; %s chi2 %.3g on %d (99 %%: %.3g)", tow_md_key[md], v.chi2[md], v.dof[md], v.limit99[md]);
     fputc('\n', stderr);
     free(obs);
-    if (a.plot && write_plot(a.plot, &cfg, a.segments) != 0) rc = TOW_EXIT_RUNTIME;
-    free(g_pts);
-    const int csv_err = a.csv ? fclose(csv) : fflush(stdout), json_err = json ? fclose(json) : 0;
+    const int csv_err = a->csv ? fclose(csv) : fflush(stdout), json_err = json ? fclose(json) : 0;
     if (csv_err != 0 || json_err != 0) {
         fprintf(stderr, "%s: writing output: %s\n", PROG, strerror(errno));
         rc = TOW_EXIT_RUNTIME;
     }
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    args_t a;
+    int done;
+    int rc = parse_args(argc, argv, &a, &done);
+    if (rc != TOW_EXIT_OK || done) return rc;
+    tow_config_t cfg;
+    char err[512];
+    tow_ini_text_t text;
+    if (tow_ini_load_text(a.cfg_path, &cfg, &text, err, sizeof err) != 0) {
+        fprintf(stderr, "%s: %s\n", PROG, err);
+        return TOW_EXIT_CONFIG;
+    }
+    const tow_cfg_err_t ce = tow_config_validate(&cfg);
+    if (ce != TOW_CFG_OK) {
+        fprintf(stderr, "%s: %s: %s\n", PROG, a.cfg_path, tow_config_error_text(ce));
+        return TOW_EXIT_CONFIG;
+    }
+    struct stat st;
+    if (a.stab_dir && ((mkdir(a.stab_dir, 0777) != 0 && errno != EEXIST) || stat(a.stab_dir, &st) != 0 ||
+                       !S_ISDIR(st.st_mode))) { /* made if missing, as its files are */
+        fprintf(stderr, "%s: --stab-dir %s: %s\n", PROG, a.stab_dir, errno != EEXIST ? strerror(errno) : "not a directory");
+        return TOW_EXIT_RUNTIME;
+    }
+    if (optind < argc) rc = all_logs(argv + optind, argc - optind, &a, &cfg);
+    if ((a.plot_modes && read_plot_modes(a.plot_modes) != 0) ||
+        (a.plot && write_plot(a.plot, &cfg, text.body_name, a.segments) != 0))
+        rc = TOW_EXIT_RUNTIME;
+    free(g_pts);
     return rc;
 }

@@ -147,3 +147,25 @@ done
 echo "  towid on 20 IMU sorties over both hosts ($n1 and $n2 jobs): $nm modes in the database; the pooled verdict"
 echo "  names the quasi-static drag law for the one body and full drag for the other, at 50 and 70 m/s"
 
+# ---- one damping-against-length plot per body from the pooled modes
+# (tools/fleet_plot.sh): a PNG each, holding every mode the pooled verdict
+# counts (the count from SQL with fleet_id.sql's rule); a body whose
+# sorties name two configurations refused, the other still plotted ----
+TOWID=$B/bin/towid sh tools/fleet_plot.sh -d "$t/imu.db" -o "$t/plots" > "$t/plot.out" 2>&1 ||
+    { cat "$t/plot.out"; fail "fleet_plot.sh"; }
+for body in "R&M 1312 typical body (SPEC 5 example)" "full-drag body"; do
+    png=$t/plots/$(printf '%s' "$body" | tr -c 'A-Za-z0-9._-' '_').png
+    file "$png" | grep -q "PNG image data, 1500 x 900" || fail "no two-airspeed plot for $body: $(file "$png")"
+    q=$(sqlite3 "$t/imu.db" "SELECT count(*) FROM modes m JOIN sorties s USING (log) WHERE s.body = '$body'
+        AND m.status != 'not enough data' AND m.name IN ('pendulum', 'bowing', 'pitching') AND m.zeta_lo IS NOT NULL")
+    [ "$q" -gt 40 ] && grep -q "$png: $q measured modes, 2 airspeeds" "$t/plot.out" ||
+        { cat "$t/plot.out"; fail "the plot of $body does not hold its $q pooled modes"; }
+done
+cp "$t/imu.db" "$t/two.db"
+sqlite3 "$t/two.db" "UPDATE sorties SET config_sha256 = 'another' WHERE log LIKE '%/q3.log'"
+TOWID=$B/bin/towid sh tools/fleet_plot.sh -d "$t/two.db" -o "$t/plots2" > "$t/plot2.out" 2>&1
+[ $? -eq 1 ] && grep -q "R&M 1312 typical body (SPEC 5 example)': its sorties name 2 configurations" "$t/plot2.out" &&
+    [ ! -e "$t/plots2/R_M_1312_typical_body__SPEC_5_example_.png" ] && [ -s "$t/plots2/full-drag_body.png" ] ||
+    { cat "$t/plot2.out"; fail "a body of two configurations"; }
+echo "  tools/fleet_plot.sh: one plot per body with every pooled mode; a body of two configurations refused"
+

@@ -168,6 +168,36 @@ if missing:
 print("towid's JSON: its %d keys are docs/interface.md's" % len(keys))
 PY
 
+# ---- the plots: --plot draws every measured mode the verdict counts; its
+# own CSV read back by --plot-modes draws the same modes (the fleet's
+# pooled plot, tools/fleet_plot.sh, takes this path); --stab-dir one
+# diagram a segment ----
+"$ID" --config $CFG --plot "$t/p.png" --stab-dir "$t/stab" "$t/paper-1.log" > "$t/p.csv" 2> "$t/p.err" ||
+    { cat "$t/p.err"; fail "towid --plot"; }
+n=$(sed -n 's/^towid: verdict over \([0-9]*\) measured modes.*/\1/p' "$t/p.err")
+nseg=$(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['segments']))" "$t/paper-1.json")
+[ "$n" -gt 10 ] && grep -qF "$t/p.png: $n measured modes, 2 airspeeds" "$t/p.err" || { cat "$t/p.err"; fail "--plot's modes"; }
+[ "$(ls "$t/stab" | grep -c '^paper-1\.log-seg[0-9]*\.png$')" -eq "$nseg" ] || fail "--stab-dir: not one diagram for each of $nseg segments"
+"$ID" --config $CFG --plot "$t/q.png" --plot-modes "$t/p.csv" > "$t/q.out" 2> "$t/q.err" || { cat "$t/q.err"; fail "--plot-modes"; }
+grep -qF "$t/q.png: $n measured modes, 2 airspeeds" "$t/q.err" && [ ! -s "$t/q.out" ] ||
+    { cat "$t/q.err"; fail "--plot-modes on towid's own CSV: not its $n modes"; }
+file "$t/p.png" "$t/q.png" | grep -c "PNG image data, 1500 x 900" | grep -qx 2 || fail "the plots are not 1500 x 900 PNGs"
+# its bad input: without --plot, a column missing, a cell not a number, a row cut short
+"$ID" --config $CFG --plot-modes "$t/p.csv" 2> "$t/b0"; [ $? -eq 2 ] && grep -qF "needs --plot" "$t/b0" || fail "--plot-modes alone"
+cut -d, -f1-13 "$t/p.csv" > "$t/b1.csv"
+l=$(awk -F, 'NR > 1 && $10 == "bowing" && $19 == "ok" { print NR; exit }' "$t/p.csv")
+awk -F, -v OFS=, -v l="$l" 'NR == l { $14 = "abc" } { print }' "$t/p.csv" > "$t/b2.csv"
+sed '4s/,[^,]*$//' "$t/p.csv" > "$t/b3.csv"
+for b in "b1.csv: no column zeta" "b2.csv:$l: zeta: not a number: 'abc'" "b3.csv:4: 26 fields, the header has 27"; do
+    f=${b%%:*}
+    "$ID" --config $CFG --plot "$t/$f.png" --plot-modes "$t/$f" 2> "$t/$f.err"
+    [ $? -eq 1 ] && grep -qF "$b" "$t/$f.err" && [ ! -e "$t/$f.png" ] || { cat "$t/$f.err"; fail "--plot-modes $f: want '$b', exit 1, no plot"; }
+done
+: > "$t/notdir"
+"$ID" --config $CFG --stab-dir "$t/notdir" "$t/paper-1.log" > /dev/null 2> "$t/b4"
+[ $? -eq 1 ] && grep -qF -- "--stab-dir $t/notdir: not a directory" "$t/b4" || { cat "$t/b4"; fail "--stab-dir on a file"; }
+echo "plots: --plot draws its $n measured modes, --plot-modes the same from towid's CSV, $nseg stabilisation diagrams; bad CSVs refused"
+
 # ---- bad input ----
 # a log with neither the IMU nor the tension: not enough data, exit 0
 grep -v ' 709#' examples/sortie.log > "$t/none.log"
