@@ -976,6 +976,20 @@ static int parse_args(int argc, char **argv, args_t *a, int *done)
     return TOW_EXIT_OK;
 }
 
+/* a segment where the paper's (39) names no bowing mode (a root real, the
+ * others nearer the pendulum's and pitching's frequencies): said, as no
+ * mode of it can be the bowing mode, whose damping the advice rests on */
+static void say_no_bowing(const char *log, const seg_t *g, int idx)
+{
+    const int np = g->n_pred[TOW_MD_PAPER];
+    for (int k = 0; k < np; ++k)
+        if (!strcmp(g->pred[TOW_MD_PAPER][k].name, "bowing")) return;
+    fprintf(stderr, "%s: %s: segment %d (%.0f m, %.0f m/s): the paper's sextic (39) names no bowing mode there (", PROG,
+            log, idx, g->s.cable_m, g->s.tas_mps);
+    for (int k = 0; k < np; ++k) fprintf(stderr, "%s%s", k ? ", " : "", g->pred[TOW_MD_PAPER][k].name);
+    fprintf(stderr, "%s): no bowing damping measured in it\n", np ? "" : "no oscillatory root");
+}
+
 /* one log: read, segment, identify; its segments appended to the verdict's observations */
 static int one_log(const char *log, const args_t *a, const tow_config_t *cfg, FILE *csv, FILE *json,
                    tow_vd_obs_t **obs, int *nobs)
@@ -1000,7 +1014,10 @@ static int one_log(const char *log, const args_t *a, const tow_config_t *cfg, FI
                 log);
     } else {
         ng = segments_of(&fl, a, g, MAX_SEG);
-        for (int i = 0; i < ng; ++i) identify(&fl, cfg, a, &g[i]);
+        for (int i = 0; i < ng; ++i) {
+            identify(&fl, cfg, a, &g[i]);
+            say_no_bowing(log, &g[i], i + 1);
+        }
         if (ng == 0)
             fprintf(stderr, "%s: %s: no steady segment of %.0f s or more: not enough data\n", PROG, log, a->seg.min_s);
     }

@@ -243,6 +243,26 @@ if not segs or any(s["cable_m"] > 440 for s in segs):
     sys.exit("segments %s: want the 300 m one only" % [s["cable_m"] for s in segs])
 print("a cable beyond 1.1 x the drum: refused, %d segments all at 300 m" % len(segs))
 PY
+# a body whose bowing mode the paper's (39) does not name at 200 m and 50 m/s
+# (weak pitch stiffness, a large normal force: one root pair real, the
+# oscillatory ones nearer the pendulum's and pitching's frequencies), named
+# at 350 m: said for that segment alone, and no mode of it called bowing
+sed -e 's/^cma = .*/cma = -0.01/' -e 's/^czw = .*/czw = 100/' -e 's/^mass_kg = .*/mass_kg = 50/' -e 's/^cd = .*/cd = 0.05/' \
+    $CFG > "$t/nobow.ini"
+"$B/tests/imu_log" --config "$t/nobow.ini" --model paper --seed 1 --out "$t/nobow.log" 350:50:450 200:50:450 ||
+    fail "imu_log for the body without a bowing mode"
+"$ID" --config "$t/nobow.ini" --json "$t/nobow.json" "$t/nobow.log" > /dev/null 2> "$t/nobow.err" || fail "no bowing: exit $?"
+[ "$(grep -c "names no bowing mode" "$t/nobow.err")" -eq 1 ] &&
+    grep -qF "segment 2 (200 m, 50 m/s): the paper's sextic (39) names no bowing mode there" "$t/nobow.err" ||
+    { cat "$t/nobow.err"; fail "no message for the segment without a bowing mode"; }
+python3 - "$t/nobow.json" <<'PY' || exit 1
+import json, sys
+segs = json.load(open(sys.argv[1]))["segments"]
+names = [[m["name"] for m in s["modes"]] for s in segs]
+if len(segs) != 2 or "bowing" in names[1] or "bowing" not in names[0]:
+    sys.exit("modes %s: want bowing at 350 m and none at 200 m" % names)
+print("a body with no bowing mode at 200 m: said, no mode called bowing there (%s); bowing at 350 m" % ", ".join(names[1]))
+PY
 # an unreadable log, a bad configuration, a bad command line
 "$ID" --config $CFG "$t/missing.log" > /dev/null 2> "$t/e1"; [ $? -eq 1 ] || fail "missing log: want exit 1"
 grep -qF "missing.log: No such file or directory" "$t/e1" || fail "missing log message"
