@@ -873,7 +873,7 @@ static int write_stab(const char *dir, const char *log, int idx, const seg_t *g)
     snprintf(title, sizeof title, "%s segment %d: %.0f-%.0f s, %.0f m, %.1f m/s", base, idx, g->s.t0_s, g->s.t1_s,
              g->s.cable_m, g->s.tas_mps);
     tow_gp_str(f, title);
-    fputc('\n', f);
+    fputs(" noenhanced\n", f); /* a log's name is text: its '_' no subscript */
     for (int k = 0; k < g->n_modes; ++k)
         fprintf(f, "set arrow from %.6g, graph 0 to %.6g, graph 1 nohead lw 2 lc rgb '#00a000'\n"
                    "set label %d '%s' at %.6g, graph 0.97 left offset 0.3,0 font ',9'\n",
