@@ -73,7 +73,7 @@ LAPACK_LIBS := -llapacke -llapack -lblas
 PROGRAMS := towgen towreplay towsim towadvd towdbc towview towplan towid
 # the unit tests (cmocka), handed to tests/run_all.sh
 TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt \
-              test_candump test_box test_advisor_edges test_criteria_edges test_ident test_fly
+              test_candump test_box test_advisor_edges test_criteria_edges test_ident test_fly test_slcan
 export TEST_NAMES
 
 obj = $(patsubst %.c,$(BUILD)/%.o,$(1))
@@ -94,7 +94,7 @@ LIBS     := $(HOST_LIB) $(FW_LIB) -lm $(LOG_LIBS)
         floors config-doc ident-accuracy towid-example fly-verdict
 .DEFAULT_GOAL := all
 
-all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen $(BUILD)/tests/lumped_check $(BUILD)/tests/ident_accuracy $(BUILD)/tests/imu_log ## build the core, every program and every unit test
+all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen $(BUILD)/tests/lumped_check $(BUILD)/tests/ident_accuracy $(BUILD)/tests/imu_log $(BUILD)/tests/slcan_node ## build the core, every program and every unit test
 
 help: ## this list
 	@awk -F':.*## ' '/^[a-zA-Z_][a-zA-Z0-9_ -]*:.*## /{printf "  make %-13s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -168,6 +168,8 @@ $(BUILD)/tests/lumped_check: $(call obj,tests/host/lumped_check.c $(LUMPED_SRC))
 $(BUILD)/tests/ident_accuracy: $(call obj,tests/host/ident_accuracy.c $(IDENT_SRC))
 	$(CC) $(CFLAGS_HOST) $^ -lm $(LAPACK_LIBS) -o $@
 
+$(BUILD)/tests/slcan_node: $(call obj,tests/host/slcan_node.c hal/tow_slcan.c)
+	$(CC) $(CFLAGS_HOST) $^ -o $@
 $(BUILD)/tests/imu_log: $(call obj,tests/host/imu_log.c $(IDENT_SRC) $(LUMPED_SRC) host_sim/models/tow_modes.c) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) $(LAPACK_LIBS) -o $@
 
@@ -219,7 +221,7 @@ config-doc: ## regenerate docs/configuration.md's key table from firmware/tow_co
 	python3 tools/mkconfig_doc.py firmware/tow_config.h docs/configuration.md
 
 # ---- tests ----
-$(filter-out %/test_candump %/test_frames %/test_ident %/test_fly,$(TEST_BINS)): $(BUILD)/tests/%: $(BUILD)/tests/unit/%.o $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+$(filter-out %/test_candump %/test_frames %/test_ident %/test_fly %/test_slcan,$(TEST_BINS)): $(BUILD)/tests/%: $(BUILD)/tests/unit/%.o $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	$(CC) $(CFLAGS_HOST) $< $(REF_OBJ) $(ASSERT_OBJ) $(LIBS) -lcmocka -o $@
 $(BUILD)/tests/test_ident: $(call obj,tests/unit/test_ident.c $(IDENT_SRC))
 	$(CC) $(CFLAGS_HOST) $^ -lm $(LAPACK_LIBS) -lcmocka -o $@
@@ -231,6 +233,9 @@ $(BUILD)/tests/test_candump: $(call obj,tests/unit/test_candump.c tests/unit/ref
 
 $(BUILD)/tests/test_frames: $(call obj,tests/unit/test_frames.c hal/fake/hal_fake.c hal/tow_loop.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) -lcmocka -o $@
+
+$(BUILD)/tests/test_slcan: $(call obj,tests/unit/test_slcan.c hal/tow_slcan.c)
+	$(CC) $(CFLAGS_HOST) $^ -lcmocka -o $@
 
 deps: ## install the Debian packages the tests need (CI and a fresh machine call it)
 	sh tools/install_deps.sh
@@ -405,11 +410,12 @@ deb: ## the Debian package from the committed tree (debian/, dpkg-buildpackage) 
 
 # ---- reliability ----
 FUZZ_SECONDS ?= 600
-FUZZ_NAMES := frames candump csv ini asc trc blf sqlite zlog
+FUZZ_NAMES := frames candump csv ini asc trc blf sqlite zlog slcan
 export FUZZ_NAMES
 FUZZ_BINS := $(FUZZ_NAMES:%=$(BUILD)/fuzz/fuzz_%)
 FUZZ_CFLAGS := -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(FW_DEFS) $(INC) $(DEPFLAGS)
-FUZZ_OBJ := $(patsubst %.c,$(BUILD)/fuzz/obj/%.o,$(FW_SRC) $(HOST_SRC) host_sim/support/tow_assert.c tests/unit/ref_candump.c)
+FUZZ_OBJ := $(patsubst %.c,$(BUILD)/fuzz/obj/%.o,$(FW_SRC) $(HOST_SRC) host_sim/support/tow_assert.c tests/unit/ref_candump.c \
+              hal/tow_slcan.c)
 
 $(BUILD)/fuzz/obj/%.o: %.c
 	@mkdir -p $(dir $@)

@@ -27,6 +27,7 @@ check built-in-test-flipped-table sh tests/host/test_bit.sh "$B"
     $B/tests/ident_accuracy --shard 1/2 ${TOW_IDENT_QUICK:+--records 5 --no-targets} || r=1; wait \$p || r=1; exit \${r:-0}"
 [ -n "${SKIP_SLOW:-}" ] || check towid-verdict-and-bad-input sh tests/host/test_towid.sh "$B"
 check towsim-fly-linearisation sh tests/host/test_fly.sh "$B"
+check slcan-python-can-peer sh tests/host/test_slcan.sh "$B"
 # towid on two 30-minute flights of each drag law: never the other drag law (make fly-verdict: 20, the targets)
 [ -n "${SKIP_SLOW:-}" ] || check towid-on-flights sh tests/host/fly_verdict.sh "$B" 2
 # deployment: the install tree, the package, the arm64 build, the fleet

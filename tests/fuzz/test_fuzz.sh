@@ -3,7 +3,7 @@
 # corpus; prints the executions each ran; any finding fails.
 B=$1; S=$2
 rc=0
-for n in ${FUZZ_NAMES:-frames candump csv ini asc trc blf sqlite zlog}; do
+for n in ${FUZZ_NAMES:-frames candump csv ini asc trc blf sqlite zlog slcan}; do
     w=$B/fuzz/work-$n; rm -rf "$w"; mkdir -p "$w"; cp tests/fuzz/corpus/$n/* "$w/"
     out=$("$B/fuzz/fuzz_$n" -max_total_time="$S" -print_final_stats=1 -artifact_prefix="$B/fuzz/crash-$n-" "$w" 2>&1); r=$?
     execs=$(printf '%s\n' "$out" | sed -n 's/^stat::number_of_executed_units: *//p')
