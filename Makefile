@@ -30,7 +30,7 @@ SEES_firmware          := firmware
 SEES_hal               := firmware hal
 SEES_hal/fake          := firmware hal hal/fake
 SEES_hal/linux         := firmware hal hal/linux
-SEES_hal/cortex_m      := firmware hal/cortex_m
+SEES_hal/cortex_m      := firmware hal hal/cortex_m
 SEES_host_sim/support  := firmware host_sim/support
 SEES_host_sim/logfmt   := firmware host_sim/logfmt
 SEES_host_sim/ref      := firmware host_sim/ref
@@ -296,7 +296,12 @@ $(TGT)/fw/%.o: firmware/%.c
 
 $(TGT)/hal/%.o: hal/cortex_m/%.c
 	@mkdir -p $(dir $@)
-	$(MCU_CC) $(MCU_CFLAGS) -fno-tree-loop-distribute-patterns -Ifirmware -Ihal/cortex_m -c $< -o $@
+	$(MCU_CC) $(MCU_CFLAGS) -fno-tree-loop-distribute-patterns -Ifirmware -Ihal -Ihal/cortex_m -c $< -o $@
+
+# hal/'s portable parts the image takes: the daemon's loop, the SLCAN codec
+$(TGT)/hal_common/%.o: hal/%.c
+	@mkdir -p $(dir $@)
+	$(MCU_CC) $(MCU_CFLAGS) -fno-tree-loop-distribute-patterns -Ifirmware -Ihal -c $< -o $@
 
 $(BUILD)/bin/gen_vectors: $(call obj,tests/target/gen_vectors.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	@mkdir -p $(dir $@)
@@ -318,6 +323,11 @@ $(TGT)/flight_cfg.c: $(BUILD)/bin/gen_vectors examples/sortie.ini
 	$(BUILD)/bin/gen_vectors --config examples/sortie.ini > $@
 $(TGT)/flight_cfg.o: $(TGT)/flight_cfg.c
 	$(MCU_CC) $(MCU_CFLAGS) -Ifirmware -c $< -o $@
+# the application behind an SLCAN line on UART0 (tests/target/test_slcan.sh)
+$(TGT)/slcan.elf: $(MCU_FW_OBJ) $(TGT)/hal/startup.o $(TGT)/hal/semihost.o $(TGT)/hal/libc_min.o $(TGT)/hal/slcan_app.o \
+                  $(TGT)/hal/hal_slcan_uart.o $(TGT)/hal_common/tow_slcan.o $(TGT)/hal_common/tow_loop.o $(TGT)/flight_cfg.o \
+                  $(MCU_LDSCRIPT)
+	$(MCU_CC) $(subst selftest.map,slcan.map,$(MCU_LDFLAGS)) $(filter %.o,$^) -lgcc -o $@
 $(TGT)/flight.elf: $(MCU_FW_OBJ) $(TGT)/hal/startup.o $(TGT)/hal/semihost.o $(TGT)/hal/libc_min.o $(TGT)/hal/flight.o $(TGT)/flight_cfg.o $(MCU_LDSCRIPT)
 	$(MCU_CC) $(subst selftest.map,flight.map,$(MCU_LDFLAGS)) $(filter %.o,$^) -lgcc -o $@
 

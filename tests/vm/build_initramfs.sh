@@ -30,7 +30,7 @@ R=$V/initrd
 rm -rf "$R"; mkdir -p "$R/bin" "$R/mod" "$R/proc" "$R/sys" "$R/dev" "$R/tmp" "$R/data" "$R/lib64" "$R/out"
 if [ "$ARCH" = amd64 ]; then
     cp /bin/busybox "$R/bin/busybox"
-    for p in candump canplayer cansend cangen; do cp "$(command -v $p)" "$R/bin/"; done
+    for p in candump canplayer cansend cangen slcand; do cp "$(command -v $p)" "$R/bin/"; done
     cp "$(command -v curl)" "$R/bin/"
     libs() { ldd "$1" | awk '/=> \// { print $3 } /^\t\/lib/ { print $1 }'; }
     run=""
@@ -43,7 +43,7 @@ else
         touch "$V/pk/.done"
     fi
     cp "$V/pk/root/bin/busybox" "$R/bin/busybox"
-    for p in candump canplayer cansend cangen; do cp "$V/pk/root/usr/bin/$p" "$R/bin/"; done
+    for p in candump canplayer cansend cangen slcand; do cp "$V/pk/root/usr/bin/$p" "$R/bin/"; done
     # the arm64 loader (from the :arm64 libc the cross build installed) lists what a program needs
     ld=/lib/ld-linux-aarch64.so.1
     libs() { qemu-aarch64-static "$ld" --list "$1" | awk '/=> \// { print $3 } /^\t\/lib/ { print $1 }'; echo "$ld"; }
@@ -51,14 +51,15 @@ fi
 for a in $("$R/bin/busybox" --list 2>/dev/null || qemu-aarch64-static "$R/bin/busybox" --list); do
     [ "$a" = busybox ] || ln -sf busybox "$R/bin/$a"
 done
-for m in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko; do
+for m in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko \
+         drivers/net/can/slcan/slcan.ko; do
     cp "$kmod/$m" "$R/mod/"
 done
 cp "$P/bin/towadvd" "$P/bin/towview" "$R/bin/"
 cp "$P/bit/towadvd" "$R/bin/towadvd_flip" # one wire-table bit flipped (make bit-builds)
 cp "$P/tests/notify_listen" "$R/bin/"      # systemd's notify socket, stood in for
 # shared libraries of the dynamically linked programs, at their own paths
-for p in "$R/bin/candump" "$R/bin/canplayer" "$R/bin/cansend" "$R/bin/cangen" "$R/bin/towadvd" "$R/bin/towview" \
+for p in "$R/bin/candump" "$R/bin/canplayer" "$R/bin/cansend" "$R/bin/cangen" "$R/bin/slcand" "$R/bin/towadvd" "$R/bin/towview" \
          "$R/bin/towadvd_flip" "$R/bin/notify_listen" $( [ -f "$R/bin/curl" ] && echo "$R/bin/curl"); do
     libs "$p"
 done | sort -u | while read -r lib; do
@@ -68,14 +69,19 @@ cp "$B/vm/main.log" "$B/vm/parted.log" "$B/vm/test.ini" "$R/data/"
 cp -r web "$R/data/web"
 cp /usr/share/javascript/chart.js/chart.min.js "$R/data/chart.min.js"
 cp tests/vm/scenario.sh "$R/scenario.sh"
+cp tests/vm/slcan_scenario.sh "$R/slcan_scenario.sh"
+# the kernel's command line picks the scenario: tow.mode=slcan (tests/vm/test_slcan.sh,
+# an SLCAN adapter on the second serial port), else vcan's (test_vcan.sh)
 cat > "$R/init" <<'INIT'
 #!/bin/sh
 mount -t proc proc /proc; mount -t sysfs sys /sys; mount -t devtmpfs dev /dev
-for m in can can-raw can-dev vcan; do insmod /mod/$m.ko || echo "insmod $m failed"; done
+for m in can can-raw can-dev vcan slcan; do insmod /mod/$m.ko || echo "insmod $m failed"; done
 ip link set lo up
-ip link add dev vcan0 type vcan && ip link set vcan0 up
 echo "@@VM up: $(uname -r) $(uname -m)"
-sh /scenario.sh vcan0 /out /bin /data
+case " $(cat /proc/cmdline) " in
+*" tow.mode=slcan "*) sh /slcan_scenario.sh /dev/ttyS1 /out ;;
+*) ip link add dev vcan0 type vcan && ip link set vcan0 up && sh /scenario.sh vcan0 /out /bin /data ;;
+esac
 for f in /out/*; do echo "@@FILE $(basename $f)"; cat "$f"; echo "@@END"; done
 poweroff -f
 INIT

@@ -70,37 +70,25 @@ def fmt(v):
     return "" if math.isnan(v) else "%.7g" % v
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--out"), ap.add_argument("--replay"), ap.add_argument("--config"), ap.add_argument("--iface")
-    a = ap.parse_args()
-    ev = parse(os.path.join(a.out, "all.log"))
-    log = open(os.path.join(a.out, "towadvd.log")).read()
-    res = open(os.path.join(a.out, "results.txt")).read()
-    marks = {}
-    for t, i, d, _ in ev:
-        if 0x7E0 <= i <= 0x7EB:
-            marks.setdefault(i, t)
-    print("recorded %d frames; markers %s" % (len(ev), " ".join("%X" % k for k in sorted(marks))))
-    need = [0x7E5, 0x7E6, 0x7E0, 0x7E1, 0x7E2, 0x7E3, 0x7E4, 0x7E7, 0x7E8, 0x7E9, 0x7EA, 0x7EB]
-    check(all(k in marks for k in need), "every phase marker recorded")
-    if fails:
-        return 1
-    # advisory sets: 7 frames 200..206 with one message code
+def sets_of(ev, keep=lambda d: True):
+    """advisory sets: 7 frames 200..206 in order with one message code, from (t, id, data, line) events"""
     sets, cur = [], []
     for t, i, d, _ in ev:
-        if i in OUTS and d[0] != 0x51:  # 0x51: the flipped-table daemon at the end (check 11)
+        if i in OUTS and keep(d):
             if cur and (d[3] != cur[0][2][3] or i != OUTS[len(cur)]):
                 cur = []
             cur.append((t, i, d))
             if len(cur) == 7:
                 sets.append(cur)
                 cur = []
-    print("advisory sets recorded: %d" % len(sets))
+    return sets
 
-    # 1. value for value against towreplay, main phase
-    t5, t6 = marks[0x7E5], marks[0x7E6]
-    inp = [(t, i, d, l) for t, i, d, l in ev if i in INPUTS and t5 < t < t6]
+
+def against_replay(sets, inp, replay, config, who):
+    """each set against towreplay's row for the inputs inp (the (t, id, data, candump line) events heard)
+    in effect at its time, value for value; sets within 1 s before to 0.15 s after an input's change,
+    around the airspeed's end, or in the first 0.7 s are skipped (there the two clocks may see different
+    inputs). Returns (compared, mismatched, skipped); prints the first mismatches."""
     changes, last = [], {}
     for t, i, d, _ in inp:
         v = f32(d)
@@ -111,14 +99,13 @@ def main():
     with tempfile.TemporaryDirectory() as td:
         lp, cp = os.path.join(td, "in.log"), os.path.join(td, "rep.csv")
         open(lp, "w").write("".join(l + "\n" for _, _, _, l in inp))
-        subprocess.run([a.replay, "--config", a.config, "-o", cp, lp], check=True, stderr=subprocess.DEVNULL)
+        subprocess.run([replay, "--config", config, "-o", cp, lp], check=True, stderr=subprocess.DEVNULL)
         rows = [r.rstrip("\n").split(",") for r in open(cp)][1:]
     t0 = inp[0][0]
     rt = [float(r[0]) for r in rows]
-    main_sets = [s for s in sets if t5 < s[0][0] < t6 + 0.05]
     compared = skipped = mism = 0
     shown = 0
-    for s in main_sets:
+    for s in sets:
         ts = s[0][0]
         near = any(ts - 1.0 <= c <= ts + 0.15 for c in changes)
         near = near or (tas_times and tas_times[-1] + 0.3 <= ts <= tas_times[-1] + 0.8)
@@ -135,8 +122,35 @@ def main():
         if got != want:
             mism += 1
             if shown < 5:
-                print("    set at %.3f: daemon %s, towreplay (row %.3f) %s" % (ts - t0, got, rt[k], want))
+                print("    set at %.3f: %s %s, towreplay (row %.3f) %s" % (ts - t0, who, got, rt[k], want))
                 shown += 1
+    return compared, mism, skipped
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out"), ap.add_argument("--replay"), ap.add_argument("--config"), ap.add_argument("--iface")
+    a = ap.parse_args()
+    ev = parse(os.path.join(a.out, "all.log"))
+    log = open(os.path.join(a.out, "towadvd.log")).read()
+    res = open(os.path.join(a.out, "results.txt")).read()
+    marks = {}
+    for t, i, d, _ in ev:
+        if 0x7E0 <= i <= 0x7EB:
+            marks.setdefault(i, t)
+    print("recorded %d frames; markers %s" % (len(ev), " ".join("%X" % k for k in sorted(marks))))
+    need = [0x7E5, 0x7E6, 0x7E0, 0x7E1, 0x7E2, 0x7E3, 0x7E4, 0x7E7, 0x7E8, 0x7E9, 0x7EA, 0x7EB]
+    check(all(k in marks for k in need), "every phase marker recorded")
+    if fails:
+        return 1
+    sets = sets_of(ev, lambda d: d[0] != 0x51)  # 0x51: the flipped-table daemon at the end (check 11)
+    print("advisory sets recorded: %d" % len(sets))
+
+    # 1. value for value against towreplay, main phase
+    t5, t6 = marks[0x7E5], marks[0x7E6]
+    inp = [(t, i, d, l) for t, i, d, l in ev if i in INPUTS and t5 < t < t6]
+    main_sets = [s for s in sets if t5 < s[0][0] < t6 + 0.05]
+    compared, mism, skipped = against_replay(main_sets, inp, a.replay, a.config, "daemon")
     check(compared >= 200 and mism == 0,
           "advisories equal towreplay's value for value: %d compared, %d mismatched, %d near input steps skipped"
           % (compared, mism, skipped))
@@ -159,7 +173,7 @@ def main():
     check(not gl, "message codes run without gaps: %d consecutive pairs of sets (the recorder's own outage at "
           "link down excluded)" % len(pairs))
     # 4. airspeed stops
-    tl = tas_times[-1]
+    tl = [t for t, i, d, _ in inp if i == 0x13C][-1]  # the airspeed's last frame
     inv = [s[0][0] for s in main_sets if s[0][0] > tl and (struct.unpack(">I", s[3][2][4:8])[0] & 0xFF) == 0]
     d = inv[0] - tl if inv else float("inf")
     check(d <= STALE + 1.0 / RATE + 0.02, "airspeed stops: INVALID %.3f s after the last airspeed frame (stale_ms 500)" % d)
@@ -310,4 +324,5 @@ def main():
     return 1 if fails else 0
 
 
-sys.exit(main())
+if __name__ == "__main__":
+    sys.exit(main())

@@ -11,10 +11,7 @@
 set -u
 B=${1:-build}
 ARCH=${2:-amd64}
-mkdir -p "$B/vm"
-"$B/bin/towsim" tests/vm/main.scn --config examples/sortie.ini --candump "$B/vm/main.log" || exit 1
-"$B/bin/towsim" tests/vm/parted.scn --config examples/sortie.ini --candump "$B/vm/parted.log" || exit 1
-cp examples/sortie.ini "$B/vm/test.ini"
+sh tests/vm/vm_data.sh "$B" || exit 1
 if [ "$ARCH" = amd64 ]; then V=$B/vm; else V=$B/vm-$ARCH; fi
 mkdir -p "$V"
 rm -rf "$V/out" && mkdir -p "$V/out"
@@ -41,12 +38,7 @@ else
             -append "console=ttyAMA0 quiet panic=-1 loglevel=3" > "$V/console.log" 2>&1
     fi
     echo "VM ran $(( $(date +%s) - start )) s"
-    # the files come back between @@FILE name / @@END lines
-    awk -v dir="$V/out" '
-        { sub(/\r$/, "") }
-        /^@@FILE / { f = dir "/" $2; printf "" > f; next }
-        /^@@END/ { close(f); f = ""; next }
-        f != "" { print >> f }' "$V/console.log"
+    sh tests/vm/vm_files.sh "$V/console.log" "$V/out"
     [ -s "$V/out/results.txt" ] || { echo "no results from the VM:"; tail -30 "$V/console.log"; exit 1; }
     grep -m1 "@@VM up" "$V/console.log"
 fi

@@ -1,0 +1,44 @@
+"""slcan_host.py PTY LOG OUT - the host of the target's SLCAN line (the
+M4F image's UART0 on a pseudo-terminal): python-can's slcan bus, 500
+kbit/s; LOG's frames (candump -L) sent in real time from its first, each
+advisory frame the target sends received as it comes; everything, sent
+and received, into OUT as candump -L lines with this machine's times
+(the inputs as "slcan0", what came back as "target"); then C (python-can's
+shutdown). Prints the line's load each way."""
+import sys
+import time
+
+import can
+
+pty, log, out = sys.argv[1], sys.argv[2], sys.argv[3]
+frames = []
+for line in open(log):
+    ts, _, f = line.split()
+    i, d = f.split("#")
+    frames.append((float(ts.strip("()")), int(i, 16), bytes.fromhex(d)))
+bus = can.interface.Bus(interface="slcan", channel=pty, bitrate=500000, sleep_after_open=0)
+rec = []
+bytes_in = bytes_out = 0
+t0 = time.time() + 0.5
+k = 0
+end = t0 + (frames[-1][0] - frames[0][0]) + 1.0
+while True:
+    now = time.time()
+    while k < len(frames) and t0 + frames[k][0] - frames[0][0] <= now:
+        _, i, d = frames[k]
+        bus.send(can.Message(arbitration_id=i, is_extended_id=False, data=d))
+        rec.append("(%.6f) slcan0 %03X#%s" % (time.time(), i, d.hex().upper()))
+        bytes_in += 6 + 2 * len(d)
+        k += 1
+    if now >= end:
+        break
+    nxt = t0 + frames[k][0] - frames[0][0] if k < len(frames) else end
+    m = bus.recv(timeout=max(0.0, min(nxt, end) - time.time()))
+    if m is not None and not m.is_extended_id:
+        rec.append("(%.6f) target %03X#%s" % (time.time(), m.arbitration_id, bytes(m.data).hex().upper()))
+        bytes_out += 6 + 2 * m.dlc
+bus.shutdown()
+open(out, "w").write("\n".join(rec) + "\n")
+span = end - t0
+print("line load at 115200 bit/s (10 bits a byte): host to target %.0f B/s (%.1f %%), target to host %.0f B/s (%.1f %%)"
+      % (bytes_in / span, 100 * bytes_in / span / 11520, bytes_out / span, 100 * bytes_out / span / 11520))

@@ -1,0 +1,31 @@
+#!/bin/sh
+# slcan_scenario.sh TTY OUTDIR - in the test VM: the SLCAN adapter on TTY
+# (QEMU's second serial port, its other end on the host) attached by
+# can-utils' slcand as slcan0 at 500 kbit/s (slcand -o -c -s6: Linux's
+# slcan line discipline and driver are the host of the adapter); then
+# frames of every kind sent with cansend and a burst with cangen, and
+# candump's log of slcan0 (what was sent, and what the adapter's bus
+# answered) into OUTDIR/slcan.log; results.txt what only the shell sees
+# (slcan0's counters).
+TTY=$1; OUT=$2
+res() { echo "$*" >> "$OUT/results.txt"; }
+: > "$OUT/results.txt"
+stty -F "$TTY" 115200 raw -echo 2>/dev/null
+slcand -o -c -s6 -S 115200 "$TTY" slcan0 || res "SLCAND FAIL"
+for i in 1 2 3 4 5 6 7 8 9 10; do ip link show slcan0 > /dev/null 2>&1 && break; sleep 0.2; done
+ip link set slcan0 up && res "SLCAN0 UP" || res "SLCAN0 FAIL $(ip link 2>&1 | tr '\n' ' ')"
+candump -L slcan0 > "$OUT/slcan.log" &
+cd=$!; sleep 0.5
+for f in 123#1122334455667788 000# 7FF#FF 1ABCDEF0#0102030405060708 00000001# 123#R 1FFFFFFF#R5; do
+    cansend slcan0 "$f" || res "CANSEND FAIL $f"
+    sleep 0.1
+done
+# bursts: 200 frames of random 11-bit ids, lengths and data, 2 ms apart; 100 of 29-bit ids
+cangen slcan0 -g 2 -n 200 -I r -L r -D r || res "CANGEN FAIL"
+cangen slcan0 -g 2 -n 100 -I r -L r -D r -e || res "CANGEN FAIL"
+sleep 1.5
+kill $cd
+for c in tx_packets rx_packets tx_errors rx_errors rx_dropped rx_over_errors; do
+    res "STAT $c $(cat /sys/class/net/slcan0/statistics/$c)"
+done
+res "DONE"
