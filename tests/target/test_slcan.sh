@@ -3,10 +3,13 @@
 # (hal/cortex_m/slcan_app.c: tow_app on the daemon's loop, SLCAN on the
 # CMSDK UART0) in qemu-system-arm -M mps2-an386, its UART0 on a
 # pseudo-terminal; the host python-can's slcan bus (tests/target/slcan_host.py)
-# playing the vcan scenario's inputs (tests/vm/main.scn, 34 s) in real time.
+# playing the vcan scenario's inputs (tests/vm/main.scn, 34 s) in real time;
+# then the same with the UART joined by a Unix socket to the x86-64 test
+# VM's second serial port, where slcand attaches it as slcan0 and canplayer
+# plays the scenario (tests/vm/slcan_scenario.sh player).
 # Checked as the daemon on vcan is (tests/vm/check_vcan.py's rule): every
 # advisory set the target sent equals towreplay's for the inputs in effect,
-# value for value, away from the inputs' steps; the sets at the configured
+# value for value, away from the inputs' steps (tests/target/check_slcan.py); the sets at the configured
 # 10 Hz; message codes without a gap; the target's counters (semihosting)
 # after the host's C: every line taken, none refused but python-can's C
 # before its S6 and its second O, no byte lost, no set dropped once the host
@@ -28,43 +31,28 @@ pty=$(grep -o "/dev/pts/[0-9]*" "$t/q.out" "$t/q.err" | head -1 | cut -d: -f2)
 for i in $(seq 30); do grep -q "^slcan: lines" "$t/q.err" && break; sleep 0.1; done
 kill $q; q=
 grep "^slcan: lines" "$t/q.err" || { cat "$t/q.err"; fail "no counters from the target after the host's C"; }
-/usr/bin/python3 - "$t/line.log" "$t/q.err" "$B/bin/towreplay" "$B/vm/test.ini" <<'PY'
-import re, sys
-sys.path.insert(0, "tests/vm")
-import check_vcan as cv
-line, qerr, replay, config = sys.argv[1:5]
-ev = cv.parse(line)
-inp = [e for e in ev if " slcan0 " in e[3]]
-out = [e for e in ev if " target " in e[3]]
-sets = cv.sets_of(out)
-cnt = dict((k, int(v)) for k, v in re.findall(r"(\w+) (\d+)", open(qerr).read().split("slcan: lines", 1)[1].splitlines()[0]))
-cnt["lines"] = int(re.search(r"slcan: lines (\d+)", open(qerr).read()).group(1))
-errs = []
-tas = [e for e in inp if e[1] == 0x13C]
-cmp_sets = [s for s in sets if inp[0][0] < s[0][0] < tas[-1][0] + 0.05]  # while the airspeed flows (then INVALID)
-compared, mism, skipped = cv.against_replay(cmp_sets, [e for e in inp if e[0] <= tas[-1][0]], replay, config, "target")
-if compared < 150 or mism:
-    errs.append("sets against towreplay: %d compared, %d mismatched" % (compared, mism))
-span = sets[-1][0][0] - sets[0][0][0]
-cmd = [s[3][2][7] for s in sets]  # the command, the status word's low byte
-extra = sum(1 for a, b in zip(cmd, cmd[1:]) if a != b)  # a changed command is sent at once, off the schedule
-if abs(len(sets) - (10 * span + 1)) > 1 + extra:  # check_vcan.py's rule for the daemon
-    errs.append("%d sets over %.2f s with %d changes of command: not 10 Hz" % (len(sets), span, extra))
-codes = [s[0][2][3] for s in sets]
-gaps = sum(1 for a, b in zip(codes, codes[1:]) if (a + 1) % 256 != b)
-if gaps:
-    errs.append("%d gaps in the message codes" % gaps)
-if len(out) != 7 * len(sets):
-    errs.append("%d advisory frames are not whole sets (%d)" % (len(out), len(sets)))
-if (cnt["frames"] != len(inp) or cnt["malformed"] or cnt["overflows"] or cnt["rx_overruns"] or cnt["dropped"]
-        or cnt["closed"] != 7 * cnt["failed"]):
-    errs.append("the target's counters %s, the host sent %d frames" % (cnt, len(inp)))
-if cnt["refused"] != 2:  # python-can's C before its S6, and its second O
-    errs.append("refused %d lines, want 2 (python-can's C before S6 and its second O)" % cnt["refused"])
-if errs:
-    sys.exit("FAIL: " + "; ".join(errs))
-print("target over SLCAN: %d input frames in, %d sets out at 10 Hz (%.2f s, %d changes of command), codes without a gap; %d sets equal "
-      "towreplay's value for value (%d near input steps skipped); the target counted %d lines, %d frames, none "
-      "malformed, no byte lost, no set dropped; its deepest transmit queue %d bytes"
-      % (len(inp), len(sets), span, extra, compared, skipped, cnt["lines"], cnt["frames"], cnt["max_txq"]))
-PY
+/usr/bin/python3 tests/target/check_slcan.py "$t/line.log" "$t/q.err" "$B/bin/towreplay" "$B/vm/test.ini" 2 \
+    "python-can's slcan bus on a pty" || exit 1
+
+# ---- the same over the VM: Linux's slcan (slcand) on the x86-64 VM's second
+# serial port, joined to the image's UART0 by a Unix socket; canplayer plays
+# the scenario onto slcan0 and candump records it ----
+sh tests/vm/build_initramfs.sh "$B" amd64 > /dev/null || fail "the VM's initramfs"
+qemu-system-arm -M mps2-an386 -display none -monitor none -semihosting -kernel "$B/target/slcan.elf" \
+    -chardev socket,id=u0,path="$t/u0.sock",server=on,wait=off -serial chardev:u0 > "$t/q2.out" 2> "$t/q2.err" &
+q=$!
+for i in $(seq 50); do [ -S "$t/u0.sock" ] && break; sleep 0.1; done
+[ -S "$t/u0.sock" ] || { cat "$t/q2.err"; fail "QEMU's socket for UART0"; }
+V=$B/vm; O=$V/slcan-target; rm -rf "$O"; mkdir -p "$O"
+timeout 300 qemu-system-x86_64 -m 512 -smp 1 -display none -no-reboot -monitor none \
+    -kernel "$V/vmlinuz" -initrd "$V/initrd.cpio.gz" -serial stdio \
+    -chardev socket,id=sl,path="$t/u0.sock" -serial chardev:sl \
+    -append "console=ttyS0 quiet panic=-1 loglevel=3 tow.mode=slcan-player" > "$V/slcan-target-console.log" 2>&1
+for i in $(seq 30); do grep -q "^slcan: lines" "$t/q2.err" && break; sleep 0.1; done
+kill $q; q=
+sh tests/vm/vm_files.sh "$V/slcan-target-console.log" "$O"
+grep -q "^DONE" "$O/results.txt" 2>/dev/null || { tail -20 "$V/slcan-target-console.log"; fail "the VM did not finish"; }
+grep "^slcan: lines" "$t/q2.err" || { cat "$t/q2.err"; fail "no counters from the target after slcand's C"; }
+sed 's/ slcan0 / slcan0 /' "$O/slcan.log" > "$t/vm.log"
+/usr/bin/python3 tests/target/check_slcan.py "$t/vm.log" "$t/q2.err" "$B/bin/towreplay" "$B/vm/test.ini" 1 \
+    "Linux's slcan (slcand, canplayer, candump) in the VM" || exit 1

@@ -70,8 +70,9 @@ cp -r web "$R/data/web"
 cp /usr/share/javascript/chart.js/chart.min.js "$R/data/chart.min.js"
 cp tests/vm/scenario.sh "$R/scenario.sh"
 cp tests/vm/slcan_scenario.sh "$R/slcan_scenario.sh"
-# the kernel's command line picks the scenario: tow.mode=slcan (tests/vm/test_slcan.sh,
-# an SLCAN adapter on the second serial port), else vcan's (test_vcan.sh)
+# the kernel's command line picks the scenario: tow.mode=slcan (tests/vm/test_slcan.sh)
+# or slcan-player (tests/target/test_slcan.sh), an SLCAN adapter on the second serial
+# port; else vcan's (test_vcan.sh)
 cat > "$R/init" <<'INIT'
 #!/bin/sh
 mount -t proc proc /proc; mount -t sysfs sys /sys; mount -t devtmpfs dev /dev
@@ -79,7 +80,8 @@ for m in can can-raw can-dev vcan slcan; do insmod /mod/$m.ko || echo "insmod $m
 ip link set lo up
 echo "@@VM up: $(uname -r) $(uname -m)"
 case " $(cat /proc/cmdline) " in
-*" tow.mode=slcan "*) sh /slcan_scenario.sh /dev/ttyS1 /out ;;
+*" tow.mode=slcan "*) sh /slcan_scenario.sh /dev/ttyS1 /out echo ;;
+*" tow.mode=slcan-player "*) sh /slcan_scenario.sh /dev/ttyS1 /out player ;;
 *) ip link add dev vcan0 type vcan && ip link set vcan0 up && sh /scenario.sh vcan0 /out /bin /data ;;
 esac
 for f in /out/*; do echo "@@FILE $(basename $f)"; cat "$f"; echo "@@END"; done

@@ -1,13 +1,17 @@
 #!/bin/sh
-# slcan_scenario.sh TTY OUTDIR - in the test VM: the SLCAN adapter on TTY
-# (QEMU's second serial port, its other end on the host) attached by
-# can-utils' slcand as slcan0 at 500 kbit/s (slcand -o -c -s6: Linux's
-# slcan line discipline and driver are the host of the adapter); then
-# frames of every kind sent with cansend and a burst with cangen, and
-# candump's log of slcan0 (what was sent, and what the adapter's bus
-# answered) into OUTDIR/slcan.log; results.txt what only the shell sees
-# (slcan0's counters).
-TTY=$1; OUT=$2
+# slcan_scenario.sh TTY OUTDIR [MODE] - in the test VM: the SLCAN adapter on
+# TTY (QEMU's second serial port, its other end outside the VM) attached by
+# can-utils' slcand as slcan0 at 500 kbit/s (slcand -o -c -s6: Linux's slcan
+# line discipline and driver are the host of the adapter). MODE echo (the
+# default; tests/vm/test_slcan.sh, the adapter tests/host/slcan_node): frames
+# of every kind sent with cansend and bursts with cangen, candump's log of
+# slcan0 (what was sent, and what the adapter's bus answered) into
+# OUTDIR/slcan.log. MODE player (tests/target/test_slcan.sh, the adapter
+# the Cortex-M4F image): the vcan scenario's inputs (/data/main.log) played
+# onto slcan0 by canplayer, candump's log into OUTDIR/slcan.log, then
+# slcand stopped and a C written on TTY. results.txt what only the
+# shell sees (slcan0's counters).
+TTY=$1; OUT=$2; MODE=${3:-echo}
 res() { echo "$*" >> "$OUT/results.txt"; }
 : > "$OUT/results.txt"
 stty -F "$TTY" 115200 raw -echo 2>/dev/null
@@ -16,6 +20,19 @@ for i in 1 2 3 4 5 6 7 8 9 10; do ip link show slcan0 > /dev/null 2>&1 && break;
 ip link set slcan0 up && res "SLCAN0 UP" || res "SLCAN0 FAIL $(ip link 2>&1 | tr '\n' ' ')"
 candump -L slcan0 > "$OUT/slcan.log" &
 cd=$!; sleep 0.5
+if [ "$MODE" = player ]; then
+    canplayer -I /data/main.log slcan0=can0 || res "CANPLAYER FAIL"
+    sleep 1.5
+    kill $cd
+    # the channel closed as a host leaves it (slcand sends no C as it goes), at once: from
+    # slcand's end nothing reads the line, and the image's transmit queue fills
+    kill "$(pidof slcand)"
+    for i in $(seq 200); do pidof slcand > /dev/null || break; sleep 0.01; done
+    printf 'C\r' > "$TTY"
+    sleep 0.5
+    res "DONE"
+    exit 0
+fi
 for f in 123#1122334455667788 000# 7FF#FF 1ABCDEF0#0102030405060708 00000001# 123#R 1FFFFFFF#R5; do
     cansend slcan0 "$f" || res "CANSEND FAIL $f"
     sleep 0.1
