@@ -52,15 +52,18 @@ for a in $("$R/bin/busybox" --list 2>/dev/null || qemu-aarch64-static "$R/bin/bu
     [ "$a" = busybox ] || ln -sf busybox "$R/bin/$a"
 done
 for m in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko \
-         drivers/net/can/slcan/slcan.ko; do
+         drivers/net/can/slcan/slcan.ko drivers/net/can/sja1000/sja1000.ko drivers/net/can/sja1000/kvaser_pci.ko; do
     cp "$kmod/$m" "$R/mod/"
 done
 cp "$P/bin/towadvd" "$P/bin/towview" "$R/bin/"
+# iproute2's ip as ip2 (busybox's cannot set a CAN controller's bit rate)
+[ "$ARCH" != amd64 ] || cp /bin/ip "$R/bin/ip2"
 cp "$P/bit/towadvd" "$R/bin/towadvd_flip" # one wire-table bit flipped (make bit-builds)
 cp "$P/tests/notify_listen" "$R/bin/"      # systemd's notify socket, stood in for
 # shared libraries of the dynamically linked programs, at their own paths
 for p in "$R/bin/candump" "$R/bin/canplayer" "$R/bin/cansend" "$R/bin/cangen" "$R/bin/slcand" "$R/bin/towadvd" "$R/bin/towview" \
-         "$R/bin/towadvd_flip" "$R/bin/notify_listen" $( [ -f "$R/bin/curl" ] && echo "$R/bin/curl"); do
+         "$R/bin/towadvd_flip" "$R/bin/notify_listen" $( [ -f "$R/bin/curl" ] && echo "$R/bin/curl") \
+         $( [ -f "$R/bin/ip2" ] && echo "$R/bin/ip2"); do
     libs "$p"
 done | sort -u | while read -r lib; do
     mkdir -p "$R$(dirname "$lib")"; cp -L "$lib" "$R$lib"
@@ -72,16 +75,22 @@ cp tests/vm/scenario.sh "$R/scenario.sh"
 cp tests/vm/slcan_scenario.sh "$R/slcan_scenario.sh"
 # the kernel's command line picks the scenario: tow.mode=slcan (tests/vm/test_slcan.sh)
 # or slcan-player (tests/target/test_slcan.sh), an SLCAN adapter on the second serial
-# port; else vcan's (test_vcan.sh)
+# port; kvaser (test_vcan.sh BUILD amd64 kvaser), the vcan scenario on two Kvaser PCI
+# controllers (SJA1000) on one QEMU can-bus, towadvd on can0, the rest on can1; else
+# vcan's (test_vcan.sh)
 cat > "$R/init" <<'INIT'
 #!/bin/sh
 mount -t proc proc /proc; mount -t sysfs sys /sys; mount -t devtmpfs dev /dev
 for m in can can-raw can-dev vcan slcan; do insmod /mod/$m.ko || echo "insmod $m failed"; done
+case " $(cat /proc/cmdline) " in *" tow.mode=kvaser "*) insmod /mod/sja1000.ko; insmod /mod/kvaser_pci.ko ;; esac
 ip link set lo up
 echo "@@VM up: $(uname -r) $(uname -m)"
 case " $(cat /proc/cmdline) " in
 *" tow.mode=slcan "*) sh /slcan_scenario.sh /dev/ttyS1 /out echo ;;
 *" tow.mode=slcan-player "*) sh /slcan_scenario.sh /dev/ttyS1 /out player ;;
+*" tow.mode=kvaser "*)
+    for c in can0 can1; do ip2 link set $c type can bitrate 500000 restart-ms 100 && ip2 link set $c up; done
+    sh /scenario.sh can1 /out /bin /data can0 ;;
 *) ip link add dev vcan0 type vcan && ip link set vcan0 up && sh /scenario.sh vcan0 /out /bin /data ;;
 esac
 for f in /out/*; do echo "@@FILE $(basename $f)"; cat "$f"; echo "@@END"; done

@@ -1,11 +1,13 @@
 #!/bin/sh
-# scenario.sh IFACE OUTDIR BINDIR DATADIR - the vcan integration scenario,
-# the same inside the test VM and on a host with vcan. Writes into OUTDIR:
+# scenario.sh IFACE OUTDIR BINDIR DATADIR [DAEMON_IFACE] - the vcan integration
+# scenario, the same inside the test VM and on a host with vcan; with
+# DAEMON_IFACE (a second controller on the same bus: the Kvaser PCI VM)
+# towadvd, towview and the link's outage are there, every other node on IFACE. Writes into OUTDIR:
 # all.log (candump -l of everything on IFACE: inputs, advisories, markers),
 # towadvd.log (its stderr), results.txt (what only the shell can see).
 # Markers are frames of id 7E0.. sent with cansend, so the checker sees in
 # the one log when each phase began.
-IF=$1; OUT=$2; BIN=$3; DATA=$4
+IF=$1; OUT=$2; BIN=$3; DATA=$4; D=${5:-$1}
 mark() { cansend "$IF" "$1#00"; }
 # curl where there is one, else busybox's wget (the arm64 VM has no curl)
 if command -v curl > /dev/null 2>&1; then
@@ -31,11 +33,11 @@ REC="$IF,0C8:7F8,7E0:7F0,13C:7FF,144:7FF,146:7FF,42E:7FF,708:7FC"
 ( cd "$OUT" && candump -L -s 0 "$REC" > all.log 2> candump.err ) &
 cdpid=$!
 sleep 0.3
-"$BIN/towadvd" --iface "$IF" --config "$DATA/test.ini" 2> "$OUT/towadvd.log" &
+"$BIN/towadvd" --iface "$D" --config "$DATA/test.ini" 2> "$OUT/towadvd.log" &
 dpid=$!
 sleep 0.5
 # the display on the same bus, read with curl (or wget); killed and restarted mid-flight
-view() { "$BIN/towview" --iface "$IF" --http 127.0.0.1:8080 --config "$DATA/test.ini" --share "$DATA/web" \
+view() { "$BIN/towview" --iface "$D" --http 127.0.0.1:8080 --config "$DATA/test.ini" --share "$DATA/web" \
     --chartjs "$DATA/chart.min.js" 2>> "$OUT/towview.log" & echo $! > "$OUT/towview.pid"; }
 view
 (
@@ -57,9 +59,9 @@ sleep 0.5
 
 # the interface goes down and comes back
 mark 7E0
-ip link set "$IF" down
+ip link set "$D" down
 sleep 1
-ip link set "$IF" up
+ip link set "$D" up
 # candump of this can-utils exits on ENETDOWN: start it again before the marker
 if ! kill -0 $cdpid 2>/dev/null; then
     res "candump exited on link down (restarted)"
@@ -112,7 +114,7 @@ res "DAEMON EXIT $?"
 sleep 0.3
 # a daemon whose wire table has one bit flipped (node-ID 0x51): INVALID sets
 # with flag 20 throughout, and the failure logged once
-"$BIN/towadvd_flip" --iface "$IF" --config "$DATA/test.ini" --node-id 0x51 2> "$OUT/towadvd_flip.log" &
+"$BIN/towadvd_flip" --iface "$D" --config "$DATA/test.ini" --node-id 0x51 2> "$OUT/towadvd_flip.log" &
 fpid=$!
 for c in 40 41 42 43 44 45 46 47 48 49; do
     cansend "$IF" "13C#0A0200${c}42700000"; cansend "$IF" "708#0A0200${c}42A00000"; sleep 0.15
