@@ -261,8 +261,9 @@ check: all ## the fast loop, about 50 s: unit tests and host checks (no installs
 screenshots: all ## refresh docs/towview-*.png (the display in chromium: 1024x600 and 1920x1080 light and dark, 800x480, 1024x457)
 	/usr/bin/python3 tests/host/test_towview.py $(BUILD) docs
 
-bench: $(BUILD)/bench/bench_update ## instructions per advisory update (callgrind), table vs exact path
+bench: $(BUILD)/bench/bench_update ## instructions per advisory update (callgrind), table vs exact path; Thumb-2 per frame and set (QEMU)
 	sh tests/bench/bench.sh $(BUILD)
+	sh tests/target/bench_slcan.sh $(BUILD)
 
 bench-replay: $(BUILD)/bin/towreplay $(BUILD)/bin/towsim ## replay speed against python-can, and peak memory
 	sh tests/bench/bench_replay.sh $(BUILD)
@@ -328,6 +329,21 @@ $(TGT)/slcan.elf: $(MCU_FW_OBJ) $(TGT)/hal/startup.o $(TGT)/hal/semihost.o $(TGT
                   $(TGT)/hal/hal_slcan_uart.o $(TGT)/hal_common/tow_slcan.o $(TGT)/hal_common/tow_loop.o $(TGT)/flight_cfg.o \
                   $(MCU_LDSCRIPT)
 	$(MCU_CC) $(subst selftest.map,slcan.map,$(MCU_LDFLAGS)) $(filter %.o,$^) -lgcc -o $@
+# Thumb-2 instructions per received frame and per set (tests/target/bench_slcan.sh)
+$(TGT)/slcan_bench_frames.c: $(BUILD)/vm/main.log
+	@mkdir -p $(dir $@)
+	awk 'BEGIN { print "/* generated from $<'"'"'s first 600 frames by the Makefile: do not edit */"; \
+	     print "#include <stdint.h>"; print "typedef struct { uint32_t t_ms, id; uint8_t dlc, data[8]; } bench_frame_t;"; \
+	     print "__attribute__((section(\".testvec\"))) const bench_frame_t slcan_bench_frames[] = {" } \
+	     NR <= 600 { t = substr($$1, 2, 17); if (NR == 1) t0 = t; split($$3, f, "#"); n = length(f[2]) / 2; \
+	       printf "    {%du, 0x%su, %du, {", (t - t0) * 1000 + 0.5, f[1], n; \
+	       for (i = 0; i < n; i++) printf "%s0x%s", i ? ", " : "", substr(f[2], 2 * i + 1, 2); print "}}," } \
+	     END { print "};"; printf "const uint32_t slcan_bench_n = %du;\n", NR < 600 ? NR : 600 }' $< > $@
+$(TGT)/slcan_bench_frames.o: $(TGT)/slcan_bench_frames.c
+	$(MCU_CC) $(MCU_CFLAGS) -c $< -o $@
+$(TGT)/slcan_bench.elf: $(MCU_FW_OBJ) $(TGT)/hal/startup.o $(TGT)/hal/semihost.o $(TGT)/hal/libc_min.o $(TGT)/hal/slcan_bench.o \
+                        $(TGT)/hal_common/tow_slcan.o $(TGT)/slcan_bench_frames.o $(TGT)/flight_cfg.o $(MCU_LDSCRIPT)
+	$(MCU_CC) $(subst selftest.map,slcan_bench.map,$(MCU_LDFLAGS)) $(filter %.o,$^) -lgcc -o $@
 $(TGT)/flight.elf: $(MCU_FW_OBJ) $(TGT)/hal/startup.o $(TGT)/hal/semihost.o $(TGT)/hal/libc_min.o $(TGT)/hal/flight.o $(TGT)/flight_cfg.o $(MCU_LDSCRIPT)
 	$(MCU_CC) $(subst selftest.map,flight.map,$(MCU_LDFLAGS)) $(filter %.o,$^) -lgcc -o $@
 

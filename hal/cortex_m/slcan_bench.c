@@ -1,0 +1,76 @@
+/* slcan_bench.c - the Thumb-2 instructions of the image's two paths, counted
+ * by the emulator (tests/target/bench_slcan.sh: qemu-system-arm -singlestep
+ * -d exec, one line per instruction executed): a received frame (its SLCAN
+ * line taken byte by byte, then tow_app_rx) and an advisory set (tow_app_tick,
+ * then its frames' lines encoded), each between two marker functions whose
+ * names the trace shows. The frames are the vcan scenario's inputs
+ * (slcan_bench_frames, generated from BUILD/vm/main.log), the clock the log's;
+ * no UART: the polling the live image does between bytes is not counted. */
+#include <stdint.h>
+
+#include "semihost.h"
+#include "tow_app.h"
+#include "tow_slcan.h"
+
+typedef struct {
+    uint32_t t_ms, id;
+    uint8_t dlc, data[8];
+} bench_frame_t;
+extern const bench_frame_t slcan_bench_frames[];
+extern const uint32_t slcan_bench_n;
+extern const tow_config_t flight_cfg;
+
+/* the markers: empty, kept out of line, one name each */
+__attribute__((noinline)) void mark_rx_begin(void) { __asm__ volatile(""); }
+__attribute__((noinline)) void mark_rx_end(void) { __asm__ volatile(""); }
+__attribute__((noinline)) void mark_set_begin(void) { __asm__ volatile(""); }
+__attribute__((noinline)) void mark_set_end(void) { __asm__ volatile(""); }
+
+static tow_app_t app;
+static tow_slcan_t sl;
+static char sink[TOW_OUT_FRAMES * TOW_SLCAN_OUT_MAX];
+
+int main(void)
+{
+    if (tow_app_init(&app, &flight_cfg, 0x50u, 0) != TOW_OK) return 1;
+    tow_slcan_init(&sl);
+    (void)tow_slcan_take(&sl, (uint8_t)'O');
+    (void)tow_slcan_take(&sl, (uint8_t)'\r');
+    uint32_t next_ms = 0u, frames = 0u, sets = 0u;
+    for (uint32_t k = 0u; k < slcan_bench_n; ++k) {
+        const bench_frame_t *b = &slcan_bench_frames[k];
+        while (b->t_ms >= next_ms) { /* the sets due before this frame */
+            tow_can_frame_t out[TOW_OUT_FRAMES];
+            mark_set_begin();
+            const int32_t n = tow_app_tick(&app, next_ms, out);
+            uint32_t at = 0u;
+            for (int32_t i = 0; i < n; ++i) {
+                tow_slcan_frame_t s = {out[i].id, out[i].dlc, 0u, {0}};
+                for (int j = 0; j < 8; ++j) s.data[j] = out[i].data[j];
+                at += (uint32_t)tow_slcan_encode(&s, &sink[at]);
+            }
+            mark_set_end();
+            sets += n > 0 ? 1u : 0u;
+            next_ms += 100u;
+        }
+        tow_slcan_frame_t s = {b->id, b->dlc, 0u, {0}};
+        for (int j = 0; j < 8; ++j) s.data[j] = b->data[j];
+        char line[TOW_SLCAN_OUT_MAX];
+        const int len = tow_slcan_encode(&s, line); /* the host's line: not counted */
+        mark_rx_begin();
+        for (int i = 0; i < len; ++i)
+            if (tow_slcan_take(&sl, (uint8_t)line[i]) == TOW_SLCAN_FRAME) {
+                tow_can_frame_t f = {sl.frame.id, sl.frame.dlc, {0}};
+                for (int j = 0; j < 8; ++j) f.data[j] = sl.frame.data[j];
+                (void)tow_app_rx(&app, &f, b->t_ms);
+                ++frames;
+            }
+        mark_rx_end();
+    }
+    sh_puts("slcan bench: frames ");
+    sh_put_u32(frames);
+    sh_puts(" sets ");
+    sh_put_u32(sets);
+    sh_puts("\n");
+    return 0;
+}
