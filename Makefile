@@ -325,9 +325,10 @@ $(TGT)/flight_cfg.c: $(BUILD)/bin/gen_vectors examples/sortie.ini
 $(TGT)/flight_cfg.o: $(TGT)/flight_cfg.c
 	$(MCU_CC) $(MCU_CFLAGS) -Ifirmware -c $< -o $@
 # the application behind an SLCAN line on UART0 (tests/target/test_slcan.sh)
-$(TGT)/slcan.elf: $(MCU_FW_OBJ) $(TGT)/hal/startup.o $(TGT)/hal/semihost.o $(TGT)/hal/libc_min.o $(TGT)/hal/slcan_app.o \
-                  $(TGT)/hal/hal_slcan_uart.o $(TGT)/hal_common/tow_slcan.o $(TGT)/hal_common/tow_loop.o $(TGT)/flight_cfg.o \
-                  $(MCU_LDSCRIPT)
+SLCAN_IMAGE_OBJ := $(TGT)/hal/startup.o $(TGT)/hal/semihost.o $(TGT)/hal/libc_min.o $(TGT)/hal/slcan_app.o \
+                   $(TGT)/hal/hal_slcan_uart.o $(TGT)/hal_common/tow_slcan.o $(TGT)/hal_common/tow_loop.o
+export SLCAN_IMAGE_OBJ
+$(TGT)/slcan.elf: $(MCU_FW_OBJ) $(SLCAN_IMAGE_OBJ) $(TGT)/flight_cfg.o $(MCU_LDSCRIPT)
 	$(MCU_CC) $(subst selftest.map,slcan.map,$(MCU_LDFLAGS)) $(filter %.o,$^) -lgcc -o $@
 # Thumb-2 instructions per received frame and per set (tests/target/bench_slcan.sh)
 $(TGT)/slcan_bench_frames.c: $(BUILD)/vm/main.log
@@ -356,7 +357,7 @@ $(TGT)/selftest_flip.elf: $(filter-out $(TGT)/fw/tow_wire_table.o,$(MCU_FW_OBJ))
 
 # the build fails when a budget is exceeded: flash by the linker script's
 # ASSERT, core RAM and worst-case stack by the report's --check
-firmware: $(TGT)/selftest.elf $(TGT)/selftest_flip.elf $(TGT)/flight.elf ## the MCU images (self-test, flipped-table self-test, flight), failing when a budget is exceeded
+firmware: $(TGT)/selftest.elf $(TGT)/selftest_flip.elf $(TGT)/flight.elf $(TGT)/slcan.elf ## the MCU images (self-test, flipped-table self-test, flight, SLCAN), failing when a budget is exceeded
 	$(MCU_SIZE) $<
 	python3 tests/target/size_report.py $(TGT) --check > $(TGT)/size.txt || { cat $(TGT)/size.txt; exit 1; }
 

@@ -125,6 +125,25 @@ def main():
         deepest = max(deepest, d)
         print("  %-20s %5d bytes  %s" % (e, d, " -> ".join("%s(%d)" % (short(f), frame[f]) for f in p)))
     print("  %-20s %5d bytes   budget %d" % ("deepest", deepest, BUDGET_STACK))
+    # the SLCAN image (hal/cortex_m/slcan_app.c): main's deepest chain over
+    # the core and the image's own objects; tow_loop_once's indirect calls
+    # are the image's clock and hal_can_t (hal_slcan_uart.c)
+    img = os.environ.get("SLCAN_IMAGE_OBJ", "").split()
+    image_over = False
+    if img:
+        f2, e2 = callgraph([o[:-2] + ".ci" for o in objs + img])
+        drv = ["hal/cortex_m/hal_slcan_uart.c:drv_recv", "hal/cortex_m/hal_slcan_uart.c:drv_send", "hal_slcan_now_ms"]
+        # (an indirect call anywhere else on main's chains has no frame: worst() stops there)
+        loop = e2.get("tow_loop_once", set())
+        if "__indirect_call" in loop:
+            loop.discard("__indirect_call")
+            loop.update(drv)
+        d, p = worst("main", f2, e2, [])
+        ld = open(os.environ.get("MCU_LDSCRIPT", "linker/cortex_m4f.ld")).read()
+        room = int(re.search(r"STACK_SIZE = (\d+)K", ld).group(1)) * 1024 - int(re.search(r"STACK_GUARD = (\d+)", ld).group(1))
+        print("  %-20s %5d bytes  %s (the SLCAN image; its stack %d bytes above the guard)"
+              % ("main", d, " -> ".join("%s(%d)" % (short(f), f2[f]) for f in p), room))
+        image_over = d > room
     bad = []
     if code + tables + other_ro > BUDGET_FLASH:
         bad.append("flash")
@@ -132,6 +151,8 @@ def main():
         bad.append("RAM")
     if deepest > BUDGET_STACK:
         bad.append("stack")
+    if image_over:
+        bad.append("the SLCAN image's stack")
     if check and bad:
         sys.exit("budget exceeded: " + ", ".join(bad))
     if check:
