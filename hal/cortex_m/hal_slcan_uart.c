@@ -69,11 +69,14 @@ static int queue(hal_slcan_uart_t *u, const char *p, uint32_t n)
     return 0;
 }
 
-/* the bytes the UART holds: each to the codec, its reply queued; 1 and *f
- * at the first 11-bit data frame, else 0 when no byte is left */
+/* the bytes the UART holds, at most RX_BURST a call (a host that never
+ * stops sending lines that are no frame must not hold recv() past its
+ * timeout, nor the advisory's tick): each to the codec, its reply queued;
+ * 1 and *f at the first 11-bit data frame, else 0 */
+#define RX_BURST (2u * TOW_SLCAN_LINE_MAX)
 static int take_rx(hal_slcan_uart_t *u, tow_can_frame_t *f)
 {
-    for (;;) {
+    for (uint32_t k = 0; k < RX_BURST; ++k) {
         const uint32_t st = REG(u->base, UART_STATE);
         if (st & ST_RXOVR) {
             REG(u->base, UART_STATE) = ST_RXOVR;
@@ -89,10 +92,11 @@ static int take_rx(hal_slcan_uart_t *u, tow_can_frame_t *f)
             continue;
         }
         f->id = u->sl.frame.id, f->dlc = u->sl.frame.dlc;
-        for (int k = 0; k < 8; ++k) f->data[k] = u->sl.frame.data[k];
+        for (int j = 0; j < 8; ++j) f->data[j] = u->sl.frame.data[j];
         ++u->can.stats.rx_frames;
         return 1;
     }
+    return 0;
 }
 
 // ---- hal.h ----

@@ -8,7 +8,8 @@
  * Ownership and cost: one static hal_slcan_uart_t; no heap; a receive ring
  * is the UART's one-byte buffer (it must be read at the line's byte rate),
  * a transmit ring of HAL_SLCAN_TXQ bytes. recv() polls until a frame or its
- * timeout; send() queues a frame's line and returns at once (drained as
+ * timeout, whatever the host sends (at most 64 bytes between two looks at
+ * the clock); send() queues a frame's line and returns at once (drained as
  * the UART takes bytes, in recv() and send()).
  *
  * Errors, each counted in the driver's stats (none stops it):

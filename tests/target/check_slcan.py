@@ -1,15 +1,15 @@
-"""check_slcan.py LOG QEMU_STDERR REPLAY CONFIG REFUSED WHO - judge the
+"""check_slcan.py LOG QEMU_STDERR REPLAY CONFIG REFUSED WHO MALFORMED - judge the
 Cortex-M4F image's run behind an SLCAN line (tests/target/test_slcan.sh):
 LOG a candump -L log of the line's host (the inputs it sent, the advisory
 frames it received), QEMU_STDERR the image's semihosted counters after the
 host's C, REFUSED the lines the host's set-up must have had refused, WHO
-the host (for the message). The sets by tests/vm/check_vcan.py's rules:
+the host (for the message), MALFORMED the malformed lines it sent. The sets by tests/vm/check_vcan.py's rules:
 value for value against towreplay away from the inputs' steps, the rate
 within one and the changes of command, message codes without a gap."""
 import re, sys
 sys.path.insert(0, "tests/vm")
 import check_vcan as cv
-line, qerr, replay, config, refused, who = sys.argv[1:7]
+line, qerr, replay, config, refused, who, malformed = sys.argv[1:8]
 ev = cv.parse(line)
 inp = [e for e in ev if e[1] in cv.INPUTS]
 out = [e for e in ev if e[1] in cv.OUTS]
@@ -33,7 +33,7 @@ if gaps:
     errs.append("%d gaps in the message codes" % gaps)
 if len(out) != 7 * len(sets):
     errs.append("%d advisory frames are not whole sets (%d)" % (len(out), len(sets)))
-if (cnt["frames"] != len(inp) or cnt["malformed"] or cnt["overflows"] or cnt["rx_overruns"] or cnt["dropped"]
+if (cnt["frames"] != len(inp) or cnt["malformed"] != int(malformed) or cnt["overflows"] or cnt["rx_overruns"] or cnt["dropped"]
         or cnt["closed"] != 7 * cnt["failed"]):
     errs.append("the target's counters %s, the host sent %d frames" % (cnt, len(inp)))
 if cnt["refused"] != int(refused):  # the host's C while closed (python-can's, slcand -c's), python-can's second O
@@ -41,6 +41,7 @@ if cnt["refused"] != int(refused):  # the host's C while closed (python-can's, s
 if errs:
     sys.exit("FAIL: " + "; ".join(errs))
 print("target over SLCAN, %s: %d input frames in, %d sets out at 10 Hz (%.2f s, %d changes of command), codes without a gap; %d sets equal "
-      "towreplay's value for value (%d near input steps skipped); the target counted %d lines, %d frames, none "
-      "malformed, no byte lost, no set dropped; its deepest transmit queue %d bytes"
-      % (who, len(inp), len(sets), span, extra, compared, skipped, cnt["lines"], cnt["frames"], cnt["max_txq"]))
+      "towreplay's value for value (%d near input steps skipped); the target counted %d lines, %d frames, %d "
+      "malformed (as sent), no byte lost, no set dropped; its deepest transmit queue %d bytes"
+      % (who, len(inp), len(sets), span, extra, compared, skipped, cnt["lines"], cnt["frames"], cnt["malformed"],
+         cnt["max_txq"]))

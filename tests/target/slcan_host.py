@@ -3,14 +3,19 @@ M4F image's UART0 on a pseudo-terminal): python-can's slcan bus, 500
 kbit/s; LOG's frames (candump -L) sent in real time from its first, each
 advisory frame the target sends received as it comes; everything, sent
 and received, into OUT as candump -L lines with this machine's times
-(the inputs as "slcan0", what came back as "target"); then C (python-can's
-shutdown). Prints the line's load each way."""
+(the inputs as "slcan0", what came back as "target"). Then, with FLOOD
+(a fourth argument, the file for its count), 2 s of malformed lines as fast
+as the line takes them, the image's answers read meanwhile: how many sets
+came through them and how many lines were sent, into FLOOD. Then C
+(python-can's shutdown). Prints the line's load each way."""
 import sys
+import threading
 import time
 
 import can
 
 pty, log, out = sys.argv[1], sys.argv[2], sys.argv[3]
+flood = sys.argv[4] if len(sys.argv) > 4 else None
 frames = []
 for line in open(log):
     ts, _, f = line.split()
@@ -37,6 +42,22 @@ while True:
     if m is not None and not m.is_extended_id:
         rec.append("(%.6f) target %03X#%s" % (time.time(), m.arbitration_id, bytes(m.data).hex().upper()))
         bytes_out += 6 + 2 * m.dlc
+if flood:
+    ser, got, done = bus.serialPortOrig, bytearray(), threading.Event()
+    ser.timeout = 0.05
+    def reader():
+        while not done.is_set():
+            got.extend(ser.read(4096))
+    th = threading.Thread(target=reader)
+    th.start()
+    t1, sent = time.time(), 0
+    while time.time() - t1 < 2.0:
+        ser.write(b"t12G0\r" * 50)  # a non-hex id: malformed, BEL each
+        sent += 50
+    time.sleep(0.3)
+    done.set()
+    th.join()
+    open(flood, "w").write("%d %d %d\n" % (sent, got.count(b"t0C8"), got.count(b"\a")))
 bus.shutdown()
 open(out, "w").write("\n".join(rec) + "\n")
 span = end - t0

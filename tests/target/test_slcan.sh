@@ -10,7 +10,11 @@
 # Checked as the daemon on vcan is (tests/vm/check_vcan.py's rule): every
 # advisory set the target sent equals towreplay's for the inputs in effect,
 # value for value, away from the inputs' steps (tests/target/check_slcan.py); the sets at the configured
-# 10 Hz; message codes without a gap; the target's counters (semihosting)
+# 10 Hz; message codes without a gap; then 2 s of malformed lines as fast as
+# the line takes them: each answered BEL, and the sets go on through them
+# (python's writes leave gaps: the image with its receive loop unbounded
+# passed this too, so the loop's bound, RX_BURST, stands by construction);
+# the target's counters (semihosting)
 # after the host's C: every line taken, none refused but python-can's C
 # before its S6 and its second O, no byte lost, no set dropped once the host
 # opened the channel (the sets before it fail whole, as the daemon's with
@@ -27,12 +31,17 @@ q=$!
 for i in $(seq 50); do grep -q "waiting for the host" "$t/q.err" 2>/dev/null && break; sleep 0.1; done
 pty=$(grep -o "/dev/pts/[0-9]*" "$t/q.out" "$t/q.err" | head -1 | cut -d: -f2)
 [ -c "$pty" ] || { cat "$t/q.out" "$t/q.err"; fail "no pty from QEMU"; }
-/usr/bin/python3 tests/target/slcan_host.py "$pty" "$B/vm/main.log" "$t/line.log" || fail "the host side failed"
+/usr/bin/python3 tests/target/slcan_host.py "$pty" "$B/vm/main.log" "$t/line.log" "$t/flood" || fail "the host side failed"
 for i in $(seq 30); do grep -q "^slcan: lines" "$t/q.err" && break; sleep 0.1; done
 kill $q; q=
 grep "^slcan: lines" "$t/q.err" || { cat "$t/q.err"; fail "no counters from the target after the host's C"; }
+read -r fl_sent fl_sets fl_bel < "$t/flood"
 /usr/bin/python3 tests/target/check_slcan.py "$t/line.log" "$t/q.err" "$B/bin/towreplay" "$B/vm/test.ini" 2 \
-    "python-can's slcan bus on a pty" || exit 1
+    "python-can's slcan bus on a pty" "$fl_sent" || exit 1
+# the flood of malformed lines: every one answered BEL, and the sets went on at their rate through it
+[ "$fl_bel" -eq "$fl_sent" ] && [ "$fl_sets" -ge 18 ] ||
+    fail "a flood of $fl_sent malformed lines: $fl_bel BEL, $fl_sets sets in its 2.3 s (want every BEL, 18 sets or more)"
+echo "a flood of $fl_sent malformed lines in 2 s: every one answered BEL and counted, $fl_sets sets through it"
 
 # ---- the same over the VM: Linux's slcan (slcand) on the x86-64 VM's second
 # serial port, joined to the image's UART0 by a Unix socket; canplayer plays
@@ -55,4 +64,4 @@ grep -q "^DONE" "$O/results.txt" 2>/dev/null || { tail -20 "$V/slcan-target-cons
 grep "^slcan: lines" "$t/q2.err" || { cat "$t/q2.err"; fail "no counters from the target after slcand's C"; }
 sed 's/ slcan0 / slcan0 /' "$O/slcan.log" > "$t/vm.log"
 /usr/bin/python3 tests/target/check_slcan.py "$t/vm.log" "$t/q2.err" "$B/bin/towreplay" "$B/vm/test.ini" 1 \
-    "Linux's slcan (slcand, canplayer, candump) in the VM" || exit 1
+    "Linux's slcan (slcand, canplayer, candump) in the VM" 0 || exit 1
