@@ -334,14 +334,14 @@ $(TGT)/slcan.elf: $(MCU_FW_OBJ) $(SLCAN_IMAGE_OBJ) $(TGT)/flight_cfg.o $(MCU_LDS
 $(TGT)/slcan_bench_frames.c: $(BUILD)/vm/main.log
 	@mkdir -p $(dir $@)
 	awk 'BEGIN { print "/* generated from $<'"'"'s first 600 frames by the Makefile: do not edit */"; \
-	     print "#include <stdint.h>"; print "typedef struct { uint32_t t_ms, id; uint8_t dlc, data[8]; } bench_frame_t;"; \
+	     print "#include \"tow_frames.h\""; print "typedef struct { uint32_t t_ms; tow_can_frame_t f; } bench_frame_t;"; \
 	     print "__attribute__((section(\".testvec\"))) const bench_frame_t slcan_bench_frames[] = {" } \
 	     NR <= 600 { t = substr($$1, 2, 17); if (NR == 1) t0 = t; split($$3, f, "#"); n = length(f[2]) / 2; \
-	       printf "    {%du, 0x%su, %du, {", (t - t0) * 1000 + 0.5, f[1], n; \
-	       for (i = 0; i < n; i++) printf "%s0x%s", i ? ", " : "", substr(f[2], 2 * i + 1, 2); print "}}," } \
+	       printf "    {%du, {0x%su, %du, {", (t - t0) * 1000 + 0.5, f[1], n; \
+	       for (i = 0; i < n; i++) printf "%s0x%s", i ? ", " : "", substr(f[2], 2 * i + 1, 2); print "}}}," } \
 	     END { print "};"; printf "const uint32_t slcan_bench_n = %du;\n", NR < 600 ? NR : 600 }' $< > $@
 $(TGT)/slcan_bench_frames.o: $(TGT)/slcan_bench_frames.c
-	$(MCU_CC) $(MCU_CFLAGS) -c $< -o $@
+	$(MCU_CC) $(MCU_CFLAGS) -Ifirmware -c $< -o $@
 $(TGT)/slcan_bench.elf: $(MCU_FW_OBJ) $(TGT)/hal/startup.o $(TGT)/hal/semihost.o $(TGT)/hal/libc_min.o $(TGT)/hal/slcan_bench.o \
                         $(TGT)/hal_common/tow_slcan.o $(TGT)/slcan_bench_frames.o $(TGT)/flight_cfg.o $(MCU_LDSCRIPT)
 	$(MCU_CC) $(subst selftest.map,slcan_bench.map,$(MCU_LDFLAGS)) $(filter %.o,$^) -lgcc -o $@

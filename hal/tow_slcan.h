@@ -31,6 +31,8 @@
 
 #include <stdint.h>
 
+#include "tow_frames.h"
+
 /* the longest line: T, 8 id digits, the DLC, 16 data digits (26), and
  * room for a 4-digit time stamp a host might add (which is malformed) */
 #define TOW_SLCAN_LINE_MAX 32
@@ -96,6 +98,24 @@ tow_slcan_event_t tow_slcan_take(tow_slcan_t *s, uint8_t byte);
  * Returns its length, or 0 for a frame no line can carry (an id out of
  * range for its kind, a DLC above 8, unknown flags): nothing written. */
 int tow_slcan_encode(const tow_slcan_frame_t *f, char out[TOW_SLCAN_OUT_MAX]);
+
+/* tow_slcan_from_core: the core's frame (an 11-bit data frame) as the
+ * protocol's, for tow_slcan_encode. O(1); inline: it is on every frame's path. */
+static inline void tow_slcan_from_core(const tow_can_frame_t *f, tow_slcan_frame_t *s)
+{
+    s->id = f->id, s->dlc = f->dlc, s->flags = 0u;
+    for (int k = 0; k < 8; ++k) s->data[k] = f->data[k];
+}
+
+/* tow_slcan_to_core: s as the core's frame: 1, or 0 for an extended or a
+ * remote frame (not the core's; *f not written). O(1), inline. */
+static inline int tow_slcan_to_core(const tow_slcan_frame_t *s, tow_can_frame_t *f)
+{
+    if (s->flags != 0u) return 0;
+    f->id = s->id, f->dlc = s->dlc;
+    for (int k = 0; k < 8; ++k) f->data[k] = s->data[k];
+    return 1;
+}
 
 /* the bit rate of Sn, bits/s (0 for n outside 0..8) */
 uint32_t tow_slcan_bitrate(int n);

@@ -87,12 +87,10 @@ static int take_rx(hal_slcan_uart_t *u, tow_can_frame_t *f)
         if (e == TOW_SLCAN_NONE) continue;
         if (queue(u, u->sl.reply, u->sl.reply_len) != 0) ++u->can.stats.tx_dropped;
         if (e != TOW_SLCAN_FRAME) continue;
-        if (u->sl.frame.flags != 0u) {
+        if (!tow_slcan_to_core(&u->sl.frame, f)) {
             ++u->not_core;
             continue;
         }
-        f->id = u->sl.frame.id, f->dlc = u->sl.frame.dlc;
-        for (int j = 0; j < 8; ++j) f->data[j] = u->sl.frame.data[j];
         ++u->can.stats.rx_frames;
         return 1;
     }
@@ -108,8 +106,8 @@ static int drv_send(hal_can_t *h, const tow_can_frame_t *f)
         ++u->tx_closed;
         return -ENETDOWN;
     }
-    tow_slcan_frame_t s = {f->id, f->dlc, 0u, {0}};
-    for (int k = 0; k < 8; ++k) s.data[k] = f->data[k];
+    tow_slcan_frame_t s;
+    tow_slcan_from_core(f, &s);
     char line[TOW_SLCAN_OUT_MAX];
     const int n = tow_slcan_encode(&s, line);
     if (n <= 0 || queue(u, line, (uint32_t)n) != 0) {

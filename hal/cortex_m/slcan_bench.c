@@ -13,8 +13,8 @@
 #include "tow_slcan.h"
 
 typedef struct {
-    uint32_t t_ms, id;
-    uint8_t dlc, data[8];
+    uint32_t t_ms;
+    tow_can_frame_t f;
 } bench_frame_t;
 extern const bench_frame_t slcan_bench_frames[];
 extern const uint32_t slcan_bench_n;
@@ -45,24 +45,23 @@ int main(void)
             const int32_t n = tow_app_tick(&app, next_ms, out);
             uint32_t at = 0u;
             for (int32_t i = 0; i < n; ++i) {
-                tow_slcan_frame_t s = {out[i].id, out[i].dlc, 0u, {0}};
-                for (int j = 0; j < 8; ++j) s.data[j] = out[i].data[j];
+                tow_slcan_frame_t s;
+                tow_slcan_from_core(&out[i], &s);
                 at += (uint32_t)tow_slcan_encode(&s, &sink[at]);
             }
             mark_set_end();
             sets += n > 0 ? 1u : 0u;
             next_ms += 100u;
         }
-        tow_slcan_frame_t s = {b->id, b->dlc, 0u, {0}};
-        for (int j = 0; j < 8; ++j) s.data[j] = b->data[j];
+        tow_slcan_frame_t s;
+        tow_slcan_from_core(&b->f, &s);
         char line[TOW_SLCAN_OUT_MAX];
         const int len = tow_slcan_encode(&s, line); /* the host's line: not counted */
         mark_rx_begin();
         for (int i = 0; i < len; ++i)
             if (tow_slcan_take(&sl, (uint8_t)line[i]) == TOW_SLCAN_FRAME) {
-                tow_can_frame_t f = {sl.frame.id, sl.frame.dlc, {0}};
-                for (int j = 0; j < 8; ++j) f.data[j] = sl.frame.data[j];
-                (void)tow_app_rx(&app, &f, b->t_ms);
+                tow_can_frame_t f;
+                if (tow_slcan_to_core(&sl.frame, &f)) (void)tow_app_rx(&app, &f, b->t_ms);
                 ++frames;
             }
         mark_rx_end();

@@ -645,12 +645,13 @@ static const char *const model_colour[TOW_MD_COUNT] = {"#000000", "#808080", "#c
 static const char *const model_label[TOW_MD_COUNT] = {"paper (39)", "lumped, quasi-static", "lumped, full drag",
                                                       "lumped, heavy wire"};
 
-static int plot_point_add(const seg_t *g, const idmode_t *x)
+/* a point for --plot, from a log's mode or a --plot-modes row; 0, or -1 out of memory */
+static int plot_point_add(point_t pt)
 {
     point_t *np = realloc(g_pts, (size_t)(g_npts + 1) * sizeof *np);
     if (!np) return -1;
     g_pts = np;
-    g_pts[g_npts++] = (point_t){x->name, g->s.cable_m, g->s.tas_mps, g->s.rho_kgm3, x->m.zeta, x->m.zeta_lo, x->m.zeta_hi};
+    g_pts[g_npts++] = pt;
     return 0;
 }
 
@@ -734,14 +735,10 @@ static int read_plot_modes(const char *path)
                 rc = -1;
             }
         }
-        if (rc != 0) break;
-        point_t *np = realloc(g_pts, (size_t)(g_npts + 1) * sizeof *np);
-        if (!np) {
+        if (rc != 0 || plot_point_add((point_t){plot_modes[m], v[0], v[1], v[2], v[3], v[4], v[5]}) != 0) {
             rc = -1;
             break;
         }
-        g_pts = np;
-        g_pts[g_npts++] = (point_t){plot_modes[m], v[0], v[1], v[2], v[3], v[4], v[5]};
     }
     if (ferror(f)) fprintf(stderr, "%s: %s: %s\n", PROG, path, strerror(errno)), rc = -1;
     fclose(f);
@@ -1027,7 +1024,9 @@ static int one_log(const char *log, const args_t *a, const tow_config_t *cfg, FI
         for (int k = 0; k < g[i].n_modes; ++k) {
             const idmode_t *x = &g[i].mode[k];
             if (x->m.status == TOW_SSI_SHORT || !isfinite(x->m.zeta_lo) || !strcmp(x->name, "unmatched")) continue;
-            if (a->plot && plot_point_add(&g[i], x) != 0) return TOW_EXIT_RUNTIME;
+            if (a->plot && plot_point_add((point_t){x->name, g[i].s.cable_m, g[i].s.tas_mps, g[i].s.rho_kgm3, x->m.zeta,
+                                                    x->m.zeta_lo, x->m.zeta_hi}) != 0)
+                return TOW_EXIT_RUNTIME;
             tow_vd_obs_t *no = realloc(*obs, (size_t)(*nobs + 1) * sizeof **obs);
             if (!no) return TOW_EXIT_RUNTIME;
             *obs = no;

@@ -14,8 +14,8 @@ ev = cv.parse(line)
 inp = [e for e in ev if e[1] in cv.INPUTS]
 out = [e for e in ev if e[1] in cv.OUTS]
 sets = cv.sets_of(out)
-cnt = dict((k, int(v)) for k, v in re.findall(r"(\w+) (\d+)", open(qerr).read().split("slcan: lines", 1)[1].splitlines()[0]))
-cnt["lines"] = int(re.search(r"slcan: lines (\d+)", open(qerr).read()).group(1))
+report = [l for l in open(qerr).read().splitlines() if l.startswith("slcan: lines ")][-1]  # slcan_app.c's counters
+cnt = dict((k, int(v)) for k, v in re.findall(r"(\w+) (\d+)", report))
 errs = []
 tas = [e for e in inp if e[1] == 0x13C]
 cmp_sets = [s for s in sets if inp[0][0] < s[0][0] < tas[-1][0] + 0.05]  # while the airspeed flows (then INVALID)

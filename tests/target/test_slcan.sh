@@ -62,6 +62,5 @@ kill $q; q=
 sh tests/vm/vm_files.sh "$V/slcan-target-console.log" "$O"
 grep -q "^DONE" "$O/results.txt" 2>/dev/null || { tail -20 "$V/slcan-target-console.log"; fail "the VM did not finish"; }
 grep "^slcan: lines" "$t/q2.err" || { cat "$t/q2.err"; fail "no counters from the target after slcand's C"; }
-sed 's/ slcan0 / slcan0 /' "$O/slcan.log" > "$t/vm.log"
-/usr/bin/python3 tests/target/check_slcan.py "$t/vm.log" "$t/q2.err" "$B/bin/towreplay" "$B/vm/test.ini" 1 \
+/usr/bin/python3 tests/target/check_slcan.py "$O/slcan.log" "$t/q2.err" "$B/bin/towreplay" "$B/vm/test.ini" 1 \
     "Linux's slcan (slcand, canplayer, candump) in the VM" 0 || exit 1

@@ -82,13 +82,13 @@ cat > "$R/init" <<'INIT'
 #!/bin/sh
 mount -t proc proc /proc; mount -t sysfs sys /sys; mount -t devtmpfs dev /dev
 for m in can can-raw can-dev vcan slcan; do insmod /mod/$m.ko || echo "insmod $m failed"; done
-case " $(cat /proc/cmdline) " in *" tow.mode=kvaser "*) insmod /mod/sja1000.ko; insmod /mod/kvaser_pci.ko ;; esac
 ip link set lo up
 echo "@@VM up: $(uname -r) $(uname -m)"
 case " $(cat /proc/cmdline) " in
 *" tow.mode=slcan "*) sh /slcan_scenario.sh /dev/ttyS1 /out echo ;;
 *" tow.mode=slcan-player "*) sh /slcan_scenario.sh /dev/ttyS1 /out player ;;
 *" tow.mode=kvaser "*)
+    insmod /mod/sja1000.ko && insmod /mod/kvaser_pci.ko || echo "insmod kvaser_pci failed"
     for c in can0 can1; do ip2 link set $c type can bitrate 500000 restart-ms 100 && ip2 link set $c up; done
     sh /scenario.sh can1 /out /bin /data can0 ;;
 *) ip link add dev vcan0 type vcan && ip link set vcan0 up && sh /scenario.sh vcan0 /out /bin /data ;;
