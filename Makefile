@@ -73,7 +73,7 @@ LAPACK_LIBS := -llapacke -llapack -lblas
 PROGRAMS := towgen towreplay towsim towadvd towdbc towview towplan towid
 # the unit tests (cmocka), handed to tests/run_all.sh
 TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt \
-              test_candump test_box test_advisor_edges test_criteria_edges test_ident test_fly test_slcan
+              test_candump test_box test_advisor_edges test_criteria_edges test_ident test_fly test_slcan test_watch
 export TEST_NAMES
 
 obj = $(patsubst %.c,$(BUILD)/%.o,$(1))
@@ -91,10 +91,10 @@ LIBS     := $(HOST_LIB) $(FW_LIB) -lm $(LOG_LIBS)
 
 .PHONY: install man programs deb cross-arm64 all help run test check tables dbc bench bench-replay bench-formats fuzz lint asan coverage clean \
         deps example-log plan-examples lumped-report lumped-plot bit-builds fuzz-bins mutate firmware target-check size stack screenshots \
-        floors config-doc ident-accuracy towid-example fly-verdict
+        floors config-doc ident-accuracy watch-accuracy towid-example fly-verdict
 .DEFAULT_GOAL := all
 
-all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen $(BUILD)/tests/lumped_check $(BUILD)/tests/ident_accuracy $(BUILD)/tests/imu_log $(BUILD)/tests/slcan_node ## build the core, every program and every unit test
+all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen $(BUILD)/tests/lumped_check $(BUILD)/tests/ident_accuracy $(BUILD)/tests/watch_accuracy $(BUILD)/tests/imu_log $(BUILD)/tests/slcan_node ## build the core, every program and every unit test
 
 help: ## this list
 	@awk -F':.*## ' '/^[a-zA-Z_][a-zA-Z0-9_ -]*:.*## /{printf "  make %-13s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -168,6 +168,9 @@ $(BUILD)/tests/lumped_check: $(call obj,tests/host/lumped_check.c $(LUMPED_SRC))
 $(BUILD)/tests/ident_accuracy: $(call obj,tests/host/ident_accuracy.c $(IDENT_SRC))
 	$(CC) $(CFLAGS_HOST) $^ -lm $(LAPACK_LIBS) -o $@
 
+$(BUILD)/tests/watch_accuracy: $(call obj,tests/host/watch_accuracy.c host_sim/ident/tow_synth.c) $(FW_LIB)
+	$(CC) $(CFLAGS_HOST) $^ -lm $(LAPACK_LIBS) -o $@
+
 $(BUILD)/tests/slcan_node: $(call obj,tests/host/slcan_node.c hal/tow_slcan.c)
 	$(CC) $(CFLAGS_HOST) $^ -o $@
 $(BUILD)/tests/imu_log: $(call obj,tests/host/imu_log.c $(IDENT_SRC) $(LUMPED_SRC) host_sim/models/tow_modes.c) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
@@ -186,6 +189,9 @@ fly-verdict: $(BUILD)/bin/towsim $(BUILD)/bin/towid ## towid on 20 flights of ea
 
 ident-accuracy: $(BUILD)/tests/ident_accuracy ## the identification's accuracy on synthetic records of known modes (make test runs it)
 	$(BUILD)/tests/ident_accuracy
+
+watch-accuracy: $(BUILD)/tests/watch_accuracy ## the damping watch's accuracy on synthetic records of known modes (make test runs it)
+	$(BUILD)/tests/watch_accuracy
 
 lumped-report: $(BUILD)/tests/lumped_check ## the lumped-mass model's full report (convergence, heavy wire, full drag)
 	$(BUILD)/tests/lumped_check --full

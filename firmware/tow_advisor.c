@@ -272,6 +272,7 @@ static void clear_out(tow_advisory_t *o, uint32_t now_ms)
     o->s_max_drum_m = o->s_max_ground_m = o->s_max_light_m = NAN;
     o->s_max_envelope_m = o->s_min_envelope_m = NAN;
     o->cd_implied = o->s_min_nominal_m = NAN;
+    o->zeta_bowing = o->zeta_bowing_lo = o->f_bowing_hz = NAN; /* the watch's (tow_app.c) */
 }
 
 /* larger / smaller of a limit and a candidate that may be NaN ("none") */

@@ -103,6 +103,10 @@ typedef struct {
     float cd_implied;      /* C_D from the measured tension, sqrt(T^2 - W^2) / (q S_ref); NaN
                               unless the load cell's accuracy determines it to 20 % */
     float s_min_nominal_m; /* s_min of the nominal body (= s_min_m without a tolerance box) */
+    /* the damping watch's (tow_watch.h; tow_app fills them, the advisor
+     * leaves them NaN): the bowing mode's damping ratio, the lower end of
+     * its 90 % interval, its frequency; NaN while there is no estimate */
+    float zeta_bowing, zeta_bowing_lo, f_bowing_hz;
 } tow_advisory_t;
 
 typedef struct {

@@ -4,6 +4,41 @@
 #include "tow_bit.h"
 #include "tow_table.h"
 
+/* the watch with the configuration's [watch] keys, at the body IMU's
+ * nominal rate (1000 / the cycle TOW_INPUT_LIST gives 1803); off when the
+ * configuration is invalid (tow_watch_init refuses NaN) */
+static void watch_init(tow_app_t *app)
+{
+#define TOW_X_CYCLE(name, id, csv, msg, sig, sender, unit, lo, hi, scale, lo_open, stale, req, dmin, dmax, \
+                    cyc)                                                                                  \
+    (float)(cyc),
+    static const float cycle_ms[TOW_IN_COUNT] = {TOW_INPUT_LIST(TOW_X_CYCLE)};
+#undef TOW_X_CYCLE
+    const tow_config_t *c = &app->adv.cfg;
+    if (tow_watch_init(&app->watch, 1000.0f / cycle_ms[TOW_IN_BODY_AZ], c->watch_window_s,
+                       c->watch_zeta_alarm, c->watch_min_cycles) != TOW_OK) {
+        app->watch.fs_hz = 0.0f; /* never tunes */
+    }
+}
+
+/* after an evaluation at now_ms: the watch follows the model's bowing
+ * frequency, and its estimate and alarm go into the record */
+static void watch_fill(tow_app_t *app, uint32_t now_ms)
+{
+    tow_watch_t *w = &app->watch;
+    tow_advisory_t *o = &app->last;
+    if (app->adv.cfg_ok && app->adv.cfg.watch_enabled && o->p_b_s > 0.0f && tow_finite(o->p_b_s)) {
+        (void)tow_watch_tune(w, 1.0f / o->p_b_s); /* a frequency out of its range keeps the tuning */
+    }
+    tow_watch_check_missing(w, now_ms, (uint32_t)app->adv.cfg.stale_ms);
+    o->zeta_bowing = w->zeta;
+    o->zeta_bowing_lo = w->zeta_lo;
+    o->f_bowing_hz = w->f_hz;
+    if (tow_watch_alarm(w)) {
+        o->flags |= (uint32_t)TOW_F_WATCH_ALARM;
+    }
+}
+
 /* the set period of a valid configuration: 1000 / rate_hz ms, rounded, at least 1 */
 static uint32_t period_of(const tow_config_t *cfg)
 {
@@ -28,6 +63,7 @@ tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_
         app->last_sent_cmd = TOW_CMD_INVALID;
         app->sets_sent = app->sets_on_change = 0u;
         app->bit_slice_bytes = TOW_BIT_SLICE_BYTES;
+        watch_init(app);
         /* an INVALID record, all NaN (the two steps: as in tow_app_tick) */
         (void)tow_adv_update_partial(&app->adv, 0u, &app->last);
         (void)tow_adv_complete(&app->adv, &app->last);
@@ -39,9 +75,16 @@ tow_status_t tow_app_reconfigure(tow_app_t *app, const tow_config_t *cfg, tow_cf
 {
     tow_status_t st = TOW_ERR_ARG;
     if (app != NULL) {
+        const tow_watch_t old = app->watch;
         st = tow_adv_reconfigure(&app->adv, cfg, err);
         if (st == TOW_OK) {
             app->period_ms = period_of(cfg);
+            /* new [watch] keys start the watch again; otherwise its window carries on */
+            watch_init(app);
+            if (cfg->watch_enabled && app->watch.window_s == old.window_s &&
+                app->watch.zeta_alarm == old.zeta_alarm && app->watch.min_cycles == old.min_cycles) {
+                app->watch = old;
+            }
         }
     } else {
         if (err != NULL) {
@@ -62,10 +105,22 @@ tow_rx_t tow_app_rx_decoded(tow_app_t *app, const tow_rx_dec_t *d, uint32_t now_
         const bool was_stale =
             !slot->seen || (uint32_t)(now_ms - slot->t_ms) > (uint32_t)app->adv.cfg.stale_ms;
         r = tow_rx_apply(&app->rx, &app->adv, d, now_ms);
+        if (ours && d->which == TOW_IN_BODY_AZ) {
+            /* the watch takes every accepted reading; a refused one (type,
+             * service code, NaN, range, two sources) is a fault to it */
+            if (r == TOW_RX_OK) {
+                (void)tow_watch_sample(&app->watch, slot->value, now_ms);
+            } else if (r != TOW_RX_REPEAT && r != TOW_RX_FOREIGN) {
+                (void)tow_watch_sample(&app->watch, NAN, now_ms);
+            } else {
+                /* a duplicate or another node's frame: nothing */
+            }
+        }
         /* only a new value, an input fresh again, or a refused frame (which
-         * sets a flag) can change the command between scheduled sets; the
-         * same value again cannot */
-        if (ours && r != TOW_RX_REPEAT && (r != TOW_RX_OK || was_stale || !(slot->value == before))) {
+         * sets a flag) of an input the advisory reads can change the
+         * command between scheduled sets; the same value again cannot */
+        if (ours && (int32_t)d->which < TOW_IN_ADVISORY_COUNT && r != TOW_RX_REPEAT &&
+            (r != TOW_RX_OK || was_stale || !(slot->value == before))) {
             app->input_pending = true;
         }
     }
@@ -100,6 +155,7 @@ int32_t tow_app_tick(tow_app_t *app, uint32_t now_ms, tow_can_frame_t out[TOW_OU
             /* tow_adv_update's two steps called from here: one frame less on the stack */
             (void)tow_adv_update_partial(&app->adv, now_ms, &app->last);
             (void)tow_adv_complete(&app->adv, &app->last);
+            watch_fill(app, now_ms);
             app->last_eval_ms = now_ms;
             app->input_pending = false;
             app->next_due_ms += app->period_ms;
@@ -109,6 +165,7 @@ int32_t tow_app_tick(tow_app_t *app, uint32_t now_ms, tow_can_frame_t out[TOW_OU
         } else if (app->input_pending && (uint32_t)(now_ms - app->last_eval_ms) >= TOW_APP_MIN_GAP_MS) {
             /* for the command; V_min only if the set goes out */
             (void)tow_adv_update_partial(&app->adv, now_ms, &app->last);
+            watch_fill(app, now_ms);
             app->last_eval_ms = now_ms;
             app->input_pending = false;
             if (app->last.command != app->last_sent_cmd) {

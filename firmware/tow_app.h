@@ -10,7 +10,9 @@
  * tick evaluate (at most every TOW_APP_MIN_GAP_MS, half a period at 10 Hz)
  * and send only if the command changed: docs/interface.md's "and whenever inputs change
  * the command". The same value again changes nothing, so steady inputs at
- * 50 Hz cost no evaluation beyond the schedule.
+ * 50 Hz cost no evaluation beyond the schedule. The body IMU's frames
+ * (which the advisory does not read) make no evaluation: they go to the
+ * damping watch.
  */
 #ifndef TOW_APP_H
 #define TOW_APP_H
@@ -18,6 +20,7 @@
 #include "tow_advisor.h"
 #include "tow_frames.h"
 #include "tow_port.h"
+#include "tow_watch.h"
 
 #define TOW_APP_MIN_GAP_MS 50u
 
@@ -37,6 +40,10 @@ typedef struct {
     uint32_t sets_on_change;
     tow_advisory_t last;   /* the latest evaluation (one that sent no set has
                               no V_min: v_min_mps NaN, see tow_adv_update_partial) */
+    /* the damping watch ([watch], tow_watch.h): the body IMU's normal
+     * acceleration in, tuned at each evaluation to the advisory's bowing
+     * period; its estimate and flag 22 go into every evaluation */
+    tow_watch_t watch;
 } tow_app_t;
 
 /* tow_app_init: as tow_adv_init (TOW_ERR_CONFIG with *err on a bad config;

@@ -67,6 +67,12 @@ typedef struct {
      * program's (towadvd --node-id, default 1). Whole numbers. */
     float node_in[TOW_CFG_INPUTS];
     float node_id;
+    /* [watch], optional: the in-flight damping watch (tow_watch.h, docs/watch.md) */
+    bool watch_enabled;     /* default true: on when the body IMU's frames arrive */
+    float watch_window_s;   /* the sliding window, [60, 7200]; default 600 */
+    float watch_zeta_alarm; /* flag 22 below this damping ratio, [0, 0.5]; default 0.02 */
+    float watch_min_cycles; /* bowing periods a window must hold for an estimate, [0, 10000];
+                               default 60 */
 } tow_config_t;
 
 /* ---- the configuration's keys: one list ----
@@ -183,7 +189,16 @@ typedef struct {
     X("can", "node_body_r", node_in[TOW_CFG_IN_BODY_R], N, "-", OPT, 0, NODE, 0, 0, NODE, N, "",                 \
       "the node-ID the body IMU's yaw rate must come from")                                                      \
     X("can", "node_id", node_id, N, "-", OPT, 0, NODE, 0, 0, NODE, N, "",                                       \
-      "our frames' node-ID (towadvd's --node-id overrides; 0: the program's, 0x50)")
+      "our frames' node-ID (towadvd's --node-id overrides; 0: the program's, 0x50)")                             \
+    X("watch", "enabled", watch_enabled, B, "-", OPT, true, NONE, 0, 0, OK, N, "",                              \
+      "the damping watch: follows the bowing mode's damping from the body IMU's normal acceleration "           \
+      "(1803) when its frames arrive; false: off, frames 207-209 NaN")                                           \
+    X("watch", "window_s", watch_window_s, F, "s", OPT, 600, CC, 60, 7200, WATCH_WINDOW, Y,                     \
+      "window_s must be in [60, 7200]", "the watch's sliding window")                                            \
+    X("watch", "zeta_alarm", watch_zeta_alarm, F, "-", OPT, 0.02, CC, 0, 0.5, WATCH_ALARM, Y,                   \
+      "zeta_alarm must be in [0, 0.5]", "flag 22 while the bowing damping estimate is below this")               \
+    X("watch", "min_cycles", watch_min_cycles, F, "-", OPT, 60, CC, 0, 10000, WATCH_CYCLES, Y,                  \
+      "min_cycles must be in [0, 10000]", "bowing periods the window must hold before it gives an estimate")
 
 /* an enum entry (and its text) for the rows that name an error */
 #define TOW_CFG_ENUM_Y(e) e,

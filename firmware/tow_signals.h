@@ -83,7 +83,10 @@
       "a frame from a foreign node, or two nodes sending one input, within stale_ms")              \
     X(BIT_FAILED, 20, "bit_failed",                                                                \
       "built-in test failed: the wire table's or the configuration's checksum; command INVALID")  \
-    X(MIN_BY_TOLERANCE, 21, "min_by_tolerance", "s_min set by the tolerance box, not the nominal body")
+    X(MIN_BY_TOLERANCE, 21, "min_by_tolerance", "s_min set by the tolerance box, not the nominal body") \
+    X(WATCH_ALARM, 22, "watch_alarm",                                                              \
+      "the damping watch's bowing damping estimate is valid and below [watch] zeta_alarm; "        \
+      "the command is unchanged")
 
 /* ---- commands ---- X(NAME, value); 0 is INVALID so a zeroed record never
  * reads as advice */
@@ -110,7 +113,13 @@
     X(V_MIN, 204u, FLOAT, v_min_mps, "ADV_V_MIN", "v_min", "m/s", 0, 300,                                 \
       "lowest airspeed at which the present length is stable; NaN when none in range")             \
     X(P_B, 205u, FLOAT, p_b_s, "ADV_P_BOWING", "p_bowing", "s", 0, 100, "bowing period P_B")              \
-    X(P_A, 206u, FLOAT, p_a_s, "ADV_P_PENDULUM", "p_pendulum", "s", 0, 1000, "pendulum period P_A")
+    X(P_A, 206u, FLOAT, p_a_s, "ADV_P_PENDULUM", "p_pendulum", "s", 0, 1000, "pendulum period P_A") \
+    X(ZETA_B, 207u, FLOAT, zeta_bowing, "ADV_ZETA_BOWING", "zeta_bowing", "", -1, 1,                  \
+      "the damping watch's bowing damping ratio; NaN while there is no estimate")                  \
+    X(ZETA_B_LO, 208u, FLOAT, zeta_bowing_lo, "ADV_ZETA_BOWING_LO", "zeta_bowing_lo", "", -1, 1,      \
+      "the lower end of its 90 % interval; NaN while there is no estimate")                        \
+    X(F_B, 209u, FLOAT, f_bowing_hz, "ADV_F_BOWING", "f_bowing", "Hz", 0, 10,                         \
+      "the bowing mode's measured frequency; NaN while there is no estimate")
 
 /* ---- the advisory CSV (docs/interface.md), after t_s: X(column, field, kind) ----
  * kind: G7 a float as %.7g (empty for NaN), CMD the command's name, FLAGS
@@ -136,6 +145,9 @@
     X("s_min_lateral_m", s_min_lateral_m, G7)                                                      \
     X("s_max_lateral_m", s_max_lateral_m, G7)                                                      \
     X("cd_implied", cd_implied, G7)                                                                \
-    X("s_min_nominal_m", s_min_nominal_m, G7)
+    X("s_min_nominal_m", s_min_nominal_m, G7)                                                      \
+    X("zeta_bowing", zeta_bowing, G7)                                                              \
+    X("zeta_bowing_lo", zeta_bowing_lo, G7)                                                        \
+    X("f_bowing_hz", f_bowing_hz, G7)
 
 #endif

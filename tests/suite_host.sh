@@ -25,6 +25,9 @@ check built-in-test-flipped-table sh tests/host/test_bit.sh "$B"
 # on both cores: two shards of the cases at once
 [ -n "${SKIP_SLOW:-}" ] || check ident-accuracy-synthetic sh -c "$B/tests/ident_accuracy --shard 0/2 ${TOW_IDENT_QUICK:+--records 5 --no-targets} & p=\$!;
     $B/tests/ident_accuracy --shard 1/2 ${TOW_IDENT_QUICK:+--records 5 --no-targets} || r=1; wait \$p || r=1; exit \${r:-0}"
+# the damping watch on 100 synthetic records per case (tests/host/watch_accuracy.c's targets)
+[ -n "${SKIP_SLOW:-}" ] || check watch-accuracy-synthetic sh -c "$B/tests/watch_accuracy --shard 0/2 ${TOW_IDENT_QUICK:+--records 3 --no-targets} & p=\$!;
+    $B/tests/watch_accuracy --shard 1/2 ${TOW_IDENT_QUICK:+--records 3 --no-targets} || r=1; wait \$p || r=1; exit \${r:-0}"
 [ -n "${SKIP_SLOW:-}" ] || check towid-verdict-and-bad-input sh tests/host/test_towid.sh "$B"
 check towsim-fly-linearisation sh tests/host/test_fly.sh "$B"
 check slcan-python-can-peer sh tests/host/test_slcan.sh "$B"

@@ -76,6 +76,31 @@ static int bit_test(void)
     return ok;
 }
 
+/* The damping watch's vectors (selftest_vectors.h): each record's reason,
+ * fit count and outputs as the host build's, bit for bit. 1: all equal. */
+static int watch_test(void)
+{
+    uint32_t n, k, same = 0u;
+    for (n = 0u; n < st_nwatch; ++n) {
+        const st_watch_vector_t *v = &st_watch_vectors[n];
+        int ok = st_watch_record(&app.watch, v);
+        {
+            const float got[3] = {app.watch.zeta, app.watch.zeta_lo, app.watch.f_hz};
+            ok = ok && (uint32_t)app.watch.reason == v->reason && app.watch.fits == v->fits;
+            for (k = 0u; k < 3u; ++k) ok = ok && bits(got[k]) == v->out[k];
+        }
+        same += (uint32_t)ok;
+    }
+    sh_puts("damping watch: ");
+    sh_put_u32(same);
+    sh_puts(" of ");
+    sh_put_u32(st_nwatch);
+    sh_puts(" records bit-exact with the host build (");
+    sh_put_u32(ST_WATCH_SECONDS * 50u);
+    sh_puts(" samples each)\n");
+    return same == st_nwatch;
+}
+
 int main(void)
 {
     uint32_t pass = 0, fail = 0, worst = 0, shown = 0;
@@ -130,6 +155,7 @@ int main(void)
     sh_puts("; largest difference ");
     sh_put_u32(worst);
     sh_puts(" ulp\n");
+    if (!watch_test()) ++fail;
     if (!bit_test()) ++fail;
     uint32_t unused = stack_unused_bytes();
     sh_puts("stack high-water mark: ");

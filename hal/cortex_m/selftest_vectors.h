@@ -33,4 +33,48 @@ extern const uint32_t st_nconfigs;
 extern const st_vector_t st_vectors[];
 extern const uint32_t st_nvectors;
 
+/* ---- the damping watch's vectors ----
+ * Each a record of one mode made on both builds by the same float
+ * operations (st_watch_record): an AR(2) with the vector's coefficients
+ * (gen_vectors computes them from the mode's frequency and damping; 0, 0:
+ * white noise), driven by sums of four xorshift uniforms, at 50 Hz for
+ * ST_WATCH_SECONDS into a watch with a 300 s window; then its reason,
+ * fits and outputs, compared bit for bit. */
+#include "tow_watch.h"
+
+#define ST_WATCH_SECONDS 360u
+
+typedef struct {
+    float a1, a2, f_tune_hz;
+    uint32_t seed;
+    uint32_t reason, fits;
+    uint32_t out[3]; /* zeta, zeta_lo, f_hz as bits */
+} st_watch_vector_t;
+extern const st_watch_vector_t st_watch_vectors[];
+extern const uint32_t st_nwatch;
+
+/* false when the watch refused its set-up (then nothing is fed) */
+static inline bool st_watch_record(tow_watch_t *w, const st_watch_vector_t *v)
+{
+    uint32_t s = v->seed, k, j;
+    float x1 = 0.0f, x2 = 0.0f;
+    if (tow_watch_init(w, 50.0f, 300.0f, 0.02f, 0.0f) != TOW_OK || tow_watch_tune(w, v->f_tune_hz) != TOW_OK) {
+        return false;
+    }
+    for (k = 0u; k < ST_WATCH_SECONDS * 50u; ++k) {
+        float e = -2.0f, x;
+        for (j = 0u; j < 4u; ++j) {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            e += (float)(s >> 8) * (1.0f / 16777216.0f);
+        }
+        x = v->a1 * x1 + v->a2 * x2 + e;
+        x2 = x1;
+        x1 = x;
+        (void)tow_watch_sample(w, 9.80665f + 0.001f * x, 20u * k);
+    }
+    return true;
+}
+
 #endif

@@ -58,22 +58,26 @@ def same9(value, cell):  # towsim's CSV: %.9g of the float sent, empty when not 
 
 # outputs: every set against the advisory CSV, row by row
 rows = list(csv.DictReader(open(t + "/adv.csv")))
+# the set's frames, as the DBC names them (ADV_*): the set ends with the highest id
+adv_ids = sorted(f.arbitration_id.id for f in db.frames if f.name.startswith("ADV_"))
 sets, cur = [], {}
 for _, cid, data in frames(t + "/sets.log"):
     cur[cid] = decode(cid, data)
-    if cid == 206:
+    if cid == adv_ids[-1]:
         sets.append(cur); cur = {}
 assert len(sets) == len(rows), (len(sets), len(rows))
 flag_sigs = sorted((s for s in db.frame_by_id(canmatrix.ArbitrationId(203)).signals if s.name.startswith("flag_")),
                    key=lambda s: int(s.comment.split()[2].rstrip(":")))
 col = {200: ("s_min", "s_min_m"), 201: ("s_max", "s_max_m"), 202: ("margin", "margin"), 204: ("v_min", "v_min_mps"),
-       205: ("p_bowing", "p_b_s"), 206: ("p_pendulum", "p_a_s")}
+       205: ("p_bowing", "p_b_s"), 206: ("p_pendulum", "p_a_s"), 207: ("zeta_bowing", "zeta_bowing"),
+       208: ("zeta_bowing_lo", "zeta_bowing_lo"), 209: ("f_bowing", "f_bowing_hz")}
+assert sorted(list(col) + [203]) == adv_ids, adv_ids
 for s, r in zip(sets, rows):
     ok = all(same(s[cid][sig].raw_value, r[c]) for cid, (sig, c) in col.items())
     st = s[203]
     flags = sum(int(st[x.name].raw_value) << k for k, x in enumerate(flag_sigs))
     ok = ok and st["command"].named_value == r["command"] and "0x%06x" % flags == r["flags"]
-    ok = ok and len({s[c]["message_code"].raw_value for c in s}) == 1 and len(s) == 7
+    ok = ok and len({s[c]["message_code"].raw_value for c in s}) == 1 and len(s) == len(adv_ids)
     if not ok:
         bad += 1
         if bad < 4: print("set differs:", {c: {k: v.raw_value for k, v in s[c].items()} for c in s}, r)
@@ -103,7 +107,7 @@ for cid, ts in times.items():
         print("frame %d: the example log sends every %.0f ms, the DBC says %d" % (cid, dt * 1000, want)); bad += 1
 print("canmatrix%s: %d advisory sets (%d frames) and %d input frames decoded; %d frames, no overlapping "
       "signals, input cycles as the example log; %d differ"
-      % ("", len(sets), 7 * len(sets), n, len(db.frames), bad))
+      % ("", len(sets), len(adv_ids) * len(sets), n, len(db.frames), bad))
 sys.exit(1 if bad else 0)
 PY
 # canmatrix says which of its optional formats it lacks: not ours

@@ -15,7 +15,7 @@ try "unstable body" 's/^cma = -0.54.*/cma = 0.2/' "c2.ini:13: [body] cma: cma mu
 try "zero diameter" 's/^diameter_m = 0.003/diameter_m = 0/' "c3.ini:17: [wire] diameter_m: diameter_m must be > 0"
 try "negative margin" 's/^margin = 0.1 .*/margin = -0.1/' "[advisor] margin: margin must be in [0, 10]"
 try "unknown key" 's/^cd = 0.34.*/cdd = 0.34/' "c5.ini:11: [body] cdd: unknown key"
-try "unknown section" 's/^\[wire\]/[wires]/' "c6.ini:16: [wires]: unknown section (body, wire, limits, advisor, monitor, tolerance, can)"
+try "unknown section" 's/^\[wire\]/[wires]/' "c6.ini:16: [wires]: unknown section (body, wire, limits, advisor, monitor, tolerance, can, watch)"
 try "not a number" 's/^czw = 3.4.*/czw = 3,4/' "c7.ini:12: [body] czw: '3,4' is not a number"
 try "nan" 's/^czw = 3.4.*/czw = nan/' "[body] czw: 'nan' is not a finite number"
 try "huge" 's/^czw = 3.4.*/czw = 1e99/' "[body] czw: '1e99' is not a finite number in float range"

@@ -3,6 +3,7 @@
  * outputs this host build of the core computes for them. Deterministic. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "selftest_vectors.h"
@@ -55,7 +56,50 @@ static void print_config(const tow_config_t *c)
         printf("%s", k + 1 < TOW_CFG_INPUTS ? ", " : "}, ");
     }
     pf(c->node_id);
+    printf(", %s, ", c->watch_enabled ? "true" : "false");
+    pf(c->watch_window_s);
+    printf(", ");
+    pf(c->watch_zeta_alarm);
+    printf(", ");
+    pf(c->watch_min_cycles);
     printf("}");
+}
+
+/* the watch's vectors: modes of 0.2 Hz (damping 0.01, 0.03, 0.1; the
+ * watch tuned on them or 10 % off) and white noise */
+static void print_watch_vectors(void)
+{
+    static const double zeta[] = {0.01, 0.03, 0.1, 0.03, 0.0};
+    static const float tune[] = {0.2f, 0.2f, 0.2f, 0.22f, 0.2f};
+    enum { N = sizeof zeta / sizeof zeta[0] };
+    static tow_watch_t w;
+    printf("\nconst st_watch_vector_t st_watch_vectors[%d] = {\n", N);
+    for (int i = 0; i < N; ++i) {
+        st_watch_vector_t v = {0};
+        if (zeta[i] > 0.0) {
+            const double om = 2.0 * M_PI * 0.2, dt = 0.02, r = exp(-zeta[i] * om * dt);
+            v.a1 = (float)(2.0 * r * cos(om * sqrt(1.0 - zeta[i] * zeta[i]) * dt));
+            v.a2 = (float)(-r * r);
+        }
+        v.f_tune_hz = tune[i];
+        v.seed = 0x2545F491u + 977u * (uint32_t)i;
+        if (!st_watch_record(&w, &v)) {
+            fprintf(stderr, "gen_vectors: the watch refused vector %d's set-up\n", i);
+            exit(1);
+        }
+        const float out[3] = {w.zeta, w.zeta_lo, w.f_hz};
+        printf("    {");
+        pf(v.a1);
+        printf(", ");
+        pf(v.a2);
+        printf(", ");
+        pf(v.f_tune_hz);
+        printf(", 0x%08xu, %uu, %uu, {0x%08xu, 0x%08xu, 0x%08xu}}, /* %s zeta %.4g f %.4g */\n",
+               (unsigned)v.seed, (unsigned)w.reason, (unsigned)w.fits, (unsigned)bits(out[0]),
+               (unsigned)bits(out[1]), (unsigned)bits(out[2]), tow_watch_reason_name(w.reason),
+               (double)w.zeta, (double)w.f_hz);
+    }
+    printf("};\nconst uint32_t st_nwatch = %d;\n", N);
 }
 
 int main(int argc, char **argv)
@@ -135,5 +179,6 @@ int main(int argc, char **argv)
         }
     }
     printf("};\nconst uint32_t st_nvectors = %d;\n", n);
+    print_watch_vectors();
     return 0;
 }

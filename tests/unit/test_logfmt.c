@@ -70,6 +70,9 @@ static void test_row(void **state)
             a.s_max_lateral_m = NAN;
             a.cd_implied = 0.4125f;
             a.s_min_nominal_m = NAN;
+            a.zeta_bowing = 0.0390625f;
+            a.zeta_bowing_lo = NAN;
+            a.f_bowing_hz = 0.15625f;
             char *buf = NULL, ref[640];
             size_t len = 0;
             FILE *m = open_memstream(&buf, &len);
@@ -80,10 +83,10 @@ static void test_row(void **state)
                                a.s_max_m, a.margin};
             int n = snprintf(ref, sizeof ref, "%.3f", 12.3456);
             for (size_t k = 0; k < sizeof v / sizeof v[0]; ++k) n += snprintf(ref + n, sizeof ref - (size_t)n, ",%.7g", (double)v[k]);
-            n += snprintf(ref + n, sizeof ref - (size_t)n, ",%s,0x%06x,%.7g,%.7g,%.7g,%d,%.7g,%.7g,,,%.7g,\n",
+            n += snprintf(ref + n, sizeof ref - (size_t)n, ",%s,0x%06x,%.7g,%.7g,%.7g,%d,%.7g,%.7g,,,%.7g,,%.7g,,%.7g\n",
                           tow_cmd_name(a.command), (unsigned)a.flags, (double)a.v_min_mps, (double)a.p_b_s,
                           (double)a.p_a_s, a.exact_stable ? 1 : 0, (double)a.s_min51_m, (double)a.s_min_exact_m,
-                          (double)a.cd_implied);
+                          (double)a.cd_implied, (double)a.zeta_bowing, (double)a.f_bowing_hz);
             if (strcmp(buf, ref) != 0) {
                 print_error("row '%s'\nprintf '%s'\n", buf, ref);
                 fail();

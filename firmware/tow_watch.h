@@ -1,0 +1,188 @@
+/* tow_watch.h - the in-flight damping watch (docs/watch.md): the bowing
+ * mode's frequency and damping ratio measured from one channel of the
+ * body's motion (the IMU's normal acceleration, 1803), over a sliding
+ * window, with the lower end of a 90 % interval.
+ *
+ * Method (output-only, as flutter test crews watch a mode's damping):
+ *  1. each sample: a DC blocker (corner f_t / 8) and a fourth-order
+ *     Butterworth low-pass (corner 2 f_t), f_t the frequency the watch is
+ *     tuned to (the model's bowing frequency, tow_watch_tune);
+ *  2. decimation to TOW_WATCH_SPP samples a period of f_t;
+ *  3. the lagged products x[n] x[n-k], k = 0 .. TOW_WATCH_LAGS - 1, summed
+ *     in TOW_WATCH_BLOCKS blocks of window_s / TOW_WATCH_BLOCKS: the
+ *     window is the latest TOW_WATCH_BLOCKS complete blocks;
+ *  4. for a random response the correlation R(k) of the window is a sum of
+ *     decaying exponentials at the system's poles (the natural excitation
+ *     technique: G. H. James, T. G. Carne, J. P. Lauffer, "The natural
+ *     excitation technique (NExT) for modal parameter extraction from
+ *     operating structures", Modal Analysis 10(4), 1995): an
+ *     autoregression of order TOW_WATCH_ORDER fitted to R(4) .. R(L-1) by
+ *     least squares (Householder QR); the lags below TOW_WATCH_SKIP are
+ *     left out, so that white sensor noise (lag 0) and the filters' and the
+ *     gusts' short memory do not enter (the least-squares complex
+ *     exponential method:
+ *     D. L. Brown, R. J. Allemang, R. Zimmerman, M. Mergeay, "Parameter
+ *     estimation techniques for modal analysis", SAE 790221, 1979);
+ *  5. its roots (Durand-Kerner, bounded iterations), each one's amplitude
+ *     in the correlation (the Vandermonde system of R(SKIP) ..
+ *     R(SKIP + ORDER - 1)); the bowing mode is the complex root of the
+ *     largest amplitude within a factor 1.5 of f_t in frequency (not the
+ *     nearest, nor the least damped: the fit's spare roots fall nearer a
+ *     model's frequency that is off, and some are lightly damped);
+ *  6. a mode, not noise: a root whose amplitude lies within the noise of
+ *     the correlation itself (Bartlett's scale R(0) / sqrt(n) for n
+ *     samples, times TOW_WATCH_MIN_AMP) gives no estimate, nor a
+ *     jackknife spread larger than the estimate (and 0.02): a record of
+ *     white noise has roots near any frequency, some lightly damped;
+ *  7. the interval: the delete-one-block jackknife of zeta over the
+ *     window's blocks (B. Efron, C. Stein, "The jackknife estimate of
+ *     variance", Ann. Statist. 9(3), 1981), zeta_lo = zeta - t s with t
+ *     Student's 95 % point for B - 1 degrees of freedom (the lower end of a
+ *     two-sided 90 % interval, as towid's).
+ * The fits run after a block completes, one fit per sample taken (the
+ * window's and the B jackknife fits over B + 1 samples), so no sample
+ * costs more than one fit.
+ *
+ * Memory: one tow_watch_t, owned by the caller; no heap, no globals, no
+ * libm. Time is an argument (ms, wrapping at 2^32), as for the advisor.
+ */
+#ifndef TOW_WATCH_H
+#define TOW_WATCH_H
+
+#include "tow_port.h"
+
+#define TOW_WATCH_BLOCKS 8     /* blocks of a window (the jackknife's B) */
+#define TOW_WATCH_LAGS 33      /* lags 0 .. 32: four periods of f_t */
+#define TOW_WATCH_ORDER 6      /* the autoregression's order */
+#define TOW_WATCH_SKIP 4       /* its first lag: half a period of f_t */
+#define TOW_WATCH_SPP 8        /* decimated samples a period of f_t */
+#define TOW_WATCH_T95 1.895f   /* Student's t, 95 %, 7 degrees of freedom */
+#define TOW_WATCH_RETUNE 1.25f /* a prediction beyond this ratio of f_t retunes */
+#define TOW_WATCH_NAME_RATIO 1.5f /* the bowing root lies within this ratio of f_t */
+#define TOW_WATCH_ZETA_FLOOR (-0.5f)/* ... and is damped more than this (a root below: no mode) */
+#define TOW_WATCH_FROZEN_N 50  /* this many equal samples in a row: the sensor is frozen */
+#define TOW_WATCH_GAP_PERIODS 5u /* a gap of more than this many sample periods resets */
+#define TOW_WATCH_SPIKE 12.0f  /* a sample this many running RMS off the mean: a spike */
+#define TOW_WATCH_MIN_AMP 3.0f /* a mode's amplitude at lag SKIP: this many R(0) / sqrt(n) */
+#define TOW_WATCH_MAX_COV 1.0f /* the jackknife's s at most this times |zeta| ... */
+#define TOW_WATCH_SD_FLOOR 0.02f /* ... or at most this */
+
+/* Why there is no estimate (tow_watch_t.reason; counted in resets[]). */
+typedef enum {
+    TOW_WATCH_OK = 0,        /* an estimate */
+    TOW_WATCH_OFF,           /* not enabled, or not tuned yet (no model frequency) */
+    TOW_WATCH_FILLING,       /* the window is not full since the last reset */
+    TOW_WATCH_FEW_CYCLES,    /* the window holds fewer than min_cycles periods */
+    TOW_WATCH_MODE_LOST,     /* no root near f_t in the window's fit or a jackknife fit */
+    TOW_WATCH_WEAK,          /* the root's amplitude is within the correlation's noise */
+    TOW_WATCH_SPREAD,        /* the jackknife's spread is above the estimate (and 0.02) */
+    TOW_WATCH_GAP,           /* reset: no sample for more than TOW_WATCH_GAP_PERIODS periods */
+    TOW_WATCH_BAD_SAMPLE,    /* reset: a NaN, Inf or refused sample */
+    TOW_WATCH_FROZEN,        /* reset: TOW_WATCH_FROZEN_N equal samples in a row */
+    TOW_WATCH_SPIKE_SEEN,    /* reset: a sample TOW_WATCH_SPIKE running RMS off */
+    TOW_WATCH_RETUNED,       /* reset: the model's frequency moved beyond TOW_WATCH_RETUNE */
+    TOW_WATCH_REASONS
+} tow_watch_reason_t;
+
+/* One direct-form II transposed biquad. */
+typedef struct {
+    float b0, b1, b2, a1, a2; /* y = b0 x + s1; s1 = b1 x - a1 y + s2; s2 = b2 x - a2 y */
+    float s1, s2;
+} tow_biquad_t;
+
+typedef struct {
+    /* settings (tow_watch_init) */
+    float fs_hz;          /* the channel's nominal sampling rate */
+    float window_s, zeta_alarm, min_cycles;
+    /* tuning (tow_watch_tune) */
+    bool tuned;
+    float f_t_hz;         /* the frequency tuned to */
+    int32_t decim;        /* input samples a decimated sample */
+    int32_t block_len;    /* decimated samples a block */
+    float dt_dec_s;       /* decimated sample period */
+    /* the signal path */
+    bool have_last;
+    uint32_t last_t_ms;
+    float last_x;         /* the previous raw sample (DC blocker, frozen test) */
+    int32_t same_n;       /* equal raw samples in a row */
+    float dc_a, dc_y;     /* DC blocker: y = x - x_prev + a y_prev */
+    float ms_x2;          /* running mean square of the DC-blocked signal (spikes) */
+    int32_t ms_n;         /* samples in it, up to its time constant */
+    tow_biquad_t lp[2];
+    int32_t phase;        /* input samples since the last decimated one */
+    int32_t warm;         /* decimated samples still to skip after a reset (filters settle) */
+    float hist[TOW_WATCH_LAGS]; /* the latest decimated samples, ring */
+    int32_t hist_pos, hist_n;
+    /* the window: block sums of lagged products; acc[cur] is filling */
+    float acc[TOW_WATCH_BLOCKS + 1][TOW_WATCH_LAGS];
+    int32_t cur, cur_n;   /* the filling block and its decimated samples */
+    int32_t blocks_full;  /* complete blocks since the reset, up to TOW_WATCH_BLOCKS */
+    /* the fits of the latest complete window, one a sample */
+    int32_t fit_next;     /* -1: the window's fit; 0 .. B-1: without block i; B: done */
+    float fit_zeta[TOW_WATCH_BLOCKS]; /* the jackknife's: zeta without block i */
+    float win_zeta, win_f;
+    bool fit_lost;
+    /* scratch of one fit (here, not on the stack: the stack budget is 1 KiB) */
+    float r[TOW_WATCH_LAGS];
+    float qr[TOW_WATCH_LAGS - TOW_WATCH_SKIP - TOW_WATCH_ORDER][TOW_WATCH_ORDER + 1];
+    float root_re[TOW_WATCH_ORDER], root_im[TOW_WATCH_ORDER];
+    /* outputs: NaN unless reason is TOW_WATCH_OK */
+    float zeta, zeta_lo, f_hz;
+    float zeta_sd;        /* the jackknife's standard deviation of zeta */
+    float win_amp;        /* the window's bowing root's amplitude at lag SKIP over R(0) */
+    bool win_weak;        /* ... below TOW_WATCH_MIN_AMP / sqrt(the window's samples) */
+    tow_watch_reason_t reason;
+    /* counters */
+    uint32_t samples, fits, estimates;
+    uint32_t resets[TOW_WATCH_REASONS]; /* by reason */
+} tow_watch_t;
+
+/* tow_watch_init
+ * fs_hz the channel's nominal rate (50 for the IMU), window_s the window
+ * (each of its 8 blocks at least 8 decimated samples: checked at tune,
+ * which refuses a frequency the window is too short for), zeta_alarm the alarm's damping ratio,
+ * min_cycles the periods of f_t the window must hold. Returns TOW_OK, or
+ * TOW_ERR_ARG for NULL or a value not finite and positive (zeta_alarm and
+ * min_cycles may be 0); then *w is off. The watch starts untuned: reason
+ * TOW_WATCH_OFF. O(1). */
+TOW_CHECKRETURN tow_status_t tow_watch_init(tow_watch_t *w, float fs_hz, float window_s, float zeta_alarm,
+                                            float min_cycles);
+
+/* tow_watch_tune
+ * The model's bowing frequency now (the advisor's 1 / p_b_s). The first
+ * finite positive one tunes the watch; later ones retune it (a reset,
+ * counted as TOW_WATCH_RETUNED) only when they leave [f_t / 1.25, 1.25 f_t].
+ * NaN, Inf, <= 0 or a frequency above fs_hz / (2 TOW_WATCH_SPP) (no room
+ * for the decimation) leave the tuning as it is and return TOW_ERR_RANGE;
+ * TOW_ERR_ARG for NULL. O(1) (a retune designs the filters: a few dozen
+ * operations). */
+tow_status_t tow_watch_tune(tow_watch_t *w, float f_model_hz);
+
+/* tow_watch_sample
+ * One accepted sample x (SI units of the channel) taken at t_ms. NaN or
+ * Inf (a refused reading: pass NAN), a gap of more than
+ * TOW_WATCH_GAP_PERIODS periods since the previous sample, a run of
+ * TOW_WATCH_FROZEN_N equal samples, or a sample TOW_WATCH_SPIKE running
+ * RMS from the mean resets the window (the estimate goes NaN, the reason
+ * is counted): no estimate is ever made from data with a fault in its
+ * window. Untuned: the sample is counted and otherwise ignored. Returns
+ * true when the estimate changed (a fit set finished). Cost: the filters
+ * and one decimated sample's lagged products (TOW_WATCH_LAGS
+ * multiply-adds) at most, plus at most one least-squares fit and its roots
+ * (a few thousand operations) in the samples after a block completes. */
+bool tow_watch_sample(tow_watch_t *w, float x, uint32_t t_ms);
+
+/* tow_watch_check_missing
+ * Called with the time now (the advisory's tick): with no sample for more
+ * than stale_ms since the last one, the window resets (TOW_WATCH_GAP).
+ * O(1). */
+void tow_watch_check_missing(tow_watch_t *w, uint32_t now_ms, uint32_t stale_ms);
+
+/* Whether the alarm holds: an estimate (reason TOW_WATCH_OK) and zeta
+ * below zeta_alarm. */
+bool tow_watch_alarm(const tow_watch_t *w);
+
+/* Name of a reason ("ok", "off", "filling", ...); "?" for unknown values. */
+const char *tow_watch_reason_name(tow_watch_reason_t r);
+
+#endif
