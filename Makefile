@@ -91,7 +91,7 @@ LIBS     := $(HOST_LIB) $(FW_LIB) -lm $(LOG_LIBS)
 
 .PHONY: install man programs deb cross-arm64 all help run test check tables dbc bench bench-replay bench-formats fuzz lint asan coverage clean \
         deps example-log plan-examples lumped-report lumped-plot bit-builds fuzz-bins mutate firmware target-check size stack screenshots \
-        floors config-doc ident-accuracy watch-accuracy towid-example fly-verdict
+        floors config-doc ident-accuracy watch-accuracy watch-vs-towid towid-example fly-verdict
 .DEFAULT_GOAL := all
 
 all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen $(BUILD)/tests/lumped_check $(BUILD)/tests/ident_accuracy $(BUILD)/tests/watch_accuracy $(BUILD)/tests/imu_log $(BUILD)/tests/slcan_node ## build the core, every program and every unit test
@@ -183,6 +183,9 @@ towid-example: $(BUILD)/bin/towid $(BUILD)/tests/imu_log ## a 40-minute log of t
 	$(BUILD)/bin/towid --config examples/sortie.ini --json $(BUILD)/towid/example.json --plot $(BUILD)/towid/example.png \
 	    --stab-dir $(BUILD)/towid/stab $(BUILD)/towid/example.log > $(BUILD)/towid/example.csv
 	@echo "towid: $(BUILD)/towid/example.csv, .json, .png, stab/ (the true modes: $(BUILD)/towid/example.truth)"
+
+watch-vs-towid: $(BUILD)/bin/towsim $(BUILD)/bin/towid $(BUILD)/bin/towreplay ## the damping watch against towid and the truth on 20 hour-long flights of each drag law (about 12 min)
+	sh tests/host/watch_vs_towid.sh $(BUILD) 20
 
 fly-verdict: $(BUILD)/bin/towsim $(BUILD)/bin/towid ## towid on 20 flights of each drag law flown by towsim --fly, with the issue's targets (about 6 min)
 	sh tests/host/fly_verdict.sh $(BUILD) 20 --targets

@@ -430,9 +430,10 @@ static bool solve_ar(tow_watch_t *w, float a[TOW_WATCH_ORDER])
 }
 
 /* The roots of z^P - a_1 z^(P-1) - ... - a_P by Durand-Kerner
- * (Weierstrass) iteration from points on a circle of radius 0.9, at most
- * 200 sweeps (the roots of an AR fit of a correlation lie near or inside
- * the unit circle; they converge in well under 100). */
+ * (Weierstrass) iteration from points on a circle of radius 0.9, until no
+ * root moves more than TOW_WATCH_ROOT_STEP in a sweep (30 units in the
+ * last place near |z| = 1: below 1e-3 of the smallest ln|z| the damping
+ * is read from), at most TOW_WATCH_ROOT_SWEEPS sweeps. */
 static void roots(tow_watch_t *w, const float a[TOW_WATCH_ORDER])
 {
     enum { P = TOW_WATCH_ORDER };
@@ -448,7 +449,7 @@ static void roots(tow_watch_t *w, const float a[TOW_WATCH_ORDER])
         ci = cr * rot_s + ci * rot_c;
         cr = nr;
     }
-    for (it = 0; it < 200; ++it) {
+    for (it = 0; it < TOW_WATCH_ROOT_SWEEPS; ++it) {
         float moved = 0.0f;
         for (i = 0; i < P; ++i) {
             /* p(z) by Horner, then the product of (z - z_j) */
@@ -474,9 +475,11 @@ static void roots(tow_watch_t *w, const float a[TOW_WATCH_ORDER])
             ni = (pi * qr - pr * qi) / d2;
             re[i] -= nr;
             im[i] -= ni;
-            moved += fabsf(nr) + fabsf(ni);
+            if (fabsf(nr) + fabsf(ni) > moved) {
+                moved = fabsf(nr) + fabsf(ni);
+            }
         }
-        if (!(moved > 1e-7f)) {
+        if (!(moved > TOW_WATCH_ROOT_STEP)) {
             break;
         }
     }

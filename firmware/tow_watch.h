@@ -62,10 +62,12 @@
 #define TOW_WATCH_ZETA_FLOOR (-0.5f)/* ... and is damped more than this (a root below: no mode) */
 #define TOW_WATCH_FROZEN_N 50  /* this many equal samples in a row: the sensor is frozen */
 #define TOW_WATCH_GAP_PERIODS 5u /* a gap of more than this many sample periods resets */
+#define TOW_WATCH_ROOT_STEP 2e-6f /* the root finder stops when no root moves more */
+#define TOW_WATCH_ROOT_SWEEPS 100 /* ... or after this many sweeps */
 #define TOW_WATCH_SPIKE 12.0f  /* a sample this many running RMS off the mean: a spike */
-#define TOW_WATCH_MIN_AMP 3.0f /* a mode's amplitude at lag SKIP: this many R(0) / sqrt(n) */
-#define TOW_WATCH_MAX_COV 1.0f /* the jackknife's s at most this times |zeta| ... */
-#define TOW_WATCH_SD_FLOOR 0.02f /* ... or at most this */
+#define TOW_WATCH_MIN_AMP 1.0f /* a mode's amplitude at lag SKIP: this many R(0) / sqrt(n) */
+#define TOW_WATCH_MAX_COV 0.6f /* the jackknife's s at most this times |zeta| ... */
+#define TOW_WATCH_SD_FLOOR 0.01f /* ... or at most this */
 
 /* Why there is no estimate (tow_watch_t.reason; counted in resets[]). */
 typedef enum {

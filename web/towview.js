@@ -26,15 +26,17 @@
     length_jump: ["warning", "LENGTH JUMP"], tension_low: ["warning", "CABLE PARTED?"],
     tension_disagrees: ["caution", "TENSION OFF MODEL"], min_by_tolerance: ["caution", "MIN BY TOLERANCE"],
     foreign_source: ["warning", "FOREIGN NODE"], bit_failed: ["warning", "BUILT-IN TEST FAILED"],
+    watch_alarm: ["warning", "BOWING DAMPING LOW"],
   };
   // api key -> [kind, decimals SI, decimals aviation]
   const FIELDS = {
     s_min_m: ["len", 1, 0], s_max_m: ["len", 1, 0], cable_m: ["len", 1, 0], radio_height_m: ["len", 0, 0],
     tas_mps: ["speed", 1, 1], v_min_mps: ["speed", 1, 1], margin: ["plain", 3, 3],
     tension_n: ["force", 0, 0], p_b_s: ["time", 1, 1], p_a_s: ["time", 1, 1],
+    zeta_bowing: ["plain", 3, 3], zeta_bowing_lo: ["plain", 3, 3], f_bowing_hz: ["freq", 3, 3],
   };
   const unitOf = (kind) => ({ len: units === "si" ? "m" : "ft", speed: units === "si" ? "m/s" : "kt",
-                              force: "N", time: "s", plain: "" })[kind];
+                              force: "N", time: "s", freq: "Hz", plain: "" })[kind];
   function fmt(key, v) {
     if (v === null || v === undefined || !isFinite(v)) return v === Infinity ? "none" : "-";
     const [kind, dsi, dav] = FIELDS[key];

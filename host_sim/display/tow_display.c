@@ -12,6 +12,8 @@ static const char *const flag_names[32] = {
 #undef TOW_X_FLAG
 };
 
+const tow_dset_t tow_dset_none = {0, 0, 0, 0, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
+
 void tow_display_init(tow_display_t *d)
 {
     memset(d, 0, sizeof *d);
@@ -32,6 +34,9 @@ static void set_output(tow_dset_t *s, int32_t k, const tow_can_frame_t *f)
     case TOW_OUT_V_MIN: s->v_min_mps = v; break;
     case TOW_OUT_P_B: s->p_b_s = v; break;
     case TOW_OUT_P_A: s->p_a_s = v; break;
+    case TOW_OUT_ZETA_B: s->zeta_bowing = v; break;
+    case TOW_OUT_ZETA_B_LO: s->zeta_bowing_lo = v; break;
+    case TOW_OUT_F_B: s->f_bowing_hz = v; break;
     default: break;
     }
 }
@@ -131,11 +136,12 @@ int tow_display_json(const tow_display_t *d, const tow_dset_t *s, uint64_t now_u
         ok = ok && put(buf, len, &n, "],\"flags_hex\":\"0x%06x\",\"t_frame_ms\":%llu", (unsigned)s->flags,
                        (unsigned long long)(s->t_us / 1000u));
     }
-    const tow_dset_t z = {0, 0, 0, 0, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
-    const tow_dset_t *v = (d->sets > 0) ? s : &z;
+    const tow_dset_t *v = (d->sets > 0) ? s : &tow_dset_none;
     ok = ok && num(buf, len, &n, "s_min_m", v->s_min_m) && num(buf, len, &n, "s_max_m", v->s_max_m) &&
          num(buf, len, &n, "margin", v->margin) && num(buf, len, &n, "v_min_mps", v->v_min_mps) &&
          num(buf, len, &n, "p_b_s", v->p_b_s) && num(buf, len, &n, "p_a_s", v->p_a_s) &&
+         num(buf, len, &n, "zeta_bowing", v->zeta_bowing) && num(buf, len, &n, "zeta_bowing_lo", v->zeta_bowing_lo) &&
+         num(buf, len, &n, "f_bowing_hz", v->f_bowing_hz) &&
          num(buf, len, &n, "cable_m", v->cable_m) && num(buf, len, &n, "tas_mps", v->tas_mps) &&
          num(buf, len, &n, "tension_n", v->tension_n) && num(buf, len, &n, "radio_height_m", v->radio_height_m) &&
          put(buf, len, &n, "}");

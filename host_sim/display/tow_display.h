@@ -1,5 +1,5 @@
 /* tow_display.h - what the operator display (towview, docs/interface.md) knows: the
- * advisory sets heard on the bus, assembled from frames 200-206 of one
+ * advisory sets heard on the bus, assembled from frames 200-209 of one
  * message code, the inputs it also shows, and a fixed trend ring; and the
  * JSON it serves. No I/O, no threads, no allocation: the caller owns one
  * tow_display_t and serialises access to it.
@@ -23,8 +23,12 @@ typedef struct {
     uint8_t code;    /* its message code */
     uint32_t command, flags;
     float s_min_m, s_max_m, margin, v_min_mps, p_b_s, p_a_s;
+    float zeta_bowing, zeta_bowing_lo, f_bowing_hz; /* the damping watch's (NaN: no estimate) */
     float cable_m, tas_mps, tension_n, radio_height_m; /* NaN: not heard */
 } tow_dset_t;
+
+/* a set with nothing in it: every value NaN (what the JSON gives before any set) */
+extern const tow_dset_t tow_dset_none;
 
 typedef struct {
     /* the set being assembled: frames 200.. in order, one message code */

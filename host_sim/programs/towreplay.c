@@ -312,6 +312,19 @@ static void summary(const replay_t *r, const args_t *a, const tow_logrd_t *rd)
             fprintf(stderr, "  %u more frames from further foreign (input, node) pairs\n", (unsigned)x->foreign_unlisted);
         fprintf(stderr, "  advisory sets: %u (%u on a change of command)\n", r->app.sets_sent,
                 r->app.sets_on_change);
+        const tow_watch_t *w = &r->app.watch;
+        if (w->samples > 0u) {
+            fprintf(stderr, "  damping watch: %u samples, %u estimates of %u fits, now %s; reset by:", (unsigned)w->samples,
+                    (unsigned)w->estimates, (unsigned)w->fits, tow_watch_reason_name(w->reason));
+            unsigned any = 0;
+            for (int k = 0; k < TOW_WATCH_REASONS; ++k) {
+                if (w->resets[k]) {
+                    fprintf(stderr, " %s %u", tow_watch_reason_name((tow_watch_reason_t)k), (unsigned)w->resets[k]);
+                    any++;
+                }
+            }
+            fprintf(stderr, "%s\n", any ? "" : " nothing");
+        }
     }
     fprintf(stderr, "  duration %.1f s, %llu evaluations\n", dur, (unsigned long long)sk->rows);
     fprintf(stderr, "  time in command:");

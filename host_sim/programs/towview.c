@@ -136,10 +136,9 @@ static void publish(double t_log_s)
  * or -1 when buf is too small. */
 static int render_event(const struct ev *e, uint64_t now, char *buf, size_t len)
 {
-    static const tow_dset_t none = {0, 0, 0, 0, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
     const int head = snprintf(buf, len, "data: ");
     if (head < 0 || (size_t)head >= len) return -1;
-    int n = tow_display_json(&G.disp, e ? &e->set : &none, now, G.stale_ms, buf + head, len - (size_t)head - 40);
+    int n = tow_display_json(&G.disp, e ? &e->set : &tow_dset_none, now, G.stale_ms, buf + head, len - (size_t)head - 40);
     if (n <= 0) return -1;
     n += head;
     if (e && e->t_log_s == e->t_log_s) n += snprintf(buf + n - 1, len - (size_t)n + 1, ",\"t_log_s\":%.3f}", e->t_log_s) - 1;

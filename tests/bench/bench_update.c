@@ -3,6 +3,8 @@
  *
  *   bench_update table|exact N [case]   N updates over a fixed input set
  *   bench_update time                   median ns per update, both paths
+ *   bench_update watch|watchnofit|signal N   N samples of the damping watch
+ *                                       (with fits, without, the signal alone)
  *
  * Input set: the example body, airspeed 30..80 m/s, cable 20..200 m moving
  * slowly, as a sortie would. case "full" instead takes a body so stable
@@ -17,6 +19,7 @@
 
 #include "example_config.h"
 #include "tow_advisor.h"
+#include "tow_watch.h"
 #include "ref_advise.h"
 
 static tow_config_t cfg;
@@ -70,6 +73,37 @@ static void run_exact(int n)
     }
 }
 
+/* the damping watch: n samples at 50 Hz of a 0.15 Hz mode (damping 0.03,
+ * an AR(2) in float from a xorshift) into a watch tuned to it with a
+ * window_s window (feed false: the signal alone, whose cost the bench
+ * subtracts). Prints the fits done. */
+static void run_watch(int n, float window_s, bool feed)
+{
+    static tow_watch_t w;
+    uint32_t s = 0x2545F491u;
+    float x1 = 0.0f, x2 = 0.0f;
+    const float a1 = 1.99851457f, a2 = -0.998869666f; /* poles exp(s / 50 Hz) of 0.15 Hz, zeta 0.03 */
+    if (tow_watch_init(&w, 50.0f, window_s, 0.02f, 0.0f) != TOW_OK || tow_watch_tune(&w, 0.15f) != TOW_OK) {
+        fprintf(stderr, "bench_update: the watch refused its set-up\n");
+        exit(1);
+    }
+    for (int i = 0; i < n; ++i) {
+        float e = -2.0f, x;
+        for (int j = 0; j < 4; ++j) {
+            s ^= s << 13, s ^= s >> 17, s ^= s << 5;
+            e += (float)(s >> 8) * (1.0f / 16777216.0f);
+        }
+        x = a1 * x1 + a2 * x2 + e;
+        x2 = x1, x1 = x;
+        if (feed) {
+            (void)tow_watch_sample(&w, 9.80665f + 0.001f * x, 20u * (uint32_t)i);
+        } else {
+            sink += x;
+        }
+    }
+    printf("fits %u estimates %u, now %s (zeta %.4f)\n", (unsigned)w.fits, (unsigned)w.estimates, tow_watch_reason_name(w.reason), (double)w.zeta);
+}
+
 static double now_ns(void)
 {
     struct timespec ts;
@@ -111,13 +145,19 @@ int main(int argc, char **argv)
     }
     if (argc >= 3 && strcmp(argv[1], "table") == 0) {
         run_table(atoi(argv[2]));
+    } else if (argc >= 3 && strcmp(argv[1], "watch") == 0) { /* window 600 s: fits every 75 s */
+        run_watch(atoi(argv[2]), 600.0f, true);
+    } else if (argc >= 3 && strcmp(argv[1], "watchnofit") == 0) { /* blocks of 900 s: no fit in 45,000 samples */
+        run_watch(atoi(argv[2]), 7200.0f, true);
+    } else if (argc >= 3 && strcmp(argv[1], "signal") == 0) {
+        run_watch(atoi(argv[2]), 600.0f, false);
     } else if (argc >= 3 && strcmp(argv[1], "exact") == 0) {
         run_exact(atoi(argv[2]));
     } else if (argc >= 2 && strcmp(argv[1], "time") == 0) {
         double tt = median_ns(run_table, 41, 200), te = median_ns(run_exact, 9, 4);
         printf("median ns per update: table %.0f, exact %.0f, ratio %.0f\n", tt, te, te / tt);
     } else {
-        fprintf(stderr, "usage: bench_update table|exact N [full|box] | time\n");
+        fprintf(stderr, "usage: bench_update table|exact N [full|box] | watch|watchnofit|signal N | time\n");
         return 2;
     }
     return 0;

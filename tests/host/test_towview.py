@@ -73,6 +73,32 @@ def towview(log, speed, extra=(), port=None, config=True):
     raise SystemExit("towview did not start: " + p.stderr.read().decode())
 
 
+def watch_log(path, seconds):
+    """a candump log: airspeed 50 m/s, air data, radio height and cable 150 m at 5 Hz, and the body IMU's normal acceleration at
+    50 Hz, 9.81 plus a 0.1657 Hz mode damped 0.005 driven by white noise (the AR(2) of its poles)"""
+    import math
+    import random
+    import struct
+    rnd = random.Random(5)
+    w, z, dt = 2 * math.pi * 0.1657, 0.005, 0.02
+    r = math.exp(-z * w * dt)
+    a1, a2 = 2 * r * math.cos(w * math.sqrt(1 - z * z) * dt), -r * r
+    x1 = x2 = 0.0
+    frame = lambda cid, node, code, v: "%03X#%02X0200%02X%s" % (cid, node, code & 255, struct.pack(">f", v).hex().upper())
+    with open(path, "w") as f:
+        for k in range(int(seconds / dt)):
+            t = 1766000000.0 + k * dt
+            if k % 10 == 0:
+                f.write("(%.6f) can0 %s\n" % (t, frame(316, 10, k // 10, 50.0)))
+                f.write("(%.6f) can0 %s\n" % (t, frame(326, 10, k // 10, 1013.0)))
+                f.write("(%.6f) can0 %s\n" % (t, frame(324, 10, k // 10, 288.0)))
+                f.write("(%.6f) can0 %s\n" % (t, frame(1070, 13, k // 10, 900.0)))
+                f.write("(%.6f) can0 %s\n" % (t, frame(1800, 11, k // 10, 150.0)))
+            x = a1 * x1 + a2 * x2 + rnd.gauss(0.0, 1.0)
+            x2, x1 = x1, x
+            f.write("(%.6f) can0 %s\n" % (t + 0.001, frame(1803, 12, k, 9.81 + 0.002 * x)))
+
+
 def browser(w, h):
     o = Options()
     for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
@@ -96,7 +122,8 @@ def fmt_si(key, v):
     toFixed, which rounds the exact binary value half away from zero (Python's
     %f rounds half to even: 39.25 is 39.3 on the page, 39.2 in %.1f)"""
     dec = {"s_min_m": 1, "s_max_m": 1, "cable_m": 1, "radio_height_m": 0, "tas_mps": 1, "v_min_mps": 1,
-           "margin": 3, "tension_n": 0, "p_b_s": 1, "p_a_s": 1}[key]
+           "margin": 3, "tension_n": 0, "p_b_s": 1, "p_a_s": 1, "zeta_bowing": 3, "zeta_bowing_lo": 3,
+           "f_bowing_hz": 3}[key]
     if v is None:
         return "-"
     return str(decimal.Decimal(v).quantize(decimal.Decimal(1).scaleb(-dec), rounding=decimal.ROUND_HALF_UP))
@@ -418,7 +445,36 @@ def main():
     check(bad <= 1 and "tension_low" in seen_dom and seen_dom == seen_ev,
           "alarms: the page shows an alarm for each flag of the parted-cable log (%s), and only those (%d samples "
           "off, a set arriving between the two reads)" % (", ".join(sorted(seen_dom)), bad))
-    print("%d passed, %d failed" % (9 - len(fails), len(fails)))
+    # 5: the damping watch's alarm: a steady tow (150 m, 50 m/s) whose body IMU shows a bowing mode at
+    # the model's frequency damped 0.005 (an AR(2) of those poles), 700 s played at 50x
+    watch_log(t + "/watch.log", 700.0)
+    p, url = towview(t + "/watch.log", 50)
+    d = browser(1024, 600)
+    alarm_dom = alarm_ev = False
+    shown = None
+    try:
+        d.get(url + "/")
+        for _ in range(100):
+            s = dom(d)
+            e = s["last"]
+            if e and "watch_alarm" in e["flags"]:
+                alarm_ev = True
+                alarm_dom = alarm_dom or "watch_alarm" in s["flags"]
+                shown = (s["fields"]["zeta_bowing"], fmt("zeta_bowing", e["zeta_bowing"]),
+                         e["zeta_bowing"], e["zeta_bowing_lo"], e["f_bowing_hz"])
+                text = d.execute_script("const a = document.querySelector('[data-flag=watch_alarm]');"
+                                        " return a ? a.textContent : '';")
+                if alarm_dom:
+                    break
+            time.sleep(0.2)
+    finally:
+        d.quit()
+        p.send_signal(signal.SIGTERM)
+        p.wait()
+    check(alarm_dom and shown is not None and shown[0] == shown[1] and shown[2] < 0.02 and text == "BOWING DAMPING LOW",
+          "the damping watch: flag 22 on the page (%r) with the bowing damping shown as the set has it (%s)"
+          % (text if alarm_dom else None, shown))
+    print("%d passed, %d failed" % (10 - len(fails), len(fails)))
     return 1 if fails else 0
 
 

@@ -1,0 +1,31 @@
+#!/bin/sh
+# The damping watch against towid and the truth on flights of the nonlinear
+# lumped model (towsim --fly): an hour each, 150, 300 and 400 m at 50 m/s
+# and 300 m at 70 m/s for 900 s apiece (a default 600 s window fills inside
+# each), moderate Dryden turbulence, examples/sortie.ini; SEEDS flights per
+# drag law (the paper's quasi-static light wire, and full drag). towreplay
+# gives the watch's estimates (the CSV's zeta_bowing columns), towid its
+# intervals; tests/host/watch_check.py compares them.
+#   watch_vs_towid.sh BUILD SEEDS
+# Prints per drag law the totals; exits 1 on a false alarm (flag 22 in a
+# segment whose true bowing damping is 0.05 or more) or a flight that fails.
+B=${1:-build}
+SEEDS=${2:-20}
+t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
+CFG=examples/sortie.ini
+SEGS="150:50:900 300:50:900 400:50:900 300:70:900"
+rc=0
+for law in quasi-static full; do
+    seq 1 "$SEEDS" | xargs -P 2 -I{} sh -c "$B/bin/towsim --fly --config $CFG --drag $law --wire-mass-per-m 0 --seed {} \
+        --candump $t/$law-{}.log --truth $t/$law-{}.json $SEGS && $B/bin/towid --config $CFG \
+        --json $t/$law-{}.id.json $t/$law-{}.log > /dev/null 2>&1 && $B/bin/towreplay --config $CFG \
+        $t/$law-{}.log > $t/$law-{}.csv 2>/dev/null && rm $t/$law-{}.log" || { echo "FAIL: a $law flight"; exit 1; }
+    args=""
+    for s in $(seq 1 "$SEEDS"); do args="$args $t/$law-$s.json $t/$law-$s.id.json $t/$law-$s.csv"; done
+    # shellcheck disable=SC2086
+    python3 tests/host/watch_check.py 600 $args > "$t/$law.check" || { echo "FAIL: watch_check"; exit 1; }
+    summary=$(tail -1 "$t/$law.check")
+    echo "$law flights: $summary"
+    case "$summary" in *"false alarms 0") ;; *) echo "FAIL: $law: a false alarm"; rc=1 ;; esac
+done
+exit $rc
