@@ -11,6 +11,7 @@
 #include "semihost.h"
 #include "tow_app.h"
 #include "tow_slcan.h"
+#include "tow_watch.h"
 
 typedef struct {
     uint32_t t_ms;
@@ -25,6 +26,40 @@ __attribute__((noinline)) void mark_rx_begin(void) { __asm__ volatile(""); }
 __attribute__((noinline)) void mark_rx_end(void) { __asm__ volatile(""); }
 __attribute__((noinline)) void mark_set_begin(void) { __asm__ volatile(""); }
 __attribute__((noinline)) void mark_set_end(void) { __asm__ volatile(""); }
+__attribute__((noinline)) void mark_watch_begin(void) { __asm__ volatile(""); }
+__attribute__((noinline)) void mark_watch_end(void) { __asm__ volatile(""); }
+
+/* the damping watch per IMU sample: WATCH_N samples of a 0.15 Hz mode
+ * (damping 0.03: the AR(2) of its poles at 50 Hz, driven by sums of four
+ * xorshift uniforms, as bench_update's) into a watch with the shortest
+ * window, 60 s, so that fit sets (9 fits after each 7.5 s block) fall in
+ * the trace; each tow_watch_sample between two markers. Returns the fits. */
+#define WATCH_N 6000u
+static tow_watch_t watch;
+static uint32_t watch_bench(void)
+{
+    uint32_t s = 0x2545F491u, k, j;
+    float x1 = 0.0f, x2 = 0.0f;
+    if (tow_watch_init(&watch, 50.0f, 60.0f, 0.02f, 0.0f) != TOW_OK || tow_watch_tune(&watch, 0.15f) != TOW_OK) {
+        return 0u;
+    }
+    for (k = 0u; k < WATCH_N; ++k) {
+        float e = -2.0f, x;
+        for (j = 0u; j < 4u; ++j) {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            e += (float)(s >> 8) * (1.0f / 16777216.0f);
+        }
+        x = 1.99851457f * x1 - 0.998869666f * x2 + e;
+        x2 = x1;
+        x1 = x;
+        mark_watch_begin();
+        (void)tow_watch_sample(&watch, 9.80665f + 0.001f * x, 20u * k);
+        mark_watch_end();
+    }
+    return watch.fits;
+}
 
 static tow_app_t app;
 static tow_slcan_t sl;
@@ -70,6 +105,10 @@ int main(void)
     sh_put_u32(frames);
     sh_puts(" sets ");
     sh_put_u32(sets);
+    sh_puts("\nwatch bench: samples ");
+    sh_put_u32(WATCH_N);
+    sh_puts(" fits ");
+    sh_put_u32(watch_bench());
     sh_puts("\n");
     return 0;
 }

@@ -16,7 +16,7 @@
  * order; this thread applies them (tow_app_rx_decoded).
  * Output: the advisory CSV (docs/interface.md) on stdout (or -o), a summary on stderr. t_s is
  * seconds since the log's first record. --candump-out writes the advisory
- * sets as the daemon would have sent them (frames 200-206, candump -l format).
+ * sets as the daemon would have sent them (frames 200-209, candump -l format).
  * --summary-json writes the summary as one JSON object (write_json).
  * Exit (tow_cli.h): 0; 1 a malformed record under --strict, an unreadable
  * log or an I/O error; 2 usage; 3 configuration error.

@@ -1,5 +1,5 @@
 /* towview - the operator display (docs/interface.md): reads the bus like any display
- * unit (the advisory sets 200-206 and the inputs it shows), or plays a
+ * unit (the advisory sets 200-209 and the inputs it shows), or plays a
  * candump log as if it were the bus, and serves a live web page.
  *
  *   towview --http ADDR:PORT (--iface IFACE | --log FILE [--speed X] [--loop])

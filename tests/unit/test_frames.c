@@ -37,7 +37,7 @@ static void test_codec(void **state)
     const uint8_t w2[8] = {0x50, 4, 0, 255, 0x00, 0x12, 0x34, 0x02};
     assert_memory_equal(f.data, w2, 8);
     assert_int_equal(tow_decode_ulong(&f), 0x00123402u);
-    /* the advisory set: 7 frames, ids 200..206, one message code */
+    /* the advisory set: TOW_OUT_FRAMES frames, ids 200.., one message code */
     tow_advisory_t a;
     memset(&a, 0, sizeof a);
     a.s_min_m = 69.7f;

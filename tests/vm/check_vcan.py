@@ -41,7 +41,9 @@ import sys
 import tempfile
 
 INPUTS = {0x13C: "tas", 0x146: "p", 0x144: "sat", 0x42E: "radio", 0x708: "cable", 0x709: "tension", 0x70A: "rate"}
-OUTS = list(range(200, 207))
+# the advisory set's frames, in order: the DBC's ADV_* messages (towdbc writes them from tow_signals.h)
+OUTS = sorted(int(l.split()[1]) for l in open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "hal",
+                                                          "towadvisor.dbc")) if l.startswith("BO_ ") and " ADV_" in l)
 RATE, STALE = 10.0, 0.5
 fails = []
 
@@ -71,14 +73,14 @@ def fmt(v):
 
 
 def sets_of(ev, keep=lambda d: True):
-    """advisory sets: 7 frames 200..206 in order with one message code, from (t, id, data, line) events"""
+    """advisory sets: the frames OUTS in order with one message code, from (t, id, data, line) events"""
     sets, cur = [], []
     for t, i, d, _ in ev:
         if i in OUTS and keep(d):
             if cur and (d[3] != cur[0][2][3] or i != OUTS[len(cur)]):
                 cur = []
             cur.append((t, i, d))
-            if len(cur) == 7:
+            if len(cur) == len(OUTS):
                 sets.append(cur)
                 cur = []
     return sets
