@@ -184,7 +184,7 @@ towid-example: $(BUILD)/bin/towid $(BUILD)/tests/imu_log ## a 40-minute log of t
 	    --stab-dir $(BUILD)/towid/stab $(BUILD)/towid/example.log > $(BUILD)/towid/example.csv
 	@echo "towid: $(BUILD)/towid/example.csv, .json, .png, stab/ (the true modes: $(BUILD)/towid/example.truth)"
 
-watch-vs-towid: $(BUILD)/bin/towsim $(BUILD)/bin/towid $(BUILD)/bin/towreplay ## the damping watch against towid and the truth on 20 hour-long flights of each drag law (about 12 min)
+watch-vs-towid: $(BUILD)/bin/towsim $(BUILD)/bin/towid $(BUILD)/bin/towreplay ## the damping watch against towid and the truth on 20 flights of 80 min of each drag law (about 16 min)
 	sh tests/host/watch_vs_towid.sh $(BUILD) 20
 
 fly-verdict: $(BUILD)/bin/towsim $(BUILD)/bin/towid ## towid on 20 flights of each drag law flown by towsim --fly, with the issue's targets (about 6 min)
@@ -302,7 +302,11 @@ export MCU_LDFLAGS_STRAY := $(MCU_ARCH) -nostdlib -T $(MCU_LDSCRIPT) -Wl,--defsy
 
 $(TGT)/fw/%.o: firmware/%.c
 	@mkdir -p $(dir $@)
-	$(MCU_CC) $(MCU_CFLAGS) -Ifirmware -c $< -o $@
+	$(MCU_CC) $(MCU_CFLAGS) $(MCU_CFLAGS_$*) -Ifirmware -c $< -o $@
+# the damping watch for size (its filters and fits are off the advisory's
+# hot path; the images' flash is within 1 KiB of the budget): the same
+# IEEE operations, which the self-test's watch vectors check bit for bit
+MCU_CFLAGS_tow_watch := -Os
 
 $(TGT)/hal/%.o: hal/cortex_m/%.c
 	@mkdir -p $(dir $@)

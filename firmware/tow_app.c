@@ -4,10 +4,12 @@
 #include "tow_bit.h"
 #include "tow_table.h"
 
-/* the watch with the configuration's [watch] keys, at the body IMU's
- * nominal rate (1000 / the cycle TOW_INPUT_LIST gives 1803); off when the
- * configuration is invalid (tow_watch_init refuses NaN) */
-static void watch_init(tow_app_t *app)
+/* the watch with the configuration's [watch] keys on channel src (the
+ * body IMU's normal acceleration or the tension; TOW_IN_COUNT: none yet),
+ * at its nominal rate (1000 / the cycle TOW_INPUT_LIST gives it; the
+ * watch refuses a block at another rate); off when the configuration is
+ * invalid (tow_watch_init refuses NaN) */
+static void watch_init(tow_app_t *app, tow_input_t src)
 {
 #define TOW_X_CYCLE(name, id, csv, msg, sig, sender, unit, lo, hi, scale, lo_open, stale, req, dmin, dmax, \
                     cyc)                                                                                  \
@@ -15,9 +17,32 @@ static void watch_init(tow_app_t *app)
     static const float cycle_ms[TOW_IN_COUNT] = {TOW_INPUT_LIST(TOW_X_CYCLE)};
 #undef TOW_X_CYCLE
     const tow_config_t *c = &app->adv.cfg;
-    if (tow_watch_init(&app->watch, 1000.0f / cycle_ms[TOW_IN_BODY_AZ], c->watch_window_s,
-                       c->watch_zeta_alarm, c->watch_min_cycles) != TOW_OK) {
+    const float fs = ((uint32_t)src < (uint32_t)TOW_IN_COUNT) ? 1000.0f / cycle_ms[src] : 1.0f;
+    app->watch_src = src;
+    if (tow_watch_init(&app->watch, fs, c->watch_window_s, c->watch_zeta_alarm, c->watch_min_cycles) != TOW_OK) {
         app->watch.fs_hz = 0.0f; /* never tunes */
+    }
+}
+
+/* a reading of input `which` (r its result) for the watch: the IMU's
+ * normal acceleration always; the tension only while no IMU is heard (the
+ * first IMU reading takes the watch over, a new window) */
+static void watch_take(tow_app_t *app, tow_input_t which, tow_rx_t r, float value, uint32_t now_ms)
+{
+    const bool imu = which == TOW_IN_BODY_AZ;
+    if ((imu || which == TOW_IN_TENSION) && r != TOW_RX_REPEAT && r != TOW_RX_FOREIGN) {
+        if (r == TOW_RX_OK && app->watch_src != which && (imu || app->watch_src == TOW_IN_COUNT)) {
+            const bool tuned = app->watch.tuned;
+            const float f_t = app->watch.f_t_hz;
+            watch_init(app, which);
+            if (tuned) {
+                (void)tow_watch_tune(&app->watch, f_t); /* as it was tuned: the next tick retunes if need be */
+            }
+        }
+        if (app->watch_src == which) {
+            /* a refused reading (type, service code, NaN, range, two sources) is a fault */
+            (void)tow_watch_sample(&app->watch, (r == TOW_RX_OK) ? value : NAN, now_ms);
+        }
     }
 }
 
@@ -30,7 +55,11 @@ static void watch_fill(tow_app_t *app, uint32_t now_ms)
     if (app->adv.cfg_ok && app->adv.cfg.watch_enabled && o->p_b_s > 0.0f && tow_finite(o->p_b_s)) {
         (void)tow_watch_tune(w, 1.0f / o->p_b_s); /* a frequency out of its range keeps the tuning */
     }
+    const uint32_t gaps = w->resets[TOW_WATCH_GAP];
     tow_watch_check_missing(w, now_ms, (uint32_t)app->adv.cfg.stale_ms);
+    if (w->resets[TOW_WATCH_GAP] != gaps) {
+        app->watch_src = TOW_IN_COUNT; /* its channel is gone: the next IMU or tension reading takes the watch */
+    }
     o->zeta_bowing = w->zeta;
     o->zeta_bowing_lo = w->zeta_lo;
     o->f_bowing_hz = w->f_hz;
@@ -63,7 +92,7 @@ tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_
         app->last_sent_cmd = TOW_CMD_INVALID;
         app->sets_sent = app->sets_on_change = 0u;
         app->bit_slice_bytes = TOW_BIT_SLICE_BYTES;
-        watch_init(app);
+        watch_init(app, TOW_IN_COUNT);
         /* an INVALID record, all NaN (the two steps: as in tow_app_tick) */
         (void)tow_adv_update_partial(&app->adv, 0u, &app->last);
         (void)tow_adv_complete(&app->adv, &app->last);
@@ -74,21 +103,23 @@ tow_status_t tow_app_init(tow_app_t *app, const tow_config_t *cfg, uint8_t node_
 tow_status_t tow_app_reconfigure(tow_app_t *app, const tow_config_t *cfg, tow_cfg_err_t *err)
 {
     tow_status_t st = TOW_ERR_ARG;
-    if (app != NULL) {
-        const tow_watch_t old = app->watch;
+    if (app != NULL && cfg != NULL) {
+        /* new [watch] keys start the watch again; otherwise its window carries on */
+        const tow_config_t *was = &app->adv.cfg;
+        const bool same_watch = app->adv.cfg_ok && cfg->watch_enabled == was->watch_enabled &&
+                                cfg->watch_window_s == was->watch_window_s &&
+                                cfg->watch_zeta_alarm == was->watch_zeta_alarm &&
+                                cfg->watch_min_cycles == was->watch_min_cycles;
         st = tow_adv_reconfigure(&app->adv, cfg, err);
         if (st == TOW_OK) {
             app->period_ms = period_of(cfg);
-            /* new [watch] keys start the watch again; otherwise its window carries on */
-            watch_init(app);
-            if (cfg->watch_enabled && app->watch.window_s == old.window_s &&
-                app->watch.zeta_alarm == old.zeta_alarm && app->watch.min_cycles == old.min_cycles) {
-                app->watch = old;
+            if (!same_watch) {
+                watch_init(app, TOW_IN_COUNT);
             }
         }
     } else {
         if (err != NULL) {
-            *err = TOW_CFG_NOT_FINITE;
+            *err = TOW_CFG_NOT_FINITE; /* (tow_adv_reconfigure's answer to a NULL configuration) */
         }
     }
     return st;
@@ -105,16 +136,8 @@ tow_rx_t tow_app_rx_decoded(tow_app_t *app, const tow_rx_dec_t *d, uint32_t now_
         const bool was_stale =
             !slot->seen || (uint32_t)(now_ms - slot->t_ms) > (uint32_t)app->adv.cfg.stale_ms;
         r = tow_rx_apply(&app->rx, &app->adv, d, now_ms);
-        if (ours && d->which == TOW_IN_BODY_AZ) {
-            /* the watch takes every accepted reading; a refused one (type,
-             * service code, NaN, range, two sources) is a fault to it */
-            if (r == TOW_RX_OK) {
-                (void)tow_watch_sample(&app->watch, slot->value, now_ms);
-            } else if (r != TOW_RX_REPEAT && r != TOW_RX_FOREIGN) {
-                (void)tow_watch_sample(&app->watch, NAN, now_ms);
-            } else {
-                /* a duplicate or another node's frame: nothing */
-            }
+        if (ours) {
+            watch_take(app, d->which, r, slot->value, now_ms);
         }
         /* only a new value, an input fresh again, or a refused frame (which
          * sets a flag) of an input the advisory reads can change the

@@ -41,9 +41,11 @@ typedef struct {
     tow_advisory_t last;   /* the latest evaluation (one that sent no set has
                               no V_min: v_min_mps NaN, see tow_adv_update_partial) */
     /* the damping watch ([watch], tow_watch.h): the body IMU's normal
-     * acceleration in, tuned at each evaluation to the advisory's bowing
-     * period; its estimate and flag 22 go into every evaluation */
+     * acceleration in or, while no IMU is heard, the tension; tuned at
+     * each evaluation to the advisory's bowing period; its estimate and
+     * flag 22 go into every evaluation */
     tow_watch_t watch;
+    tow_input_t watch_src; /* TOW_IN_BODY_AZ, TOW_IN_TENSION, or TOW_IN_COUNT: none yet */
 } tow_app_t;
 
 /* tow_app_init: as tow_adv_init (TOW_ERR_CONFIG with *err on a bad config;

@@ -69,7 +69,7 @@ typedef struct {
     float node_id;
     /* [watch], optional: the in-flight damping watch (tow_watch.h, docs/watch.md) */
     bool watch_enabled;     /* default true: on when the body IMU's frames arrive */
-    float watch_window_s;   /* the sliding window, [60, 7200]; default 600 */
+    float watch_window_s;   /* the sliding window, [60, 7200]; default 900 */
     float watch_zeta_alarm; /* flag 22 below this damping ratio, [0, 0.5]; default 0.02 */
     float watch_min_cycles; /* bowing periods a window must hold for an estimate, [0, 10000];
                                default 60 */
@@ -193,7 +193,7 @@ typedef struct {
     X("watch", "enabled", watch_enabled, B, "-", OPT, true, NONE, 0, 0, OK, N, "",                              \
       "the damping watch: follows the bowing mode's damping from the body IMU's normal acceleration "           \
       "(1803) when its frames arrive; false: off, frames 207-209 NaN")                                           \
-    X("watch", "window_s", watch_window_s, F, "s", OPT, 600, CC, 60, 7200, WATCH_WINDOW, Y,                     \
+    X("watch", "window_s", watch_window_s, F, "s", OPT, 900, CC, 60, 7200, WATCH_WINDOW, Y,                     \
       "window_s must be in [60, 7200]", "the watch's sliding window")                                            \
     X("watch", "zeta_alarm", watch_zeta_alarm, F, "-", OPT, 0.02, CC, 0, 0.5, WATCH_ALARM, Y,                   \
       "zeta_alarm must be in [0, 0.5]", "flag 22 while the bowing damping estimate is below this")               \

@@ -47,8 +47,9 @@ tow_status_t tow_watch_tune(tow_watch_t *w, float f_model_hz)
     if (w == NULL) {
         /* st stays */
     } else if (!tow_finite(f_model_hz) || f_model_hz <= 0.0f || w->fs_hz <= 0.0f ||
-               f_model_hz > w->fs_hz / (2.0f * (float)TOW_WATCH_SPP)) {
-        st = TOW_ERR_RANGE;
+               f_model_hz > w->fs_hz / (2.0f * (float)TOW_WATCH_SPP) ||
+               w->fs_hz / ((float)TOW_WATCH_SPP * f_model_hz) > 1.0e6f) {
+        st = TOW_ERR_RANGE; /* (the last: a decimation beyond any window, and beyond int32_t) */
     } else if (w->tuned && f_model_hz <= w->f_t_hz * TOW_WATCH_RETUNE &&
                f_model_hz >= w->f_t_hz / TOW_WATCH_RETUNE) {
         st = TOW_OK; /* near enough: the window carries on */
@@ -129,6 +130,7 @@ static void reset(tow_watch_t *w, tow_watch_reason_t why)
     w->cur = w->cur_n = w->blocks_full = 0;
     w->fit_next = TOW_WATCH_BLOCKS;
     w->zeta = w->zeta_lo = w->zeta_sd = w->f_hz = NAN;
+    w->below_n = 0;
     w->reason = TOW_WATCH_FILLING;
     if (why != TOW_WATCH_FILLING) {
         w->resets[why] += 1u;
@@ -227,9 +229,20 @@ static void take_decimated(tow_watch_t *w, float y)
             w->acc[w->cur][k] += y * w->hist[j];
         }
         w->hist_pos = (w->hist_pos + 1) % TOW_WATCH_LAGS;
+        if (w->cur_n == 0) {
+            w->cur_t0_ms = w->last_t_ms;
+        }
         w->cur_n += 1;
         if (w->cur_n >= w->block_len) {
-            block_done(w);
+            /* the block's span against the nominal rate's: samples at
+             * another rate would put every frequency in the wrong place */
+            const float want_ms = (float)((w->block_len - 1) * w->decim) * 1000.0f / w->fs_hz;
+            const float span_ms = (float)(uint32_t)(w->last_t_ms - w->cur_t0_ms);
+            if (span_ms > want_ms * (1.0f + TOW_WATCH_RATE_TOL) || span_ms < want_ms * (1.0f - TOW_WATCH_RATE_TOL)) {
+                reset(w, TOW_WATCH_RATE);
+            } else {
+                block_done(w);
+            }
         }
     }
 }
@@ -320,6 +333,8 @@ static void publish(tow_watch_t *w)
         w->reason = TOW_WATCH_OK;
         w->estimates += 1u;
     }
+    /* the alarm's persistence: estimates in a row below zeta_alarm */
+    w->below_n = (w->reason == TOW_WATCH_OK && w->zeta < w->zeta_alarm) ? w->below_n + 1 : 0;
 }
 
 /* The window's correlation (without block `without`, -1: all), its
@@ -545,13 +560,5 @@ static float atan2_f(float y, float x)
 
 bool tow_watch_alarm(const tow_watch_t *w)
 {
-    return w != NULL && w->reason == TOW_WATCH_OK && w->zeta < w->zeta_alarm;
-}
-
-const char *tow_watch_reason_name(tow_watch_reason_t r)
-{
-    static const char *const names[TOW_WATCH_REASONS] = {
-        "ok", "off", "filling", "few_cycles", "mode_lost", "weak", "spread", "gap", "bad_sample",
-        "frozen", "spike", "retuned"};
-    return ((uint32_t)r < (uint32_t)TOW_WATCH_REASONS) ? names[r] : "?";
+    return w != NULL && w->reason == TOW_WATCH_OK && w->zeta < w->zeta_alarm && w->below_n >= TOW_WATCH_PERSIST;
 }

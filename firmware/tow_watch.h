@@ -57,6 +57,8 @@
 #define TOW_WATCH_SKIP 4       /* its first lag: half a period of f_t */
 #define TOW_WATCH_SPP 8        /* decimated samples a period of f_t */
 #define TOW_WATCH_T95 1.895f   /* Student's t, 95 %, 7 degrees of freedom */
+#define TOW_WATCH_PERSIST 2    /* the alarm: this many estimates in a row below zeta_alarm */
+#define TOW_WATCH_RATE_TOL 0.2f /* a block's span within this of the nominal rate's */
 #define TOW_WATCH_RETUNE 1.25f /* a prediction beyond this ratio of f_t retunes */
 #define TOW_WATCH_NAME_RATIO 1.5f /* the bowing root lies within this ratio of f_t */
 #define TOW_WATCH_ZETA_FLOOR (-0.5f)/* ... and is damped more than this (a root below: no mode) */
@@ -69,20 +71,26 @@
 #define TOW_WATCH_MAX_COV 0.6f /* the jackknife's s at most this times |zeta| ... */
 #define TOW_WATCH_SD_FLOOR 0.01f /* ... or at most this */
 
-/* Why there is no estimate (tow_watch_t.reason; counted in resets[]). */
+/* Why there is no estimate (tow_watch_t.reason; counted in resets[]):
+ * X(NAME, name, meaning), the enum TOW_WATCH_<NAME> in this order. */
+#define TOW_WATCH_REASON_LIST(X)                                                                   \
+    X(OK, "ok", "an estimate")                                                                     \
+    X(OFF, "off", "not enabled, or not tuned yet (no model frequency)")                            \
+    X(FILLING, "filling", "the window is not full since the last reset")                           \
+    X(FEW_CYCLES, "few_cycles", "the window holds fewer than min_cycles periods")                  \
+    X(MODE_LOST, "mode_lost", "no root near f_t in the window's fit or a jackknife fit")            \
+    X(WEAK, "weak", "the root's amplitude is within the correlation's noise")                      \
+    X(SPREAD, "spread", "the jackknife's spread is above its limit")                               \
+    X(GAP, "gap", "reset: no sample for more than TOW_WATCH_GAP_PERIODS periods, or stale_ms")     \
+    X(BAD_SAMPLE, "bad_sample", "reset: a NaN, Inf or refused sample")                             \
+    X(FROZEN, "frozen", "reset: TOW_WATCH_FROZEN_N equal samples in a row")                        \
+    X(SPIKE_SEEN, "spike", "reset: a sample TOW_WATCH_SPIKE running RMS off")                      \
+    X(RETUNED, "retuned", "reset: the model's frequency moved beyond TOW_WATCH_RETUNE")            \
+    X(RATE, "rate", "reset: a block's samples came at a rate 20 % off fs_hz")
 typedef enum {
-    TOW_WATCH_OK = 0,        /* an estimate */
-    TOW_WATCH_OFF,           /* not enabled, or not tuned yet (no model frequency) */
-    TOW_WATCH_FILLING,       /* the window is not full since the last reset */
-    TOW_WATCH_FEW_CYCLES,    /* the window holds fewer than min_cycles periods */
-    TOW_WATCH_MODE_LOST,     /* no root near f_t in the window's fit or a jackknife fit */
-    TOW_WATCH_WEAK,          /* the root's amplitude is within the correlation's noise */
-    TOW_WATCH_SPREAD,        /* the jackknife's spread is above the estimate (and 0.02) */
-    TOW_WATCH_GAP,           /* reset: no sample for more than TOW_WATCH_GAP_PERIODS periods */
-    TOW_WATCH_BAD_SAMPLE,    /* reset: a NaN, Inf or refused sample */
-    TOW_WATCH_FROZEN,        /* reset: TOW_WATCH_FROZEN_N equal samples in a row */
-    TOW_WATCH_SPIKE_SEEN,    /* reset: a sample TOW_WATCH_SPIKE running RMS off */
-    TOW_WATCH_RETUNED,       /* reset: the model's frequency moved beyond TOW_WATCH_RETUNE */
+#define TOW_X_REASON(name, text, meaning) TOW_WATCH_##name,
+    TOW_WATCH_REASON_LIST(TOW_X_REASON)
+#undef TOW_X_REASON
     TOW_WATCH_REASONS
 } tow_watch_reason_t;
 
@@ -118,6 +126,7 @@ typedef struct {
     /* the window: block sums of lagged products; acc[cur] is filling */
     float acc[TOW_WATCH_BLOCKS + 1][TOW_WATCH_LAGS];
     int32_t cur, cur_n;   /* the filling block and its decimated samples */
+    uint32_t cur_t0_ms;   /* the time of its first */
     int32_t blocks_full;  /* complete blocks since the reset, up to TOW_WATCH_BLOCKS */
     /* the fits of the latest complete window, one a sample */
     int32_t fit_next;     /* -1: the window's fit; 0 .. B-1: without block i; B: done */
@@ -134,6 +143,7 @@ typedef struct {
     float win_amp;        /* the window's bowing root's amplitude at lag SKIP over R(0) */
     bool win_weak;        /* ... below TOW_WATCH_MIN_AMP / sqrt(the window's samples) */
     tow_watch_reason_t reason;
+    int32_t below_n;      /* estimates in a row below zeta_alarm (the alarm's persistence) */
     /* counters */
     uint32_t samples, fits, estimates;
     uint32_t resets[TOW_WATCH_REASONS]; /* by reason */
@@ -154,8 +164,10 @@ TOW_CHECKRETURN tow_status_t tow_watch_init(tow_watch_t *w, float fs_hz, float w
  * The model's bowing frequency now (the advisor's 1 / p_b_s). The first
  * finite positive one tunes the watch; later ones retune it (a reset,
  * counted as TOW_WATCH_RETUNED) only when they leave [f_t / 1.25, 1.25 f_t].
- * NaN, Inf, <= 0 or a frequency above fs_hz / (2 TOW_WATCH_SPP) (no room
- * for the decimation) leave the tuning as it is and return TOW_ERR_RANGE;
+ * NaN, Inf, <= 0, a frequency above fs_hz / (2 TOW_WATCH_SPP) (no room
+ * for the decimation) or one that needs a decimation above 1e6 or a window
+ * shorter than 8 blocks of 8 decimated samples leave the tuning as it is
+ * and return TOW_ERR_RANGE;
  * TOW_ERR_ARG for NULL. O(1) (a retune designs the filters: a few dozen
  * operations). */
 tow_status_t tow_watch_tune(tow_watch_t *w, float f_model_hz);
@@ -164,9 +176,10 @@ tow_status_t tow_watch_tune(tow_watch_t *w, float f_model_hz);
  * One accepted sample x (SI units of the channel) taken at t_ms. NaN or
  * Inf (a refused reading: pass NAN), a gap of more than
  * TOW_WATCH_GAP_PERIODS periods since the previous sample, a run of
- * TOW_WATCH_FROZEN_N equal samples, or a sample TOW_WATCH_SPIKE running
- * RMS from the mean resets the window (the estimate goes NaN, the reason
- * is counted): no estimate is ever made from data with a fault in its
+ * TOW_WATCH_FROZEN_N equal samples, a sample TOW_WATCH_SPIKE running RMS
+ * from the mean, or a block whose samples span a time 20 % off what
+ * fs_hz gives (the channel is not at its nominal rate) resets the window
+ * (the estimate goes NaN, the reason is counted): no estimate is ever made from data with a fault in its
  * window. Untuned: the sample is counted and otherwise ignored. Returns
  * true when the estimate changed (a fit set finished). Cost: the filters
  * and one decimated sample's lagged products (TOW_WATCH_LAGS
@@ -180,11 +193,22 @@ bool tow_watch_sample(tow_watch_t *w, float x, uint32_t t_ms);
  * O(1). */
 void tow_watch_check_missing(tow_watch_t *w, uint32_t now_ms, uint32_t stale_ms);
 
-/* Whether the alarm holds: an estimate (reason TOW_WATCH_OK) and zeta
- * below zeta_alarm. */
+/* Whether the alarm holds: an estimate (reason TOW_WATCH_OK) below
+ * zeta_alarm, and the one before it too (TOW_WATCH_PERSIST in a row,
+ * window_s / 8 apart: a single low window is within the estimator's
+ * spread often enough to alarm falsely, docs/measurements.md). */
 bool tow_watch_alarm(const tow_watch_t *w);
 
-/* Name of a reason ("ok", "off", "filling", ...); "?" for unknown values. */
-const char *tow_watch_reason_name(tow_watch_reason_t r);
+/* Name of a reason ("ok", "off", "filling", ...); "?" for unknown values.
+ * Inline: only the host's tools call it, and the images carry no strings. */
+static inline const char *tow_watch_reason_name(tow_watch_reason_t r)
+{
+    static const char *const names[TOW_WATCH_REASONS] = {
+#define TOW_X_REASON(name, text, meaning) text,
+        TOW_WATCH_REASON_LIST(TOW_X_REASON)
+#undef TOW_X_REASON
+    };
+    return ((uint32_t)r < (uint32_t)TOW_WATCH_REASONS) ? names[r] : "?";
+}
 
 #endif

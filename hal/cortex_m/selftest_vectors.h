@@ -50,7 +50,7 @@ typedef struct {
     uint32_t reason, fits;
     uint32_t out[3]; /* zeta, zeta_lo, f_hz as bits */
 } st_watch_vector_t;
-extern const st_watch_vector_t st_watch_vectors[];
+extern const st_watch_vector_t st_watch_vectors[]; /* in .testvec (not the flash budget's) */
 extern const uint32_t st_nwatch;
 
 /* false when the watch refused its set-up (then nothing is fed) */

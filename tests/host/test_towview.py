@@ -446,15 +446,16 @@ def main():
           "alarms: the page shows an alarm for each flag of the parted-cable log (%s), and only those (%d samples "
           "off, a set arriving between the two reads)" % (", ".join(sorted(seen_dom)), bad))
     # 5: the damping watch's alarm: a steady tow (150 m, 50 m/s) whose body IMU shows a bowing mode at
-    # the model's frequency damped 0.005 (an AR(2) of those poles), 700 s played at 50x
-    watch_log(t + "/watch.log", 700.0)
+    # the model's frequency damped 0.005 (an AR(2) of those poles), 1,250 s played at 50x (the default
+    # 900 s window and two estimates in a row)
+    watch_log(t + "/watch.log", 1250.0)
     p, url = towview(t + "/watch.log", 50)
     d = browser(1024, 600)
     alarm_dom = alarm_ev = False
     shown = None
     try:
         d.get(url + "/")
-        for _ in range(100):
+        for _ in range(200):
             s = dom(d)
             e = s["last"]
             if e and "watch_alarm" in e["flags"]:

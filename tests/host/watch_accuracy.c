@@ -165,6 +165,91 @@ static int run_case(int ci, int records, bool quiet)
     return fail;
 }
 
+/* ---- the alarm: detection on a falling damping, none at a steady 0.05 ----
+ * One mode of 0.15 Hz (the watch tuned 10 % off) as an AR(2) whose poles
+ * follow zeta(t) sample by sample, driven by white noise, with white
+ * sensor noise of 30 % of its RMS at zeta 0.05, at 50 Hz, into the watch
+ * with the default [watch] (900 s, zeta_alarm 0.02, min_cycles 60). */
+typedef double (*zeta_of_t)(double t_s);
+
+static double ramp(double t)      /* 0.1 for 1000 s, to 0 over 600 s, then 0 */
+{
+    return t < 1000.0 ? 0.1 : t < 1600.0 ? 0.1 * (1.0 - (t - 1000.0) / 600.0) : 0.0;
+}
+static double steady(double t) { (void)t; return 0.05; }
+
+static unsigned long long xs;
+static double gauss(void)
+{
+    double u1, u2;
+    xs ^= xs << 13, xs ^= xs >> 7, xs ^= xs << 17;
+    u1 = ((double)(xs >> 11) + 1.0) / 9007199254740993.0;
+    xs ^= xs << 13, xs ^= xs >> 7, xs ^= xs << 17;
+    u2 = (double)(xs >> 11) / 9007199254740992.0;
+    return sqrt(-2.0 * log(u1)) * cos(2.0 * M_PI * u2);
+}
+
+/* seconds of flight; returns the first alarm's time (-1: none) and counts
+ * the alarms (sets published with flag 22) in *alarms */
+static double fly(zeta_of_t zeta_at, double seconds, unsigned long long seed, int *alarms)
+{
+    static tow_watch_t w;
+    const double f = 0.15, dt = 0.02, om = 2.0 * M_PI * f;
+    /* the sensor noise: 30 % of the mode's RMS at zeta 0.05 (unit innovations) */
+    const double noise = 0.3 / sqrt(4.0 * 0.05 * om * dt * om * dt * om * dt) * om * dt;
+    double x1 = 0.0, x2 = 0.0, first = -1.0;
+    xs = seed;
+    *alarms = 0;
+    if (tow_watch_init(&w, 50.0f, 900.0f, 0.02f, 60.0f) != TOW_OK || tow_watch_tune(&w, (float)(1.1 * f)) != TOW_OK)
+        return -2.0;
+    for (long k = 0; k < (long)(seconds / dt); ++k) {
+        const double t = (double)k * dt, z = fmax(zeta_at(t), 0.0005), r = exp(-z * om * dt);
+        const double x = 2.0 * r * cos(om * sqrt(1.0 - z * z) * dt) * x1 - r * r * x2 + gauss();
+        x2 = x1, x1 = x;
+        if (tow_watch_sample(&w, (float)(9.80665 + 1e-3 * (x + noise * gauss())), (uint32_t)llround(t * 1000.0)) &&
+            tow_watch_alarm(&w)) {
+            ++*alarms;
+            if (first < 0.0) first = t;
+        }
+    }
+    return first;
+}
+
+/* the targets: every ramp flagged within DETECT_CYCLES periods of the true
+ * damping crossing 0.02 (at 1480 s), never before 0.05 (at 1300 s); no
+ * alarm in 10 hours at 0.05 in any of the records */
+#define DETECT_CYCLES 150.0
+static int run_alarm(int records, bool quiet)
+{
+    double worst = 0.0, sum = 0.0;
+    int missed = 0, early = 0, falses = 0, bad = 0;
+    for (int r = 0; r < records; ++r) {
+        int n;
+        const double t = fly(ramp, 3100.0, 0x9E3779B97F4A7C15ull + 7919ull * (unsigned long long)r, &n);
+        if (t < 0.0) {
+            ++missed;
+        } else if (t < 1300.0) {
+            ++early;
+        } else {
+            const double cyc = (t - 1480.0) * 0.15;
+            worst = fmax(worst, cyc), sum += cyc;
+        }
+    }
+    for (int r = 0; r < records; ++r) {
+        int n;
+        (void)fly(steady, 36000.0, 0xD1B54A32D192ED03ull + 104729ull * (unsigned long long)r, &n);
+        falses += n;
+    }
+    bad = judge && (missed || early || worst > DETECT_CYCLES || falses);
+    if (!quiet || bad)
+        printf("alarm: a damping ramped from 0.1 to 0 over 600 s, %d records: flag 22 %.0f cycles after the true "
+               "damping crossed 0.02 at the most (mean %.0f; target %.0f), %d missed, %d before 0.05; "
+               "%d hours at 0.05: %d false alarms  %s\n",
+               records, worst, records > missed + early ? sum / (records - missed - early) : NAN, DETECT_CYCLES, missed,
+               early, 10 * records, falses, !judge ? "--no-targets" : bad ? "FAIL" : "ok");
+    return bad;
+}
+
 int main(int argc, char **argv)
 {
     int records = 100, only = -1, bad = 0, shard = 0, shards = 1;
@@ -197,5 +282,7 @@ int main(int argc, char **argv)
             bad += r;
         }
     }
+    /* the alarm's case after the others (the last shard) */
+    if (only < 0 && shard == shards - 1) bad += run_alarm(records < 10 ? records : 10, quiet);
     return bad ? 1 : 0;
 }

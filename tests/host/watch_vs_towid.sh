@@ -1,8 +1,9 @@
 #!/bin/sh
 # The damping watch against towid and the truth on flights of the nonlinear
-# lumped model (towsim --fly): an hour each, 150, 300 and 400 m at 50 m/s
-# and 300 m at 70 m/s for 900 s apiece (a default 600 s window fills inside
-# each), moderate Dryden turbulence, examples/sortie.ini; SEEDS flights per
+# lumped model (towsim --fly): 150, 300 and 400 m at 50 m/s and 300 m at
+# 70 m/s, each for the window and 300 s more (so that the window fills
+# inside it: 1200 s for the default 900 s window; WINDOW=S sets [watch]
+# window_s), moderate Dryden turbulence, examples/sortie.ini; SEEDS flights per
 # drag law (the paper's quasi-static light wire, and full drag). towreplay
 # gives the watch's estimates (the CSV's zeta_bowing columns), towid its
 # intervals; tests/host/watch_check.py compares them.
@@ -12,8 +13,11 @@
 B=${1:-build}
 SEEDS=${2:-20}
 t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
-CFG=examples/sortie.ini
-SEGS="150:50:900 300:50:900 400:50:900 300:70:900"
+WINDOW=${WINDOW:-900}
+CFG=$t/body.ini
+{ cat examples/sortie.ini; printf '\n[watch]\nwindow_s = %s\n' "$WINDOW"; } > "$CFG"
+S=$((WINDOW + 300))
+SEGS="150:50:$S 300:50:$S 400:50:$S 300:70:$S"
 rc=0
 for law in quasi-static full; do
     seq 1 "$SEEDS" | xargs -P 2 -I{} sh -c "$B/bin/towsim --fly --config $CFG --drag $law --wire-mass-per-m 0 --seed {} \
@@ -23,7 +27,7 @@ for law in quasi-static full; do
     args=""
     for s in $(seq 1 "$SEEDS"); do args="$args $t/$law-$s.json $t/$law-$s.id.json $t/$law-$s.csv"; done
     # shellcheck disable=SC2086
-    python3 tests/host/watch_check.py 600 $args > "$t/$law.check" || { echo "FAIL: watch_check"; exit 1; }
+    python3 tests/host/watch_check.py "$WINDOW" $args > "$t/$law.check" || { echo "FAIL: watch_check"; exit 1; }
     summary=$(tail -1 "$t/$law.check")
     echo "$law flights: $summary"
     case "$summary" in *"false alarms 0") ;; *) echo "FAIL: $law: a false alarm"; rc=1 ;; esac

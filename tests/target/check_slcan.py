@@ -31,10 +31,10 @@ codes = [s[0][2][3] for s in sets]
 gaps = sum(1 for a, b in zip(codes, codes[1:]) if (a + 1) % 256 != b)
 if gaps:
     errs.append("%d gaps in the message codes" % gaps)
-if len(out) != 7 * len(sets):
+if len(out) != len(cv.OUTS) * len(sets):
     errs.append("%d advisory frames are not whole sets (%d)" % (len(out), len(sets)))
 if (cnt["frames"] != len(inp) or cnt["malformed"] != int(malformed) or cnt["overflows"] or cnt["rx_overruns"] or cnt["dropped"]
-        or cnt["closed"] != 7 * cnt["failed"]):
+        or cnt["closed"] != len(cv.OUTS) * cnt["failed"]):
     errs.append("the target's counters %s, the host sent %d frames" % (cnt, len(inp)))
 if cnt["refused"] != int(refused):  # the host's C while closed (python-can's, slcand -c's), python-can's second O
     errs.append("refused %d lines, want %s" % (cnt["refused"], refused))

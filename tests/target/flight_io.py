@@ -7,9 +7,14 @@ code that reads and writes candump logs:
                                       time stamps from the log's first frame
                                       (as towreplay --candump-out writes them)
 """
+import os
 import re
 import struct
 import sys
+
+# frames a set: the DBC's advisory messages (ADV_*, towdbc writes them from tow_signals.h)
+SET = sum(1 for l in open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "hal", "towadvisor.dbc"))
+          if l.startswith("BO_ ") and " ADV_" in l)
 
 LINE = re.compile(r"^\((\d+)\.(\d{6})\) (\S+) ([0-9A-Fa-f]{3})#([0-9A-Fa-f]*)$")
 
@@ -39,14 +44,14 @@ def to_bin(log, out):
 def to_candump(binf, log):
     t0 = next(frames(log))[0]
     raw = open(binf, "rb").read()
-    rec = 4 + 7 * 13
+    rec = 4 + SET * 13
     if len(raw) % rec:
         raise SystemExit("%s: %d bytes, not whole sets" % (binf, len(raw)))
     out = []
     for k in range(0, len(raw), rec):
         (t_ms,) = struct.unpack_from("<I", raw, k)
         us = t0 + t_ms * 1000
-        for j in range(7):
+        for j in range(SET):
             i, dlc = struct.unpack_from("<IB", raw, k + 4 + 13 * j)
             d = raw[k + 9 + 13 * j:k + 9 + 13 * j + dlc]
             out.append("(%010d.%06d) can0 %03X#%s" % (us // 1000000, us % 1000000, i, d.hex().upper()))

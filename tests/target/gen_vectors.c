@@ -73,7 +73,7 @@ static void print_watch_vectors(void)
     static const float tune[] = {0.2f, 0.2f, 0.2f, 0.22f, 0.2f};
     enum { N = sizeof zeta / sizeof zeta[0] };
     static tow_watch_t w;
-    printf("\nconst st_watch_vector_t st_watch_vectors[%d] = {\n", N);
+    printf("\n__attribute__((section(\".testvec\"))) const st_watch_vector_t st_watch_vectors[%d] = {\n", N);
     for (int i = 0; i < N; ++i) {
         st_watch_vector_t v = {0};
         if (zeta[i] > 0.0) {

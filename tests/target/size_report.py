@@ -26,7 +26,7 @@ def env(name):
 
 BUDGET_RAM, BUDGET_STACK, BUDGET_FLASH = int(env("BUDGET_RAM")), int(env("BUDGET_STACK")), int(env("BUDGET_FLASH"))
 SIZE, NM, MCU_NAME = env("MCU_SIZE"), env("MCU_NM"), env("MCU_NAME")
-ENTRIES = ["tow_app_tick", "tow_app_rx", "tow_app_rx_decoded", "tow_app_init", "tow_adv_update",
+ENTRIES = ["tow_app_tick", "tow_app_rx", "tow_app_rx_decoded", "tow_app_init", "tow_app_reconfigure", "tow_adv_update",
            "tow_adv_update_partial", "tow_adv_complete", "tow_adv_init", "tow_adv_set_input",
            "tow_config_validate", "tow_watch_sample", "tow_watch_tune", "tow_watch_check_missing"]
 

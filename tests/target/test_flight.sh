@@ -25,4 +25,5 @@ python3 tests/target/flight_io.py out "$T/flight_out.bin" "$LOG" > "$t/target.lo
 n=$(wc -l < "$t/host.log")
 [ "$n" -gt 100000 ] || fail "only $n host frames"
 cmp "$t/host.log" "$t/target.log" || { diff "$t/host.log" "$t/target.log" | head -5; fail "target and host differ"; }
-echo "  the target's flight: $n advisory frames ($((n / 7)) sets), byte for byte towreplay --candump-out's"
+per=$(grep -c '^BO_ .* ADV_' hal/towadvisor.dbc)
+echo "  the target's flight: $n advisory frames ($((n / per)) sets), byte for byte towreplay --candump-out's"

@@ -86,6 +86,7 @@ static void test_contract(void **state)
     assert_int_equal(tow_watch_tune(&w, -0.15f), TOW_ERR_RANGE);
     assert_int_equal(tow_watch_tune(&w, INFINITY), TOW_ERR_RANGE);
     assert_int_equal(tow_watch_tune(&w, FS_HZ / 16.0f * 1.01f), TOW_ERR_RANGE); /* no room to decimate */
+    assert_int_equal(tow_watch_tune(&w, 1e-30f), TOW_ERR_RANGE);                /* a decimation of 6e30 */
     assert_false(w.tuned);
     assert_int_equal(tow_watch_tune(&w, 0.15f), TOW_OK);
     assert_true(w.tuned);
@@ -106,7 +107,8 @@ static void test_contract(void **state)
     assert_string_equal(tow_watch_reason_name(TOW_WATCH_REASONS), "?");
 }
 
-/* a 0.15 Hz mode, the watch tuned 10 % off: the estimate after a window */
+/* a 0.15 Hz mode, the watch tuned 10 % off: the estimates after a window
+ * and after one more block (the alarm's second estimate in a row) */
 static void run_mode(tow_watch_t *w, double zeta, unsigned long long seed, uint32_t *t_ms)
 {
     mode_t m;
@@ -116,6 +118,9 @@ static void run_mode(tow_watch_t *w, double zeta, unsigned long long seed, uint3
     feed(w, &m, 590.0, t_ms);
     assert_int_equal(w->reason, TOW_WATCH_FILLING); /* 8 blocks of 75 s and the filters' settling */
     feed(w, &m, 60.0, t_ms);
+    assert_int_equal(w->estimates + (w->reason != TOW_WATCH_OK), 1); /* one set of fits done */
+    assert_false(tow_watch_alarm(w));                                 /* one estimate: never an alarm */
+    feed(w, &m, 76.0, t_ms);
 }
 
 static void test_estimate(void **state)
@@ -129,13 +134,14 @@ static void test_estimate(void **state)
         assert_int_equal(w.reason, TOW_WATCH_OK);
         print_message("zeta %.2f: estimate %.4f, lower bound %.4f, sd %.4f, %.4f Hz, amplitude %.3f\n", zetas[i],
                       (double)w.zeta, (double)w.zeta_lo, (double)w.zeta_sd, (double)w.f_hz, (double)w.win_amp);
-        /* 90 periods: the Au-law c.o.v. is 0.2-0.4 here; a single record */
-        CHECK_REL(w.zeta, zetas[i], 0.5, "zeta %.2f", zetas[i]);
+        /* a single record of 90 periods: within 3 x the Au-law floor's c.o.v.
+         * 1 / sqrt(2 pi zeta N) (0.45 at 0.08, 0.73 at 0.03; a factor 2 fails both) */
+        CHECK_REL(w.zeta, zetas[i], 3.0 / sqrt(2.0 * M_PI * zetas[i] * 90.0), "zeta %.2f", zetas[i]);
         CHECK_REL(w.f_hz, 0.15 * sqrt(1.0 - zetas[i] * zetas[i]), 0.01, "frequency at zeta %.2f", zetas[i]);
         assert_true(w.zeta_lo < w.zeta && w.zeta_lo <= zetas[i]);
         assert_true(w.zeta_sd > 0.0f && w.zeta_sd < w.zeta); /* c.o.v. below 1: 2.4 x the floor at 0.01 */
-        assert_int_equal(w.fits, 9);
-        assert_int_equal(w.estimates, 1);
+        assert_int_equal(w.fits, 18);
+        assert_int_equal(w.estimates, 2);
         /* the alarm: below 0.02 only */
         assert_int_equal(tow_watch_alarm(&w), zetas[i] < 0.02);
     }
@@ -198,6 +204,19 @@ static void test_faults(void **state)
         feed(&w, &m, 650.0, &t);
         assert_int_equal(w.reason, TOW_WATCH_OK);
     }
+    /* samples at half the nominal rate (40 ms apart: no gap): each block's
+     * span is twice what 50 Hz gives, and the window never fills */
+    {
+        uint32_t t = 0u;
+        mode_t m;
+        mode_init(&m, 0.15, 0.01, 0.3, 14u);
+        assert_int_equal(tow_watch_init(&w, FS_HZ, 600, 0.02f, 60), TOW_OK);
+        assert_int_equal(tow_watch_tune(&w, 0.15f), TOW_OK);
+        for (long k = 0; k < 1300L * 25L; ++k, t += 40u) (void)tow_watch_sample(&w, mode_next(&m), t);
+        assert_true(w.resets[TOW_WATCH_RATE] >= 5);
+        assert_int_equal(w.estimates, 0);
+        assert_true(isnan(w.zeta));
+    }
     /* a gap of five periods is no fault; nor 49 equal samples */
     {
         uint32_t t = 0u;
@@ -211,6 +230,16 @@ static void test_faults(void **state)
         tow_watch_check_missing(&w, t + 500u, 500u);
         assert_int_equal(w.reason, TOW_WATCH_OK);
     }
+}
+
+/* the advisory's two required inputs at t: 50 m/s, 300 m */
+static void air_and_cable(tow_app_t *app, uint8_t code, uint32_t t)
+{
+    tow_can_frame_t f;
+    tow_encode_float(&f, TOW_ID_TAS, 10u, code, 50.0f);
+    (void)tow_app_rx(app, &f, t);
+    tow_encode_float(&f, TOW_ID_CABLE, 10u, code, 300.0f);
+    (void)tow_app_rx(app, &f, t);
 }
 
 /* the watch in tow_app: frames 207-209 carry its estimate, flag 22 its
@@ -227,16 +256,12 @@ static void test_app(void **state)
     uint32_t t, sets = 0u;
     example_config(&cfg);
     assert_true(cfg.watch_enabled);
-    assert_true(cfg.watch_window_s == 600.0f && cfg.watch_zeta_alarm == 0.02f && cfg.watch_min_cycles == 60.0f);
+    assert_true(cfg.watch_window_s == 900.0f && cfg.watch_zeta_alarm == 0.02f && cfg.watch_min_cycles == 60.0f);
     assert_int_equal(tow_app_init(&app, &cfg, 0x50u, &err), TOW_OK);
     mode_init(&m, 0.15, 0.01, 0.3, 21u);
-    for (t = 0u; t < 700000u; t += 20u) {
+    for (t = 0u; t < 1100000u; t += 20u) {
         if (t % 200u == 0u) {
-            tow_encode_float(&f, TOW_ID_TAS, 10u, code, 50.0f);
-            (void)tow_app_rx(&app, &f, t);
-            tow_encode_float(&f, TOW_ID_CABLE, 10u, code, 300.0f);
-            (void)tow_app_rx(&app, &f, t);
-            code++;
+            air_and_cable(&app, code++, t);
         }
         tow_encode_float(&f, TOW_ID_BODY_AZ, 12u, imu_code++, mode_next(&m));
         assert_int_equal(tow_app_rx(&app, &f, t), TOW_RX_OK);
@@ -252,8 +277,8 @@ static void test_app(void **state)
             assert_int_equal((tow_decode_ulong(&out[3]) >> (8 + 22)) & 1u, tow_watch_alarm(&app.watch));
         }
     }
-    /* one evaluation a set: none for the IMU's 35,000 frames */
-    assert_int_equal(sets, 7000);
+    /* one evaluation a set: none for the IMU's 55,000 frames */
+    assert_int_equal(sets, 11000);
     assert_int_equal(app.sets_on_change, 0);
     assert_true(app.watch.tuned);
     CHECK_REL(app.watch.f_t_hz, 1.0 / app.last.p_b_s, 1e-6, "tuned to the advisory's bowing period");
@@ -270,6 +295,14 @@ static void test_app(void **state)
     assert_int_equal(tow_app_tick(&app, t + 100u, out), TOW_OUT_FRAMES);
     assert_true(isnan(tow_decode_float(&out[7])));
     assert_false(tow_decode_ulong(&out[3]) >> (8 + 22) & 1u);
+    assert_int_equal(app.watch_src, TOW_IN_BODY_AZ);
+    /* a new configuration with the same [watch] keys: the window carries on */
+    {
+        const uint32_t est = app.watch.estimates, samples = app.watch.samples;
+        cfg.margin = 0.2f;
+        assert_int_equal(tow_app_reconfigure(&app, &cfg, &err), TOW_OK);
+        assert_true(app.watch.tuned && app.watch.estimates == est && app.watch.samples == samples);
+    }
     /* [watch] enabled = false: never tuned, NaN frames */
     cfg.watch_enabled = false;
     assert_int_equal(tow_app_reconfigure(&app, &cfg, &err), TOW_OK);
@@ -288,6 +321,55 @@ static void test_app(void **state)
     assert_int_equal(tow_config_validate(&cfg), TOW_CFG_NOT_FINITE);
 }
 
+/* without an IMU the watch takes the tension (5 Hz, its nominal cycle);
+ * the first IMU reading takes it over, and the tension is then ignored */
+static void test_tension(void **state)
+{
+    (void)state;
+    static tow_app_t app;
+    tow_config_t cfg;
+    tow_cfg_err_t err;
+    tow_can_frame_t out[TOW_OUT_FRAMES], f;
+    mode_t m;
+    uint8_t code = 0u;
+    uint32_t t;
+    example_config(&cfg);
+    assert_int_equal(tow_app_init(&app, &cfg, 0x50u, &err), TOW_OK);
+    assert_int_equal(app.watch_src, TOW_IN_COUNT);
+    mode_init(&m, 0.15, 0.01, 0.3, 31u); /* a 50 Hz series, taken every tenth: a mode at 0.15 Hz all the same */
+    for (t = 0u; t < 1100000u; t += 20u) {
+        const float v = mode_next(&m);
+        if (t % 200u == 0u) {
+            air_and_cable(&app, code, t);
+            tow_encode_float(&f, TOW_ID_TENSION, 11u, code, 600.0f + 5.0f * (v - 9.81f)); /* about +-100 N */
+            (void)tow_app_rx(&app, &f, t);
+            code++;
+        }
+        (void)tow_app_tick(&app, t, out);
+    }
+    assert_int_equal(app.watch_src, TOW_IN_TENSION);
+    assert_true(app.watch.fs_hz == 5.0f);
+    assert_int_equal(app.watch.samples, 5500);
+    print_message("tension: %s zeta %.4f at %.4f Hz\n", tow_watch_reason_name(app.watch.reason),
+                  (double)app.watch.zeta, (double)app.watch.f_hz);
+    assert_int_equal(app.watch.reason, TOW_WATCH_OK);
+    CHECK_REL(app.watch.f_hz, 0.15, 0.02, "the mode's frequency from the tension");
+    /* an IMU reading: the watch moves to it, a new window */
+    tow_encode_float(&f, TOW_ID_BODY_AZ, 12u, 0u, 9.81f);
+    (void)tow_app_rx(&app, &f, t);
+    assert_int_equal(app.watch_src, TOW_IN_BODY_AZ);
+    assert_true(app.watch.fs_hz == 50.0f && app.watch.samples == 1 && isnan(app.watch.zeta));
+    tow_encode_float(&f, TOW_ID_TENSION, 11u, code, 600.0f);
+    (void)tow_app_rx(&app, &f, t);
+    assert_int_equal(app.watch.samples, 1);
+    /* the IMU goes quiet for stale_ms: the tension may take the watch again */
+    assert_int_equal(tow_app_tick(&app, t + 100000u, out), TOW_OUT_FRAMES);
+    assert_int_equal(app.watch_src, TOW_IN_COUNT);
+    tow_encode_float(&f, TOW_ID_TENSION, 11u, (uint8_t)(code + 1u), 600.0f);
+    (void)tow_app_rx(&app, &f, t + 100000u);
+    assert_int_equal(app.watch_src, TOW_IN_TENSION);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -295,6 +377,7 @@ int main(void)
         cmocka_unit_test(test_estimate),
         cmocka_unit_test(test_faults),
         cmocka_unit_test(test_app),
+        cmocka_unit_test(test_tension),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -29,7 +29,7 @@ if grep -q "^([0-9]*\.[0-9]*) $IF 13C#0A02000042200000$" "$OUT/interop.txt"; the
 
 # the recorder hears our ids only (kernel filters), so a flood of other ids
 # cannot overflow its queue: outputs C8-CF, markers 7E0-7EF, the inputs
-REC="$IF,0C8:7F8,7E0:7F0,13C:7FF,144:7FF,146:7FF,42E:7FF,708:7FC"
+REC="$IF,0C8:7F8,0D0:7FE,7E0:7F0,13C:7FF,144:7FF,146:7FF,42E:7FF,708:7FC"
 ( cd "$OUT" && candump -L -s 0 "$REC" > all.log 2> candump.err ) &
 cdpid=$!
 sleep 0.3
@@ -132,7 +132,7 @@ ip link add dev "$H" type vcan && ip link set "$H" up
 "$BIN/notify_listen" /tmp/notify > "$OUT/notify.txt" &
 nlp=$!
 cp "$DATA/test.ini" /tmp/hup.ini
-( cd "$OUT" && candump -L -s 0 "$H,0C8:7F8,7E0:7F0" > hup.log 2> /dev/null ) &
+( cd "$OUT" && candump -L -s 0 "$H,0C8:7F8,0D0:7FE,7E0:7F0" > hup.log 2> /dev/null ) &
 hcd=$!
 sleep 0.3
 NOTIFY_SOCKET=/tmp/notify WATCHDOG_USEC=1000000 "$BIN/towadvd" --iface "$H" --config /tmp/hup.ini \
