@@ -85,8 +85,8 @@
       "built-in test failed: the wire table's or the configuration's checksum; command INVALID")  \
     X(MIN_BY_TOLERANCE, 21, "min_by_tolerance", "s_min set by the tolerance box, not the nominal body") \
     X(WATCH_ALARM, 22, "watch_alarm",                                                              \
-      "the damping watch's bowing damping estimate is valid and below [watch] zeta_alarm; "        \
-      "the command is unchanged")
+      "the damping watch's bowing damping estimate below [watch] zeta_alarm in two windows in a "  \
+      "row; the command is unchanged")
 
 /* ---- commands ---- X(NAME, value); 0 is INVALID so a zeroed record never
  * reads as advice */
