@@ -53,26 +53,36 @@ typedef struct {
 extern const st_watch_vector_t st_watch_vectors[]; /* in .testvec (not the flash budget's) */
 extern const uint32_t st_nwatch;
 
+/* the next sample of the AR(2) a1, a2 (its last two values in *x1, *x2,
+ * the xorshift state in *s), as the IMU reports it: 9.80665 plus 1e-3 of
+ * it. The watch's records here and the Thumb-2 bench (slcan_bench.c)
+ * share it. */
+static inline float st_watch_next(uint32_t *s, float *x1, float *x2, float a1, float a2)
+{
+    float e = -2.0f, x;
+    uint32_t j;
+    for (j = 0u; j < 4u; ++j) {
+        *s ^= *s << 13;
+        *s ^= *s >> 17;
+        *s ^= *s << 5;
+        e += (float)(*s >> 8) * (1.0f / 16777216.0f);
+    }
+    x = a1 * *x1 + a2 * *x2 + e;
+    *x2 = *x1;
+    *x1 = x;
+    return 9.80665f + 0.001f * x;
+}
+
 /* false when the watch refused its set-up (then nothing is fed) */
 static inline bool st_watch_record(tow_watch_t *w, const st_watch_vector_t *v)
 {
-    uint32_t s = v->seed, k, j;
+    uint32_t s = v->seed, k;
     float x1 = 0.0f, x2 = 0.0f;
     if (tow_watch_init(w, 50.0f, 300.0f, 0.02f, 0.0f) != TOW_OK || tow_watch_tune(w, v->f_tune_hz) != TOW_OK) {
         return false;
     }
     for (k = 0u; k < ST_WATCH_SECONDS * 50u; ++k) {
-        float e = -2.0f, x;
-        for (j = 0u; j < 4u; ++j) {
-            s ^= s << 13;
-            s ^= s >> 17;
-            s ^= s << 5;
-            e += (float)(s >> 8) * (1.0f / 16777216.0f);
-        }
-        x = v->a1 * x1 + v->a2 * x2 + e;
-        x2 = x1;
-        x1 = x;
-        (void)tow_watch_sample(w, 9.80665f + 0.001f * x, 20u * k);
+        (void)tow_watch_sample(w, st_watch_next(&s, &x1, &x2, v->a1, v->a2), 20u * k);
     }
     return true;
 }

@@ -10,6 +10,7 @@
 
 #include "semihost.h"
 #include "tow_app.h"
+#include "selftest_vectors.h"
 #include "tow_slcan.h"
 #include "tow_watch.h"
 
@@ -38,24 +39,15 @@ __attribute__((noinline)) void mark_watch_end(void) { __asm__ volatile(""); }
 static tow_watch_t watch;
 static uint32_t watch_bench(void)
 {
-    uint32_t s = 0x2545F491u, k, j;
+    uint32_t s = 0x2545F491u, k;
     float x1 = 0.0f, x2 = 0.0f;
     if (tow_watch_init(&watch, 50.0f, 60.0f, 0.02f, 0.0f) != TOW_OK || tow_watch_tune(&watch, 0.15f) != TOW_OK) {
         return 0u;
     }
     for (k = 0u; k < WATCH_N; ++k) {
-        float e = -2.0f, x;
-        for (j = 0u; j < 4u; ++j) {
-            s ^= s << 13;
-            s ^= s >> 17;
-            s ^= s << 5;
-            e += (float)(s >> 8) * (1.0f / 16777216.0f);
-        }
-        x = 1.99851457f * x1 - 0.998869666f * x2 + e;
-        x2 = x1;
-        x1 = x;
+        const float x = st_watch_next(&s, &x1, &x2, 1.99851457f, -0.998869666f); /* not counted */
         mark_watch_begin();
-        (void)tow_watch_sample(&watch, 9.80665f + 0.001f * x, 20u * k);
+        (void)tow_watch_sample(&watch, x, 20u * k);
         mark_watch_end();
     }
     return watch.fits;
