@@ -192,11 +192,12 @@ typedef struct {
       "our frames' node-ID (towadvd's --node-id overrides; 0: the program's, 0x50)")                             \
     X("watch", "enabled", watch_enabled, B, "-", OPT, true, NONE, 0, 0, OK, N, "",                              \
       "the damping watch: follows the bowing mode's damping from the body IMU's normal acceleration "           \
-      "(1803) when its frames arrive; false: off, frames 207-209 NaN")                                           \
+      "(1803), or from the tension (1801) while no IMU is heard; false: off, frames 207-209 NaN")                  \
     X("watch", "window_s", watch_window_s, F, "s", OPT, 900, CC, 60, 7200, WATCH_WINDOW, Y,                     \
       "window_s must be in [60, 7200]", "the watch's sliding window")                                            \
     X("watch", "zeta_alarm", watch_zeta_alarm, F, "-", OPT, 0.02, CC, 0, 0.5, WATCH_ALARM, Y,                   \
-      "zeta_alarm must be in [0, 0.5]", "flag 22 while the bowing damping estimate is below this")               \
+      "zeta_alarm must be in [0, 0.5]",                                                                          \
+      "flag 22 while the bowing damping estimate is below this in two windows in a row")                           \
     X("watch", "min_cycles", watch_min_cycles, F, "-", OPT, 60, CC, 0, 10000, WATCH_CYCLES, Y,                  \
       "min_cycles must be in [0, 10000]", "bowing periods the window must hold before it gives an estimate")
 
