@@ -91,7 +91,7 @@ LIBS     := $(HOST_LIB) $(FW_LIB) -lm $(LOG_LIBS)
 
 .PHONY: install man programs deb cross-arm64 all help run test check tables dbc bench bench-replay bench-formats fuzz lint asan coverage clean \
         deps example-log plan-examples lumped-report lumped-plot bit-builds fuzz-bins mutate firmware target-check size stack screenshots \
-        floors config-doc ident-accuracy watch-accuracy watch-vs-towid towid-example fly-verdict
+        floors config-doc ident-accuracy watch-accuracy watch-vs-towid watch-detect vm-watch towid-example fly-verdict
 .DEFAULT_GOAL := all
 
 all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen $(BUILD)/tests/lumped_check $(BUILD)/tests/ident_accuracy $(BUILD)/tests/watch_accuracy $(BUILD)/tests/imu_log $(BUILD)/tests/slcan_node ## build the core, every program and every unit test
@@ -186,6 +186,12 @@ towid-example: $(BUILD)/bin/towid $(BUILD)/tests/imu_log ## a 40-minute log of t
 
 watch-vs-towid: $(BUILD)/bin/towsim $(BUILD)/bin/towid $(BUILD)/bin/towreplay ## the damping watch against towid and the truth on 20 flights of 80 min of each drag law (about 16 min)
 	sh tests/host/watch_vs_towid.sh $(BUILD) 20
+
+watch-detect: $(BUILD)/bin/towsim $(BUILD)/bin/towreplay ## the damping watch's alarm on 10 flights a turbulence of a low-damping body reeled in towards its limit (about 17 min)
+	sh tests/host/watch_detect.sh $(BUILD) 10 light moderate
+
+vm-watch: all ## the damping watch in towadvd on a real kernel's vcan, a low-damping flight played by canplayer (about 5 min)
+	sh tests/vm/test_watch.sh $(BUILD)
 
 fly-verdict: $(BUILD)/bin/towsim $(BUILD)/bin/towid ## towid on 20 flights of each drag law flown by towsim --fly, with the issue's targets (about 6 min)
 	sh tests/host/fly_verdict.sh $(BUILD) 20 --targets

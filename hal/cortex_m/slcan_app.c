@@ -2,8 +2,8 @@
  * tow_app on the daemon's loop (hal/tow_loop.c, the code towadvd runs),
  * its CAN the host's bus over SLCAN on UART0 at 115200 bit/s
  * (hal_slcan_uart.h): the inputs arrive as the host's t lines, every
- * advisory set leaves as seven. Semihosting says when it starts and, each
- * time the host closes the channel (C), the counters:
+ * advisory set leaves as its TOW_OUT_FRAMES lines. Semihosting says when
+ * it starts and, each time the host closes the channel (C), the counters:
  *   slcan: lines L frames F refused R malformed M overflows O rx_overruns U
  *   not_core N sent S dropped D closed C sets S2 failed F2 max_txq Q
  * (closed: frames of the sets tried before the host's O, each set failed)

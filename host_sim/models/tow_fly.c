@@ -127,6 +127,24 @@ static double pulse_rate(const tow_fly_seg_t *seg, double t_s)
     return 0.0;
 }
 
+/* a reel's fraction done at t_s (0 .. 1) and its rate (m/s): the rate a
+ * raised cosine up over the first r s, constant, and down over the last */
+static double reel_at(const tow_fly_seg_t *seg, double t_s, double *rate_mps)
+{
+    *rate_mps = 0.0;
+    if (!(seg->reel_to_m > 0)) return 0.0;
+    const double d = seg->reel_to_s - seg->reel_from_s, r = fmin(TOW_FLY_PULSE_RAMP_S, 0.5 * d);
+    const double u = t_s - seg->reel_from_s, full = (seg->reel_to_m - seg->cable_m) / (d - r);
+    if (u <= 0) return 0.0;
+    if (u >= d) return 1.0;
+    const double e = fmin(u, d - u); /* from the nearer end */
+    const double shape = e >= r ? 1.0 : 0.5 * (1 - cos(M_PI * e / r));
+    const double area = e >= r ? 0.5 * r + (e - r) : 0.5 * (e - r / M_PI * sin(M_PI * e / r)); /* of shape, 0 .. e */
+    *rate_mps = full * shape;
+    const double f = area / (d - r);
+    return u <= 0.5 * d ? f : 1.0 - f;
+}
+
 /* the flight's gust history at the towing point: a ring of the last n
  * samples, newest at head */
 typedef struct {
@@ -164,7 +182,8 @@ static int fly_steps(tow_lm_flight_t *F, const tow_fly_seg_t *seg, double h_s, c
     tow_lm_flight_gust_x(F, x);
     if (d) {
         dryden_init(&dr, d, seg->tas_mps, h_s);
-        r.n = (int)ceil(-x[np - 1] / seg->tas_mps / h_s) + 3;
+        const double longest = seg->reel_to_m > seg->cable_m ? seg->reel_to_m / seg->cable_m : 1.0;
+        r.n = (int)ceil(-x[np - 1] * longest / seg->tas_mps / h_s) + 3;
         r.u = calloc((size_t)r.n, sizeof *r.u), r.w = calloc((size_t)r.n, sizeof *r.w);
         if (!r.u || !r.w) goto out;
         for (int k = 0; k < r.n; ++k) ring_push(&r, &dr, normal, rng); /* the field already past the wire */
@@ -173,6 +192,9 @@ static int fly_steps(tow_lm_flight_t *F, const tow_fly_seg_t *seg, double h_s, c
     double dl0 = 0.0;
     for (long i = 1; i <= steps; ++i) {
         const double t = (double)i * h_s, rate = pulse_rate(seg, t - 0.5 * h_s);
+        double reel_mps;
+        const double len = seg->cable_m + reel_at(seg, t, &reel_mps) * (seg->reel_to_m - seg->cable_m);
+        const double scale = seg->reel_to_m > 0 ? len / seg->cable_m : 1.0;
         dl0 += rate * h_s;
         if (d) {
             ring_push(&r, &dr, normal, rng);
@@ -181,11 +203,11 @@ static int fly_steps(tow_lm_flight_t *F, const tow_fly_seg_t *seg, double h_s, c
             const double fade = t >= TOW_FLY_FADE_S ? 1.0 : 0.5 * (1 - cos(M_PI * t / TOW_FLY_FADE_S));
             for (int k = 0; k < np; ++k) {
                 double *gk = g + 2 * (size_t)k;
-                ring_at(&r, -x[k] / seg->tas_mps / h_s, &gk[0], &gk[1]);
+                ring_at(&r, -x[k] * scale / seg->tas_mps / h_s, &gk[0], &gk[1]); /* a reel moves the points */
                 gk[0] *= fade, gk[1] *= fade;
             }
         }
-        if (tow_lm_flight_step(F, d ? g : NULL, dl0) != 0) goto out;
+        if (tow_lm_flight_step(F, d ? g : NULL, dl0, scale) != 0) goto out;
         tow_lm_body_t b;
         tow_lm_flight_body(F, &b);
         tow_fly_sample_t s;
@@ -194,8 +216,8 @@ static int fly_steps(tow_lm_flight_t *F, const tow_fly_seg_t *seg, double h_s, c
         s.az_mps2 = (b.ay_mps2 + G0) * cos(b.theta_rad) - b.ax_mps2 * sin(b.theta_rad);
         s.q_radps = b.q_radps;
         s.tension_n = b.tension_top_n;
-        s.cable_m = seg->cable_m + dl0;
-        s.payout_mps = rate;
+        s.cable_m = len + dl0;
+        s.payout_mps = rate + reel_mps;
         sink(ctx, &s);
     }
     rc = 0;
@@ -204,11 +226,33 @@ out:
     return rc;
 }
 
+/* the modes at TOW_FLY_REEL_POINTS lengths along seg's reel into truth; 0 or -1 */
+static int reel_truth(const tow_lm_t *fm, const tow_fly_seg_t *seg, double complex *lam, double *share, int cap,
+                      tow_fly_truth_t *truth)
+{
+    truth->n_mean = 0; /* the mean of a reel's states is no shape at all */
+    for (int j = 0; j < TOW_FLY_REEL_POINTS; ++j) {
+        tow_fly_reel_truth_t *p = &truth->reel[j];
+        double rate;
+        p->t_s = seg->reel_from_s + (seg->reel_to_s - seg->reel_from_s) * j / (TOW_FLY_REEL_POINTS - 1);
+        p->cable_m = seg->cable_m + reel_at(seg, p->t_s, &rate) * (seg->reel_to_m - seg->cable_m);
+        int cnt = 0;
+        if (tow_lm_eig(fm, p->cable_m, lam, share, cap, &cnt) != 0 ||
+            tow_md_name_roots(fm, p->cable_m, lam, share, cnt, p->mode, &p->n) != 0)
+            return -1;
+        truth->n_reel = j + 1;
+    }
+    return 0;
+}
+
 int tow_fly_segment(const tow_lm_t *m, const tow_fly_seg_t *seg, double h_s, const tow_dryden_t *d,
                     tow_fly_normal_fn normal, void *rng, tow_fly_sink_fn sink, void *ctx, tow_fly_truth_t *truth)
 {
     memset(truth, 0, sizeof *truth);
     if (!(seg->duration_s > 0 && isfinite(seg->duration_s)) || seg->pulses < 0) return -1;
+    if (seg->reel_to_m > 0 && !(isfinite(seg->reel_to_m) && seg->reel_from_s >= 0 &&
+                                seg->reel_to_s > seg->reel_from_s && seg->reel_to_s <= seg->duration_s))
+        return -1;
     tow_lm_t mm = *m;
     mm.tas_mps = seg->tas_mps;
     tow_lm_flight_t *F = tow_lm_flight_open(&mm, seg->cable_m, h_s);
@@ -225,6 +269,7 @@ int tow_fly_segment(const tow_lm_t *m, const tow_fly_seg_t *seg, double h_s, con
                     tow_lm_flight_mean_eig(F, lam, share, cap, &cnt) != 0 ||
                     tow_md_name_roots(fm, seg->cable_m, lam, share, cnt, truth->mean, &truth->n_mean) != 0))
         rc = -1;
+    if (rc == 0 && seg->reel_to_m > 0) rc = reel_truth(fm, seg, lam, share, cap, truth);
     free(lam), free(share);
     tow_lm_flight_close(F);
     return rc;

@@ -67,9 +67,16 @@ int tow_dryden_series(const tow_dryden_t *d, double tas_mps, double h_s, size_t 
 #define TOW_FLY_PULSE_S 4.0
 #define TOW_FLY_PULSE_MPS 0.5
 #define TOW_FLY_PULSE_RAMP_S 1.5
+/* A slow reel (reel_to_m > 0; 0: none): the cable from cable_m to
+ * reel_to_m between reel_from_s and reel_to_s of the segment's time
+ * (0 <= from < to <= duration_s), its rate rising and falling as a pulse's
+ * (raised cosines of TOW_FLY_PULSE_RAMP_S, or half the reel's time if that
+ * is shorter) and constant between; every segment of the wire scaled by
+ * the length's ratio (tow_lm_flight_step), so a light wire only. */
 typedef struct {
     double cable_m, tas_mps, duration_s;
     int pulses;
+    double reel_to_m, reel_from_s, reel_to_s;
 } tow_fly_seg_t;
 
 /* One step's output: time from the segment's start, the IMU's true values
@@ -82,17 +89,27 @@ typedef struct {
 typedef void (*tow_fly_sink_fn)(void *ctx, const tow_fly_sample_t *s);
 
 /* One segment's true modes: the flown model (tow_lm_flight_model)
- * linearised at the steady state of the segment's length (tow_lm_eig),
- * the body's oscillatory modes named as tow_modes.h names them; beside
- * them the same model linearised at the mean of the states flown
- * (tow_lm_flight_mean_eig: the steady state's own in still air without
- * pulses; under turbulence no equilibrium, and with a wire this stiff the
- * mean of the node positions is not a shape the wire can hold, so that
- * linearisation says little); and the integrator's counts. */
+ * linearised (tow_lm_eig) at the steady state of the segment's length (a
+ * reel's start), the body's oscillatory modes named as tow_modes.h names
+ * them; along a reel the same at the lengths it passes (n_reel, the
+ * reel's own speed left out); beside them the same model linearised at
+ * the mean of the states flown (tow_lm_flight_mean_eig: the steady
+ * state's own in still air without pulses; under turbulence no
+ * equilibrium, and with a wire this stiff the mean of the node positions
+ * is not a shape the wire can hold, so that linearisation says little;
+ * after a reel, nothing); and the integrator's counts. */
+#define TOW_FLY_REEL_POINTS 41
+typedef struct {
+    double t_s, cable_m; /* from the segment's start; the length there */
+    int n;
+    tow_md_pred_t mode[TOW_MD_MAX];
+} tow_fly_reel_truth_t;
 typedef struct {
     int n, n_mean;
     tow_md_pred_t mode[TOW_MD_MAX], mean[TOW_MD_MAX];
     long steps, newton, jacobians;
+    int n_reel; /* a reel's: the modes at TOW_FLY_REEL_POINTS lengths evenly in time over it */
+    tow_fly_reel_truth_t reel[TOW_FLY_REEL_POINTS];
 } tow_fly_truth_t;
 
 /* Flies m (at seg's airspeed: m->tas_mps is replaced) through seg with step

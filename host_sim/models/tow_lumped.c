@@ -1029,6 +1029,7 @@ struct tow_lm_flight {
     cplx *cc; /* 3 n: q, v, f for a force evaluation */
     lapack_int *ipiv;
     double l0sum_m; /* the first segment's unstretched length summed over the steps */
+    double *l0_base, scale; /* the segments' unstretched lengths at the start (N + 1); the reel's factor on them */
     long nsum, newton, jacobians;
 };
 
@@ -1045,7 +1046,7 @@ void tow_lm_flight_close(tow_lm_flight_t *F)
 {
     if (!F) return;
     ctx_close(&F->c);
-    free(F->mass), free(F->cc), free(F->ipiv), free(F->ab), free(F->save);
+    free(F->mass), free(F->cc), free(F->ipiv), free(F->ab), free(F->save), free(F->l0_base);
     free(F);
 }
 
@@ -1067,7 +1068,8 @@ tow_lm_flight_t *tow_lm_flight_open(const tow_lm_t *m, double cable_m, double h_
     F->ipiv = calloc((size_t)n, sizeof *F->ipiv);
     F->ab = calloc((size_t)n * (3 * BAND + 1), sizeof *F->ab);
     F->save = calloc(5 * (size_t)n + 4 * ((size_t)N + 1), sizeof *F->save);
-    if (!F->mass || !F->cc || !F->ipiv || !F->ab || !F->save) {
+    F->l0_base = calloc((size_t)N + 1, sizeof *F->l0_base);
+    if (!F->mass || !F->cc || !F->ipiv || !F->ab || !F->save || !F->l0_base) {
         tow_lm_flight_close(F);
         return NULL;
     }
@@ -1082,6 +1084,8 @@ tow_lm_flight_t *tow_lm_flight_open(const tow_lm_t *m, double cable_m, double h_
     memcpy(F->q_prev, F->c.q, (size_t)n * sizeof *F->q);
     F->h_s = F->h_now = F->h_last = h_s;
     F->l0_first_m = F->c.l0_m[1];
+    memcpy(F->l0_base, F->c.l0_m, ((size_t)N + 1) * sizeof *F->l0_base);
+    F->scale = 1.0;
     F->c.gust = F->gust;
     fly_forces(F, F->q, F->v, F->f0); /* the steady state's: 0 up to its rounding */
     return F;
@@ -1193,7 +1197,8 @@ static int fly_try(tow_lm_flight_t *F)
  * parts: each part tried whole, and one Newton cannot take halved (the
  * gusts and the length linear across the step), down to h_s / 2^FLY_HALVINGS;
  * after a part taken, the next may be twice as long. 0 or -1. */
-static int fly_advance(tow_lm_flight_t *F, const double *g0, const double *g1, double l0a, double l0b)
+static int fly_advance(tow_lm_flight_t *F, const double *g0, const double *g1, double l0a, double l0b, double sa,
+                       double sb)
 {
     const int n = F->c.n, ng = 2 * (F->c.N + 1);
     const double h = F->h_s, frac_min = ldexp(1.0, -FLY_HALVINGS);
@@ -1205,6 +1210,7 @@ static int fly_advance(tow_lm_flight_t *F, const double *g0, const double *g1, d
         const double pe = p + frac;
         for (int j = 0; j < ng; ++j) F->gust[j] = g0[j] + pe * (g1[j] - g0[j]);
         F->c.l0_m[1] = l0a + pe * (l0b - l0a);
+        for (int k = 2; k <= F->c.N; ++k) F->c.l0_m[k] = F->l0_base[k] * (sa + pe * (sb - sa));
         F->h_now = frac * h;
         for (int k = 0; k < 5; ++k) memcpy(F->save + (size_t)k * n, keep[k], (size_t)n * sizeof *F->save);
         const double h_last = F->h_last;
@@ -1222,12 +1228,15 @@ static int fly_advance(tow_lm_flight_t *F, const double *g0, const double *g1, d
     return rc;
 }
 
-int tow_lm_flight_step(tow_lm_flight_t *F, const double *gust_mps, double dl0_m)
+int tow_lm_flight_step(tow_lm_flight_t *F, const double *gust_mps, double dl0_m, double scale)
 {
     const int n = F->c.n, ng = 2 * (F->c.N + 1);
+    if (!(scale > 0 && isfinite(scale)) || (scale != F->scale && tow_lm_wire_inertia(&F->m))) return -1;
     memcpy(F->g_start, F->gust, (size_t)ng * sizeof *F->gust); /* the last step's end */
     for (int j = 0; j < ng; ++j) F->g_end[j] = gust_mps ? gust_mps[j] : 0.0;
-    if (fly_advance(F, F->g_start, F->g_end, F->c.l0_m[1], F->l0_first_m + dl0_m) != 0) return -1;
+    if (fly_advance(F, F->g_start, F->g_end, F->c.l0_m[1], F->l0_first_m * scale + dl0_m, F->scale, scale) != 0)
+        return -1;
+    F->scale = scale;
     for (int j = 0; j < n; ++j) F->qsum[j] += F->q[j];
     F->l0sum_m += F->c.l0_m[1];
     ++F->nsum;

@@ -255,11 +255,17 @@ int tow_lm_flight_points(const tow_lm_flight_t *F);
 void tow_lm_flight_gust_x(const tow_lm_flight_t *F, double *x_m);
 
 /* One step of h_s: the gusts at the step's end in gust_mps (2 points:
- * [2 k] forward, [2 k + 1] up, m/s; NULL: still air), the first segment's
- * unstretched length (at the towing point: the winch) dl0_m longer than
- * the steady one. 0, or -1 (Newton did not converge in 40 corrections, or
- * a non-finite state: the flight is over). */
-int tow_lm_flight_step(tow_lm_flight_t *F, const double *gust_mps, double dl0_m);
+ * [2 k] forward, [2 k + 1] up, m/s; NULL: still air), every segment's
+ * unstretched length scale (> 0; 1: the steady one) times its steady one
+ * and the first's (at the towing point: the winch) dl0_m more, each
+ * moving linearly over the step from the last step's. scale is a slow
+ * reel: the wire shortened or lengthened along its whole length, which a
+ * light wire (no node masses to carry) represents exactly in this model,
+ * and a heavy one would not (its node masses stay): scale other than the
+ * last step's on a wire with inertia is refused. 0; -1 on a bad or
+ * refused scale, or when Newton did not converge in 40 corrections or the
+ * state is not finite (the flight is over). */
+int tow_lm_flight_step(tow_lm_flight_t *F, const double *gust_mps, double dl0_m, double scale);
 
 void tow_lm_flight_body(const tow_lm_flight_t *F, tow_lm_body_t *b);
 

@@ -195,14 +195,14 @@ static void fly_sink(void *ctx, const tow_fly_sample_t *s)
 
 static double fly_normal(void *rng) { return tow_rng_normal(rng); }
 
-/* "CABLE:TAS:SECONDS[:PULSES]" into *g; false (said) on a bad one */
+/* "CABLE:TAS:SECONDS[:PULSES[:REEL_TO:FROM_S:TO_S]]" into *g; false (said) on a bad one */
 static bool fly_parse_seg(const char *arg, tow_fly_seg_t *g)
 {
-    double v[4] = {NAN, NAN, NAN, 0.0};
+    double v[7] = {NAN, NAN, NAN, 0.0, 0.0, 0.0, 0.0};
     const char *p = arg;
     int n = 0;
     bool whole = false; /* the text ended just after a number */
-    while (n < 4 && !whole) {
+    while (n < 7 && !whole) {
         char *end;
         v[n++] = strtod(p, &end);
         if (end == p || (*end != ':' && *end != '\0')) break;
@@ -210,11 +210,15 @@ static bool fly_parse_seg(const char *arg, tow_fly_seg_t *g)
         p = end + 1;
     }
     g->cable_m = v[0], g->tas_mps = v[1], g->duration_s = v[2], g->pulses = (int)v[3];
-    if (whole && (n == 3 || n == 4) && g->cable_m > 0 && g->cable_m <= 1e5 && g->tas_mps > 0 && g->tas_mps <= 1000 &&
-        g->duration_s >= 1 && g->duration_s <= 1e6 && v[3] >= 0 && v[3] <= 1000 && v[3] == floor(v[3]))
+    g->reel_to_m = v[4], g->reel_from_s = v[5], g->reel_to_s = v[6];
+    const bool reel_ok = n < 7 || (v[4] > 0 && v[4] <= 1e5 && v[5] >= 0 && v[6] > v[5] && v[6] <= v[2]);
+    if (whole && (n == 3 || n == 4 || n == 7) && reel_ok && g->cable_m > 0 && g->cable_m <= 1e5 && g->tas_mps > 0 &&
+        g->tas_mps <= 1000 && g->duration_s >= 1 && g->duration_s <= 1e6 && v[3] >= 0 && v[3] <= 1000 &&
+        v[3] == floor(v[3]))
         return true;
-    fprintf(stderr, "towsim: --fly: segment '%s' is not CABLE:TAS:SECONDS[:PULSES] (cable in (0, 1e5] m, "
-                    "airspeed in (0, 1000] m/s, 1 .. 1e6 s, 0 .. 1000 pulses)\n", arg);
+    fprintf(stderr, "towsim: --fly: segment '%s' is not CABLE:TAS:SECONDS[:PULSES[:REEL_TO:FROM_S:TO_S]] (cable "
+                    "and REEL_TO in (0, 1e5] m, airspeed in (0, 1000] m/s, 1 .. 1e6 s, 0 .. 1000 pulses, "
+                    "0 <= FROM_S < TO_S <= SECONDS)\n", arg);
     return false;
 }
 
@@ -235,7 +239,18 @@ static void fly_truth(FILE *ft, const tow_fly_seg_t *g, double t0, double rho, c
     fly_modes(ft, tr->mode, tr->n);
     fputs("], \"mean_state_modes\": [", ft);
     fly_modes(ft, tr->mean, tr->n_mean);
-    fputs("]}", ft);
+    fputs("]", ft);
+    if (g->reel_to_m > 0) {
+        fprintf(ft, ", \"reel_to_m\": %.9g, \"reel\": [", g->reel_to_m);
+        for (int j = 0; j < tr->n_reel; ++j) {
+            fprintf(ft, "%s\n      {\"t_s\": %.3f, \"cable_m\": %.9g, \"modes\": [", j ? "," : "",
+                    FLY_EPOCH_S + t0 + tr->reel[j].t_s, tr->reel[j].cable_m);
+            fly_modes(ft, tr->reel[j].mode, tr->reel[j].n);
+            fputs("]}", ft);
+        }
+        fputs("]", ft);
+    }
+    fputs("}", ft);
 }
 
 /* ---- time-domain integration ---- */
@@ -504,7 +519,7 @@ static void usage(FILE *f)
             "Usage: towsim SCENARIO [--candump OUT.log] [--csv OUT.csv] [--config FILE]\n"
             "  or:  towsim --integrate --config FILE --tas V --cable S [--rho R] [--tau T] [--lateral]\n"
             "  or:  towsim --lumped --config FILE --tas V (--limit | --cable S [--integrate]) [--drag WORD] ...\n"
-            "  or:  towsim --fly --config FILE --candump OUT.log [options] CABLE:TAS:SECONDS[:PULSES]...\n"
+            "  or:  towsim --fly --config FILE --candump OUT.log [options] CABLE:TAS:SECONDS[:PULSES[:REEL]]...\n"
             "Makes flight logs from a scenario, integrates the linear equations of motion, solves the\n"
             "lumped-mass model of wire and body, or flies it in time under turbulence.\n"
             "      --candump FILE  write the scenario's input frames as a candump log (default: none)\n"
@@ -544,12 +559,14 @@ static void usage(FILE *f)
             "      --scan K        with --lumped --limit: scan points from sigma 300 down to 0.3\n"
             "                      (default 60)\n"
             "      --fly           fly the lumped model (HHT-alpha, step 0.01 s; default 20 segments,\n"
-            "                      EA / T 1e4) through steady segments CABLE:TAS:SECONDS[:PULSES], each\n"
+            "                      EA / T 1e4) through segments CABLE:TAS:SECONDS[:PULSES[:REEL]], each\n"
             "                      from its steady state, 30 s apart; quasi-static drag flies the light\n"
-            "                      wire only. Writes the IMU (1803-1806, 50 Hz), tension, length, payout\n"
-            "                      and air data (5 Hz) frames, with sensor noise and jitter\n"
+            "                      wire only. REEL is TO_M:FROM_S:TO_S: the cable reeled to TO_M between\n"
+            "                      FROM_S and TO_S of the segment (a light wire only). Writes the IMU\n"
+            "                      (1803-1806, 50 Hz), tension, length, payout and air data (5 Hz)\n"
+            "                      frames, with sensor noise and jitter\n"
             "      --truth FILE    with --fly: each segment's true modes as JSON (the flown model at the\n"
-            "                      steady state, and at the mean of the states flown)\n"
+            "                      steady state, at the mean of the states flown, and along a reel)\n"
             "      --turbulence WORD\n"
             "                      with --fly: Dryden (MIL-HDBK-1797) gusts, none, light, moderate or\n"
             "                      severe (W20 0, 15, 30, 45 kt; default moderate), along the wire\n"
@@ -735,11 +752,11 @@ static int run_lumped(args_t *a, const tow_config_t *cfg)
 static void fly_gap(fly_out_t *o, double t_s, const tow_fly_seg_t *from, const tow_fly_seg_t *to)
 {
     const int n = (int)(FLY_GAP_S * 5);
-    const double rate = (to->cable_m - from->cable_m) / FLY_GAP_S;
+    const double end_m = from->reel_to_m > 0 ? from->reel_to_m : from->cable_m, rate = (to->cable_m - end_m) / FLY_GAP_S;
     for (int k = 1; k < n; ++k) {
         const double f = (double)k / n;
         o->tas_mps = from->tas_mps + f * (to->tas_mps - from->tas_mps);
-        fly_slow(o, t_s + f * FLY_GAP_S, from->cable_m + f * (to->cable_m - from->cable_m), rate);
+        fly_slow(o, t_s + f * FLY_GAP_S, end_m + f * (to->cable_m - end_m), rate);
     }
 }
 
@@ -783,7 +800,7 @@ static int run_fly(args_t *a, const tow_config_t *cfg)
     if (!a->cfgp || !a->cd || a->nseg < 1) {
         fprintf(stderr, "Usage: towsim --fly --config FILE --candump OUT.log [--truth OUT.json] [--drag WORD] "
                         "[--wire-mass-per-m X] [--segments N] [--ea-over-t X] [--seed N] [--turbulence WORD] "
-                        "[--altitude M] CABLE:TAS:SECONDS[:PULSES]...\n");
+                        "[--altitude M] CABLE:TAS:SECONDS[:PULSES[:REEL_TO:FROM_S:TO_S]]...\n");
         return TOW_EXIT_USAGE;
     }
     if (a->segs == 40) a->segs = 20; /* the flight's default */
@@ -793,11 +810,19 @@ static int run_fly(args_t *a, const tow_config_t *cfg)
     tow_lm_t m;
     int rc = TOW_EXIT_USAGE;
     if (!g) return TOW_EXIT_RUNTIME;
-    for (int i = 0; i < a->nseg; ++i)
+    bool reels = false;
+    for (int i = 0; i < a->nseg; ++i) {
         if (!fly_parse_seg(a->segv[i], &g[i])) goto out;
+        reels = reels || g[i].reel_to_m > 0;
+    }
     (void)tow_isa(a->alt_m, &p, &tk); /* within the ISA troposphere: --altitude's range */
     const double rho = tow_isa_rho(p, tk);
     if (tow_dryden_at(a->alt_m, a->w20_mps, &d) != 0 || !fly_model(a, cfg, g[0].tas_mps, rho, &m)) goto out;
+    if (reels && tow_lm_wire_inertia(&m)) {
+        fprintf(stderr, "towsim: --fly: a reel flies a light wire only (it scales the wire's segments, and a "
+                        "heavy wire's node masses would stay): --wire-mass-per-m 0\n");
+        goto out;
+    }
     fly_out_t o = {.f = fopen(a->cd, "w"), .p_hpa = p, .sat_k = tk};
     FILE *ft = a->truth ? fopen(a->truth, "w") : NULL;
     rc = TOW_EXIT_RUNTIME;

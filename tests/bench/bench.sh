@@ -30,7 +30,7 @@ wn=$(( $(per watchnofit 5000 25000) - sig2 )) || exit 1
 f1=$("$X" watch 35000 | sed -n 's/fits \([0-9]*\).*/\1/p'); f2=$("$X" watch 72500 | sed -n 's/fits \([0-9]*\).*/\1/p')
 perfit=$(( (wf - wn) * (72500 - 35000) / (f2 - f1) ))
 {
-echo "instructions per full advisory update (x86-64, gcc -O2, callgrind):"
+echo "instructions per full advisory update, its two inputs set and tow_adv_update (x86-64, gcc -O2, callgrind):"
 echo "  table path, sortie mix:        $t"
 echo "  table path, a body stable over the whole table (the scan runs to the bottom): $tf"
 echo "  table path, sortie mix with a tolerance box of +-15 % on every coefficient: $tb ($(awk -v a="$tb" -v b="$t" 'BEGIN { printf "%.2f", a / b }')x the nominal)"

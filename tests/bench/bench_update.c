@@ -39,6 +39,16 @@ static void inputs(int i, float *v, float *s)
     *s = tri(i, 360, 20.0f, 0.5f);
 }
 
+/* the table path's inputs made before it runs (one period of both waves),
+ * so that its count is the core's: set_input twice and the update */
+#define WAVE_N 3600
+static float wave_v[WAVE_N], wave_s[WAVE_N];
+
+static void make_waves(void)
+{
+    for (int i = 0; i < WAVE_N; ++i) inputs(i, &wave_v[i], &wave_s[i]);
+}
+
 static void run_table(int n)
 {
     tow_adv_t a;
@@ -47,12 +57,11 @@ static void run_table(int n)
         fprintf(stderr, "bench_update: configuration refused\n");
         exit(1);
     }
-    for (int i = 0; i < n; ++i) {
-        float v, s;
-        uint32_t t = 1000u + (uint32_t)i * 100u;
-        inputs(i, &v, &s);
-        tow_adv_set_input(&a, TOW_IN_TAS, v, t);
-        tow_adv_set_input(&a, TOW_IN_CABLE, s, t);
+    uint32_t t = 1000u;
+    for (int i = 0, k = 0; i < n; ++i, t += 100u) {
+        tow_adv_set_input(&a, TOW_IN_TAS, wave_v[k], t);
+        tow_adv_set_input(&a, TOW_IN_CABLE, wave_s[k], t);
+        if (++k == WAVE_N) k = 0;
         tow_adv_update(&a, t, &o);
         if (o.command == TOW_CMD_INVALID) {
             fprintf(stderr, "bench input %d gave INVALID (flags 0x%x)\n", i, (unsigned)o.flags);
@@ -134,6 +143,7 @@ static double median_ns(void (*f)(int), int reps, int per)
 int main(int argc, char **argv)
 {
     example_config(&cfg);
+    make_waves();
     cfg.margin = 0.1f;
     cfg.drum_length_m = 2000.0f;
     if (argc > 3 && strcmp(argv[3], "full") == 0) {

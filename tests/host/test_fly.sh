@@ -6,7 +6,8 @@
 # heavy wire; the truth's steady modes are towsim --lumped's to 1e-7 (its
 # printed digits). Under moderate Dryden turbulence with payout pulses a
 # full-drag flight with the heavy wire runs, its log carries the IMU at
-# 50 Hz and towid reads it. Then bad input.
+# 50 Hz and towid reads it. A slow reel in still air ends in the steady
+# state at its new length (tests/host/fly_reel_check.py). Then bad input.
 B=${1:-build}
 t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
 SIM="$B/bin/towsim"
@@ -33,14 +34,23 @@ n=$(grep -c ' can0 70B#' "$t/turb.log")
 grep -q "2 steady segments\|[0-9] steady segments" "$t/id.err" || fail "towid found no steady segment"
 python3 tests/host/fly_lin_check.py "$SIM" "$t/turb.json" modes 1e-7 > /dev/null || fail "turbulent truth"
 
-# bad input: a bad segment, a heavy wire under quasi-static drag, no output
-for seg in 200:50 200:50:10:2.5 200:50:10:3:4 200:50:10: 200:5O:10 0:50:10; do
+# a slow reel in still air: 150 m to 100 m between 100 and 300 s, held 100 s, beside the steady flight at 100 m
+$SIM --fly --config $CFG --turbulence none --candump "$t/reel.log" --truth "$t/reel.json" 150:50:400:0:100:100:300 \
+    100:50:120 || fail "reel flight"
+python3 tests/host/fly_reel_check.py "$t/reel.log" "$t/reel.json" 150 100 100 300 || exit 1
+
+# bad input: a bad segment or reel, a heavy wire under quasi-static drag or with a reel, no output
+for seg in 200:50 200:50:10:2.5 200:50:10:3:4 200:50:10: 200:5O:10 0:50:10 200:50:10:0:150:5 200:50:10:0:150:8:5 \
+    200:50:10:0:150:0:20 200:50:10:0:0:0:5 200:50:10:0:150:0:5:1; do
     $SIM --fly --config $CFG --candump "$t/x.log" "$seg" 2> "$t/e1"; [ $? -eq 2 ] || fail "bad segment $seg: exit code"
     grep -q "segment '$seg' is not CABLE:TAS:SECONDS" "$t/e1" || fail "bad segment $seg: message"
 done
 $SIM --fly --config $CFG --candump "$t/x.log" --wire-mass-per-m 0.02 200:50:10 2> "$t/e2"; [ $? -eq 2 ] \
     || fail "quasi-static heavy: exit code"
 grep -q "light wire only" "$t/e2" || fail "quasi-static heavy: message"
+$SIM --fly --config $CFG --candump "$t/x.log" --drag full 200:50:10:0:150:0:5 2> "$t/e2"; [ $? -eq 2 ] \
+    || fail "a reel on a heavy wire: exit code"
+grep -q "a reel flies a light wire only" "$t/e2" || fail "a reel on a heavy wire: message"
 $SIM --fly --config $CFG --candump "$t/x.log" 2> /dev/null; [ $? -eq 2 ] || fail "no segment: exit code"
 $SIM --fly --config $CFG 200:50:10 2> "$t/e3"; [ $? -eq 2 ] || fail "no --candump: exit code"
 $SIM --fly --config $CFG --candump "$t/x.log" --turbulence gale 200:50:10 2> "$t/e4"; [ $? -eq 2 ] \

@@ -69,14 +69,17 @@ done | sort -u | while read -r lib; do
     mkdir -p "$R$(dirname "$lib")"; cp -L "$lib" "$R$lib"
 done
 cp "$B/vm/main.log" "$B/vm/parted.log" "$B/vm/test.ini" "$R/data/"
+for f in watch.log watch.ini; do [ ! -f "$B/vm/$f" ] || cp "$B/vm/$f" "$R/data/"; done # tests/vm/test_watch.sh's
 cp -r web "$R/data/web"
 cp /usr/share/javascript/chart.js/chart.min.js "$R/data/chart.min.js"
 cp tests/vm/scenario.sh "$R/scenario.sh"
 cp tests/vm/slcan_scenario.sh "$R/slcan_scenario.sh"
+cp tests/vm/watch_scenario.sh "$R/watch_scenario.sh"
 # the kernel's command line picks the scenario: tow.mode=slcan (tests/vm/test_slcan.sh)
 # or slcan-player (tests/target/test_slcan.sh), an SLCAN adapter on the second serial
 # port; kvaser (test_vcan.sh BUILD amd64 kvaser), the vcan scenario on two Kvaser PCI
-# controllers (SJA1000) on one QEMU can-bus, towadvd on can0, the rest on can1; else
+# controllers (SJA1000) on one QEMU can-bus, towadvd on can0, the rest on can1; watch
+# (tests/vm/test_watch.sh), a low-damping flight for the damping watch on vcan0; else
 # vcan's (test_vcan.sh)
 cat > "$R/init" <<'INIT'
 #!/bin/sh
@@ -87,6 +90,7 @@ echo "@@VM up: $(uname -r) $(uname -m)"
 case " $(cat /proc/cmdline) " in
 *" tow.mode=slcan "*) sh /slcan_scenario.sh /dev/ttyS1 /out echo ;;
 *" tow.mode=slcan-player "*) sh /slcan_scenario.sh /dev/ttyS1 /out player ;;
+*" tow.mode=watch "*) sh /watch_scenario.sh /out ;;
 *" tow.mode=kvaser "*)
     insmod /mod/sja1000.ko && insmod /mod/kvaser_pci.ko || echo "insmod kvaser_pci failed"
     for c in can0 can1; do ip2 link set $c type can bitrate 500000 restart-ms 100 && ip2 link set $c up; done
