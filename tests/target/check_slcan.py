@@ -14,7 +14,7 @@ ev = cv.parse(line)
 inp = [e for e in ev if e[1] in cv.INPUTS]
 out = [e for e in ev if e[1] in cv.OUTS]
 sets = cv.sets_of(out)
-report = [l for l in open(qerr).read().splitlines() if l.startswith("slcan: lines ")][-1]  # slcan_app.c's counters
+report = [l for l in open(qerr).read().splitlines() if l.startswith("slcan: lines ")][0]  # slcan_app.c's, the first C
 cnt = dict((k, int(v)) for k, v in re.findall(r"(\w+) (\d+)", report))
 errs = []
 tas = [e for e in inp if e[1] == 0x13C]

@@ -18,7 +18,10 @@
 # after the host's C: every line taken, none refused but python-can's C
 # before its S6 and its second O, no byte lost, no set dropped once the host
 # opened the channel (the sets before it fail whole, as the daemon's with
-# its link down).
+# its link down). Then, in the VM, the overload (tests/target/check_overload.py):
+# cangen offers more frames than the line carries, the kernel refuses
+# some (counted), every frame it took reaches the image, the airspeed and
+# the cable starve and the sets say so, and the sets go on at their rate.
 B=${1:-build}
 t=$(mktemp -d); q=
 trap '[ -n "$q" ] && kill $q 2>/dev/null; rm -rf "$t"' EXIT
@@ -64,3 +67,4 @@ grep -q "^DONE" "$O/results.txt" 2>/dev/null || { tail -20 "$V/slcan-target-cons
 grep "^slcan: lines" "$t/q2.err" || { cat "$t/q2.err"; fail "no counters from the target after slcand's C"; }
 /usr/bin/python3 tests/target/check_slcan.py "$O/slcan.log" "$t/q2.err" "$B/bin/towreplay" "$B/vm/test.ini" 1 \
     "Linux's slcan (slcand, canplayer, candump) in the VM" 0 || exit 1
+/usr/bin/python3 tests/target/check_overload.py "$O/overload.log" "$t/q2.err" "$O/results.txt" "$O/cangen.txt" || exit 1

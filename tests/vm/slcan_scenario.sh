@@ -9,10 +9,46 @@
 # OUTDIR/slcan.log. MODE player (tests/target/test_slcan.sh, the adapter
 # the Cortex-M4F image): the vcan scenario's inputs (/data/main.log) played
 # onto slcan0 by canplayer, candump's log into OUTDIR/slcan.log, then
-# slcand stopped and a C written on TTY. results.txt what only the
-# shell sees (slcan0's counters).
+# slcand stopped and a C written on TTY; then the overload (below).
+# results.txt what only the shell sees (slcan0's counters).
 TTY=$1; OUT=$2; MODE=${3:-echo}
 res() { echo "$*" >> "$OUT/results.txt"; }
+# player's second part, the overload: slcand attached again; the airspeed (40 m/s) and the
+# cable (120 m) sent at 5 Hz by cansend for 8 s, each with its own message code; from the
+# 2nd s to the 5th, cangen floods id 555 as fast as the kernel takes it (-g 0 -i: more
+# frames than the line carries, the queue's refusals counted by cangen); candump's log
+# into OUTDIR/overload.log; then slcand stopped and a C again (the image's counters)
+overload() {
+    slcand -o -c -s6 -S 115200 "$TTY" slcan0 || res "SLCAND FAIL"
+    for i in 1 2 3 4 5 6 7 8 9 10; do ip link show slcan0 > /dev/null 2>&1 && break; sleep 0.2; done
+    ip link set slcan0 up || res "SLCAN0 FAIL"
+    candump -L slcan0 > "$OUT/overload.log" &
+    rec=$!; sleep 0.5
+    (
+        fails=0
+        for n in $(seq 0 39); do
+            c=$(printf %02X "$n")
+            cansend slcan0 "13C#0A0200${c}42200000" 2> /dev/null || fails=$((fails + 1))
+            cansend slcan0 "708#0A0200${c}42F00000" 2> /dev/null || fails=$((fails + 1))
+            sleep 0.2
+        done
+        echo "OVERLOAD INPUT_FAILS $fails" >> "$OUT/results.txt"
+    ) &
+    inputs=$!
+    sleep 2
+    cangen slcan0 -g 0 -i -I 555 -L 8 -D 0011223344556677 > "$OUT/cangen.txt" 2>&1 &
+    gen=$!
+    sleep 3
+    kill -INT $gen; wait $gen
+    wait $inputs
+    sleep 1
+    kill $rec
+    res "OVERLOAD TX_PACKETS $(cat /sys/class/net/slcan0/statistics/tx_packets)"
+    kill "$(pidof slcand)"
+    for i in $(seq 200); do pidof slcand > /dev/null || break; sleep 0.01; done
+    printf 'C\r' > "$TTY"
+    sleep 0.5
+}
 : > "$OUT/results.txt"
 stty -F "$TTY" 115200 raw -echo 2>/dev/null
 slcand -o -c -s6 -S 115200 "$TTY" slcan0 || res "SLCAND FAIL"
@@ -30,6 +66,7 @@ if [ "$MODE" = player ]; then
     for i in $(seq 200); do pidof slcand > /dev/null || break; sleep 0.01; done
     printf 'C\r' > "$TTY"
     sleep 0.5
+    overload
     res "DONE"
     exit 0
 fi
