@@ -122,7 +122,8 @@ static double pulse_rate(const tow_fly_seg_t *seg, double t_s)
         const double t0 = 60.0 + 120.0 * j, u = t_s - t0, r = TOW_FLY_PULSE_RAMP_S;
         if (u < 0 || u >= TOW_FLY_PULSE_S) continue;
         const double e = fmin(u, TOW_FLY_PULSE_S - u), shape = e >= r ? 1.0 : 0.5 * (1 - cos(M_PI * e / r));
-        return (j % 2 ? -TOW_FLY_PULSE_MPS : TOW_FLY_PULSE_MPS) * shape;
+        const double v = seg->pulse_mps > 0 ? seg->pulse_mps : TOW_FLY_PULSE_MPS;
+        return (j % 2 ? -v : v) * shape;
     }
     return 0.0;
 }
@@ -249,7 +250,7 @@ int tow_fly_segment(const tow_lm_t *m, const tow_fly_seg_t *seg, double h_s, con
                     tow_fly_normal_fn normal, void *rng, tow_fly_sink_fn sink, void *ctx, tow_fly_truth_t *truth)
 {
     memset(truth, 0, sizeof *truth);
-    if (!(seg->duration_s > 0 && isfinite(seg->duration_s)) || seg->pulses < 0) return -1;
+    if (!(seg->duration_s > 0 && isfinite(seg->duration_s)) || seg->pulses < 0 || !(seg->pulse_mps >= 0)) return -1;
     if (seg->reel_to_m > 0 && !(isfinite(seg->reel_to_m) && seg->reel_from_s >= 0 &&
                                 seg->reel_to_s > seg->reel_from_s && seg->reel_to_s <= seg->duration_s))
         return -1;

@@ -55,15 +55,16 @@ int tow_dryden_series(const tow_dryden_t *d, double tas_mps, double h_s, size_t 
                       void *rng, double *u, double *w);
 
 /* What one flown segment is: the cable's steady length and the airspeed,
- * its duration and its payout pulses (PULSE_S long at up to PULSE_MPS,
- * paying out and reeling in by turns, the j-th from 60 + 120 j s, as
- * imu_log's pulses), the rate's rise and fall each a raised cosine of
- * PULSE_RAMP_S: 1.25 m each. The ramps are slow enough for the body to
- * follow a payout (its peak deceleration, pi / 2 x 0.5 / 1.5 = 0.52 m/s^2,
- * below its drag over its mass at 50 m/s, 1.25 m/s^2 for examples/sortie.ini):
- * a faster payout slackens the wire, which a light wire under quasi-static
- * drag cannot represent (no tension, no shape: Newton fails, the flight
- * stops with a message). */
+ * its duration and its payout pulses (PULSE_S long at up to pulse_mps,
+ * 0 for PULSE_MPS; paying out and reeling in by turns, the j-th from
+ * 60 + 120 j s, as imu_log's pulses), the rate's rise and fall each a
+ * raised cosine of PULSE_RAMP_S: 2.5 s at the top rate each (1.25 m at
+ * PULSE_MPS). PULSE_MPS's ramps are slow enough for the body to follow a
+ * payout (its peak deceleration, pi / 2 x 0.5 / 1.5 = 0.52 m/s^2, below
+ * its drag over its mass at 50 m/s, 1.25 m/s^2 for examples/sortie.ini):
+ * a faster payout can slacken the wire, which a light wire under
+ * quasi-static drag cannot represent (no tension, no shape: Newton fails,
+ * the flight stops with a message). */
 #define TOW_FLY_PULSE_S 4.0
 #define TOW_FLY_PULSE_MPS 0.5
 #define TOW_FLY_PULSE_RAMP_S 1.5
@@ -76,6 +77,7 @@ int tow_dryden_series(const tow_dryden_t *d, double tas_mps, double h_s, size_t 
 typedef struct {
     double cable_m, tas_mps, duration_s;
     int pulses;
+    double pulse_mps; /* the pulses' top rate, m/s; 0: TOW_FLY_PULSE_MPS */
     double reel_to_m, reel_from_s, reel_to_s;
 } tow_fly_seg_t;
 

@@ -38,6 +38,16 @@ python3 tests/host/fly_lin_check.py "$SIM" "$t/turb.json" modes 1e-7 > /dev/null
 $SIM --fly --config $CFG --turbulence none --candump "$t/reel.log" --truth "$t/reel.json" 150:50:400:0:100:100:300 \
     100:50:120 || fail "reel flight"
 python3 tests/host/fly_reel_check.py "$t/reel.log" "$t/reel.json" 150 100 100 300 || exit 1
+# --pulse-mps: one pulse at 2 m/s pays out 2.5 s of it (5 m), and the truth says the rate
+$SIM --fly --config $CFG --turbulence none --pulse-mps 2 --candump "$t/p.log" --truth "$t/p.json" 150:50:100:1 \
+    || fail "a flight with --pulse-mps 2"
+python3 - "$t/p.log" "$t/p.json" <<'PY' || fail "--pulse-mps 2"
+import json, struct, sys
+v = [struct.unpack(">f", bytes.fromhex(l.split("#")[1])[4:8])[0] for l in open(sys.argv[1]) if " 708#" in l]
+r = [struct.unpack(">f", bytes.fromhex(l.split("#")[1])[4:8])[0] for l in open(sys.argv[1]) if " 70A#" in l]
+assert abs(v[-1] - 155.0) < 1e-3 and abs(max(r) - 2.0) < 1e-6, (v[-1], max(r))
+assert json.load(open(sys.argv[2]))["pulse_mps"] == 2
+PY
 
 # bad input: a bad segment or reel, a heavy wire under quasi-static drag or with a reel, no output
 for seg in 200:50 200:50:10:2.5 200:50:10:3:4 200:50:10: 200:5O:10 0:50:10 200:50:10:0:150:5 200:50:10:0:150:8:5 \
@@ -53,6 +63,11 @@ $SIM --fly --config $CFG --candump "$t/x.log" --drag full 200:50:10:0:150:0:5 2>
 grep -q "a reel flies a light wire only" "$t/e2" || fail "a reel on a heavy wire: message"
 $SIM --fly --config $CFG --candump "$t/x.log" 2> /dev/null; [ $? -eq 2 ] || fail "no segment: exit code"
 $SIM --fly --config $CFG 200:50:10 2> "$t/e3"; [ $? -eq 2 ] || fail "no --candump: exit code"
+for v in 0 6 1x; do
+    $SIM --fly --config $CFG --candump "$t/x.log" --pulse-mps $v 200:50:10 2> "$t/e5"; [ $? -eq 2 ] \
+        || fail "--pulse-mps $v: exit code"
+    grep -q "pulse-mps: '$v' is not a number in" "$t/e5" || fail "--pulse-mps $v: message"
+done
 $SIM --fly --config $CFG --candump "$t/x.log" --turbulence gale 200:50:10 2> "$t/e4"; [ $? -eq 2 ] \
     || fail "bad turbulence: exit code"
 grep -q "'gale' is not none, light, moderate or severe" "$t/e4" || fail "bad turbulence: message"
