@@ -1021,8 +1021,8 @@ void tow_lm_name_modes(const tow_lm_t *m, const double complex *lam, const doubl
 struct tow_lm_flight {
     tow_lm_t m; /* a copy; c.m points to it */
     lm_ctx_t c;
-    double h_s, h_now, h_last, l0_first_m; /* the flight's step; the one being taken (a part of it when
-                                            * halved); the last one taken (q_prev to q) */
+    double h_s, h_now, h_last; /* the flight's step; the one being taken (a part of it when
+                                * halved); the last one taken (q_prev to q) */
     double *mass, *q, *v, *a, *f0, *qn, *vn, *an, *f1, *r, *qsum, *gust, *ab, *q_steady, *q_prev, *step;
     double *g_start, *g_end; /* a step's gusts at its start and end (2 (N + 1) each, in the save block) */
     double *save;  /* the state (q, v, a, f0, q_prev) at a part's start (5 n) */
@@ -1083,7 +1083,6 @@ tow_lm_flight_t *tow_lm_flight_open(const tow_lm_t *m, double cable_m, double h_
     memcpy(F->q_steady, F->c.q, (size_t)n * sizeof *F->q);
     memcpy(F->q_prev, F->c.q, (size_t)n * sizeof *F->q);
     F->h_s = F->h_now = F->h_last = h_s;
-    F->l0_first_m = F->c.l0_m[1];
     memcpy(F->l0_base, F->c.l0_m, ((size_t)N + 1) * sizeof *F->l0_base);
     F->scale = 1.0;
     F->c.gust = F->gust;
@@ -1234,7 +1233,7 @@ int tow_lm_flight_step(tow_lm_flight_t *F, const double *gust_mps, double dl0_m,
     if (!(scale > 0 && isfinite(scale)) || (scale != F->scale && tow_lm_wire_inertia(&F->m))) return -1;
     memcpy(F->g_start, F->gust, (size_t)ng * sizeof *F->gust); /* the last step's end */
     for (int j = 0; j < ng; ++j) F->g_end[j] = gust_mps ? gust_mps[j] : 0.0;
-    if (fly_advance(F, F->g_start, F->g_end, F->c.l0_m[1], F->l0_first_m * scale + dl0_m, F->scale, scale) != 0)
+    if (fly_advance(F, F->g_start, F->g_end, F->c.l0_m[1], F->l0_base[1] * scale + dl0_m, F->scale, scale) != 0)
         return -1;
     F->scale = scale;
     for (int j = 0; j < n; ++j) F->qsum[j] += F->q[j];

@@ -10,18 +10,18 @@ tension at the winch at the end of the hold against the steady flight's
 within 1e-3), and the truth's modes along the reel: its first point the
 segment's steady modes, its last the steady flight's, to 1e-9."""
 import json
-import struct
 import sys
+
+sys.path.insert(0, "tests/vm")
+import check_vcan as cv  # noqa: E402 (the candump parser and the frames' float)
 
 log, truth = sys.argv[1], sys.argv[2]
 l0, l1, t0, t1 = (float(a) for a in sys.argv[3:7])
 doc = json.load(open(truth))
 s1, s2 = doc["segments"][0], doc["segments"][1]
 fr = {}
-for line in open(log):
-    ts, _, f = line.split()
-    i, d = f.split("#")
-    fr.setdefault(int(i, 16), []).append((float(ts.strip("()")), struct.unpack(">f", bytes.fromhex(d)[4:8])[0]))
+for t, i, d, _ in cv.parse(log):
+    fr.setdefault(i, []).append((t, cv.f32(d)))
 errs = []
 a = s1["t0_s"]
 cable = [(t - a, v) for t, v in fr[1800] if t <= s1["t1_s"]]

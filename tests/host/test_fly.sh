@@ -42,9 +42,11 @@ python3 tests/host/fly_reel_check.py "$t/reel.log" "$t/reel.json" 150 100 100 30
 $SIM --fly --config $CFG --turbulence none --pulse-mps 2 --candump "$t/p.log" --truth "$t/p.json" 150:50:100:1 \
     || fail "a flight with --pulse-mps 2"
 python3 - "$t/p.log" "$t/p.json" <<'PY' || fail "--pulse-mps 2"
-import json, struct, sys
-v = [struct.unpack(">f", bytes.fromhex(l.split("#")[1])[4:8])[0] for l in open(sys.argv[1]) if " 708#" in l]
-r = [struct.unpack(">f", bytes.fromhex(l.split("#")[1])[4:8])[0] for l in open(sys.argv[1]) if " 70A#" in l]
+import json, sys
+sys.path.insert(0, "tests/vm")
+import check_vcan as cv
+ev = cv.parse(sys.argv[1])
+v, r = [cv.f32(d) for _, i, d, _ in ev if i == 0x708], [cv.f32(d) for _, i, d, _ in ev if i == 0x70A]
 assert abs(v[-1] - 155.0) < 1e-3 and abs(max(r) - 2.0) < 1e-6, (v[-1], max(r))
 assert json.load(open(sys.argv[2]))["pulse_mps"] == 2
 PY

@@ -24,7 +24,7 @@ SEEDS=${2:-10}
 shift 2
 t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
 CFG=$t/low.ini
-sed -e 's/^cd *=.*/cd = 1.0/' -e 's/^mass_kg *=.*/mass_kg = 10/' examples/sortie.ini > "$CFG"
+sed -f tests/host/low_damping.sed examples/sortie.ini > "$CFG"
 [ $# -gt 0 ] || set -- light
 [ "${REELS:-1}" = 0 ] || for to in 38 32; do
     T=$((1600 + 1500 + (38 - to) * 50)) # 1500 s held at 38 m, 2000 s at 32 m

@@ -69,9 +69,8 @@ if abs(len(during) - 10 * span) > 1 + span:
     errs.append("%d sets in the flood's %.2f s: not 10 Hz" % (len(during), span))
 codes = [s[0][2][3] for s in sets]
 gaps = sum(1 for a, b in zip(codes, codes[1:]) if (a + 1) % 256 != b)
-whole = len(out) - len(cv.OUTS) * len(sets)
-if gaps or whole >= 2 * len(cv.OUTS):
-    errs.append("%d gaps in the message codes, %d frames outside a whole set" % (gaps, whole))
+if gaps or cv.cut_at_ends(out, sets) is None:
+    errs.append("%d gaps in the message codes, %d frames in %d sets" % (gaps, len(out), len(sets)))
 if errs:
     sys.exit("FAIL: overload: " + "; ".join(errs))
 print("overload: cangen offered more than the line carries (the kernel refused %d frames, the inputs' cansend %s "

@@ -31,18 +31,8 @@ codes = [s[0][2][3] for s in sets]
 gaps = sum(1 for a, b in zip(codes, codes[1:]) if (a + 1) % 256 != b)
 if gaps:
     errs.append("%d gaps in the message codes" % gaps)
-# a recorder started or stopped while the target sends (candump in the VM starts after slcand opened
-# the channel) cuts a set at the log's ends: fewer than a set's frames at each end may stand alone,
-# every frame between them is in a whole set
-n = len(cv.OUTS)
-lo, hi = 0, len(out)
-while lo < min(n, hi) and not cv.sets_of(out[lo:lo + n]):
-    lo += 1
-while hi > lo and len(out) - hi < n and not cv.sets_of(out[hi - n:hi]):
-    hi -= 1
-if hi - lo != n * len(sets) or lo >= n or len(out) - hi >= n:
-    errs.append("%d advisory frames are not whole sets (%d; %d and %d cut at the log's ends)"
-                % (len(out), len(sets), lo, len(out) - hi))
+if cv.cut_at_ends(out, sets) is None:  # a set cut at the log's ends is the recorder's, not the target's
+    errs.append("%d advisory frames are not whole sets (%d)" % (len(out), len(sets)))
 if (cnt["frames"] != len(inp) or cnt["malformed"] != int(malformed) or cnt["overflows"] or cnt["rx_overruns"] or cnt["dropped"]
         or cnt["closed"] != len(cv.OUTS) * cnt["failed"]):
     errs.append("the target's counters %s, the host sent %d frames" % (cnt, len(inp)))

@@ -86,6 +86,22 @@ def sets_of(ev, keep=lambda d: True):
     return sets
 
 
+def cut_at_ends(out, sets):
+    """the advisory frames out (events) outside the whole sets sets_of found in them: (at the start, at
+    the end), or None when one stands between two whole sets. A recorder started or stopped while the
+    sender sends (candump started after slcand opened the channel, or stopped while sets go out) cuts a
+    set at the log's ends: fewer than a set's frames may stand alone at each end."""
+    n = len(OUTS)
+    lo, hi = 0, len(out)
+    while lo < min(n, hi) and not sets_of(out[lo:lo + n]):
+        lo += 1
+    while hi > lo and len(out) - hi < n and not sets_of(out[hi - n:hi]):
+        hi -= 1
+    if hi - lo != n * len(sets) or lo >= n or len(out) - hi >= n:
+        return None
+    return lo, len(out) - hi
+
+
 def against_replay(sets, inp, replay, config, who):
     """each set against towreplay's row for the inputs inp (the (t, id, data, candump line) events heard)
     in effect at its time, value for value; sets within 1 s before to 0.15 s after an input's change,

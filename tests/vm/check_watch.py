@@ -71,9 +71,10 @@ def main():
     print("recorded %d frames: %d inputs, %d advisory sets" % (len(ev), len(inp), len(sets)))
     codes = [s[0][2][3] for s in sets]
     gaps = sum(1 for a, b in zip(codes, codes[1:]) if (a + 1) % 256 != b)
-    check(len(sets) > 2000 and len(outs) - len(cv.OUTS) * len(sets) < 2 * len(cv.OUTS) and not gaps,
-          "%d sets, %d frames outside a whole set (at the recording's ends), %d gaps in the message codes"
-          % (len(sets), len(outs) - len(cv.OUTS) * len(sets), gaps))
+    ends = cv.cut_at_ends(outs, sets)
+    check(len(sets) > 2000 and ends is not None and not gaps,
+          "%d sets, frames outside a whole set %s (at the recording's ends), %d gaps in the message codes"
+          % (len(sets), ends, gaps))
     t0 = inp[0][0]
     bus = [s for s in sets if struct.unpack(">I", s[3][2][4:8])[0] >> 8 & ALARM]
     t_bus = bus[0][0][0] - t0 if bus else None

@@ -13,15 +13,28 @@
 # results.txt what only the shell sees (slcan0's counters).
 TTY=$1; OUT=$2; MODE=${3:-echo}
 res() { echo "$*" >> "$OUT/results.txt"; }
+# slcand attached to the line as slcan0 (it opens the channel: C, S6, O), the link up
+attach() {
+    slcand -o -c -s6 -S 115200 "$TTY" slcan0 || res "SLCAND FAIL"
+    for _ in 1 2 3 4 5 6 7 8 9 10; do ip link show slcan0 > /dev/null 2>&1 && break; sleep 0.2; done
+    ip link set slcan0 up && res "SLCAN0 UP" || res "SLCAN0 FAIL $(ip link 2>&1 | tr '\n' ' ')"
+}
+# the channel closed as a host leaves it (slcand sends no C as it goes), at once: from slcand's
+# end nothing reads the line, and the image's transmit queue fills; then a C on the line (the
+# image reports its counters)
+leave() {
+    kill "$(pidof slcand)"
+    for _ in $(seq 200); do pidof slcand > /dev/null || break; sleep 0.01; done
+    printf 'C\r' > "$TTY"
+    sleep 0.5
+}
 # player's second part, the overload: slcand attached again; the airspeed (40 m/s) and the
 # cable (120 m) sent at 5 Hz by cansend for 8 s, each with its own message code; from the
 # 2nd s to the 5th, cangen floods id 555 as fast as the kernel takes it (-g 0 -i: more
 # frames than the line carries, the queue's refusals counted by cangen); candump's log
 # into OUTDIR/overload.log; then slcand stopped and a C again (the image's counters)
 overload() {
-    slcand -o -c -s6 -S 115200 "$TTY" slcan0 || res "SLCAND FAIL"
-    for i in 1 2 3 4 5 6 7 8 9 10; do ip link show slcan0 > /dev/null 2>&1 && break; sleep 0.2; done
-    ip link set slcan0 up || res "SLCAN0 FAIL"
+    attach
     candump -L slcan0 > "$OUT/overload.log" &
     rec=$!; sleep 0.5
     (
@@ -44,28 +57,18 @@ overload() {
     sleep 1
     kill $rec
     res "OVERLOAD TX_PACKETS $(cat /sys/class/net/slcan0/statistics/tx_packets)"
-    kill "$(pidof slcand)"
-    for i in $(seq 200); do pidof slcand > /dev/null || break; sleep 0.01; done
-    printf 'C\r' > "$TTY"
-    sleep 0.5
+    leave
 }
 : > "$OUT/results.txt"
 stty -F "$TTY" 115200 raw -echo 2>/dev/null
-slcand -o -c -s6 -S 115200 "$TTY" slcan0 || res "SLCAND FAIL"
-for i in 1 2 3 4 5 6 7 8 9 10; do ip link show slcan0 > /dev/null 2>&1 && break; sleep 0.2; done
-ip link set slcan0 up && res "SLCAN0 UP" || res "SLCAN0 FAIL $(ip link 2>&1 | tr '\n' ' ')"
+attach
 candump -L slcan0 > "$OUT/slcan.log" &
 cd=$!; sleep 0.5
 if [ "$MODE" = player ]; then
     canplayer -I /data/main.log slcan0=can0 || res "CANPLAYER FAIL"
     sleep 1.5
     kill $cd
-    # the channel closed as a host leaves it (slcand sends no C as it goes), at once: from
-    # slcand's end nothing reads the line, and the image's transmit queue fills
-    kill "$(pidof slcand)"
-    for i in $(seq 200); do pidof slcand > /dev/null || break; sleep 0.01; done
-    printf 'C\r' > "$TTY"
-    sleep 0.5
+    leave
     overload
     res "DONE"
     exit 0

@@ -13,7 +13,7 @@ B=${1:-build}
 V=$B/vm
 O=$V/out-watch
 sh tests/vm/vm_data.sh "$B" || exit 1
-{ sed -e 's/^cd *=.*/cd = 1.0/' -e 's/^mass_kg *=.*/mass_kg = 10/' examples/sortie.ini
+{ sed -f tests/host/low_damping.sed examples/sortie.ini
   printf '\n[watch]\nwindow_s = 120\n'; } > "$V/watch.ini"
 "$B/bin/towsim" --fly --config "$V/watch.ini" --drag quasi-static --wire-mass-per-m 0 --turbulence light --seed 1 \
     --candump "$V/watch.log" --truth "$V/watch.json" 32:50:240 || exit 1
