@@ -311,8 +311,13 @@ $(TGT)/fw/%.o: firmware/%.c
 	$(MCU_CC) $(MCU_CFLAGS) $(MCU_CFLAGS_$*) -Ifirmware -c $< -o $@
 # the damping watch for size (its filters and fits are off the advisory's
 # hot path; the images' flash is within 1 KiB of the budget): the same
-# IEEE operations, which the self-test's watch vectors check bit for bit
+# IEEE operations, which the self-test's watch vectors check bit for bit.
+# The elementary functions too: -Os saves 1,576 bytes and the Thumb-2
+# instructions per advisory set stay as they were (27,704 against 27,706,
+# make bench); without it the watch's energy path put the images 1.2 KiB
+# over the budget
 MCU_CFLAGS_tow_watch := -Os
+MCU_CFLAGS_tow_math := -Os
 
 $(TGT)/hal/%.o: hal/cortex_m/%.c
 	@mkdir -p $(dir $@)

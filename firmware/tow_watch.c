@@ -6,9 +6,16 @@
 
 static void reset(tow_watch_t *w, tow_watch_reason_t why);
 static void design(tow_watch_t *w);
+static void butter2(tow_biquad_t s[2], float k);
 static float tan_small(float x);
+static void sincos_small(float x, float *c, float *s);
+static void env_restart(tow_watch_t *w, float f_d_hz);
+static void env_take(tow_watch_t *w, float y);
+static int32_t env_last_lag(float zeta_ar);
+static bool env_fit_window(tow_watch_t *w, int32_t without, float *zeta);
 static float biquad(tow_biquad_t *q, float x);
 static bool screen(tow_watch_t *w, float x, uint32_t t_ms);
+static void lag_products(float *hist, int32_t len, int32_t *pos, int32_t *n, float y, float *acc);
 static void take_decimated(tow_watch_t *w, float y);
 static void block_done(tow_watch_t *w);
 static bool fit_step(tow_watch_t *w);
@@ -17,6 +24,7 @@ static bool solve_ar(tow_watch_t *w, float a[TOW_WATCH_ORDER]);
 static void roots(tow_watch_t *w, const float a[TOW_WATCH_ORDER]);
 static float amplitude(const tow_watch_t *w, int32_t i);
 static float atan2_f(float y, float x);
+static float jackknife_sd(const float v[TOW_WATCH_BLOCKS]);
 static void publish(tow_watch_t *w);
 
 // ---- set-up ----
@@ -87,24 +95,81 @@ static float tan_small(float x)
     return p * x;
 }
 
-/* the DC blocker's pole and the Butterworth low-pass's two sections
+/* sin and cos of |x| <= pi / 2 by their series to x^14 and x^15
+ * (truncation below 1e-9) */
+static void sincos_small(float x, float *c, float *s)
+{
+    const float x2 = x * x;
+    float pc = 1.0f / 87178291200.0f, ps = 1.0f / 1307674368000.0f;
+    pc = -pc * x2 + 1.0f / 479001600.0f;
+    pc = pc * x2 - 1.0f / 3628800.0f;
+    pc = pc * x2 + 1.0f / 40320.0f;
+    pc = pc * x2 - 1.0f / 720.0f;
+    pc = pc * x2 + 1.0f / 24.0f;
+    pc = pc * x2 - 0.5f;
+    *c = pc * x2 + 1.0f;
+    ps = -ps * x2 + 1.0f / 6227020800.0f;
+    ps = ps * x2 - 1.0f / 39916800.0f;
+    ps = ps * x2 + 1.0f / 362880.0f;
+    ps = ps * x2 - 1.0f / 5040.0f;
+    ps = ps * x2 + 1.0f / 120.0f;
+    ps = ps * x2 - 1.0f / 6.0f;
+    *s = (ps * x2 + 1.0f) * x;
+}
+
+/* a fourth-order Butterworth low-pass as two sections, k = tan(pi fc / fs)
  * (bilinear transform, prewarped; Q of the sections 1 / (2 cos(pi/8)) and
- * 1 / (2 cos(3 pi/8))) */
-static void design(tow_watch_t *w)
+ * 1 / (2 cos(3 pi/8))); their states zero */
+static void butter2(tow_biquad_t s[2], float k)
 {
     static const float q[2] = {0.541196100f, 1.306562965f};
-    const float k = tan_small(TOW_PI_F * 2.0f * w->f_t_hz / w->fs_hz);
     int32_t i;
-    w->dc_a = 1.0f - 2.0f * TOW_PI_F * (w->f_t_hz / 8.0f) / w->fs_hz;
     for (i = 0; i < 2; ++i) {
         const float n = 1.0f / (1.0f + k / q[i] + k * k);
-        tow_biquad_t *s = &w->lp[i];
-        s->b0 = k * k * n;
-        s->b1 = 2.0f * s->b0;
-        s->b2 = s->b0;
-        s->a1 = 2.0f * (k * k - 1.0f) * n;
-        s->a2 = (1.0f - k / q[i] + k * k) * n;
+        s[i].b0 = k * k * n;
+        s[i].b1 = 2.0f * s[i].b0;
+        s[i].b2 = s[i].b0;
+        s[i].a1 = 2.0f * (k * k - 1.0f) * n;
+        s[i].a2 = (1.0f - k / q[i] + k * k) * n;
+        s[i].s1 = s[i].s2 = 0.0f;
     }
+}
+
+/* the DC blocker's pole and the signal's low-pass (corner 2 f_t) */
+static void design(tow_watch_t *w)
+{
+    w->dc_a = 1.0f - 2.0f * TOW_PI_F * (w->f_t_hz / 8.0f) / w->fs_hz;
+    butter2(w->lp, tan_small(TOW_PI_F * 2.0f * w->f_t_hz / w->fs_hz));
+}
+
+/* the energy path starts again, demodulating at f_d_hz: its filters,
+ * phasor, history and blocks */
+static void env_restart(tow_watch_t *w, float f_d_hz)
+{
+    /* f_t dt_dec is within [0.1, 0.167] (decim >= 2 rounds fs / (8 f_t)),
+     * f_d within 1.5 of f_t: the phasor's step below pi / 2, the
+     * band's corner below 0.4 (tan_small's range) */
+    const float step = 2.0f * TOW_PI_F * f_d_hz * w->dt_dec_s;
+    int32_t i, k;
+    w->env_f_hz = f_d_hz;
+    sincos_small(step, &w->env_cr, &w->env_ci);
+    w->env_ci = -w->env_ci;
+    w->env_pr = 1.0f;
+    w->env_pi = 0.0f;
+    butter2(w->env_lp[0], tan_small(0.5f * step * TOW_WATCH_ENV_CUT));
+    w->env_lp[1][0] = w->env_lp[0][0];
+    w->env_lp[1][1] = w->env_lp[0][1];
+    w->env_sum = 0.0f;
+    w->env_phase = 0;
+    w->env_warm = TOW_WATCH_ENV_WARM;
+    w->env_pos = w->env_n = 0;
+    for (i = 0; i <= TOW_WATCH_BLOCKS; ++i) {
+        for (k = 0; k <= TOW_WATCH_ENV_LAGS; ++k) {
+            w->env_acc[i][k] = 0.0f;
+        }
+        w->env_cnt[i] = 0;
+    }
+    w->env_full = 0;
 }
 
 /* the window starts again: filters, history, blocks, fits and outputs */
@@ -129,6 +194,10 @@ static void reset(tow_watch_t *w, tow_watch_reason_t why)
     }
     w->cur = w->cur_n = w->blocks_full = 0;
     w->fit_next = TOW_WATCH_BLOCKS;
+    /* a fault leaves the mode where it was: the energy's band stays where
+     * the last fits put it; a new tuning starts it at f_t */
+    env_restart(w, (why == TOW_WATCH_FILLING || why == TOW_WATCH_RETUNED || !(w->env_f_hz > 0.0f)) ? w->f_t_hz
+                                                                                                  : w->env_f_hz);
     w->zeta = w->zeta_lo = w->zeta_sd = w->f_hz = NAN;
     w->below_n = 0;
     w->reason = TOW_WATCH_FILLING;
@@ -210,25 +279,33 @@ static bool screen(tow_watch_t *w, float x, uint32_t t_ms)
     return fault == TOW_WATCH_OK;
 }
 
+/* y into the ring hist[len] (its next slot *pos, *n values held, up to
+ * len) and y times each held value k samples back into acc[k] */
+static void lag_products(float *hist, int32_t len, int32_t *pos, int32_t *n, float y, float *acc)
+{
+    int32_t k;
+    hist[*pos] = y;
+    if (*n < len) {
+        *n += 1;
+    }
+    for (k = 0; k < *n; ++k) {
+        int32_t j = *pos - k;
+        if (j < 0) {
+            j += len;
+        }
+        acc[k] += y * hist[j];
+    }
+    *pos = (*pos + 1) % len;
+}
+
 /* one decimated sample: its lagged products into the filling block */
 static void take_decimated(tow_watch_t *w, float y)
 {
     if (w->warm > 0) {
         w->warm -= 1;
     } else {
-        int32_t k;
-        w->hist[w->hist_pos] = y;
-        if (w->hist_n < TOW_WATCH_LAGS) {
-            w->hist_n += 1;
-        }
-        for (k = 0; k < w->hist_n; ++k) {
-            int32_t j = w->hist_pos - k;
-            if (j < 0) {
-                j += TOW_WATCH_LAGS;
-            }
-            w->acc[w->cur][k] += y * w->hist[j];
-        }
-        w->hist_pos = (w->hist_pos + 1) % TOW_WATCH_LAGS;
+        lag_products(w->hist, TOW_WATCH_LAGS, &w->hist_pos, &w->hist_n, y, w->acc[w->cur]);
+        env_take(w, y);
         if (w->cur_n == 0) {
             w->cur_t0_ms = w->last_t_ms;
         }
@@ -247,6 +324,34 @@ static void take_decimated(tow_watch_t *w, float y)
     }
 }
 
+/* one decimated sample y into the energy path: demodulated, low-passed,
+ * |z|^2 summed; every TOW_WATCH_SPP samples an energy sample and its
+ * lagged products into the filling block */
+static void env_take(tow_watch_t *w, float y)
+{
+    const float re = biquad(&w->env_lp[0][1], biquad(&w->env_lp[0][0], y * w->env_pr));
+    const float im = biquad(&w->env_lp[1][1], biquad(&w->env_lp[1][0], y * w->env_pi));
+    const float pr = w->env_pr * w->env_cr - w->env_pi * w->env_ci;
+    const float pi = w->env_pr * w->env_ci + w->env_pi * w->env_cr;
+    const float g = 1.5f - 0.5f * (pr * pr + pi * pi); /* |p| held at 1 */
+    w->env_pr = pr * g;
+    w->env_pi = pi * g;
+    w->env_sum += re * re + im * im;
+    w->env_phase += 1;
+    if (w->env_phase >= TOW_WATCH_SPP) {
+        const float e = w->env_sum / (float)TOW_WATCH_SPP;
+        w->env_phase = 0;
+        w->env_sum = 0.0f;
+        if (w->env_warm > 0) {
+            w->env_warm -= 1;
+        } else {
+            lag_products(w->env_hist, TOW_WATCH_ENV_LAGS, &w->env_pos, &w->env_n, e, w->env_acc[w->cur]);
+            w->env_acc[w->cur][TOW_WATCH_ENV_LAGS] += e;
+            w->env_cnt[w->cur] += 1;
+        }
+    }
+}
+
 /* a block completed: it joins the window, the oldest leaves, the fits start */
 static void block_done(tow_watch_t *w)
 {
@@ -255,6 +360,13 @@ static void block_done(tow_watch_t *w)
     for (k = 0; k < TOW_WATCH_LAGS; ++k) {
         w->acc[w->cur][k] = 0.0f; /* the oldest block's slot becomes the filling one */
     }
+    for (k = 0; k <= TOW_WATCH_ENV_LAGS; ++k) {
+        w->env_acc[w->cur][k] = 0.0f;
+    }
+    w->env_cnt[w->cur] = 0;
+    if (w->env_full < TOW_WATCH_BLOCKS) {
+        w->env_full += 1;
+    }
     w->cur_n = 0;
     if (w->blocks_full < TOW_WATCH_BLOCKS) {
         w->blocks_full += 1;
@@ -262,6 +374,7 @@ static void block_done(tow_watch_t *w)
     if (w->blocks_full == TOW_WATCH_BLOCKS) {
         w->fit_next = -1;
         w->fit_lost = false;
+        w->env_bad = false;
     }
 }
 
@@ -279,18 +392,26 @@ static bool fit_step(tow_watch_t *w)
 {
     bool done = false;
     if (w->fit_next < TOW_WATCH_BLOCKS) {
-        float z = NAN, f = NAN;
+        float z = NAN, f = NAN, ez = NAN;
         if (w->fit_lost) {
             /* a fit of the set lost the mode: the rest are not needed */
         } else if (fit_window(w, w->fit_next, &z, &f)) {
             if (w->fit_next < 0) {
                 w->win_zeta = z;
                 w->win_f = f;
+                w->env_k2 = env_last_lag(z);
             } else {
                 w->fit_zeta[w->fit_next] = z;
             }
         } else {
             w->fit_lost = true;
+        }
+        if (w->fit_lost || !env_fit_window(w, w->fit_next, &ez)) {
+            w->env_bad = true;
+        } else if (w->fit_next < 0) {
+            w->env_zeta = ez;
+        } else {
+            w->env_fit[w->fit_next] = ez;
         }
         w->fit_next += 1;
         if (w->fit_next == TOW_WATCH_BLOCKS) {
@@ -301,21 +422,45 @@ static bool fit_step(tow_watch_t *w)
     return done;
 }
 
-/* the set's result: the estimate and its jackknife bound, or the reason */
-static void publish(tow_watch_t *w)
+/* the delete-one-block jackknife's standard deviation of v[] */
+static float jackknife_sd(const float v[TOW_WATCH_BLOCKS])
 {
     const float n = (float)TOW_WATCH_BLOCKS;
     float mean = 0.0f, ss = 0.0f;
     int32_t i;
     for (i = 0; i < TOW_WATCH_BLOCKS; ++i) {
-        mean += w->fit_zeta[i];
+        mean += v[i];
     }
     mean /= n;
     for (i = 0; i < TOW_WATCH_BLOCKS; ++i) {
-        const float e = w->fit_zeta[i] - mean;
+        const float e = v[i] - mean;
         ss += e * e;
     }
-    ss = sqrtf((n - 1.0f) / n * ss);
+    return sqrtf((n - 1.0f) / n * ss);
+}
+
+/* the set's result: the estimate and its jackknife bound, or the reason.
+ * Two estimates of the damping: the correlation's root (zeta_AR, the
+ * peak's width) and the energy's decay (zeta_E). A frequency that
+ * wanders (gusts) widens the peak and leaves the energy's decay as it
+ * is, so zeta_AR >= zeta_E in expectation; zeta_E is the noisier (its
+ * record holds fewer independent values). The estimate is zeta_E when
+ * zeta_AR - zeta_E exceeds t times its jackknife spread (the peak is
+ * widened beyond chance), otherwise zeta_AR; zeta_AR alone while the
+ * energy's band is not set at the measured frequency or its window is
+ * not full. Then the band follows the measured frequency. */
+static void publish(tow_watch_t *w)
+{
+    const bool seen = !w->fit_lost && !w->win_weak;
+    const bool relock = seen && !(fabsf(w->win_f - w->env_f_hz) <= TOW_WATCH_RELOCK * w->env_f_hz);
+    const bool env_ok = !relock && w->env_full >= TOW_WATCH_BLOCKS && !w->env_bad;
+    const float ss_env = jackknife_sd(w->env_fit);
+    /* the root above the energy's upper bound: the peak is wider than
+     * the energy's decay allows */
+    const bool use_env = env_ok && w->win_f * w->window_s >= TOW_WATCH_ENV_MIN_CYCLES &&
+                         w->win_zeta - w->env_zeta > TOW_WATCH_T95 * ss_env;
+    const float zeta = use_env ? w->env_zeta : w->win_zeta;
+    const float ss = use_env ? ss_env : jackknife_sd(w->fit_zeta);
     w->zeta = w->zeta_lo = w->zeta_sd = w->f_hz = NAN;
     if (w->fit_lost) {
         w->reason = TOW_WATCH_MODE_LOST;
@@ -323,15 +468,20 @@ static void publish(tow_watch_t *w)
         w->reason = TOW_WATCH_WEAK;
     } else if (w->win_f * w->window_s < w->min_cycles) {
         w->reason = TOW_WATCH_FEW_CYCLES;
-    } else if (!(ss <= fabsf(w->win_zeta) * TOW_WATCH_MAX_COV) && !(ss <= TOW_WATCH_SD_FLOOR)) {
+    } else if (!(ss <= fabsf(zeta) * TOW_WATCH_MAX_COV) && !(ss <= TOW_WATCH_SD_FLOOR)) {
         w->reason = TOW_WATCH_SPREAD;
     } else {
-        w->zeta = w->win_zeta;
+        w->zeta = zeta;
         w->f_hz = w->win_f;
         w->zeta_sd = ss;
-        w->zeta_lo = w->win_zeta - TOW_WATCH_T95 * ss;
+        w->zeta_lo = zeta - TOW_WATCH_T95 * ss;
         w->reason = TOW_WATCH_OK;
         w->estimates += 1u;
+        w->env_estimates += use_env ? 1u : 0u;
+    }
+    if (relock) {
+        env_restart(w, w->win_f);
+        w->relocks += 1u;
     }
     /* the alarm's persistence: estimates in a row below zeta_alarm */
     w->below_n = (w->reason == TOW_WATCH_OK && w->zeta < w->zeta_alarm) ? w->below_n + 1 : 0;
@@ -393,6 +543,67 @@ static bool fit_window(tow_watch_t *w, int32_t without, float *zeta, float *f_hz
         w->win_weak = w->win_amp * sqrtf(n) < TOW_WATCH_MIN_AMP;
     }
     return found;
+}
+
+/* The energy's correlation is fitted over lags ENV_K1 .. the lag returned:
+ * where the mode's own part has fallen by e^2 at most, had it the
+ * correlation root's damping zeta_ar (which the gusts widen, never
+ * narrow: the mode's energy lasts at least that long). Beyond, the
+ * gusts' slower modulation of the energy would be read as the mode's.
+ * At least ENV_K1 + 2, at most ENV_LAGS - 1. */
+static int32_t env_last_lag(float zeta_ar)
+{
+    int32_t k2 = TOW_WATCH_ENV_LAGS - 1;
+    if (zeta_ar > 0.0f) {
+        /* e^(-2 zeta 2 pi m) = e^-2: m = 1 / (2 pi zeta) periods */
+        const float m = 1.0f / (2.0f * TOW_PI_F * zeta_ar);
+        if (m < (float)(TOW_WATCH_ENV_LAGS - 1 - TOW_WATCH_ENV_K1)) {
+            k2 = TOW_WATCH_ENV_K1 + (int32_t)(m + 0.5f);
+        }
+    }
+    return (k2 < TOW_WATCH_ENV_K1 + 2) ? TOW_WATCH_ENV_K1 + 2 : k2;
+}
+
+/* The energy's correlation over the window (without block `without`, -1:
+ * all): c(k) = S(k) / n - m^2, its decay per period rho by least squares
+ * of c(k + 1) on c(k), k = ENV_K1 .. env_k2 - 1, and the damping it
+ * gives, rho = e^(-2 zeta 2 pi f_d T) for T = SPP dt_dec. false when the
+ * energy's window is not full or rho is not positive. */
+static bool env_fit_window(tow_watch_t *w, int32_t without, float *zeta)
+{
+    float c[TOW_WATCH_ENV_LAGS + 1];
+    float n = 0.0f;
+    bool ok = false;
+    int32_t i, k;
+    const int32_t skip = (without < 0) ? -1 : (w->cur + 1 + without) % (TOW_WATCH_BLOCKS + 1);
+    for (k = 0; k <= TOW_WATCH_ENV_LAGS; ++k) {
+        c[k] = 0.0f;
+    }
+    for (i = 0; i <= TOW_WATCH_BLOCKS; ++i) {
+        if (i != w->cur && i != skip) {
+            for (k = 0; k <= TOW_WATCH_ENV_LAGS; ++k) {
+                c[k] += w->env_acc[i][k];
+            }
+            n += (float)w->env_cnt[i];
+        }
+    }
+    if (w->env_full >= TOW_WATCH_BLOCKS && n > (float)TOW_WATCH_ENV_LAGS) {
+        const float m = c[TOW_WATCH_ENV_LAGS] / n;
+        float num = 0.0f, den = 0.0f, rho;
+        for (k = TOW_WATCH_ENV_K1; k <= w->env_k2; ++k) {
+            c[k] = c[k] / n - m * m;
+        }
+        for (k = TOW_WATCH_ENV_K1; k < w->env_k2; ++k) {
+            num += c[k] * c[k + 1];
+            den += c[k] * c[k];
+        }
+        rho = num / den;
+        if (rho > 0.0f && tow_finite(rho)) {
+            *zeta = -tow_ln(rho) / (4.0f * TOW_PI_F * w->env_f_hz * (float)TOW_WATCH_SPP * w->dt_dec_s);
+            ok = tow_finite(*zeta);
+        }
+    }
+    return ok;
 }
 
 /* R(k) = sum_j a_j R(k - j), k = SKIP + ORDER .. LAGS - 1 (the lags below

@@ -38,7 +38,29 @@
  *     window's blocks (B. Efron, C. Stein, "The jackknife estimate of
  *     variance", Ann. Statist. 9(3), 1981), zeta_lo = zeta - t s with t
  *     Student's 95 % point for B - 1 degrees of freedom (the lower end of a
- *     two-sided 90 % interval, as towid's).
+ *     two-sided 90 % interval, as towid's);
+ *  8. the energy's decay, a second estimate of the damping: the decimated
+ *     signal demodulated at f_d (a phasor), low-passed (fourth-order
+ *     Butterworth, corner TOW_WATCH_ENV_CUT f_d), |z|^2 averaged over
+ *     each TOW_WATCH_SPP samples (one period of f_t): the mode's energy E.
+ *     For a mode forced by white noise the covariance of E decays as
+ *     e^(-2 zeta w tau) whatever its frequency does meanwhile (the phase
+ *     drops out of |z|^2): a frequency that the gusts move widens the
+ *     correlation's peak (step 4 reads the width) but not the energy's
+ *     decay. Its decay per period rho by least squares of c(k + 1) on c(k)
+ *     from lag TOW_WATCH_ENV_K1 to where the mode's part has fallen by
+ *     e^2 at step 4's damping (further, the gusts' slower modulation of E
+ *     would be read as the mode's); the same jackknife. f_d is f_t until
+ *     a window's fits measure the mode more than TOW_WATCH_RELOCK from it;
+ *     then the band moves there and its window refills;
+ *  9. the estimate: step 8's when step 4's lies above its upper bound
+ *     (zeta_E + t s_E: the peak is wider than the energy's decay allows)
+ *     and the window holds TOW_WATCH_ENV_MIN_CYCLES periods; otherwise
+ *     step 4's, the less noisy (E's record holds about window_s 2 zeta w
+ *     independent values: in fewer periods its low tail, which the choice
+ *     picks out, reached zeta_alarm on linear records, docs/watch.md);
+ *     step 4's alone while step 8's window is not full at the measured
+ *     frequency.
  * The fits run after a block completes, one fit per sample taken (the
  * window's and the B jackknife fits over B + 1 samples), so no sample
  * costs more than one fit.
@@ -70,6 +92,12 @@
 #define TOW_WATCH_MIN_AMP 1.0f /* a mode's amplitude at lag SKIP: this many R(0) / sqrt(n) */
 #define TOW_WATCH_MAX_COV 0.6f /* the jackknife's s at most this times |zeta| ... */
 #define TOW_WATCH_SD_FLOOR 0.01f /* ... or at most this */
+#define TOW_WATCH_ENV_CUT 0.15f /* the energy's band: its low-pass corner, times f_d */
+#define TOW_WATCH_ENV_K1 2     /* the energy's correlation fitted from this lag (periods of f_t) ... */
+#define TOW_WATCH_ENV_LAGS 13  /* ... to TOW_WATCH_ENV_LAGS - 1 */
+#define TOW_WATCH_ENV_WARM 8   /* energy samples skipped while its filters settle */
+#define TOW_WATCH_RELOCK 0.05f /* a measured frequency this far from f_d moves the energy's band */
+#define TOW_WATCH_ENV_MIN_CYCLES 400.0f /* the energy's estimate only from a window of this many periods */
 
 /* Why there is no estimate (tow_watch_t.reason; counted in resets[]):
  * X(NAME, name, meaning), the enum TOW_WATCH_<NAME> in this order. */
@@ -133,6 +161,23 @@ typedef struct {
     float fit_zeta[TOW_WATCH_BLOCKS]; /* the jackknife's: zeta without block i */
     float win_zeta, win_f;
     bool fit_lost;
+    /* the energy path (step 8): the decimated signal demodulated at f_d
+     * by a phasor, low-passed (two sections each for re and im), its
+     * |z|^2 averaged over TOW_WATCH_SPP samples into one energy sample */
+    float env_f_hz;       /* f_d, the frequency demodulated at */
+    float env_cr, env_ci; /* e^(-i 2 pi f_d dt_dec) */
+    float env_pr, env_pi; /* the phasor now */
+    tow_biquad_t env_lp[2][2]; /* [re, im][section] */
+    float env_sum;        /* |z|^2 summed over the samples of this energy sample */
+    int32_t env_phase, env_warm;
+    float env_hist[TOW_WATCH_ENV_LAGS]; /* the latest energy samples, ring */
+    int32_t env_pos, env_n;
+    float env_acc[TOW_WATCH_BLOCKS + 1][TOW_WATCH_ENV_LAGS + 1]; /* lagged products, [LAGS]: sum */
+    int32_t env_cnt[TOW_WATCH_BLOCKS + 1]; /* energy samples a block */
+    int32_t env_full;     /* complete blocks since the energy's window restarted */
+    int32_t env_k2;       /* the set's last lag of the energy's fit */
+    float env_zeta, env_fit[TOW_WATCH_BLOCKS]; /* the window's energy damping, the jackknife's */
+    bool env_bad;         /* a fit of the set found no decay */
     /* scratch of one fit (here, not on the stack: the stack budget is 1 KiB) */
     float r[TOW_WATCH_LAGS];
     float qr[TOW_WATCH_LAGS - TOW_WATCH_SKIP - TOW_WATCH_ORDER][TOW_WATCH_ORDER + 1];
@@ -146,6 +191,8 @@ typedef struct {
     int32_t below_n;      /* estimates in a row below zeta_alarm (the alarm's persistence) */
     /* counters */
     uint32_t samples, fits, estimates;
+    uint32_t env_estimates; /* estimates that are the energy's decay (the correlation's read wider) */
+    uint32_t relocks;     /* moves of the energy's band to the measured frequency */
     uint32_t resets[TOW_WATCH_REASONS]; /* by reason */
 } tow_watch_t;
 
@@ -183,7 +230,9 @@ tow_status_t tow_watch_tune(tow_watch_t *w, float f_model_hz);
  * window. Untuned: the sample is counted and otherwise ignored. Returns
  * true when the estimate changed (a fit set finished). Cost: the filters
  * and one decimated sample's lagged products (TOW_WATCH_LAGS
- * multiply-adds) at most, plus at most one least-squares fit and its roots
+ * multiply-adds) and energy path (four biquads, a phasor step; every
+ * TOW_WATCH_SPP decimated samples TOW_WATCH_ENV_LAGS multiply-adds) at
+ * most, plus at most one least-squares fit, its roots and one energy fit
  * (a few thousand operations) in the samples after a block completes. */
 bool tow_watch_sample(tow_watch_t *w, float x, uint32_t t_ms);
 

@@ -85,9 +85,9 @@ static int watch_test(void)
         const st_watch_vector_t *v = &st_watch_vectors[n];
         int ok = st_watch_record(&app.watch, v);
         {
-            const float got[3] = {app.watch.zeta, app.watch.zeta_lo, app.watch.f_hz};
+            const float got[ST_WATCH_NOUT] = ST_WATCH_OUTPUTS(app.watch);
             ok = ok && (uint32_t)app.watch.reason == v->reason && app.watch.fits == v->fits;
-            for (k = 0u; k < 3u; ++k) ok = ok && bits(got[k]) == v->out[k];
+            for (k = 0u; k < (uint32_t)ST_WATCH_NOUT; ++k) ok = ok && bits(got[k]) == v->out[k];
         }
         same += (uint32_t)ok;
     }

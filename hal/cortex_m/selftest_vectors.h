@@ -39,16 +39,22 @@ extern const uint32_t st_nvectors;
  * (gen_vectors computes them from the mode's frequency and damping; 0, 0:
  * white noise), driven by sums of four xorshift uniforms, at 50 Hz for
  * ST_WATCH_SECONDS into a watch with a 300 s window; then its reason,
- * fits and outputs, compared bit for bit. */
+ * fits and outputs, compared bit for bit: the estimate, and the energy
+ * path's own damping and band (steps 8-9 of tow_watch.h), which the
+ * estimate takes only in longer windows. */
 #include "tow_watch.h"
 
 #define ST_WATCH_SECONDS 360u
+
+/* the outputs compared, of a tow_watch_t w */
+#define ST_WATCH_NOUT 5
+#define ST_WATCH_OUTPUTS(w) {(w).zeta, (w).zeta_lo, (w).f_hz, (w).env_zeta, (w).env_f_hz}
 
 typedef struct {
     float a1, a2, f_tune_hz;
     uint32_t seed;
     uint32_t reason, fits;
-    uint32_t out[3]; /* zeta, zeta_lo, f_hz as bits */
+    uint32_t out[ST_WATCH_NOUT]; /* ST_WATCH_OUTPUTS as bits */
 } st_watch_vector_t;
 extern const st_watch_vector_t st_watch_vectors[]; /* in .testvec (not the flash budget's) */
 extern const uint32_t st_nwatch;

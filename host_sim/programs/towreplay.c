@@ -314,8 +314,11 @@ static void summary(const replay_t *r, const args_t *a, const tow_logrd_t *rd)
                 r->app.sets_on_change);
         const tow_watch_t *w = &r->app.watch;
         if (w->samples > 0u) {
-            fprintf(stderr, "  damping watch: %u samples, %u estimates of %u fits, now %s; reset by:", (unsigned)w->samples,
-                    (unsigned)w->estimates, (unsigned)w->fits, tow_watch_reason_name(w->reason));
+            fprintf(stderr,
+                    "  damping watch: %u samples, %u estimates of %u fits (%u of them the energy's decay, the band"
+                    " moved %u times), now %s; reset by:",
+                    (unsigned)w->samples, (unsigned)w->estimates, (unsigned)w->fits, (unsigned)w->env_estimates,
+                    (unsigned)w->relocks, tow_watch_reason_name(w->reason));
             unsigned any = 0;
             for (int k = 0; k < TOW_WATCH_REASONS; ++k) {
                 if (w->resets[k]) {

@@ -87,17 +87,17 @@ static void print_watch_vectors(void)
             fprintf(stderr, "gen_vectors: the watch refused vector %d's set-up\n", i);
             exit(1);
         }
-        const float out[3] = {w.zeta, w.zeta_lo, w.f_hz};
+        const float out[ST_WATCH_NOUT] = ST_WATCH_OUTPUTS(w);
         printf("    {");
         pf(v.a1);
         printf(", ");
         pf(v.a2);
         printf(", ");
         pf(v.f_tune_hz);
-        printf(", 0x%08xu, %uu, %uu, {0x%08xu, 0x%08xu, 0x%08xu}}, /* %s zeta %.4g f %.4g */\n",
-               (unsigned)v.seed, (unsigned)w.reason, (unsigned)w.fits, (unsigned)bits(out[0]),
-               (unsigned)bits(out[1]), (unsigned)bits(out[2]), tow_watch_reason_name(w.reason),
-               (double)w.zeta, (double)w.f_hz);
+        printf(", 0x%08xu, %uu, %uu, {", (unsigned)v.seed, (unsigned)w.reason, (unsigned)w.fits);
+        for (int k = 0; k < ST_WATCH_NOUT; ++k) printf("%s0x%08xu", k ? ", " : "", (unsigned)bits(out[k]));
+        printf("}}, /* %s zeta %.4g f %.4g, the energy's %.4g at %.4g Hz */\n", tow_watch_reason_name(w.reason),
+               (double)w.zeta, (double)w.f_hz, (double)w.env_zeta, (double)w.env_f_hz);
     }
     printf("};\nconst uint32_t st_nwatch = %d;\n", N);
 }

@@ -119,6 +119,9 @@ static void run_mode(tow_watch_t *w, double zeta, unsigned long long seed, uint3
     assert_int_equal(w->reason, TOW_WATCH_FILLING); /* 8 blocks of 75 s and the filters' settling */
     feed(w, &m, 60.0, t_ms);
     assert_int_equal(w->estimates + (w->reason != TOW_WATCH_OK), 1); /* one set of fits done */
+    /* the fits found the mode 10 % from f_t: the energy's band moved there */
+    assert_int_equal(w->relocks, 1);
+    CHECK_REL(w->env_f_hz, 0.15 * sqrt(1.0 - zeta * zeta), 0.01, "the energy's band at the measured frequency");
     assert_false(tow_watch_alarm(w));                                 /* one estimate: never an alarm */
     feed(w, &m, 76.0, t_ms);
 }
@@ -168,6 +171,72 @@ static void test_estimate(void **state)
         assert_true(w.reason != TOW_WATCH_OK || w.zeta > 0.2f);
         assert_false(tow_watch_alarm(&w));
     }
+}
+
+/* a 0.6 Hz mode whose frequency wanders as gusts move it (5 % RMS, an
+ * Ornstein-Uhlenbeck process of 6 s memory: moderate turbulence on towsim's
+ * flights, docs/watch.md): the AR(2) recursion with its angle moved
+ * sample by sample, 1300 s (4 estimates after the first window) of each of
+ * 20 records. The correlation's root reads the peak's width, two to five
+ * times the damping here; the energy's decay does not widen. Held: the
+ * roots' median above twice the truth; the energy's median within 40 %
+ * of it (measured +24 % over 180 windows of such records: the least
+ * squares over few lags; a single window's c.o.v. about 0.3); the latest
+ * estimate the energy's in at least 12 records (measured 14), the alarm
+ * holding in at least 5 (measured 7: at 0.015 a window's energy reads
+ * above 0.02 about half the time; from the roots alone, none). */
+static void wander_record(tow_watch_t *w, unsigned long long seed, double *root, double *energy, int *env, int *alarm)
+{
+    const double f = 0.6, zeta = 0.015, sd = 0.05, tau_s = 6.0, dt = 1.0 / FS_HZ;
+    const double wn = 2.0 * M_PI * f, r = exp(-zeta * wn * dt), a_ou = exp(-dt / tau_s);
+    double x1 = 0.0, x2 = 0.0, d = 0.0;
+    uint32_t t = 0u;
+    assert_int_equal(tow_watch_init(w, FS_HZ, 900, 0.02f, 60), TOW_OK);
+    assert_int_equal(tow_watch_tune(w, (float)f), TOW_OK);
+    for (long k = -100000; k < (long)(1300.0 * FS_HZ); ++k) {
+        d = a_ou * d + sd * sqrt(1.0 - a_ou * a_ou) * normal(&seed);
+        const double x = 2.0 * r * cos(wn * (1.0 + d) * dt) * x1 - r * r * x2 + normal(&seed);
+        x2 = x1, x1 = x;
+        if (k >= 0) {
+            t += 20u;
+            (void)tow_watch_sample(w, (float)(9.81 + 0.01 * x), t);
+        }
+    }
+    assert_int_equal(w->relocks, 0); /* tuned at the mode: the band stays */
+    *root = w->win_zeta;
+    *energy = w->env_zeta;
+    *env += w->zeta == w->env_zeta && w->zeta_lo < w->zeta;
+    *alarm += tow_watch_alarm(w);
+}
+
+/* the median of n values (sorted in place) */
+static double median_of(double *v, int n)
+{
+    for (int i = 1; i < n; ++i) {
+        for (int j = i; j > 0 && v[j - 1] > v[j]; --j) {
+            const double t = v[j];
+            v[j] = v[j - 1], v[j - 1] = t;
+        }
+    }
+    return 0.5 * (v[(n - 1) / 2] + v[n / 2]);
+}
+
+static void test_wander(void **state)
+{
+    (void)state;
+    static tow_watch_t w;
+    double root[20], energy[20];
+    int env = 0, alarm = 0;
+    for (int r = 0; r < 20; ++r) {
+        wander_record(&w, 0x243f6a8885a308d3ull + 977ull * (unsigned long long)r, &root[r], &energy[r], &env, &alarm);
+    }
+    const double root_med = median_of(root, 20), energy_med = median_of(energy, 20);
+    print_message("wander: the roots' median %.4f, the energy's %.4f (%.4f .. %.4f); the estimate the energy's in "
+                  "%d of 20, %d alarms\n",
+                  root_med, energy_med, energy[0], energy[19], env, alarm);
+    assert_true(root_med > 2.0 * 0.015);
+    assert_true(env >= 12 && alarm >= 5);
+    CHECK_REL(energy_med, 0.015, 0.4, "the energy's damping under a wandering frequency");
 }
 
 /* each fault resets the window, is counted and leaves no estimate */
@@ -375,6 +444,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_contract),
         cmocka_unit_test(test_estimate),
+        cmocka_unit_test(test_wander),
         cmocka_unit_test(test_faults),
         cmocka_unit_test(test_app),
         cmocka_unit_test(test_tension),
