@@ -9,6 +9,7 @@ static void design(tow_watch_t *w);
 static void butter2(tow_biquad_t s[2], float k);
 static float tan_small(float x);
 static void sincos_small(float x, float *c, float *s);
+static void env_clear_block(tow_watch_t *w, int32_t i);
 static void env_restart(tow_watch_t *w, float f_d_hz);
 static void env_take(tow_watch_t *w, float y);
 static int32_t env_last_lag(float zeta_ar);
@@ -142,6 +143,16 @@ static void design(tow_watch_t *w)
     butter2(w->lp, tan_small(TOW_PI_F * 2.0f * w->f_t_hz / w->fs_hz));
 }
 
+/* the energy's block i emptied: its lagged products, sum and count */
+static void env_clear_block(tow_watch_t *w, int32_t i)
+{
+    int32_t k;
+    for (k = 0; k <= TOW_WATCH_ENV_LAGS; ++k) {
+        w->env_acc[i][k] = 0.0f;
+    }
+    w->env_cnt[i] = 0;
+}
+
 /* the energy path starts again, demodulating at f_d_hz: its filters,
  * phasor, history and blocks */
 static void env_restart(tow_watch_t *w, float f_d_hz)
@@ -150,7 +161,7 @@ static void env_restart(tow_watch_t *w, float f_d_hz)
      * f_d within 1.5 of f_t: the phasor's step below pi / 2, the
      * band's corner below 0.4 (tan_small's range) */
     const float step = 2.0f * TOW_PI_F * f_d_hz * w->dt_dec_s;
-    int32_t i, k;
+    int32_t i;
     w->env_f_hz = f_d_hz;
     sincos_small(step, &w->env_cr, &w->env_ci);
     w->env_ci = -w->env_ci;
@@ -164,10 +175,7 @@ static void env_restart(tow_watch_t *w, float f_d_hz)
     w->env_warm = TOW_WATCH_ENV_WARM;
     w->env_pos = w->env_n = 0;
     for (i = 0; i <= TOW_WATCH_BLOCKS; ++i) {
-        for (k = 0; k <= TOW_WATCH_ENV_LAGS; ++k) {
-            w->env_acc[i][k] = 0.0f;
-        }
-        w->env_cnt[i] = 0;
+        env_clear_block(w, i);
     }
     w->env_full = 0;
 }
@@ -196,8 +204,7 @@ static void reset(tow_watch_t *w, tow_watch_reason_t why)
     w->fit_next = TOW_WATCH_BLOCKS;
     /* a fault leaves the mode where it was: the energy's band stays where
      * the last fits put it; a new tuning starts it at f_t */
-    env_restart(w, (why == TOW_WATCH_FILLING || why == TOW_WATCH_RETUNED || !(w->env_f_hz > 0.0f)) ? w->f_t_hz
-                                                                                                  : w->env_f_hz);
+    env_restart(w, (why == TOW_WATCH_FILLING || why == TOW_WATCH_RETUNED) ? w->f_t_hz : w->env_f_hz);
     w->zeta = w->zeta_lo = w->zeta_sd = w->f_hz = NAN;
     w->below_n = 0;
     w->reason = TOW_WATCH_FILLING;
@@ -360,10 +367,7 @@ static void block_done(tow_watch_t *w)
     for (k = 0; k < TOW_WATCH_LAGS; ++k) {
         w->acc[w->cur][k] = 0.0f; /* the oldest block's slot becomes the filling one */
     }
-    for (k = 0; k <= TOW_WATCH_ENV_LAGS; ++k) {
-        w->env_acc[w->cur][k] = 0.0f;
-    }
-    w->env_cnt[w->cur] = 0;
+    env_clear_block(w, w->cur);
     if (w->env_full < TOW_WATCH_BLOCKS) {
         w->env_full += 1;
     }
