@@ -19,7 +19,7 @@
 # (malformed counts them).
 # -S HOSTS: parallel's sshlogins ("2/user@host,host2"; ":" is this
 # machine). Each job runs in a work dir of its own on its host
-# (~/.parallel/tmp/..., removed after): the log and the config are copied
+# (~/.towfleet-HOST-PID-N, removed after): the log and the config are copied
 # there by rsync, the summary and messages copied back. Each host needs
 # towreplay (the package) and rsync; the ssh command is $PARALLEL_SSH's
 # (parallel's own variable: a config file, keys).
@@ -70,13 +70,17 @@ while read -r log cfg rest; do
     fi
 done < "$dir/manifest"
 [ "$n" -gt 0 ] || { echo "fleet.sh: $manifest: no sorties" >&2; exit 2; }
-# parallel's arguments; with -S each job runs in a work dir of its own
-# (--wd ...): the log and the config go there by their file names (rsync's
-# /./), the outputs come back to DIR/N.*, --cleanup removes the work dir
+# parallel's arguments; with -S each job runs in a work dir of its own: the
+# log and the config go there by their file names (rsync's /./), the
+# outputs come back to DIR/N.*, --cleanup removes them and the emptied dir.
+# The dir sits directly in the login dir, not under parallel's own "--wd
+# ..." (~/.parallel/tmp/...): there one job's cleanup removes the emptied
+# ~/.parallel while the next job's mkdir -p creates its dir under it, and
+# that job fails ("mkdir: cannot create directory './.parallel/tmp'")
 set -- --colsep '[[:space:]]+' --joblog "$dir/joblog" --halt never
 [ "$jobs" -gt 0 ] && set -- "$@" -j "$jobs"
 if [ -n "$hosts" ]; then
-    set -- "$@" -S "$hosts" --wd ... --cleanup --transferfile '{1//}/./{1/}' --transferfile '{2//}/./{2/}' \
+    set -- "$@" -S "$hosts" --wd ".towfleet-$(hostname)-$$-{#}" --cleanup --transferfile '{1//}/./{1/}' --transferfile '{2//}/./{2/}' \
         --return "$dir/./{#}.json" --return "$dir/./{#}.err"
     [ -z "$ident" ] || set -- "$@" --return "$dir/./{#}.id.json" --return "$dir/./{#}.id.err"
     out=; log_arg='{1/}'; cfg_arg='{2/}'

@@ -104,8 +104,8 @@ for h in 1 2; do
     grep -q "Accepted publickey for $U from 10.77.$h.1" "$t/sshd$h.log" || fail "host $h's sshd logged no login"
 done
 echo "  jobs: $n1 on host1, $n2 on host2 (parallel's job log; both sshd logs show the logins)"
-left=$(find "$t/home/.parallel/tmp" -mindepth 1 2>/dev/null | wc -l)
-[ "$left" -eq 0 ] || { find "$t/home/.parallel/tmp" | head; fail "$left files left in the hosts' work dirs"; }
+left=$(find "$t/home" -mindepth 1 -maxdepth 1 -name '.towfleet-*' | wc -l)
+[ "$left" -eq 0 ] || { find "$t/home" -path '*/.towfleet-*' | head; fail "$left work dirs left on the hosts"; }
 echo "  the hosts' work dirs removed (--cleanup)"
 
 # ---- towid on each sortie over the hosts: 20 sorties with the body IMU, ten
