@@ -2,6 +2,7 @@
 #include "tow_verdict.h"
 
 #include <math.h>
+#include <stdbool.h>
 
 double tow_vd_distance(const tow_vd_obs_t *o, double pred)
 {
@@ -19,21 +20,30 @@ double tow_vd_chi2_99(int k)
 void tow_vd_decide(const tow_vd_obs_t *obs, int n, const char *const keys[TOW_VD_MODELS],
                    const int family[TOW_VD_MODELS], tow_vd_t *v)
 {
-    int most = 0;
-    for (int m = 0; m < TOW_VD_MODELS; ++m) {
-        v->chi2[m] = 0, v->dof[m] = 0;
-        for (int i = 0; i < n && keys[m]; ++i) {
-            const double d = tow_vd_distance(&obs[i], obs[i].pred[m]);
-            if (!isfinite(d)) continue;
-            v->chi2[m] += d * d;
+    for (int m = 0; m < TOW_VD_MODELS; ++m) v->chi2[m] = 0, v->dof[m] = 0, v->chi2_compared[m] = 0;
+    v->compared = 0;
+    for (int i = 0; i < n; ++i) {
+        double d[TOW_VD_MODELS];
+        bool every = true;
+        for (int m = 0; m < TOW_VD_MODELS; ++m) {
+            if (!keys[m]) continue;
+            d[m] = tow_vd_distance(&obs[i], obs[i].pred[m]);
+            if (!isfinite(d[m])) {
+                every = false;
+                continue;
+            }
+            v->chi2[m] += d[m] * d[m];
             ++v->dof[m];
         }
-        v->limit99[m] = v->dof[m] > 0 ? tow_vd_chi2_99(v->dof[m]) : NAN;
-        if (v->dof[m] > most) most = v->dof[m];
+        for (int m = 0; every && m < TOW_VD_MODELS; ++m)
+            if (keys[m]) v->chi2_compared[m] += d[m] * d[m];
+        v->compared += every;
     }
     v->best = -1;
-    for (int m = 0; m < TOW_VD_MODELS; ++m)
-        if (keys[m] && v->dof[m] == most && most > 0 && (v->best < 0 || v->chi2[m] < v->chi2[v->best])) v->best = m;
+    for (int m = 0; m < TOW_VD_MODELS; ++m) {
+        v->limit99[m] = v->dof[m] > 0 ? tow_vd_chi2_99(v->dof[m]) : NAN;
+        if (keys[m] && v->compared > 0 && (v->best < 0 || v->chi2_compared[m] < v->chi2_compared[v->best])) v->best = m;
+    }
     if (v->best < 0) {
         v->verdict = "not enough data";
         return;
@@ -43,8 +53,8 @@ void tow_vd_decide(const tow_vd_obs_t *obs, int n, const char *const keys[TOW_VD
         return;
     }
     for (int m = 0; m < TOW_VD_MODELS; ++m) {
-        if (m == v->best || !keys[m] || v->dof[m] != most || family[m] == family[v->best]) continue;
-        if (v->chi2[m] - v->chi2[v->best] < TOW_VD_SEPARATE) {
+        if (!keys[m] || family[m] == family[v->best]) continue;
+        if (v->chi2_compared[m] - v->chi2_compared[v->best] < TOW_VD_SEPARATE) {
             v->verdict = "not enough data";
             return;
         }

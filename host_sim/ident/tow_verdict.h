@@ -1,19 +1,24 @@
 /* tow_verdict.h - which model the measured damping favours: per measured
  * mode and model the distance of the measured damping from the prediction
  * in units of its interval (the 90 % interval's half on the prediction's
- * side, / 1.645: one standard deviation), and over every mode of every
- * segment a chi-square per model. The verdict:
- * - "not enough data" when no mode has an interval, or when the best model
- *   and another of a different family (family[]: towid's are the drag
- *   laws, so the paper, the lumped quasi-static light wire and the heavy
- *   wire share one, full drag has its own) are closer than
- *   TOW_VD_SEPARATE; within a family the best is named, and the
- *   chi-squares say how far the others are;
- * - "neither" when the best model's chi-square is above the 99 % point for
- *   its degrees of freedom (Wilson and Hilferty's approximation);
- * - else the best model's key.
- * Models with no prediction for a mode leave that mode out of their sum;
- * a model compared on fewer modes than the best is not taken. */
+ * side, / 1.645: one standard deviation), and per model the chi-square of
+ * those distances. Two sums per model:
+ * - over every mode it predicts (chi2, dof): how well it fits on its own;
+ * - over the modes every compared model predicts (chi2_compared, compared):
+ *   the models weighed on the same measurements. A mode only some models
+ *   predict (a heavy wire's own mode beside the body) cannot weigh between
+ *   a model that predicts it and one that does not, so it stays out.
+ * The verdict:
+ * - "not enough data" when no mode is predicted by every compared model,
+ *   or when the best model on those modes and another of a different
+ *   family (family[]: towid's are the drag laws, so the paper, the lumped
+ *   quasi-static light wire and the heavy wire share one, full drag has its
+ *   own) are closer than TOW_VD_SEPARATE; within a family the best is
+ *   named, and the chi-squares say how far the others are;
+ * - "neither" when the best model's chi-square over every mode it predicts
+ *   is above the 99 % point for that many (Wilson and Hilferty's
+ *   approximation);
+ * - else the best model's key. */
 #ifndef TOW_VERDICT_H
 #define TOW_VERDICT_H
 
@@ -26,9 +31,11 @@ typedef struct {
 } tow_vd_obs_t;
 
 typedef struct {
-    double chi2[TOW_VD_MODELS];
-    int dof[TOW_VD_MODELS];           /* modes compared */
+    double chi2[TOW_VD_MODELS];       /* over every mode the model predicts */
+    int dof[TOW_VD_MODELS];           /* how many */
     double limit99[TOW_VD_MODELS];    /* the 99 % point for that many */
+    double chi2_compared[TOW_VD_MODELS]; /* over the modes every compared model predicts */
+    int compared;                     /* how many */
     int best;                         /* -1: none */
     const char *verdict;              /* a key, "neither" or "not enough data" */
 } tow_vd_t;

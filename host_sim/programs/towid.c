@@ -622,11 +622,12 @@ static void write_json(FILE *f, const char *log, const char *cfg, const seg_t *g
     for (int md = 0; md < TOW_MD_COUNT; ++md) {
         fprintf(f, "%s\"%s\": ", md ? ", " : "", tow_md_key[md]);
         if (v->dof[md] > 0)
-            fprintf(f, "{\"chi2\": %.6g, \"modes\": %d, \"limit99\": %.6g}", v->chi2[md], v->dof[md], v->limit99[md]);
+            fprintf(f, "{\"chi2\": %.6g, \"modes\": %d, \"limit99\": %.6g, \"compared_chi2\": %.6g}", v->chi2[md],
+                    v->dof[md], v->limit99[md], v->chi2_compared[md]);
         else
             fputs("null", f);
     }
-    fputs("}}}\n", f);
+    fprintf(f, "}, \"compared_modes\": %d}}\n", v->compared);
 }
 
 // ---- plots ----
@@ -1074,9 +1075,14 @@ static int all_logs(char **logs, int n, const args_t *a, const tow_config_t *cfg
     static const int family[TOW_VD_MODELS] = {0, 0, 1, 0}; /* by drag law */
     tow_vd_t v;
     tow_vd_decide(obs, nobs, tow_md_key, family, &v);
-    fprintf(stderr, "%s: verdict over %d measured modes: %s", PROG, nobs, v.verdict);
-    for (int md = 0; md < TOW_MD_COUNT; ++md)
-        if (v.dof[md] > 0) fprintf(stderr, "; %s chi2 %.3g on %d (99 %%: %.3g)", tow_md_key[md], v.chi2[md], v.dof[md], v.limit99[md]);
+    fprintf(stderr, "%s: verdict over %d measured modes (%d weighed: every model predicts them): %s", PROG, nobs,
+            v.compared, v.verdict);
+    for (int md = 0; md < TOW_MD_COUNT; ++md) {
+        if (v.dof[md] == 0) continue;
+        fprintf(stderr, "; %s chi2 %.3g (", tow_md_key[md], v.chi2_compared[md]);
+        if (v.dof[md] != v.compared) fprintf(stderr, "on its %d: %.3g, ", v.dof[md], v.chi2[md]);
+        fprintf(stderr, "99 %%: %.3g)", v.limit99[md]);
+    }
     fputc('\n', stderr);
     free(obs);
     const int csv_err = a->csv ? fclose(csv) : fflush(stdout), json_err = json ? fclose(json) : 0;

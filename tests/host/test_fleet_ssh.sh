@@ -146,6 +146,36 @@ for band in 50 70; do
 done
 echo "  towid on 20 IMU sorties over both hosts ($n1 and $n2 jobs): $nm modes in the database; the pooled verdict"
 echo "  names the quasi-static drag law for the one body and full drag for the other, at 50 and 70 m/s"
+# fleet_id.sql's rule is towid's: with each sortie its own body and every
+# mode in one airspeed band, the pooled verdict of a sortie is the one
+# towid gave it: the same drag law (or neither, or not enough data), the
+# same number of compared modes and the best's chi-square within 0.01 +
+# 1e-4 of it (the table holds towid's numbers to 6 digits, and the paper
+# and the lumped quasi-static wire can differ in the fourth)
+cp "$t/imu.db" "$t/each.db"
+sqlite3 "$t/each.db" "UPDATE sorties SET body = log; UPDATE modes SET tas_mps = 55" || fail "each.db"
+sqlite3 -separator '|' "$t/each.db" < tools/fleet_id.sql > "$t/each.sql" || fail "fleet_id.sql on each.db"
+sqlite3 -separator '|' "$t/each.db" "SELECT log, json(result) FROM identified" > "$t/each.towid"
+/usr/bin/python3 - "$t/each.sql" "$t/each.towid" <<'PY' || fail "fleet_id.sql's verdict of a sortie alone is not towid's"
+import json, sys
+law = lambda v: {"paper": "qs", "lumped_quasi_static": "qs", "heavy_wire": "qs", "lumped_full_drag": "full"}.get(v, v)
+sql = {}
+for l in open(sys.argv[1]):
+    f = l.rstrip("\n").split("|")
+    if len(f) == 10: sql[f[0]] = (int(f[2]), float(f[4]), law(f[9]))
+same = 0
+for l in open(sys.argv[2]):
+    log, j = l.rstrip("\n").split("|", 1)
+    v = json.loads(j)["verdict"]
+    c2 = min(x["compared_chi2"] for x in v["chi2"].values() if x)
+    n, s2, w = sql.get(log, (None, float("nan"), None))
+    if n != v["compared_modes"] or w != law(v["model"]) or not abs(s2 - c2) <= 0.01 + 1e-4 * c2:
+        print("  %s: towid %s on %d modes, chi2 %.4g; fleet_id.sql %s on %s, %.4g" % (log, v["model"], v["compared_modes"], c2, w, n, s2))
+    else:
+        same += 1
+print("  fleet_id.sql on each sortie alone: towid's verdict, compared modes and chi-square in %d of %d" % (same, len(sql)))
+sys.exit(0 if same == len(sql) == 20 else 1)
+PY
 
 # ---- one damping-against-length plot per body from the pooled modes
 # (tools/fleet_plot.sh): a PNG each, holding every mode the pooled verdict

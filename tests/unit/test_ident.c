@@ -11,6 +11,7 @@
 #include "tow_sig.h"
 #include "tow_ssi.h"
 #include "tow_synth.h"
+#include "tow_verdict.h"
 
 static void test_resample_line_and_gap(void **st)
 {
@@ -231,6 +232,55 @@ static void test_ssi_refusals(void **st)
     free(y);
 }
 
+/* the verdict (tow_verdict.h): models weighed on the modes all of them
+ * predict. Each measurement 0.2 in [0.1, 0.3] (one deviation 0.1 / 1.645). */
+static void test_verdict(void **st)
+{
+    (void)st;
+    static const char *const keys[TOW_VD_MODELS] = {"paper", "lumped_quasi_static", "lumped_full_drag", "heavy_wire"};
+    static const int family[TOW_VD_MODELS] = {0, 0, 1, 0};
+    const double sd = 0.1 / 1.645;
+    tow_vd_obs_t o[8];
+    tow_vd_t v;
+    /* six modes full drag fits (0.25) and the quasi-static law does not
+     * (0.05), and two only the heavy wire predicts, where it fits (0.19):
+     * full drag, on the six; counting all of a model's modes instead, the
+     * heavy wire's eight would have been weighed against the others' six */
+    for (int i = 0; i < 8; ++i) {
+        const int own = i >= 6;
+        o[i] = (tow_vd_obs_t){0.2, 0.1, 0.3, {own ? NAN : 0.05, own ? NAN : 0.05, own ? NAN : 0.25, own ? 0.19 : 0.05}};
+    }
+    tow_vd_decide(o, 8, keys, family, &v);
+    assert_string_equal(v.verdict, "lumped_full_drag");
+    assert_int_equal(v.compared, 6);
+    assert_int_equal(v.dof[3], 8);
+    assert_int_equal(v.dof[2], 6);
+    CHECK_REL(v.chi2_compared[2], 6 * pow(0.05 / sd, 2), 1e-12, "full drag on the six");
+    CHECK_REL(v.chi2_compared[3], 6 * pow(0.15 / sd, 2), 1e-12, "the heavy wire on the six");
+    CHECK_REL(v.chi2[3], 6 * pow(0.15 / sd, 2) + 2 * pow(0.01 / sd, 2), 1e-12, "the heavy wire on its eight");
+    CHECK_REL(v.limit99[3], tow_vd_chi2_99(8), 1e-15, "its 99 %% point");
+    /* the best on the compared modes fits badly on its own: neither */
+    for (int i = 0; i < 6; ++i) o[i].pred[2] = 0.5;
+    tow_vd_decide(o, 6, keys, family, &v);
+    assert_string_equal(v.verdict, "neither");
+    assert_int_equal(v.best, 0);
+    /* the drag laws as close as each other (0.25 and 0.15): not enough data */
+    for (int i = 0; i < 6; ++i) o[i].pred[0] = o[i].pred[1] = o[i].pred[3] = 0.15, o[i].pred[2] = 0.25;
+    tow_vd_decide(o, 6, keys, family, &v);
+    assert_string_equal(v.verdict, "not enough data");
+    /* within a family the best is named, the drag laws apart */
+    for (int i = 0; i < 6; ++i) o[i].pred[0] = 0.05, o[i].pred[1] = 0.19, o[i].pred[3] = 0.17, o[i].pred[2] = 0.5;
+    tow_vd_decide(o, 6, keys, family, &v);
+    assert_string_equal(v.verdict, "lumped_quasi_static");
+    /* no mode every model predicts: not enough data, whatever each fits */
+    for (int i = 0; i < 6; ++i)
+        for (int m = 0; m < TOW_VD_MODELS; ++m) o[i].pred[m] = m == i % TOW_VD_MODELS ? 0.2 : NAN;
+    tow_vd_decide(o, 6, keys, family, &v);
+    assert_string_equal(v.verdict, "not enough data");
+    assert_int_equal(v.compared, 0);
+    assert_int_equal(v.best, -1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -238,7 +288,7 @@ int main(void)
         cmocka_unit_test(test_lowpass_gain),          cmocka_unit_test(test_synth_variance),
         cmocka_unit_test(test_ssi_two_modes),         cmocka_unit_test(test_era_decays),
         cmocka_unit_test(test_au_law),
-        cmocka_unit_test(test_ssi_refusals),
+        cmocka_unit_test(test_ssi_refusals),           cmocka_unit_test(test_verdict),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
