@@ -5,6 +5,8 @@
 CC      ?= gcc
 BUILD   ?= build
 MCU     ?= cortex_m4f
+# the jobs the long recipes' own builds run (make test, asan, cross-arm64, deb): one a core
+JOBS    ?= $(shell nproc 2>/dev/null || echo 1)
 include linker/$(MCU).mk
 
 FW_STRICT := -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror
@@ -262,7 +264,7 @@ export MCU_CC MCU_ARCH MCU_LDSCRIPT MCU_QEMU MCU_NAME MCU_SIZE MCU_NM BUDGET_FLA
 T ?=
 test: ## everything: packages, build, unit tests, host checks, target, vcan VM, lint, fuzz, ASan (README's test command)
 	sh tools/install_deps.sh
-	$(MAKE) all firmware
+	$(MAKE) -j$(JOBS) all firmware
 	T=$(T) sh tests/run_all.sh $(BUILD)
 
 # the fast loop leaves out what make test alone runs: the emulators, the VMs,
@@ -449,13 +451,13 @@ install: programs man ## install under DESTDIR/PREFIX: programs, man pages, exam
 # (FMA), which the x86-64 build never does; the core's -std=c99 already
 # means off, the host code's gnu11 would mean fast
 cross-arm64: ## the daemon and host tools for arm64 in build-arm64/ (gcc-aarch64-linux-gnu; bit-exact with x86-64)
-	$(MAKE) BUILD=build-arm64 CC=aarch64-linux-gnu-gcc EXTRA_CFLAGS=-ffp-contract=off programs bit-builds \
+	$(MAKE) -j$(JOBS) BUILD=build-arm64 CC=aarch64-linux-gnu-gcc EXTRA_CFLAGS=-ffp-contract=off programs bit-builds \
 	    build-arm64/tests/notify_listen
 
 deb: ## the Debian package from the committed tree (debian/, dpkg-buildpackage) in BUILD/deb, lintian-checked
 	rm -rf $(BUILD)/deb && mkdir -p $(BUILD)/deb/towadvisor-$(VERSION)
 	git archive HEAD | tar -x -C $(BUILD)/deb/towadvisor-$(VERSION)
-	cd $(BUILD)/deb/towadvisor-$(VERSION) && dpkg-buildpackage -us -uc -b > ../build.log 2>&1 || { tail -30 ../build.log; exit 1; }
+	cd $(BUILD)/deb/towadvisor-$(VERSION) && dpkg-buildpackage -us -uc -b -j$(JOBS) > ../build.log 2>&1 || { tail -30 ../build.log; exit 1; }
 	lintian --fail-on error $(BUILD)/deb/towadvisor_$(VERSION)_*.changes | tee $(BUILD)/deb/lintian.txt
 	ls -l $(BUILD)/deb/*.deb
 
@@ -484,11 +486,12 @@ lint: ## clang-tidy and cppcheck on firmware/, hal/, the INI loader, the log rea
 	sh tests/host/test_lint.sh
 
 # Under the sanitizers test_box_limits_dense takes 2 cases instead of 4
-# (its exact reference, ref_advise at 275 samples a case, is its time).
+# (its exact reference, ref_advise at 275 samples a case, is its time); the
+# suite runs as two shards at once, one a core.
 asan: ## the host suite under AddressSanitizer + UndefinedBehaviorSanitizer
-	$(MAKE) BUILD=build-asan EXTRA_CFLAGS="$(SAN)" all
+	$(MAKE) -j$(JOBS) BUILD=build-asan EXTRA_CFLAGS="$(SAN)" all
 	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 SKIP_PURITY=1 SKIP_DISPLAY=1 SKIP_DEPLOY=1 TOW_BOX_LIMIT_CASES=2 \
-	    TOW_IDENT_QUICK=1 TOW_TOWID_SEEDS=2 \
+	    TOW_IDENT_QUICK=1 TOW_TOWID_SEEDS=2 SHARDS=2 \
 	    sh tests/run_all.sh build-asan
 
 coverage: ## gcov line and branch coverage of firmware/ from the unit tests

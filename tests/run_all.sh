@@ -8,8 +8,46 @@ failed=0
 failures=""
 
 # T=NAME (make check T=NAME, make test T=NAME): only the tests whose name
-# is NAME (a unit test binary or a check's name)
-want() { [ -z "${T:-}" ] || [ "$T" = "$1" ]; }
+# is NAME (a unit test binary or a check's name). SHARD=K/N: only the K-th
+# of every N tests, in the order they are listed here (SHARDS below)
+nth=0
+want() {
+    [ -z "${T:-}" ] || [ "$T" = "$1" ] || return 1
+    [ -n "${SHARD:-}" ] || return 0
+    nth=$((nth + 1))
+    [ $(((nth - 1) % ${SHARD#*/})) -eq $((${SHARD%/*} - 1)) ]
+}
+
+# SHARDS=N: the run as N shards at once (SHARD=1/N .. N/N), for a suite
+# whose tests each keep to one core (make asan); their outputs one after
+# the other, the counts summed
+if [ -n "${SHARDS:-}" ] && [ -z "${SHARD:-}" ]; then
+    d=$(mktemp -d); trap 'rm -rf "$d"' EXIT
+    k=1
+    while [ "$k" -le "$SHARDS" ]; do
+        SHARD=$k/$SHARDS sh "$0" "$B" > "$d/$k" 2>&1 &
+        echo $! > "$d/$k.pid"
+        k=$((k + 1))
+    done
+    k=1; p=0; f=0; names=""
+    while [ "$k" -le "$SHARDS" ]; do
+        wait "$(cat "$d/$k.pid")"
+        sed '/^failed:/d; /^[0-9]* passed, [0-9]* failed$/d' "$d/$k"
+        c=$(sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\1 \2/p' "$d/$k")
+        [ -n "$c" ] || c="0 1"  # a shard that did not finish
+        p=$((p + ${c% *})); f=$((f + ${c#* }))
+        names="$names$(sed -n 's/^failed://p' "$d/$k")"
+        k=$((k + 1))
+    done
+    if [ -n "${T:-}" ] && [ $((p + f)) -eq 0 ]; then
+        echo "run_all.sh: no test named '$T' in this run"
+        exit 2
+    fi
+    [ -z "$names" ] || echo "failed:$names"
+    echo "$p passed, $f failed"
+    [ "$f" -eq 0 ]
+    exit
+fi
 
 # seconds since the epoch, to a millisecond
 now() { date +%s.%N | cut -c1-14; }
@@ -61,7 +99,7 @@ for extra in tests/suite_*.sh; do
     . "$extra"
 done
 
-if [ -n "${T:-}" ] && [ $((passed + failed)) -eq 0 ]; then
+if [ -n "${T:-}" ] && [ $((passed + failed)) -eq 0 ] && [ -z "${SHARD:-}" ]; then
     echo "run_all.sh: no test named '$T' in this run"
     exit 2
 fi

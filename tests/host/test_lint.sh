@@ -20,15 +20,15 @@ PROGRAMS="host_sim/programs/towadvd.c host_sim/programs/towview.c"
 SRC="firmware/*.c hal/*.c hal/linux/*.c hal/fake/*.c host_sim/support/tow_ini.c $READERS $PROGRAMS"
 # every folder's headers (the compiler's own lists are per folder; the tools take the union)
 INC=$(make -s --no-print-directory floors | cut -d: -f2 | tr ' ' '\n' | sort -u | sed '/^$/d; s/^/-I/' | tr '\n' ' ')
-cppcheck --enable=warning,style,performance,portability --std=c99 -DTOW_ASSERT_HOOK --inline-suppr --error-exitcode=1 -q \
+# both cores: cppcheck's -j, clang-tidy a file a process, two at a time
+# shellcheck disable=SC2086
+cppcheck -j 2 --enable=warning,style,performance,portability --std=c99 -DTOW_ASSERT_HOOK --inline-suppr --error-exitcode=1 -q \
     $INC --suppress=missingIncludeSystem $SRC hal/cortex_m/*.c
 echo "cppcheck: clean"
-for f in firmware/*.c; do
-    clang-tidy -quiet "$f" -- -std=c99 -Ifirmware -fno-math-errno -DTOW_ASSERT_HOOK 2>/dev/null
-done
-for f in hal/*.c hal/linux/*.c hal/fake/*.c host_sim/support/tow_ini.c $READERS $PROGRAMS; do
-    # shellcheck disable=SC2086
-    clang-tidy -quiet "$f" -- -std=gnu11 -DTOW_ASSERT_HOOK $INC 2>/dev/null
-done
+printf '%s\n' firmware/*.c |
+    xargs -P 2 -I{} clang-tidy -quiet {} -- -std=c99 -Ifirmware -fno-math-errno -DTOW_ASSERT_HOOK 2>/dev/null
+# shellcheck disable=SC2086
+printf '%s\n' hal/*.c hal/linux/*.c hal/fake/*.c host_sim/support/tow_ini.c $READERS $PROGRAMS |
+    xargs -P 2 -I{} clang-tidy -quiet {} -- -std=gnu11 -DTOW_ASSERT_HOOK $INC 2>/dev/null
 echo "clang-tidy: clean"
 sh tests/host/misra.sh
