@@ -19,8 +19,9 @@ want() {
 }
 
 # SHARDS=N: the run as N shards at once (SHARD=1/N .. N/N), for a suite
-# whose tests each keep to one core (make asan); their outputs one after
-# the other, the counts summed
+# whose tests mostly keep to one core and to their own temporary files
+# (make asan: no VM, emulator, browser or deployment); their outputs one
+# after the other, the counts summed
 if [ -n "${SHARDS:-}" ] && [ -z "${SHARD:-}" ]; then
     d=$(mktemp -d); trap 'rm -rf "$d"' EXIT
     k=1
