@@ -112,7 +112,7 @@ CREATE TABLE IF NOT EXISTS identified (log TEXT PRIMARY KEY, verdict TEXT, segme
 CREATE TABLE IF NOT EXISTS modes (log TEXT, segment INTEGER, t0_s REAL, t1_s REAL, kind TEXT, cable_m REAL,
     tas_mps REAL, rho_kgm3 REAL, segment_status TEXT, name TEXT, f_hz REAL, f_lo_hz REAL, f_hi_hz REAL, zeta REAL,
     zeta_lo REAL, zeta_hi REAL, zeta_floor_cov REAL, cycles REAL, status TEXT, paper_zeta REAL,
-    lumped_quasi_static_zeta REAL, lumped_full_drag_zeta REAL, heavy_wire_zeta REAL);
+    lumped_quasi_static_zeta REAL, lumped_full_drag_zeta REAL, heavy_wire_zeta REAL, heavy_wire_full_drag_zeta REAL);
 DELETE FROM modes WHERE log IN (SELECT log FROM f);
 INSERT OR REPLACE INTO identified
 SELECT log, j->>'\$.verdict.model', json_array_length(j, '\$.segments'),
@@ -124,10 +124,16 @@ SELECT f.log, s.key + 1, s.value->>'t0_s', s.value->>'t1_s', s.value->>'kind', s
        md.value->>'f_lo_hz', md.value->>'f_hi_hz', md.value->>'zeta', md.value->>'zeta_lo', md.value->>'zeta_hi',
        md.value->>'zeta_floor_cov', md.value->>'cycles', md.value->>'status',
        md.value->>'\$.predicted.paper.zeta', md.value->>'\$.predicted.lumped_quasi_static.zeta',
-       md.value->>'\$.predicted.lumped_full_drag.zeta', md.value->>'\$.predicted.heavy_wire.zeta'
+       md.value->>'\$.predicted.lumped_full_drag.zeta', md.value->>'\$.predicted.heavy_wire.zeta',
+       md.value->>'\$.predicted.heavy_wire_full_drag.zeta'
 FROM f, json_each(f.j, '\$.segments') s, json_each(s.value, '\$.modes') md;
 SQL
 )
+# a database whose table modes predates the full-drag heavy wire gains its column
+if [ -n "$ident" ] && [ -f "$db" ] && [ "$(sqlite3 "$db" "SELECT count(*) FROM pragma_table_info('modes')")" -gt 0 ] &&
+    [ "$(sqlite3 "$db" "SELECT count(*) FROM pragma_table_info('modes') WHERE name = 'heavy_wire_full_drag_zeta'")" -eq 0 ]; then
+    sqlite3 "$db" "ALTER TABLE modes ADD COLUMN heavy_wire_full_drag_zeta REAL"
+fi
 sqlite3 "$db" <<SQL
 CREATE TEMP TABLE manifest (n INTEGER PRIMARY KEY, log TEXT, config TEXT);
 INSERT INTO manifest VALUES $man_sql;

@@ -8,17 +8,20 @@
 -- (compared_chi2: the models weighed on the same modes) and over every mode
 -- it predicts (chi2, against its 99 % point); the best model on the
 -- compared modes named when its own chi2 is below its 99 % point and every
--- model of the other drag law is at least 6.63 worse.
+-- model of the other drag law is at least 6.63 worse; drag_law the named
+-- model's ("quasi-static": the paper, the lumped and the heavy wire; "full":
+-- full drag, light or heavy).
 --   sqlite3 -header -column fleet.db < tools/fleet_id.sql
 
 -- 1. The pooled verdict per body and airspeed band
 WITH models(model, family) AS (VALUES ('paper', 0), ('lumped_quasi_static', 0), ('lumped_full_drag', 1),
-                                      ('heavy_wire', 0)),
+                                      ('heavy_wire', 0), ('heavy_wire_full_drag', 1)),
 obs AS (
     SELECT m.rowid AS id, s.body, CAST(m.tas_mps / 10 AS INTEGER) * 10 AS band, m.zeta, m.zeta_lo, m.zeta_hi,
            x.model, x.family,
            CASE x.model WHEN 'paper' THEN m.paper_zeta WHEN 'lumped_quasi_static' THEN m.lumped_quasi_static_zeta
-                        WHEN 'lumped_full_drag' THEN m.lumped_full_drag_zeta ELSE m.heavy_wire_zeta END AS pred
+                        WHEN 'lumped_full_drag' THEN m.lumped_full_drag_zeta WHEN 'heavy_wire' THEN m.heavy_wire_zeta
+                        ELSE m.heavy_wire_full_drag_zeta END AS pred
     FROM modes m JOIN sorties s USING (log) CROSS JOIN models x
     WHERE m.status != 'not enough data' AND m.name != 'unmatched' AND m.zeta_lo IS NOT NULL),
 dist AS (
@@ -41,7 +44,9 @@ best AS (
 SELECT body, band AS tas_band_mps, nc AS compared_modes, model AS best, round(chi2c, 2) AS compared_chi2,
        round(other, 2) AS other_drag_law_chi2, n AS modes, round(chi2, 2) AS chi2, round(limit99, 2) AS limit99,
        CASE WHEN nc = 0 THEN 'not enough data' WHEN chi2 > limit99 THEN 'neither'
-            WHEN other IS NULL OR other - chi2c < 6.63 THEN 'not enough data' ELSE model END AS verdict
+            WHEN other IS NULL OR other - chi2c < 6.63 THEN 'not enough data' ELSE model END AS verdict,
+       CASE WHEN nc = 0 OR chi2 > limit99 OR other IS NULL OR other - chi2c < 6.63 THEN NULL
+            WHEN family = 1 THEN 'full' ELSE 'quasi-static' END AS drag_law
 FROM best ORDER BY body, band;
 
 -- 2. Each sortie's own verdict, and how many modes it measured

@@ -11,9 +11,9 @@
  * The verdict:
  * - "not enough data" when no mode is predicted by every compared model,
  *   or when the best model on those modes and another of a different
- *   family (family[]: towid's are the drag laws, so the paper, the lumped
- *   quasi-static light wire and the heavy wire share one, full drag has its
- *   own) are closer than TOW_VD_SEPARATE; within a family the best is
+ *   family (family[]: towid's are the drag laws, tow_md_drag: the paper,
+ *   the lumped quasi-static light wire and the heavy wire share one, full
+ *   drag with a light or heavy wire the other) are closer than TOW_VD_SEPARATE; within a family the best is
  *   named, and the chi-squares say how far the others are;
  * - "neither" when the best model's chi-square over every mode it predicts
  *   is above the 99 % point for that many (Wilson and Hilferty's
@@ -22,7 +22,7 @@
 #ifndef TOW_VERDICT_H
 #define TOW_VERDICT_H
 
-#define TOW_VD_MODELS 4
+#define TOW_VD_MODELS 5 /* towid's: tow_modes.h's TOW_MD_COUNT */
 #define TOW_VD_SEPARATE 6.63 /* chi-square difference, one degree of freedom at 99 % */
 
 typedef struct {

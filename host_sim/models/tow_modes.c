@@ -8,7 +8,15 @@
 
 #include "tow_lumped.h"
 
-const char *const tow_md_key[TOW_MD_COUNT] = {"paper", "lumped_quasi_static", "lumped_full_drag", "heavy_wire"};
+const char *const tow_md_key[TOW_MD_COUNT] = {"paper", "lumped_quasi_static", "lumped_full_drag", "heavy_wire",
+                                              "heavy_wire_full_drag"};
+const int tow_md_drag[TOW_MD_COUNT] = {TOW_LM_QUASI_STATIC, TOW_LM_QUASI_STATIC, TOW_LM_FULL, TOW_LM_QUASI_STATIC,
+                                       TOW_LM_FULL};
+
+const char *tow_md_drag_name(int drag)
+{
+    return drag == TOW_LM_FULL ? "full" : "quasi-static";
+}
 
 /* one upper root of a pair, in tau units, as a mode in seconds */
 static void add(tow_md_pred_t out[TOW_MD_MAX], int *n, const char *name, double complex lam, double tau0_s)
@@ -52,9 +60,8 @@ int tow_md_predict(const tow_config_t *cfg, tow_md_model_t model, double cable_m
 {
     *n = 0;
     tow_lm_t m;
-    const tow_lm_drag_t drag = model == TOW_MD_LUMPED_FULL ? TOW_LM_FULL : TOW_LM_QUASI_STATIC;
-    tow_lm_from_config(cfg, tas_mps, rho_kgm3, segments, drag, &m);
-    if (model == TOW_MD_HEAVY) {
+    tow_lm_from_config(cfg, tas_mps, rho_kgm3, segments, (tow_lm_drag_t)tow_md_drag[model], &m);
+    if (model == TOW_MD_HEAVY || model == TOW_MD_HEAVY_FULL) {
         if (!(cfg->wire_mass_per_m_kg > 0)) return 1;
     } else {
         m.wire_mass_per_m_kg = 0.0;

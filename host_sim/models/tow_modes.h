@@ -5,7 +5,8 @@
  * identification): the paper ((39), the quasi-static light wire), the
  * lumped model with quasi-static drag and a light wire, with full drag and
  * a light wire, and with quasi-static drag and the configuration's heavy
- * wire (its weight and its inertia; only where the wire has mass).
+ * wire (its weight and its inertia; only where the wire has mass), and
+ * with full drag and that heavy wire.
  * Host code: double, allocates per call (the lumped model's). */
 #ifndef TOW_MODES_H
 #define TOW_MODES_H
@@ -20,11 +21,16 @@ typedef enum {
     TOW_MD_LUMPED_QS,       /* lumped, quasi-static drag, light wire */
     TOW_MD_LUMPED_FULL,     /* lumped, full drag, light wire */
     TOW_MD_HEAVY,           /* lumped, quasi-static drag, the config's wire mass */
+    TOW_MD_HEAVY_FULL,      /* lumped, full drag, the config's wire mass */
     TOW_MD_COUNT
 } tow_md_model_t;
 
 /* the JSON keys of SPEC's "predicted" object, by model */
 extern const char *const tow_md_key[TOW_MD_COUNT];
+/* each model's drag law (TOW_LM_QUASI_STATIC or TOW_LM_FULL): the verdict's families */
+extern const int tow_md_drag[TOW_MD_COUNT];
+/* the drag laws' names in the verdict ("quasi-static", "full") */
+const char *tow_md_drag_name(int drag);
 
 #define TOW_MD_MAX 8 /* modes a model predicts at most (three, and a heavy wire's mixed ones) */
 

@@ -44,6 +44,7 @@
 #include "tow_verdict.h"
 
 #define PROG "towid"
+_Static_assert(TOW_VD_MODELS == TOW_MD_COUNT, "the verdict weighs every model towid predicts");
 #define MAX_SEG 256
 #define IMU_DT_S 0.02 /* the grid the channels are resampled to: the IMU's 50 Hz */
 
@@ -618,6 +619,11 @@ static void write_json(FILE *f, const char *log, const char *cfg, const seg_t *g
     }
     fputs("],\n \"verdict\": {\"model\": ", f);
     tow_json_str(f, v->verdict);
+    fputs(", \"drag_law\": ", f);
+    if (v->best >= 0 && v->verdict == tow_md_key[v->best])
+        tow_json_str(f, tow_md_drag_name(tow_md_drag[v->best]));
+    else
+        fputs("null", f);
     fputs(", \"chi2\": {", f);
     for (int md = 0; md < TOW_MD_COUNT; ++md) {
         fprintf(f, "%s\"%s\": ", md ? ", " : "", tow_md_key[md]);
@@ -642,9 +648,9 @@ static int g_npts;
 
 static const char *const plot_modes[] = {"pendulum", "bowing", "pitching"};
 #define N_PLOT_MODES 3
-static const char *const model_colour[TOW_MD_COUNT] = {"#000000", "#808080", "#c00000", "#0050c0"};
+static const char *const model_colour[TOW_MD_COUNT] = {"#000000", "#808080", "#c00000", "#0050c0", "#e08000"};
 static const char *const model_label[TOW_MD_COUNT] = {"paper (39)", "lumped, quasi-static", "lumped, full drag",
-                                                      "lumped, heavy wire"};
+                                                      "lumped, heavy wire", "lumped, heavy wire, full drag"};
 
 /* a point for --plot, from a log's mode or a --plot-modes row; 0, or -1 out of memory */
 static int plot_point_add(point_t pt)
@@ -1037,9 +1043,8 @@ static int one_log(const char *log, const args_t *a, const tow_config_t *cfg, FI
         }
     if (json) {
         /* the verdict of this log alone */
-        static const int family[TOW_VD_MODELS] = {0, 0, 1, 0}; /* by drag law */
         tow_vd_t v;
-        tow_vd_decide(*obs ? *obs + first : NULL, *nobs - first, tow_md_key, family, &v);
+        tow_vd_decide(*obs ? *obs + first : NULL, *nobs - first, tow_md_key, tow_md_drag, &v);
         write_json(json, log, a->cfg_path, g, ng, &v);
     }
     int stab_rc = TOW_EXIT_OK;
@@ -1072,9 +1077,8 @@ static int all_logs(char **logs, int n, const args_t *a, const tow_config_t *cfg
         if (json && n > 1 && i + 1 < n) fputs(",\n", json);
     }
     if (json && n > 1) fputs("]\n", json);
-    static const int family[TOW_VD_MODELS] = {0, 0, 1, 0}; /* by drag law */
     tow_vd_t v;
-    tow_vd_decide(obs, nobs, tow_md_key, family, &v);
+    tow_vd_decide(obs, nobs, tow_md_key, tow_md_drag, &v);
     fprintf(stderr, "%s: verdict over %d measured modes (%d weighed: every model predicts them): %s", PROG, nobs,
             v.compared, v.verdict);
     for (int md = 0; md < TOW_MD_COUNT; ++md) {

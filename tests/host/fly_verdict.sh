@@ -3,8 +3,8 @@
 # minutes each, 100, 200 and 350 m at 50 and 70 m/s for 300 s apiece with
 # two payout pulses, moderate Dryden turbulence, examples/sortie.ini; SEEDS
 # flights per drag law, both with a light wire: the paper's quasi-static
-# one and full drag (towid's lumped_full_drag; it predicts no full-drag
-# heavy wire). Prints per drag law the verdicts and,
+# one and full drag (towid's verdict is counted by its drag law: a light or
+# a heavy wire, towid cannot tell these apart). Prints per drag law the verdicts and,
 # per mode, how many segments identified it and how many of those
 # intervals hold the flight's true damping (towid_check.py).
 #   fly_verdict.sh BUILD SEEDS [--targets]
@@ -36,11 +36,9 @@ for law in quasi-static full; do
     python3 - "$law" "$SEEDS" "$TARGETS" "$summary" <<'PY' || rc=1
 import json, re, sys
 law, seeds, targets, line = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
-verdicts = json.loads(re.search(r"verdicts (\{.*?\})", line).group(1))
-mine = ["lumped_full_drag"] if law == "full" else ["paper", "lumped_quasi_static", "heavy_wire"]
-other = ["paper", "lumped_quasi_static", "heavy_wire"] if law == "full" else ["lumped_full_drag"]
-right = sum(verdicts.get(k, 0) for k in mine)
-wrong = sum(verdicts.get(k, 0) for k in other)
+laws = json.loads(re.search(r"drag_laws (\{.*?\})", line).group(1))
+right = laws.get(law, 0)
+wrong = sum(n for k, n in laws.items() if k not in (law, "none"))
 m = re.search(r"bowing found (\d+) of (\d+) covered (\d+)", line)
 found, covered = (int(m.group(1)), int(m.group(3))) if m else (0, 0)
 print("%s: the drag law named in %d of %d flights, the other in %d; bowing identified in %d segments, "

@@ -139,13 +139,24 @@ n2=$(awk -F'\t' 'NR > 1 && $2 == "host2"' "$t/imusum/joblog" | wc -l)
 sqlite3 -separator ' | ' "$t/imu.db" < tools/fleet_id.sql > "$t/pooled" || fail "fleet_id.sql"
 sed 's/^/  | /' "$t/pooled" | head -4
 for band in 50 70; do
-    grep -q "^R&M 1312 typical body (SPEC 5 example) | $band | [0-9]* | [a-z_]* | .* | \(paper\|lumped_quasi_static\|heavy_wire\)$" "$t/pooled" ||
+    grep -q "^R&M 1312 typical body (SPEC 5 example) | $band | .* | quasi-static$" "$t/pooled" ||
         fail "the quasi-static body's pooled verdict at $band m/s"
-    grep -q "^full-drag body | $band | [0-9]* | [a-z_]* | .* | lumped_full_drag$" "$t/pooled" ||
+    grep -q "^full-drag body | $band | .* | full$" "$t/pooled" ||
         fail "the full-drag body's pooled verdict at $band m/s"
 done
 echo "  towid on 20 IMU sorties over both hosts ($n1 and $n2 jobs): $nm modes in the database; the pooled verdict"
 echo "  names the quasi-static drag law for the one body and full drag for the other, at 50 and 70 m/s"
+# a database whose table modes predates the full-drag heavy wire's column
+# gains it, and the sorties loaded into it after carry that prediction
+cp "$t/imu.db" "$t/old.db"
+sqlite3 "$t/old.db" "ALTER TABLE modes DROP COLUMN heavy_wire_full_drag_zeta" || fail "old.db"
+head -2 "$t/imu/manifest" > "$t/imu/two"
+TOWREPLAY=$B/bin/towreplay TOWID=$B/bin/towid sh tools/fleet.sh -d "$t/old.db" -o "$t/oldsum" "$t/imu/two" > "$t/old.out" 2>&1 ||
+    { cat "$t/old.out"; fail "fleet.sh into a database of the earlier table"; }
+[ "$(sqlite3 "$t/old.db" "SELECT count(*) FROM modes WHERE heavy_wire_full_drag_zeta IS NOT NULL")" -gt 0 ] &&
+    [ "$(sqlite3 "$t/old.db" "SELECT count(*) FROM modes")" -eq "$nm" ] ||
+    fail "the earlier table: no full-drag heavy wire's damping, or the modes' count changed"
+echo "  a database of the earlier table gains heavy_wire_full_drag_zeta and keeps its $nm modes"
 # fleet_id.sql's rule is towid's: with each sortie its own body and every
 # mode in one airspeed band, the pooled verdict of a sortie is the one
 # towid gave it: the same drag law (or neither, or not enough data), the
@@ -158,18 +169,18 @@ sqlite3 -separator '|' "$t/each.db" < tools/fleet_id.sql > "$t/each.sql" || fail
 sqlite3 -separator '|' "$t/each.db" "SELECT log, json(result) FROM identified" > "$t/each.towid"
 /usr/bin/python3 - "$t/each.sql" "$t/each.towid" <<'PY' || fail "fleet_id.sql's verdict of a sortie alone is not towid's"
 import json, sys
-law = lambda v: {"paper": "qs", "lumped_quasi_static": "qs", "heavy_wire": "qs", "lumped_full_drag": "full"}.get(v, v)
+law = lambda v: v["drag_law"] or v["model"]
 sql = {}
 for l in open(sys.argv[1]):
     f = l.rstrip("\n").split("|")
-    if len(f) == 10: sql[f[0]] = (int(f[2]), float(f[4]), law(f[9]))
+    if len(f) == 11: sql[f[0]] = (int(f[2]), float(f[4]), f[10] or f[9])
 same = 0
 for l in open(sys.argv[2]):
     log, j = l.rstrip("\n").split("|", 1)
     v = json.loads(j)["verdict"]
     c2 = min(x["compared_chi2"] for x in v["chi2"].values() if x)
     n, s2, w = sql.get(log, (None, float("nan"), None))
-    if n != v["compared_modes"] or w != law(v["model"]) or not abs(s2 - c2) <= 0.01 + 1e-4 * c2:
+    if n != v["compared_modes"] or w != law(v) or not abs(s2 - c2) <= 0.01 + 1e-4 * c2:
         print("  %s: towid %s on %d modes, chi2 %.4g; fleet_id.sql %s on %s, %.4g" % (log, v["model"], v["compared_modes"], c2, w, n, s2))
     else:
         same += 1

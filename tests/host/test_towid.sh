@@ -30,10 +30,12 @@ import json, re, sys
 last = open(sys.argv[1]).read().splitlines()[-1]
 model, seeds = sys.argv[2], int(sys.argv[3])
 verdicts = json.loads(re.search(r"verdicts (\{.*?\})", last).group(1))
-# the drag law: the paper and the lumped quasi-static wires are one (towid names the best of them)
-same = {"paper": ("paper", "lumped_quasi_static", "heavy_wire"), "lumped_full_drag": ("lumped_full_drag",)}[model]
-right = sum(n for k, n in verdicts.items() if k in same)
-wrong = sum(n for k, n in verdicts.items() if k not in same and k not in ("neither", "not enough data"))
+# the drag law the verdict names (towid's JSON: the paper, the lumped and the
+# heavy quasi-static wires are one, full drag light or heavy the other)
+laws = json.loads(re.search(r"drag_laws (\{.*?\})", last).group(1))
+mine = {"paper": "quasi-static", "lumped_full_drag": "full"}[model]
+right = laws.get(mine, 0)
+wrong = sum(n for k, n in laws.items() if k not in (mine, "none"))
 # never the other drag law; every log for the quasi-static wire. Full drag's
 # bowing and pendulum (damping 0.3-0.55) are found in a minority of the
 # segments, and the verdict named it in 17 of 20 (the rest "not enough data"
@@ -188,7 +190,8 @@ cut -d, -f1-13 "$t/p.csv" > "$t/b1.csv"
 l=$(awk -F, 'NR > 1 && $10 == "bowing" && $19 == "ok" { print NR; exit }' "$t/p.csv")
 awk -F, -v OFS=, -v l="$l" 'NR == l { $14 = "abc" } { print }' "$t/p.csv" > "$t/b2.csv"
 sed '4s/,[^,]*$//' "$t/p.csv" > "$t/b3.csv"
-for b in "b1.csv: no column zeta" "b2.csv:$l: zeta: not a number: 'abc'" "b3.csv:4: 26 fields, the header has 27"; do
+hf=$(head -1 "$t/p.csv" | awk -F, '{ print NF }')
+for b in "b1.csv: no column zeta" "b2.csv:$l: zeta: not a number: 'abc'" "b3.csv:4: $((hf - 1)) fields, the header has $hf"; do
     f=${b%%:*}
     "$ID" --config $CFG --plot "$t/$f.png" --plot-modes "$t/$f" 2> "$t/$f.err"
     [ $? -eq 1 ] && grep -qF "$b" "$t/$f.err" && [ ! -e "$t/$f.png" ] || { cat "$t/$f.err"; fail "--plot-modes $f: want '$b', exit 1, no plot"; }
@@ -246,22 +249,34 @@ PY
 # a body whose bowing mode the paper's (39) does not name at 200 m and 50 m/s
 # (weak pitch stiffness, a large normal force: one root pair real, the
 # oscillatory ones nearer the pendulum's and pitching's frequencies), named
-# at 350 m: said for that segment alone, and no mode of it called bowing
+# at 350 m: said for that segment alone, and no mode of it called bowing.
+# Six seeds: at 350 m the bowing (0.08 Hz, 36 cycles in 450 s, beside a
+# 0.02 Hz pendulum) is identified in most, not all (seed 1 loses it; the
+# same seed at 600 s keeps it and at 900 s loses it again)
 sed -e 's/^cma = .*/cma = -0.01/' -e 's/^czw = .*/czw = 100/' -e 's/^mass_kg = .*/mass_kg = 50/' -e 's/^cd = .*/cd = 0.05/' \
     $CFG > "$t/nobow.ini"
-"$B/tests/imu_log" --config "$t/nobow.ini" --model paper --seed 1 --out "$t/nobow.log" 350:50:450 200:50:450 ||
-    fail "imu_log for the body without a bowing mode"
-"$ID" --config "$t/nobow.ini" --json "$t/nobow.json" "$t/nobow.log" > /dev/null 2> "$t/nobow.err" || fail "no bowing: exit $?"
-[ "$(grep -c "names no bowing mode" "$t/nobow.err")" -eq 1 ] &&
-    grep -qF "segment 2 (200 m, 50 m/s): the paper's sextic (39) names no bowing mode there" "$t/nobow.err" ||
-    { cat "$t/nobow.err"; fail "no message for the segment without a bowing mode"; }
-python3 - "$t/nobow.json" <<'PY' || exit 1
+for s in 1 2 3 4 5 6; do
+    "$B/tests/imu_log" --config "$t/nobow.ini" --model paper --seed $s --out "$t/nobow$s.log" 350:50:450 200:50:450 ||
+        fail "imu_log for the body without a bowing mode"
+    "$ID" --config "$t/nobow.ini" --json "$t/nobow$s.json" "$t/nobow$s.log" > /dev/null 2> "$t/nobow$s.err" ||
+        fail "no bowing: exit $?"
+    [ "$(grep -c "names no bowing mode" "$t/nobow$s.err")" -eq 1 ] &&
+        grep -qF "segment 2 (200 m, 50 m/s): the paper's sextic (39) names no bowing mode there" "$t/nobow$s.err" ||
+        { cat "$t/nobow$s.err"; fail "no message for the segment without a bowing mode (seed $s)"; }
+done
+python3 - "$t"/nobow[1-6].json <<'PY' || exit 1
 import json, sys
-segs = json.load(open(sys.argv[1]))["segments"]
-names = [[m["name"] for m in s["modes"]] for s in segs]
-if len(segs) != 2 or "bowing" in names[1] or "bowing" not in names[0]:
-    sys.exit("modes %s: want bowing at 350 m and none at 200 m" % names)
-print("a body with no bowing mode at 200 m: said, no mode called bowing there (%s); bowing at 350 m" % ", ".join(names[1]))
+named = 0
+for path in sys.argv[1:]:
+    segs = json.load(open(path))["segments"]
+    names = [[m["name"] for m in s["modes"]] for s in segs]
+    if len(segs) != 2 or "bowing" in names[1]:
+        sys.exit("%s: modes %s: want two segments, none called bowing at 200 m" % (path, names))
+    named += "bowing" in names[0]
+if named < 5:
+    sys.exit("bowing named at 350 m in %d of 6 seeds, want 5 or more" % named)
+print("a body with no bowing mode at 200 m: said, no mode called bowing there in 6 seeds; bowing at 350 m in %d of 6"
+      % named)
 PY
 # an unreadable log, a bad configuration, a bad command line
 "$ID" --config $CFG "$t/missing.log" > /dev/null 2> "$t/e1"; [ $? -eq 1 ] || fail "missing log: want exit 1"

@@ -4,7 +4,9 @@ imu_log's logs (text: t0 t1 name f zeta per line) or of towsim --fly's
 (JSON: each segment's "modes"): per log the verdict, and per segment whether each
 identified named mode's 90 % interval holds the true damping of that mode.
 Prints one line per log ("verdict KEY bowing HIT/N ...") and, last, the
-totals: "logs N verdicts {key: count} bowing covered H of N segments"."""
+totals: "logs N verdicts {key: count} drag_laws {law: count} bowing
+covered H of N segments" (drag_laws: the verdict's drag law, "quasi-static"
+or "full", where it names a model; "none" where it does not)."""
 import json
 import sys
 
@@ -27,12 +29,14 @@ def main():
     pairs = sys.argv[1:]
     if len(pairs) % 2:
         sys.exit("usage: towid_check.py TRUTH JSON [TRUTH JSON ...]")
-    verdicts, hit, seen, found, segs = {}, {}, {}, {}, {}
+    verdicts, laws, hit, found, segs = {}, {}, {}, {}, {}
     for k in range(0, len(pairs), 2):
         truth = read_truth(pairs[k])
         doc = json.load(open(pairs[k + 1]))
         v = doc["verdict"]["model"]
         verdicts[v] = verdicts.get(v, 0) + 1
+        law = doc["verdict"]["drag_law"] or "none"
+        laws[law] = laws.get(law, 0) + 1
         for seg in doc["segments"]:
             # the truth segment this one lies in
             span = [key for key in truth if key[0] - 1 <= seg["t0_s"] and seg["t1_s"] <= key[1] + 1]
@@ -49,7 +53,8 @@ def main():
                 hit[m["name"]] = hit.get(m["name"], 0) + (m["zeta_lo"] <= z <= m["zeta_hi"])
         print("%s: verdict %s" % (pairs[k + 1], v))
     names = sorted(segs)
-    print("logs %d verdicts %s %s" % (len(pairs) // 2, json.dumps(verdicts, sort_keys=True),
+    print("logs %d verdicts %s drag_laws %s %s" % (len(pairs) // 2, json.dumps(verdicts, sort_keys=True),
+          json.dumps(laws, sort_keys=True),
           " ".join("%s found %d of %d covered %d" % (n, found.get(n, 0), segs[n], hit.get(n, 0)) for n in names)))
 
 

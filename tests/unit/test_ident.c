@@ -237,8 +237,9 @@ static void test_ssi_refusals(void **st)
 static void test_verdict(void **st)
 {
     (void)st;
-    static const char *const keys[TOW_VD_MODELS] = {"paper", "lumped_quasi_static", "lumped_full_drag", "heavy_wire"};
-    static const int family[TOW_VD_MODELS] = {0, 0, 1, 0};
+    /* four models weighed, the fifth (keys NULL) not: its predictions, 0, count nowhere */
+    static const char *const keys[TOW_VD_MODELS] = {"paper", "lumped_quasi_static", "lumped_full_drag", "heavy_wire", NULL};
+    static const int family[TOW_VD_MODELS] = {0, 0, 1, 0, 1};
     const double sd = 0.1 / 1.645;
     tow_vd_obs_t o[8];
     tow_vd_t v;
@@ -259,6 +260,7 @@ static void test_verdict(void **st)
     CHECK_REL(v.chi2_compared[3], 6 * pow(0.15 / sd, 2), 1e-12, "the heavy wire on the six");
     CHECK_REL(v.chi2[3], 6 * pow(0.15 / sd, 2) + 2 * pow(0.01 / sd, 2), 1e-12, "the heavy wire on its eight");
     CHECK_REL(v.limit99[3], tow_vd_chi2_99(8), 1e-15, "its 99 %% point");
+    assert_int_equal(v.dof[4], 0);
     /* the best on the compared modes fits badly on its own: neither */
     for (int i = 0; i < 6; ++i) o[i].pred[2] = 0.5;
     tow_vd_decide(o, 6, keys, family, &v);
