@@ -20,6 +20,7 @@ static void lag_products(float *hist, int32_t len, int32_t *pos, int32_t *n, flo
 static void take_decimated(tow_watch_t *w, float y);
 static void block_done(tow_watch_t *w);
 static bool fit_step(tow_watch_t *w);
+static int32_t left_out(const tow_watch_t *w, int32_t without);
 static bool fit_window(tow_watch_t *w, int32_t without, float *zeta, float *f_hz);
 static bool solve_ar(tow_watch_t *w, float a[TOW_WATCH_ORDER]);
 static void roots(tow_watch_t *w, const float a[TOW_WATCH_ORDER]);
@@ -491,6 +492,14 @@ static void publish(tow_watch_t *w)
     w->below_n = (w->reason == TOW_WATCH_OK && w->zeta < w->zeta_alarm) ? w->below_n + 1 : 0;
 }
 
+/* the slot of the window's block `without` (0: the oldest), -1 for none:
+ * a fit of the window without it sums every slot but this and the
+ * filling one (w->cur) */
+static int32_t left_out(const tow_watch_t *w, int32_t without)
+{
+    return (without < 0) ? -1 : (w->cur + 1 + without) % (TOW_WATCH_BLOCKS + 1);
+}
+
 /* The window's correlation (without block `without`, -1: all), its
  * autoregression, its roots, the bowing root: true with *zeta, *f_hz. */
 static bool fit_window(tow_watch_t *w, int32_t without, float *zeta, float *f_hz)
@@ -499,7 +508,7 @@ static bool fit_window(tow_watch_t *w, int32_t without, float *zeta, float *f_hz
     float best = 0.0f;
     bool found = false;
     int32_t i, k;
-    const int32_t skip = (without < 0) ? -1 : (w->cur + 1 + without) % (TOW_WATCH_BLOCKS + 1);
+    const int32_t skip = left_out(w, without);
     w->fits += 1u;
     for (k = 0; k < TOW_WATCH_LAGS; ++k) {
         w->r[k] = 0.0f;
@@ -579,7 +588,7 @@ static bool env_fit_window(tow_watch_t *w, int32_t without, float *zeta)
     float n = 0.0f;
     bool ok = false;
     int32_t i, k;
-    const int32_t skip = (without < 0) ? -1 : (w->cur + 1 + without) % (TOW_WATCH_BLOCKS + 1);
+    const int32_t skip = left_out(w, without);
     for (k = 0; k <= TOW_WATCH_ENV_LAGS; ++k) {
         c[k] = 0.0f;
     }

@@ -130,8 +130,8 @@ FROM f, json_each(f.j, '\$.segments') s, json_each(s.value, '\$.modes') md;
 SQL
 )
 # a database whose table modes predates the full-drag heavy wire gains its column
-if [ -n "$ident" ] && [ -f "$db" ] && [ "$(sqlite3 "$db" "SELECT count(*) FROM pragma_table_info('modes')")" -gt 0 ] &&
-    [ "$(sqlite3 "$db" "SELECT count(*) FROM pragma_table_info('modes') WHERE name = 'heavy_wire_full_drag_zeta'")" -eq 0 ]; then
+if [ -n "$ident" ] && [ -f "$db" ] && [ "$(sqlite3 "$db" "SELECT count(*) > 0 AND sum(name = 'heavy_wire_full_drag_zeta') = 0
+        FROM pragma_table_info('modes')")" = 1 ]; then
     sqlite3 "$db" "ALTER TABLE modes ADD COLUMN heavy_wire_full_drag_zeta REAL"
 fi
 sqlite3 "$db" <<SQL
