@@ -308,9 +308,17 @@ MCU_HAL_OBJ := $(TGT)/hal/startup.o $(TGT)/hal/semihost.o $(TGT)/hal/selftest.o 
                $(TGT)/st_vectors.o
 export MCU_LDFLAGS_STRAY := $(MCU_ARCH) -nostdlib -T $(MCU_LDSCRIPT) -Wl,--defsym=BUDGET_FLASH=$(BUDGET_FLASH)
 
-$(TGT)/fw/%.o: firmware/%.c
+# each object's flags in a file beside it, rewritten only when they change,
+# so that a file whose own flags (MCU_CFLAGS_NAME below) change is rebuilt
+# (-MMD sees the headers, not the command line)
+$(TGT)/fw/%.flags: FORCE
+	@mkdir -p $(dir $@)
+	@echo '$(MCU_CFLAGS) $(MCU_CFLAGS_$*)' | cmp -s - $@ || echo '$(MCU_CFLAGS) $(MCU_CFLAGS_$*)' > $@
+$(TGT)/fw/%.o: firmware/%.c $(TGT)/fw/%.flags
 	@mkdir -p $(dir $@)
 	$(MCU_CC) $(MCU_CFLAGS) $(MCU_CFLAGS_$*) -Ifirmware -c $< -o $@
+.PRECIOUS: $(TGT)/fw/%.flags
+FORCE: # no recipe, no file: whatever needs it is always remade
 # the damping watch for size (its filters and fits are off the advisory's
 # hot path; the images' flash is within 1 KiB of the budget): the same
 # IEEE operations, which the self-test's watch vectors check bit for bit.
