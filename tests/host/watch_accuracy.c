@@ -29,6 +29,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ar2.h"
 #include "tow_synth.h"
 #include "tow_watch.h"
 
@@ -197,15 +198,15 @@ static double fly(zeta_of_t zeta_at, double seconds, unsigned long long seed, in
     const double f = 0.15, dt = 0.02, om = 2.0 * M_PI * f;
     /* the sensor noise: 30 % of the mode's RMS at zeta 0.05 (unit innovations) */
     const double noise = 0.3 / sqrt(4.0 * 0.05 * om * dt * om * dt * om * dt) * om * dt;
-    double x1 = 0.0, x2 = 0.0, first = -1.0;
+    ar2_t a = {0.0, 0.0};
+    double first = -1.0;
     xs = seed;
     *alarms = 0;
     if (tow_watch_init(&w, 50.0f, 900.0f, 0.02f, 60.0f) != TOW_OK || tow_watch_tune(&w, (float)(1.1 * f)) != TOW_OK)
         return -2.0;
     for (long k = 0; k < (long)(seconds / dt); ++k) {
-        const double t = (double)k * dt, z = fmax(zeta_at(t), 0.0005), r = exp(-z * om * dt);
-        const double x = 2.0 * r * cos(om * sqrt(1.0 - z * z) * dt) * x1 - r * r * x2 + gauss();
-        x2 = x1, x1 = x;
+        const double t = (double)k * dt, z = fmax(zeta_at(t), 0.0005);
+        const double x = ar2_next(&a, ar2_radius(om, z, dt), ar2_angle(om, z, dt), gauss());
         if (tow_watch_sample(&w, (float)(9.80665 + 1e-3 * (x + noise * gauss())), (uint32_t)llround(t * 1000.0)) &&
             tow_watch_alarm(&w)) {
             ++*alarms;

@@ -8,6 +8,7 @@
 
 #include <string.h>
 
+#include "ar2.h"
 #include "example_config.h"
 #include "tow_app.h"
 #include "tow_watch.h"
@@ -22,34 +23,29 @@ static double normal(unsigned long long *s)
     return sqrt(-2.0 * log(u1)) * cos(2.0 * M_PI * u2);
 }
 
-/* one mode of frequency f_hz and damping zeta sampled at 50 Hz: the AR(2)
- * process with the poles exp(s / 50 Hz), s = -zeta w +- i w sqrt(1 - zeta^2),
+/* one mode of frequency f_hz and damping zeta sampled at 50 Hz (ar2.h)
  * plus white sensor noise of noise_frac of its RMS, around 9.81 (gravity) */
 typedef struct {
-    double a1, a2, x1, x2, noise_sd;
+    ar2_t x;
+    double r, th, noise_sd;
     unsigned long long rng;
 } mode_t;
 
 static void mode_init(mode_t *m, double f_hz, double zeta, double noise_frac, unsigned long long seed)
 {
     const double w = 2.0 * M_PI * f_hz, dt = 1.0 / FS_HZ;
-    const double r = exp(-zeta * w * dt), th = w * sqrt(1.0 - zeta * zeta) * dt;
-    m->a1 = 2.0 * r * cos(th);
-    m->a2 = -r * r;
-    m->x1 = m->x2 = 0.0;
+    m->r = ar2_radius(w, zeta, dt), m->th = ar2_angle(w, zeta, dt);
+    const double a1 = 2.0 * m->r * cos(m->th), a2 = -m->r * m->r;
+    m->x.x1 = m->x.x2 = 0.0;
     m->rng = seed;
     /* the AR(2) variance for unit innovations: (1 - a2) / ((1 + a2)((1 - a2)^2 - a1^2)) */
-    m->noise_sd = noise_frac * sqrt((1.0 - m->a2) / ((1.0 + m->a2) * ((1.0 - m->a2) * (1.0 - m->a2) - m->a1 * m->a1)));
-    for (int k = 0; k < 200000; ++k) { /* stationary before the first sample */
-        const double x = m->a1 * m->x1 + m->a2 * m->x2 + normal(&m->rng);
-        m->x2 = m->x1, m->x1 = x;
-    }
+    m->noise_sd = noise_frac * sqrt((1.0 - a2) / ((1.0 + a2) * ((1.0 - a2) * (1.0 - a2) - a1 * a1)));
+    for (int k = 0; k < 200000; ++k) (void)ar2_next(&m->x, m->r, m->th, normal(&m->rng)); /* stationary first */
 }
 
 static float mode_next(mode_t *m)
 {
-    const double x = m->a1 * m->x1 + m->a2 * m->x2 + normal(&m->rng);
-    m->x2 = m->x1, m->x1 = x;
+    const double x = ar2_next(&m->x, m->r, m->th, normal(&m->rng));
     return (float)(9.81 + 0.01 * (x + m->noise_sd * normal(&m->rng)));
 }
 
@@ -188,15 +184,15 @@ static void test_estimate(void **state)
 static void wander_record(tow_watch_t *w, unsigned long long seed, double *root, double *energy, int *env, int *alarm)
 {
     const double f = 0.6, zeta = 0.015, sd = 0.05, tau_s = 6.0, dt = 1.0 / FS_HZ;
-    const double wn = 2.0 * M_PI * f, r = exp(-zeta * wn * dt), a_ou = exp(-dt / tau_s);
-    double x1 = 0.0, x2 = 0.0, d = 0.0;
+    const double wn = 2.0 * M_PI * f, r = ar2_radius(wn, zeta, dt), a_ou = exp(-dt / tau_s);
+    ar2_t a = {0.0, 0.0};
+    double d = 0.0;
     uint32_t t = 0u;
     assert_int_equal(tow_watch_init(w, FS_HZ, 900, 0.02f, 60), TOW_OK);
     assert_int_equal(tow_watch_tune(w, (float)f), TOW_OK);
     for (long k = -100000; k < (long)(1300.0 * FS_HZ); ++k) {
         d = a_ou * d + sd * sqrt(1.0 - a_ou * a_ou) * normal(&seed);
-        const double x = 2.0 * r * cos(wn * (1.0 + d) * dt) * x1 - r * r * x2 + normal(&seed);
-        x2 = x1, x1 = x;
+        const double x = ar2_next(&a, r, wn * (1.0 + d) * dt, normal(&seed)); /* the angle without sqrt(1 - zeta^2) */
         if (k >= 0) {
             t += 20u;
             (void)tow_watch_sample(w, (float)(9.81 + 0.01 * x), t);
