@@ -499,7 +499,7 @@ lint: ## clang-tidy and cppcheck on firmware/, hal/, the INI loader, the log rea
 asan: ## the host suite under AddressSanitizer + UndefinedBehaviorSanitizer
 	$(MAKE) -j$(JOBS) BUILD=build-asan EXTRA_CFLAGS="$(SAN)" all
 	SKIP_TARGET=1 SKIP_VCAN=1 SKIP_RELIABILITY=1 SKIP_PURITY=1 SKIP_DISPLAY=1 SKIP_DEPLOY=1 TOW_BOX_LIMIT_CASES=2 \
-	    TOW_IDENT_QUICK=1 TOW_TOWID_SEEDS=2 SHARDS=2 \
+	    TOW_IDENT_QUICK=1 TOW_TOWID_SEEDS=2 TOW_FLY_SEEDS=1 SHARDS=2 \
 	    sh tests/run_all.sh build-asan
 
 coverage: ## gcov line and branch coverage of firmware/ from the unit tests

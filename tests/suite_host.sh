@@ -31,8 +31,9 @@ check built-in-test-flipped-table sh tests/host/test_bit.sh "$B"
 [ -n "${SKIP_SLOW:-}" ] || check towid-verdict-and-bad-input sh tests/host/test_towid.sh "$B"
 check towsim-fly-linearisation sh tests/host/test_fly.sh "$B"
 check slcan-python-can-peer sh tests/host/test_slcan.sh "$B"
-# towid on two 30-minute flights of each drag law: never the other drag law (make fly-verdict: 20, the targets)
-[ -n "${SKIP_SLOW:-}" ] || check towid-on-flights sh tests/host/fly_verdict.sh "$B" 2
+# towid on two 30-minute flights of each drag law: never the other drag law (make fly-verdict: 20, the targets;
+# TOW_FLY_SEEDS (make asan): one)
+[ -n "${SKIP_SLOW:-}" ] || check towid-on-flights sh tests/host/fly_verdict.sh "$B" "${TOW_FLY_SEEDS:-2}"
 # deployment: the install tree, the package, the arm64 build, the fleet
 # recipe over ssh hosts (not again under ASan: SKIP_DEPLOY)
 if [ -z "${SKIP_DEPLOY:-}" ]; then

@@ -115,11 +115,11 @@ echo "  the hosts' work dirs removed (--cleanup)"
 mkdir -p "$t/imu"
 sed 's/^name = .*/name = full-drag body/' examples/sortie.ini > "$t/imu/full.ini"
 : > "$t/imu/manifest"
+seq 1 10 | xargs -P 2 -I{} sh -c "$B/tests/imu_log --config examples/sortie.ini --model paper --seed {} \
+    --out $t/imu/q{}.log 150:50:450 300:50:450 400:50:450 300:70:450 && \
+    $B/tests/imu_log --config examples/sortie.ini --model lumped_full_drag --seed {} --out $t/imu/f{}.log \
+    150:50:450 300:50:450 400:50:450 300:70:450" || fail "imu_log"
 for i in $(seq 1 10); do
-    "$B/tests/imu_log" --config examples/sortie.ini --model paper --seed "$i" --out "$t/imu/q$i.log" \
-        150:50:450 300:50:450 400:50:450 300:70:450 || fail "imu_log"
-    "$B/tests/imu_log" --config examples/sortie.ini --model lumped_full_drag --seed "$i" --out "$t/imu/f$i.log" \
-        150:50:450 300:50:450 400:50:450 300:70:450 || fail "imu_log"
     printf '%s examples/sortie.ini\n%s %s\n' "$t/imu/q$i.log" "$t/imu/f$i.log" "$t/imu/full.ini" >> "$t/imu/manifest"
 done
 PARALLEL_SSH="ssh -F $t/ssh_config" TOWREPLAY=$t/home/bin/towreplay TOWID=$t/home/bin/towid \
