@@ -2,7 +2,8 @@
 -- body (tools/fleet.sh's tables identified, modes and sorties; the columns:
 -- docs/fleet.md), per airspeed band of 10 m/s; the same rule as towid's
 -- verdict (docs/identification.md, host_sim/ident/tow_verdict.h): each
--- measured, named mode's distance from each model's damping in standard
+-- measured, named mode of an ambient segment (a decay's are listed, not
+-- weighed) its distance from each model's damping in standard
 -- deviations (its 90 % interval's half on the prediction's side over
 -- 1.645); per model their chi-square over the modes every model predicts
 -- (compared_chi2: the models weighed on the same modes) and over every mode
@@ -23,7 +24,7 @@ obs AS (
                         WHEN 'lumped_full_drag' THEN m.lumped_full_drag_zeta WHEN 'heavy_wire' THEN m.heavy_wire_zeta
                         ELSE m.heavy_wire_full_drag_zeta END AS pred
     FROM modes m JOIN sorties s USING (log) CROSS JOIN models x
-    WHERE m.status != 'not enough data' AND m.name != 'unmatched' AND m.zeta_lo IS NOT NULL),
+    WHERE m.kind = 'ambient' AND m.status != 'not enough data' AND m.name != 'unmatched' AND m.zeta_lo IS NOT NULL),
 dist AS (
     SELECT id, body, band, model, family,
            (pred - zeta) / ((CASE WHEN pred >= zeta THEN zeta_hi - zeta ELSE zeta - zeta_lo END) / 1.645) AS d

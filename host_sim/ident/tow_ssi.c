@@ -26,13 +26,26 @@ typedef struct {
 static int lagged_make(const double *z, size_t n, int ch, int lags, int blocks, lagged_t *L);
 static void lagged_cov(const lagged_t *L, const int *pick, double *R);
 static int toeplitz_svd(const double *R, int ch, int rows, double *U, double *s);
+static int realise(const double *U, const double *s, int ch, int rows, int order, double *A, double *C);
 static int poles_at(const double *U, const double *s, int ch, int rows, int order, double dt_s,
                     const tow_ssi_opt_t *o, pole_t *out);
 static double mac(const pole_t *a, const pole_t *b, int ch);
 static int select_modes(const tow_ssi_opt_t *o, const tow_ssi_pole_t *dg, const pole_t *dp, int np,
                         int n_orders, tow_ssi_result_t *r, pole_t *rep);
+static int nearest_pole(const pole_t *pp, int np, const pole_t *rep, int ch);
+static void seek_modes(const double *U, const double *s, int ch, int rows, double dt_s, const tow_ssi_opt_t *o,
+                       const pole_t *rep, const tow_ssi_result_t *r, pole_t *pp, double *bf, double *bz, int *found);
+static void intervals(double *bf, double *bz, const int *found, int nb, tow_ssi_result_t *r);
+static int within_span(const tow_ssi_mode_t *x, size_t n_decay, double dt_s);
 static int bootstrap(const lagged_t *L, double dt_s, const tow_ssi_opt_t *o, const pole_t *rep,
                      tow_ssi_result_t *r);
+static int hankel_svd(const double *const *y, const size_t *n, int n_dec, int ch, int rows, size_t cols, double *H,
+                      double *U, double *s);
+static int era_fit(const double *const *y, const size_t *n, int n_dec, int ch, const double *U, const double *s,
+                   int rows, int order, double *yh);
+static int era_bootstrap(const double *const *y, const size_t *n, int n_dec, int ch, double dt_s,
+                         const tow_ssi_opt_t *o, const pole_t *rep, const double *yh, tow_ssi_result_t *r,
+                         size_t cols, double *H, double *U, double *s);
 
 void tow_ssi_defaults(tow_ssi_opt_t *o, double f_min_hz, double f_max_hz, int block_rows)
 {
@@ -125,7 +138,8 @@ static int toeplitz_svd(const double *R, int ch, int rows, double *U, double *s)
                         T[(size_t)(bc * ch + j) * (size_t)m + (size_t)(br * ch + i)] = Rl[i * ch + j];
             }
         /* QR iteration, left vectors only (dgesdd, divide and conquer, took 29 %
-         * more instructions on a one-hour log: callgrind) */
+         * more instructions on a one-hour log: callgrind; dgesvdx, bisection for
+         * the order_max vectors alone, saved 7 % of the time only) */
         rc = LAPACKE_dgesvd(LAPACK_COL_MAJOR, 'S', 'N', m, m, T, m, s, U, m, vt, 1, vt + 1) == 0 ? 0 : -1;
     }
     free(T);
@@ -133,29 +147,43 @@ static int toeplitz_svd(const double *R, int ch, int rows, double *U, double *s)
     return rc;
 }
 
-/* the physical poles of the model of this order: O = U_n S_n^(1/2), A from
- * O's shift (least squares), C O's first block row; one pole per complex
- * pair inside the band and below zeta_max. Returns how many, -1 on a
- * LAPACK failure. */
-static int poles_at(const double *U, const double *s, int ch, int rows, int order, double dt_s,
-                    const tow_ssi_opt_t *o, pole_t *out)
+/* the realisation of this order: O = U_n S_n^(1/2), A (order x order) from
+ * O's shift by least squares, C (ch x order) O's first block row; both
+ * column-major. 0, or -1 (no memory, LAPACK) */
+static int realise(const double *U, const double *s, int ch, int rows, int order, double *A, double *C)
 {
     const int m = rows * ch, mu = (rows - 1) * ch, n = order;
     double *Ou = malloc((size_t)mu * (size_t)n * sizeof(double)), *Od = malloc((size_t)mu * (size_t)n * sizeof(double));
-    double *A = malloc((size_t)n * (size_t)n * sizeof(double)), *vr = malloc((size_t)n * (size_t)n * sizeof(double));
-    double wr[TOW_SSI_MAX_ORDER], wi[TOW_SSI_MAX_ORDER], vl;
-    int np = -1;
-    if (!Ou || !Od || !A || !vr) goto out;
+    int rc = -1;
+    if (!Ou || !Od) goto out;
     for (int c = 0; c < n; ++c) {
         const double g = sqrt(s[c]);
         for (int r = 0; r < mu; ++r) {
             Ou[(size_t)c * (size_t)mu + (size_t)r] = U[(size_t)c * (size_t)m + (size_t)r] * g;
             Od[(size_t)c * (size_t)mu + (size_t)r] = U[(size_t)c * (size_t)m + (size_t)(r + ch)] * g;
         }
+        for (int i = 0; i < ch; ++i) C[(size_t)c * (size_t)ch + (size_t)i] = g * U[(size_t)c * (size_t)m + (size_t)i];
     }
     if (LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', mu, n, n, Ou, mu, Od, mu) != 0) goto out;
     for (int c = 0; c < n; ++c)
         for (int r = 0; r < n; ++r) A[(size_t)c * (size_t)n + (size_t)r] = Od[(size_t)c * (size_t)mu + (size_t)r];
+    rc = 0;
+out:
+    free(Ou), free(Od);
+    return rc;
+}
+
+/* the physical poles of the model of this order (realise): one pole per
+ * complex pair inside the band and below zeta_max, its shape C v. Returns
+ * how many, -1 on a LAPACK failure. */
+static int poles_at(const double *U, const double *s, int ch, int rows, int order, double dt_s,
+                    const tow_ssi_opt_t *o, pole_t *out)
+{
+    const int n = order;
+    double *A = malloc((size_t)n * (size_t)n * sizeof(double)), *vr = malloc((size_t)n * (size_t)n * sizeof(double));
+    double wr[TOW_SSI_MAX_ORDER], wi[TOW_SSI_MAX_ORDER], vl, C[TOW_SSI_MAX_CH * TOW_SSI_MAX_ORDER];
+    int np = -1;
+    if (!A || !vr || realise(U, s, ch, rows, n, A, C) != 0) goto out;
     if (LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'V', n, A, n, wr, wi, &vl, 1, vr, n) != 0) goto out;
     np = 0;
     for (int j = 0; j < n; ++j) {
@@ -167,15 +195,14 @@ static int poles_at(const double *U, const double *s, int ch, int rows, int orde
         p->f_hz = f, p->zeta = z;
         for (int i = 0; i < ch; ++i) {
             double complex v = 0;
-            for (int k = 0; k < n; ++k) {
-                const double g = sqrt(s[k]) * U[(size_t)k * (size_t)m + (size_t)i];
-                v += g * (vr[(size_t)j * (size_t)n + (size_t)k] + I * vr[(size_t)(j + 1) * (size_t)n + (size_t)k]);
-            }
+            for (int k = 0; k < n; ++k)
+                v += C[(size_t)k * (size_t)ch + (size_t)i] *
+                     (vr[(size_t)j * (size_t)n + (size_t)k] + I * vr[(size_t)(j + 1) * (size_t)n + (size_t)k]);
             p->shape[i] = v;
         }
     }
 out:
-    free(Ou), free(Od), free(A), free(vr);
+    free(A), free(vr);
     return np;
 }
 
@@ -260,39 +287,38 @@ static int select_modes(const tow_ssi_opt_t *o, const tow_ssi_pole_t *dg, const 
 
 // ---- the bootstrap ----
 
-/* replicates of the covariances from blocks drawn with replacement; each
- * mode is sought at its own order as the pole nearest its estimate (within
- * 30 % in frequency, MAC 0.8); the 5 and 95 % points of what was found */
-static int bootstrap(const lagged_t *L, double dt_s, const tow_ssi_opt_t *o, const pole_t *rep,
-                     tow_ssi_result_t *r)
+/* the pole of pp[0 .. np-1] nearest rep in frequency, within 30 % of it
+ * and of MAC 0.8 with it; -1: none */
+static int nearest_pole(const pole_t *pp, int np, const pole_t *rep, int ch)
 {
-    const int ch = L->ch, rows = (L->lags) / 2, m = rows * ch, nb = o->boot_n;
-    double *R = malloc((size_t)L->lags * (size_t)(ch * ch) * sizeof(double));
-    double *U = malloc((size_t)m * (size_t)m * sizeof(double)), *s = malloc((size_t)m * sizeof(double));
-    double *bf = malloc((size_t)(nb * TOW_SSI_MAX_MODES) * sizeof(double)), *bz = malloc((size_t)(nb * TOW_SSI_MAX_MODES) * sizeof(double));
-    int *pick = malloc((size_t)L->blocks * sizeof(int)), found[TOW_SSI_MAX_MODES] = {0}, rc = -1;
-    pole_t *pp = malloc((size_t)TOW_SSI_MAX_ORDER * sizeof(pole_t));
-    tow_rng_t rng;
-    tow_rng_seed(&rng, o->seed);
-    if (!R || !U || !s || !bf || !bz || !pick || !pp) goto out;
-    for (int b = 0; b < nb; ++b) {
-        for (int j = 0; j < L->blocks; ++j) pick[j] = (int)tow_rng_below(&rng, (uint32_t)L->blocks);
-        lagged_cov(L, pick, R);
-        if (toeplitz_svd(R, ch, rows, U, s) != 0) continue;
-        for (int md = 0; md < r->n_modes; ++md) {
-            const int np = poles_at(U, s, ch, rows, r->mode[md].order, dt_s, o, pp);
-            int best = -1;
-            double bd = INFINITY;
-            for (int k = 0; k < np; ++k) {
-                const double d = fabs(log(pp[k].f_hz / rep[md].f_hz));
-                if (d < log(1.3) && mac(&pp[k], &rep[md], ch) >= 0.8 && d < bd) bd = d, best = k;
-            }
-            if (best < 0) continue;
-            bf[md * nb + found[md]] = pp[best].f_hz;
-            bz[md * nb + found[md]] = pp[best].zeta;
-            ++found[md];
-        }
+    int best = -1;
+    double bd = INFINITY;
+    for (int k = 0; k < np; ++k) {
+        const double d = fabs(log(pp[k].f_hz / rep->f_hz));
+        if (d < log(1.3) && mac(&pp[k], rep, ch) >= 0.8 && d < bd) bd = d, best = k;
     }
+    return best;
+}
+
+/* each mode sought in the replicate whose basis is U, s, at its own order
+ * (nearest_pole), and what was found stored in bf, bz [md * nb + found[md]] */
+static void seek_modes(const double *U, const double *s, int ch, int rows, double dt_s, const tow_ssi_opt_t *o,
+                       const pole_t *rep, const tow_ssi_result_t *r, pole_t *pp, double *bf, double *bz, int *found)
+{
+    for (int md = 0; md < r->n_modes; ++md) {
+        const int np = poles_at(U, s, ch, rows, r->mode[md].order, dt_s, o, pp);
+        const int best = nearest_pole(pp, np, &rep[md], ch);
+        if (best < 0) continue;
+        bf[md * o->boot_n + found[md]] = pp[best].f_hz;
+        bz[md * o->boot_n + found[md]] = pp[best].zeta;
+        ++found[md];
+    }
+}
+
+/* the 5 and 95 % points of each mode's found[md] replicates (bf, bz, sorted
+ * here) into its interval; fewer than 2: NaN */
+static void intervals(double *bf, double *bz, const int *found, int nb, tow_ssi_result_t *r)
+{
     for (int md = 0; md < r->n_modes; ++md) {
         tow_ssi_mode_t *x = &r->mode[md];
         const int k = found[md];
@@ -307,6 +333,29 @@ static int bootstrap(const lagged_t *L, double dt_s, const tow_ssi_opt_t *o, con
         x->f_lo_hz = bf[md * nb + lo], x->f_hi_hz = bf[md * nb + hi];
         x->zeta_lo = bz[md * nb + lo], x->zeta_hi = bz[md * nb + hi];
     }
+}
+
+/* replicates of the covariances from blocks drawn with replacement; each
+ * mode sought in them (seek_modes); the 5 and 95 % points of what was found */
+static int bootstrap(const lagged_t *L, double dt_s, const tow_ssi_opt_t *o, const pole_t *rep,
+                     tow_ssi_result_t *r)
+{
+    const int ch = L->ch, rows = (L->lags) / 2, m = rows * ch, nb = o->boot_n;
+    if (m < 1 || nb < 1) return -1; /* tow_ssi_identify's arguments exclude it */
+    double *R = malloc((size_t)L->lags * (size_t)(ch * ch) * sizeof(double));
+    double *U = malloc((size_t)m * (size_t)m * sizeof(double)), *s = malloc((size_t)m * sizeof(double));
+    double *bf = malloc((size_t)(nb * TOW_SSI_MAX_MODES) * sizeof(double)), *bz = malloc((size_t)(nb * TOW_SSI_MAX_MODES) * sizeof(double));
+    int *pick = malloc((size_t)L->blocks * sizeof(int)), found[TOW_SSI_MAX_MODES] = {0}, rc = -1;
+    pole_t *pp = malloc((size_t)TOW_SSI_MAX_ORDER * sizeof(pole_t));
+    tow_rng_t rng;
+    tow_rng_seed(&rng, o->seed);
+    if (!R || !U || !s || !bf || !bz || !pick || !pp) goto out;
+    for (int b = 0; b < nb; ++b) {
+        for (int j = 0; j < L->blocks; ++j) pick[j] = (int)tow_rng_below(&rng, (uint32_t)L->blocks);
+        lagged_cov(L, pick, R);
+        if (toeplitz_svd(R, ch, rows, U, s) == 0) seek_modes(U, s, ch, rows, dt_s, o, rep, r, pp, bf, bz, found);
+    }
+    intervals(bf, bz, found, nb, r);
     rc = 0;
 out:
     free(R), free(U), free(s), free(bf), free(bz), free(pick), free(pp);
@@ -360,13 +409,22 @@ static int diagram(const double *U, const double *s, int ch, int rows, double dt
     return 0;
 }
 
-/* each mode's cycles, its Au floor, its interval's c.o.v. and its status */
-static void judge_modes(const tow_ssi_opt_t *o, size_t n, double dt_s, tow_ssi_result_t *r)
+/* a decay's mode: the longest decay (n_decay samples) within TOW_ERA_SPAN
+ * of its time constants 1 / (zeta w) */
+static int within_span(const tow_ssi_mode_t *x, size_t n_decay, double dt_s)
+{
+    return 2 * M_PI * x->zeta * x->f_hz * (double)n_decay * dt_s <= TOW_ERA_SPAN;
+}
+
+/* each mode's cycles, its Au floor, its interval's c.o.v. and its status;
+ * n_decay: the longest decay's samples (0: ambient) */
+static void judge_modes(const tow_ssi_opt_t *o, size_t n, size_t n_decay, double dt_s, tow_ssi_result_t *r)
 {
     for (int md = 0; md < r->n_modes; ++md) {
         tow_ssi_mode_t *x = &r->mode[md];
         x->cycles = (double)n * dt_s * x->f_hz;
         x->zeta_floor_cov = tow_ssi_au_cov(x->zeta, x->cycles);
+        x->status = x->decay && !within_span(x, n_decay, dt_s) ? TOW_SSI_SHORT : TOW_SSI_OK;
         if (o->boot_n == 0) { /* no intervals asked for */
             x->f_lo_hz = x->f_hi_hz = x->zeta_lo = x->zeta_hi = x->zeta_cov = NAN;
             continue;
@@ -374,8 +432,8 @@ static void judge_modes(const tow_ssi_opt_t *o, size_t n, double dt_s, tow_ssi_r
         x->zeta_cov = (x->zeta_hi - x->zeta_lo) / (2 * 1.645 * x->zeta);
         if (x->boot_found < (9 * o->boot_n) / 10 || !isfinite(x->zeta_cov))
             x->status = TOW_SSI_SHORT;
-        else if (x->zeta_cov < x->zeta_floor_cov)
-            x->status = TOW_SSI_NARROW;
+        else if (x->status == TOW_SSI_OK && !x->decay && x->zeta_cov < x->zeta_floor_cov)
+            x->status = TOW_SSI_NARROW; /* Au's law is ambient data's: a free decay is not held to it */
     }
 }
 
@@ -431,7 +489,7 @@ int tow_ssi_identify(const double *y, size_t n, int ch, double dt_s, const tow_s
         snprintf(why, whylen, "out of memory");
         goto out;
     }
-    judge_modes(o, n, dt_s, r);
+    judge_modes(o, n, 0, dt_s, r);
     rc = 0;
 out:
     free(z), free(R), free(U), free(s), free(dp), free(L.sum), free(L.cnt);
@@ -440,6 +498,126 @@ out:
 }
 
 // ---- free decays: ERA ----
+
+/* the block Hankel matrix of the decays side by side (block (i, j) of
+ * decay d is y_d at sample i + j: Juang and Pappa 1985) into H (m x cols,
+ * column-major), its left singular vectors into U (m x m) and values into
+ * s. 0, or -1 (no memory, the SVD failed) */
+static int hankel_svd(const double *const *y, const size_t *n, int n_dec, int ch, int rows, size_t cols, double *H,
+                      double *U, double *s)
+{
+    const int m = rows * ch;
+    double vt = 0, *sup = malloc((size_t)m * sizeof(double));
+    size_t col = 0;
+    if (!sup) return -1;
+    for (int d = 0; d < n_dec; ++d)
+        for (size_t j = 0; j + (size_t)rows <= n[d]; ++j, ++col)
+            for (int i = 0; i < rows; ++i)
+                for (int c = 0; c < ch; ++c)
+                    H[col * (size_t)m + (size_t)(i * ch + c)] = y[d][(j + (size_t)i) * (size_t)ch + (size_t)c];
+    const int rc = LAPACKE_dgesvd(LAPACK_COL_MAJOR, 'S', 'N', m, (int)cols, H, m, s, U, m, &vt, 1, sup) == 0 ? 0 : -1;
+    free(sup);
+    return rc;
+}
+
+/* each decay's free response of the realisation of this order (realise):
+ * y_d(k) = C A^k x0_d, x0_d by least squares over the decay, into yh (the
+ * decays one after another, as y). 0, or -1 (no memory, LAPACK, not
+ * finite: a realisation that grows over the decay) */
+static int era_fit(const double *const *y, const size_t *n, int n_dec, int ch, const double *U, const double *s,
+                   int rows, int order, double *yh)
+{
+    const int q = order;
+    double *A = malloc((size_t)q * (size_t)q * sizeof(double)), *M = malloc((size_t)ch * (size_t)q * sizeof(double));
+    double C[TOW_SSI_MAX_CH * TOW_SSI_MAX_ORDER], x[TOW_SSI_MAX_ORDER], ax[TOW_SSI_MAX_ORDER];
+    double *phi = NULL, *b = NULL;
+    int rc = -1;
+    if (!A || !M || realise(U, s, ch, rows, q, A, C) != 0) goto out;
+    size_t at = 0; /* the decay's first sample in yh */
+    for (int d = 0; d < n_dec; at += n[d++]) {
+        const size_t nr = n[d] * (size_t)ch;
+        double *yd = yh + at * (size_t)ch;
+        free(phi), free(b);
+        phi = malloc(nr * (size_t)q * sizeof(double)), b = malloc(nr * sizeof(double));
+        if (!phi || !b) goto out;
+        memcpy(M, C, (size_t)ch * (size_t)q * sizeof(double)); /* C A^k, column-major ch x q */
+        for (size_t k = 0; k < n[d]; ++k) {
+            for (int j = 0; j < q; ++j)
+                for (int c = 0; c < ch; ++c) phi[(size_t)j * nr + k * (size_t)ch + (size_t)c] = M[j * ch + c];
+            for (int j = 0; j < q; ++j) /* M A (M's copy is phi's row block k): column j of it */
+                for (int c = 0; c < ch; ++c) {
+                    double v = 0;
+                    for (int i = 0; i < q; ++i) v += phi[(size_t)i * nr + k * (size_t)ch + (size_t)c] * A[j * q + i];
+                    M[j * ch + c] = v;
+                }
+        }
+        memcpy(b, y[d], nr * sizeof(double));
+        if (LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (int)nr, q, 1, phi, (int)nr, b, (int)nr) != 0) goto out;
+        memcpy(x, b, (size_t)q * sizeof(double));
+        for (size_t k = 0; k < n[d]; ++k) { /* the response: C x_k, x_k+1 = A x_k */
+            for (int c = 0; c < ch; ++c) {
+                double v = 0;
+                for (int j = 0; j < q; ++j) v += C[j * ch + c] * x[j];
+                if (!isfinite(v)) goto out;
+                yd[k * (size_t)ch + (size_t)c] = v;
+            }
+            for (int i = 0; i < q; ++i) {
+                ax[i] = 0;
+                for (int j = 0; j < q; ++j) ax[i] += A[j * q + i] * x[j];
+            }
+            memcpy(x, ax, (size_t)q * sizeof(double));
+        }
+    }
+    rc = 0;
+out:
+    free(A), free(M), free(phi), free(b);
+    return rc;
+}
+
+/* the residual block bootstrap of the decays: yh their free response
+ * (era_fit), the residual cut into blocks of 1 / boot_blocks of the decay
+ * drawn with replacement (Kuensch 1989's moving blocks) and added back,
+ * ERA on the replicate and each mode sought in it (seek_modes); the 5 and
+ * 95 % points of what was found. H, U, s: hankel_svd's scratch. 0,
+ * or -1 (no memory) */
+static int era_bootstrap(const double *const *y, const size_t *n, int n_dec, int ch, double dt_s,
+                         const tow_ssi_opt_t *o, const pole_t *rep, const double *yh, tow_ssi_result_t *r,
+                         size_t cols, double *H, double *U, double *s)
+{
+    const int rows = o->block_rows, nb = o->boot_n;
+    size_t total = 0;
+    int found[TOW_SSI_MAX_MODES] = {0}, rc = -1;
+    for (int d = 0; d < n_dec; ++d) total += n[d];
+    double *ys = malloc(total * (size_t)ch * sizeof(double));
+    double *bf = malloc((size_t)(nb * TOW_SSI_MAX_MODES) * sizeof(double)), *bz = malloc((size_t)(nb * TOW_SSI_MAX_MODES) * sizeof(double));
+    const double **yp = malloc((size_t)n_dec * sizeof *yp);
+    pole_t *pp = malloc((size_t)TOW_SSI_MAX_ORDER * sizeof(pole_t));
+    tow_rng_t rng;
+    tow_rng_seed(&rng, o->seed);
+    if (!ys || !bf || !bz || !yp || !pp) goto out;
+    for (int b = 0; b < nb && yh; ++b) {
+        size_t at = 0;
+        for (int d = 0; d < n_dec; at += n[d++]) {
+            const size_t len = n[d] / (size_t)o->boot_blocks > 0 ? n[d] / (size_t)o->boot_blocks : 1;
+            for (size_t k = 0; k < n[d];) {
+                const size_t from = tow_rng_below(&rng, (uint32_t)(n[d] - len + 1));
+                for (size_t j = 0; j < len && k < n[d]; ++j, ++k)
+                    for (int c = 0; c < ch; ++c) {
+                        const size_t i = (at + k) * (size_t)ch + (size_t)c, e = (from + j) * (size_t)ch + (size_t)c;
+                        ys[i] = yh[i] + (y[d][e] - yh[at * (size_t)ch + e]);
+                    }
+            }
+            yp[d] = ys + at * (size_t)ch;
+        }
+        if (hankel_svd(yp, n, n_dec, ch, rows, cols, H, U, s) == 0)
+            seek_modes(U, s, ch, rows, dt_s, o, rep, r, pp, bf, bz, found);
+    }
+    intervals(bf, bz, found, nb, r); /* no free response (yh NULL): none found, NaN */
+    rc = 0;
+out:
+    free(ys), free(bf), free(bz), free(yp), free(pp);
+    return rc;
+}
 
 int tow_era_identify(const double *const *y, const size_t *n, int n_dec, int ch, double dt_s, const tow_ssi_opt_t *o,
                      tow_ssi_result_t *r, char *why, size_t whylen)
@@ -461,25 +639,17 @@ int tow_era_identify(const double *const *y, const size_t *n, int n_dec, int ch,
     for (int d = 1; d < n_dec; ++d)
         if (check_args(y[d], n[d], ch, dt_s, o, why, whylen) != 0) return -1;
     const int m = rows * ch, n_orders = o->order_max / 2;
-    /* the block Hankel matrix of the decays, side by side: block (i, j) of
-     * decay d is y_d at sample i + j (Juang and Pappa 1985); column-major */
     double *H = malloc((size_t)m * cols * sizeof(double)), *U = malloc((size_t)m * (size_t)m * sizeof(double));
-    double *s = malloc((size_t)m * sizeof(double)), *sup = malloc((size_t)m * sizeof(double)), vt = 0;
+    double *s = malloc((size_t)m * sizeof(double)), *yh = NULL;
     const size_t cap = (size_t)n_orders * (TOW_SSI_MAX_ORDER / 2) + 1;
     pole_t *dp = calloc(cap, sizeof(pole_t)), rep[TOW_SSI_MAX_MODES];
     r->poles = calloc(cap, sizeof(tow_ssi_pole_t));
     int rc = -1, bad;
-    if (!H || !U || !s || !sup || !dp || !r->poles) {
+    if (!H || !U || !s || !dp || !r->poles) {
         snprintf(why, whylen, "out of memory");
         goto out;
     }
-    size_t col = 0;
-    for (int d = 0; d < n_dec; ++d)
-        for (size_t j = 0; j + (size_t)rows <= n[d]; ++j, ++col)
-            for (int i = 0; i < rows; ++i)
-                for (int c = 0; c < ch; ++c)
-                    H[col * (size_t)m + (size_t)(i * ch + c)] = y[d][(j + (size_t)i) * (size_t)ch + (size_t)c];
-    if (cols < (size_t)m || LAPACKE_dgesvd(LAPACK_COL_MAJOR, 'S', 'N', m, (int)cols, H, m, s, U, m, &vt, 1, sup) != 0) {
+    if (cols < (size_t)m || hankel_svd(y, n, n_dec, ch, rows, cols, H, U, s) != 0) {
         snprintf(why, whylen, cols < (size_t)m ? "the decays are too short for the block rows" : "the SVD failed");
         goto out;
     }
@@ -487,19 +657,36 @@ int tow_era_identify(const double *const *y, const size_t *n, int n_dec, int ch,
         snprintf(why, whylen, "the eigenvalues failed at order %d", bad);
         goto out;
     }
-    tow_ssi_opt_t o2 = *o;
-    o2.boot_n = 0; /* a few decays give no bootstrap: no intervals */
-    if (select_modes(&o2, r->poles, dp, r->n_poles, n_orders, r, rep) != 0) {
+    if (select_modes(o, r->poles, dp, r->n_poles, n_orders, r, rep) != 0) {
         snprintf(why, whylen, "out of memory");
         goto out;
     }
-    size_t total = 0;
-    for (int d = 0; d < n_dec; ++d) total += n[d];
-    judge_modes(&o2, total, dt_s, r);
+    size_t total = 0, longest = 0;
+    for (int d = 0; d < n_dec; ++d) total += n[d], longest = n[d] > longest ? n[d] : longest;
+    /* the free response at the highest order a mode was chosen at, and
+     * the bootstrap when a mode is within its span (else no intervals) */
+    int order = 2, any = 0;
+    for (int md = 0; md < r->n_modes; ++md) {
+        tow_ssi_mode_t *x = &r->mode[md];
+        x->decay = 1;
+        x->f_lo_hz = x->f_hi_hz = x->zeta_lo = x->zeta_hi = NAN; /* until the bootstrap */
+        order = x->order > order ? x->order : order;
+        any |= within_span(x, longest, dt_s);
+    }
+    if (any && (total == 0 || !(yh = malloc(total * (size_t)ch * sizeof(double))))) {
+        snprintf(why, whylen, "out of memory");
+        goto out;
+    }
+    const int fit = any ? era_fit(y, n, n_dec, ch, U, s, rows, order, yh) : -1;
+    if (o->boot_n > 0 && any &&
+        era_bootstrap(y, n, n_dec, ch, dt_s, o, rep, fit == 0 ? yh : NULL, r, cols, H, U, s) != 0) {
+        snprintf(why, whylen, "out of memory");
+        goto out;
+    }
+    judge_modes(o, total, longest, dt_s, r);
     rc = 0;
 out:
-    free(H), free(U), free(s), free(sup), free(dp);
+    free(H), free(U), free(s), free(dp), free(yh);
     if (rc != 0) tow_ssi_free(r);
     return rc;
 }
-

@@ -1,7 +1,8 @@
 /* tow_ssi.h - output-only modal identification of a multichannel record:
  * covariance-driven stochastic subspace identification (SSI-cov), its
  * stabilisation diagram, automatic selection of the stable poles, and a
- * moving-block bootstrap for each mode's 90 % intervals, with the floor
+ * moving-block bootstrap for each mode's 90 % intervals (and the same
+ * from free decays by ERA, its bootstrap on the residual), with the floor
  * that the record's length allows beside them (Au's uncertainty law).
  *
  * References (the equations, not code, are taken from them):
@@ -37,6 +38,13 @@
 #define TOW_SSI_MAX_CH 8     /* channels */
 #define TOW_SSI_MAX_ORDER 80 /* model order (states) */
 #define TOW_SSI_MAX_MODES 8  /* modes reported */
+/* a free decay measures a mode over its own decay: where the record runs
+ * on for more than this many of the mode's time constants 1 / (zeta w),
+ * its free motion is below e^-6 (0.25 %) of its start and the rest is the
+ * ambient motion, which ERA reads as a decay of its own, too lightly
+ * damped (measured: a pitching mode of 0.097 read 0.045-0.058 in decays
+ * of 60-90 s, 18-27 of its time constants; docs/measurements.md) */
+#define TOW_ERA_SPAN 6.0
 
 typedef struct {
     int block_rows;       /* i: the Toeplitz has i x i blocks (lags 1 .. 2i-1); 2 .. 400 */
@@ -66,7 +74,8 @@ typedef struct {
 typedef enum {
     TOW_SSI_OK = 0,
     TOW_SSI_NARROW,  /* the interval is narrower than the Au-law floor: flagged, kept */
-    TOW_SSI_SHORT    /* not enough data: the bootstrap lost the mode or the record is too short */
+    TOW_SSI_SHORT    /* not enough data: the bootstrap lost the mode, the record is too short, or
+                      * (a decay) too long for the mode's decay (TOW_ERA_SPAN) */
 } tow_ssi_status_t;
 
 typedef struct {
@@ -78,6 +87,7 @@ typedef struct {
     int order;             /* the model order the estimate and the replicates use */
     int n_stable;          /* orders at which it is stable */
     int boot_found;        /* replicates in which it was found */
+    int decay;             /* 1: from free decays (tow_era_identify) */
     tow_ssi_status_t status;
 } tow_ssi_mode_t;
 
@@ -106,10 +116,20 @@ void tow_ssi_free(tow_ssi_result_t *r);
  * Dynamics 8(5), 1985): the block Hankel matrix of the n_dec decays side by
  * side (block rows o->block_rows), its SVD, and A from the observability
  * matrix's shift, as SSI-cov. y[d] holds n[d] samples of ch channels from
- * the decay's start, the steady value removed. No intervals (a few decays
- * give no bootstrap): _lo and _hi are NaN and the status OK. Returns as
- * tow_ssi_identify; -1 also when a decay is shorter than twice the block
- * rows or all together give fewer Hankel columns than rows. */
+ * the decay's start, the steady value removed. The intervals: a residual
+ * bootstrap (a few decays are too few to resample themselves): each
+ * decay's free response at the highest order a mode was chosen at (its
+ * initial state by least squares), the residual's blocks of n[d] /
+ * boot_blocks samples drawn with replacement and added back, o->boot_n
+ * replicates, each mode sought in them as in tow_ssi_identify; the status
+ * as there (found in under 90 %, or a fit that grows: "not enough data"),
+ * and "not enough data" too for a mode the decays run on past TOW_ERA_SPAN
+ * of its time constants (with boot_n 0 as well; when every mode is, no
+ * bootstrap and no intervals); never "narrower than the floor": Au's law
+ * is ambient data's.
+ * Cost: one Hankel SVD a replicate. Returns as tow_ssi_identify; -1 also
+ * when a decay is shorter than twice the block rows or all together give
+ * fewer Hankel columns than rows. */
 int tow_era_identify(const double *const *y, const size_t *n, int n_dec, int ch, double dt_s, const tow_ssi_opt_t *o,
                      tow_ssi_result_t *r, char *why, size_t whylen);
 

@@ -13,7 +13,7 @@
  * IMU's 1803-1806 and the tension, whichever the log has) resampled to
  * 50 Hz, detrended, scaled to unit RMS and decimated to 8 samples a period
  * of the fastest predicted mode; SSI-cov with its bootstrap, or ERA on a
- * decay (tow_ssi.h); where the predicted modes fall in two groups far
+ * decay with its residual bootstrap (tow_ssi.h); where the predicted modes fall in two groups far
  * apart, the slow group identified again on its own (slow_band);
  * each mode named after the nearest predicted one (tow_modes.h); the
  * verdict over every segment (tow_verdict.h).
@@ -353,6 +353,25 @@ static void name_modes(seg_t *g)
             g->mode[i].pred[md] = strcmp(g->mode[i].name, "unmatched") ? pred_of(g, md, g->mode[i].name) : NULL;
 }
 
+/* a decay's named mode that every model has decayed within 1 / TOW_ERA_SPAN
+ * of the record (the longest time constant 1 / (zeta w) any predicts):
+ * "not enough data", as tow_era_identify says of its own estimate. A
+ * lightly damped estimate of such a mode is the ambient motion that fills
+ * the rest of the record, fitted as a decay (measured on the flights:
+ * pitching 0.002-0.008 where every model and the truth say 0.096) */
+static void gate_decay(seg_t *g)
+{
+    const double rec_s = g->s.t1_s - g->s.t0_s;
+    for (int i = 0; i < g->n_modes; ++i) {
+        idmode_t *x = &g->mode[i];
+        double tc_s = 0;
+        for (int md = 0; md < TOW_MD_COUNT; ++md)
+            if (x->pred[md] && x->pred[md]->zeta > 0)
+                tc_s = fmax(tc_s, 1.0 / (2 * M_PI * x->pred[md]->f_hz * x->pred[md]->zeta));
+        if (tc_s > 0 && rec_s > TOW_ERA_SPAN * tc_s) x->m.status = TOW_SSI_SHORT;
+    }
+}
+
 /* every model's modes at the segment's conditions; their frequency span by plane */
 static void predict_all(const tow_config_t *cfg, int segments, seg_t *g, double f_lo[N_PLANE], double f_hi[N_PLANE])
 {
@@ -551,6 +570,7 @@ static void identify(const flight_t *fl, const tow_config_t *cfg, const args_t *
     int any = 0;
     if (found) {
         name_modes(g);
+        if (g->decay) gate_decay(g);
         for (int k = 0; k < g->n_modes; ++k) any |= g->mode[k].m.status != TOW_SSI_SHORT;
     }
     g->status = any ? "ok" : gap ? "a channel has a gap" : "not enough data";
@@ -734,14 +754,14 @@ static int csv_split(char *line, char **field, int cap)
 /* --plot-modes: the measured modes to plot from a CSV with towid's own
  * column names (its --csv, or tools/fleet_plot.sh's pooled table):
  * mode, cable_m, tas_mps, rho_kgm3, zeta, zeta_lo, zeta_hi, and
- * mode_status if present. A row is a point as a log's mode is: a mode
- * --plot draws, with its interval, not "not enough data"; other rows are
- * skipped. 0, or -1 said (a missing column, a cell that is not a number) */
+ * mode_status and kind if present. A row is a point as a log's mode is: a
+ * mode --plot draws, with its interval, not "not enough data", not a
+ * decay's; other rows are skipped. 0, or -1 said (a missing column, a cell that is not a number) */
 static int read_plot_modes(const char *path)
 {
     static const char *const need[] = {"mode", "cable_m", "tas_mps", "rho_kgm3", "zeta", "zeta_lo", "zeta_hi",
-                                       "mode_status"};
-    enum { NEED = 8, MAXF = 64 };
+                                       "mode_status", "kind"};
+    enum { NEED = 9, MAXF = 64 };
     FILE *f = fopen(path, "r");
     if (!f) {
         fprintf(stderr, "%s: %s: %s\n", PROG, path, strerror(errno));
@@ -759,7 +779,7 @@ static int read_plot_modes(const char *path)
         col[k] = -1;
         for (int j = 0; j < nf; ++j)
             if (!strcmp(fld[j], need[k])) col[k] = j;
-        if (k < NEED - 1 && col[k] < 0) {
+        if (k < NEED - 2 && col[k] < 0) {
             fprintf(stderr, "%s: %s: no column %s (towid --csv's names)\n", PROG, path, need[k]);
             rc = -1;
         }
@@ -774,7 +794,9 @@ static int read_plot_modes(const char *path)
             break;
         }
         const int m = plot_mode_index(fld[col[0]]);
-        if (m == N_PLOT_MODES || (col[7] >= 0 && !strcmp(fld[col[7]], "not enough data")) || !*fld[col[5]]) continue;
+        if (m == N_PLOT_MODES || (col[7] >= 0 && !strcmp(fld[col[7]], "not enough data")) ||
+            (col[8] >= 0 && !strcmp(fld[col[8]], "decay")) || !*fld[col[5]])
+            continue;
         double v[6];
         for (int k = 0; k < 6 && rc == 0; ++k) {
             char *end;
@@ -1082,7 +1104,10 @@ static int one_log(const char *log, const args_t *a, const tow_config_t *cfg, FI
     for (int i = 0; i < ng; ++i)
         for (int k = 0; k < g[i].n_modes; ++k) {
             const idmode_t *x = &g[i].mode[k];
-            if (x->m.status == TOW_SSI_SHORT || !isfinite(x->m.zeta_lo) || !strcmp(x->name, "unmatched")) continue;
+            /* the ambient segments' measured modes: a decay's interval is the fit's spread, and in
+             * turbulence ERA fits the ambient motion as a decay (docs/identification.md) */
+            if (g[i].decay || x->m.status == TOW_SSI_SHORT || !isfinite(x->m.zeta_lo) || !strcmp(x->name, "unmatched"))
+                continue;
             if (a->plot && plot_mode_index(x->name) < N_PLOT_MODES && plot_point_add((point_t){x->name, g[i].s.cable_m, g[i].s.tas_mps, g[i].s.rho_kgm3, x->m.zeta,
                                                     x->m.zeta_lo, x->m.zeta_hi}) != 0)
                 return TOW_EXIT_RUNTIME;

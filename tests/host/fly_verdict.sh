@@ -5,8 +5,9 @@
 # flights per drag law, both with a light wire: the paper's quasi-static
 # one and full drag (towid's verdict is counted by its drag law: a light or
 # a heavy wire, towid cannot tell these apart). Prints per drag law the verdicts and,
-# per mode, how many segments identified it and how many of those
-# intervals hold the flight's true damping (towid_check.py).
+# per mode, how many ambient segments identified it and how many of those
+# intervals hold the flight's true damping (towid_check.py), and the same
+# of the free decays, which the verdict does not weigh.
 #   fly_verdict.sh BUILD SEEDS [--targets]
 # Always: a verdict that names the other drag law fails (the quasi-static
 # law on a full-drag flight, or full drag on a quasi-static one), and so
@@ -32,8 +33,9 @@ for law in quasi-static full; do
     for s in $(seq 1 "$SEEDS"); do args="$args $t/$law-$s.json $t/$law-$s.id.json"; done
     # shellcheck disable=SC2086
     python3 tests/host/towid_check.py $args > "$t/$law.check" || { echo "FAIL: towid_check"; exit 1; }
-    summary=$(tail -1 "$t/$law.check")
+    summary=$(grep '^logs ' "$t/$law.check")
     echo "$law flights: $summary"
+    echo "$law flights' $(grep '^decays: ' "$t/$law.check") (listed, not weighed)"
     python3 - "$law" "$SEEDS" "$TARGETS" "$summary" <<'PY' || rc=1
 import json, re, sys
 law, seeds, targets, line = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]

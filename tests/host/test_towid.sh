@@ -24,10 +24,10 @@ for model in paper lumped_full_drag; do
     for s in $(seq 1 $SEEDS); do args="$args $t/$model-$s.truth $t/$model-$s.json"; done
     # shellcheck disable=SC2086
     python3 tests/host/towid_check.py $args > "$t/$model.check" || fail "towid_check failed"
-    tail -1 "$t/$model.check" | sed "s/^/$model truth: /"
+    grep '^logs ' "$t/$model.check" | sed "s/^/$model truth: /"
     python3 - "$t/$model.check" "$model" "$SEEDS" <<'PY' || exit 1
 import json, re, sys
-last = open(sys.argv[1]).read().splitlines()[-1]
+last = [x for x in open(sys.argv[1]).read().splitlines() if x.startswith("logs ")][0]
 model, seeds = sys.argv[2], int(sys.argv[3])
 verdicts = json.loads(re.search(r"verdicts (\{.*?\})", last).group(1))
 # the drag law the verdict names (towid's JSON: the paper, the lumped and the
@@ -54,7 +54,10 @@ PY
 done
 
 # ---- free decays: four payout pulses in each of two segments; each decay found where
-# its pulse ends, identified by ERA, the median of its bowing damping within 10 % ----
+# its pulse ends, identified by ERA, the median of its bowing damping within 10 %; every
+# mode measured has its interval (the residual bootstrap), and those intervals hold the
+# truth in 80 % at least; the pitching mode, whose free motion is gone within a few of
+# its cycles, is "not enough data" (TOW_ERA_SPAN) ----
 "$B/tests/imu_log" --config $CFG --model paper --seed 1 --out "$t/pulse.log" --truth "$t/pulse.truth" \
     300:50:600:4 150:50:600:4 || fail "imu_log with pulses"
 "$ID" --config $CFG --json "$t/pulse.json" "$t/pulse.log" > /dev/null 2> "$t/pulse.err" || fail "towid on pulses: exit $?"
@@ -71,20 +74,31 @@ ends = [1766000000 + 600 * k + 60 + 120 * j + 3 for k in range(2) for j in range
 got = [s["t0_s"] for s in decays]
 if len(got) != 8 or any(abs(a - b) > 0.3 for a, b in zip(got, ends)):
     sys.exit("decays at %s, the pulses end at %s" % (got, ends))
-err = []
+err, measured, covered, gated = [], 0, 0, []
 for s in decays:
     for m in s["modes"]:
-        if m["name"] != "bowing":
+        if m["name"] not in truth:
             continue
-        z = [tz for t0, t1, tz in truth["bowing"] if t0 <= s["t0_s"] < t1][0]
-        err.append(m["zeta"] / z - 1)
-        if m["zeta_lo"] is not None:
-            sys.exit("a decay's mode has an interval")
+        z = [tz for t0, t1, tz in truth[m["name"]] if t0 <= s["t0_s"] < t1][0]
+        if m["name"] == "bowing":
+            err.append(m["zeta"] / z - 1)
+        if m["status"] == "not enough data":
+            gated.append(m["name"])
+            continue
+        if m["zeta_lo"] is None or m["zeta_hi"] is None:
+            sys.exit("a decay's %s measured without an interval" % m["name"])
+        measured += 1
+        covered += m["zeta_lo"] <= z <= m["zeta_hi"]
 med = statistics.median(abs(e) for e in err)
-print("decays: 8 found at the pulses' ends; bowing in %d, damping errors %s, median |error| %.1f %%"
-      % (len(err), " ".join("%+.0f%%" % (100 * e) for e in err), 100 * med))
+print("decays: 8 found at the pulses' ends; bowing in %d, damping errors %s, median |error| %.1f %%; "
+      "%d modes measured, their intervals holding the truth in %d; not enough data: %s"
+      % (len(err), " ".join("%+.0f%%" % (100 * e) for e in err), 100 * med, measured, covered, " ".join(gated)))
 if len(err) < 6 or med > 0.10:
     sys.exit("the decays' bowing damping: median |error| %.1f %% in %d decays, want <= 10 %% in 6 or more" % (100 * med, len(err)))
+if measured < 6 or covered < 0.8 * measured:
+    sys.exit("the decays' intervals hold the truth in %d of %d, want 80 %% of 6 or more" % (covered, measured))
+if "pitching" in [m["name"] for s in decays for m in s["modes"] if m["status"] != "not enough data"]:
+    sys.exit("a decay's pitching mode measured: its free motion is gone within a few cycles")
 PY
 
 # ---- the body IMU's frames as the DBC declares them: python3-canmatrix decodes the
@@ -261,11 +275,10 @@ PY
 # 450, 600 and 900 s
 sed -e 's/^cma = .*/cma = -0.01/' -e 's/^czw = .*/czw = 100/' -e 's/^mass_kg = .*/mass_kg = 50/' -e 's/^cd = .*/cd = 0.05/' \
     $CFG > "$t/nobow.ini"
+seq 1 6 | xargs -P 2 -I{} sh -c "$B/tests/imu_log --config $t/nobow.ini --model paper --seed {} --out $t/nobow{}.log \
+    350:50:600 200:50:450 && $ID --config $t/nobow.ini --json $t/nobow{}.json $t/nobow{}.log > /dev/null 2> $t/nobow{}.err" ||
+    fail "imu_log or towid for the body without a bowing mode"
 for s in 1 2 3 4 5 6; do
-    "$B/tests/imu_log" --config "$t/nobow.ini" --model paper --seed $s --out "$t/nobow$s.log" 350:50:600 200:50:450 ||
-        fail "imu_log for the body without a bowing mode"
-    "$ID" --config "$t/nobow.ini" --json "$t/nobow$s.json" "$t/nobow$s.log" > /dev/null 2> "$t/nobow$s.err" ||
-        fail "no bowing: exit $?"
     [ "$(grep -c "names no bowing mode" "$t/nobow$s.err")" -eq 1 ] &&
         grep -qF "segment 2 (200 m, 50 m/s): the paper's sextic (39) names no bowing mode there" "$t/nobow$s.err" ||
         { cat "$t/nobow$s.err"; fail "no message for the segment without a bowing mode (seed $s)"; }

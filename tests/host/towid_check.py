@@ -5,8 +5,10 @@ imu_log's logs (text: t0 t1 name f zeta per line) or of towsim --fly's
 identified named mode's 90 % interval holds the true damping of that mode.
 Prints one line per log ("verdict KEY bowing HIT/N ...") and, last, the
 totals: "logs N verdicts {key: count} drag_laws {law: count} bowing
-covered H of N segments" (drag_laws: the verdict's drag law, "quasi-static"
-or "full", where it names a model; "none" where it does not)."""
+found F of N covered H ..." over the ambient segments (the ones the
+verdict weighs; drag_laws: the verdict's drag law, "quasi-static" or
+"full", where it names a model; "none" where it does not), then "decays:
+bowing found F covered H ..." for the free decays' modes."""
 import json
 import sys
 
@@ -30,6 +32,7 @@ def main():
     if len(pairs) % 2:
         sys.exit("usage: towid_check.py TRUTH JSON [TRUTH JSON ...]")
     verdicts, laws, hit, found, segs = {}, {}, {}, {}, {}
+    dhit, dfound = {}, {}
     for k in range(0, len(pairs), 2):
         truth = read_truth(pairs[k])
         doc = json.load(open(pairs[k + 1]))
@@ -43,19 +46,23 @@ def main():
             if not span:
                 continue
             modes = truth[span[0]]
+            decay = seg["kind"] == "decay"
             for name in modes:
-                segs[name] = segs.get(name, 0) + 1
+                segs[name] = segs.get(name, 0) + (not decay)
+            f, h = (dfound, dhit) if decay else (found, hit)
             for m in seg["modes"]:
                 if m["name"] not in modes or m["status"] == "not enough data" or m["zeta_lo"] is None:
                     continue
                 z = modes[m["name"]][1]
-                found[m["name"]] = found.get(m["name"], 0) + 1
-                hit[m["name"]] = hit.get(m["name"], 0) + (m["zeta_lo"] <= z <= m["zeta_hi"])
+                f[m["name"]] = f.get(m["name"], 0) + 1
+                h[m["name"]] = h.get(m["name"], 0) + (m["zeta_lo"] <= z <= m["zeta_hi"])
         print("%s: verdict %s" % (pairs[k + 1], v))
     names = sorted(segs)
     print("logs %d verdicts %s drag_laws %s %s" % (len(pairs) // 2, json.dumps(verdicts, sort_keys=True),
           json.dumps(laws, sort_keys=True),
           " ".join("%s found %d of %d covered %d" % (n, found.get(n, 0), segs[n], hit.get(n, 0)) for n in names)))
+    print("decays: " + (" ".join("%s found %d covered %d" % (n, dfound[n], dhit.get(n, 0)) for n in sorted(dfound))
+                        or "no mode measured"))
 
 
 main()

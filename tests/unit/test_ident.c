@@ -128,15 +128,17 @@ static void test_ssi_two_modes(void **st)
 }
 
 /* three free decays (a payout pulse each, different amplitude and phase),
- * two channels, noise of 3 % of the first peak: ERA's damping within 10 %
- * and frequency within 2 % for zeta 0.05, 0.1 and 0.3, and for two modes */
-static int decays(int n_modes, const double *P_s, const double *zeta, double dt, double noise, double *buf[3],
-                  size_t len[3], unsigned long long seed)
+ * two channels, noise of 3 % of the first peak, down to e^-span of the
+ * slowest decay: ERA's damping within 10 % and frequency within 2 % for
+ * zeta 0.05, 0.1 and 0.3, and for two modes; each with its interval from
+ * the residual bootstrap, holding the estimate and the true damping */
+static int decays(int n_modes, const double *P_s, const double *zeta, double dt, double noise, double span,
+                  double *buf[3], size_t len[3], unsigned long long seed)
 {
     unsigned long long rng = seed;
     double zmin = 1;
     for (int m = 0; m < n_modes; ++m) zmin = fmin(zmin, zeta[m] * 2 * M_PI / P_s[m]);
-    const size_t n = (size_t)(4.0 / zmin / dt); /* down to e^-4 of the slowest decay */
+    const size_t n = (size_t)(span / zmin / dt);
     for (int d = 0; d < 3; ++d) {
         buf[d] = malloc(n * 2 * sizeof(double));
         if (!buf[d]) return -1;
@@ -166,7 +168,7 @@ static void test_era_decays(void **st)
         const double P[2] = {5.0, 12.0}, z[2] = {cse < 3 ? one_z[cse] : 0.05, 0.1};
         double *buf[3];
         size_t len[3];
-        assert_int_equal(decays(nm, P, z, 0.25, 0.03, buf, len, 99u + (unsigned)cse), 0);
+        assert_int_equal(decays(nm, P, z, 0.25, 0.03, 4.0, buf, len, 99u + (unsigned)cse), 0);
         tow_ssi_opt_t o;
         tow_ssi_defaults(&o, 0.03, 1.0, nm == 1 ? 12 : 26);
         o.order_max = 12;
@@ -179,12 +181,39 @@ static void test_era_decays(void **st)
             for (int k = 0; k < r.n_modes; ++k)
                 if (best < 0 || fabs(r.mode[k].f_hz * P[m] - 1) < fabs(r.mode[best].f_hz * P[m] - 1)) best = k;
             assert_true(best >= 0);
-            printf("ERA case %d mode %d: f %.5f (true %.5f), zeta %.4f (true %.3f)\n", cse, m, r.mode[best].f_hz,
-                   1 / P[m], r.mode[best].zeta, z[m]);
-            CHECK_REL(r.mode[best].f_hz, 1 / P[m], 0.02, "case %d mode %d frequency", cse, m);
-            CHECK_REL(r.mode[best].zeta, z[m], 0.10, "case %d mode %d damping", cse, m);
-            assert_true(isnan(r.mode[best].zeta_lo));
+            const tow_ssi_mode_t *x = &r.mode[best];
+            printf("ERA case %d mode %d: f %.5f (true %.5f), zeta %.4f [%.4f, %.4f] (true %.3f), found in %d of %d\n",
+                   cse, m, x->f_hz, 1 / P[m], x->zeta, x->zeta_lo, x->zeta_hi, z[m], x->boot_found, o.boot_n);
+            CHECK_REL(x->f_hz, 1 / P[m], 0.02, "case %d mode %d frequency", cse, m);
+            CHECK_REL(x->zeta, z[m], 0.10, "case %d mode %d damping", cse, m);
+            assert_true(x->decay && x->status == TOW_SSI_OK);
+            assert_true(x->zeta_lo <= x->zeta && x->zeta <= x->zeta_hi && x->zeta_lo < x->zeta_hi);
+            assert_true(x->f_lo_hz <= x->f_hz && x->f_hz <= x->f_hi_hz);
+            assert_true(x->zeta_lo <= z[m] && z[m] <= x->zeta_hi); /* each of the five holds the truth */
         }
+        tow_ssi_free(&r);
+        for (int d = 0; d < 3; ++d) free(buf[d]);
+    }
+    /* decays that run on for 12 time constants of their mode: measured, and "not enough data"
+     * (TOW_ERA_SPAN), with no interval (no bootstrap: no mode within its span); without
+     * intervals asked for, the same */
+    for (int boot = 0; boot < 2; ++boot) {
+        const double P[1] = {5.0}, z[1] = {0.1};
+        double *buf[3];
+        size_t len[3];
+        assert_int_equal(decays(1, P, z, 0.25, 0.03, 12.0, buf, len, 7u), 0);
+        tow_ssi_opt_t o;
+        tow_ssi_defaults(&o, 0.03, 1.0, 12);
+        o.order_max = 12;
+        o.boot_n = boot ? 200 : 0;
+        tow_ssi_result_t r;
+        char why[128];
+        const double *yy[3] = {buf[0], buf[1], buf[2]};
+        assert_int_equal(tow_era_identify(yy, len, 3, 2, 0.25, &o, &r, why, sizeof why), 0);
+        assert_true(r.n_modes >= 1);
+        assert_true(r.mode[0].decay && r.mode[0].status == TOW_SSI_SHORT);
+        assert_true(isnan(r.mode[0].zeta_lo) && isnan(r.mode[0].zeta_hi));
+        CHECK_REL(r.mode[0].zeta, z[0], 0.10, "the long decays' damping, boot %d", boot);
         tow_ssi_free(&r);
         for (int d = 0; d < 3; ++d) free(buf[d]);
     }
