@@ -27,10 +27,10 @@
 #    where they say it grows; --heavy-wire weight-only has nothing to
 #    integrate (exit 2).
 B=${1:-build}
-t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
-"$B/tests/lumped_check" > "$t/check" 2>&1; rc=$?
-sed 's/^/  /' "$t/check" | grep -v '^   *cd ' | head -80
-[ $rc -eq 0 ] || { echo "lumped_check failed"; exit 1; }
+t=$(mktemp -d); lc=; trap '[ -n "$lc" ] && kill $lc 2>/dev/null; rm -rf "$t"' EXIT
+# lumped_check on one core while the programs' checks below run on the other; its lines last
+"$B/tests/lumped_check" > "$t/check" 2>&1 &
+lc=$!
 S="$B/bin/towsim"
 C=examples/sortie.ini
 # --limit: the format, and the extrapolated value against the exact path
@@ -121,4 +121,7 @@ for a in "--segments 3" "--segments 1001" "--segments 12.5" "--drag viscous" "--
 done
 "$S" --lumped -c $C --tas 50 >/dev/null 2>&1; rc=$?
 [ $rc -eq 2 ] || { echo "towsim --lumped without --limit or --cable: exit $rc"; exit 1; }
+wait $lc; rc=$?; lc=
+sed 's/^/  /' "$t/check" | grep -v '^   *cd ' | head -80
+[ $rc -eq 0 ] || { echo "lumped_check failed"; exit 1; }
 exit 0
