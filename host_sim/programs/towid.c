@@ -13,10 +13,10 @@
  * IMU's 1803-1806 and the tension, whichever the log has) resampled to
  * 50 Hz, detrended, scaled to unit RMS and decimated to 8 samples a period
  * of the fastest predicted mode; SSI-cov with its bootstrap, or ERA on a
- * decay with its residual bootstrap (tow_ssi.h); where the predicted modes fall in two groups far
- * apart, the slow group identified again on its own (slow_band);
- * each mode named after the nearest predicted one (tow_modes.h); the
- * verdict over every segment (tow_verdict.h).
+ * decay with its residual bootstrap (tow_ssi.h); where the predicted
+ * modes fall in two groups far apart, the slow group identified again on
+ * its own (slow_band); each mode named after the nearest predicted one
+ * (tow_modes.h); the verdict over every ambient segment (tow_verdict.h).
  * Output: CSV (stdout or --csv), JSON (--json, SPEC's shape), a summary on
  * stderr. Exit codes as every program's (tow_cli.h): a log with nothing to
  * identify is "not enough data", not an error.
@@ -756,7 +756,8 @@ static int csv_split(char *line, char **field, int cap)
  * mode, cable_m, tas_mps, rho_kgm3, zeta, zeta_lo, zeta_hi, and
  * mode_status and kind if present. A row is a point as a log's mode is: a
  * mode --plot draws, with its interval, not "not enough data", not a
- * decay's; other rows are skipped. 0, or -1 said (a missing column, a cell that is not a number) */
+ * decay's; other rows are skipped. 0, or -1 said (a missing column, a
+ * cell that is not a number) */
 static int read_plot_modes(const char *path)
 {
     static const char *const need[] = {"mode", "cable_m", "tas_mps", "rho_kgm3", "zeta", "zeta_lo", "zeta_hi",
