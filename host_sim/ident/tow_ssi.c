@@ -37,7 +37,6 @@ static int nearest_pole(const pole_t *pp, int np, const pole_t *rep, int ch);
 static void seek_modes(const double *U, const double *s, int ch, int rows, double dt_s, const tow_ssi_opt_t *o,
                        const pole_t *rep, const tow_ssi_result_t *r, pole_t *pp, double *bf, double *bz, int *found);
 static void intervals(double *bf, double *bz, const int *found, int nb, tow_ssi_result_t *r);
-static int within_span(const tow_ssi_mode_t *x, size_t n_decay, double dt_s);
 static int bootstrap(const lagged_t *L, double dt_s, const tow_ssi_opt_t *o, const pole_t *rep,
                      tow_ssi_result_t *r);
 static int hankel_svd(const double *const *y, const size_t *n, int n_dec, int ch, int rows, size_t cols, double *H,
@@ -410,11 +409,9 @@ static int diagram(const double *U, const double *s, int ch, int rows, double dt
     return 0;
 }
 
-/* a decay's mode: the longest decay (n_decay samples) within TOW_ERA_SPAN
- * of its time constants 1 / (zeta w) */
-static int within_span(const tow_ssi_mode_t *x, size_t n_decay, double dt_s)
+int tow_era_within_span(double f_hz, double zeta, double record_s)
 {
-    return 2 * M_PI * x->zeta * x->f_hz * (double)n_decay * dt_s <= TOW_ERA_SPAN;
+    return 2 * M_PI * zeta * f_hz * record_s <= TOW_ERA_SPAN;
 }
 
 /* each mode's cycles, its Au floor, its interval's c.o.v. and its status;
@@ -425,7 +422,8 @@ static void judge_modes(const tow_ssi_opt_t *o, size_t n, size_t n_decay, double
         tow_ssi_mode_t *x = &r->mode[md];
         x->cycles = (double)n * dt_s * x->f_hz;
         x->zeta_floor_cov = tow_ssi_au_cov(x->zeta, x->cycles);
-        x->status = x->decay && !within_span(x, n_decay, dt_s) ? TOW_SSI_SHORT : TOW_SSI_OK;
+        const int gone = x->decay && !tow_era_within_span(x->f_hz, x->zeta, (double)n_decay * dt_s);
+        x->status = gone ? TOW_SSI_SHORT : TOW_SSI_OK;
         if (o->boot_n == 0) { /* no intervals asked for */
             x->f_lo_hz = x->f_hi_hz = x->zeta_lo = x->zeta_hi = x->zeta_cov = NAN;
             continue;
@@ -683,7 +681,7 @@ int tow_era_identify(const double *const *y, const size_t *n, int n_dec, int ch,
         x->decay = 1;
         x->f_lo_hz = x->f_hi_hz = x->zeta_lo = x->zeta_hi = NAN; /* until the bootstrap */
         order = x->order > order ? x->order : order;
-        any |= within_span(x, longest, dt_s);
+        any |= tow_era_within_span(x->f_hz, x->zeta, (double)longest * dt_s);
     }
     if (any && (total == 0 || !(yh = malloc(total * (size_t)ch * sizeof(double))))) {
         snprintf(why, whylen, "out of memory");

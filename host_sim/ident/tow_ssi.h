@@ -133,6 +133,10 @@ void tow_ssi_free(tow_ssi_result_t *r);
 int tow_era_identify(const double *const *y, const size_t *n, int n_dec, int ch, double dt_s, const tow_ssi_opt_t *o,
                      tow_ssi_result_t *r, char *why, size_t whylen);
 
+/* a decay of record_s seconds measures a mode of f_hz and zeta: it ends
+ * within TOW_ERA_SPAN of the mode's time constants 1 / (zeta w). 1 or 0 */
+int tow_era_within_span(double f_hz, double zeta, double record_s);
+
 /* Au's uncertainty law: the c.o.v. of zeta a record of cycles N_c allows */
 double tow_ssi_au_cov(double zeta, double cycles);
 

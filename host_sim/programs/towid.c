@@ -353,9 +353,10 @@ static void name_modes(seg_t *g)
             g->mode[i].pred[md] = strcmp(g->mode[i].name, "unmatched") ? pred_of(g, md, g->mode[i].name) : NULL;
 }
 
-/* a decay's named mode that every model has decayed within 1 / TOW_ERA_SPAN
- * of the record (the longest time constant 1 / (zeta w) any predicts):
- * "not enough data", as tow_era_identify says of its own estimate. A
+/* a decay's named mode that no model's prediction lets the record measure
+ * (tow_era_within_span: every model has it decayed within 1 / TOW_ERA_SPAN
+ * of the record): "not enough data", as tow_era_identify says of its own
+ * estimate. A
  * lightly damped estimate of such a mode is the ambient motion that fills
  * the rest of the record, fitted as a decay (measured on the flights:
  * pitching 0.002-0.008 where every model and the truth say 0.096) */
@@ -364,11 +365,11 @@ static void gate_decay(seg_t *g)
     const double rec_s = g->s.t1_s - g->s.t0_s;
     for (int i = 0; i < g->n_modes; ++i) {
         idmode_t *x = &g->mode[i];
-        double tc_s = 0;
+        int predicted = 0, within = 0;
         for (int md = 0; md < TOW_MD_COUNT; ++md)
             if (x->pred[md] && x->pred[md]->zeta > 0)
-                tc_s = fmax(tc_s, 1.0 / (2 * M_PI * x->pred[md]->f_hz * x->pred[md]->zeta));
-        if (tc_s > 0 && rec_s > TOW_ERA_SPAN * tc_s) x->m.status = TOW_SSI_SHORT;
+                predicted = 1, within |= tow_era_within_span(x->pred[md]->f_hz, x->pred[md]->zeta, rec_s);
+        if (predicted && !within) x->m.status = TOW_SSI_SHORT;
     }
 }
 

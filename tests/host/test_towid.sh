@@ -85,6 +85,8 @@ for s in decays:
         if m["status"] == "not enough data":
             gated.append(m["name"])
             continue
+        if m["name"] == "pitching":
+            sys.exit("a decay's pitching mode measured: its free motion is gone within a few cycles")
         if m["zeta_lo"] is None or m["zeta_hi"] is None:
             sys.exit("a decay's %s measured without an interval" % m["name"])
         measured += 1
@@ -97,8 +99,6 @@ if len(err) < 6 or med > 0.10:
     sys.exit("the decays' bowing damping: median |error| %.1f %% in %d decays, want <= 10 %% in 6 or more" % (100 * med, len(err)))
 if measured < 6 or covered < 0.8 * measured:
     sys.exit("the decays' intervals hold the truth in %d of %d, want 80 %% of 6 or more" % (covered, measured))
-if "pitching" in [m["name"] for s in decays for m in s["modes"] if m["status"] != "not enough data"]:
-    sys.exit("a decay's pitching mode measured: its free motion is gone within a few cycles")
 PY
 
 # ---- the body IMU's frames as the DBC declares them: python3-canmatrix decodes the
