@@ -189,7 +189,7 @@ towid-example: $(BUILD)/bin/towid $(BUILD)/tests/imu_log ## a 40-minute log of t
 watch-vs-towid: $(BUILD)/bin/towsim $(BUILD)/bin/towid $(BUILD)/bin/towreplay ## the damping watch against towid and the truth on 20 flights of 80 min of each drag law (about 16 min)
 	sh tests/host/watch_vs_towid.sh $(BUILD) 20
 
-watch-detect: $(BUILD)/bin/towsim $(BUILD)/bin/towreplay ## the damping watch's alarm on 10 flights a turbulence of a low-damping body reeled in towards its limit (about 20 min)
+watch-detect: $(BUILD)/bin/towsim $(BUILD)/bin/towreplay ## the damping watch's alarm on 10 flights a turbulence of a low-damping body reeled in towards its limit, and its damping ramped from 0.1 to 0 (about 26 min)
 	sh tests/host/watch_detect.sh $(BUILD) 10 light moderate
 
 vm-watch: all ## the damping watch in towadvd on a real kernel's vcan, a low-damping flight played by canplayer (about 5 min)

@@ -128,14 +128,14 @@ static double pulse_rate(const tow_fly_seg_t *seg, double t_s)
     return 0.0;
 }
 
-/* a reel's fraction done at t_s (0 .. 1) and its rate (m/s): the rate a
- * raised cosine up over the first r s, constant, and down over the last */
-static double reel_at(const tow_fly_seg_t *seg, double t_s, double *rate_mps)
+/* a leg's fraction done at t_s (0 .. 1) and its rate (m/s) for a change
+ * of delta_m: the rate a raised cosine up over the first r s, constant,
+ * and down over the last */
+static double leg_at(const tow_fly_leg_t *leg, double delta_m, double t_s, double *rate_mps)
 {
     *rate_mps = 0.0;
-    if (!(seg->reel_to_m > 0)) return 0.0;
-    const double d = seg->reel_to_s - seg->reel_from_s, r = fmin(TOW_FLY_PULSE_RAMP_S, 0.5 * d);
-    const double u = t_s - seg->reel_from_s, full = (seg->reel_to_m - seg->cable_m) / (d - r);
+    const double d = leg->to_s - leg->from_s, r = fmin(TOW_FLY_PULSE_RAMP_S, 0.5 * d);
+    const double u = t_s - leg->from_s, full = delta_m / (d - r);
     if (u <= 0) return 0.0;
     if (u >= d) return 1.0;
     const double e = fmin(u, d - u); /* from the nearer end */
@@ -144,6 +144,36 @@ static double reel_at(const tow_fly_seg_t *seg, double t_s, double *rate_mps)
     *rate_mps = full * shape;
     const double f = area / (d - r);
     return u <= 0.5 * d ? f : 1.0 - f;
+}
+
+/* the cable's length at t_s along seg's reel (cable_m without one) and
+ * the reel's rate (m/s) */
+static double reel_at(const tow_fly_seg_t *seg, double t_s, double *rate_mps)
+{
+    double start = seg->cable_m, len = start; /* where the leg now reeled began; the length */
+    *rate_mps = 0.0;
+    for (int k = 0; k < seg->n_reel; ++k) {
+        const tow_fly_leg_t *leg = &seg->reel[k];
+        double r;
+        len += leg_at(leg, leg->to_m - start, t_s, &r) * (leg->to_m - start);
+        *rate_mps += r;
+        start = leg->to_m;
+    }
+    return len;
+}
+
+bool tow_fly_reel_ok(const tow_fly_seg_t *seg)
+{
+    if (seg->n_reel < 0 || seg->n_reel > TOW_FLY_REEL_LEGS) return false;
+    double after_s = 0.0;
+    for (int k = 0; k < seg->n_reel; ++k) {
+        const tow_fly_leg_t *leg = &seg->reel[k];
+        if (!(leg->to_m > 0 && isfinite(leg->to_m) && leg->from_s >= after_s && leg->to_s > leg->from_s &&
+              leg->to_s <= seg->duration_s))
+            return false;
+        after_s = leg->to_s;
+    }
+    return true;
 }
 
 /* the flight's gust history at the towing point: a ring of the last n
@@ -237,7 +267,8 @@ static int fly_steps(tow_lm_flight_t *F, const tow_fly_seg_t *seg, double h_s, c
     }
     if (d) {
         dryden_init(&dr, d, seg->tas_mps, h_s);
-        const double longest = seg->reel_to_m > seg->cable_m ? seg->reel_to_m / seg->cable_m : 1.0;
+        double longest = 1.0; /* of the lengths the reel passes, over the steady one */
+        for (int k = 0; k < seg->n_reel; ++k) longest = fmax(longest, seg->reel[k].to_m / seg->cable_m);
         r.n = (int)ceil(-x[np - 1] * longest / seg->tas_mps / h_s) + 3;
         r.u = calloc((size_t)r.n, sizeof *r.u), r.w = calloc((size_t)r.n, sizeof *r.w);
         if (!r.u || !r.w) goto out;
@@ -248,8 +279,8 @@ static int fly_steps(tow_lm_flight_t *F, const tow_fly_seg_t *seg, double h_s, c
     for (long i = 1; i <= steps; ++i) {
         const double t = (double)i * h_s, rate = pulse_rate(seg, t - 0.5 * h_s);
         double reel_mps;
-        const double len = seg->cable_m + reel_at(seg, t, &reel_mps) * (seg->reel_to_m - seg->cable_m);
-        const double scale = seg->reel_to_m > 0 ? len / seg->cable_m : 1.0;
+        const double len = reel_at(seg, t, &reel_mps);
+        const double scale = seg->n_reel > 0 ? len / seg->cable_m : 1.0;
         dl0 += rate * h_s;
         /* faded in over the first TOW_FLY_FADE_S: the steady start has no gust, and a light
          * wire's massless nodes would have to jump to the first one */
@@ -299,8 +330,9 @@ static int reel_truth(const tow_lm_t *fm, const tow_fly_seg_t *seg, double compl
     for (int j = 0; j < TOW_FLY_REEL_POINTS; ++j) {
         tow_fly_reel_truth_t *p = &truth->reel[j];
         double rate;
-        p->t_s = seg->reel_from_s + (seg->reel_to_s - seg->reel_from_s) * j / (TOW_FLY_REEL_POINTS - 1);
-        p->cable_m = seg->cable_m + reel_at(seg, p->t_s, &rate) * (seg->reel_to_m - seg->cable_m);
+        const double t0_s = seg->reel[0].from_s, t1_s = seg->reel[seg->n_reel - 1].to_s;
+        p->t_s = t0_s + (t1_s - t0_s) * j / (TOW_FLY_REEL_POINTS - 1);
+        p->cable_m = reel_at(seg, p->t_s, &rate);
         int cnt = 0;
         if (tow_lm_eig(fm, p->cable_m, lam, share, cap, &cnt) != 0 ||
             tow_md_name_roots(fm, p->cable_m, lam, share, cnt, p->mode, &p->n) != 0 ||
@@ -317,9 +349,7 @@ int tow_fly_segment(const tow_lm_t *m, const tow_fly_seg_t *seg, double h_s, con
 {
     memset(truth, 0, sizeof *truth);
     if (!(seg->duration_s > 0 && isfinite(seg->duration_s)) || seg->pulses < 0 || !(seg->pulse_mps >= 0)) return -1;
-    if (seg->reel_to_m > 0 && !(isfinite(seg->reel_to_m) && seg->reel_from_s >= 0 &&
-                                seg->reel_to_s > seg->reel_from_s && seg->reel_to_s <= seg->duration_s))
-        return -1;
+    if (!tow_fly_reel_ok(seg)) return -1;
     tow_lm_t mm = *m;
     mm.tas_mps = seg->tas_mps;
     tow_lm_flight_t *F = tow_lm_flight_open(&mm, seg->cable_m, h_s);
@@ -337,7 +367,7 @@ int tow_fly_segment(const tow_lm_t *m, const tow_fly_seg_t *seg, double h_s, con
                     tow_lm_flight_mean_eig(F, lam, share, cap, &cnt) != 0 ||
                     tow_md_name_roots(fm, seg->cable_m, lam, share, cnt, truth->mean, &truth->n_mean) != 0))
         rc = -1;
-    if (rc == 0 && seg->reel_to_m > 0) rc = reel_truth(fm, seg, lam, share, cap, truth);
+    if (rc == 0 && seg->n_reel > 0) rc = reel_truth(fm, seg, lam, share, cap, truth);
     free(lam), free(share);
     tow_lm_flight_close(F);
     return rc;

@@ -35,6 +35,7 @@
 #ifndef TOW_FLY_H
 #define TOW_FLY_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "tow_lumped.h"
@@ -77,18 +78,32 @@ int tow_dryden_series(const tow_dryden_t *d, double tas_mps, double h_s, size_t 
 #define TOW_FLY_PULSE_S 4.0
 #define TOW_FLY_PULSE_MPS 0.5
 #define TOW_FLY_PULSE_RAMP_S 1.5
-/* A slow reel (reel_to_m > 0; 0: none): the cable from cable_m to
- * reel_to_m between reel_from_s and reel_to_s of the segment's time
- * (0 <= from < to <= duration_s), its rate rising and falling as a pulse's
- * (raised cosines of TOW_FLY_PULSE_RAMP_S, or half the reel's time if that
- * is shorter) and constant between; every segment of the wire scaled by
- * the length's ratio (tow_lm_flight_step), so a light wire only. */
+/* A slow reel: n_reel legs (0: none), the k-th the cable from where the
+ * one before left it (cable_m for the first) to reel[k].to_m between
+ * reel[k].from_s and reel[k].to_s of the segment's time (0 <= from < to <=
+ * duration_s, each leg starting at or after the one before ends), its rate
+ * rising and falling as a pulse's (raised cosines of TOW_FLY_PULSE_RAMP_S,
+ * or half the leg's time if that is shorter) and constant between, so a
+ * winch stepping through legs stops for an instant between them; every
+ * segment of the wire scaled by the length's ratio (tow_lm_flight_step),
+ * so a light wire only. Legs make a reel whose true damping falls
+ * linearly in time (tests/host/watch_detect.sh). */
+#define TOW_FLY_REEL_LEGS 8
+typedef struct {
+    double to_m, from_s, to_s;
+} tow_fly_leg_t;
 typedef struct {
     double cable_m, tas_mps, duration_s;
     int pulses;
     double pulse_mps; /* the pulses' top rate, m/s; 0: TOW_FLY_PULSE_MPS */
-    double reel_to_m, reel_from_s, reel_to_s;
+    int n_reel;
+    tow_fly_leg_t reel[TOW_FLY_REEL_LEGS];
 } tow_fly_seg_t;
+
+/* Whether seg's reel is as the contract above has it: none, or 1 ..
+ * TOW_FLY_REEL_LEGS legs of finite to_m > 0, each within the segment and
+ * starting at or after the one before ends. O(n_reel). */
+bool tow_fly_reel_ok(const tow_fly_seg_t *seg);
 
 /* One step's output: time from the segment's start, the IMU's true values
  * (1803 az in body axes positive down with gravity, +g at rest; 1804 q;
@@ -112,7 +127,7 @@ typedef void (*tow_fly_sink_fn)(void *ctx, const tow_fly_sample_t *s);
  * equilibrium, and with a wire this stiff the mean of the node positions
  * is not a shape the wire can hold, so that linearisation says little;
  * after a reel, nothing); and the integrator's counts. */
-#define TOW_FLY_REEL_POINTS 41
+#define TOW_FLY_REEL_POINTS 41 /* evenly in time from the first leg's start to the last's end */
 typedef struct {
     double t_s, cable_m; /* from the segment's start; the length there */
     int n;

@@ -195,30 +195,37 @@ static void fly_sink(void *ctx, const tow_fly_sample_t *s)
 
 static double fly_normal(void *rng) { return tow_rng_normal(rng); }
 
-/* "CABLE:TAS:SECONDS[:PULSES[:REEL_TO:FROM_S:TO_S]]" into *g; false (said) on a bad one */
+/* "CABLE:TAS:SECONDS[:PULSES[:REEL_TO:FROM_S:TO_S]...]" into *g; false (said) on a bad one */
 static bool fly_parse_seg(const char *arg, tow_fly_seg_t *g)
 {
-    double v[7] = {NAN, NAN, NAN, 0.0, 0.0, 0.0, 0.0};
+    enum { MAXV = 4 + 3 * TOW_FLY_REEL_LEGS };
+    double v[MAXV] = {NAN, NAN, NAN, 0.0};
     const char *p = arg;
     int n = 0;
     bool whole = false; /* the text ended just after a number */
-    while (n < 7 && !whole) {
+    while (n < MAXV && !whole) {
         char *end;
         v[n++] = strtod(p, &end);
         if (end == p || (*end != ':' && *end != '\0')) break;
         whole = *end == '\0';
         p = end + 1;
     }
+    memset(g, 0, sizeof *g);
     g->cable_m = v[0], g->tas_mps = v[1], g->duration_s = v[2], g->pulses = (int)v[3];
-    g->reel_to_m = v[4], g->reel_from_s = v[5], g->reel_to_s = v[6];
-    const bool reel_ok = n < 7 || (v[4] > 0 && v[4] <= 1e5 && v[5] >= 0 && v[6] > v[5] && v[6] <= v[2]);
-    if (whole && (n == 3 || n == 4 || n == 7) && reel_ok && g->cable_m > 0 && g->cable_m <= 1e5 && g->tas_mps > 0 &&
+    bool legs_ok = n == 3 || n == 4 || (n > 4 && (n - 4) % 3 == 0);
+    for (int k = 0; legs_ok && 4 + 3 * k < n; ++k) {
+        g->reel[k] = (tow_fly_leg_t){v[4 + 3 * k], v[5 + 3 * k], v[6 + 3 * k]};
+        g->n_reel = k + 1;
+        legs_ok = g->reel[k].to_m <= 1e5;
+    }
+    if (whole && legs_ok && tow_fly_reel_ok(g) && g->cable_m > 0 && g->cable_m <= 1e5 && g->tas_mps > 0 &&
         g->tas_mps <= 1000 && g->duration_s >= 1 && g->duration_s <= 1e6 && v[3] >= 0 && v[3] <= 1000 &&
         v[3] == floor(v[3]))
         return true;
-    fprintf(stderr, "towsim: --fly: segment '%s' is not CABLE:TAS:SECONDS[:PULSES[:REEL_TO:FROM_S:TO_S]] (cable "
+    fprintf(stderr, "towsim: --fly: segment '%s' is not CABLE:TAS:SECONDS[:PULSES[:REEL_TO:FROM_S:TO_S]...] (cable "
                     "and REEL_TO in (0, 1e5] m, airspeed in (0, 1000] m/s, 1 .. 1e6 s, 0 .. 1000 pulses, "
-                    "0 <= FROM_S < TO_S <= SECONDS)\n", arg);
+                    "at most %d legs, each 0 <= FROM_S < TO_S <= SECONDS and from the one before's TO_S on)\n",
+            arg, TOW_FLY_REEL_LEGS);
     return false;
 }
 
@@ -240,8 +247,8 @@ static void fly_truth(FILE *ft, const tow_fly_seg_t *g, double t0, double rho, c
     fputs("], \"mean_state_modes\": [", ft);
     fly_modes(ft, tr->mean, tr->n_mean);
     fputs("]", ft);
-    if (g->reel_to_m > 0) {
-        fprintf(ft, ", \"reel_to_m\": %.9g, \"reel\": [", g->reel_to_m);
+    if (g->n_reel > 0) {
+        fprintf(ft, ", \"reel_to_m\": %.9g, \"reel\": [", g->reel[g->n_reel - 1].to_m);
         for (int j = 0; j < tr->n_reel; ++j) {
             fprintf(ft, "%s\n      {\"t_s\": %.3f, \"cable_m\": %.9g, \"modes\": [", j ? "," : "",
                     FLY_EPOCH_S + t0 + tr->reel[j].t_s, tr->reel[j].cable_m);
@@ -562,7 +569,8 @@ static void usage(FILE *f)
             "                      EA / T 1e4) through segments CABLE:TAS:SECONDS[:PULSES[:REEL]], each\n"
             "                      from its steady state, 30 s apart; quasi-static drag flies the light\n"
             "                      wire only. REEL is TO_M:FROM_S:TO_S: the cable reeled to TO_M between\n"
-            "                      FROM_S and TO_S of the segment (a light wire only). Across the\n"
+            "                      FROM_S and TO_S of the segment (a light wire only); up to 8 of them\n"
+            "                      in a row, each leg from where the one before left it. Across the\n"
             "                      plane the paper's lateral system (61), linear. Writes the IMU\n"
             "                      (1803-1806, 50 Hz), tension, length, payout and air data (5 Hz)\n"
             "                      frames, with sensor noise and jitter\n"
@@ -757,7 +765,7 @@ static int run_lumped(args_t *a, const tow_config_t *cfg)
 static void fly_gap(fly_out_t *o, double t_s, const tow_fly_seg_t *from, const tow_fly_seg_t *to)
 {
     const int n = (int)(FLY_GAP_S * 5);
-    const double end_m = from->reel_to_m > 0 ? from->reel_to_m : from->cable_m, rate = (to->cable_m - end_m) / FLY_GAP_S;
+    const double end_m = from->n_reel > 0 ? from->reel[from->n_reel - 1].to_m : from->cable_m, rate = (to->cable_m - end_m) / FLY_GAP_S;
     for (int k = 1; k < n; ++k) {
         const double f = (double)k / n;
         o->tas_mps = from->tas_mps + f * (to->tas_mps - from->tas_mps);
@@ -805,7 +813,7 @@ static int run_fly(args_t *a, const tow_config_t *cfg)
     if (!a->cfgp || !a->cd || a->nseg < 1) {
         fprintf(stderr, "Usage: towsim --fly --config FILE --candump OUT.log [--truth OUT.json] [--drag WORD] "
                         "[--wire-mass-per-m X] [--segments N] [--ea-over-t X] [--seed N] [--turbulence WORD] "
-                        "[--altitude M] [--pulse-mps V] CABLE:TAS:SECONDS[:PULSES[:REEL_TO:FROM_S:TO_S]]...\n");
+                        "[--altitude M] [--pulse-mps V] CABLE:TAS:SECONDS[:PULSES[:REEL_TO:FROM_S:TO_S]...]...\n");
         return TOW_EXIT_USAGE;
     }
     if (a->segs == 40) a->segs = 20; /* the flight's default */
@@ -819,7 +827,7 @@ static int run_fly(args_t *a, const tow_config_t *cfg)
     for (int i = 0; i < a->nseg; ++i) {
         if (!fly_parse_seg(a->segv[i], &g[i])) goto out;
         g[i].pulse_mps = a->pulse_mps;
-        reels = reels || g[i].reel_to_m > 0;
+        reels = reels || g[i].n_reel > 0;
     }
     (void)tow_isa(a->alt_m, &p, &tk); /* within the ISA troposphere: --altitude's range */
     const double rho = tow_isa_rho(p, tk);

@@ -7,7 +7,8 @@
 # printed digits). Under moderate Dryden turbulence with payout pulses a
 # full-drag flight with the heavy wire runs, its log carries the IMU at
 # 50 Hz and towid reads it. A slow reel in still air ends in the steady
-# state at its new length (tests/host/fly_reel_check.py). Then bad input.
+# state at its new length, in two legs (tests/host/fly_reel_check.py).
+# Then bad input.
 B=${1:-build}
 t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
 SIM="$B/bin/towsim"
@@ -34,10 +35,11 @@ n=$(grep -c ' can0 70B#' "$t/turb.log")
 grep -q "2 steady segments\|[0-9] steady segments" "$t/id.err" || fail "towid found no steady segment"
 python3 tests/host/fly_lin_check.py "$SIM" "$t/turb.json" modes 1e-7 > /dev/null || fail "turbulent truth"
 
-# a slow reel in still air: 150 m to 100 m between 100 and 300 s, held 100 s, beside the steady flight at 100 m
-$SIM --fly --config $CFG --turbulence none --candump "$t/reel.log" --truth "$t/reel.json" 150:50:400:0:100:100:300 \
-    100:50:120 || fail "reel flight"
-python3 tests/host/fly_reel_check.py "$t/reel.log" "$t/reel.json" 150 100 100 300 || exit 1
+# a slow reel in still air, in two legs: 150 m to 120 m between 100 and 200 s, to 100 m between 220 and 300 s,
+# held 100 s, beside the steady flight at 100 m
+$SIM --fly --config $CFG --turbulence none --candump "$t/reel.log" --truth "$t/reel.json" \
+    150:50:400:0:120:100:200:100:220:300 100:50:120 || fail "reel flight"
+python3 tests/host/fly_reel_check.py "$t/reel.log" "$t/reel.json" 150 120:100:200 100:220:300 || exit 1
 # --pulse-mps: one pulse at 2 m/s pays out 2.5 s of it (5 m), and the truth says the rate
 $SIM --fly --config $CFG --turbulence none --pulse-mps 2 --candump "$t/p.log" --truth "$t/p.json" 150:50:100:1 \
     || fail "a flight with --pulse-mps 2"
@@ -53,7 +55,8 @@ PY
 
 # bad input: a bad segment or reel, a heavy wire under quasi-static drag or with a reel, no output
 for seg in 200:50 200:50:10:2.5 200:50:10:3:4 200:50:10: 200:5O:10 0:50:10 200:50:10:0:150:5 200:50:10:0:150:8:5 \
-    200:50:10:0:150:0:20 200:50:10:0:0:0:5 200:50:10:0:150:0:5:1; do
+    200:50:10:0:150:0:20 200:50:10:0:0:0:5 200:50:10:0:150:0:5:1 200:50:10:0:150:0:5:120:4:8 \
+    200:50:100:0$(seq -s '' 1 9 | sed 's/./:150:&0:&5/g'); do
     $SIM --fly --config $CFG --candump "$t/x.log" "$seg" 2> "$t/e1"; [ $? -eq 2 ] || fail "bad segment $seg: exit code"
     grep -q "segment '$seg' is not CABLE:TAS:SECONDS" "$t/e1" || fail "bad segment $seg: message"
 done

@@ -10,11 +10,13 @@
 # [watch] (900 s, two estimates in a row). 38 m keeps the bowing frequency
 # within the watch's tuning band (x 1.25 of its tune at 48 m); on the way
 # to 32 m it leaves it and the window restarts. towreplay gives the flags,
-# tests/host/watch_detect.py the delay after the true crossing.
+# tests/host/watch_detect.py the delay after the true crossing. Then the
+# issue's ramp: the same body from 225 m (true 0.099) reeled in legs so
+# that its true damping falls linearly to 0.002 at 32 m over 600 s.
 #   watch_detect.sh BUILD SEEDS TURBULENCE...
 # Then no false alarm: the same body steady where its true damping is 0.05
 # or more, in light and severe turbulence (moderate's are watch-vs-towid's).
-# REELS=0 leaves the reels out.
+# REELS="38 32 ramp" (the default) chooses the reels, REELS=none leaves them out.
 # Prints per reel and turbulence the seeds flagged and the delays, then the
 # false alarms; exits 1 on a false alarm or a flight that fails (a seed not
 # flagged is a measurement, reported, not a failure: docs/measurements.md
@@ -26,16 +28,25 @@ t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
 CFG=$t/low.ini
 sed -f tests/host/low_damping.sed examples/sortie.ini > "$CFG"
 [ $# -gt 0 ] || set -- light
-[ "${REELS:-1}" = 0 ] || for to in 38 32; do
-    T=$((1600 + 1500 + (38 - to) * 50)) # 1500 s held at 38 m, 2000 s at 32 m
+# the damping ramped: from 225 m (true 0.099) to 32 m (0.002) over 600 s in six legs, their ends where
+# the linearised damping falls by a sixth of that every 100 s (within 0.001 of a straight line in time
+# at towsim's 41 points), after 1000 s at 225 m, then 2000 s held
+RAMP=150:1000:1100:104:1100:1200:73:1200:1300:52.5:1300:1400:40:1400:1500:32:1500:1600
+for to in ${REELS:-38 32 ramp}; do
+    case $to in
+        none) continue ;;
+        ramp) seg=225:50:3600:0:$RAMP what="the damping ramped from 0.1 to 0 over 600 s (225 m to 32 m)" ;;
+        *) seg=48:50:$((1600 + 1500 + (38 - to) * 50)):0:$to:1000:1600 # 1500 s held at 38 m, 2000 s at 32 m
+           what="reeled from 48 m to $to m" ;;
+    esac
     for turb in "$@"; do
         seq 1 "$SEEDS" | xargs -P 2 -I{} sh -c "$B/bin/towsim --fly --config $CFG --drag quasi-static \
             --wire-mass-per-m 0 --turbulence $turb --seed {} --candump $t/$turb-{}.log --truth $t/$turb-{}.json \
-            48:50:$T:0:$to:1000:1600 && $B/bin/towreplay --config $CFG $t/$turb-{}.log > $t/$turb-{}.csv 2>/dev/null \
+            $seg && $B/bin/towreplay --config $CFG $t/$turb-{}.log > $t/$turb-{}.csv 2>/dev/null \
             && rm $t/$turb-{}.log" || { echo "FAIL: a $turb flight"; exit 1; }
         args=""
         for s in $(seq 1 "$SEEDS"); do args="$args $t/$turb-$s.json $t/$turb-$s.csv"; done
-        echo "reeled from 48 m to $to m, $turb turbulence:"
+        echo "$what, $turb turbulence:"
         # shellcheck disable=SC2086
         python3 tests/host/watch_detect.py 0.02 $args | sed "s|$t/||" || { echo "FAIL: watch_detect"; exit 1; }
     done
