@@ -4,7 +4,8 @@
  * gives in closed form (MIL-F-8785C):
  *     R_u(x) = sigma_u^2 exp(-x / L_u),
  *     R_w(x) = sigma_w^2 (1 - x / (2 L_w)) exp(-x / L_w),   x = V tau;
- * and the lateral system the flights fly across the plane. */
+ * and the lateral system the flights fly across the plane, and the
+ * scale of the side gust that drives it. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -119,9 +120,69 @@ static void test_lateral(void **st)
     assert_int_equal(tow_md_lateral(&m, -1.0, &L), -1);
 }
 
+/* a draw that is always the same: the generators then settle to a steady gust */
+static double steady_draw(void *rng)
+{
+    (void)rng;
+    return 0.01;
+}
+
+typedef struct {
+    double h_s, psi_rad, ay_mps2, r_radps;
+} yaw_t;
+
+/* the yaw as the integral of the flight's yaw rate, and the last sideways acceleration */
+static void yaw_sink(void *ctx, const tow_fly_sample_t *s)
+{
+    yaw_t *y = ctx;
+    y->psi_rad += 0.5 * (y->r_radps + s->r_radps) * y->h_s; /* the trapezoid rule, from r = 0 at rest */
+    y->r_radps = s->r_radps;
+    y->ay_mps2 = s->ay_mps2;
+}
+
+/* The lateral gust's scale and sign in the flights' (61) against the
+ * paper's (53)-(54): the body's velocity across its axis relative to the
+ * air is b de/dt - V psi - v_g, so a steady side gust v_g (air moving to
+ * starboard) leaves the body at rest yawed into the relative wind, psi =
+ * -v_g / V (N_v's term zero), whatever the body. The gust: the flight's
+ * lateral generator driven by a constant draw; its steady value is
+ * tow_dryden_series's w for the same form (H_w at sigma_u and L_u) and
+ * draws. 1500 s at 150 m: the lateral modes settled (time constants of
+ * about a minute). */
+static void test_lateral_gust(void **st)
+{
+    (void)st;
+    tow_config_t cfg;
+    example_config(&cfg);
+    tow_lm_t m;
+    const double V = 50.0, h = 0.01;
+    tow_lm_from_config(&cfg, V, 1.225, 20, TOW_LM_QUASI_STATIC, &m);
+    m.wire_mass_per_m_kg = 0.0, m.ea_over_t = 1e4; /* as towsim --fly flies quasi-static drag */
+    tow_dryden_t d;
+    assert_int_equal(tow_dryden_at(300.0, 30 * TOW_FLY_KT_MPS, &d), 0);
+    const tow_dryden_t dv = {0.0, d.sigma_u_mps, d.l_u_m, d.l_u_m};
+    const size_t n = 150000;
+    double *u = malloc(n * sizeof *u), *w = malloc(n * sizeof *w);
+    assert_non_null(u);
+    assert_non_null(w);
+    assert_int_equal(tow_dryden_series(&dv, V, h, n, steady_draw, NULL, u, w), 0);
+    const double v_g = w[n - 1];
+    assert_true(v_g > 0.1 && fabs(w[n - 2] / v_g - 1) < 1e-12); /* settled */
+    const tow_fly_seg_t seg = {.cable_m = 150.0, .tas_mps = V, .duration_s = (double)n * h};
+    int lat_stream = 0; /* the lateral draws' stream: steady_draw needs none, tow_fly_segment a pointer */
+    yaw_t y = {h, 0.0, NAN, 0.0};
+    static tow_fly_truth_t truth;
+    assert_int_equal(tow_fly_segment(&m, &seg, h, &d, steady_draw, NULL, &lat_stream, yaw_sink, &y, &truth), 0);
+    /* the yaw from r by steps over the fade-in, the gust held over each: an O(h^2) error, measured
+     * 2.3e-4 at 0.01 s and 5.7e-5 at 0.005 s (the same beyond 1500 s: settled) */
+    assert_float_equal(y.psi_rad / (-v_g / V), 1.0, 1e-3);
+    assert_true(fabs(y.ay_mps2) < 1e-6);
+    free(u), free(w);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(test_dryden_parameters), cmocka_unit_test(test_dryden_series),
-                                       cmocka_unit_test(test_lateral)};
+                                       cmocka_unit_test(test_lateral), cmocka_unit_test(test_lateral_gust)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
