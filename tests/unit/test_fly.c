@@ -156,7 +156,8 @@ static void test_lateral_gust(void **st)
     example_config(&cfg);
     tow_lm_t m;
     const double V = 50.0, h = 0.01;
-    tow_lm_from_config(&cfg, V, 1.225, 20, TOW_LM_QUASI_STATIC, &m);
+    /* the law holds whatever the wire's shape: its fewest segments, the flight's cost a fifth */
+    tow_lm_from_config(&cfg, V, 1.225, 4, TOW_LM_QUASI_STATIC, &m);
     m.wire_mass_per_m_kg = 0.0, m.ea_over_t = 1e4; /* as towsim --fly flies quasi-static drag */
     tow_dryden_t d;
     assert_int_equal(tow_dryden_at(300.0, 30 * TOW_FLY_KT_MPS, &d), 0);
