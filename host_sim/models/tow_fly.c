@@ -327,10 +327,10 @@ static int reel_truth(const tow_lm_t *fm, const tow_fly_seg_t *seg, double compl
                       tow_fly_truth_t *truth)
 {
     truth->n_mean = 0; /* the mean of a reel's states is no shape at all */
+    const double t0_s = seg->reel[0].from_s, t1_s = seg->reel[seg->n_reel - 1].to_s;
     for (int j = 0; j < TOW_FLY_REEL_POINTS; ++j) {
         tow_fly_reel_truth_t *p = &truth->reel[j];
         double rate;
-        const double t0_s = seg->reel[0].from_s, t1_s = seg->reel[seg->n_reel - 1].to_s;
         p->t_s = t0_s + (t1_s - t0_s) * j / (TOW_FLY_REEL_POINTS - 1);
         p->cable_m = reel_at(seg, p->t_s, &rate);
         int cnt = 0;
