@@ -26,6 +26,7 @@ typedef struct {
 } pole_t;
 static int lagged_make(const double *z, size_t n, int ch, int lags, int blocks, lagged_t *L);
 static void lagged_cov(const lagged_t *L, const int *pick, double *R);
+static int gram_svd(const double *H, int m, size_t cols, double *U, double *s);
 static int toeplitz_svd(const double *R, int ch, int rows, double *U, double *s);
 static int realise(const double *U, const double *s, int ch, int rows, int order, double *A, double *C);
 static int poles_at(const double *U, const double *s, int ch, int rows, int order, double dt_s,
@@ -122,14 +123,40 @@ static void lagged_cov(const lagged_t *L, const int *pick, double *R)
 
 // ---- the subspace step ----
 
+/* The left singular vectors U (m x m, column-major) and values s, largest
+ * first, of H (m x cols, column-major): the eigenvectors of H H^T (dsyrk,
+ * dsyevd), in less time than dgesvd: a decay's Hankel (168 x 850) 9.3
+ * against 18.5 ms; towid on a 40-minute log 3.0 s against 4.0 s, the
+ * same CSV but for a last digit (docs/measurements.md). The squared
+ * values cost precision only in the smallest, the noise's: the modes are
+ * the leading ones (dgesdd, divide and conquer, took 29 % more
+ * instructions than dgesvd on a one-hour log; dgesvdx, bisection for the
+ * order_max vectors alone, saved 7 %). 0, or -1 (no memory, LAPACK) */
+static int gram_svd(const double *H, int m, size_t cols, double *U, double *s)
+{
+    double *w = malloc((size_t)m * sizeof(double));
+    if (!w) return -1;
+    cblas_dsyrk(CblasColMajor, CblasLower, CblasNoTrans, m, (int)cols, 1.0, H, m, 0.0, U, m);
+    const int rc = LAPACKE_dsyevd(LAPACK_COL_MAJOR, 'V', 'L', m, U, m, w) == 0 ? 0 : -1;
+    for (int i = 0; rc == 0 && i < m; ++i) s[i] = sqrt(fmax(w[m - 1 - i], 0.0)); /* ascending there */
+    for (int i = 0; rc == 0 && i < m / 2; ++i)
+        for (int r = 0; r < m; ++r) {
+            double *a = U + (size_t)i * (size_t)m + (size_t)r, *b = U + (size_t)(m - 1 - i) * (size_t)m + (size_t)r;
+            const double t = *a;
+            *a = *b, *b = t;
+        }
+    free(w);
+    return rc;
+}
+
 /* T (rows ch square, column-major): block (r, c) is R_{rows + r - c}; its
- * left singular vectors U (column-major, m x m) and values s */
+ * left singular vectors U (column-major, m x m) and values s (gram_svd) */
 static int toeplitz_svd(const double *R, int ch, int rows, double *U, double *s)
 {
     const int m = rows * ch;
-    double *T = malloc((size_t)m * (size_t)m * sizeof(double)), *vt = malloc((size_t)(m + 1) * sizeof(double));
+    double *T = malloc((size_t)m * (size_t)m * sizeof(double));
     int rc = -1;
-    if (T && vt) {
+    if (T) {
         for (int br = 0; br < rows; ++br)
             for (int bc = 0; bc < rows; ++bc) {
                 const double *Rl = R + (size_t)(rows + br - bc) * (size_t)(ch * ch);
@@ -137,13 +164,9 @@ static int toeplitz_svd(const double *R, int ch, int rows, double *U, double *s)
                     for (int j = 0; j < ch; ++j)
                         T[(size_t)(bc * ch + j) * (size_t)m + (size_t)(br * ch + i)] = Rl[i * ch + j];
             }
-        /* QR iteration, left vectors only (dgesdd, divide and conquer, took 29 %
-         * more instructions on a one-hour log: callgrind; dgesvdx, bisection for
-         * the order_max vectors alone, saved 7 % of the time only) */
-        rc = LAPACKE_dgesvd(LAPACK_COL_MAJOR, 'S', 'N', m, m, T, m, s, U, m, vt, 1, vt + 1) == 0 ? 0 : -1;
+        rc = gram_svd(T, m, (size_t)m, U, s);
     }
     free(T);
-    free(vt);
     return rc;
 }
 
@@ -342,7 +365,8 @@ static int bootstrap(const lagged_t *L, double dt_s, const tow_ssi_opt_t *o, con
 {
     const int ch = L->ch, rows = (L->lags) / 2, m = rows * ch, nb = o->boot_n;
     if (m < 1 || nb < 1) return -1; /* tow_ssi_identify's arguments exclude it */
-    double *R = malloc((size_t)L->lags * (size_t)(ch * ch) * sizeof(double));
+    /* zeroed though lagged_cov fills it: the analyser cannot see that the Toeplitz reads lags < 2 rows */
+    double *R = calloc((size_t)L->lags * (size_t)(ch * ch), sizeof(double));
     double *U = malloc((size_t)m * (size_t)m * sizeof(double)), *s = malloc((size_t)m * sizeof(double));
     double *bf = malloc((size_t)(nb * TOW_SSI_MAX_MODES) * sizeof(double)), *bz = malloc((size_t)(nb * TOW_SSI_MAX_MODES) * sizeof(double));
     int *pick = malloc((size_t)L->blocks * sizeof(int)), found[TOW_SSI_MAX_MODES] = {0}, rc = -1;
@@ -501,33 +525,19 @@ out:
 /* the block Hankel matrix of the decays side by side (block (i, j) of
  * decay d is y_d at sample i + j: Juang and Pappa 1985) into H (m x cols,
  * column-major), its left singular vectors into U (m x m) and values into
- * s, largest first: the eigenvectors of H H^T (dsyrk, dsyevd), half
- * dgesvd's time on a decay's Hankel (168 x 850: 9.3 against 18.5 ms; the
- * bootstrap takes one a replicate). 0, or -1 (no memory, LAPACK) */
+ * s, largest first (gram_svd). 0, or -1 (no memory, LAPACK) */
 static int hankel_svd(const double *const *y, const size_t *n, int n_dec, int ch, int rows, size_t cols, double *H,
                       double *U, double *s)
 {
     const int m = rows * ch;
     if (m < 1) return -1; /* tow_era_identify's arguments exclude it */
-    double *w = malloc((size_t)m * sizeof(double));
     size_t col = 0;
-    if (!w) return -1;
     for (int d = 0; d < n_dec; ++d)
         for (size_t j = 0; j + (size_t)rows <= n[d]; ++j, ++col)
             for (int i = 0; i < rows; ++i)
                 for (int c = 0; c < ch; ++c)
                     H[col * (size_t)m + (size_t)(i * ch + c)] = y[d][(j + (size_t)i) * (size_t)ch + (size_t)c];
-    cblas_dsyrk(CblasColMajor, CblasLower, CblasNoTrans, m, (int)cols, 1.0, H, m, 0.0, U, m);
-    const int rc = LAPACKE_dsyevd(LAPACK_COL_MAJOR, 'V', 'L', m, U, m, w) == 0 ? 0 : -1;
-    for (int i = 0; rc == 0 && i < m; ++i) s[i] = sqrt(fmax(w[m - 1 - i], 0.0)); /* ascending there */
-    for (int i = 0; rc == 0 && i < m / 2; ++i)
-        for (int r = 0; r < m; ++r) {
-            double *a = U + (size_t)i * (size_t)m + (size_t)r, *b = U + (size_t)(m - 1 - i) * (size_t)m + (size_t)r;
-            const double t = *a;
-            *a = *b, *b = t;
-        }
-    free(w);
-    return rc;
+    return gram_svd(H, m, cols, U, s);
 }
 
 /* each decay's free response of the realisation of this order (realise):

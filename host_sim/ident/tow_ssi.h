@@ -24,10 +24,13 @@
  * c.o.v. (13 %), and the customary ones lost it in up to half the records
  * (tests/host/ident_accuracy.c, docs/measurements.md).
  *
- * Host code: double, allocates, not for the core. LAPACKE does the SVD,
- * the least squares and the eigenvalues. Cost: O(n_samples * lags * ch^2)
- * for the covariances, then per bootstrap replicate one SVD of the
- * (rows ch) x (rows ch) Toeplitz and one eigenproblem of the chosen order.
+ * Host code: double, allocates, not for the core. LAPACKE does the SVD
+ * (the Toeplitz's and the Hankel's left singular vectors as the
+ * eigenvectors of T T^T: less time than dgesvd, the modes' leading
+ * vectors as accurate), the least squares and the eigenvalues. Cost:
+ * O(n_samples * lags * ch^2) for the covariances, then per bootstrap
+ * replicate one symmetric eigenproblem of size rows ch and one
+ * eigenproblem of the chosen order.
  */
 #ifndef TOW_SSI_H
 #define TOW_SSI_H
