@@ -147,8 +147,8 @@ static void yaw_sink(void *ctx, const tow_fly_sample_t *s)
  * -v_g / V (N_v's term zero), whatever the body. The gust: the flight's
  * lateral generator driven by a constant draw; its steady value is
  * tow_dryden_series's w for the same form (H_w at sigma_u and L_u) and
- * draws. 1500 s at 150 m: the lateral modes settled (time constants of
- * about a minute). */
+ * draws. 1500 s at 150 m: the lateral modes settled (the lateral mode's
+ * time constant about 80 s: 0.058 Hz, zeta 0.034). */
 static void test_lateral_gust(void **st)
 {
     (void)st;
