@@ -75,7 +75,8 @@ LAPACK_LIBS := -llapacke -llapack -lblas
 PROGRAMS := towgen towreplay towsim towadvd towdbc towview towplan towid
 # the unit tests (cmocka), handed to tests/run_all.sh
 TEST_NAMES := test_paper test_table test_advisor test_config test_frames test_contracts test_logfmt \
-              test_candump test_box test_advisor_edges test_criteria_edges test_ident test_fly test_slcan test_watch
+              test_candump test_box test_advisor_edges test_criteria_edges test_ident test_fly test_slcan test_watch \
+              test_frf
 export TEST_NAMES
 
 obj = $(patsubst %.c,$(BUILD)/%.o,$(1))
@@ -93,10 +94,10 @@ LIBS     := $(HOST_LIB) $(FW_LIB) -lm $(LOG_LIBS)
 
 .PHONY: install man programs deb cross-arm64 all help run test check tables dbc bench bench-replay bench-formats fuzz lint asan coverage clean \
         deps example-log plan-examples lumped-report lumped-plot bit-builds fuzz-bins mutate firmware target-check size stack screenshots \
-        floors config-doc ident-accuracy watch-accuracy watch-vs-towid watch-detect vm-watch towid-example fly-verdict
+        floors config-doc ident-accuracy frf-accuracy watch-accuracy watch-vs-towid watch-detect vm-watch towid-example fly-verdict
 .DEFAULT_GOAL := all
 
-all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen $(BUILD)/tests/lumped_check $(BUILD)/tests/ident_accuracy $(BUILD)/tests/watch_accuracy $(BUILD)/tests/imu_log $(BUILD)/tests/slcan_node ## build the core, every program and every unit test
+all: $(FW_LIB) $(HOST_LIB) $(BINS) $(TEST_BINS) bit-builds $(BUILD)/tests/notify_listen $(BUILD)/tests/lumped_check $(BUILD)/tests/ident_accuracy $(BUILD)/tests/frf_accuracy $(BUILD)/tests/watch_accuracy $(BUILD)/tests/imu_log $(BUILD)/tests/slcan_node ## build the core, every program and every unit test
 
 help: ## this list
 	@awk -F':.*## ' '/^[a-zA-Z_][a-zA-Z0-9_ -]*:.*## /{printf "  make %-13s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -167,6 +168,8 @@ $(BUILD)/tests/lumped_check: $(call obj,tests/host/lumped_check.c $(LUMPED_SRC))
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) $(LAPACK_LIBS) -o $@
 
+$(BUILD)/tests/frf_accuracy: $(call obj,tests/host/frf_accuracy.c $(IDENT_SRC) $(FLY_SRC) $(LUMPED_SRC)) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) $(LAPACK_LIBS) -o $@
 $(BUILD)/tests/ident_accuracy: $(call obj,tests/host/ident_accuracy.c $(IDENT_SRC))
 	$(CC) $(CFLAGS_HOST) $^ -lm $(LAPACK_LIBS) -o $@
 
@@ -195,9 +198,12 @@ watch-detect: $(BUILD)/bin/towsim $(BUILD)/bin/towreplay ## the damping watch's 
 vm-watch: all ## the damping watch in towadvd on a real kernel's vcan, a low-damping flight played by canplayer (about 5 min)
 	sh tests/vm/test_watch.sh $(BUILD)
 
-fly-verdict: $(BUILD)/bin/towsim $(BUILD)/bin/towid ## towid on 20 flights of each drag law flown by towsim --fly, with the issue's targets (about 7 min)
-	sh tests/host/fly_verdict.sh $(BUILD) 20 --targets
+fly-verdict: $(BUILD)/bin/towsim $(BUILD)/bin/towid ## towid on 20 flights of each drag law flown by towsim --fly, with pulses and with the multisine, with the issue's targets (about 16 min)
+	sh tests/host/fly_verdict.sh $(BUILD) 20 --targets; a=$$?; \
+	FLY_EXCITE=multisine sh tests/host/fly_verdict.sh $(BUILD) 20 --targets; b=$$?; exit $$((a | b))
 
+frf-accuracy: $(BUILD)/tests/frf_accuracy ## the forced response's accuracy on synthetic records, the flights' signal-to-noise too (make test runs the first two levels)
+	$(BUILD)/tests/frf_accuracy --all
 ident-accuracy: $(BUILD)/tests/ident_accuracy ## the identification's accuracy on synthetic records of known modes (make test runs it)
 	$(BUILD)/tests/ident_accuracy
 
@@ -238,11 +244,13 @@ config-doc: ## regenerate docs/configuration.md's key table from firmware/tow_co
 	python3 tools/mkconfig_doc.py firmware/tow_config.h docs/configuration.md
 
 # ---- tests ----
-$(filter-out %/test_candump %/test_frames %/test_ident %/test_fly %/test_slcan,$(TEST_BINS)): $(BUILD)/tests/%: $(BUILD)/tests/unit/%.o $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+$(filter-out %/test_candump %/test_frames %/test_ident %/test_fly %/test_slcan %/test_frf,$(TEST_BINS)): $(BUILD)/tests/%: $(BUILD)/tests/unit/%.o $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	$(CC) $(CFLAGS_HOST) $< $(REF_OBJ) $(ASSERT_OBJ) $(LIBS) -lcmocka -o $@
 $(BUILD)/tests/test_ident: $(call obj,tests/unit/test_ident.c $(IDENT_SRC))
 	$(CC) $(CFLAGS_HOST) $^ -lm $(LAPACK_LIBS) -lcmocka -o $@
 $(BUILD)/tests/test_fly: $(call obj,tests/unit/test_fly.c $(FLY_SRC) $(LUMPED_SRC)) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
+	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) $(LAPACK_LIBS) -lcmocka -o $@
+$(BUILD)/tests/test_frf: $(call obj,tests/unit/test_frf.c $(IDENT_SRC) $(FLY_SRC) $(LUMPED_SRC)) $(REF_OBJ) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)
 	$(CC) $(CFLAGS_HOST) $(filter %.o,$^) $(LIBS) $(LAPACK_LIBS) -lcmocka -o $@
 
 $(BUILD)/tests/test_candump: $(call obj,tests/unit/test_candump.c tests/unit/ref_candump.c) $(ASSERT_OBJ) $(HOST_LIB) $(FW_LIB)

@@ -28,12 +28,18 @@ check built-in-test-flipped-table sh tests/host/test_bit.sh "$B"
 # the damping watch on 100 synthetic records per case (tests/host/watch_accuracy.c's targets)
 [ -n "${SKIP_SLOW:-}" ] || check watch-accuracy-synthetic sh -c "$B/tests/watch_accuracy --shard 0/2 ${TOW_IDENT_QUICK:+--records 3 --no-targets} & p=\$!;
     $B/tests/watch_accuracy --shard 1/2 ${TOW_IDENT_QUICK:+--records 3 --no-targets} || r=1; wait \$p || r=1; exit \${r:-0}"
+# the forced response on 100 synthetic records per level (tests/host/frf_accuracy.c's targets), a level a core
+[ -n "${SKIP_SLOW:-}" ] || check frf-accuracy-synthetic sh -c "$B/tests/frf_accuracy --level 0 ${TOW_IDENT_QUICK:+--records 3 --no-targets} & p=\$!;
+    $B/tests/frf_accuracy --level 1 ${TOW_IDENT_QUICK:+--records 3 --no-targets} || r=1; wait \$p || r=1; exit \${r:-0}"
 [ -n "${SKIP_SLOW:-}" ] || check towid-verdict-and-bad-input sh tests/host/test_towid.sh "$B"
 check towsim-fly-linearisation sh tests/host/test_fly.sh "$B"
 check slcan-python-can-peer sh tests/host/test_slcan.sh "$B"
 # towid on two 30-minute flights of each drag law: never the other drag law (make fly-verdict: 20, the targets;
 # TOW_FLY_SEEDS (make asan): one)
 [ -n "${SKIP_SLOW:-}" ] || check towid-on-flights sh tests/host/fly_verdict.sh "$B" "${TOW_FLY_SEEDS:-2}"
+# the same with the winch's multisine in place of the pulses (towid's forced response)
+[ -n "${SKIP_SLOW:-}" ] || check towid-on-multisine-flights env FLY_EXCITE=multisine sh tests/host/fly_verdict.sh "$B" \
+    "${TOW_FLY_SEEDS:-2}"
 # deployment: the install tree, the package, the arm64 build, the fleet
 # recipe over ssh hosts (not again under ASan: SKIP_DEPLOY)
 if [ -z "${SKIP_DEPLOY:-}" ]; then

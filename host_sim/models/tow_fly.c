@@ -113,11 +113,23 @@ int tow_dryden_series(const tow_dryden_t *d, double tas_mps, double h_s, size_t 
 
 /* ---- a segment ---- */
 
-/* the payout rate at t_s: each pulse's rate rises and falls as a raised
+/* the payout rate at t_s: the multisine's, or each pulse's rate rises and falls as a raised
  * cosine over its first and last TOW_FLY_PULSE_RAMP_S (a winch's finite
  * acceleration; a step would kink the wire's massless nodes) */
+double tow_fly_multisine(double rms_mps, double t_s)
+{
+    const int n = TOW_FLY_MS_LINE_HI - TOW_FLY_MS_LINE_LO + 1;
+    const double a = rms_mps * sqrt(2.0 / n), w = 2 * M_PI / TOW_FLY_MS_PERIOD_S;
+    double r = 0.0;
+    for (int j = 1; j <= n; ++j)
+        r += cos(w * (TOW_FLY_MS_LINE_LO + j - 1) * t_s - M_PI * j * (j - 1) / n);
+    const double fade = t_s >= TOW_FLY_MS_PERIOD_S ? 1.0 : 0.5 * (1 - cos(M_PI * t_s / TOW_FLY_MS_PERIOD_S));
+    return t_s > 0 ? a * r * fade : 0.0;
+}
+
 static double pulse_rate(const tow_fly_seg_t *seg, double t_s)
 {
+    if (seg->multisine_mps > 0) return tow_fly_multisine(seg->multisine_mps, t_s);
     for (int j = 0; j < seg->pulses; ++j) {
         const double t0 = 60.0 + 120.0 * j, u = t_s - t0, r = TOW_FLY_PULSE_RAMP_S;
         if (u < 0 || u >= TOW_FLY_PULSE_S) continue;
@@ -349,7 +361,8 @@ int tow_fly_segment(const tow_lm_t *m, const tow_fly_seg_t *seg, double h_s, con
 {
     memset(truth, 0, sizeof *truth);
     if (!(seg->duration_s > 0 && isfinite(seg->duration_s)) || seg->pulses < 0 || !(seg->pulse_mps >= 0)) return -1;
-    if (!tow_fly_reel_ok(seg)) return -1;
+    if (!tow_fly_reel_ok(seg) || !(seg->multisine_mps >= 0 && seg->multisine_mps <= 5.0)) return -1;
+    if (seg->multisine_mps > 0 && (seg->pulses > 0 || seg->n_reel > 0)) return -1;
     tow_lm_t mm = *m;
     mm.tas_mps = seg->tas_mps;
     tow_lm_flight_t *F = tow_lm_flight_open(&mm, seg->cable_m, h_s);

@@ -78,6 +78,22 @@ int tow_dryden_series(const tow_dryden_t *d, double tas_mps, double h_s, size_t 
 #define TOW_FLY_PULSE_S 4.0
 #define TOW_FLY_PULSE_MPS 0.5
 #define TOW_FLY_PULSE_RAMP_S 1.5
+/* A segment's multisine payout (multisine_mps > 0, in place of pulses and
+ * a reel): a flight test's continuous excitation, so that a heavily
+ * damped mode, whose free decay is over within its pulse, is measured in
+ * its forced response (towid's tow_frf.h). The rate is Schroeder's
+ * multisine (IEEE Trans. Inf. Theory 16, 1970: equal amplitudes, phases
+ * -pi j (j - 1) / N for a low crest factor) of period TOW_FLY_MS_PERIOD_S
+ * over its harmonics TOW_FLY_MS_LINE_LO .. TOW_FLY_MS_LINE_HI (0.04-0.3
+ * Hz: the example body's pendulum and bowing modes from 100 to 700 m),
+ * its RMS multisine_mps, faded in over its first period (a raised cosine)
+ * so that the rate starts at 0. Per m/s of RMS the length moves 6.75 m
+ * from its least to its most, the rate peaks at 1.94 m/s and its
+ * acceleration at 2.75 m/s^2 (a light wire under quasi-static drag slackens
+ * where that is above the body's drag over its mass: see PULSE_MPS). */
+#define TOW_FLY_MS_PERIOD_S 50.0
+#define TOW_FLY_MS_LINE_LO 2
+#define TOW_FLY_MS_LINE_HI 15
 /* A slow reel: n_reel legs (0: none), the k-th the cable from where the
  * one before left it (cable_m for the first) to reel[k].to_m between
  * reel[k].from_s and reel[k].to_s of the segment's time (0 <= from < to <=
@@ -96,9 +112,14 @@ typedef struct {
     double cable_m, tas_mps, duration_s;
     int pulses;
     double pulse_mps; /* the pulses' top rate, m/s; 0: TOW_FLY_PULSE_MPS */
+    double multisine_mps; /* > 0: the multisine's RMS, m/s (no pulses, no reel) */
     int n_reel;
     tow_fly_leg_t reel[TOW_FLY_REEL_LEGS];
 } tow_fly_seg_t;
+
+/* The multisine payout's rate at t_s from the segment's start (m/s),
+ * rms_mps its RMS once faded in; O(TOW_FLY_MS_LINE_HI). */
+double tow_fly_multisine(double rms_mps, double t_s);
 
 /* Whether seg's reel is as the contract above has it: none, or 1 ..
  * TOW_FLY_REEL_LEGS legs of finite to_m > 0, each within the segment and

@@ -13,7 +13,10 @@
  * IMU's 1803-1806 and the tension, whichever the log has) resampled to
  * 50 Hz, detrended, scaled to unit RMS and decimated to 8 samples a period
  * of the fastest predicted mode; SSI-cov with its bootstrap, or ERA on a
- * decay with its residual bootstrap (tow_ssi.h); where the predicted
+ * decay with its residual bootstrap (tow_ssi.h); in a steady segment whose
+ * payout is a continuous periodic excitation (a "forced" segment: towsim's
+ * multisine), the plane of symmetry's forced response (tow_frf.h) beside
+ * SSI-cov on the motion less its periodic part (prefer_forced); where the predicted
  * modes fall in two groups far apart, the slow group identified again on
  * its own (slow_band); each mode named after the nearest predicted one
  * (tow_modes.h); the verdict over every ambient segment (tow_verdict.h).
@@ -39,6 +42,7 @@
 #include "tow_logrd.h"
 #include "tow_modes.h"
 #include "tow_segment.h"
+#include "tow_frf.h"
 #include "tow_sig.h"
 #include "tow_ssi.h"
 #include "tow_verdict.h"
@@ -72,6 +76,7 @@ typedef struct {
 typedef struct {
     const char *name; /* a predicted mode's name, or "unmatched" */
     int plane;        /* the channels it was identified from (channel_plane) */
+    int forced;       /* 1: from the forced response (tow_frf.h), 0: SSI-cov or ERA */
     tow_ssi_mode_t m;
     const tow_md_pred_t *pred[TOW_MD_COUNT]; /* each model's mode of that name, or NULL */
 } idmode_t;
@@ -85,6 +90,9 @@ typedef struct {
     int used[N_CH], n_used;
     int isa_rho;                 /* no air data: the ISA sea-level density */
     int decay;                   /* 1: a free decay after a payout pulse (ERA); 0: ambient (SSI-cov) */
+    double period_s;             /* > 0: the payout is periodic, the plane of symmetry forced (tow_frf.h) */
+    double forced_lo_hz, forced_hi_hz; /* its excited band (NaN: no response estimated) */
+    char forced_why[96];         /* why a forced segment has no forced response ("": it has) */
     int n_modes, n_poles;
 } seg_t;
 typedef struct {
@@ -497,7 +505,10 @@ static int identify_band(seg_t *g, const args_t *a, double *y, size_t n, int c, 
     const int idr = g->decay ? (rows >= 2 && o.order_max >= 2 ? tow_era_identify(yy, &nd, 1, c, dtd, &o, &r, why, sizeof why) : -1)
                              : tow_ssi_identify(y, nd, c, dtd, &o, &r, why, sizeof why);
     if (idr != 0) return -1;
-    for (int k = 0; k < r.n_modes && g->n_modes < TOW_SSI_MAX_MODES; ++k) g->mode[g->n_modes++].m = r.mode[k];
+    for (int k = 0; k < r.n_modes && g->n_modes < TOW_SSI_MAX_MODES; ++k) {
+        g->mode[g->n_modes].m = r.mode[k];
+        g->mode[g->n_modes++].forced = 0;
+    }
     if (!g->poles) { /* kept for --stab-dir */
         g->poles = r.poles, g->n_poles = r.n_poles;
         return 0;
@@ -509,6 +520,84 @@ static int identify_band(seg_t *g, const args_t *a, double *y, size_t n, int c, 
     }
     tow_ssi_free(&r);
     return 0;
+}
+
+/* A steady segment whose payout is a continuous periodic excitation (a
+ * flight test's, towsim's multisine) of a period between these: the plane
+ * of symmetry from its forced response (tow_frf.h) as well, its lines up
+ * to FORCED_F_MAX. Continuous: the winch moving at a tenth of its fastest
+ * or more for at least FORCED_BUSY of the time (a multisine 90 %; payout
+ * pulses, periodic too when regular, a few per cent: their decays are
+ * ERA's) */
+#define FORCED_MIN_S 10.0
+#define FORCED_MAX_S 300.0
+#define FORCED_F_MAX 2.0
+#define FORCED_BUSY 0.5
+
+/* the payout's period over the segment (n samples at IMU_DT_S into u), 0: none */
+static double payout_period(const flight_t *fl, const seg_t *g, size_t n, double *u)
+{
+    const series_t *s = &fl->in[TOW_IN_PAYOUT_RATE];
+    if (g->decay || s->n < 2 || tow_sig_resample(s->t, s->v, s->n, g->s.t0_s, IMU_DT_S, s->gap_s, u, n) != 0) return 0;
+    double top = 0;
+    size_t busy = 0;
+    for (size_t k = 0; k < n; ++k) top = fmax(top, fabs(u[k]));
+    for (size_t k = 0; k < n; ++k) busy += fabs(u[k]) >= 0.1 * top;
+    if (!(top > 0) || (double)busy < FORCED_BUSY * (double)n) return 0;
+    return tow_frf_period(u, n, IMU_DT_S, FORCED_MIN_S, FORCED_MAX_S);
+}
+
+/* the forced response's modes of y (n x c) to u into g's (forced; where
+ * there are none, why into g->forced_why); then y less its periodic part
+ * (its mean over the whole periods after the first, at each phase), the
+ * ambient motion SSI-cov reads as in any steady segment */
+static void identify_forced(seg_t *g, const double *u, double *y, size_t n, int c)
+{
+    static tow_frf_t F;
+    static tow_frf_fit_t fit;
+    g->forced_lo_hz = g->forced_hi_hz = NAN;
+    if (c > TOW_FRF_MAX_CH)
+        snprintf(g->forced_why, sizeof g->forced_why, "more channels than %d", TOW_FRF_MAX_CH);
+    else if (tow_frf_estimate(u, y, n, c, IMU_DT_S, g->period_s, FORCED_F_MAX, &F, g->forced_why,
+                              sizeof g->forced_why) == 0) {
+        g->forced_lo_hz = F.f_hz[0], g->forced_hi_hz = F.f_hz[F.n_lines - 1];
+        if (tow_frf_fit(&F, &fit, g->forced_why, sizeof g->forced_why) == 0)
+            for (int k = 0; k < fit.n_modes && g->n_modes < TOW_SSI_MAX_MODES; ++k) {
+                g->mode[g->n_modes].m = fit.mode[k];
+                g->mode[g->n_modes++].forced = 1;
+            }
+    }
+    const size_t np = (size_t)llround(g->period_s / IMU_DT_S), periods = n / np - 1;
+    for (int ch = 0; ch < c && periods > 0; ++ch)
+        for (size_t j = 0; j < np; ++j) {
+            double m = 0;
+            for (size_t p = 1; p <= periods; ++p) m += y[(p * np + j) * (size_t)c + (size_t)ch];
+            m /= (double)periods;
+            for (size_t k = j; k < n; k += np) y[k * (size_t)c + (size_t)ch] -= m;
+        }
+}
+
+/* after naming, in a forced segment: each mode of the plane of symmetry
+ * inside the excited band read by the method that resolves it. The
+ * forced response's lines are 1 / period apart: a mode as wide as that
+ * or wider (2 zeta f), or one of a name the forced response measured, is
+ * the forced response's, and SSI-cov's reading of it is dropped (it reads
+ * a heavily damped mode low: docs/identification.md); one narrower falls
+ * between the lines and is SSI-cov's, as are the modes outside the band,
+ * as in an ambient segment. */
+static void prefer_forced(seg_t *g)
+{
+    if (!(g->period_s > 0) || !isfinite(g->forced_lo_hz)) return;
+    int w = 0;
+    for (int k = 0; k < g->n_modes; ++k) {
+        const idmode_t *x = &g->mode[k];
+        int drop = !x->forced && x->plane == 0 && x->m.f_hz >= g->forced_lo_hz && x->m.f_hz <= g->forced_hi_hz &&
+                   2 * x->m.zeta * x->m.f_hz >= 1.0 / g->period_s;
+        for (int j = 0; j < g->n_modes && !x->forced && x->plane == 0 && !drop; ++j)
+            drop = g->mode[j].forced && strcmp(x->name, "unmatched") != 0 && !strcmp(g->mode[j].name, x->name);
+        if (!drop) g->mode[w++] = g->mode[k];
+    }
+    g->n_modes = w;
 }
 
 /* one plane's identification (its channels, its predicted span [f_lo,
@@ -530,15 +619,18 @@ static int identify_plane(const flight_t *fl, const args_t *a, seg_t *g, int pla
     int found = !y || !col ? -1 : c < 0 ? -2 : 0;
     if (c > 0) {
         const int first = g->n_modes;
+        if (plane == 0 && (g->period_s = payout_period(fl, g, n, col)) > 0) identify_forced(g, col, y, n, c);
+        const int n_forced = g->n_modes - first;
         if (two) memcpy(y + nc, y, n * (size_t)c * sizeof(double));
         found = identify_band(g, a, two ? y + nc : y, n, c, f_lo, f_hi, INFINITY, 0) == 0;
         if (two) {
             const int from = g->n_modes;
             if (identify_band(g, a, y, n, c, lo, hi, split, 1) == 0) {
-                merge_slow(g, first, from, split);
+                merge_slow(g, first + n_forced, from, split);
                 found = 1;
             }
         }
+        found |= n_forced > 0;
         for (int k = first; k < g->n_modes; ++k) g->mode[k].plane = plane;
     }
     free(y), free(col);
@@ -572,12 +664,15 @@ static void identify(const flight_t *fl, const tow_config_t *cfg, const args_t *
     if (found) {
         name_modes(g);
         if (g->decay) gate_decay(g);
+        prefer_forced(g);
         for (int k = 0; k < g->n_modes; ++k) any |= g->mode[k].m.status != TOW_SSI_SHORT;
     }
     g->status = any ? "ok" : gap ? "a channel has a gap" : "not enough data";
 }
 
 // ---- output ----
+
+static const char *kind_word(const seg_t *g) { return g->decay ? "decay" : g->period_s > 0 ? "forced" : "ambient"; }
 
 static const char *mode_status(const tow_ssi_mode_t *m)
 {
@@ -598,7 +693,7 @@ static void write_csv(FILE *f, const char *log, const seg_t *g, int ng)
         const seg_t *s = &g[i];
         for (int k = 0; k < (s->n_modes ? s->n_modes : 1); ++k) {
             const idmode_t *x = s->n_modes ? &s->mode[k] : NULL;
-            fprintf(f, "%s,%d,%.3f,%.3f,%s", log, i + 1, s->s.t0_s, s->s.t1_s, s->decay ? "decay" : "ambient");
+            fprintf(f, "%s,%d,%.3f,%.3f,%s", log, i + 1, s->s.t0_s, s->s.t1_s, kind_word(s));
             csv_num(f, s->s.cable_m), csv_num(f, s->s.tas_mps), csv_num(f, s->s.rho_kgm3);
             fprintf(f, ",%s,%s", s->status, x ? x->name : "");
             if (x) {
@@ -643,7 +738,7 @@ static void write_json(FILE *f, const char *log, const char *cfg, const seg_t *g
         const seg_t *s = &g[i];
         fprintf(f, "%s\n  {", i ? "," : "");
         json_kv(f, "t0_s", s->s.t0_s, "%.3f", ", "), json_kv(f, "t1_s", s->s.t1_s, "%.3f", ", ");
-        fprintf(f, "\"kind\": \"%s\", ", s->decay ? "decay" : "ambient");
+        fprintf(f, "\"kind\": \"%s\", ", kind_word(s));
         json_kv(f, "cable_m", s->s.cable_m, "%.6g", ", "), json_kv(f, "tas_mps", s->s.tas_mps, "%.6g", ", ");
         json_kv(f, "rho_kgm3", s->s.rho_kgm3, "%.6g", ", ");
         fprintf(f, "\"isa_density\": %s, \"channels\": [", s->isa_rho ? "true" : "false");
@@ -1097,6 +1192,9 @@ static int one_log(const char *log, const args_t *a, const tow_config_t *cfg, FI
         for (int i = 0; i < ng; ++i) {
             identify(&fl, cfg, a, &g[i]);
             say_no_bowing(log, &g[i], i + 1);
+            if (g[i].forced_why[0])
+                fprintf(stderr, "%s: %s: segment %d: its payout is periodic (%.1f s), but no forced response: %s\n",
+                        PROG, log, i + 1, g[i].period_s, g[i].forced_why);
         }
         if (ng == 0)
             fprintf(stderr, "%s: %s: no steady segment of %.0f s or more: not enough data\n", PROG, log, a->seg.min_s);

@@ -585,6 +585,10 @@ static void usage(FILE *f)
             "      --seed N        with --fly: the turbulence's and the sensors' seed (default 1)\n"
             "      --pulse-mps V   with --fly: the payout pulses' top rate, 0.01 .. 5 m/s (default 0.5;\n"
             "                      a fast one can slacken the wire: the flight then stops, said)\n"
+            "      --multisine-mps V\n"
+            "                      with --fly: every segment's payout a multisine of RMS V, 0.01 .. 1\n"
+            "                      m/s (period 50 s, 0.04-0.3 Hz; the length moves 6.75 m per m/s),\n"
+            "                      for towid's forced response; its segments have no pulses, no reel\n"
             "  -h, --help          this text\n"
             "  -V, --version       the version and the wire table's CRC\n");
 }
@@ -593,7 +597,7 @@ static void usage(FILE *f)
 
 enum { O_CANDUMP = 256, O_CSV, O_INTEGRATE, O_LATERAL, O_TAS, O_CABLE, O_RHO, O_TAU, O_LUMPED, O_LIMIT, O_DRAG,
        O_SEGMENTS, O_WIRE_MASS, O_RICHARDSON, O_EA, O_SCAN, O_HEAVY, O_SHARE, O_FLY, O_TRUTH, O_SEED, O_TURB,
-       O_ALT, O_PULSE };
+       O_ALT, O_PULSE, O_MULTISINE };
 
 typedef struct {
     const char *scen, *cd, *csv, *cfgp;
@@ -603,7 +607,7 @@ typedef struct {
     int fly, nseg;          /* --fly and its segments (argv's last nseg) */
     char **segv;
     const char *truth;
-    double seed, w20_mps, alt_m, pulse_mps;
+    double seed, w20_mps, alt_m, pulse_mps, multisine_mps;
 } args_t;
 
 /* one of the --lumped model's options (c, its value v) into *a: false on a bad value (said) */
@@ -677,10 +681,11 @@ static int parse_args(int argc, char **argv, args_t *a)
         {"version", no_argument, 0, 'V'},             {"fly", no_argument, 0, O_FLY},
         {"truth", required_argument, 0, O_TRUTH},     {"seed", required_argument, 0, O_SEED},
         {"turbulence", required_argument, 0, O_TURB}, {"altitude", required_argument, 0, O_ALT},
-        {"pulse-mps", required_argument, 0, O_PULSE}, {0, 0, 0, 0}};
+        {"pulse-mps", required_argument, 0, O_PULSE}, {"multisine-mps", required_argument, 0, O_MULTISINE},
+        {0, 0, 0, 0}};
     static const args_t none = {NULL, NULL, NULL, NULL, NAN, NAN, 1.225, 0, 40, 60, 0, 0, 0, 0,
                                 {TOW_LM_QUASI_STATIC, NAN, 0.0, 0.0, TOW_LM_WIRE_BOTH, 40, 60, 0},
-                                0, 0, NULL, NULL, 1, 30 * TOW_FLY_KT_MPS, 300, TOW_FLY_PULSE_MPS};
+                                0, 0, NULL, NULL, 1, 30 * TOW_FLY_KT_MPS, 300, TOW_FLY_PULSE_MPS, 0.0};
     bool ok = true;
     int c;
     *a = none;
@@ -708,6 +713,9 @@ static int parse_args(int argc, char **argv, args_t *a)
         case O_TURB: ok = turbulence_word(optarg, &a->w20_mps); break;
         case O_ALT: ok = tow_cli_number("towsim", "--altitude", optarg, 3.048, 11000.0, &a->alt_m); break;
         case O_PULSE: ok = tow_cli_number("towsim", "--pulse-mps", optarg, 0.01, 5.0, &a->pulse_mps); break;
+        case O_MULTISINE:
+            ok = tow_cli_number("towsim", "--multisine-mps", optarg, 0.01, 1.0, &a->multisine_mps);
+            break;
         case 'h': usage(stdout); return TOW_EXIT_OK;
         case 'V': tow_cli_version("towsim"); return TOW_EXIT_OK;
         case ':': fprintf(stderr, "towsim: option '%s' needs a value\n", argv[optind - 1]); ok = false; break;
@@ -800,10 +808,12 @@ static void fly_truth_head(FILE *ft, const args_t *a, const tow_lm_t *m, const t
     fputs("{\"config\": ", ft);
     tow_json_str(ft, a->cfgp);
     fprintf(ft, ", \"drag\": \"%s\", \"wire_mass_per_m_kg\": %.9g, \"segments_n\": %d, "
-                "\"ea_over_t\": %.9g, \"step_s\": %g, \"seed\": %.0f, \"pulse_mps\": %.9g,\n  \"turbulence\": {\"w20_mps\": %.9g, "
+                "\"ea_over_t\": %.9g, \"step_s\": %g, \"seed\": %.0f, \"pulse_mps\": %.9g,",
+            drag_word(m->drag), m->wire_mass_per_m_kg, m->segments, m->ea_over_t, FLY_STEP_S, a->seed, a->pulse_mps);
+    if (a->multisine_mps > 0) fprintf(ft, " \"multisine_mps\": %.9g,", a->multisine_mps);
+    fprintf(ft, "\n  \"turbulence\": {\"w20_mps\": %.9g, "
                 "\"altitude_m\": %.9g, \"sigma_u_mps\": %.9g, \"sigma_w_mps\": %.9g, \"l_u_m\": %.9g, \"l_w_m\": %.9g},\n"
                 "  \"segments\": [",
-            drag_word(m->drag), m->wire_mass_per_m_kg, m->segments, m->ea_over_t, FLY_STEP_S, a->seed, a->pulse_mps,
             a->w20_mps, a->alt_m, d->sigma_u_mps, d->sigma_w_mps, d->l_u_m, d->l_w_m);
 }
 
@@ -813,7 +823,7 @@ static int run_fly(args_t *a, const tow_config_t *cfg)
     if (!a->cfgp || !a->cd || a->nseg < 1) {
         fprintf(stderr, "Usage: towsim --fly --config FILE --candump OUT.log [--truth OUT.json] [--drag WORD] "
                         "[--wire-mass-per-m X] [--segments N] [--ea-over-t X] [--seed N] [--turbulence WORD] "
-                        "[--altitude M] [--pulse-mps V] CABLE:TAS:SECONDS[:PULSES[:REEL_TO:FROM_S:TO_S]...]...\n");
+                        "[--altitude M] [--pulse-mps V] [--multisine-mps V] CABLE:TAS:SECONDS[:PULSES[:REEL_TO:FROM_S:TO_S]...]...\n");
         return TOW_EXIT_USAGE;
     }
     if (a->segs == 40) a->segs = 20; /* the flight's default */
@@ -826,7 +836,12 @@ static int run_fly(args_t *a, const tow_config_t *cfg)
     bool reels = false;
     for (int i = 0; i < a->nseg; ++i) {
         if (!fly_parse_seg(a->segv[i], &g[i])) goto out;
-        g[i].pulse_mps = a->pulse_mps;
+        g[i].pulse_mps = a->pulse_mps, g[i].multisine_mps = a->multisine_mps;
+        if (a->multisine_mps > 0 && (g[i].pulses > 0 || g[i].n_reel > 0)) {
+            fprintf(stderr, "towsim: --fly: segment '%s' has pulses or a reel, which --multisine-mps replaces\n",
+                    a->segv[i]);
+            goto out;
+        }
         reels = reels || g[i].n_reel > 0;
     }
     (void)tow_isa(a->alt_m, &p, &tk); /* within the ISA troposphere: --altitude's range */

@@ -52,6 +52,48 @@ v, r = [cv.f32(d) for _, i, d, _ in ev if i == 0x708], [cv.f32(d) for _, i, d, _
 assert abs(v[-1] - 155.0) < 1e-3 and abs(max(r) - 2.0) < 1e-6, (v[-1], max(r))
 assert json.load(open(sys.argv[2]))["pulse_mps"] == 2
 PY
+# --multisine-mps: the payout frames are Schroeder's multisine as written apart here (period 50 s,
+# harmonics 2-15, phases -pi j (j - 1) / 14, faded in over the first period), its RMS the option's once
+# faded in, and the length its integral (it returns to where it started, each period)
+$SIM --fly --config $CFG --turbulence none --multisine-mps 0.5 --candump "$t/ms.log" --truth "$t/ms.json" 200:50:160 \
+    || fail "a flight with --multisine-mps 0.5"
+python3 - "$t/ms.log" "$t/ms.json" <<'PY' || fail "--multisine-mps 0.5"
+import json, math, sys
+sys.path.insert(0, "tests/vm")
+import check_vcan as cv
+ev = cv.parse(sys.argv[1])
+t0 = ev[0][0]
+rate = [(t - t0, cv.f32(d)) for t, i, d, _ in ev if i == 0x70A]
+cab = [(t - t0, cv.f32(d)) for t, i, d, _ in ev if i == 0x708]
+def ms(t):
+    n, a = 14, 0.5 * math.sqrt(2 / 14)
+    r = sum(math.cos(2 * math.pi * (1 + j) * t / 50 - math.pi * j * (j - 1) / n) for j in range(1, n + 1))
+    return a * r * (1 if t >= 50 else 0.5 * (1 - math.cos(math.pi * t / 50))) if t > 0 else 0.0
+# the frames' time is the sample's plus the bus's jitter (towsim: up to a few ms): compared at the frame's
+# nominal 5 Hz instant, the rate's slope bounds the difference
+worst = max(abs(v - ms(round(t * 5) / 5)) for t, v in rate)
+assert worst < 0.02, worst
+full = [v for t, v in rate if 60 <= t < 110]
+rms = math.sqrt(sum(v * v for v in full) / len(full))
+assert abs(rms - 0.5) < 0.005, rms
+near = lambda tt: min(cab, key=lambda x: abs(x[0] - tt))[1]
+assert abs(near(150) - near(100)) < 0.01 and abs(max(v for t, v in cab if t > 50) - min(v for t, v in cab if t > 50)) \
+    < 0.5 * 6.75 + 0.2, (near(100), near(150))
+assert json.load(open(sys.argv[2]))["multisine_mps"] == 0.5
+PY
+# towid on it: the payout periodic, but 160 s holds two periods after the first: said, SSI-cov alone
+"$B/bin/towid" --config $CFG --csv "$t/ms.csv" "$t/ms.log" 2> "$t/ms.err" || fail "towid on the multisine flight"
+grep -q "segment 1: its payout is periodic (50.0 s), but no forced response: fewer whole periods of the excitation than 4" \
+    "$t/ms.err" || { cat "$t/ms.err"; fail "towid: too few periods: message"; }
+grep -q ",forced," "$t/ms.csv" || fail "towid: the segment's kind is not forced"
+$SIM --fly --config $CFG --multisine-mps 0.5 --candump "$t/x.log" 200:50:100:2 2> "$t/e6"; [ $? -eq 2 ] \
+    || fail "--multisine-mps with pulses: exit code"
+grep -q "has pulses or a reel, which --multisine-mps replaces" "$t/e6" || fail "--multisine-mps with pulses: message"
+for v in 0 1.5; do
+    $SIM --fly --config $CFG --candump "$t/x.log" --multisine-mps $v 200:50:10 2> "$t/e7"; [ $? -eq 2 ] \
+        || fail "--multisine-mps $v: exit code"
+    grep -q "multisine-mps: '$v' is not a number in" "$t/e7" || fail "--multisine-mps $v: message"
+done
 
 # bad input: a bad segment or reel, a heavy wire under quasi-static drag or with a reel, no output
 for seg in 200:50 200:50:10:2.5 200:50:10:3:4 200:50:10: 200:5O:10 0:50:10 200:50:10:0:150:5 200:50:10:0:150:8:5 \

@@ -11,7 +11,7 @@ READERS="host_sim/logfmt/tow_lines.c host_sim/logfmt/tow_logrd.c host_sim/logfmt
          host_sim/logfmt/tow_zlog.c"
 READERS="$READERS host_sim/models/tow_lumped.c host_sim/models/tow_fly.c"
 # the identification and towid: their numbers are set beside the models'
-IDENT="host_sim/ident/tow_ssi.c host_sim/ident/tow_sig.c host_sim/ident/tow_synth.c host_sim/ident/tow_segment.c
+IDENT="host_sim/ident/tow_ssi.c host_sim/ident/tow_frf.c host_sim/ident/tow_sig.c host_sim/ident/tow_synth.c host_sim/ident/tow_segment.c
        host_sim/ident/tow_verdict.c host_sim/models/tow_modes.c host_sim/programs/towid.c host_sim/support/tow_gnuplot.c
        host_sim/support/tow_json.c"
 READERS="$READERS $IDENT"
