@@ -86,6 +86,24 @@ PY
 grep -q "segment 1: its payout is periodic (50.0 s), but no forced response: fewer whole periods of the excitation than 4" \
     "$t/ms.err" || { cat "$t/ms.err"; fail "towid: too few periods: message"; }
 grep -q ",forced," "$t/ms.csv" || fail "towid: the segment's kind is not forced"
+# full drag in still air, 310 s (five periods after the first): towid's forced response measures the
+# pendulum and the bowing mode (measured 0.415 [0.281, 0.564] and 0.381 [0.365, 0.398], the truth 0.417
+# and 0.370), their intervals holding the truth, and the verdict names full drag
+$SIM --fly --config $CFG --drag full --wire-mass-per-m 0 --turbulence none --multisine-mps 0.5 --candump "$t/mf.log" \
+    --truth "$t/mf.json" 200:50:310 || fail "a full-drag multisine flight"
+"$B/bin/towid" --config $CFG --json "$t/mf.id.json" "$t/mf.log" > /dev/null 2>&1 || fail "towid on the full-drag multisine flight"
+python3 - "$t/mf.json" "$t/mf.id.json" <<'PY' || fail "towid's forced response on a full-drag flight"
+import json, sys
+truth = {m["name"]: m["zeta"] for m in json.load(open(sys.argv[1]))["segments"][0]["modes"]}
+idj = json.load(open(sys.argv[2]))
+seg = idj["segments"][0]
+assert seg["kind"] == "forced", seg["kind"]
+got = {m["name"]: m for m in seg["modes"] if m["zeta_floor_cov"] is None}
+for name in ("pendulum", "bowing"):
+    m = got[name]
+    assert m["zeta_lo"] <= truth[name] <= m["zeta_hi"], (name, m["zeta_lo"], m["zeta_hi"], truth[name])
+assert idj["verdict"]["drag_law"] == "full", idj["verdict"]
+PY
 $SIM --fly --config $CFG --multisine-mps 0.5 --candump "$t/x.log" 200:50:100:2 2> "$t/e6"; [ $? -eq 2 ] \
     || fail "--multisine-mps with pulses: exit code"
 grep -q "has pulses or a reel, which --multisine-mps replaces" "$t/e6" || fail "--multisine-mps with pulses: message"
