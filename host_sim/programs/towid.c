@@ -35,6 +35,7 @@
 
 #include "tow_advisor.h"
 #include "tow_cli.h"
+#include "tow_frf.h"
 #include "tow_gnuplot.h"
 #include "tow_ini.h"
 #include "tow_isa.h"
@@ -42,7 +43,6 @@
 #include "tow_logrd.h"
 #include "tow_modes.h"
 #include "tow_segment.h"
-#include "tow_frf.h"
 #include "tow_sig.h"
 #include "tow_ssi.h"
 #include "tow_verdict.h"
