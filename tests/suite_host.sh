@@ -5,7 +5,9 @@ check replay-bad-lines sh tests/host/test_replay_errors.sh "$B"
 check ini-errors sh tests/host/test_ini_errors.sh "$B"
 check config-keys-doc-current python3 tools/mkconfig_doc.py --check firmware/tow_config.h docs/configuration.md
 check integrate-confirms-limit sh tests/host/test_integrate.sh "$B"
-# SKIP_SLOW (make check): the five slowest host checks, about 4 min together
+# both cores: the two commands at once, failed when either fails
+both() { sh -c "$1" & _p=$!; _r=0; sh -c "$2" || _r=1; wait $_p || _r=1; return $_r; }
+# SKIP_SLOW (make check): the slowest host checks
 [ -n "${SKIP_SLOW:-}" ] || check lumped-model-reproduces-39 sh tests/host/test_lumped.sh "$B"
 check plot-written sh tests/host/test_plot.sh "$B"
 check dbc-generated-canmatrix-decodes sh tests/host/test_dbc.sh "$B"
@@ -23,14 +25,14 @@ check built-in-test-flipped-table sh tests/host/test_bit.sh "$B"
 # the identification on 100 synthetic records per case (tests/host/ident_accuracy.c's targets);
 # TOW_IDENT_QUICK (make asan): 5 records a case, the chain run without judging its statistics
 # on both cores: two shards of the cases at once
-[ -n "${SKIP_SLOW:-}" ] || check ident-accuracy-synthetic sh -c "$B/tests/ident_accuracy --shard 0/2 ${TOW_IDENT_QUICK:+--records 5 --no-targets} & p=\$!;
-    $B/tests/ident_accuracy --shard 1/2 ${TOW_IDENT_QUICK:+--records 5 --no-targets} || r=1; wait \$p || r=1; exit \${r:-0}"
+[ -n "${SKIP_SLOW:-}" ] || check ident-accuracy-synthetic both "$B/tests/ident_accuracy --shard 0/2 ${TOW_IDENT_QUICK:+--records 5 --no-targets}" \
+    "$B/tests/ident_accuracy --shard 1/2 ${TOW_IDENT_QUICK:+--records 5 --no-targets}"
 # the damping watch on 100 synthetic records per case (tests/host/watch_accuracy.c's targets)
-[ -n "${SKIP_SLOW:-}" ] || check watch-accuracy-synthetic sh -c "$B/tests/watch_accuracy --shard 0/2 ${TOW_IDENT_QUICK:+--records 3 --no-targets} & p=\$!;
-    $B/tests/watch_accuracy --shard 1/2 ${TOW_IDENT_QUICK:+--records 3 --no-targets} || r=1; wait \$p || r=1; exit \${r:-0}"
+[ -n "${SKIP_SLOW:-}" ] || check watch-accuracy-synthetic both "$B/tests/watch_accuracy --shard 0/2 ${TOW_IDENT_QUICK:+--records 3 --no-targets}" \
+    "$B/tests/watch_accuracy --shard 1/2 ${TOW_IDENT_QUICK:+--records 3 --no-targets}"
 # the forced response on 100 synthetic records per level (tests/host/frf_accuracy.c's targets), a level a core
-[ -n "${SKIP_SLOW:-}" ] || check frf-accuracy-synthetic sh -c "$B/tests/frf_accuracy --level 0 ${TOW_IDENT_QUICK:+--records 3 --no-targets} & p=\$!;
-    $B/tests/frf_accuracy --level 1 ${TOW_IDENT_QUICK:+--records 3 --no-targets} || r=1; wait \$p || r=1; exit \${r:-0}"
+[ -n "${SKIP_SLOW:-}" ] || check frf-accuracy-synthetic both "$B/tests/frf_accuracy --level 0 ${TOW_IDENT_QUICK:+--records 3 --no-targets}" \
+    "$B/tests/frf_accuracy --level 1 ${TOW_IDENT_QUICK:+--records 3 --no-targets}"
 [ -n "${SKIP_SLOW:-}" ] || check towid-verdict-and-bad-input sh tests/host/test_towid.sh "$B"
 check towsim-fly-linearisation sh tests/host/test_fly.sh "$B"
 check slcan-python-can-peer sh tests/host/test_slcan.sh "$B"

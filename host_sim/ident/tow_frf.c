@@ -20,6 +20,7 @@ typedef struct {
 #define MAX_RES (2 * TOW_FRF_MAX_LINES * TOW_FRF_MAX_CH)
 #define MAX_TH (2 * TOW_FRF_MAX_MODES)
 static double autocorr(const double *u, size_t n, double mean, size_t lag, size_t step);
+static void dft_at(const double *x, size_t stride, size_t np, double w, double *re, double *im);
 static int excited_lines(const double *u, size_t np, int periods, int kmax, int *line);
 static void line_response(const double *u, const double *y, size_t np, int ch, int k, tow_frf_t *F, int l,
                           double cr[TOW_FRF_MAX_CH][TOW_FRF_MAX_CH], double ci[TOW_FRF_MAX_CH][TOW_FRF_MAX_CH]);
@@ -78,6 +79,20 @@ double tow_frf_period(const double *u, size_t n, double dt_s, double min_s, doub
 
 // ---- the frequency response ----
 
+/* x[j stride], j < np, at w rad a sample: re + i im = sum x e^(-i w j);
+ * cos and sin (w j) by rotation, 1e-13 off after 10^4 samples */
+static void dft_at(const double *x, size_t stride, size_t np, double w, double *re, double *im)
+{
+    const double cw = cos(w), sw = sin(w);
+    double r = 0, i = 0, cs = 1, sn = 0;
+    for (size_t j = 0; j < np; ++j) {
+        const double v = x[j * stride], c2 = cs * cw - sn * sw;
+        r += v * cs, i -= v * sn;
+        sn = sn * cw + cs * sw, cs = c2;
+    }
+    *re = r, *im = i;
+}
+
 /* the harmonics up to kmax where u's mean amplitude over the periods 1 ..
  * periods (np samples each) is at least a tenth of its largest, into
  * line[] (at most TOW_FRF_MAX_LINES, the lowest); how many */
@@ -85,15 +100,9 @@ static int excited_lines(const double *u, size_t np, int periods, int kmax, int 
 {
     double amp[4 * TOW_FRF_MAX_LINES + 1] = {0}, top = 0;
     for (int k = 1; k <= kmax; ++k) {
-        const double w = 2 * M_PI * k / (double)np;
-        const double cw = cos(w), sw = sin(w);
         for (int p = 1; p <= periods; ++p) {
-            double re = 0, im = 0, cs = 1, sn = 0; /* cos, sin (w j) by rotation */
-            for (size_t j = 0; j < np; ++j) {
-                const double x = u[(size_t)p * np + j], c2 = cs * cw - sn * sw;
-                re += x * cs, im -= x * sn;
-                sn = sn * cw + cs * sw, cs = c2;
-            }
+            double re, im;
+            dft_at(u + (size_t)p * np, 1, np, 2 * M_PI * k / (double)np, &re, &im);
             amp[k] += hypot(re, im) / periods;
         }
         top = fmax(top, amp[k]);
@@ -113,22 +122,15 @@ static void line_response(const double *u, const double *y, size_t np, int ch, i
     const int P = F->periods;
     const double w = 2 * M_PI * k / (double)np;
     double hr[TOW_FRF_MAX_CH][TOW_FRF_MAX_PERIODS], hi[TOW_FRF_MAX_CH][TOW_FRF_MAX_PERIODS];
-    const double cw = cos(w), sw = sin(w);
     for (int p = 1; p <= P; ++p) {
-        double ur = 0, ui = 0, yr[TOW_FRF_MAX_CH] = {0}, yi[TOW_FRF_MAX_CH] = {0}, cs = 1, sn = 0;
-        for (size_t j = 0; j < np; ++j) { /* cos, sin (w j) by rotation: 1e-13 off after 10^4 samples */
-            const size_t at = (size_t)p * np + j;
-            ur += u[at] * cs, ui -= u[at] * sn;
-            for (int c = 0; c < ch; ++c) {
-                const double x = y[at * (size_t)ch + (size_t)c];
-                yr[c] += x * cs, yi[c] -= x * sn;
-            }
-            const double c2 = cs * cw - sn * sw;
-            sn = sn * cw + cs * sw, cs = c2;
-        }
+        double ur, ui;
+        dft_at(u + (size_t)p * np, 1, np, w, &ur, &ui);
         const double d = ur * ur + ui * ui;
-        for (int c = 0; c < ch; ++c)
-            hr[c][p - 1] = (yr[c] * ur + yi[c] * ui) / d, hi[c][p - 1] = (yi[c] * ur - yr[c] * ui) / d;
+        for (int c = 0; c < ch; ++c) {
+            double yr, yi;
+            dft_at(y + (size_t)p * np * (size_t)ch + (size_t)c, (size_t)ch, np, w, &yr, &yi);
+            hr[c][p - 1] = (yr * ur + yi * ui) / d, hi[c][p - 1] = (yi * ur - yr * ui) / d;
+        }
     }
     for (int c = 0; c < ch; ++c) {
         double mr = 0, mi = 0;
@@ -204,8 +206,6 @@ int tow_frf_estimate(const double *u, const double *y, size_t n, int ch, double 
     }
     return 0;
 }
-
-double tow_frf_var(const tow_frf_t *F, int c, int l) { return F->cov[l][c][c] + F->cov[l][c + F->n_ch][c + F->n_ch]; }
 
 // ---- the fit ----
 

@@ -27,7 +27,8 @@
  * Gauss-Newton covariance, its scale the fit's chi-square per degree of
  * freedom where that is above 1.
  *
- * Host code: double, caller's buffers, LAPACKE for the least squares.
+ * Host code: double, LAPACKE for the least squares; the results in the
+ * caller's structs, the scratch static (not reentrant: one thread).
  */
 #ifndef TOW_FRF_H
 #define TOW_FRF_H
@@ -64,9 +65,6 @@ typedef struct {
     double cov[TOW_FRF_MAX_LINES][2 * TOW_FRF_MAX_CH][2 * TOW_FRF_MAX_CH];
 } tow_frf_t;
 
-/* the variance of |H| of channel c at line l (the sum of its real and imaginary parts') */
-double tow_frf_var(const tow_frf_t *F, int c, int l);
-
 /* tow_frf_estimate: the frequency response of y (n samples of ch
  * channels, sample k channel c at y[k * ch + c]) to u (n samples), every
  * dt_s, over the whole periods of period_s after the first; the excited
@@ -85,9 +83,9 @@ typedef struct {
     int dof[TOW_FRF_MAX_MODES + 1];
 } tow_frf_fit_t;
 
-/* tow_frf_fit: the modes of F. Each order from 1 mode up is fitted from a
- * grid of starts (6 frequencies over the excited band, zeta 0.05 and 0.3:
- * deterministic); a mode more is taken while it lowers the chi-square by
+/* tow_frf_fit: the modes of F. Each order from 1 mode up is fitted from
+ * deterministic starts: the order below's best fit with one mode more at
+ * each of 6 frequencies over the excited band and zeta 0.05 and 0.3; a mode more is taken while it lowers the chi-square by
  * more than the 99 % point for the parameters it adds. A mode is reported
  * where it is resolved (its half-power width 2 zeta f at least one line's
  * spacing) and inside the excited band; its status TOW_SSI_OK, or

@@ -113,9 +113,6 @@ int tow_dryden_series(const tow_dryden_t *d, double tas_mps, double h_s, size_t 
 
 /* ---- a segment ---- */
 
-/* the payout rate at t_s: the multisine's, or each pulse's rate rises and falls as a raised
- * cosine over its first and last TOW_FLY_PULSE_RAMP_S (a winch's finite
- * acceleration; a step would kink the wire's massless nodes) */
 double tow_fly_multisine(double rms_mps, double t_s)
 {
     const int n = TOW_FLY_MS_LINE_HI - TOW_FLY_MS_LINE_LO + 1;
@@ -127,6 +124,10 @@ double tow_fly_multisine(double rms_mps, double t_s)
     return t_s > 0 ? a * r * fade : 0.0;
 }
 
+/* the payout rate at t_s: the multisine's, or each pulse's, which rises
+ * and falls as a raised cosine over its first and last
+ * TOW_FLY_PULSE_RAMP_S (a winch's finite acceleration; a step would kink
+ * the wire's massless nodes) */
 static double pulse_rate(const tow_fly_seg_t *seg, double t_s)
 {
     if (seg->multisine_mps > 0) return tow_fly_multisine(seg->multisine_mps, t_s);

@@ -556,10 +556,8 @@ static void identify_forced(seg_t *g, const double *u, double *y, size_t n, int 
     static tow_frf_t F;
     static tow_frf_fit_t fit;
     g->forced_lo_hz = g->forced_hi_hz = NAN;
-    if (c > TOW_FRF_MAX_CH)
-        snprintf(g->forced_why, sizeof g->forced_why, "more channels than %d", TOW_FRF_MAX_CH);
-    else if (tow_frf_estimate(u, y, n, c, IMU_DT_S, g->period_s, FORCED_F_MAX, &F, g->forced_why,
-                              sizeof g->forced_why) == 0) {
+    if (tow_frf_estimate(u, y, n, c, IMU_DT_S, g->period_s, FORCED_F_MAX, &F, g->forced_why,
+                         sizeof g->forced_why) == 0) {
         g->forced_lo_hz = F.f_hz[0], g->forced_hi_hz = F.f_hz[F.n_lines - 1];
         if (tow_frf_fit(&F, &fit, g->forced_why, sizeof g->forced_why) == 0)
             for (int k = 0; k < fit.n_modes && g->n_modes < TOW_SSI_MAX_MODES; ++k) {
@@ -591,10 +589,13 @@ static void prefer_forced(seg_t *g)
     int w = 0;
     for (int k = 0; k < g->n_modes; ++k) {
         const idmode_t *x = &g->mode[k];
-        int drop = !x->forced && x->plane == 0 && x->m.f_hz >= g->forced_lo_hz && x->m.f_hz <= g->forced_hi_hz &&
+        int drop = 0;
+        if (!x->forced && x->plane == 0) {
+            drop = x->m.f_hz >= g->forced_lo_hz && x->m.f_hz <= g->forced_hi_hz &&
                    2 * x->m.zeta * x->m.f_hz >= 1.0 / g->period_s;
-        for (int j = 0; j < g->n_modes && !x->forced && x->plane == 0 && !drop; ++j)
-            drop = g->mode[j].forced && strcmp(x->name, "unmatched") != 0 && !strcmp(g->mode[j].name, x->name);
+            for (int j = 0; j < g->n_modes && !drop; ++j)
+                drop = g->mode[j].forced && strcmp(x->name, "unmatched") != 0 && !strcmp(g->mode[j].name, x->name);
+        }
         if (!drop) g->mode[w++] = g->mode[k];
     }
     g->n_modes = w;

@@ -55,7 +55,7 @@ static void accuracy(const sys_t *s, int records, double *median_err, double *co
 
 /* each ambient level's two modes against the targets (held at the first
  * two levels); 1 when every held one is met */
-static int run(int records, int from, int to)
+static int run(int records, int from, int to, int judge)
 {
     int ok = 1;
     const double ambient[3] = {0.1, 0.2, 0.4};
@@ -69,7 +69,7 @@ static int run(int records, int from, int to)
             const int held = found[j] >= 0.9 * records && fabs(med[j]) <= 0.05 && cov[j] >= 0.80 && cov[j] <= 0.97;
             printf("frf ambient %.2f, mode %d (f %.3f Hz, zeta %.3f): found in %d of %d, median damping error %+.1f %%, "
                    "coverage %.1f %%%s\n", ambient[i], j + 1, s.f_hz[j], s.zeta[j], found[j], records, 100 * med[j],
-                   100 * cov[j], i == 2 ? " (not held)" : held ? "" : "  TARGET MISSED");
+                   100 * cov[j], i == 2 || !judge ? " (not held)" : held ? "" : "  TARGET MISSED");
             if (i < 2 && !held) ok = 0;
         }
     }
@@ -97,6 +97,6 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: frf_accuracy [--records 1..400] [--all | --level 0..2] [--no-targets]\n");
         return 2;
     }
-    return run(records, from, to) || !judge ? 0 : 1;
+    return run(records, from, to, judge) || !judge ? 0 : 1;
 }
 
