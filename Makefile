@@ -198,7 +198,7 @@ watch-detect: $(BUILD)/bin/towsim $(BUILD)/bin/towreplay ## the damping watch's 
 vm-watch: all ## the damping watch in towadvd on a real kernel's vcan, a low-damping flight played by canplayer (about 5 min)
 	sh tests/vm/test_watch.sh $(BUILD)
 
-fly-verdict: $(BUILD)/bin/towsim $(BUILD)/bin/towid ## towid on 20 flights of each drag law flown by towsim --fly, with pulses and with the multisine, with the issue's targets (about 16 min)
+fly-verdict: $(BUILD)/bin/towsim $(BUILD)/bin/towid ## towid on 20 flights of each drag law flown by towsim --fly, with pulses and with the multisine, with the issue's targets (about 15 min)
 	sh tests/host/fly_verdict.sh $(BUILD) 20 --targets; a=$$?; \
 	FLY_EXCITE=multisine sh tests/host/fly_verdict.sh $(BUILD) 20 --targets; b=$$?; exit $$((a | b))
 

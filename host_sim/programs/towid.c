@@ -577,22 +577,28 @@ static void identify_forced(seg_t *g, const double *u, double *y, size_t n, int 
 
 /* after naming, in a forced segment: each mode of the plane of symmetry
  * inside the excited band read by the method that resolves it. The
- * forced response's lines are 1 / period apart: a mode as wide as that
- * or wider (2 zeta f), or one of a name the forced response measured, is
- * the forced response's, and SSI-cov's reading of it is dropped (it reads
- * a heavily damped mode low: docs/identification.md); one narrower falls
- * between the lines and is SSI-cov's, as are the modes outside the band,
- * as in an ambient segment. */
+ * forced response's lines are 1 / period apart and it resolves a mode as
+ * wide as that (2 zeta f) or wider. SSI-cov's reading is dropped for a
+ * mode of a name the forced response measured, and for one it could have
+ * measured: as wide as the lines by its estimate, or, where the forced
+ * response resolved a mode (its lines above the noise), by its interval's
+ * upper bound. SSI-cov reads a heavily damped mode low, beside the light
+ * wire's relaxation (docs/identification.md); where the forced response
+ * resolved nothing its lines may hold noise alone, and SSI-cov's estimate
+ * stands. A mode narrower falls between the lines and is SSI-cov's, as
+ * are the modes outside the band, as in an ambient segment. */
 static void prefer_forced(seg_t *g)
 {
     if (!(g->period_s > 0) || !isfinite(g->forced_lo_hz)) return;
-    int w = 0;
+    int w = 0, resolved = 0;
+    for (int k = 0; k < g->n_modes; ++k) resolved |= g->mode[k].forced;
     for (int k = 0; k < g->n_modes; ++k) {
         const idmode_t *x = &g->mode[k];
         int drop = 0;
         if (!x->forced && x->plane == 0) {
+            const double zeta = resolved && isfinite(x->m.zeta_hi) ? x->m.zeta_hi : x->m.zeta;
             drop = x->m.f_hz >= g->forced_lo_hz && x->m.f_hz <= g->forced_hi_hz &&
-                   2 * x->m.zeta * x->m.f_hz >= 1.0 / g->period_s;
+                   2 * zeta * x->m.f_hz >= 1.0 / g->period_s;
             for (int j = 0; j < g->n_modes && !drop; ++j)
                 drop = g->mode[j].forced && strcmp(x->name, "unmatched") != 0 && !strcmp(g->mode[j].name, x->name);
         }

@@ -8,8 +8,8 @@
 # per mode, how many ambient segments identified it and how many of those
 # intervals hold the flight's true damping (towid_check.py), and the same
 # of the free decays, which the verdict does not weigh.
-# FLY_EXCITE=multisine: the winch's multisine (towsim --multisine-mps 0.5)
-# in place of the pulses, at 200, 300 and 400 m (its length's 3.4 m within
+# FLY_EXCITE=multisine: the winch's multisine (towsim --multisine-mps 0.8)
+# in place of the pulses, at 300, 350 and 400 m (its length's 5.4 m within
 # towid's 2 % band), towid reading the plane of symmetry's forced response.
 #   fly_verdict.sh BUILD SEEDS [--targets]
 # Always: a verdict that names the other drag law fails (the quasi-static
@@ -29,10 +29,10 @@ CFG=examples/sortie.ini
 SEGS="100:50:300:2 200:50:300:2 350:50:300:2 100:70:300:2 200:70:300:2 350:70:300:2"
 EXCITE=""
 if [ "${FLY_EXCITE:-pulses}" = multisine ]; then
-    # the winch's multisine in place of the pulses (towid's forced response): its 3.4 m of
-    # length at 0.5 m/s RMS within the segments' 2 % from 200 m up, the drum's 400 m the longest
-    SEGS="200:50:300:0 300:50:300:0 400:50:300:0 200:70:300:0 300:70:300:0 400:70:300:0"
-    EXCITE="--multisine-mps 0.5"
+    # the winch's multisine in place of the pulses (towid's forced response): its 5.4 m of
+    # length at 0.8 m/s RMS within the segments' 2 % from 300 m up, the drum's 400 m the longest
+    SEGS="300:50:300:0 350:50:300:0 400:50:300:0 300:70:300:0 350:70:300:0 400:70:300:0"
+    EXCITE="--multisine-mps 0.8"
 fi
 rc=0
 for law in quasi-static full; do
