@@ -18,6 +18,10 @@
 # in under 80 % of the segments that identified it. Full drag's bowing is
 # printed, not held: its heavily damped modes are read low
 # (docs/measurements.md, a known gap).
+# FLY_NAMED=1: each flight's verdict must name its own drag law (make
+# test's multisine flights, seeds 1 and 2: towid's forced segments drop
+# SSI-cov's pendulum beside a resolved forced mode, without which seed 2's
+# full-drag flight says "neither").
 # --targets (make fly-verdict): the issue's targets for both drag laws,
 # each named in every flight, the other never, bowing covered in 80 %; a
 # target missed is said and fails.
@@ -47,7 +51,7 @@ for law in quasi-static full; do
     echo "$law flights: $summary"
     echo "$law flights' $(grep '^decays: ' "$t/$law.check") (listed, not weighed)"
     python3 - "$law" "$SEEDS" "$TARGETS" "$summary" <<'PY' || rc=1
-import json, re, sys
+import json, os, re, sys
 law, seeds, targets, line = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
 laws = json.loads(re.search(r"drag_laws (\{.*?\})", line).group(1))
 right = laws.get(law, 0)
@@ -57,6 +61,9 @@ found, covered = (int(m.group(1)), int(m.group(3))) if m else (0, 0)
 print("%s: the drag law named in %d of %d flights, the other in %d; bowing identified in %d segments, "
       "its interval holding the truth in %d" % (law, right, seeds, wrong, found, covered))
 ok = wrong == 0 and (law == "full" or found == 0 or covered >= 0.8 * found)
+if os.environ.get("FLY_NAMED") and right < seeds:
+    print("%s: FAIL: the drag law named in %d of %d flights (FLY_NAMED)" % (law, right, seeds))
+    ok = False
 if targets:
     if wrong:
         print("%s: TARGET MISSED: the other drag law named in %d of %d flights" % (law, wrong, seeds))
