@@ -30,6 +30,8 @@ static void clamp(const fitctx_t *c, double *th);
 static int normal_eq(const fitctx_t *c, const double *th, const double *r, double *jtj, double *jtr);
 static double levmar(const fitctx_t *c, double *th, double *jtj);
 static int fit_order(const fitctx_t *c, const double *prev, double *th_best, double *chi2, double *jtj);
+static int resolved(const tow_frf_t *F, double f_hz, double zeta);
+static int all_resolved(const tow_frf_t *F, const double *th, int m);
 static void report(const fitctx_t *c, const double *th, const double *jtj, double scale, tow_frf_fit_t *out);
 static int whitening(const tow_frf_t *F, fitctx_t *c);
 
@@ -370,6 +372,17 @@ static int fit_order(const fitctx_t *c, const double *prev, double *th_best, dou
 }
 
 /* the modes of th with their intervals (J^T J's inverse times scale) into out */
+/* a mode the lines resolve: its half-power width 2 zeta f at least their spacing */
+static int resolved(const tow_frf_t *F, double f_hz, double zeta) { return 2 * zeta * f_hz >= 1.0 / F->period_s; }
+
+/* 1 when each of the m poles in th is resolved */
+static int all_resolved(const tow_frf_t *F, const double *th, int m)
+{
+    for (int j = 0; j < m; ++j)
+        if (!resolved(F, exp(th[2 * (size_t)j]) / (2 * M_PI), 1.0 / (1.0 + exp(-th[2 * (size_t)j + 1])))) return 0;
+    return 1;
+}
+
 static void report(const fitctx_t *c, const double *th, const double *jtj, double scale, tow_frf_fit_t *out)
 {
     const int n = 2 * c->m;
@@ -378,12 +391,11 @@ static void report(const fitctx_t *c, const double *th, const double *jtj, doubl
     memcpy(cov, jtj, sizeof(double) * (size_t)(n * n));
     const int inv = LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'U', n, cov, n) == 0 &&
                     LAPACKE_dpotri(LAPACK_ROW_MAJOR, 'U', n, cov, n) == 0;
-    const double spacing = 1.0 / F->period_s;
     out->n_modes = 0;
     for (int j = 0; j < c->m; ++j) {
         const size_t jj = 2 * (size_t)j;
         const double wn = exp(th[jj]), x = th[jj + 1], z = 1.0 / (1.0 + exp(-x)), f = wn / (2 * M_PI);
-        if (2 * z * f < spacing || f < F->f_hz[0] || f > F->f_hz[F->n_lines - 1]) continue;
+        if (!resolved(F, f, z) || f < F->f_hz[0] || f > F->f_hz[F->n_lines - 1]) continue;
         tow_ssi_mode_t *m = &out->mode[out->n_modes++];
         memset(m, 0, sizeof *m);
         m->f_hz = f, m->zeta = z;
@@ -395,7 +407,8 @@ static void report(const fitctx_t *c, const double *th, const double *jtj, doubl
         m->f_lo_hz = f * exp(-1.645 * sw), m->f_hi_hz = f * exp(1.645 * sw);
         m->zeta_lo = 1.0 / (1.0 + exp(-(x - 1.645 * sx))), m->zeta_hi = 1.0 / (1.0 + exp(-(x + 1.645 * sx)));
         m->zeta_cov = (m->zeta_hi - m->zeta_lo) / (2 * 1.645 * z);
-        m->status = isfinite(m->zeta_lo) && isfinite(m->zeta_hi) ? TOW_SSI_OK : TOW_SSI_SHORT;
+        /* an interval reaching below the lines' resolution: its width is not measured */
+        m->status = isfinite(m->zeta_lo) && isfinite(m->zeta_hi) && resolved(F, f, m->zeta_lo) ? TOW_SSI_OK : TOW_SSI_SHORT;
     }
     /* by frequency (a few) */
     for (int i = 1; i < out->n_modes; ++i)
@@ -441,6 +454,7 @@ int tow_frf_fit(const tow_frf_t *F, tow_frf_fit_t *out, char *why, size_t whylen
         out->dof[m] = N_RES(F) - F->n_ch * N_LIN(m) - 2 * m;
         if (out->dof[m] < 1 || fit_order(&c, th[m - 1], th[m], &out->chi2[m], jtj[m]) != 0) break;
         const int added = 2 + 2 * F->n_ch;
+        if (m > 1 && !all_resolved(F, th[m], m)) break; /* a pole between the lines fits their noise */
         if (m == 1 || out->chi2[chosen] - out->chi2[m] > tow_vd_chi2_99(added)) chosen = m;
         else break;
     }

@@ -85,12 +85,15 @@ typedef struct {
 
 /* tow_frf_fit: the modes of F. Each order from 1 mode up is fitted from
  * deterministic starts: the order below's best fit with one mode more at
- * each of 6 frequencies over the excited band and zeta 0.05 and 0.3; a mode more is taken while it lowers the chi-square by
- * more than the 99 % point for the parameters it adds. A mode is reported
- * where it is resolved (its half-power width 2 zeta f at least one line's
- * spacing) and inside the excited band; its status TOW_SSI_OK, or
- * TOW_SSI_SHORT where its interval is not finite. 0, or -1 with why (no
- * fit converged). O(starts x iterations x ch x lines x modes^2). */
+ * each of 6 frequencies over the excited band and zeta 0.05 and 0.3; a
+ * mode more is taken while it lowers the chi-square by more than the 99 %
+ * point for the parameters it adds and every mode of the fit is resolved
+ * (its half-power width 2 zeta f at least one line's spacing: a pole
+ * between the lines fits their noise). A mode is reported where it is
+ * resolved and inside the excited band; its status TOW_SSI_OK, or
+ * TOW_SSI_SHORT where its interval is not finite or its lower bound is
+ * not resolved (its width then not measured). 0, or -1 with why (no fit
+ * converged). O(starts x iterations x ch x lines x modes^2). */
 int tow_frf_fit(const tow_frf_t *F, tow_frf_fit_t *out, char *why, size_t whylen);
 
 #endif

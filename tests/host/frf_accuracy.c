@@ -19,6 +19,8 @@
 #include "tow_frf.h"
 #include "tow_sig.h"
 
+static int unresolved; /* modes reported ok whose interval reaches below the lines' resolution: none */
+
 /* records of 300 s of s (five periods after the first): per mode how
  * many found it (within 20 % in frequency, status ok), their median
  * damping error and their intervals' coverage of the truth */
@@ -36,6 +38,8 @@ static void accuracy(const sys_t *s, int records, double *median_err, double *co
         if (tow_frf_estimate(u, y, N, CH, DT_S, TOW_FLY_MS_PERIOD_S, 2.0, &F, why, sizeof why) != 0 ||
             tow_frf_fit(&F, &fit, why, sizeof why) != 0)
             continue;
+        for (int k = 0; k < fit.n_modes; ++k) /* tow_frf.h: an ok mode's interval within the resolved widths */
+            unresolved += fit.mode[k].status == TOW_SSI_OK && 2 * fit.mode[k].zeta_lo * fit.mode[k].f_hz < 1.0 / F.period_s;
         for (int j = 0; j < 2; ++j)
             for (int k = 0; k < fit.n_modes; ++k) {
                 const tow_ssi_mode_t *m = &fit.mode[k];
@@ -97,6 +101,8 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: frf_accuracy [--records 1..400] [--all | --level 0..2] [--no-targets]\n");
         return 2;
     }
-    return run(records, from, to, judge) || !judge ? 0 : 1;
+    const int ok = run(records, from, to, judge);
+    if (unresolved) printf("FAIL: %d modes reported ok with an interval below the lines' resolution\n", unresolved);
+    return (ok || !judge) && !unresolved ? 0 : 1;
 }
 
