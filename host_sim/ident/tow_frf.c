@@ -371,7 +371,6 @@ static int fit_order(const fitctx_t *c, const double *prev, double *th_best, dou
     return isfinite(*chi2) ? 0 : -1;
 }
 
-/* the modes of th with their intervals (J^T J's inverse times scale) into out */
 /* a mode the lines resolve: its half-power width 2 zeta f at least their spacing */
 static int resolved(const tow_frf_t *F, double f_hz, double zeta) { return 2 * zeta * f_hz >= 1.0 / F->period_s; }
 
@@ -383,6 +382,7 @@ static int all_resolved(const tow_frf_t *F, const double *th, int m)
     return 1;
 }
 
+/* the modes of th with their intervals (J^T J's inverse times scale) into out */
 static void report(const fitctx_t *c, const double *th, const double *jtj, double scale, tow_frf_fit_t *out)
 {
     const int n = 2 * c->m;
