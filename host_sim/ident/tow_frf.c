@@ -24,13 +24,13 @@ static void dft_at(const double *x, size_t stride, size_t np, double w, double *
 static int excited_lines(const double *u, size_t np, int periods, int kmax, int *line);
 static void line_response(const double *u, const double *y, size_t np, int ch, int k, tow_frf_t *F, int l,
                           double cr[TOW_FRF_MAX_CH][TOW_FRF_MAX_CH], double ci[TOW_FRF_MAX_CH][TOW_FRF_MAX_CH]);
+static void natural(const double *th, int j, double *wn, double *zeta);
 static void pole_of(const double *th, int j, double *sr, double *si);
 static int residual(const fitctx_t *c, const double *th, double *r);
 static void clamp(const fitctx_t *c, double *th);
 static int normal_eq(const fitctx_t *c, const double *th, const double *r, double *jtj, double *jtr);
 static double levmar(const fitctx_t *c, double *th, double *jtj);
 static int fit_order(const fitctx_t *c, const double *prev, double *th_best, double *chi2, double *jtj);
-static int resolved(const tow_frf_t *F, double f_hz, double zeta);
 static int all_resolved(const tow_frf_t *F, const double *th, int m);
 static void report(const fitctx_t *c, const double *th, const double *jtj, double scale, tow_frf_fit_t *out);
 static int whitening(const tow_frf_t *F, fitctx_t *c);
@@ -211,10 +211,17 @@ int tow_frf_estimate(const double *u, const double *y, size_t n, int ch, double 
 
 // ---- the fit ----
 
-static void pole_of(const double *th, int j, double *sr, double *si)
+/* mode j's natural frequency (rad/s) and damping from th's log(w_n), logit(zeta) */
+static void natural(const double *th, int j, double *wn, double *zeta)
 {
     const size_t k = 2 * (size_t)j;
-    const double wn = exp(th[k]), z = 1.0 / (1.0 + exp(-th[k + 1]));
+    *wn = exp(th[k]), *zeta = 1.0 / (1.0 + exp(-th[k + 1]));
+}
+
+static void pole_of(const double *th, int j, double *sr, double *si)
+{
+    double wn, z;
+    natural(th, j, &wn, &z);
     *sr = -z * wn, *si = wn * sqrt(1 - z * z);
 }
 
@@ -371,14 +378,16 @@ static int fit_order(const fitctx_t *c, const double *prev, double *th_best, dou
     return isfinite(*chi2) ? 0 : -1;
 }
 
-/* a mode the lines resolve: its half-power width 2 zeta f at least their spacing */
-static int resolved(const tow_frf_t *F, double f_hz, double zeta) { return 2 * zeta * f_hz >= 1.0 / F->period_s; }
+int tow_frf_resolved(double period_s, double f_hz, double zeta) { return 2 * zeta * f_hz >= 1.0 / period_s; }
 
 /* 1 when each of the m poles in th is resolved */
 static int all_resolved(const tow_frf_t *F, const double *th, int m)
 {
-    for (int j = 0; j < m; ++j)
-        if (!resolved(F, exp(th[2 * (size_t)j]) / (2 * M_PI), 1.0 / (1.0 + exp(-th[2 * (size_t)j + 1])))) return 0;
+    for (int j = 0; j < m; ++j) {
+        double wn, z;
+        natural(th, j, &wn, &z);
+        if (!tow_frf_resolved(F->period_s, wn / (2 * M_PI), z)) return 0;
+    }
     return 1;
 }
 
@@ -394,8 +403,10 @@ static void report(const fitctx_t *c, const double *th, const double *jtj, doubl
     out->n_modes = 0;
     for (int j = 0; j < c->m; ++j) {
         const size_t jj = 2 * (size_t)j;
-        const double wn = exp(th[jj]), x = th[jj + 1], z = 1.0 / (1.0 + exp(-x)), f = wn / (2 * M_PI);
-        if (!resolved(F, f, z) || f < F->f_hz[0] || f > F->f_hz[F->n_lines - 1]) continue;
+        double wn, z;
+        natural(th, j, &wn, &z);
+        const double x = th[jj + 1], f = wn / (2 * M_PI);
+        if (!tow_frf_resolved(F->period_s, f, z) || f < F->f_hz[0] || f > F->f_hz[F->n_lines - 1]) continue;
         tow_ssi_mode_t *m = &out->mode[out->n_modes++];
         memset(m, 0, sizeof *m);
         m->f_hz = f, m->zeta = z;
@@ -408,7 +419,7 @@ static void report(const fitctx_t *c, const double *th, const double *jtj, doubl
         m->zeta_lo = 1.0 / (1.0 + exp(-(x - 1.645 * sx))), m->zeta_hi = 1.0 / (1.0 + exp(-(x + 1.645 * sx)));
         m->zeta_cov = (m->zeta_hi - m->zeta_lo) / (2 * 1.645 * z);
         /* an interval reaching below the lines' resolution: its width is not measured */
-        m->status = isfinite(m->zeta_lo) && isfinite(m->zeta_hi) && resolved(F, f, m->zeta_lo) ? TOW_SSI_OK : TOW_SSI_SHORT;
+        m->status = isfinite(m->zeta_lo) && isfinite(m->zeta_hi) && tow_frf_resolved(F->period_s, f, m->zeta_lo) ? TOW_SSI_OK : TOW_SSI_SHORT;
     }
     /* by frequency (a few) */
     for (int i = 1; i < out->n_modes; ++i)

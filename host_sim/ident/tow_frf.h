@@ -83,6 +83,11 @@ typedef struct {
     int dof[TOW_FRF_MAX_MODES + 1];
 } tow_frf_fit_t;
 
+/* tow_frf_resolved: whether a mode of f_hz and zeta is as wide as the
+ * lines of a period_s excitation (its half-power width 2 zeta f at least
+ * their spacing 1 / period_s): what the forced response resolves. O(1). */
+int tow_frf_resolved(double period_s, double f_hz, double zeta);
+
 /* tow_frf_fit: the modes of F. Each order from 1 mode up is fitted from
  * deterministic starts: the order below's best fit with one mode more at
  * each of 6 frequencies over the excited band and zeta 0.05 and 0.3; a

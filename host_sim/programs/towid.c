@@ -598,7 +598,7 @@ static void prefer_forced(seg_t *g)
         if (!x->forced && x->plane == 0) {
             const double zeta = resolved && isfinite(x->m.zeta_hi) ? x->m.zeta_hi : x->m.zeta;
             drop = x->m.f_hz >= g->forced_lo_hz && x->m.f_hz <= g->forced_hi_hz &&
-                   2 * zeta * x->m.f_hz >= 1.0 / g->period_s;
+                   tow_frf_resolved(g->period_s, x->m.f_hz, zeta);
             for (int j = 0; j < g->n_modes && !drop; ++j)
                 drop = g->mode[j].forced && strcmp(x->name, "unmatched") != 0 && !strcmp(g->mode[j].name, x->name);
         }
