@@ -87,7 +87,7 @@ grep -q "segment 1: its payout is periodic (50.0 s), but no forced response: few
     "$t/ms.err" || { cat "$t/ms.err"; fail "towid: too few periods: message"; }
 grep -q ",forced," "$t/ms.csv" || fail "towid: the segment's kind is not forced"
 # full drag in still air, 310 s (five periods after the first): towid's forced response measures the
-# pendulum and the bowing mode (measured 0.415 [0.281, 0.564] and 0.381 [0.365, 0.398], the truth 0.417
+# pendulum and the bowing mode (measured 0.415 [0.255, 0.595] and 0.383 [0.363, 0.402], the truth 0.417
 # and 0.370), their intervals holding the truth, and the verdict names full drag
 $SIM --fly --config $CFG --drag full --wire-mass-per-m 0 --turbulence none --multisine-mps 0.5 --candump "$t/mf.log" \
     --truth "$t/mf.json" 200:50:310 || fail "a full-drag multisine flight"
