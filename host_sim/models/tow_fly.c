@@ -258,9 +258,11 @@ static int lateral_step(lateral_t *x, const tow_lm_t *fm, double cable_m, double
 
 // ---- a segment's steps ----
 
-/* the steps of one segment; 0 or -1 */
+/* the steps of one segment; 0 or -1 (a step the integrator cannot take:
+ * its time and the tension before it in *truth) */
 static int fly_steps(tow_lm_flight_t *F, const tow_fly_seg_t *seg, double h_s, const tow_dryden_t *d,
-                     tow_fly_normal_fn normal, void *rng, void *rng_lat, tow_fly_sink_fn sink, void *ctx)
+                     tow_fly_normal_fn normal, void *rng, void *rng_lat, tow_fly_sink_fn sink, void *ctx,
+                     tow_fly_truth_t *truth)
 {
     const int np = tow_lm_flight_points(F);
     double *x = calloc((size_t)np, sizeof *x), *g = calloc(2 * (size_t)np, sizeof *g);
@@ -289,6 +291,9 @@ static int fly_steps(tow_lm_flight_t *F, const tow_fly_seg_t *seg, double h_s, c
     }
     const long steps = (long)llround(seg->duration_s / h_s);
     double dl0 = 0.0;
+    tow_lm_body_t b;
+    tow_lm_flight_body(F, &b);
+    truth->steady_tension_n = truth->fail_tension_n = b.tension_top_n;
     for (long i = 1; i <= steps; ++i) {
         const double t = (double)i * h_s, rate = pulse_rate(seg, t - 0.5 * h_s);
         double reel_mps;
@@ -308,9 +313,12 @@ static int fly_steps(tow_lm_flight_t *F, const tow_fly_seg_t *seg, double h_s, c
                 gk[0] *= fade, gk[1] *= fade;
             }
         }
-        if (tow_lm_flight_step(F, d ? g : NULL, dl0, scale) != 0) goto out;
-        tow_lm_body_t b;
+        if (tow_lm_flight_step(F, d ? g : NULL, dl0, scale) != 0) {
+            truth->fail_t_s = t;
+            goto out;
+        }
         tow_lm_flight_body(F, &b);
+        truth->fail_tension_n = b.tension_top_n;
         tow_fly_sample_t s;
         s.t_s = t;
         /* the specific force's component along the body's z (down), negated: +g at rest */
@@ -361,6 +369,7 @@ int tow_fly_segment(const tow_lm_t *m, const tow_fly_seg_t *seg, double h_s, con
                     tow_fly_truth_t *truth)
 {
     memset(truth, 0, sizeof *truth);
+    truth->fail_t_s = truth->fail_tension_n = truth->steady_tension_n = NAN;
     if (!(seg->duration_s > 0 && isfinite(seg->duration_s)) || seg->pulses < 0 || !(seg->pulse_mps >= 0)) return -1;
     if (!tow_fly_reel_ok(seg) || !(seg->multisine_mps >= 0 && seg->multisine_mps <= 5.0)) return -1;
     if (seg->multisine_mps > 0 && (seg->pulses > 0 || seg->n_reel > 0)) return -1;
@@ -368,7 +377,7 @@ int tow_fly_segment(const tow_lm_t *m, const tow_fly_seg_t *seg, double h_s, con
     mm.tas_mps = seg->tas_mps;
     tow_lm_flight_t *F = tow_lm_flight_open(&mm, seg->cable_m, h_s);
     if (!F) return -1;
-    int rc = fly_steps(F, seg, h_s, d, normal, rng, rng_lat, sink, ctx);
+    int rc = fly_steps(F, seg, h_s, d, normal, rng, rng_lat, sink, ctx, truth);
     tow_lm_flight_counts(F, &truth->steps, &truth->newton, &truth->jacobians);
     const int cap = 4 * mm.segments + 16;
     double complex *lam = malloc((size_t)cap * sizeof *lam);

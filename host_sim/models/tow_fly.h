@@ -158,6 +158,11 @@ typedef struct {
     int n, n_mean;
     tow_md_pred_t mode[TOW_MD_MAX], mean[TOW_MD_MAX];
     long steps, newton, jacobians;
+    /* a step the integrator could not take: its time from the segment's
+     * start, the towing point's tension after the last step taken and in
+     * the steady state (the same when the first fails); NaN when none
+     * failed, the steady tension NaN when no step was tried */
+    double fail_t_s, fail_tension_n, steady_tension_n;
     int n_reel; /* a reel's: the modes at TOW_FLY_REEL_POINTS lengths evenly in time over it */
     tow_fly_reel_truth_t reel[TOW_FLY_REEL_POINTS];
 } tow_fly_truth_t;
@@ -166,8 +171,8 @@ typedef struct {
  * h_s, turbulence d (NULL: still air) drawn from normal(rng) in the plane
  * and from normal(rng_lat) across it (NULL: no lateral gust, the lateral
  * motion at rest), calling sink once a step. 0; -1 when the model cannot
- * fly, the integrator fails or the linearisation does (*truth then holds
- * the counts so far and no modes). */
+ * fly, the integrator fails (*truth then holds the counts so far, no
+ * modes and the failure's time and tension) or the linearisation does. */
 int tow_fly_segment(const tow_lm_t *m, const tow_fly_seg_t *seg, double h_s, const tow_dryden_t *d,
                     tow_fly_normal_fn normal, void *rng, void *rng_lat, tow_fly_sink_fn sink, void *ctx,
                     tow_fly_truth_t *truth);

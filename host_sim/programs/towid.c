@@ -942,6 +942,24 @@ static int tas_group_of(const double *grp, int n, double tas)
 /* --plot: rows the airspeed groups, columns the modes; each model's curve
  * at the group's airspeed and mean density over the segments' lengths,
  * the measured points with their 90 % intervals */
+/* the plot's key in one row across the canvas under its title, over no
+ * panel: the models shown and the measured points, styled as in the panels */
+static void plot_key(FILE *f, const int shown[TOW_MD_COUNT], double h_px)
+{
+    fprintf(f, "set lmargin at screen 0.02\nset rmargin at screen 0.98\nset tmargin at screen %.4f\n"
+               "set bmargin at screen %.4f\nset key center center horizontal font ',10'\nunset border\nunset tics\n"
+               "unset logscale x\nunset xlabel\nunset ylabel\nunset title\nunset grid\nset xrange [0:1]\n"
+               "set yrange [0:1]\nplot -1 notitle", /* keyentry alone trips gnuplot 5.4's axis assertion */
+            1 - 34 / h_px, 1 - 64 / h_px);
+    for (int q = 1; q <= TOW_MD_COUNT; ++q) {
+        const int md = q % TOW_MD_COUNT;
+        if (shown[md])
+            fprintf(f, ", keyentry w lines lw 2 %s lc rgb '%s' t '%s'", md == TOW_MD_PAPER ? "dt 2" : "",
+                    model_colour[md], model_label[md]);
+    }
+    fputs(", keyentry w yerrorbars pt 7 ps 1.2 lc rgb '#00a000' t 'measured'\n", f);
+}
+
 static int write_plot(const char *png, const tow_config_t *cfg, const char *body, int segments)
 {
     double grp[4], lmin = INFINITY, lmax = 0;
@@ -954,15 +972,21 @@ static int write_plot(const char *png, const tow_config_t *cfg, const char *body
     }
     if (tow_gp_open(&gp, PROG) != 0) return -1;
     FILE *f = gp.f;
-    fprintf(f, "set terminal pngcairo size %d,", 500 * N_PLOT_MODES);
-    fprintf(f, "%d font 'DejaVu Sans,11' background rgb 'white'\nset output ", 420 * ng + 60);
+    /* in pixels: the panels below the title and one row of key (over no panel's points), the
+     * room beside and between them for the tics and labels */
+    const double w_px = 500.0 * N_PLOT_MODES, h_px = 420.0 * ng + 110;
+    fprintf(f, "set terminal pngcairo size %.0f,%.0f font 'DejaVu Sans,11' background rgb 'white'\nset output ", w_px,
+            h_px);
     tow_gp_str(f, png);
-    fprintf(f, "\nset datafile missing '?'\nset multiplot layout %d,%d title ", ng, N_PLOT_MODES);
+    fprintf(f, "\nset datafile missing '?'\nset multiplot layout %d,%d margins %.4f,%.4f,%.4f,%.4f spacing %.4f,%.4f title ",
+            ng, N_PLOT_MODES, 80 / w_px, 1 - 20 / w_px, 60 / h_px, 1 - 110 / h_px, 110 / w_px, 100 / h_px);
     char title[160];
     snprintf(title, sizeof title, "%s%sdamping ratio against cable length: measured (90 %% intervals) and predicted",
              body, *body ? ": " : "");
     tow_gp_str(f, title);
-    fputs(" noenhanced\nset grid\nset xlabel 'cable length (m)'\nset ylabel 'damping ratio'\nset yrange [0:*]\n", f);
+    fputs(" noenhanced\nset grid\nset xlabel 'cable length (m)'\nset ylabel 'damping ratio'\nset yrange [0:*]\n"
+          "unset key\n", f);
+    int shown[TOW_MD_COUNT] = {0}; /* a model's curve in some panel */
     for (int k = 0; k < ng; ++k) {
         double rho = 0;
         int nr = 0;
@@ -987,6 +1011,7 @@ static int write_plot(const char *png, const tow_config_t *cfg, const char *body
                         if (!strcmp(p[q].name, plot_modes[m])) z = p[q].zeta;
                     isfinite(z) ? fprintf(c, " %.6g", z) : fputs(" ?", c);
                     drawn[md][m] |= isfinite(z);
+                    shown[md] |= isfinite(z);
                 }
             }
             fputc('\n', c);
@@ -1000,21 +1025,21 @@ static int write_plot(const char *png, const tow_config_t *cfg, const char *body
                 if (tas_group_of(grp, ng, g_pts[i].tas_mps) == k && !strcmp(g_pts[i].name, plot_modes[m]))
                     fprintf(d, "%.6g %.6g %.6g %.6g\n", g_pts[i].cable_m, g_pts[i].zeta, g_pts[i].lo, g_pts[i].hi), any = 1;
             if (d) fclose(d);
-            fprintf(f, "set title '%s, %.0f m/s'\nset logscale x\n%s\nplot ", plot_modes[m], grp[k],
-                    k == 0 && m == 0 ? "set key top left font ',9' opaque" : "unset key");
+            fprintf(f, "set title '%s, %.0f m/s'\nset logscale x\nplot ", plot_modes[m], grp[k]);
             for (int q = 1; q <= TOW_MD_COUNT; ++q) { /* the paper last, dashed over its lumped twin */
                 const int md = q % TOW_MD_COUNT;
                 if (!drawn[md][m]) continue;
-                fprintf(f, "'%s/curves%d.dat' u 1:%d w lines lw 2 %s lc rgb '%s' t '%s', ", gp.dir, k,
-                        2 + md * N_PLOT_MODES + m, md == TOW_MD_PAPER ? "dt 2" : "", model_colour[md], model_label[md]);
+                fprintf(f, "'%s/curves%d.dat' u 1:%d w lines lw 2 %s lc rgb '%s' notitle, ", gp.dir, k,
+                        2 + md * N_PLOT_MODES + m, md == TOW_MD_PAPER ? "dt 2" : "", model_colour[md]);
             }
             if (any) /* gnuplot warns of an empty file: a panel without points has only the curves */
-                fprintf(f, "'%s/pts%d_%d.dat' u 1:2:3:4 w yerrorbars pt 7 ps 1.2 lc rgb '#00a000' t 'measured'\n", gp.dir,
+                fprintf(f, "'%s/pts%d_%d.dat' u 1:2:3:4 w yerrorbars pt 7 ps 1.2 lc rgb '#00a000' notitle\n", gp.dir,
                         k, m);
             else
-                fputs("1/0 w points pt 7 ps 1.2 lc rgb '#00a000' t 'measured'\n", f);
+                fputs("1/0 notitle\n", f);
         }
     }
+    plot_key(f, shown, h_px);
     fputs("unset multiplot\n", f);
     if (tow_gp_run(&gp) != 0) return -1;
     fprintf(stderr, "%s: %s: %d measured modes, %d airspeed%s\n", PROG, png, g_npts, ng, ng > 1 ? "s" : "");

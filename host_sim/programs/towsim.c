@@ -145,6 +145,8 @@ static int make_logs(const tow_scn_t *s, const char *cd, const char *csv, const 
  * data at 5 Hz; noise on each as FLY_NOISE says. 1805 and 1806 carry noise
  * only: the model is two-dimensional. */
 #define FLY_STEP_S 0.01
+#define FLY_PATH_MAX 4096    /* an output's path and its ".part" */
+#define FLY_SLACK_SHARE 0.1  /* a failure under this share of the steady tension: a slack wire */
 #define FLY_IMU_EVERY 2   /* steps: 50 Hz */
 #define FLY_SLOW_EVERY 20 /* steps: 5 Hz */
 #define FLY_GAP_S 30.0
@@ -817,7 +819,64 @@ static void fly_truth_head(FILE *ft, const args_t *a, const tow_lm_t *m, const t
             a->w20_mps, a->alt_m, d->sigma_u_mps, d->sigma_w_mps, d->l_u_m, d->l_w_m);
 }
 
-/* --fly: the candump log and the truth JSON */
+/* an output written as PATH.part and renamed to PATH whole */
+typedef struct {
+    FILE *f;
+    const char *path;
+    char part[FLY_PATH_MAX];
+} fly_file_t;
+
+/* opens w->part for w->path; false, said, when it cannot */
+static bool fly_part_open(fly_file_t *w, const char *path)
+{
+    w->path = path, w->f = NULL;
+    if (snprintf(w->part, sizeof w->part, "%s.part", path) >= (int)sizeof w->part)
+        errno = ENAMETOOLONG;
+    else
+        w->f = fopen(w->part, "w");
+    if (!w->f) fprintf(stderr, "towsim: cannot write %s: %s\n", path, strerror(errno));
+    return w->f != NULL;
+}
+
+/* closes the n outputs open in w; when rc is TOW_EXIT_OK and every close
+ * succeeds renames each part to its path, else (or when a rename fails,
+ * said: the ones before it stay renamed) removes the parts; the exit code */
+static int fly_parts_close(fly_file_t *w, int n, int rc)
+{
+    for (int k = 0; k < n; ++k)
+        if (w[k].f && fclose(w[k].f) != 0) {
+            fprintf(stderr, "towsim: cannot write %s: %s\n", w[k].path, strerror(errno));
+            rc = TOW_EXIT_RUNTIME;
+        }
+    for (int k = 0; k < n; ++k) {
+        if (!w[k].f) continue;
+        if (rc == TOW_EXIT_OK && rename(w[k].part, w[k].path) != 0) {
+            fprintf(stderr, "towsim: cannot write %s: %s\n", w[k].path, strerror(errno));
+            rc = TOW_EXIT_RUNTIME;
+        }
+        if (rc != TOW_EXIT_OK) (void)remove(w[k].part);
+    }
+    return rc;
+}
+
+/* says why segment seg could not be flown */
+static void fly_failed(const char *seg, const tow_fly_truth_t *tr)
+{
+    if (isnan(tr->fail_t_s)) {
+        fprintf(stderr, "towsim: --fly: segment %s: the model has no steady state there or no modes (%ld steps "
+                        "flown)\n", seg, tr->steps);
+        return;
+    }
+    fprintf(stderr, "towsim: --fly: segment %s: the integrator cannot follow the flight %.2f s into it (the "
+                    "towing point's tension %.1f N, steady %.1f N)", seg, tr->fail_t_s, tr->fail_tension_n,
+            tr->steady_tension_n);
+    if (tr->fail_tension_n < FLY_SLACK_SHARE * tr->steady_tension_n)
+        fputs(": the wire went slack, and a light wire has no shape without tension; less excitation "
+              "(--multisine-mps, --pulse-mps, --turbulence) or a heavy wire (--drag full --wire-mass-per-m)", stderr);
+    fputs("; nothing written\n", stderr);
+}
+
+/* --fly: the candump log and the truth JSON, each written whole or not at all */
 static int run_fly(args_t *a, const tow_config_t *cfg)
 {
     if (!a->cfgp || !a->cd || a->nseg < 1) {
@@ -852,13 +911,11 @@ static int run_fly(args_t *a, const tow_config_t *cfg)
                         "heavy wire's node masses would stay): --wire-mass-per-m 0\n");
         goto out;
     }
-    fly_out_t o = {.f = fopen(a->cd, "w"), .p_hpa = p, .sat_k = tk};
-    FILE *ft = a->truth ? fopen(a->truth, "w") : NULL;
+    fly_file_t w[2] = {{0}}; /* the log, the truth */
     rc = TOW_EXIT_RUNTIME;
-    if (!o.f || (a->truth && !ft)) {
-        fprintf(stderr, "towsim: cannot write output: %s\n", strerror(errno));
-        goto close;
-    }
+    if (!fly_part_open(&w[0], a->cd) || (a->truth && !fly_part_open(&w[1], a->truth))) goto close;
+    fly_out_t o = {.f = w[0].f, .p_hpa = p, .sat_k = tk};
+    FILE *ft = w[1].f;
     tow_rng_t turb, turb_lat; /* the lateral gust's own stream: the plane's flight as without it */
     tow_rng_seed(&turb, 2 * (uint64_t)a->seed);
     tow_rng_seed(&o.rng, 2 * (uint64_t)a->seed + 1);
@@ -871,8 +928,7 @@ static int run_fly(args_t *a, const tow_config_t *cfg)
         tow_fly_truth_t tr;
         if (tow_fly_segment(&m, &g[i], FLY_STEP_S, a->w20_mps > 0 ? &d : NULL, fly_normal, &turb, &turb_lat, fly_sink, &o,
                             &tr) != 0) {
-            fprintf(stderr, "towsim: --fly: segment %s: the model has no steady state there or its integration "
-                            "failed after %ld steps\n", a->segv[i], tr.steps);
+            fly_failed(a->segv[i], &tr);
             goto close;
         }
         if (ft) fly_truth(ft, &g[i], t, rho, &tr, i == 0);
@@ -881,8 +937,7 @@ static int run_fly(args_t *a, const tow_config_t *cfg)
     if (ft) fputs("\n  ]\n}\n", ft);
     rc = TOW_EXIT_OK;
 close:
-    if (o.f && fclose(o.f)) rc = TOW_EXIT_RUNTIME;
-    if (ft && fclose(ft)) rc = TOW_EXIT_RUNTIME;
+    rc = fly_parts_close(w, 2, rc);
 out:
     free(g);
     return rc;

@@ -196,7 +196,7 @@ TOWID=$B/bin/towid sh tools/fleet_plot.sh -d "$t/imu.db" -o "$t/plots" > "$t/plo
     { cat "$t/plot.out"; fail "fleet_plot.sh"; }
 for body in "R&M 1312 typical body (SPEC 5 example)" "full-drag body"; do
     png=$t/plots/$(printf '%s' "$body" | tr -c 'A-Za-z0-9._-' '_').png
-    file "$png" | grep -q "PNG image data, 2000 x 900" || fail "no two-airspeed plot for $body: $(file "$png")"
+    file "$png" | grep -q "PNG image data, 2000 x 950" || fail "no two-airspeed plot for $body: $(file "$png")"
     q=$(sqlite3 "$t/imu.db" "SELECT count(*) FROM modes m JOIN sorties s USING (log) WHERE s.body = '$body'
         AND m.status != 'not enough data' AND m.name IN ('pendulum', 'bowing', 'pitching', 'lateral') AND m.zeta_lo IS NOT NULL")
     [ "$q" -gt 40 ] && grep -q "$png: $q measured modes, 2 airspeeds" "$t/plot.out" ||

@@ -113,6 +113,18 @@ for v in 0 1.5; do
     grep -q "multisine-mps: '$v' is not a number in" "$t/e7" || fail "--multisine-mps $v: message"
 done
 
+# a flight whose light wire goes slack (53 s in): said, exit 1, neither output written (an older file
+# at the path stays as it was, no .part left)
+echo old > "$t/slack.log"
+$SIM --fly --config $CFG --drag quasi-static --wire-mass-per-m 0 --seed 4 --multisine-mps 1 --turbulence severe \
+    --candump "$t/slack.log" --truth "$t/slack.json" 400:70:60:0 2> "$t/e8"; [ $? -eq 1 ] || fail "a slack wire: exit code"
+grep -q "segment 400:70:60:0: the integrator cannot follow the flight 53.28 s into it (the towing point's tension 7.6 N, \
+steady 202.2 N): the wire went slack" "$t/e8" || fail "a slack wire: message"
+[ "$(cat "$t/slack.log")" = old ] && [ ! -e "$t/slack.json" ] && [ -z "$(find "$t" -name '*.part')" ] \
+    || fail "a slack wire: an output written"
+$SIM --fly --config $CFG --candump "$t/nodir/x.log" 200:50:10 2> "$t/e9"; [ $? -eq 1 ] || fail "no such directory: exit code"
+grep -q "cannot write $t/nodir/x.log: No such file or directory" "$t/e9" || fail "no such directory: message"
+
 # bad input: a bad segment or reel, a heavy wire under quasi-static drag or with a reel, no output
 for seg in 200:50 200:50:10:2.5 200:50:10:3:4 200:50:10: 200:5O:10 0:50:10 200:50:10:0:150:5 200:50:10:0:150:8:5 \
     200:50:10:0:150:0:20 200:50:10:0:0:0:5 200:50:10:0:150:0:5:1 200:50:10:0:150:0:5:120:4:8 \

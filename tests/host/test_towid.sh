@@ -202,7 +202,7 @@ nseg=$(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['segm
 "$ID" --config $CFG --plot "$t/q.png" --plot-modes "$t/p.csv" > "$t/q.out" 2> "$t/q.err" || { cat "$t/q.err"; fail "--plot-modes"; }
 grep -qF "$t/q.png: $n measured modes, 2 airspeeds" "$t/q.err" && [ ! -s "$t/q.out" ] ||
     { cat "$t/q.err"; fail "--plot-modes on towid's own CSV: not its $n modes"; }
-file "$t/p.png" "$t/q.png" | grep -c "PNG image data, 2000 x 900" | grep -qx 2 || fail "the plots are not 2000 x 900 PNGs"
+file "$t/p.png" "$t/q.png" | grep -c "PNG image data, 2000 x 950" | grep -qx 2 || fail "the plots are not 2000 x 950 PNGs"
 # its bad input: without --plot, a column missing, a cell not a number, a row cut short
 "$ID" --config $CFG --plot-modes "$t/p.csv" 2> "$t/b0"; [ $? -eq 2 ] && grep -qF "needs --plot" "$t/b0" || fail "--plot-modes alone"
 cut -d, -f1-13 "$t/p.csv" > "$t/b1.csv"
