@@ -8,8 +8,10 @@
 -- 1.645); per model their chi-square over the modes every model predicts
 -- (compared_chi2: the models weighed on the same modes) and over every mode
 -- it predicts (chi2, against its 99 % point); the best model on the
--- compared modes named when its own chi2 is below its 99 % point and every
--- model of the other drag law is at least 6.63 worse; drag_law the named
+-- compared modes named when its own chi2 is below its 99 % point (else the
+-- best of its drag law within its own 99 % point and the compared modes',
+-- or "neither") and every model of the other drag law is at least 6.63
+-- worse than the one named; drag_law the named
 -- model's ("quasi-static": the paper, the lumped and the heavy wire; "full":
 -- full drag, light or heavy).
 --   sqlite3 -header -column fleet.db < tools/fleet_id.sql
@@ -39,14 +41,25 @@ per AS (
     FROM dist GROUP BY body, band, model),
 ranked AS (
     SELECT *, row_number() OVER (PARTITION BY body, band ORDER BY chi2c) AS r FROM per),
+first AS (SELECT * FROM ranked WHERE r = 1),
+alt AS ( -- where the first misses its own 99 % point: the others of its drag law within theirs and the compared modes'
+    SELECT p.*, row_number() OVER (PARTITION BY p.body, p.band ORDER BY p.chi2c) AS ra
+    FROM per p JOIN first f ON p.body = f.body AND p.band = f.band AND p.family = f.family AND p.model != f.model
+    WHERE f.chi2 > f.limit99 AND p.chi2 <= p.limit99
+      AND p.chi2c <= p.nc * pow(1 - 2.0 / (9 * p.nc) + 2.3263478740408408 * sqrt(2.0 / (9 * p.nc)), 3)),
+cand AS ( -- 0 the first, 1 its stand-in, 2 the first missing its point with none (neither)
+    SELECT body, band, model, family, n, chi2, limit99, nc, chi2c, 0 AS pri FROM first WHERE chi2 <= limit99
+    UNION ALL SELECT body, band, model, family, n, chi2, limit99, nc, chi2c, 1 FROM alt WHERE ra = 1
+    UNION ALL SELECT body, band, model, family, n, chi2, limit99, nc, chi2c, 2 FROM first),
 best AS (
     SELECT b.*, (SELECT min(o.chi2c) FROM per o WHERE o.body = b.body AND o.band = b.band AND o.family != b.family)
-                AS other FROM ranked b WHERE r = 1)
+                AS other
+    FROM (SELECT *, row_number() OVER (PARTITION BY body, band ORDER BY pri) AS rc FROM cand) b WHERE rc = 1)
 SELECT body, band AS tas_band_mps, nc AS compared_modes, model AS best, round(chi2c, 2) AS compared_chi2,
        round(other, 2) AS other_drag_law_chi2, n AS modes, round(chi2, 2) AS chi2, round(limit99, 2) AS limit99,
-       CASE WHEN nc = 0 THEN 'not enough data' WHEN chi2 > limit99 THEN 'neither'
+       CASE WHEN nc = 0 THEN 'not enough data' WHEN pri = 2 THEN 'neither'
             WHEN other IS NULL OR other - chi2c < 6.63 THEN 'not enough data' ELSE model END AS verdict,
-       CASE WHEN nc = 0 OR chi2 > limit99 OR other IS NULL OR other - chi2c < 6.63 THEN NULL
+       CASE WHEN nc = 0 OR pri = 2 OR other IS NULL OR other - chi2c < 6.63 THEN NULL
             WHEN family = 1 THEN 'full' ELSE 'quasi-static' END AS drag_law
 FROM best ORDER BY body, band;
 

@@ -49,8 +49,19 @@ void tow_vd_decide(const tow_vd_obs_t *obs, int n, const char *const keys[TOW_VD
         return;
     }
     if (v->chi2[v->best] > v->limit99[v->best]) {
-        v->verdict = "neither";
-        return;
+        /* another of its family that fits its own modes and the compared ones (its own alone: a
+         * paper whose lateral modes fit would pass with a poor plane of symmetry), the best such */
+        const double limit_compared = tow_vd_chi2_99(v->compared);
+        int alt = -1;
+        for (int m = 0; m < TOW_VD_MODELS; ++m)
+            if (keys[m] && m != v->best && family[m] == family[v->best] && v->chi2[m] <= v->limit99[m] &&
+                v->chi2_compared[m] <= limit_compared && (alt < 0 || v->chi2_compared[m] < v->chi2_compared[alt]))
+                alt = m;
+        if (alt < 0) {
+            v->verdict = "neither";
+            return;
+        }
+        v->best = alt;
     }
     for (int m = 0; m < TOW_VD_MODELS; ++m) {
         if (!keys[m] || family[m] == family[v->best]) continue;

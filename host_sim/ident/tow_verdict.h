@@ -10,15 +10,20 @@
  *   a model that predicts it and one that does not, so it stays out.
  * The verdict:
  * - "not enough data" when no mode is predicted by every compared model,
- *   or when the best model on those modes and another of a different
+ *   or when the best model on those modes (after the next rule) and another of a different
  *   family (family[]: towid's are the drag laws, tow_md_drag: the paper,
  *   the lumped quasi-static light wire and the heavy wire share one, full
  *   drag with a light or heavy wire the other) are closer than TOW_VD_SEPARATE; within a family the best is
  *   named, and the chi-squares say how far the others are;
- * - "neither" when the best model's chi-square over every mode it predicts
- *   is above the 99 % point for that many (Wilson and Hilferty's
- *   approximation);
- * - else the best model's key. */
+ * - where the best model's chi-square over every mode it predicts is above
+ *   the 99 % point for that many (Wilson and Hilferty's approximation), the
+ *   best on the compared modes of the others of its family whose own is
+ *   not, and whose chi2_compared is not above the compared modes' 99 %
+ *   point, takes its place (a family's models share the plane of symmetry's
+ *   drag law and differ in modes only some predict: the paper's lateral
+ *   ones, a heavy wire's own); "neither" when there is none;
+ * - else the best model's key. Another family is never named in its
+ *   place: that would be a drag law the compared modes did not favour. */
 #ifndef TOW_VERDICT_H
 #define TOW_VERDICT_H
 

@@ -160,7 +160,7 @@ echo "  a database of the earlier table gains heavy_wire_full_drag_zeta and keep
 # fleet_id.sql's rule is towid's: with each sortie its own body and every
 # mode in one airspeed band, the pooled verdict of a sortie is the one
 # towid gave it: the same drag law (or neither, or not enough data), the
-# same number of compared modes and the best's chi-square within 0.01 +
+# same number of compared modes and the named model's chi-square within 0.01 +
 # 1e-4 of it (the table holds towid's numbers to 6 digits, and the paper
 # and the lumped quasi-static wire can differ in the fourth)
 cp "$t/imu.db" "$t/each.db"
@@ -178,7 +178,8 @@ same = 0
 for l in open(sys.argv[2]):
     log, j = l.rstrip("\n").split("|", 1)
     v = json.loads(j)["verdict"]
-    c2 = min(x["compared_chi2"] for x in v["chi2"].values() if x)
+    named = v["chi2"].get(v["model"])  # the model named, or (neither, not enough data) the best on the compared modes
+    c2 = named["compared_chi2"] if named else min(x["compared_chi2"] for x in v["chi2"].values() if x)
     n, s2, w = sql.get(log, (None, float("nan"), None))
     if n != v["compared_modes"] or w != law(v) or not abs(s2 - c2) <= 0.01 + 1e-4 * c2:
         print("  %s: towid %s on %d modes, chi2 %.4g; fleet_id.sql %s on %s, %.4g" % (log, v["model"], v["compared_modes"], c2, w, n, s2))
@@ -187,6 +188,32 @@ for l in open(sys.argv[2]):
 print("  fleet_id.sql on each sortie alone: towid's verdict, compared modes and chi-square in %d of %d" % (same, len(sql)))
 sys.exit(0 if same == len(sql) == 20 else 1)
 PY
+# the stand-in rule (tow_verdict.h) in fleet_id.sql, on two bodies of hand-made modes, each 0.2 in
+# [0.1, 0.3] (one deviation 0.1 / 1.645), as tests/unit/test_ident.c's: A, the paper best on the six
+# every model predicts but missing the two only it does, names the lumped quasi-static wire; B, the
+# lumped wire best and missing its point, the paper within its own over 26 modes but not the six: neither
+sqlite3 "$t/each.db" "$(/usr/bin/python3 - <<'PY'
+sd = 0.1 / 1.645
+rows = []
+def add(log, name, p, q, f, h, hf):
+    n = lambda x: "NULL" if x is None else repr(x)
+    rows.append("INSERT INTO modes (log, kind, status, name, tas_mps, zeta, zeta_lo, zeta_hi, paper_zeta, "
+                "lumped_quasi_static_zeta, lumped_full_drag_zeta, heavy_wire_zeta, heavy_wire_full_drag_zeta) "
+                "VALUES ('%s', 'ambient', 'ok', '%s', 55, 0.2, 0.1, 0.3, %s, %s, %s, %s, %s);"
+                % (log, name, n(p), n(q), n(f), n(h), n(hf)))
+for i in range(6): add("standin-a", "bowing", 0.19, 0.185, 0.45, 0.3, 0.45)
+for i in range(2): add("standin-a", "lateral", 0.6, None, None, None, None)
+for i in range(6): add("standin-b", "bowing", 0.2 + 5 ** 0.5 * sd, 0.2 + 2 * sd, 0.6, 0.6, 0.6)
+for i in range(20): add("standin-b", "lateral", 0.2, None, None, None, None)
+rows.append("INSERT INTO sorties (log, body) VALUES ('standin-a', 'stand-in A'), ('standin-b', 'stand-in B');")
+print("\n".join(rows))
+PY
+)" || fail "the stand-in bodies"
+sqlite3 -separator '|' "$t/each.db" < tools/fleet_id.sql | grep '^stand-in' > "$t/standin" || fail "fleet_id.sql on the stand-ins"
+grep -q '^stand-in A|50|6|lumped_quasi_static|0.37|.*|lumped_quasi_static|quasi-static$' "$t/standin" &&
+    grep -q '^stand-in B|50|6|lumped_quasi_static|24.0|.*|neither|$' "$t/standin" ||
+    { cat "$t/standin"; fail "fleet_id.sql's stand-in rule"; }
+echo "  fleet_id.sql's stand-in: the lumped wire named for the paper that misses its own modes; neither where the paper fits only its own"
 
 # ---- one damping-against-length plot per body from the pooled modes
 # (tools/fleet_plot.sh): a PNG each, holding every mode the pooled verdict

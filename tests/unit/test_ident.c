@@ -295,6 +295,36 @@ static void test_verdict(void **st)
     tow_vd_decide(o, 6, keys, family, &v);
     assert_string_equal(v.verdict, "neither");
     assert_int_equal(v.best, 0);
+    /* the best on the compared modes (the paper, 0.19) misses the two only it predicts (0.6):
+     * the best of its family that fits its own modes is named (the lumped quasi-static wire,
+     * 0.185, before the heavy wire's 0.3, which fits too); full drag (0.45) stays apart */
+    for (int i = 0; i < 8; ++i) {
+        const int own = i >= 6;
+        o[i] = (tow_vd_obs_t){0.2, 0.1, 0.3, {own ? 0.6 : 0.19, own ? NAN : 0.185, own ? NAN : 0.45, own ? NAN : 0.3}};
+    }
+    tow_vd_decide(o, 8, keys, family, &v);
+    assert_string_equal(v.verdict, "lumped_quasi_static");
+    assert_int_equal(v.best, 1);
+    assert_true(v.chi2_compared[0] < v.chi2_compared[1] && v.chi2[0] > v.limit99[0]);
+    assert_true(v.chi2[3] <= v.limit99[3] && v.chi2_compared[3] > v.chi2_compared[1]);
+    /* no other of its family fits its own: neither, though full drag fits (another family) */
+    for (int i = 0; i < 6; ++i) o[i].pred[1] = o[i].pred[3] = 0.45, o[i].pred[2] = 0.3;
+    tow_vd_decide(o, 8, keys, family, &v);
+    assert_true(v.chi2_compared[0] < v.chi2_compared[2] && v.chi2[2] <= v.limit99[2]);
+    assert_string_equal(v.verdict, "neither");
+    /* the lumped quasi-static wire best on the six (2 deviations each) and above its 99 % point;
+     * the paper worse there (2.24 each, 30 in all) but within its own 99 % point over 26 modes, its
+     * 20 lateral ones spot on: it does not fit the six that weigh, so neither */
+    tow_vd_obs_t w[26];
+    for (int i = 0; i < 26; ++i) {
+        const int own = i >= 6;
+        w[i] = (tow_vd_obs_t){0.2, 0.1, 0.3, {own ? 0.2 : 0.2 + sqrt(5.0) * sd, own ? NAN : 0.2 + 2 * sd,
+                                              own ? NAN : 0.6, own ? NAN : 0.6}};
+    }
+    tow_vd_decide(w, 26, keys, family, &v);
+    assert_int_equal(v.best, 1);
+    assert_true(v.chi2[1] > v.limit99[1] && v.chi2[0] <= v.limit99[0] && v.chi2_compared[0] > tow_vd_chi2_99(6));
+    assert_string_equal(v.verdict, "neither");
     /* the drag laws as close as each other (0.25 and 0.15): not enough data */
     for (int i = 0; i < 6; ++i) o[i].pred[0] = o[i].pred[1] = o[i].pred[3] = 0.15, o[i].pred[2] = 0.25;
     tow_vd_decide(o, 6, keys, family, &v);
