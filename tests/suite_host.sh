@@ -40,9 +40,9 @@ check slcan-python-can-peer sh tests/host/test_slcan.sh "$B"
 # TOW_FLY_SEEDS (make asan): one)
 [ -n "${SKIP_SLOW:-}" ] || check towid-on-flights sh tests/host/fly_verdict.sh "$B" "${TOW_FLY_SEEDS:-2}"
 # the same with the winch's multisine in place of the pulses (towid's forced response), each flight's
-# own drag law named (not under ASan, TOW_IDENT_QUICK: test_fly's full-drag multisine flight runs the
-# forced path there)
-[ -n "${SKIP_SLOW:-}${TOW_IDENT_QUICK:-}" ] || check towid-on-multisine-flights env FLY_EXCITE=multisine FLY_NAMED=1 sh tests/host/fly_verdict.sh "$B" \
+# own drag law named, and full drag's of seed 44 (not under ASan, TOW_IDENT_QUICK: test_fly's full-drag
+# multisine flight runs the forced path there)
+[ -n "${SKIP_SLOW:-}${TOW_IDENT_QUICK:-}" ] || check towid-on-multisine-flights env FLY_EXCITE=multisine FLY_NAMED=1 FLY_ALSO_FULL=44 sh tests/host/fly_verdict.sh "$B" \
     "${TOW_FLY_SEEDS:-2}"
 # deployment: the install tree, the package, the arm64 build, the fleet
 # recipe over ssh hosts (not again under ASan: SKIP_DEPLOY)

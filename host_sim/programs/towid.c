@@ -586,7 +586,13 @@ static void identify_forced(seg_t *g, const double *u, double *y, size_t n, int 
  * wire's relaxation (docs/identification.md); where the forced response
  * resolved nothing its lines may hold noise alone, and SSI-cov's estimate
  * stands. A mode narrower falls between the lines and is SSI-cov's, as
- * are the modes outside the band, as in an ambient segment. */
+ * are the modes outside the band, as in an ambient segment; except, where
+ * the forced response resolved a mode, one whose half-power band (f +-
+ * zeta f) holds a harmonic of the period: the periodic part taken out is
+ * the mean over the periods, which takes 1 / periods of the noise at every
+ * harmonic with it, and SSI-cov reads that comb as lightly damped poles
+ * at the harmonics (as operational modal analysis drops poles at known
+ * harmonics; docs/identification.md). */
 static void prefer_forced(seg_t *g)
 {
     if (!(g->period_s > 0) || !isfinite(g->forced_lo_hz)) return;
@@ -597,8 +603,10 @@ static void prefer_forced(seg_t *g)
         int drop = 0;
         if (!x->forced && x->plane == 0) {
             const double zeta = resolved && isfinite(x->m.zeta_hi) ? x->m.zeta_hi : x->m.zeta;
-            drop = x->m.f_hz >= g->forced_lo_hz && x->m.f_hz <= g->forced_hi_hz &&
-                   tow_frf_resolved(g->period_s, x->m.f_hz, zeta);
+            const int in_band = x->m.f_hz >= g->forced_lo_hz && x->m.f_hz <= g->forced_hi_hz;
+            const double harmonic_hz = round(x->m.f_hz * g->period_s) / g->period_s;
+            drop = in_band && (tow_frf_resolved(g->period_s, x->m.f_hz, zeta) ||
+                               (resolved && fabs(x->m.f_hz - harmonic_hz) < x->m.zeta * x->m.f_hz));
             for (int j = 0; j < g->n_modes && !drop; ++j)
                 drop = g->mode[j].forced && strcmp(x->name, "unmatched") != 0 && !strcmp(g->mode[j].name, x->name);
         }

@@ -21,7 +21,9 @@
 # FLY_NAMED=1: each flight's verdict must name its own drag law (make
 # test's multisine flights, seeds 1 and 2: towid's forced segments drop
 # SSI-cov's pendulum beside a resolved forced mode, without which seed 2's
-# full-drag flight says "neither").
+# full-drag flight says "neither"). FLY_ALSO_FULL="S ...": full-drag
+# flights of these seeds as well (make test's 44: SSI-cov's pendulum
+# beside a harmonic of the multisine, which towid drops, else "neither").
 # --targets (make fly-verdict): the issue's targets for both drag laws,
 # each named in every flight, the other never, bowing covered in 80 %; a
 # target missed is said and fails.
@@ -40,17 +42,20 @@ if [ "${FLY_EXCITE:-pulses}" = multisine ]; then
 fi
 rc=0
 for law in quasi-static full; do
-    seq 1 "$SEEDS" | xargs -P 2 -I{} sh -c "$B/bin/towsim --fly --config $CFG --drag $law --wire-mass-per-m 0 --seed {} $EXCITE \
+    list=$(seq 1 "$SEEDS")
+    [ "$law" = full ] && list="$list ${FLY_ALSO_FULL:-}"
+    n=$(echo $list | wc -w)
+    echo $list | tr ' ' '\n' | xargs -P 2 -I{} sh -c "$B/bin/towsim --fly --config $CFG --drag $law --wire-mass-per-m 0 --seed {} $EXCITE \
         --candump $t/$law-{}.log --truth $t/$law-{}.json $SEGS && $B/bin/towid --config $CFG \
         --json $t/$law-{}.id.json $t/$law-{}.log > /dev/null 2>&1" || { echo "FAIL: a $law flight or its towid"; exit 1; }
     args=""
-    for s in $(seq 1 "$SEEDS"); do args="$args $t/$law-$s.json $t/$law-$s.id.json"; done
+    for s in $list; do args="$args $t/$law-$s.json $t/$law-$s.id.json"; done
     # shellcheck disable=SC2086
     python3 tests/host/towid_check.py $args > "$t/$law.check" || { echo "FAIL: towid_check"; exit 1; }
     summary=$(grep '^logs ' "$t/$law.check")
     echo "$law flights: $summary"
     echo "$law flights' $(grep '^decays: ' "$t/$law.check") (listed, not weighed)"
-    python3 - "$law" "$SEEDS" "$TARGETS" "$summary" <<'PY' || rc=1
+    python3 - "$law" "$n" "$TARGETS" "$summary" <<'PY' || rc=1
 import json, os, re, sys
 law, seeds, targets, line = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
 laws = json.loads(re.search(r"drag_laws (\{.*?\})", line).group(1))
