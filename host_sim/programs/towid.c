@@ -947,9 +947,26 @@ static int tas_group_of(const double *grp, int n, double tas)
     return -1;
 }
 
-/* --plot: rows the airspeed groups, columns the modes; each model's curve
- * at the group's airspeed and mean density over the segments' lengths,
- * the measured points with their 90 % intervals */
+/* the canvas of ng rows of panels: in pixels, the panels below the title
+ * and one row of key (over no panel's points; plot_key), the room beside
+ * and between them for the tics and labels; its height */
+static double plot_canvas(FILE *f, const char *png, const char *body, int ng)
+{
+    const double w_px = 500.0 * N_PLOT_MODES, h_px = 420.0 * ng + 110;
+    fprintf(f, "set terminal pngcairo size %.0f,%.0f font 'DejaVu Sans,11' background rgb 'white'\nset output ", w_px,
+            h_px);
+    tow_gp_str(f, png);
+    fprintf(f, "\nset datafile missing '?'\nset multiplot layout %d,%d margins %.4f,%.4f,%.4f,%.4f spacing %.4f,%.4f title ",
+            ng, N_PLOT_MODES, 80 / w_px, 1 - 20 / w_px, 60 / h_px, 1 - 110 / h_px, 110 / w_px, 100 / h_px);
+    char title[160];
+    snprintf(title, sizeof title, "%s%sdamping ratio against cable length: measured (90 %% intervals) and predicted",
+             body, *body ? ": " : "");
+    tow_gp_str(f, title);
+    fputs(" noenhanced\nset grid\nset xlabel 'cable length (m)'\nset ylabel 'damping ratio'\nset yrange [0:*]\n"
+          "unset key\n", f);
+    return h_px;
+}
+
 /* the plot's key in one row across the canvas under its title, over no
  * panel: the models shown and the measured points, styled as in the panels */
 static void plot_key(FILE *f, const int shown[TOW_MD_COUNT], double h_px)
@@ -968,6 +985,9 @@ static void plot_key(FILE *f, const int shown[TOW_MD_COUNT], double h_px)
     fputs(", keyentry w yerrorbars pt 7 ps 1.2 lc rgb '#00a000' t 'measured'\n", f);
 }
 
+/* --plot: rows the airspeed groups, columns the modes; each model's curve
+ * at the group's airspeed and mean density over the segments' lengths,
+ * the measured points with their 90 % intervals */
 static int write_plot(const char *png, const tow_config_t *cfg, const char *body, int segments)
 {
     double grp[4], lmin = INFINITY, lmax = 0;
@@ -980,20 +1000,7 @@ static int write_plot(const char *png, const tow_config_t *cfg, const char *body
     }
     if (tow_gp_open(&gp, PROG) != 0) return -1;
     FILE *f = gp.f;
-    /* in pixels: the panels below the title and one row of key (over no panel's points), the
-     * room beside and between them for the tics and labels */
-    const double w_px = 500.0 * N_PLOT_MODES, h_px = 420.0 * ng + 110;
-    fprintf(f, "set terminal pngcairo size %.0f,%.0f font 'DejaVu Sans,11' background rgb 'white'\nset output ", w_px,
-            h_px);
-    tow_gp_str(f, png);
-    fprintf(f, "\nset datafile missing '?'\nset multiplot layout %d,%d margins %.4f,%.4f,%.4f,%.4f spacing %.4f,%.4f title ",
-            ng, N_PLOT_MODES, 80 / w_px, 1 - 20 / w_px, 60 / h_px, 1 - 110 / h_px, 110 / w_px, 100 / h_px);
-    char title[160];
-    snprintf(title, sizeof title, "%s%sdamping ratio against cable length: measured (90 %% intervals) and predicted",
-             body, *body ? ": " : "");
-    tow_gp_str(f, title);
-    fputs(" noenhanced\nset grid\nset xlabel 'cable length (m)'\nset ylabel 'damping ratio'\nset yrange [0:*]\n"
-          "unset key\n", f);
+    const double h_px = plot_canvas(f, png, body, ng);
     int shown[TOW_MD_COUNT] = {0}; /* a model's curve in some panel */
     for (int k = 0; k < ng; ++k) {
         double rho = 0;

@@ -864,7 +864,7 @@ static void fly_failed(const char *seg, const tow_fly_truth_t *tr)
 {
     if (isnan(tr->fail_t_s)) {
         fprintf(stderr, "towsim: --fly: segment %s: the model has no steady state there or no modes (%ld steps "
-                        "flown)\n", seg, tr->steps);
+                        "flown); nothing written\n", seg, tr->steps);
         return;
     }
     fprintf(stderr, "towsim: --fly: segment %s: the integrator cannot follow the flight %.2f s into it (the "
