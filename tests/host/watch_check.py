@@ -27,10 +27,11 @@ def segments(truth_path):
 
 
 def towid_bowing(id_path):
-    """[(t0, t1, zeta_lo, zeta_hi)] of towid's measured bowing modes (ambient segments: the verdict's)"""
+    """[(t0, t1, zeta_lo, zeta_hi)] of towid's measured bowing modes (ambient and forced segments: the
+    verdict's)"""
     out = []
     for seg in json.load(open(id_path))["segments"]:
-        for m in seg["modes"] if seg["kind"] == "ambient" else []:
+        for m in seg["modes"] if seg["kind"] in ("ambient", "forced") else []:
             if m["name"] == "bowing" and m["status"] == "ok" and m.get("zeta_lo") is not None:
                 out.append((seg["t0_s"], seg["t1_s"], m["zeta_lo"], m["zeta_hi"]))
     return out
