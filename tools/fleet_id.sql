@@ -33,24 +33,28 @@ dist AS (
     FROM obs WHERE pred IS NOT NULL AND (CASE WHEN pred >= zeta THEN zeta_hi - zeta ELSE zeta - zeta_lo END) > 0),
 every AS (
     SELECT id FROM dist GROUP BY id HAVING count(*) = (SELECT count(*) FROM models)),
-per AS (
+sums AS (
     SELECT body, band, model, family, count(*) AS n, sum(d * d) AS chi2,
-           count(*) * pow(1 - 2.0 / (9 * count(*)) + 2.3263478740408408 * sqrt(2.0 / (9 * count(*))), 3) AS limit99,
            sum(CASE WHEN id IN (SELECT id FROM every) THEN 1 ELSE 0 END) AS nc,
            sum(CASE WHEN id IN (SELECT id FROM every) THEN d * d ELSE 0 END) AS chi2c
     FROM dist GROUP BY body, band, model),
+ks(k) AS (SELECT 1 UNION ALL SELECT k + 1 FROM ks WHERE k < (SELECT max(n) FROM sums)),
+chi2_99(k, limit99) AS ( -- the chi-square's 99 % point for k (Wilson and Hilferty)
+    SELECT k, k * pow(1 - 2.0 / (9 * k) + 2.3263478740408408 * sqrt(2.0 / (9 * k)), 3) FROM ks),
+per AS ( -- limit99 the 99 % point of a model's own modes, limit99c of the compared ones
+    SELECT s.*, a.limit99, c.limit99 AS limit99c
+    FROM sums s JOIN chi2_99 a ON a.k = s.n LEFT JOIN chi2_99 c ON c.k = s.nc),
 ranked AS (
     SELECT *, row_number() OVER (PARTITION BY body, band ORDER BY chi2c) AS r FROM per),
 first AS (SELECT * FROM ranked WHERE r = 1),
 alt AS ( -- where the first misses its own 99 % point: the others of its drag law within theirs and the compared modes'
     SELECT p.*, row_number() OVER (PARTITION BY p.body, p.band ORDER BY p.chi2c) AS ra
     FROM per p JOIN first f ON p.body = f.body AND p.band = f.band AND p.family = f.family AND p.model != f.model
-    WHERE f.chi2 > f.limit99 AND p.chi2 <= p.limit99
-      AND p.chi2c <= p.nc * pow(1 - 2.0 / (9 * p.nc) + 2.3263478740408408 * sqrt(2.0 / (9 * p.nc)), 3)),
+    WHERE f.chi2 > f.limit99 AND p.chi2 <= p.limit99 AND p.chi2c <= p.limit99c),
 cand AS ( -- 0 the first, 1 its stand-in, 2 the first missing its point with none (neither)
-    SELECT body, band, model, family, n, chi2, limit99, nc, chi2c, 0 AS pri FROM first WHERE chi2 <= limit99
-    UNION ALL SELECT body, band, model, family, n, chi2, limit99, nc, chi2c, 1 FROM alt WHERE ra = 1
-    UNION ALL SELECT body, band, model, family, n, chi2, limit99, nc, chi2c, 2 FROM first),
+    SELECT *, 0 AS pri FROM first WHERE chi2 <= limit99
+    UNION ALL SELECT *, 1 FROM alt WHERE ra = 1
+    UNION ALL SELECT *, 2 FROM first),
 best AS (
     SELECT b.*, (SELECT min(o.chi2c) FROM per o WHERE o.body = b.body AND o.band = b.band AND o.family != b.family)
                 AS other
